@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(natlm VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Heading from natural landmarks on the horizon, for RoboCup SPL firmware")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(NATLM_BUILD_TESTS "Build the unit, component and integration tests" ON)
+option(NATLM_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(NATLM_WERROR "Treat warnings as errors" OFF)
+option(NATLM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NATLM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(NatlmHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
+find_package(Threads REQUIRED)
+find_package(fastcdr QUIET)
+find_package(fastrtps 2.9 QUIET)
+
+add_subdirectory(interfaces)
+# Modules in dependency order; each folder holds one module (a pure core + a thin module class).
+foreach(m clicore core dataset horizon ring heading eval sim landmarks mhkf dds runtime cli)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/modules/${m}/CMakeLists.txt)
+    add_subdirectory(modules/${m})
+  endif()
+endforeach()
+
+if(NATLM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+natlm_install_package()

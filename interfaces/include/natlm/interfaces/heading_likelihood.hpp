@@ -1,0 +1,34 @@
+#pragma once
+// HeadingLikelihood: a distribution over the centre-heading (dataset-format.md).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace natlm {
+
+/// One mode of the distribution: a peak with its mass.
+struct HeadingMode {
+  float centre_heading_deg = 0.0f;  ///< [0, 360)
+  float mass = 0.0f;                ///< probability within +-spread of the peak, 0..1
+  float spread_deg = 0.0f;          ///< circular standard deviation of the mode, degrees
+};
+
+/// Entry k of `p` is the probability that the centre-heading lies within half a bin of
+/// k * 360 / N degrees. `p` sums to 1. `confidence` is 0 for a flat (uninformative) distribution
+/// and approaches 1 when the mass is concentrated.
+struct HeadingLikelihood {
+  static constexpr int kDefaultBins = 360;
+  static constexpr int kMaxModes = 4;
+
+  std::int64_t stamp_us = 0;
+  std::uint8_t player = 0;
+  std::vector<float> p;  ///< [N], non-negative, sums to 1
+  float confidence = 0.0f;
+  int n_modes = 0;
+  std::array<HeadingMode, kMaxModes> modes{};
+
+  [[nodiscard]] int bins() const { return static_cast<int>(p.size()); }
+  [[nodiscard]] double binWidthDeg() const { return 360.0 / static_cast<double>(p.size()); }
+};
+
+}  // namespace natlm

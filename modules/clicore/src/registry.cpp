@@ -1,0 +1,18 @@
+#include "natlm/cli/registry.hpp"
+
+namespace natlm::cli {
+namespace {
+std::vector<Command>& table() {
+  static std::vector<Command> t;
+  return t;
+}
+}  // namespace
+
+bool registerCommand(const char* name, const char* summary, Handler handler) {
+  table().push_back({name, summary, handler});
+  return true;
+}
+
+const std::vector<Command>& commands() { return table(); }
+
+}  // namespace natlm::cli

@@ -1,0 +1,79 @@
+#pragma once
+// Reader for the heading dataset format v1 (shared doc "dataset-format.md", copied to docs/).
+// Never uses ground-truth columns to localise; they are parsed only for scoring.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "natlm/interfaces/camera.hpp"
+
+namespace natlm::dataset {
+
+struct TruePose {
+  double x_m = 0.0, y_m = 0.0, heading_deg = 0.0, pitch_deg = 0.0, roll_deg = 0.0;
+};
+
+/// A row of frames.csv.
+struct FrameRecord {
+  std::string image;  ///< exactly as written in the CSV (the scorer's join key)
+  HorizonLine horizon;
+  std::optional<TruePose> truth;
+  std::optional<double> centre_heading_deg;
+  long line = 0;  ///< line in frames.csv
+};
+
+/// A row of ring_frames.csv: a calibration frame with a known pose.
+struct RingFrameRecord {
+  std::string image;
+  HorizonLine horizon;
+  double x_m = 0.0, y_m = 0.0, heading_deg = 0.0;
+  long line = 0;
+};
+
+/// A row of sequence.csv (one robot, one time step).
+struct SequenceRow {
+  double t_s = 0.0;
+  int robot = 0;
+  std::optional<std::string> image;  ///< with `horizon`, present only on rows with a frame
+  HorizonLine horizon;
+  double odom_dx_m = 0.0, odom_dy_m = 0.0, odom_dtheta_deg = 0.0;
+  std::optional<double> x_m, y_m, heading_deg, centre_heading_deg;  ///< ground truth
+  long line = 0;
+};
+
+/// A row of observations.csv: a symmetric field feature as vision reports it.
+struct Observation {
+  double t_s = 0.0;
+  int robot = 0;
+  std::string kind;  ///< goalpost, centre_circle, penalty_spot, corner, t_junction
+  double range_m = 0.0, bearing_deg = 0.0, range_sigma_m = 0.0, bearing_sigma_deg = 0.0;
+};
+
+struct Dataset {
+  std::string root;  ///< the dataset folder
+  std::string name;
+  CameraIntrinsics camera;
+  double field_length_m = 9.0, field_width_m = 6.0;
+  std::vector<RingFrameRecord> ring_frames;
+  std::vector<FrameRecord> frames;
+  std::vector<SequenceRow> sequence;
+  std::vector<Observation> observations;
+  /// Rows that could not be read (bad number, NaN, ...): one message each, naming file and line.
+  /// Those rows are skipped; everything else is still usable.
+  std::vector<std::string> row_errors;
+
+  /// Absolute path of an image named relative to the dataset folder.
+  [[nodiscard]] std::string pathOf(const std::string& image) const;
+};
+
+/// Loads `dir`/dataset.yml and the tables it names. Throws InputError for a missing or malformed
+/// dataset.yml or header; bad data rows go to `row_errors`.
+Dataset loadDataset(const std::string& dir);
+
+/// Loads an image of the dataset as BGR8 and checks its size against the camera. Throws InputError
+/// naming the image (and `line` of the CSV that named it) for a missing, corrupt or wrong-size file.
+cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const std::string& csv);
+
+}  // namespace natlm::dataset

@@ -1,0 +1,183 @@
+#include "natlm/dataset/dataset.hpp"
+
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "natlm/core/error.hpp"
+#include "natlm/dataset/csv.hpp"
+
+namespace natlm::dataset {
+namespace fs = std::filesystem;
+
+std::string Dataset::pathOf(const std::string& image) const { return (fs::path(root) / image).string(); }
+
+namespace {
+
+double requireReal(const cv::FileNode& parent, const char* key, const std::string& file, const std::string& ctx) {
+  cv::FileNode n = parent[key];
+  if (n.empty() || (!n.isReal() && !n.isInt())) throw InputError(file, 0, ctx + key, "missing or not a number");
+  return n.real();
+}
+
+HorizonLine readHorizon(const CsvTable& t, std::size_t r) {
+  return {t.number(r, "u0"), t.number(r, "v0"), t.number(r, "u1"), t.number(r, "v1")};
+}
+
+void readRingFrames(Dataset& ds, const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  t.requireColumns({"image", "u0", "v0", "u1", "v1", "x", "y", "heading_deg"});
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    try {
+      RingFrameRecord rec;
+      rec.image = t.text(r, "image");
+      if (rec.image.empty()) throw InputError(path, t.lineOf(r), "image", "empty image path");
+      rec.horizon = readHorizon(t, r);
+      rec.x_m = t.number(r, "x");
+      rec.y_m = t.number(r, "y");
+      rec.heading_deg = t.number(r, "heading_deg");
+      rec.line = t.lineOf(r);
+      ds.ring_frames.push_back(rec);
+    } catch (const InputError& e) {
+      ds.row_errors.emplace_back(e.what());
+    }
+  }
+}
+
+void readFrames(Dataset& ds, const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  t.requireColumns({"image", "u0", "v0", "u1", "v1"});
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    try {
+      FrameRecord rec;
+      rec.image = t.text(r, "image");
+      if (rec.image.empty()) throw InputError(path, t.lineOf(r), "image", "empty image path");
+      rec.horizon = readHorizon(t, r);
+      rec.line = t.lineOf(r);
+      const auto x = t.optionalNumber(r, "x"), y = t.optionalNumber(r, "y");
+      const auto h = t.optionalNumber(r, "heading_deg");
+      if (x && y && h) {
+        rec.truth = TruePose{*x, *y, *h, t.optionalNumber(r, "pitch_deg").value_or(0.0),
+                             t.optionalNumber(r, "roll_deg").value_or(0.0)};
+      }
+      rec.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
+      ds.frames.push_back(rec);
+    } catch (const InputError& e) {
+      ds.row_errors.emplace_back(e.what());
+    }
+  }
+}
+
+void readSequence(Dataset& ds, const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  t.requireColumns({"t_s", "robot", "odom_dx_m", "odom_dy_m", "odom_dtheta_deg"});
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    try {
+      SequenceRow row;
+      row.t_s = t.number(r, "t_s");
+      row.robot = static_cast<int>(t.number(r, "robot"));
+      if (t.hasColumn("image") && !t.text(r, "image").empty()) {
+        row.image = t.text(r, "image");
+        row.horizon = readHorizon(t, r);
+      }
+      row.odom_dx_m = t.number(r, "odom_dx_m");
+      row.odom_dy_m = t.number(r, "odom_dy_m");
+      row.odom_dtheta_deg = t.number(r, "odom_dtheta_deg");
+      row.x_m = t.optionalNumber(r, "x");
+      row.y_m = t.optionalNumber(r, "y");
+      row.heading_deg = t.optionalNumber(r, "heading_deg");
+      row.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
+      row.line = t.lineOf(r);
+      ds.sequence.push_back(row);
+    } catch (const InputError& e) {
+      ds.row_errors.emplace_back(e.what());
+    }
+  }
+}
+
+void readObservations(Dataset& ds, const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  t.requireColumns({"t_s", "robot", "kind", "range_m", "bearing_deg", "range_sigma_m", "bearing_sigma_deg"});
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    try {
+      Observation o;
+      o.t_s = t.number(r, "t_s");
+      o.robot = static_cast<int>(t.number(r, "robot"));
+      o.kind = t.text(r, "kind");
+      o.range_m = t.number(r, "range_m");
+      o.bearing_deg = t.number(r, "bearing_deg");
+      o.range_sigma_m = t.number(r, "range_sigma_m");
+      o.bearing_sigma_deg = t.number(r, "bearing_sigma_deg");
+      ds.observations.push_back(o);
+    } catch (const InputError& e) {
+      ds.row_errors.emplace_back(e.what());
+    }
+  }
+}
+
+}  // namespace
+
+Dataset loadDataset(const std::string& dir) {
+  Dataset ds;
+  ds.root = dir;
+  const std::string yml = (fs::path(dir) / "dataset.yml").string();
+  if (!fs::exists(yml)) throw InputError(yml, 0, "", "dataset.yml not found (is this a dataset folder?)");
+  cv::FileStorage f;
+  try {
+    f.open(yml, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw InputError(yml, 0, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (!f.isOpened()) throw InputError(yml, 0, "", "cannot open");
+  ds.name = f["name"].empty() ? fs::path(dir).filename().string() : static_cast<std::string>(f["name"]);
+  cv::FileNode cam = f["camera"];
+  if (cam.empty() || !cam.isMap()) throw InputError(yml, 0, "camera", "missing camera section");
+  ds.camera.width = static_cast<int>(requireReal(cam, "width", yml, "camera."));
+  ds.camera.height = static_cast<int>(requireReal(cam, "height", yml, "camera."));
+  ds.camera.fx = requireReal(cam, "fx", yml, "camera.");
+  ds.camera.fy = cam["fy"].empty() ? ds.camera.fx : requireReal(cam, "fy", yml, "camera.");
+  ds.camera.cx = requireReal(cam, "cx", yml, "camera.");
+  ds.camera.cy = requireReal(cam, "cy", yml, "camera.");
+  ds.camera.height_m = cam["height_m"].empty() ? 0.5 : requireReal(cam, "height_m", yml, "camera.");
+  if (ds.camera.width <= 0 || ds.camera.height <= 0 || ds.camera.width > 8192 || ds.camera.height > 8192 ||
+      !(ds.camera.fx > 0.0))
+    throw InputError(yml, 0, "camera", "implausible camera size or focal length");
+  cv::FileNode field = f["field"];
+  if (!field.empty()) {
+    ds.field_length_m = requireReal(field, "length_m", yml, "field.");
+    ds.field_width_m = requireReal(field, "width_m", yml, "field.");
+  }
+  auto table = [&](const char* key) -> std::string {
+    cv::FileNode n = f[key];
+    if (n.empty()) return {};
+    if (!n.isString()) throw InputError(yml, 0, key, "must be a file name");
+    return (fs::path(dir) / static_cast<std::string>(n)).string();
+  };
+  if (auto p = table("ring_frames"); !p.empty()) readRingFrames(ds, p);
+  if (auto p = table("frames"); !p.empty()) readFrames(ds, p);
+  if (auto p = table("sequence"); !p.empty()) readSequence(ds, p);
+  if (auto p = table("observations"); !p.empty()) readObservations(ds, p);
+  return ds;
+}
+
+cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const std::string& csv) {
+  const std::string path = ds.pathOf(image);
+  const std::string where = csv.empty() ? path : csv;
+  if (!fs::exists(path)) throw InputError(where, line, "image", "image file not found: " + path);
+  cv::Mat m;
+  try {
+    m = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    throw InputError(where, line, "image", "cannot decode " + path + ": " + e.what());
+  }
+  if (m.empty()) throw InputError(where, line, "image", "corrupt or unreadable image: " + path);
+  if (m.cols != ds.camera.width || m.rows != ds.camera.height) {
+    throw InputError(where, line, "image",
+                     path + " is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", camera is " +
+                         std::to_string(ds.camera.width) + "x" + std::to_string(ds.camera.height));
+  }
+  return m;
+}
+
+}  // namespace natlm::dataset
