@@ -1,14 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# One folder per module (unit + component tests), plus integration/ and bench/.
+# One folder per module (unit + component tests), plus integration/ and fuzz/.
 foreach(d core dataset horizon ring heading eval sim landmarks mhkf dds runtime integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()
 endforeach()
+# Benchmarks: tests/bench/<module>/CMakeLists.txt each, built but never run by CTest.
 if(NATLM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-    add_subdirectory(bench)
-  endif()
+  file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/bench/*)
+  foreach(d ${bench_dirs})
+    if(EXISTS ${d}/CMakeLists.txt)
+      add_subdirectory(${d})
+    endif()
+  endforeach()
 endif()
