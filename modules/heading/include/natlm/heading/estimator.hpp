@@ -1,0 +1,38 @@
+#pragma once
+// The heading estimator interface: a HorizonScan and a ring in, a HeadingLikelihood out.
+// Methods: "binning" and "xcorr" (the source report's, faithful), "default" (the project's).
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "natlm/interfaces/heading_likelihood.hpp"
+#include "natlm/interfaces/horizon_scan.hpp"
+#include "natlm/ring/ring.hpp"
+
+namespace natlm {
+class Config;
+}
+
+namespace natlm::heading {
+
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// Start-up work against a ring (precomputed features, FFTs, buffers). Called before estimate().
+  virtual void prepare(const ring::Ring& ring) = 0;
+  /// Per-frame: writes a distribution with out.p.size() bins (360 unless configured). Allocates
+  /// nothing once `out` has its size.
+  virtual void estimate(const HorizonScan& scan, HeadingLikelihood& out) = 0;
+};
+
+/// Names accepted by makeEstimator ("binning", "xcorr", "default", ...).
+std::vector<std::string> methodNames();
+/// Creates a method. `params` may be null (built-in defaults); unknown names throw.
+std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params = nullptr);
+
+/// Fills confidence and top modes of `h` from its bins (shared by every method).
+void summarise(HeadingLikelihood& h);
+
+}  // namespace natlm::heading

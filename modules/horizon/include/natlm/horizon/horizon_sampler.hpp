@@ -1,0 +1,36 @@
+#pragma once
+// HorizonSampler: samples a camera image along the kinematic horizon line.
+// A band of rows parallel to the line (not one row), bilinear interpolation, YUV output, the bearing
+// of every column relative to the optical axis, and a validity mask (outside the image, ...).
+#include "natlm/interfaces/camera.hpp"
+#include "natlm/interfaces/horizon_scan.hpp"
+
+namespace natlm::horizon {
+
+struct SamplerParams {
+  int band_rows = 9;             ///< rows in the band (odd: the middle one is the horizon itself)
+  double row_spacing_px = 2.0;   ///< perpendicular distance between band rows, pixels
+  double column_step_px = 1.0;   ///< step along the line between samples, pixels
+  int max_cols = 1024;           ///< capacity reserved for columns
+};
+
+/// Bearing (degrees, CCW/left positive) relative to the optical axis of the point at signed
+/// distance `s_px` along the horizon line from the foot of the perpendicular from the principal
+/// point, for a pinhole camera with focal length `f_px` and principal-point-to-line distance `d_px`:
+/// atan2(s, sqrt(f^2 + d^2)). For a level camera (d = 0) it is atan2(cx - u, fx).
+double bearingAlongHorizon(double s_px, double d_px, double f_px);
+
+class HorizonSampler {
+ public:
+  explicit HorizonSampler(const SamplerParams& params);
+  /// Fills `out` (reusing its buffers). Samples outside the image are marked invalid.
+  /// Throws std::invalid_argument for an empty image, non-finite or degenerate horizon, or a
+  /// horizon line that does not cross the image at all.
+  void sample(const CameraFrame& frame, HorizonScan& out) const;
+  [[nodiscard]] const SamplerParams& params() const { return params_; }
+
+ private:
+  SamplerParams params_;
+};
+
+}  // namespace natlm::horizon

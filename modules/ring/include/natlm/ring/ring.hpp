@@ -1,0 +1,50 @@
+#pragma once
+// Ring: the 360-degree ring of horizon pixels recorded on the centre spot (source report, 3.1 and 4.1).
+// Bin k holds the colour seen from the field centre at bearing k * resolution_deg (CCW from +x).
+#include <string>
+#include <vector>
+
+#include "natlm/interfaces/horizon_scan.hpp"
+
+namespace natlm::ring {
+
+struct Ring {
+  double resolution_deg = 0.25;
+  int bins = 0;
+  int rows = 1;                    ///< band rows kept per bin (row r at row_offset_px[r] from the horizon)
+  std::vector<float> row_offset_px;
+  std::vector<float> y, u, v;      ///< [rows*bins], index r * bins + k; 0..255
+  std::vector<float> weight;       ///< [bins] how much calibration data fell in the bin (0 = gap)
+  std::vector<float> stability;    ///< [bins] 0..1, agreement between overlapping frames (1 = stable)
+  std::vector<float> distance_m;   ///< [bins] distance of the surroundings from the centre; empty = unknown
+
+  [[nodiscard]] std::size_t at(int r, int k) const {
+    return static_cast<std::size_t>(r) * static_cast<std::size_t>(bins) + static_cast<std::size_t>(k);
+  }
+  [[nodiscard]] bool valid(int k) const { return weight[static_cast<std::size_t>(k)] > 0.0f; }
+  /// Index of the band row closest to the horizon (offset 0).
+  [[nodiscard]] int centreRow() const { return rows / 2; }
+};
+
+/// One calibration view: a scan with the heading of the optical axis it was taken at.
+struct CalibrationView {
+  const HorizonScan* scan = nullptr;
+  double heading_deg = 0.0;
+};
+
+struct RingBuildReport {
+  int gap_bins = 0;                 ///< bins that no frame covered (filled by interpolation, weight 0)
+  double largest_gap_deg = 0.0;
+  double mean_overlap_disagreement = 0.0;  ///< mean |dY|+|dU|+|dV| where frames overlap
+};
+
+/// Stitches calibration views into a ring at `resolution_deg`, averaging where frames overlap.
+Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg, RingBuildReport* report = nullptr);
+
+/// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension).
+void saveRing(const Ring& ring, const std::string& path);
+/// Loads a ring; throws InputError naming the file and the field for a corrupt, truncated or
+/// inconsistent file (sizes that do not match `bins`, non-finite values, unknown version).
+Ring loadRing(const std::string& path);
+
+}  // namespace natlm::ring
