@@ -1,0 +1,5 @@
+# Scoring of heading likelihoods and pose sequences, and the `natlm evaluate` subcommand.
+natlm_add_module(NAME eval
+  SOURCES src/json.cpp src/results_io.cpp src/heading_scoring.cpp src/heading_report.cpp
+          src/sequence_scoring.cpp src/sequence_report.cpp
+  DEPS natlm::core natlm::dataset opencv_core)

@@ -1,0 +1,107 @@
+// Heading scores as an aligned table (stdout) and as JSON (--json). Figures: docs/evaluate.md.
+#include <algorithm>
+#include <ostream>
+
+#include "natlm/eval/heading_scoring.hpp"
+#include "report_format.hpp"
+#include "stats.hpp"
+
+namespace natlm::eval {
+namespace {
+using detail::fmt;
+using detail::jnum;
+using detail::jstr;
+using detail::pad;
+
+int methodWidth(const std::vector<HeadingScores>& scores) {
+  std::size_t w = 6;
+  for (const auto& s : scores) w = std::max(w, s.method.size());
+  return -static_cast<int>(w + 2);
+}
+
+void figuresRow(std::ostream& out, const HeadingFigures& g) {
+  out << pad(std::to_string(g.frames), 7) << pad(fmt(g.local_pct), 9) << pad(fmt(g.global_pct), 10)
+      << pad(fmt(g.ratio_pct), 8) << pad(fmt(g.median_error_deg, 1), 9) << pad(fmt(g.within10_pct, 1), 10)
+      << pad(fmt(g.mean_mass_near_truth, 3), 9) << pad(fmt(g.mean_nll, 3), 8) << "\n";
+}
+
+void figuresJson(std::ostream& out, const HeadingFigures& g) {
+  out << "{\"frames\": " << g.frames << ", \"local_max_pct\": " << jnum(g.local_pct)
+      << ", \"global_max_pct\": " << jnum(g.global_pct) << ", \"ratio_pct\": " << jnum(g.ratio_pct)
+      << ", \"median_error_deg\": " << jnum(g.median_error_deg) << ", \"within_10deg_pct\": " << jnum(g.within10_pct)
+      << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth) << ", \"mean_nll_per_deg\": "
+      << jnum(g.mean_nll) << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
+      << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us) << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us)
+      << "}";
+}
+
+}  // namespace
+
+void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scores) {
+  const int mw = methodWidth(scores);
+  // 1. The report's table (section 4.3), in its column order.
+  out << pad("method", mw) << pad("local max %", 12) << pad("global max %", 14) << pad("ratio %", 9) << "\n";
+  for (const auto& s : scores)
+    out << pad(s.method, mw) << pad(fmt(s.all.local_pct), 12) << pad(fmt(s.all.global_pct), 14)
+        << pad(fmt(s.all.ratio_pct), 9) << "\n";
+  // 2. The further figures.
+  out << "\n"
+      << pad("method", mw) << pad("median err deg", 15) << pad("<=10 deg %", 11) << pad("mass 5deg", 10)
+      << pad("NLL/deg", 8) << pad("top-half acc %", 15) << pad("mean us", 10) << pad("p95 us", 10)
+      << pad("scored", 7) << pad("missing", 8) << "\n";
+  for (const auto& s : scores)
+    out << pad(s.method, mw) << pad(fmt(s.all.median_error_deg, 1), 15) << pad(fmt(s.all.within10_pct, 1), 11)
+        << pad(fmt(s.all.mean_mass_near_truth, 3), 10) << pad(fmt(s.all.mean_nll, 3), 8)
+        << pad(fmt(s.all.confident_half_pct, 1), 15) << pad(fmt(s.all.mean_elapsed_us, 1), 10)
+        << pad(fmt(s.all.p95_elapsed_us, 1), 10) << pad(std::to_string(s.frames_scored), 7)
+        << pad(std::to_string(s.frames_missing), 8) << "\n";
+  // 3. Near / far from the centre spot (parallax grows with the distance; report section 5).
+  out << "\n"
+      << pad("method", mw) << pad("subset", -8) << pad("frames", 7) << pad("local%", 9) << pad("global%", 10)
+      << pad("ratio%", 8) << pad("med deg", 9) << pad("<=10 %", 10) << pad("mass5", 9) << pad("NLL", 8) << "\n";
+  for (const auto& s : scores) {
+    out << pad(s.method, mw) << pad("<=2 m", -8);
+    figuresRow(out, s.near);
+    out << pad(s.method, mw) << pad(">2 m", -8);
+    figuresRow(out, s.far);
+  }
+  // 4. Reliability: does the mass near the peak predict how often the peak is right?
+  out << "\ncalibration (predicted = mass within 5 deg of the argmax, observed = global-max hit rate)\n"
+      << pad("method", mw) << pad("bin", -12) << pad("frames", 7) << pad("predicted", 10) << pad("observed", 9) << "\n";
+  for (const auto& s : scores) {
+    for (const auto& c : s.calibration) {
+      if (!c.frames) continue;
+      out << pad(s.method, mw) << pad(fmt(c.lo, 1) + "-" + fmt(c.hi, 1), -12) << pad(std::to_string(c.frames), 7)
+          << pad(fmt(c.mean_predicted, 3), 10) << pad(fmt(c.hit_rate, 3), 9) << "\n";
+    }
+    out << pad(s.method, mw) << "expected calibration error " << fmt(s.calibration_error, 3) << "\n";
+  }
+}
+
+void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores, const std::string& dataset) {
+  out << "{\"dataset\": " << jstr(dataset) << ", \"hit_tolerance_deg\": " << jnum(kHitToleranceDeg)
+      << ", \"near_far_radius_m\": " << jnum(kNearFarRadiusM) << ", \"methods\": [";
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    const auto& s = scores[i];
+    out << (i ? ",\n  " : "\n  ") << "{\"method\": " << jstr(s.method) << ", \"bins\": " << s.bins
+        << ", \"frames_with_truth\": " << s.frames_with_truth << ", \"frames_scored\": " << s.frames_scored
+        << ", \"frames_missing\": " << s.frames_missing << ", \"results_unmatched\": " << s.results_unmatched
+        << ", \"results_no_truth\": " << s.results_no_truth << ",\n   \"all\": ";
+    figuresJson(out, s.all);
+    out << ",\n   \"near\": ";
+    figuresJson(out, s.near);
+    out << ",\n   \"far\": ";
+    figuresJson(out, s.far);
+    out << ",\n   \"calibration_error\": " << jnum(s.calibration_error) << ", \"calibration\": [";
+    for (std::size_t b = 0; b < s.calibration.size(); ++b) {
+      const auto& c = s.calibration[b];
+      out << (b ? ", " : "") << "{\"lo\": " << jnum(c.lo) << ", \"hi\": " << jnum(c.hi) << ", \"frames\": " << c.frames
+          << ", \"mean_predicted\": " << jnum(c.frames ? c.mean_predicted : detail::kNaN)
+          << ", \"hit_rate\": " << jnum(c.frames ? c.hit_rate : detail::kNaN) << "}";
+    }
+    out << "]}";
+  }
+  out << "\n]}\n";
+}
+
+}  // namespace natlm::eval

@@ -1,0 +1,36 @@
+#pragma once
+// Formatting helpers shared by the table printers and JSON writers (private header).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "natlm/dataset/results_writer.hpp"
+
+namespace natlm::eval::detail {
+
+/// Fixed-point with `prec` decimals, "-" for NaN (an undefined figure).
+inline std::string fmt(double x, int prec = 2) {
+  if (!std::isfinite(x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", prec, x);
+  return buf;
+}
+
+/// Right-aligned in `width` columns (left-aligned when width < 0).
+inline std::string pad(const std::string& s, int width) {
+  const auto w = static_cast<std::size_t>(width < 0 ? -width : width);
+  if (s.size() >= w) return s;
+  return width < 0 ? s + std::string(w - s.size(), ' ') : std::string(w - s.size(), ' ') + s;
+}
+
+/// A JSON number (round-trip precision), null for NaN/inf.
+inline std::string jnum(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+inline std::string jstr(const std::string& s) { return "\"" + dataset::jsonEscape(s) + "\""; }
+
+}  // namespace natlm::eval::detail
