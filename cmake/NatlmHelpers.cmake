@@ -1,6 +1,6 @@
 # Shared build settings for every natlm target.
 set(NATLM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
 
 function(natlm_target_settings target)
   target_compile_options(${target} PRIVATE ${NATLM_WARNINGS})

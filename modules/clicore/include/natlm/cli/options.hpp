@@ -35,3 +35,9 @@ inline std::optional<int> parseOptions(const std::vector<std::string>& args, po:
 }
 
 }  // namespace natlm::cli
+
+namespace natlm::cli {
+/// The folder holding natlm's config files: $NATLM_CONFIG_DIR, else <prefix>/share/natlm/config next
+/// to the installed binary, else the source tree's config/ (a build tree).
+std::string defaultConfigDir();
+}  // namespace natlm::cli

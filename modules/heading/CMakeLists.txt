@@ -1,0 +1,7 @@
+natlm_add_module(NAME heading
+  SOURCES src/estimator_factory.cpp src/summarise.cpp src/line_resample.cpp
+          src/region_binning.cpp src/cross_correlation.cpp
+  DEPS natlm::interfaces natlm::core natlm::ring opencv_core)
+natlm_add_cli(NAME heading
+  SOURCES src/cli/pipeline.cpp src/cli/ring_cli.cpp src/cli/locate_cli.cpp
+  DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset)

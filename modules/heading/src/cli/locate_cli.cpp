@@ -1,0 +1,102 @@
+// natlm locate: a heading likelihood for every frame of a dataset, per method, as JSON Lines.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "natlm/cli/options.hpp"
+#include "natlm/cli/progress.hpp"
+#include "natlm/cli/registry.hpp"
+#include "natlm/dataset/results_writer.hpp"
+#include "natlm/heading/estimator.hpp"
+#include "natlm/horizon/params.hpp"
+#include "natlm/ring/ring.hpp"
+#include "pipeline.hpp"
+
+namespace natlm::heading::cli {
+namespace {
+
+std::vector<std::string> expandMethods(const std::vector<std::string>& asked) {
+  std::vector<std::string> out;
+  for (const auto& m : asked) {
+    if (m == "all") {
+      for (const auto& n : methodNames())
+        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    } else if (std::find(out.begin(), out.end(), m) == out.end()) {
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
+int locate(const std::vector<std::string>& args) {
+  namespace po = natlm::cli::po;
+  po::options_description desc("natlm locate");
+  std::string datasetDir, ringPath, out, configDir = natlm::cli::defaultConfigDir();
+  std::vector<std::string> methods;
+  desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
+      "ring", po::value(&ringPath)->required(), "ring file from 'natlm ring build'")(
+      "method", po::value(&methods)->multitoken(), "binning, xcorr, default, all (repeatable; default: default)")(
+      "out", po::value(&out)->required(), "results file to write (JSON Lines)")(
+      "config-dir", po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml");
+  po::variables_map vm;
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm,
+                                         "natlm locate --dataset DIR --ring RING --method NAME [--method NAME ...] "
+                                         "--out RESULTS.jsonl"))
+    return *rc;
+  if (methods.empty()) methods = {"default"};
+  methods = expandMethods(methods);
+
+  const Configs cfg = loadConfigs(configDir);
+  const horizon::HorizonSampler sampler(horizon::loadSamplerParams(cfg.horizon));
+  const int bins = cfg.heading.integer("bins", 8, 3600);
+  const ring::Ring ring = ring::loadRing(ringPath);
+  const dataset::Dataset ds = dataset::loadDataset(datasetDir);
+  std::vector<std::unique_ptr<Estimator>> est;
+  for (const auto& m : methods) {
+    est.push_back(makeEstimator(m, &cfg.heading));
+    est.back()->prepare(ring);
+  }
+  std::ofstream os(out);
+  if (!os) throw InputError(out, 0, "", "cannot write results file");
+  int errors = static_cast<int>(ds.row_errors.size());
+  for (const auto& e : ds.row_errors) std::cerr << "error: " << e << " (row skipped)\n";
+  const std::string csv = ds.pathOf("frames.csv");
+  HorizonScan scan;
+  HeadingLikelihood h;
+  h.p.assign(static_cast<std::size_t>(bins), 0.0f);
+  std::vector<double> total(est.size(), 0.0);
+  std::size_t done = 0;
+  natlm::cli::Progress progress("locate", ds.frames.size());
+  for (const auto& fr : ds.frames) {
+    progress.step();
+    try {
+      scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan);
+    } catch (const InputError& e) {
+      std::cerr << "\nerror: " << e.what() << " (frame skipped)\n";
+      ++errors;
+      continue;
+    }
+    for (std::size_t m = 0; m < est.size(); ++m) {
+      h.p.assign(static_cast<std::size_t>(bins), 0.0f);
+      const auto t0 = std::chrono::steady_clock::now();
+      est[m]->estimate(scan, h);
+      const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      total[m] += us;
+      dataset::writeResultLine(os, fr.image, methods[m], h, us);
+    }
+    os.flush();  // a later failure keeps every line written so far
+    ++done;
+  }
+  progress.finish();
+  std::printf("located %zu of %zu frames (%d errors) -> %s\n", done, ds.frames.size(), errors, out.c_str());
+  for (std::size_t m = 0; m < est.size(); ++m)
+    std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(), done ? total[m] / static_cast<double>(done) : 0.0);
+  return errors > 0 && done == 0 ? 1 : 0;
+}
+
+}  // namespace
+}  // namespace natlm::heading::cli
+
+NATLM_REGISTER_COMMAND("locate", "estimate a heading likelihood for every frame of a dataset", natlm::heading::cli::locate);

@@ -1,0 +1,27 @@
+#include "pipeline.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "natlm/core/error.hpp"
+#include "natlm/horizon/frame_from_mat.hpp"
+
+namespace natlm::heading::cli {
+
+Configs loadConfigs(const std::string& dir) {
+  namespace fs = std::filesystem;
+  return {Config::load((fs::path(dir) / "horizon.yml").string()), Config::load((fs::path(dir) / "ring.yml").string()),
+          Config::load((fs::path(dir) / "heading.yml").string())};
+}
+
+void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
+             const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out) {
+  const cv::Mat bgr = dataset::loadImage(ds, image, csvLine, csv);
+  try {
+    sampler.sample(horizon::frameFromMat(bgr, line, ds.camera), out);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(csv, csvLine, "u0,v0,u1,v1", std::string("cannot sample the horizon: ") + e.what());
+  }
+}
+
+}  // namespace natlm::heading::cli

@@ -1,0 +1,21 @@
+#pragma once
+// What the heading subcommands share: loading the module configs and turning a dataset row into a scan.
+#include <string>
+
+#include "natlm/core/config.hpp"
+#include "natlm/dataset/dataset.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/interfaces/horizon_scan.hpp"
+
+namespace natlm::heading::cli {
+
+struct Configs {
+  Config horizon, ring, heading;
+};
+Configs loadConfigs(const std::string& dir);
+
+/// Loads the image named on a CSV row and samples it; throws InputError naming the CSV and line.
+void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
+             const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out);
+
+}  // namespace natlm::heading::cli

@@ -1,0 +1,59 @@
+// Confidence and top modes of a heading likelihood, shared by every method.
+#include <algorithm>
+#include <cmath>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/heading/estimator.hpp"
+
+namespace natlm::heading {
+
+void summarise(HeadingLikelihood& h) {
+  const int n = h.bins();
+  h.n_modes = 0;
+  h.confidence = 0.0f;
+  if (n < 3) return;
+  // Confidence: 1 - normalised entropy (0 for uniform, 1 for a single bin).
+  double ent = 0.0;
+  for (float x : h.p)
+    if (x > 0.0f) ent -= static_cast<double>(x) * std::log(static_cast<double>(x));
+  h.confidence = static_cast<float>(std::clamp(1.0 - ent / std::log(static_cast<double>(n)), 0.0, 1.0));
+  const double w = h.binWidthDeg();
+  const int win = std::max(1, static_cast<int>(std::lround(10.0 / w)));   // +-10 deg: a mode's extent
+  const int sup = std::max(1, static_cast<int>(std::lround(15.0 / w)));   // modes at least 15 deg apart
+  // Greedy: take the largest remaining bin that is at least `sup` from the modes taken.
+  for (int m = 0; m < HeadingLikelihood::kMaxModes; ++m) {
+    int best = -1;
+    float bestP = 0.0f;
+    for (int k = 0; k < n; ++k) {
+      const float x = h.p[static_cast<std::size_t>(k)];
+      if (x <= bestP) continue;
+      bool far = true;
+      for (int t = 0; t < h.n_modes && far; ++t) {
+        const int c = static_cast<int>(std::lround(h.modes[static_cast<std::size_t>(t)].centre_heading_deg / w));
+        far = std::abs(wrapIndex(k - c + n / 2, n) - n / 2) >= sup;
+      }
+      if (!far) continue;
+      // must be a local maximum
+      const float l = h.p[static_cast<std::size_t>(wrapIndex(k - 1, n))], r = h.p[static_cast<std::size_t>(wrapIndex(k + 1, n))];
+      if (x < l || x < r) continue;
+      best = k;
+      bestP = x;
+    }
+    if (best < 0) break;
+    double mass = 0.0, m1 = 0.0, m2 = 0.0;
+    for (int d = -win; d <= win; ++d) {
+      const double p = h.p[static_cast<std::size_t>(wrapIndex(best + d, n))];
+      mass += p;
+      m1 += p * d * w;
+      m2 += p * d * w * d * w;
+    }
+    const double mean = mass > 0 ? m1 / mass : 0.0;
+    const double var = mass > 0 ? std::max(0.0, m2 / mass - mean * mean) : 0.0;
+    auto& md = h.modes[static_cast<std::size_t>(h.n_modes++)];
+    md.centre_heading_deg = static_cast<float>(wrap360(best * w + mean));
+    md.mass = static_cast<float>(mass);
+    md.spread_deg = static_cast<float>(std::sqrt(var));
+  }
+}
+
+}  // namespace natlm::heading

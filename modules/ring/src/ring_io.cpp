@@ -1,0 +1,86 @@
+// Ring files: OpenCV FileStorage (YAML, or JSON / gzip by extension), versioned and validated on load.
+#include <cmath>
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+
+#include "natlm/core/error.hpp"
+#include "natlm/ring/ring.hpp"
+
+namespace natlm::ring {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+cv::Mat asMat(const std::vector<float>& v, int rows, int cols) {
+  return cv::Mat(rows, cols, CV_32F, const_cast<float*>(v.data())).clone();
+}
+
+std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const char* key, int rows, int cols) {
+  cv::Mat m;
+  try {
+    n[key] >> m;
+  } catch (const cv::Exception& e) {
+    throw InputError(path, 0, key, std::string("unreadable matrix: ") + e.what());
+  }
+  if (m.empty()) throw InputError(path, 0, key, "missing");
+  if (m.rows != rows || m.cols != cols || m.type() != CV_32F)
+    throw InputError(path, 0, key,
+                     "has size " + std::to_string(m.rows) + "x" + std::to_string(m.cols) + ", expected " +
+                         std::to_string(rows) + "x" + std::to_string(cols) + " floats");
+  std::vector<float> out(m.begin<float>(), m.end<float>());
+  for (float x : out)
+    if (!std::isfinite(x)) throw InputError(path, 0, key, "holds a non-finite value");
+  return out;
+}
+
+}  // namespace
+
+void saveRing(const Ring& ring, const std::string& path) {
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw InputError(path, 0, "", "cannot write ring file");
+  fs << "natlm_ring_version" << kFormatVersion;
+  fs << "resolution_deg" << ring.resolution_deg << "bins" << ring.bins << "rows" << ring.rows;
+  fs << "row_offset_px" << asMat(ring.row_offset_px, 1, ring.rows);
+  fs << "y" << asMat(ring.y, ring.rows, ring.bins) << "u" << asMat(ring.u, ring.rows, ring.bins) << "v"
+     << asMat(ring.v, ring.rows, ring.bins);
+  fs << "weight" << asMat(ring.weight, 1, ring.bins) << "stability" << asMat(ring.stability, 1, ring.bins);
+  if (!ring.distance_m.empty()) fs << "distance_m" << asMat(ring.distance_m, 1, ring.bins);
+  fs.release();
+}
+
+Ring loadRing(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "ring file not found");
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw InputError(path, 0, "", std::string("corrupt ring file: ") + e.what());
+  }
+  if (!fs.isOpened()) throw InputError(path, 0, "", "cannot open ring file");
+  const cv::FileNode root = fs.root();
+  if (root["natlm_ring_version"].empty()) throw InputError(path, 0, "natlm_ring_version", "missing: not a natlm ring file");
+  const int version = static_cast<int>(root["natlm_ring_version"]);
+  if (version != kFormatVersion)
+    throw InputError(path, 0, "natlm_ring_version", "version " + std::to_string(version) + " is not supported (expected " +
+                                                         std::to_string(kFormatVersion) + ")");
+  Ring ring;
+  if (root["resolution_deg"].empty() || root["bins"].empty() || root["rows"].empty())
+    throw InputError(path, 0, "resolution_deg/bins/rows", "missing");
+  ring.resolution_deg = root["resolution_deg"].real();
+  ring.bins = static_cast<int>(root["bins"]);
+  ring.rows = static_cast<int>(root["rows"]);
+  if (ring.bins < 8 || ring.bins > 36000 || ring.rows < 1 || ring.rows > 63 ||
+      std::fabs(ring.bins * ring.resolution_deg - 360.0) > 1e-6)
+    throw InputError(path, 0, "bins", "bins, rows and resolution_deg are inconsistent");
+  ring.row_offset_px = readMat(root, path, "row_offset_px", 1, ring.rows);
+  ring.y = readMat(root, path, "y", ring.rows, ring.bins);
+  ring.u = readMat(root, path, "u", ring.rows, ring.bins);
+  ring.v = readMat(root, path, "v", ring.rows, ring.bins);
+  ring.weight = readMat(root, path, "weight", 1, ring.bins);
+  ring.stability = readMat(root, path, "stability", 1, ring.bins);
+  if (!root["distance_m"].empty()) ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
+  return ring;
+}
+
+}  // namespace natlm::ring
