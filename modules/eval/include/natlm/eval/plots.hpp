@@ -1,0 +1,41 @@
+#pragma once
+// Plots like the source report's Figures 2 and 3 (section 4.3): the frame with its kinematic horizon,
+// under it each method's distribution over 0..360 deg with the truth (red) and the argmax (green);
+// and a summary: the argmax error histogram and the reliability diagram. Drawn with OpenCV.
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "natlm/dataset/dataset.hpp"
+#include "natlm/eval/heading_scoring.hpp"
+#include "natlm/eval/results_io.hpp"
+
+namespace natlm::eval {
+
+struct PlotStyle {
+  int width_px = 720;       ///< width of every plot, pixels
+  int panel_height_px = 150;  ///< height of one method's distribution panel, pixels
+};
+
+/// The image (scaled to the plot width) with the horizon line, then one panel per entry of `scores`
+/// that has a result for `frame`. An image that cannot be read is replaced by a grey box and
+/// `warning` set (the plot is still useful). BGR8.
+cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& frame, const ResultsFile& results,
+                        const std::vector<HeadingScores>& scores, std::string& warning, const PlotStyle& style = {});
+
+/// Left: histogram of the argmax error (5 deg bins over 0..180) per method; right: reliability diagram
+/// (mean mass within 5 deg of the argmax vs observed hit rate per calibration bin). BGR8.
+cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotStyle& style = {});
+
+/// The frames to plot: the first `k` of frames.csv that at least one of `scores` scored.
+std::vector<const dataset::FrameRecord*> framesToPlot(const dataset::Dataset& ds,
+                                                      const std::vector<HeadingScores>& scores, int k);
+
+/// A file name for a frame's plot: "<index>_<image stem, [A-Za-z0-9_-] only>.png".
+std::string framePlotName(int index, const std::string& image);
+
+/// Writes `img` as PNG; throws InputError naming the path on failure.
+void writePng(const std::string& path, const cv::Mat& img);
+
+}  // namespace natlm::eval

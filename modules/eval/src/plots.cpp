@@ -1,0 +1,207 @@
+// Frame and summary plots (source report section 4.3, Figures 2 and 3). OpenCV drawing only.
+#include "natlm/eval/plots.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <iterator>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "natlm/core/error.hpp"
+
+namespace natlm::eval {
+namespace {
+
+const cv::Scalar kWhite(255, 255, 255), kBlack(0, 0, 0), kGrey(170, 170, 170), kLight(235, 235, 235);
+const cv::Scalar kRed(0, 0, 220), kGreen(0, 160, 0), kBar(150, 90, 30), kYellow(0, 220, 255);
+const cv::Scalar kPalette[] = {{180, 100, 30}, {30, 140, 230}, {60, 160, 60}, {160, 60, 160}, {40, 40, 200}, {120, 120, 0}};
+
+cv::Point pt(double x, double y) { return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))}; }
+
+void text(cv::Mat& img, const std::string& s, double x, double y, double scale = 0.4,
+          const cv::Scalar& c = kBlack, int thick = 1) {
+  cv::putText(img, s, pt(x, y), cv::FONT_HERSHEY_SIMPLEX, scale, c, thick, cv::LINE_AA);
+}
+
+const FrameScore* findFrame(const HeadingScores& s, const std::string& image) {
+  for (const auto& f : s.frames)
+    if (f.image == image) return &f;
+  return nullptr;
+}
+
+// One method's distribution over 0..360 deg: bars, truth, argmax, ticks every 45 deg, title.
+cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::string& method, const PlotStyle& st) {
+  cv::Mat img(st.panel_height_px, st.width_px, CV_8UC3, kWhite);
+  const double left = 44, right = st.width_px - 10.0, top = 22, bottom = st.panel_height_px - 20.0;
+  const double w = right - left, h = bottom - top;
+  auto xOf = [&](double deg) { return left + deg / 360.0 * w; };
+  const double pmax = std::max(*std::max_element(p.begin(), p.end()), 1e-300);
+  cv::rectangle(img, pt(left, top), pt(right, bottom), kLight, cv::FILLED);
+  for (int d = 0; d <= 360; d += 45) {
+    cv::line(img, pt(xOf(d), top), pt(xOf(d), bottom), kWhite, 1);
+    cv::line(img, pt(xOf(d), bottom), pt(xOf(d), bottom + 4), kBlack, 1);
+    text(img, std::to_string(d), xOf(d) - (d >= 100 ? 10 : d >= 10 ? 7 : 3), bottom + 15, 0.35);
+  }
+  const double binDeg = 360.0 / static_cast<double>(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double c = binCentreDeg(k, p.size());
+    const double x0 = std::max(xOf(c - binDeg / 2), left), x1 = std::min(xOf(c + binDeg / 2), right);
+    const double y = bottom - p[k] / pmax * h;
+    if (p[k] > 0.0) cv::rectangle(img, pt(x0, y), pt(std::max(x1 - 1, x0), bottom), kBar, cv::FILLED);
+    if (k == 0) {  // bin 0 straddles 0/360: draw its other half at the right edge
+      cv::rectangle(img, pt(xOf(360 - binDeg / 2), y), pt(right, bottom), kBar, cv::FILLED);
+    }
+  }
+  cv::line(img, pt(xOf(f.truth_deg), top), pt(xOf(f.truth_deg), bottom), kRed, 2);
+  const double ax = xOf(f.argmax_deg);
+  const std::vector<cv::Point> tri{pt(ax - 5, top - 8), pt(ax + 5, top - 8), pt(ax, top)};
+  cv::fillConvexPoly(img, tri, kGreen, cv::LINE_AA);
+  cv::rectangle(img, pt(left, top), pt(right, bottom), kGrey, 1);
+  char ymax[32];
+  std::snprintf(ymax, sizeof ymax, "%.3f", pmax);
+  text(img, ymax, 2, top + 8, 0.33);
+  text(img, "0", 30, bottom, 0.33);
+  const char* verdict = f.global_hit ? "global HIT" : f.local_hit ? "local hit" : "miss";
+  char title[160];
+  std::snprintf(title, sizeof title, "%s: %s  (argmax %.0f, truth %.1f, err %.1f deg)", method.c_str(), verdict,
+                f.argmax_deg, f.truth_deg, f.error_deg);
+  text(img, title, left, 15, 0.45, f.global_hit ? kGreen : f.local_hit ? cv::Scalar(0, 120, 200) : kRed, 1);
+  return img;
+}
+
+}  // namespace
+
+std::string framePlotName(int index, const std::string& image) {
+  std::string stem = std::filesystem::path(image).stem().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%03d_", index);
+  return buf + stem + ".png";
+}
+
+std::vector<const dataset::FrameRecord*> framesToPlot(const dataset::Dataset& ds,
+                                                      const std::vector<HeadingScores>& scores, int k) {
+  std::vector<const dataset::FrameRecord*> out;
+  for (const auto& fr : ds.frames) {
+    if (static_cast<int>(out.size()) >= k) break;
+    for (const auto& s : scores)
+      if (findFrame(s, fr.image)) {
+        out.push_back(&fr);
+        break;
+      }
+  }
+  return out;
+}
+
+cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& frame, const ResultsFile& results,
+                        const std::vector<HeadingScores>& scores, std::string& warning, const PlotStyle& st) {
+  warning.clear();
+  const int camW = std::max(ds.camera.width, 1), camH = std::max(ds.camera.height, 1);
+  const double scale = static_cast<double>(st.width_px) / camW;
+  const int imgH = static_cast<int>(std::lround(camH * scale));
+  cv::Mat top(imgH + 22, st.width_px, CV_8UC3, kWhite);
+  cv::Mat view = top(cv::Rect(0, 22, st.width_px, imgH));
+  try {
+    const cv::Mat img = dataset::loadImage(ds, frame.image, frame.line, "frames.csv");
+    cv::resize(img, view, view.size(), 0, 0, cv::INTER_NEAREST);
+  } catch (const InputError& e) {
+    view.setTo(kGrey);
+    text(view, "image not available", 10, 30, 0.6);
+    warning = e.what();
+  }
+  // The kinematic horizon, extended across the image.
+  const auto& hl = frame.horizon;
+  if (std::fabs(hl.u1 - hl.u0) > 1e-9) {
+    const double slope = (hl.v1 - hl.v0) / (hl.u1 - hl.u0);
+    const double vl = hl.v0 - slope * hl.u0, vr = hl.v0 + slope * (camW - 1 - hl.u0);
+    cv::line(view, pt(0, vl * scale), pt(st.width_px - 1, vr * scale), kYellow, 1, cv::LINE_AA);
+  }
+  text(top, frame.image + "  (yellow: kinematic horizon)", 6, 16, 0.45);
+  std::vector<cv::Mat> parts{top};
+  for (const auto& s : scores) {
+    const FrameScore* f = findFrame(s, frame.image);
+    if (!f) continue;
+    parts.push_back(panel(results.records[f->record].likelihood, *f, s.method, st));
+  }
+  cv::Mat out;
+  cv::vconcat(parts, out);
+  return out;
+}
+
+cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotStyle& st) {
+  const int half = st.width_px / 2, H = 340;
+  cv::Mat img(H, 2 * half, CV_8UC3, kWhite);
+  // Left: argmax error histogram, 5 deg bins over 0..180, as one line per method (share of frames).
+  constexpr int kBins = 36;
+  const double l = 44, r = half - 12.0, t = 30, b = H - 40.0;
+  std::vector<std::vector<double>> share(scores.size(), std::vector<double>(kBins, 0.0));
+  double smax = 1e-9;
+  for (std::size_t m = 0; m < scores.size(); ++m) {
+    for (const auto& f : scores[m].frames)
+      share[m][static_cast<std::size_t>(std::clamp(static_cast<int>(f.error_deg / 5.0), 0, kBins - 1))] += 1.0;
+    for (double& v : share[m]) {
+      v /= std::max<double>(1.0, static_cast<double>(scores[m].frames.size()));
+      smax = std::max(smax, v);
+    }
+  }
+  cv::rectangle(img, pt(l, t), pt(r, b), kLight, cv::FILLED);
+  for (int d = 0; d <= 180; d += 45) {
+    const double x = l + d / 180.0 * (r - l);
+    cv::line(img, pt(x, b), pt(x, b + 4), kBlack);
+    text(img, std::to_string(d), x - 8, b + 16, 0.35);
+  }
+  for (std::size_t m = 0; m < scores.size(); ++m) {
+    const cv::Scalar c = kPalette[m % std::size(kPalette)];
+    for (int k = 0; k < kBins; ++k) {
+      const double x0 = l + k * (r - l) / kBins, x1 = l + (k + 1) * (r - l) / kBins;
+      const double y = b - share[m][static_cast<std::size_t>(k)] / smax * (b - t);
+      cv::line(img, pt(x0, y), pt(x1, y), c, 2);
+      if (k + 1 < kBins)
+        cv::line(img, pt(x1, y), pt(x1, b - share[m][static_cast<std::size_t>(k + 1)] / smax * (b - t)), c, 1);
+    }
+    text(img, scores[m].method, l + 8, t + 16 + 16.0 * static_cast<double>(m), 0.45, c, 1);
+  }
+  char ymax[32];
+  std::snprintf(ymax, sizeof ymax, "%.2f", smax);
+  text(img, ymax, 4, t + 8, 0.33);
+  text(img, "argmax error (deg), share of frames per 5 deg", l, 18, 0.42);
+  // Right: reliability diagram over [0,1] x [0,1] with the diagonal.
+  const double L = half + 44.0, R = 2 * half - 12.0, T = 30, B = H - 40.0;
+  cv::rectangle(img, pt(L, T), pt(R, B), kLight, cv::FILLED);
+  cv::line(img, pt(L, B), pt(R, T), kGrey, 1, cv::LINE_AA);
+  for (int i = 0; i <= 10; i += 2) {
+    const double v = i / 10.0;
+    text(img, std::to_string(i / 10) + "." + std::to_string(i % 10), L + v * (R - L) - 8, B + 16, 0.35);
+    text(img, std::to_string(i / 10) + "." + std::to_string(i % 10), L - 26, B - v * (B - T) + 4, 0.35);
+  }
+  for (std::size_t m = 0; m < scores.size(); ++m) {
+    const cv::Scalar c = kPalette[m % std::size(kPalette)];
+    cv::Point prev(-1, -1);
+    for (const auto& cb : scores[m].calibration) {
+      if (!cb.frames) continue;
+      const cv::Point q = pt(L + cb.mean_predicted * (R - L), B - cb.hit_rate * (B - T));
+      if (prev.x >= 0) cv::line(img, prev, q, c, 1, cv::LINE_AA);
+      cv::circle(img, q, 2 + static_cast<int>(std::min<std::size_t>(cb.frames, 40) / 8), c, cv::FILLED, cv::LINE_AA);
+      prev = q;
+    }
+  }
+  text(img, "reliability: predicted mass near peak (x) vs hit rate (y)", L - 30, 18, 0.42);
+  return img;
+}
+
+void writePng(const std::string& path, const cv::Mat& img) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, img);
+  } catch (const cv::Exception& e) {
+    throw InputError(path, 0, "", std::string("cannot write PNG: ") + e.what());
+  }
+  if (!ok) throw InputError(path, 0, "", "cannot write PNG");
+}
+
+}  // namespace natlm::eval

@@ -1,0 +1,4 @@
+natlm_add_test(NAME test_eval
+  SOURCES test_json.cpp test_results_io.cpp test_heading_scoring.cpp test_sequence_scoring.cpp
+  DEPS natlm::eval
+  LABELS eval)

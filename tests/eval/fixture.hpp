@@ -1,0 +1,45 @@
+#pragma once
+// Tiny datasets written to a fresh temp folder, so tests need nothing outside the repository.
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace natlm::eval::test {
+
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    path_ = std::filesystem::temp_directory_path() / ("natlm_eval_" + std::to_string(rd()) + std::to_string(rd()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] std::string str() const { return path_.string(); }
+  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const {
+    std::filesystem::create_directories((path_ / name).parent_path());
+    std::ofstream(path_ / name, std::ios::binary) << text;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// dataset.yml naming frames.csv (and sequence.csv when `withSequence`).
+inline std::string datasetYml(bool withFrames, bool withSequence) {
+  std::string s =
+      "%YAML:1.0\n---\nname: \"tiny\"\ncamera:\n   width: 32\n   height: 24\n   fx: 30.0\n   fy: 30.0\n"
+      "   cx: 15.5\n   cy: 11.5\n   height_m: 0.5\n";
+  if (withFrames) s += "frames: \"frames.csv\"\n";
+  if (withSequence) s += "sequence: \"sequence.csv\"\n";
+  s += "field:\n   length_m: 9.0\n   width_m: 6.0\n";
+  return s;
+}
+
+}  // namespace natlm::eval::test
