@@ -5,3 +5,11 @@ bins: 360                 # bins of the output HeadingLikelihood over 360 degree
 binning:                  # the report's Region Binning (3.2), kept faithful
   regions: 36             # equal arcs the ring is split into, [2, 3600]
   equal_threshold: 30.0   # |dY|+|dU|+|dV| at or below which two pixels are "equal", [0, 765]
+default:                  # the project's estimator (docs/heading.md)
+  scales: [0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3]  # magnifications of the view against the ring searched (parallax), (0.1, 10)
+  centre_sigma_deg: 18.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
+  band_half_rows: 1       # band rows either side of the horizon row averaged, [0, 31]
+  temperature: 0.06       # correlation-score units per e-fold of probability, [1e-4, 100]
+  uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
+  min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
+  channel_weight: [1.0, 1.0, 1.0, 1.0]  # Y, U, V, dY/dbearing, [0, 10] each

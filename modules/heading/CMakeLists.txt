@@ -1,6 +1,6 @@
 natlm_add_module(NAME heading
   SOURCES src/estimator_factory.cpp src/summarise.cpp src/line_resample.cpp
-          src/region_binning.cpp src/cross_correlation.cpp
+          src/region_binning.cpp src/cross_correlation.cpp src/horizon_matcher.cpp
   DEPS natlm::interfaces natlm::core natlm::ring opencv_core)
 natlm_add_cli(NAME heading
   SOURCES src/cli/pipeline.cpp src/cli/ring_cli.cpp src/cli/locate_cli.cpp

@@ -1,12 +1,14 @@
+#include <algorithm>
 #include <stdexcept>
 
 #include "natlm/core/config.hpp"
 #include "natlm/heading/baselines.hpp"
 #include "natlm/heading/estimator.hpp"
+#include "natlm/heading/horizon_matcher.hpp"
 
 namespace natlm::heading {
 
-std::vector<std::string> methodNames() { return {"binning", "xcorr"}; }
+std::vector<std::string> methodNames() { return {"binning", "xcorr", "default"}; }
 
 std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params) {
   if (method == "binning") {
@@ -19,6 +21,23 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
     return std::make_unique<RegionBinning>(p);
   }
   if (method == "xcorr") return std::make_unique<CrossCorrelation>(CrossCorrelation::Params{});
+  if (method == "default") {
+    HorizonMatcher::Params p;
+    if (params) p.bins = params->integer("bins", 8, 3600);
+    if (params && params->has("default")) {
+      const Config c = params->section("default");
+      p.scales = c.numbers("scales");
+      p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
+      p.band_half_rows = c.integer("band_half_rows", 0, 31);
+      p.temperature = c.number("temperature", 1e-4, 100.0);
+      p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
+      p.min_contrast = c.number("min_contrast", 0.0, 255.0);
+      const auto w = c.numbers("channel_weight");
+      if (w.size() != p.channel_weight.size()) throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");
+      std::copy(w.begin(), w.end(), p.channel_weight.begin());
+    }
+    return std::make_unique<HorizonMatcher>(p);
+  }
   throw std::invalid_argument("unknown heading method '" + std::string(method) + "' (known: binning, xcorr, default)");
 }
 
