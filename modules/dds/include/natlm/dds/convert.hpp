@@ -1,0 +1,31 @@
+#pragma once
+// Conversions between the C++ representations (interfaces/) and the IDL types fastddsgen
+// generates from interfaces/idl/ at build time. The generated headers need Fast CDR only, not
+// Fast DDS. toIdl returns false when the C++ value does not fit the bounded type (wrong bin
+// count, too many entries); fromIdl returns nullptr or the reason the IDL value is malformed.
+// Neither allocates once `out` is sized (a HeadingLikelihood's p is resized to 360 once).
+#include <cstdint>
+
+#include "natlm/dds/idl/ColourBands.h"
+#include "natlm/dds/idl/HeadingLikelihood.h"
+#include "natlm/dds/idl/PoseHypotheses.h"
+#include "natlm/dds/idl/TeamSummary.h"
+#include "natlm/interfaces/representations.hpp"
+
+namespace natlm::dds {
+
+inline constexpr int kIdlHeadingBins = 360;
+
+bool toIdl(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out);
+const char* fromIdl(const idl::HeadingLikelihood& in, HeadingLikelihood& out);
+
+bool toIdl(const PoseHypotheses& in, idl::PoseHypotheses& out);
+const char* fromIdl(const idl::PoseHypotheses& in, PoseHypotheses& out);
+
+bool toIdl(const TeamSummary& in, idl::TeamSummary& out);
+const char* fromIdl(const idl::TeamSummary& in, TeamSummary& out);
+
+bool toIdl(const ColourBands& in, idl::ColourBands& out);
+const char* fromIdl(const idl::ColourBands& in, ColourBands& out);
+
+}  // namespace natlm::dds

@@ -1,0 +1,106 @@
+#pragma once
+// DdsBus: the Bus (interfaces/bus.hpp) over Fast DDS. One DomainParticipant, one Topic, DataWriter
+// and DataReader per natlm topic, created on first use with QoS from named XML profiles
+// (config/dds/local.xml, config/dds/team.xml), loaded by explicit path. Fast DDS headers stay in
+// the .cpp (compile time; architecture.md, "Layers", 3).
+//
+// Receiving: a reader's listener only flags that data arrived; poll() (or waitForData() then
+// poll()) takes the samples on the caller's thread, converts them into preallocated C++ values,
+// verifies them and calls the subscribers. A sample that cannot be converted or fails verify() is
+// dropped and counted (TopicStats::dropped_invalid); it never reaches a callback. Samples this
+// participant wrote itself are skipped (the host delivers those in-process).
+//
+// Network rule: construction fails if the participant would use Fast DDS's builtin transports
+// (multicast on every interface, the fallback of a missing or misspelled profile) unless the
+// options explicitly allow it.
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "natlm/interfaces/bus.hpp"
+
+namespace natlm {
+class Config;
+}
+namespace natlm::idl {
+class HeadingLikelihood;
+class PoseHypotheses;
+class TeamSummary;
+class ColourBands;
+}  // namespace natlm::idl
+
+namespace natlm::dds {
+
+/// Data writer / reader profile names of one topic (XML profile_name attributes).
+struct TopicQos {
+  std::string writer_profile;
+  std::string reader_profile;
+};
+
+struct DdsBusOptions {
+  std::vector<std::string> profile_files;  ///< XML profile files, loaded in order
+  std::string participant_profile = "natlm_local_shm";
+  int domain_id = 0;                       ///< 0..232
+  std::uint8_t team = 0;                   ///< team key written into samples that lack one
+  TopicQos default_qos{"natlm_sensor_writer", "natlm_sensor_reader"};
+  std::map<std::string, TopicQos, std::less<>> topic_qos;  ///< per-topic overrides
+  VerifyContext verify;                    ///< receivers' checks (known senders, bins, ...)
+  bool check_stamp_age = false;            ///< also reject stale / future stamps (system clock)
+  bool allow_builtin_transports = false;   ///< leave loopback only if a user's config says so
+
+  /// From a `dds` config section: profile_files (list, relative to `base_dir`), participant_profile,
+  /// domain_id, team, writer_profile, reader_profile, known_players (list), check_stamp_age,
+  /// allow_builtin_transports, optional `topics` map of {writer_profile, reader_profile}.
+  static DdsBusOptions fromConfig(const Config& section, const std::string& base_dir);
+};
+
+class DdsBus final : public Bus {
+ public:
+  /// Throws std::runtime_error naming what failed: a profile file, the participant profile, a type.
+  explicit DdsBus(const DdsBusOptions& options);
+  ~DdsBus() override;
+  DdsBus(const DdsBus&) = delete;
+  DdsBus& operator=(const DdsBus&) = delete;
+
+  void publishErased(std::string_view topic, std::string_view type, const void* sample) override;
+  void subscribeErased(std::string_view topic, std::string_view type, ErasedCallback callback,
+                       ErasedVerify verify) override;
+  int poll() override;
+  [[nodiscard]] TopicStats stats(std::string_view topic) const override;
+  [[nodiscard]] std::vector<std::string> topics() const override;
+
+  /// Blocks until some reader has data or `timeout` passed; true if data is waiting.
+  bool waitForData(std::chrono::microseconds timeout);
+  /// Blocks until `topic`'s writer (or, if it has none, its reader) has matched `count` remote
+  /// endpoints or `timeout` passed. The topic's writer/reader must exist already.
+  bool waitForMatch(std::string_view topic, int count, std::chrono::milliseconds timeout);
+  /// Waits until every sample written on `topic` is acknowledged (reliable writers).
+  bool waitForAcknowledgments(std::string_view topic, std::chrono::milliseconds timeout);
+  /// Creates the writer of `topic` now (it is otherwise created by the first publish()).
+  void advertise(std::string_view topic, std::string_view type);
+  void resetLatency();
+
+  // Hostile-input testing: publish an IDL value as it is, without the C++ conversion.
+  void publishIdl(std::string_view topic, const idl::HeadingLikelihood& sample);
+  void publishIdl(std::string_view topic, const idl::PoseHypotheses& sample);
+  void publishIdl(std::string_view topic, const idl::TeamSummary& sample);
+  void publishIdl(std::string_view topic, const idl::ColourBands& sample);
+
+  [[nodiscard]] bool usesBuiltinTransports() const;
+  [[nodiscard]] int domainId() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The C++ representation names DdsBus can carry ("HeadingLikelihood", ...).
+std::vector<std::string> ddsTypeNames();
+bool ddsSupports(std::string_view type);
+
+}  // namespace natlm::dds
