@@ -1,0 +1,45 @@
+#pragma once
+// Writes simulated frames in the heading dataset format (dataset-format.md): dataset.yml,
+// ring_frames.csv (the report's calibration: nine centre-spot frames whose left borders face
+// 0, 40, ..., 320 degrees), frames.csv (random poses with ground truth) and PNG images.
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "natlm/sim/sim_config.hpp"
+#include "natlm/sim/world.hpp"
+
+namespace natlm::sim {
+
+/// Seed of sub-stream `index` of a run with `seed` (splitmix64): frame i's randomness does not
+/// depend on how many frames come before it or on the frame count.
+std::uint64_t subSeed(std::uint64_t seed, std::uint64_t index);
+
+/// dataset.yml in the layout of dataset-format.md. `extra` lines (already formatted, e.g.
+/// `sequence: "sequence.csv"`) follow the table names.
+void writeDatasetYml(const std::string& path, const std::string& name, const CameraModel& cam,
+                     const FieldSpec& field, const std::string& extra = "", bool with_frames = true);
+
+/// Renders and writes the nine (360 / ring_step_deg) calibration frames into `dir`: images/ring_NN.png
+/// and ring_frames.csv. Level camera at the centre spot, heading = k * step - hfov/2.
+void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed, const std::string& dir);
+
+struct FramesOptions {
+  std::uint64_t seed = 1;
+  int frames = 100;
+  std::string name = "sim";
+  std::function<void()> on_frame;  ///< called after each written frame (progress bars)
+};
+
+/// The full dataset: ring frames, then `frames` random poses. Throws InputError when `dir` cannot
+/// be written; rows written before an error stay on disk.
+void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,
+                        const std::string& dir);
+
+/// Formats `v` with 3 decimals ("-0.000" printed as "0.000").
+std::string fmt3(double v);
+/// An angle wrapped to [0, 360) with 3 decimals (never "360.000").
+std::string fmtDeg(double deg);
+
+}  // namespace natlm::sim

@@ -1,0 +1,127 @@
+#include "natlm/sim/dataset_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/sim/ground_truth.hpp"
+#include "natlm/sim/renderer.hpp"
+
+namespace natlm::sim {
+namespace fs = std::filesystem;
+
+std::uint64_t subSeed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::string fmt3(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  std::string s(buf);
+  if (s == "-0.000") s = "0.000";
+  return s;
+}
+
+std::string fmtDeg(double deg) {
+  const std::string s = fmt3(wrap360(deg));
+  return s == "360.000" ? "0.000" : s;
+}
+
+namespace {
+
+std::ofstream openOut(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path, 0, "", "cannot write (is the folder writable?)");
+  return out;
+}
+
+void writeImage(const std::string& path, const cv::Mat& img) {
+  if (!cv::imwrite(path, img)) throw InputError(path, 0, "", "cannot write image");
+}
+
+std::string horizonCells(const HorizonLine& h) {
+  return fmt3(h.u0) + "," + fmt3(h.v0) + "," + fmt3(h.u1) + "," + fmt3(h.v1);
+}
+
+}  // namespace
+
+void writeDatasetYml(const std::string& path, const std::string& name, const CameraModel& cam,
+                     const FieldSpec& field, const std::string& extra, bool with_frames) {
+  std::ofstream out = openOut(path);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%%YAML:1.0\n---\nname: \"%s\"\ncamera:\n   width: %d\n   height: %d\n   fx: %.4f\n   fy: %.4f\n"
+                "   cx: %.4f\n   cy: %.4f\n   height_m: %.3f\n",
+                name.c_str(), cam.intr.width, cam.intr.height, cam.intr.fx, cam.intr.fy, cam.intr.cx, cam.intr.cy,
+                cam.intr.height_m);
+  out << buf << "ring_frames: \"ring_frames.csv\"\n";
+  if (with_frames) out << "frames: \"frames.csv\"\n";
+  out << extra;
+  std::snprintf(buf, sizeof buf, "field:\n   length_m: %.2f\n   width_m: %.2f\n", field.length_m, field.width_m);
+  out << buf;
+  if (!out) throw InputError(path, 0, "", "write failed");
+}
+
+void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed, const std::string& dir) {
+  fs::create_directories(fs::path(dir) / "images");
+  Renderer renderer(world, params.camera);
+  std::ofstream csv = openOut((fs::path(dir) / "ring_frames.csv").string());
+  csv << "image,u0,v0,u1,v1,x,y,heading_deg\n";
+  const int n = static_cast<int>(std::lround(360.0 / params.ring_step_deg));
+  const double half_fov = params.camera.hfovDeg() / 2.0;
+  for (int i = 0; i < n; ++i) {
+    Rng rng(subSeed(seed, 1000000ULL + static_cast<std::uint64_t>(i)));
+    RobotPose pose;
+    pose.heading_deg = wrap360(i * params.ring_step_deg - half_fov);  // the left border faces i * step
+    pose.height_m = params.camera.intr.height_m;
+    if (params.effects.ring_occluders) renderer.setOccluders(placeOccluders(world, rng, 0.0, 0.0));
+    const Effects fx = drawEffects(params.effects, rng, true);
+    char name[64];
+    std::snprintf(name, sizeof name, "images/ring_%02d.png", i);
+    writeImage((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
+    csv << name << "," << horizonCells(trueHorizon(params.camera, pose)) << ",0.000,0.000,"
+        << fmtDeg(pose.heading_deg) << "\n";
+  }
+  if (!csv) throw InputError(dir + "/ring_frames.csv", 0, "", "write failed");
+}
+
+void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,
+                        const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "images", ec);
+  if (ec) throw InputError(dir, 0, "", "cannot create the output folder: " + ec.message());
+  writeDatasetYml((fs::path(dir) / "dataset.yml").string(), opt.name, params.camera, world.field);
+  writeRingFrames(world, params, opt.seed, dir);
+  Renderer renderer(world, params.camera);
+  const StaticWorld truth(world);
+  const std::string csv_path = (fs::path(dir) / "frames.csv").string();
+  std::ofstream csv = openOut(csv_path);
+  csv << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n";
+  for (int i = 0; i < opt.frames; ++i) {
+    Rng rng(subSeed(opt.seed, static_cast<std::uint64_t>(i)));
+    const RobotPose pose = drawPose(params, world.field, rng);
+    renderer.setOccluders(placeOccluders(world, rng, pose.x_m, pose.y_m));
+    const Effects fx = drawEffects(params.effects, rng);
+    const HorizonLine kin =
+        kinematicHorizon(params.camera, pose, params.horizon.pitch_sigma_deg, params.horizon.roll_sigma_deg, rng);
+    char name[64];
+    std::snprintf(name, sizeof name, "images/frame_%04d.png", i);
+    writeImage((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
+    // Each row is flushed as soon as its image exists: an interrupted run keeps what it made.
+    csv << name << "," << horizonCells(kin) << "," << fmt3(pose.x_m) << "," << fmt3(pose.y_m) << ","
+        << fmtDeg(pose.heading_deg) << "," << fmt3(pose.pitch_deg) << "," << fmt3(pose.roll_deg) << ","
+        << fmtDeg(truth.centreHeading(pose)) << std::endl;
+    if (!csv) throw InputError(csv_path, i + 2, "", "write failed");
+    if (opt.on_frame) opt.on_frame();
+  }
+}
+
+}  // namespace natlm::sim

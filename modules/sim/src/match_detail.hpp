@@ -1,0 +1,16 @@
+#pragma once
+// Internal to modules/sim: the field-feature detector model of the match simulation.
+#include <vector>
+
+#include "natlm/sim/match.hpp"
+#include "natlm/sim/rng.hpp"
+
+namespace natlm::sim::detail {
+
+/// Appends what robot `self` (camera pose cams[self]) reports at time t_s: each feature in the
+/// horizontal and vertical field of view and in range, not hidden behind another robot, with
+/// probability detect_probability, with range and bearing noise; plus false positives.
+void observe(const std::vector<FieldFeature>& features, const std::vector<RobotPose>& cams, std::size_t self,
+             double t_s, const SimParams& params, Rng& rng, std::vector<FeatureObservation>& out);
+
+}  // namespace natlm::sim::detail
