@@ -7,6 +7,7 @@ binning:                  # the report's Region Binning (3.2), kept faithful
   equal_threshold: 30.0   # |dY|+|dU|+|dV| at or below which two pixels are "equal", [0, 765]
 default:                  # the project's estimator (docs/heading.md)
   scales: [0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3]  # magnifications of the view against the ring searched (parallax), (0.1, 10)
+  view_half_deg: 40.0     # half view angle the warps are tabulated for, degrees, [5, 89]
   centre_sigma_deg: 18.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
   band_half_rows: 1       # band rows either side of the horizon row averaged, [0, 31]
   temperature: 0.06       # correlation-score units per e-fold of probability, [1e-4, 100]

@@ -27,6 +27,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
     if (params && params->has("default")) {
       const Config c = params->section("default");
       p.scales = c.numbers("scales");
+      p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
       p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
       p.band_half_rows = c.integer("band_half_rows", 0, 31);
       p.temperature = c.number("temperature", 1e-4, 100.0);

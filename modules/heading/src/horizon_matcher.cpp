@@ -15,8 +15,8 @@ constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (p_.bins < 8 || p_.bins > 3600) throw std::invalid_argument("bins must be in [8, 3600]");
   if (p_.scales.empty()) throw std::invalid_argument("at least one scale");
-  for (double s : p_.scales)
-    if (!(s > 0.1 && s < 10.0)) throw std::invalid_argument("scales must be in (0.1, 10)");
+  for (double sc : p_.scales)
+    if (!(sc > 0.1 && sc < 10.0)) throw std::invalid_argument("scales must be in (0.1, 10)");
   if (!(p_.temperature > 0.0)) throw std::invalid_argument("temperature must be > 0");
 }
 
@@ -69,6 +69,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     line_[static_cast<std::size_t>(c)].reserve(static_cast<std::size_t>(n_));
   }
   lineW_.reserve(static_cast<std::size_t>(n_));
+  buildWarps();
   score_.assign(static_cast<std::size_t>(n_), 0.0);
   best_.assign(static_cast<std::size_t>(n_), 0.0);
 }
@@ -101,40 +102,56 @@ void HorizonMatcher::lineFeatures(const HorizonScan& scan) {
   }
 }
 
-void HorizonMatcher::scoreScale(double scale) {
-  // Line sample j sits at view bearing scale * j * step_ and is compared with ring bin (c + j): a view
-  // magnified by `scale` (the robot nearer the surroundings than the centre is) covers fewer ring bins.
+void HorizonMatcher::buildWarps() {
+  // A magnification s: ring offset j (bins from the centre-heading) is seen at view bearing
+  // s * j * step_. A robot nearer the surroundings than the centre is sees them magnified (s > 1).
+  // Linear in the view angle: a flat wall seen from nearer is close to that over a 56-degree view.
+  warps_.clear();
+  for (double scale : p_.scales) {
+    Warp w;
+    const double sampleDeg = scale * step_;
+    w.jmin = -static_cast<int>(std::floor(p_.view_half_deg / sampleDeg));
+    w.jmax = -w.jmin;
+    if (w.jmax - w.jmin < 4 || w.jmax - w.jmin > n_ / 2) continue;
+    for (int j = w.jmin; j <= w.jmax; ++j) {
+      w.beta_deg.push_back(static_cast<float>(j * sampleDeg));
+      w.footprint_deg.push_back(static_cast<float>(sampleDeg));
+    }
+    warps_.push_back(std::move(w));
+  }
+}
+
+void HorizonMatcher::scoreWarp(const Warp& warp) {
   const int cols = static_cast<int>(colBearing_.size());
   const double bLeft = colBearing_.front(), bRight = colBearing_.back();
-  const double sampleDeg = scale * step_;
-  const int jmin = static_cast<int>(std::ceil(bRight / sampleDeg + 0.5));
-  const int jmax = static_cast<int>(std::floor(bLeft / sampleDeg - 0.5));
+  const int jmin = warp.jmin, jmax = warp.jmax;
   const int len = jmax - jmin + 1;
-  if (len < 5) return;
   for (int c = 0; c < kChannels; ++c) line_[static_cast<std::size_t>(c)].resize(static_cast<std::size_t>(len));
   lineW_.resize(static_cast<std::size_t>(len));
   // Box-average the columns whose bearing falls in each sample's footprint (anti-aliasing).
   int col = cols - 1;  // bearings decrease with the column index; walk from the right
   for (int j = jmin; j <= jmax; ++j) {
-    const double lo = (j - 0.5) * sampleDeg, hi = (j + 0.5) * sampleDeg;
-    while (col > 0 && colBearing_[static_cast<std::size_t>(col)] < lo) --col;
+    const auto sj = static_cast<std::size_t>(j - jmin);
+    const double b = warp.beta_deg[sj], half = 0.5 * warp.footprint_deg[sj];
+    const double lo = b - half, hi = b + half;
     float s[3] = {0, 0, 0};
     int cnt = 0, bad = 0;
-    for (int k = col; k >= 0 && colBearing_[static_cast<std::size_t>(k)] <= hi; --k) {
-      const auto sk = static_cast<std::size_t>(k);
-      if (!colValid_[sk]) {
-        ++bad;
-        continue;
+    if (lo >= bRight && hi <= bLeft) {
+      while (col > 0 && colBearing_[static_cast<std::size_t>(col)] < lo) --col;
+      for (int k = col; k >= 0 && colBearing_[static_cast<std::size_t>(k)] <= hi; --k) {
+        const auto sk = static_cast<std::size_t>(k);
+        if (!colValid_[sk]) {
+          ++bad;
+          continue;
+        }
+        s[0] += col_[kY][sk];
+        s[1] += col_[kU][sk];
+        s[2] += col_[kV][sk];
+        ++cnt;
       }
-      s[0] += col_[kY][sk];
-      s[1] += col_[kU][sk];
-      s[2] += col_[kV][sk];
-      ++cnt;
     }
-    const auto sj = static_cast<std::size_t>(j - jmin);
     const float inv = cnt ? 1.0f / static_cast<float>(cnt) : 0.0f;
     for (int c = 0; c < 3; ++c) line_[static_cast<std::size_t>(c)][sj] = s[c] * inv;
-    const double b = j * sampleDeg;
     lineW_[sj] = (cnt > 0 && cnt >= bad) ? static_cast<float>(std::exp(-0.5 * b * b / (p_.centre_sigma_deg * p_.centre_sigma_deg))) : 0.0f;
   }
   auto& g = line_[kG];
@@ -144,6 +161,11 @@ void HorizonMatcher::scoreScale(double scale) {
     // ring bins grow with bearing; line samples too (j grows leftwards)
     g[sj] = (lineW_[jl] > 0 && lineW_[jr] > 0) ? 0.5f * (line_[kY][jr] - line_[kY][jl]) * static_cast<float>(2.0 / static_cast<double>(jr - jl)) : 0.0f;
   }
+  // Trim samples outside the view so the ring's window statistics cover what the line covers.
+  int a0 = 0, a1 = len - 1;
+  while (a0 <= a1 && lineW_[static_cast<std::size_t>(a0)] <= 0.0f) ++a0;
+  while (a1 >= a0 && lineW_[static_cast<std::size_t>(a1)] <= 0.0f) --a1;
+  if (a1 - a0 < 4) return;
   double wsum = 0.0;
   for (float w : lineW_) wsum += w;
   if (wsum < 3.0) return;
@@ -170,13 +192,14 @@ void HorizonMatcher::scoreScale(double scale) {
     const auto& pf2 = prefix2_[static_cast<std::size_t>(ch)];
     const double wch = p_.channel_weight[static_cast<std::size_t>(ch)];
     const double minVar = minStd * minStd;
+    const int span = a1 - a0 + 1;
     for (int c = 0; c < n_; ++c) {
       const float* rr = r.data() + pad_ + c + jmin;
       float x = 0.0f;
-      for (int j = 0; j < len; ++j) x += lz[j] * rr[j];
-      const auto a = static_cast<std::size_t>(pad_ + c + jmin), b = static_cast<std::size_t>(pad_ + c + jmax + 1);
-      const double m = (pf[b] - pf[a]) / len;
-      const double rv = std::max((pf2[b] - pf2[a]) / len - m * m, minVar);
+      for (int j = a0; j <= a1; ++j) x += lz[j] * rr[j];
+      const auto a = static_cast<std::size_t>(pad_ + c + jmin + a0), b = static_cast<std::size_t>(pad_ + c + jmin + a1 + 1);
+      const double m = (pf[b] - pf[a]) / span;
+      const double rv = std::max((pf2[b] - pf2[a]) / span - m * m, minVar);
       score_[static_cast<std::size_t>(c)] += wch * x / (normL * std::sqrt(rv * wsum));
     }
   }
@@ -189,9 +212,9 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   std::fill(best_.begin(), best_.end(), -1e9);
   lineFeatures(scan);
   bool any = false;
-  for (double s : p_.scales) {
+  for (const Warp& w : warps_) {
     std::fill(score_.begin(), score_.end(), -1e9);
-    scoreScale(s);
+    scoreWarp(w);
     any = any || score_[0] > -1e8;
   }
   double mx = -1e9;

@@ -15,7 +15,9 @@ class HorizonMatcher final : public Estimator {
   static constexpr int kChannels = 4;  // Y, U, V, dY/dbearing
   struct Params {
     int bins = HeadingLikelihood::kDefaultBins;  ///< output bins (and correlation shifts)
-    std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
+    /// Magnifications of the view against the ring searched (parallax away from the centre).
+    std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};
+    double view_half_deg = 40.0;     ///< half view angle the warps are tabulated for, degrees
     double centre_sigma_deg = 18.0;  ///< Gaussian column weight around the optical axis, view degrees
     int band_half_rows = 1;          ///< scan rows either side of the horizon row averaged together
     double temperature = 0.06;       ///< score units per e-fold of probability
@@ -30,7 +32,14 @@ class HorizonMatcher final : public Estimator {
 
  private:
   void lineFeatures(const HorizonScan& scan);
-  void scoreScale(double scale);
+  /// A parallax warp (one per scale): line sample j (ring offset j bins from the centre-heading) is seen at view
+  /// bearing beta_deg[j - jmin]; footprint_deg is the view angle one ring bin covers there.
+  struct Warp {
+    int jmin = 0, jmax = -1;
+    std::vector<float> beta_deg, footprint_deg;
+  };
+  void buildWarps();
+  void scoreWarp(const Warp& w);
 
   Params p_;
   int n_ = 0;          // ring bins at the output resolution
@@ -46,6 +55,7 @@ class HorizonMatcher final : public Estimator {
   std::array<std::vector<float>, kChannels> line_;
   std::vector<float> lineW_;
   std::vector<double> score_, best_;
+  std::vector<Warp> warps_;
 };
 
 }  // namespace natlm::heading
