@@ -1,4 +1,5 @@
 %YAML:1.0
+---
 # Team summary budget (modules/dds/include/natlm/dds/budget_limiter.hpp). Read by BudgetParams::fromConfig.
 budget:
   team_messages_per_game: 1200   # messages per team per game, league rule; 1..100000

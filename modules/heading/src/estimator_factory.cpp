@@ -29,7 +29,9 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.scales = c.numbers("scales");
       p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
       p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
-      p.band_half_rows = c.integer("band_half_rows", 0, 31);
+      p.ring_rows_px = c.numbers("ring_rows_px");
+      p.offsets_px = c.numbers("offsets_px");
+      p.band_half_px = c.number("band_half_px", 0.0, 100.0);
       p.temperature = c.number("temperature", 1e-4, 100.0);
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);

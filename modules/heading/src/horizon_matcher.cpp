@@ -10,13 +10,16 @@
 namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
-}
+constexpr std::size_t kMaxCols = 4096;
+inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+}  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (p_.bins < 8 || p_.bins > 3600) throw std::invalid_argument("bins must be in [8, 3600]");
-  if (p_.scales.empty()) throw std::invalid_argument("at least one scale");
-  for (double sc : p_.scales)
-    if (!(sc > 0.1 && sc < 10.0)) throw std::invalid_argument("scales must be in (0.1, 10)");
+  if (p_.scales.empty() || p_.ring_rows_px.empty() || p_.offsets_px.empty())
+    throw std::invalid_argument("scales, ring_rows_px and offsets_px need at least one value each");
+  for (double s : p_.scales)
+    if (!(s > 0.1 && s < 10.0)) throw std::invalid_argument("scales must be in (0.1, 10)");
   if (!(p_.temperature > 0.0)) throw std::invalid_argument("temperature must be > 0");
 }
 
@@ -24,206 +27,186 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   n_ = p_.bins;
   step_ = 360.0 / n_;
   pad_ = n_;  // three turns of the ring: windows never need a modulo
-  const int cr = ring.centreRow();
-  const int r0 = std::max(0, cr - p_.band_half_rows), r1 = std::min(ring.rows - 1, cr + p_.band_half_rows);
-  std::vector<double> base[3];
-  for (auto& b : base) b.assign(static_cast<std::size_t>(n_), 0.0);
-  std::vector<double> w(static_cast<std::size_t>(n_), 0.0);
-  // Box-average the ring into output bins (bin k covers k*step +- step/2).
-  for (int k = 0; k < ring.bins; ++k) {
-    const double deg = (k + 0.5) * ring.resolution_deg - 0.5 * ring.resolution_deg;
-    const int o = wrapIndex(static_cast<int>(std::lround(deg / step_)), n_);
-    for (int r = r0; r <= r1; ++r) {
-      const std::size_t j = ring.at(r, k);
-      base[0][static_cast<std::size_t>(o)] += ring.y[j];
-      base[1][static_cast<std::size_t>(o)] += ring.u[j];
-      base[2][static_cast<std::size_t>(o)] += ring.v[j];
-      w[static_cast<std::size_t>(o)] += 1.0;
-    }
-  }
   const int total = n_ + 2 * pad_;
-  for (int c = 0; c < kChannels; ++c) ring_[static_cast<std::size_t>(c)].assign(static_cast<std::size_t>(total), 0.0f);
-  for (int i = 0; i < total; ++i) {
-    const auto k = static_cast<std::size_t>(wrapIndex(i - pad_, n_));
-    for (int c = 0; c < 3; ++c)
-      ring_[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)] = w[k] > 0 ? static_cast<float>(base[c][k] / w[k]) : 0.0f;
-  }
-  for (int i = 1; i + 1 < total; ++i)
-    ring_[kG][static_cast<std::size_t>(i)] = 0.5f * (ring_[kY][static_cast<std::size_t>(i + 1)] - ring_[kY][static_cast<std::size_t>(i - 1)]);
-  for (int c = 0; c < kChannels; ++c) {
-    auto& pf = prefix_[static_cast<std::size_t>(c)];
-    auto& pf2 = prefix2_[static_cast<std::size_t>(c)];
-    pf.assign(static_cast<std::size_t>(total + 1), 0.0);
-    pf2.assign(static_cast<std::size_t>(total + 1), 0.0);
+  ring_.assign(p_.ring_rows_px.size() * kChannels, Channel{});
+  for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
+    // Template row k: ring rows within band_half_px of its offset, box-averaged into output bins.
+    std::vector<double> acc[3], w(sz(n_), 0.0);
+    for (auto& a : acc) a.assign(sz(n_), 0.0);
+    for (int r = 0; r < ring.rows; ++r) {
+      if (std::fabs(ring.row_offset_px[sz(r)] - p_.ring_rows_px[k]) > p_.band_half_px + 1e-6) continue;
+      for (int b = 0; b < ring.bins; ++b) {
+        const int o = wrapIndex(static_cast<int>(std::lround(b * ring.resolution_deg / step_)), n_);
+        const std::size_t j = ring.at(r, b);
+        acc[0][sz(o)] += ring.y[j];
+        acc[1][sz(o)] += ring.u[j];
+        acc[2][sz(o)] += ring.v[j];
+        w[sz(o)] += 1.0;
+      }
+    }
+    for (int c = 0; c < kChannels; ++c) ring_[k * kChannels + sz(c)].r.assign(sz(total), 0.0f);
     for (int i = 0; i < total; ++i) {
-      const double x = ring_[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)];
-      pf[static_cast<std::size_t>(i + 1)] = pf[static_cast<std::size_t>(i)] + x;
-      pf2[static_cast<std::size_t>(i + 1)] = pf2[static_cast<std::size_t>(i)] + x * x;
+      const auto b = sz(wrapIndex(i - pad_, n_));
+      for (int c = 0; c < 3; ++c)
+        ring_[k * kChannels + sz(c)].r[sz(i)] = w[b] > 0 ? static_cast<float>(acc[c][b] / w[b]) : 0.0f;
+    }
+    auto& g = ring_[k * kChannels + kG].r;
+    const auto& y = ring_[k * kChannels + kY].r;
+    for (int i = 1; i + 1 < total; ++i) g[sz(i)] = 0.5f * (y[sz(i + 1)] - y[sz(i - 1)]);
+  }
+  for (auto& ch : ring_) {
+    ch.sum.assign(sz(total + 1), 0.0);
+    ch.sum2.assign(sz(total + 1), 0.0);
+    for (int i = 0; i < total; ++i) {
+      const double x = ch.r[sz(i)];
+      ch.sum[sz(i + 1)] = ch.sum[sz(i)] + x;
+      ch.sum2[sz(i + 1)] = ch.sum2[sz(i)] + x * x;
     }
   }
-  const std::size_t maxLine = 4096;
-  colBearing_.reserve(maxLine);
-  colValid_.reserve(maxLine);
-  for (int c = 0; c < kChannels; ++c) {
-    col_[static_cast<std::size_t>(c)].reserve(maxLine);
-    line_[static_cast<std::size_t>(c)].reserve(static_cast<std::size_t>(n_));
-  }
-  lineW_.reserve(static_cast<std::size_t>(n_));
-  buildWarps();
-  score_.assign(static_cast<std::size_t>(n_), 0.0);
-  best_.assign(static_cast<std::size_t>(n_), 0.0);
+  for (auto& c : col_) c.reserve(kMaxCols);
+  colValid_.reserve(kMaxCols);
+  const int maxLen = n_ / 2 + 1;
+  for (auto& l : line_) l.reserve(sz(maxLen));
+  lineW_.reserve(sz(maxLen));
+  lz_.resize(sz(maxLen));
+  score_.assign(sz(n_), 0.0);
+  best_.assign(sz(n_), 0.0);
 }
 
-void HorizonMatcher::lineFeatures(const HorizonScan& scan) {
-  const int cr = scan.rows / 2;
-  const int r0 = std::max(0, cr - p_.band_half_rows), r1 = std::min(scan.rows - 1, cr + p_.band_half_rows);
-  const auto cols = static_cast<std::size_t>(scan.cols);
-  colBearing_.resize(cols);
+void HorizonMatcher::columnsAt(const HorizonScan& scan, double offset_px, double half_px) {
+  // Per column: mean of the scan rows within half_px of offset_px (at least the nearest row).
+  int r0 = scan.rows, r1 = -1, nearest = 0;
+  double bestD = 1e9;
+  for (int r = 0; r < scan.rows; ++r) {
+    const double d = std::fabs(scan.row_offset_px[sz(r)] - offset_px);
+    if (d < bestD) bestD = d, nearest = r;
+    if (d <= half_px) r0 = std::min(r0, r), r1 = std::max(r1, r);
+  }
+  if (r1 < r0) r0 = r1 = nearest;
+  const auto cols = sz(scan.cols);
   colValid_.resize(cols);
-  for (int c = 0; c < 3; ++c) col_[static_cast<std::size_t>(c)].resize(cols);
+  for (auto& c : col_) c.resize(cols);
+  const float inv = 1.0f / static_cast<float>(r1 - r0 + 1);
   for (int c = 0; c < scan.cols; ++c) {
     float sy = 0, su = 0, sv = 0;
-    int cnt = 0;
+    bool ok = true;
     for (int r = r0; r <= r1; ++r) {
       const std::size_t i = scan.at(r, c);
-      if (!scan.valid[i]) continue;
+      ok = ok && scan.valid[i];
       sy += scan.y[i];
       su += scan.u[i];
       sv += scan.v[i];
-      ++cnt;
     }
-    const auto sc = static_cast<std::size_t>(c);
-    colBearing_[sc] = scan.bearing_deg[sc];
-    colValid_[sc] = cnt == r1 - r0 + 1 ? 1 : 0;
-    const float inv = cnt ? 1.0f / static_cast<float>(cnt) : 0.0f;
-    col_[kY][sc] = sy * inv;
-    col_[kU][sc] = su * inv;
-    col_[kV][sc] = sv * inv;
+    colValid_[sz(c)] = ok ? 1 : 0;
+    col_[kY][sz(c)] = sy * inv;
+    col_[kU][sz(c)] = su * inv;
+    col_[kV][sz(c)] = sv * inv;
   }
 }
 
-void HorizonMatcher::buildWarps() {
-  // A magnification s: ring offset j (bins from the centre-heading) is seen at view bearing
-  // s * j * step_. A robot nearer the surroundings than the centre is sees them magnified (s > 1).
-  // Linear in the view angle: a flat wall seen from nearer is close to that over a 56-degree view.
-  warps_.clear();
-  for (double scale : p_.scales) {
-    Warp w;
-    const double sampleDeg = scale * step_;
-    w.jmin = -static_cast<int>(std::floor(p_.view_half_deg / sampleDeg));
-    w.jmax = -w.jmin;
-    if (w.jmax - w.jmin < 4 || w.jmax - w.jmin > n_ / 2) continue;
-    for (int j = w.jmin; j <= w.jmax; ++j) {
-      w.beta_deg.push_back(static_cast<float>(j * sampleDeg));
-      w.footprint_deg.push_back(static_cast<float>(sampleDeg));
-    }
-    warps_.push_back(std::move(w));
-  }
-}
-
-void HorizonMatcher::scoreWarp(const Warp& warp) {
-  const int cols = static_cast<int>(colBearing_.size());
-  const double bLeft = colBearing_.front(), bRight = colBearing_.back();
-  const int jmin = warp.jmin, jmax = warp.jmax;
-  const int len = jmax - jmin + 1;
-  for (int c = 0; c < kChannels; ++c) line_[static_cast<std::size_t>(c)].resize(static_cast<std::size_t>(len));
-  lineW_.resize(static_cast<std::size_t>(len));
-  // Box-average the columns whose bearing falls in each sample's footprint (anti-aliasing).
-  int col = cols - 1;  // bearings decrease with the column index; walk from the right
-  for (int j = jmin; j <= jmax; ++j) {
-    const auto sj = static_cast<std::size_t>(j - jmin);
-    const double b = warp.beta_deg[sj], half = 0.5 * warp.footprint_deg[sj];
-    const double lo = b - half, hi = b + half;
+bool HorizonMatcher::sampleLine(double scale) {
+  // Line sample j is ring offset j bins from the centre-heading, seen at view bearing scale * j * step_;
+  // each sample box-averages the columns in its footprint (anti-aliasing).
+  const std::vector<float>& bearing = *bearing_;
+  const int cols = static_cast<int>(bearing.size());
+  const double sampleDeg = scale * step_;
+  jmax_ = static_cast<int>(std::floor(std::min(p_.view_half_deg, static_cast<double>(bearing.front())) / sampleDeg - 0.5));
+  jmin_ = static_cast<int>(std::ceil(std::max(-p_.view_half_deg, static_cast<double>(bearing.back())) / sampleDeg + 0.5));
+  const int len = jmax_ - jmin_ + 1;
+  if (len < 5 || len > n_ / 2) return false;
+  for (auto& l : line_) l.resize(sz(len));
+  lineW_.resize(sz(len));
+  const double s2 = 2.0 * p_.centre_sigma_deg * p_.centre_sigma_deg;
+  int col = cols - 1;
+  for (int j = jmin_; j <= jmax_; ++j) {
+    const double lo = (j - 0.5) * sampleDeg, hi = (j + 0.5) * sampleDeg;
+    while (col > 0 && bearing[sz(col)] < lo) --col;
     float s[3] = {0, 0, 0};
     int cnt = 0, bad = 0;
-    if (lo >= bRight && hi <= bLeft) {
-      while (col > 0 && colBearing_[static_cast<std::size_t>(col)] < lo) --col;
-      for (int k = col; k >= 0 && colBearing_[static_cast<std::size_t>(k)] <= hi; --k) {
-        const auto sk = static_cast<std::size_t>(k);
-        if (!colValid_[sk]) {
-          ++bad;
-          continue;
-        }
-        s[0] += col_[kY][sk];
-        s[1] += col_[kU][sk];
-        s[2] += col_[kV][sk];
-        ++cnt;
+    for (int k = col; k >= 0 && bearing[sz(k)] <= hi; --k) {
+      if (!colValid_[sz(k)]) {
+        ++bad;
+        continue;
       }
+      s[0] += col_[kY][sz(k)];
+      s[1] += col_[kU][sz(k)];
+      s[2] += col_[kV][sz(k)];
+      ++cnt;
     }
+    const auto sj = sz(j - jmin_);
     const float inv = cnt ? 1.0f / static_cast<float>(cnt) : 0.0f;
-    for (int c = 0; c < 3; ++c) line_[static_cast<std::size_t>(c)][sj] = s[c] * inv;
-    lineW_[sj] = (cnt > 0 && cnt >= bad) ? static_cast<float>(std::exp(-0.5 * b * b / (p_.centre_sigma_deg * p_.centre_sigma_deg))) : 0.0f;
+    for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = s[c] * inv;
+    const double b = j * sampleDeg;
+    lineW_[sj] = (cnt > 0 && cnt >= bad) ? static_cast<float>(std::exp(-b * b / s2)) : 0.0f;
   }
-  auto& g = line_[kG];
   for (int j = 0; j < len; ++j) {
-    const auto sj = static_cast<std::size_t>(j);
-    const auto jl = static_cast<std::size_t>(std::max(0, j - 1)), jr = static_cast<std::size_t>(std::min(len - 1, j + 1));
-    // ring bins grow with bearing; line samples too (j grows leftwards)
-    g[sj] = (lineW_[jl] > 0 && lineW_[jr] > 0) ? 0.5f * (line_[kY][jr] - line_[kY][jl]) * static_cast<float>(2.0 / static_cast<double>(jr - jl)) : 0.0f;
+    const int jl = std::max(0, j - 1), jr = std::min(len - 1, j + 1);
+    line_[kG][sz(j)] = (lineW_[sz(jl)] > 0 && lineW_[sz(jr)] > 0 && jr > jl)
+                           ? (line_[kY][sz(jr)] - line_[kY][sz(jl)]) / static_cast<float>(jr - jl)
+                           : 0.0f;
   }
-  // Trim samples outside the view so the ring's window statistics cover what the line covers.
-  int a0 = 0, a1 = len - 1;
-  while (a0 <= a1 && lineW_[static_cast<std::size_t>(a0)] <= 0.0f) ++a0;
-  while (a1 >= a0 && lineW_[static_cast<std::size_t>(a1)] <= 0.0f) --a1;
-  if (a1 - a0 < 4) return;
-  double wsum = 0.0;
-  for (float w : lineW_) wsum += w;
-  if (wsum < 3.0) return;
-  std::fill(score_.begin(), score_.end(), 0.0);
-  for (int ch = 0; ch < kChannels; ++ch) {
-    const auto& l = line_[static_cast<std::size_t>(ch)];
-    double mu = 0.0;
-    for (int j = 0; j < len; ++j) mu += lineW_[static_cast<std::size_t>(j)] * l[static_cast<std::size_t>(j)];
-    mu /= wsum;
-    double var = 0.0;
-    for (int j = 0; j < len; ++j) {
-      const double d = l[static_cast<std::size_t>(j)] - mu;
-      var += lineW_[static_cast<std::size_t>(j)] * d * d;
-    }
-    const double minStd = ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast;
-    if (std::sqrt(var / wsum) < minStd) continue;  // a flat channel says nothing
-    const double normL = std::sqrt(var);
-    // zero-mean, weighted line: correlation with it needs no ring mean
-    float lz[4096];
-    for (int j = 0; j < len; ++j)
-      lz[j] = static_cast<float>(lineW_[static_cast<std::size_t>(j)] * (l[static_cast<std::size_t>(j)] - mu));
-    const auto& r = ring_[static_cast<std::size_t>(ch)];
-    const auto& pf = prefix_[static_cast<std::size_t>(ch)];
-    const auto& pf2 = prefix2_[static_cast<std::size_t>(ch)];
-    const double wch = p_.channel_weight[static_cast<std::size_t>(ch)];
-    const double minVar = minStd * minStd;
-    const int span = a1 - a0 + 1;
-    for (int c = 0; c < n_; ++c) {
-      const float* rr = r.data() + pad_ + c + jmin;
-      float x = 0.0f;
-      for (int j = a0; j <= a1; ++j) x += lz[j] * rr[j];
-      const auto a = static_cast<std::size_t>(pad_ + c + jmin + a0), b = static_cast<std::size_t>(pad_ + c + jmin + a1 + 1);
-      const double m = (pf[b] - pf[a]) / span;
-      const double rv = std::max((pf2[b] - pf2[a]) / span - m * m, minVar);
-      score_[static_cast<std::size_t>(c)] += wch * x / (normL * std::sqrt(rv * wsum));
-    }
+  a0_ = 0;
+  a1_ = len - 1;
+  while (a0_ <= a1_ && lineW_[sz(a0_)] <= 0.0f) ++a0_;
+  while (a1_ >= a0_ && lineW_[sz(a1_)] <= 0.0f) --a1_;
+  wsum_ = 0.0;
+  for (float w : lineW_) wsum_ += w;
+  return a1_ - a0_ >= 4 && wsum_ >= 3.0;
+}
+
+void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l, double weight, double minStd) {
+  // Zero-mean normalised correlation of the weighted line with every ring window:
+  // score[c] += w * sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
+  double mu = 0.0, var = 0.0;
+  for (int j = a0_; j <= a1_; ++j) mu += lineW_[sz(j)] * l[sz(j)];
+  mu /= wsum_;
+  for (int j = a0_; j <= a1_; ++j) var += lineW_[sz(j)] * (l[sz(j)] - mu) * (l[sz(j)] - mu);
+  if (std::sqrt(var / wsum_) < minStd) return;  // a flat channel says nothing
+  for (int j = a0_; j <= a1_; ++j) lz_[sz(j)] = static_cast<float>(lineW_[sz(j)] * (l[sz(j)] - mu));
+  const double k = weight / std::sqrt(var * wsum_);
+  const double minVar = minStd * minStd;
+  const int span = a1_ - a0_ + 1;
+  const float* lz = lz_.data() + a0_;
+  for (int c = 0; c < n_; ++c) {
+    const int first = pad_ + c + jmin_ + a0_;
+    const float* rr = ring.r.data() + first;
+    float x = 0.0f;
+    for (int j = 0; j < span; ++j) x += lz[j] * rr[j];
+    const double m = (ring.sum[sz(first + span)] - ring.sum[sz(first)]) / span;
+    const double rv = std::max((ring.sum2[sz(first + span)] - ring.sum2[sz(first)]) / span - m * m, minVar);
+    score_[sz(c)] += k * x / std::sqrt(rv);
   }
-  for (int c = 0; c < n_; ++c) best_[static_cast<std::size_t>(c)] = std::max(best_[static_cast<std::size_t>(c)], score_[static_cast<std::size_t>(c)]);
 }
 
 void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
-  out.p.resize(static_cast<std::size_t>(n_));
+  out.p.resize(sz(n_));
   out.stamp_us = scan.stamp_us;
-  std::fill(best_.begin(), best_.end(), -1e9);
-  lineFeatures(scan);
+  bearing_ = &scan.bearing_deg;
+  std::fill(best_.begin(), best_.end(), 0.0);
   bool any = false;
-  for (const Warp& w : warps_) {
-    std::fill(score_.begin(), score_.end(), -1e9);
-    scoreWarp(w);
-    any = any || score_[0] > -1e8;
+  for (double s : p_.scales) {
+    for (double d : p_.offsets_px) {
+      std::fill(score_.begin(), score_.end(), 0.0);
+      bool used = false;
+      for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
+        columnsAt(scan, s * p_.ring_rows_px[k] + d, std::max(s * p_.band_half_px, 1.0));
+        if (!sampleLine(s)) continue;
+        used = true;
+        for (int ch = 0; ch < kChannels; ++ch)
+          correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
+                    ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
+      }
+      if (!used) continue;
+      if (!any) std::copy(score_.begin(), score_.end(), best_.begin());
+      any = true;
+      for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
+    }
   }
-  double mx = -1e9;
-  for (double b : best_) mx = std::max(mx, b);
+  const double mx = any ? *std::max_element(best_.begin(), best_.end()) : 0.0;
   double sum = 0.0;
   for (int c = 0; c < n_; ++c) {
-    const double b = best_[static_cast<std::size_t>(c)];
-    const double e = (any && b > -1e8) ? std::exp((b - mx) / p_.temperature) : 1.0;
-    out.p[static_cast<std::size_t>(c)] = static_cast<float>(e);
+    const double e = any ? std::exp((best_[sz(c)] - mx) / p_.temperature) : 1.0;
+    out.p[sz(c)] = static_cast<float>(e);
     sum += e;
   }
   const double floor = p_.uniform_floor / n_;

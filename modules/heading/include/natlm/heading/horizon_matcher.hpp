@@ -1,8 +1,11 @@
 #pragma once
 // HorizonMatcher: the project's "default" heading estimator (docs/heading.md gives the reasons).
-// Zero-mean normalised correlation of colour and gradient features between the current horizon and
-// the ring, at several magnifications (parallax away from the centre), with centre-weighted columns,
-// turned into a calibrated distribution by a temperature; flat when the view carries no information.
+// The view around the horizon is compared with the ring as a small 2-D template: a few rows above and
+// below the horizon, colour (Y, U, V) and gradient channels, each zero-mean normalised (lighting and
+// white balance drop out), at several magnifications (parallax: a robot nearer the surroundings sees
+// them larger in both directions) and vertical offsets (horizon error from kinematics), with columns
+// weighted towards the optical axis. Scores become a distribution through a temperature, mixed with
+// a uniform floor; a view without contrast gives a flat distribution.
 #include <array>
 #include <vector>
 
@@ -15,12 +18,13 @@ class HorizonMatcher final : public Estimator {
   static constexpr int kChannels = 4;  // Y, U, V, dY/dbearing
   struct Params {
     int bins = HeadingLikelihood::kDefaultBins;  ///< output bins (and correlation shifts)
-    /// Magnifications of the view against the ring searched (parallax away from the centre).
-    std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};
-    double view_half_deg = 40.0;     ///< half view angle the warps are tabulated for, degrees
-    double centre_sigma_deg = 18.0;  ///< Gaussian column weight around the optical axis, view degrees
-    int band_half_rows = 1;          ///< scan rows either side of the horizon row averaged together
-    double temperature = 0.06;       ///< score units per e-fold of probability
+    std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
+    std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0, 16.0};  ///< template rows, px from the horizon (ring frames)
+    std::vector<double> offsets_px{-6.0, -3.0, 0.0, 3.0, 6.0};      ///< horizon errors searched, px
+    double band_half_px = 3.0;       ///< vertical averaging around each template row, px (ring space)
+    double centre_sigma_deg = 30.0;  ///< Gaussian column weight around the optical axis, view degrees
+    double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
+    double temperature = 0.2;        ///< score units per e-fold of probability
     double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;       ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 1.0};
@@ -31,31 +35,25 @@ class HorizonMatcher final : public Estimator {
   void estimate(const HorizonScan& scan, HeadingLikelihood& out) override;
 
  private:
-  void lineFeatures(const HorizonScan& scan);
-  /// A parallax warp (one per scale): line sample j (ring offset j bins from the centre-heading) is seen at view
-  /// bearing beta_deg[j - jmin]; footprint_deg is the view angle one ring bin covers there.
-  struct Warp {
-    int jmin = 0, jmax = -1;
-    std::vector<float> beta_deg, footprint_deg;
+  struct Channel {  // one template row and colour channel of the ring, padded circularly
+    std::vector<float> r;
+    std::vector<double> sum, sum2;  // prefix sums of r and r^2
   };
-  void buildWarps();
-  void scoreWarp(const Warp& w);
+  void columnsAt(const HorizonScan& scan, double offset_px, double half_px);
+  bool sampleLine(double scale);
+  void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
 
   Params p_;
-  int n_ = 0;          // ring bins at the output resolution
-  double step_ = 1.0;  // degrees per bin
-  int pad_ = 0;        // ring copies this many bins either side to avoid modulo
-  std::array<std::vector<float>, kChannels> ring_;     // [n_ + 2 pad_], padded circularly
-  std::array<std::vector<double>, kChannels> prefix_;  // prefix sums of ring_ and of its squares
-  std::array<std::vector<double>, kChannels> prefix2_;
-  // per-frame buffers
-  std::vector<float> colBearing_;
-  std::array<std::vector<float>, kChannels> col_;
+  int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;
+  double step_ = 1.0, wsum_ = 0.0;
+  std::vector<Channel> ring_;  // [row * kChannels + channel]
+  // per-frame buffers, sized at prepare()
+  std::array<std::vector<float>, 3> col_;
   std::vector<unsigned char> colValid_;
   std::array<std::vector<float>, kChannels> line_;
-  std::vector<float> lineW_;
+  std::vector<float> lineW_, lz_;
   std::vector<double> score_, best_;
-  std::vector<Warp> warps_;
+  const std::vector<float>* bearing_ = nullptr;
 };
 
 }  // namespace natlm::heading

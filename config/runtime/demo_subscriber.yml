@@ -1,0 +1,21 @@
+%YAML:1.0
+---
+# natlm run --config config/runtime/demo_subscriber.yml: the filter side of the two-process demo
+# (start demo_publisher.yml too). The echo module stands in for the filter: it takes natlm/heading
+# from the other process over UDP loopback and republishes it on natlm/heading_echo.
+status_period_s: 1.0
+plugin_dirs: []
+bus: dds
+dds:
+  profile_files: [ "../dds/local.xml" ]
+  participant_profile: natlm_local_udp
+  domain_id: 42
+  team: 0
+  writer_profile: natlm_sensor_writer
+  reader_profile: natlm_sensor_reader
+  known_players: [ 1, 2, 3, 4, 5, 6, 7 ]
+  check_stamp_age: false
+  allow_builtin_transports: false
+modules:
+  - { name: filter_stand_in, plugin: echo, config: echo.yml, rate_hz: 30.0,
+      remap: [ { from: in, to: natlm/heading }, { from: out, to: natlm/heading_echo } ] }
