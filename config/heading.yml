@@ -10,9 +10,9 @@ default:                  # the project's estimator (docs/heading.md)
   view_half_deg: 40.0     # half view angle the warps are tabulated for, degrees, [5, 89]
   centre_sigma_deg: 30.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
   ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, pixels from the horizon in the ring frames (+ is down)
-  offsets_px: [-6.0, -3.0, 0.0, 3.0, 6.0]      # horizon errors searched, pixels
+  offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, pixels
   band_half_px: 3.0       # vertical averaging around each template row, pixels (ring space), [0, 100]
-  temperature: 0.2        # correlation-score units per e-fold of probability, [1e-4, 100]
+  temperature: 1.0        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 1.0]  # Y, U, V, dY/dbearing, [0, 10] each

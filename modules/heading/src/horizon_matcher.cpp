@@ -12,6 +12,20 @@ namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 constexpr std::size_t kMaxCols = 4096;
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+// acc[c] = sum_j line[j] * ring[c + j] for c in [0, n): the hot loop. Shifts run innermost so it
+// vectorises without reassociating a reduction; built for AVX2 and a baseline, chosen at run time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2,fma", "default")))
+#endif
+void correlateKernel(const float* line, int span, const float* ring, int n, float* acc) {
+  for (int c = 0; c < n; ++c) acc[c] = 0.0f;
+  for (int j = 0; j < span; ++j) {
+    const float l = line[j];
+    const float* r = ring + j;
+    for (int c = 0; c < n; ++c) acc[c] += l * r[c];
+  }
+}
 }  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
@@ -70,6 +84,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   lineW_.reserve(sz(maxLen));
   lz_.resize(sz(maxLen));
   score_.assign(sz(n_), 0.0);
+  acc_.assign(sz(n_), 0.0f);
   best_.assign(sz(n_), 0.0);
 }
 
@@ -164,17 +179,16 @@ void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l,
   if (std::sqrt(var / wsum_) < minStd) return;  // a flat channel says nothing
   for (int j = a0_; j <= a1_; ++j) lz_[sz(j)] = static_cast<float>(lineW_[sz(j)] * (l[sz(j)] - mu));
   const double k = weight / std::sqrt(var * wsum_);
-  const double minVar = minStd * minStd;
   const int span = a1_ - a0_ + 1;
-  const float* lz = lz_.data() + a0_;
+  const int first = pad_ + jmin_ + a0_;  // ring index of line sample a0_ at shift 0
+  correlateKernel(lz_.data() + a0_, span, ring.r.data() + first, n_, acc_.data());
+  const double minVar = minStd * minStd;
+  const double* s1 = ring.sum.data() + first;
+  const double* s2 = ring.sum2.data() + first;
   for (int c = 0; c < n_; ++c) {
-    const int first = pad_ + c + jmin_ + a0_;
-    const float* rr = ring.r.data() + first;
-    float x = 0.0f;
-    for (int j = 0; j < span; ++j) x += lz[j] * rr[j];
-    const double m = (ring.sum[sz(first + span)] - ring.sum[sz(first)]) / span;
-    const double rv = std::max((ring.sum2[sz(first + span)] - ring.sum2[sz(first)]) / span - m * m, minVar);
-    score_[sz(c)] += k * x / std::sqrt(rv);
+    const double m = (s1[c + span] - s1[c]) / span;
+    const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, minVar);
+    score_[sz(c)] += k * acc_[sz(c)] / std::sqrt(rv);
   }
 }
 

@@ -20,11 +20,11 @@ class HorizonMatcher final : public Estimator {
     int bins = HeadingLikelihood::kDefaultBins;  ///< output bins (and correlation shifts)
     std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0, 16.0};  ///< template rows, px from the horizon (ring frames)
-    std::vector<double> offsets_px{-6.0, -3.0, 0.0, 3.0, 6.0};      ///< horizon errors searched, px
+    std::vector<double> offsets_px{-5.0, 0.0, 5.0};                  ///< horizon errors searched, px
     double band_half_px = 3.0;       ///< vertical averaging around each template row, px (ring space)
     double centre_sigma_deg = 30.0;  ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
-    double temperature = 0.2;        ///< score units per e-fold of probability
+    double temperature = 1.0;        ///< score units per e-fold of probability
     double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;       ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 1.0};
@@ -51,7 +51,7 @@ class HorizonMatcher final : public Estimator {
   std::array<std::vector<float>, 3> col_;
   std::vector<unsigned char> colValid_;
   std::array<std::vector<float>, kChannels> line_;
-  std::vector<float> lineW_, lz_;
+  std::vector<float> lineW_, lz_, acc_;
   std::vector<double> score_, best_;
   const std::vector<float>* bearing_ = nullptr;
 };
