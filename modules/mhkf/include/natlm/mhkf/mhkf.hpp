@@ -1,0 +1,134 @@
+#pragma once
+// Mhkf: a multi-hypothesis extended Kalman filter over (x, y, heading), the plain core (no pub/sub).
+// A bounded set of weighted Gaussians; odometry prediction; field features with ambiguous identity;
+// heading likelihoods over the centre-heading, which break the field's point symmetry; merging,
+// pruning and re-seeding. Ideas from rUNSWift's multi-modal CMKF and B-Human's SelfLocator (Gaussian
+// sum, per-hypothesis association, validity-driven resets); docs/mhkf.md gives the equations.
+//
+// Numerical trouble is a Status, never a crash or an exception. Nothing allocates after construction.
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <Eigen/Core>
+
+#include "natlm/interfaces/heading_likelihood.hpp"
+#include "natlm/mhkf/field_model.hpp"
+#include "natlm/mhkf/params.hpp"
+
+namespace natlm::mhkf {
+
+/// Odometry since the previous call, robot frame (x forward, y left).
+struct Odometry {
+  double dx_m = 0.0, dy_m = 0.0, dtheta_deg = 0.0;
+};
+
+/// One Gaussian: mean (x_m, y_m, theta_rad) and covariance (m^2, m*rad, rad^2).
+struct Hypothesis {
+  double weight = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Identity();
+  std::uint32_t id = 0;  ///< stable while the hypothesis lives (merges keep the heavier one's)
+  [[nodiscard]] double headingDeg() const;
+};
+
+/// Bit flags; several may be set by one call.
+enum StatusFlag : std::uint32_t {
+  kStatusOk = 0,
+  kRejectedInput = 1u << 0,       ///< NaN/inf or implausible input: ignored
+  kStaleHeading = 1u << 1,        ///< heading likelihood too old: ignored
+  kRepairedCovariance = 1u << 2,  ///< a covariance was not positive definite and was repaired
+  kDroppedHypothesis = 1u << 3,   ///< a hypothesis became non-finite and was dropped
+  kReseeded = 1u << 4,            ///< hypotheses were re-seeded (kidnap or disagreement)
+  kAllOutliers = 1u << 5,         ///< no observation fitted any hypothesis
+  kHeadingDisagrees = 1u << 6,    ///< a confident heading likelihood fitted no hypothesis
+  kSpawned = 1u << 7,             ///< an alternative association spawned a hypothesis
+};
+
+struct Status {
+  std::uint32_t flags = kStatusOk;
+  [[nodiscard]] bool ok() const { return (flags & (kRejectedInput | kStaleHeading | kDroppedHypothesis)) == 0; }
+  [[nodiscard]] bool has(StatusFlag f) const { return (flags & f) != 0; }
+};
+
+/// Counters since construction (diagnostics, tests).
+struct Diagnostics {
+  std::uint64_t rejected_inputs = 0, stale_headings = 0, repaired_covariances = 0, dropped_hypotheses = 0;
+  std::uint64_t reseeds = 0, spawns = 0, merges = 0, heading_ekf_updates = 0;
+};
+
+class Mhkf {
+ public:
+  static constexpr int kCapacity = 32;  ///< working set (spawns) before pruning to max_hypotheses
+
+  explicit Mhkf(const MhkfParams& params);
+
+  /// A known pose (kick-off, tests). theta in radians.
+  void reset(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
+  /// Pose unknown: a spread of broad hypotheses, replaced from the next features (+ heading).
+  void resetUnknown();
+  /// Replaces the set (restoring a saved state, tests); at most kCapacity, then conditioned (repaired,
+  /// merged, pruned). Returns the conditioning status.
+  Status setHypotheses(std::span<const Hypothesis> hyps);
+  /// Picked up and put down (the framework's fall/pickup signal): re-seed from the next observations.
+  void kidnapped();
+
+  /// Time advances to stamp_us and odometry moves every hypothesis.
+  Status predict(const Odometry& odom, std::int64_t stamp_us);
+  /// Time advances without odometry (missing): covariance grows by the missing-odometry noise.
+  Status predictWithoutOdometry(std::int64_t stamp_us);
+  /// Field features observed at the current time (after predict).
+  Status updateFeatures(std::span<const FieldFeature> features);
+  /// A heading likelihood over the centre-heading; ignored when older than heading_max_age_s.
+  Status updateHeading(const HeadingLikelihood& h);
+
+  [[nodiscard]] std::span<const Hypothesis> hypotheses() const { return {hyps_.data(), static_cast<std::size_t>(n_)}; }
+  [[nodiscard]] int size() const { return n_; }
+  /// The heaviest hypothesis (there is always at least one).
+  [[nodiscard]] const Hypothesis& best() const;
+  [[nodiscard]] const Diagnostics& diagnostics() const { return diag_; }
+  [[nodiscard]] const MhkfParams& params() const { return params_; }
+  [[nodiscard]] std::int64_t now_us() const { return now_us_; }
+  /// True while waiting for observations to seed from (after reset/kidnap).
+  [[nodiscard]] bool seeding() const { return needs_seed_; }
+
+  /// Predicted centre-heading (deg) and its Jacobian w.r.t. (x_m, y_m, theta_rad), deg per unit.
+  [[nodiscard]] double centreHeadingDeg(const Eigen::Vector3d& s) const;
+  [[nodiscard]] Eigen::RowVector3d centreHeadingJacobian(const Eigen::Vector3d& s) const;
+
+ private:
+  // predict / manage (mhkf.cpp)
+  void addProcessNoise(Hypothesis& h, double dt_s, double xy_sigma, double theta_sigma_rad);
+  bool advanceTime(std::int64_t stamp_us, double& dt_s);
+  Status condition();  // repair/drop, merge, prune, normalise
+  bool repair(Hypothesis& h);
+  void mergeClose();
+  void pruneAndCap();
+  void normalise();
+  enum Channel { kFeatureChannel = 0, kHeadingChannel = 1 };
+  void noteAgreement(Channel ch, bool good, Status& st);
+  // features (mhkf_features.cpp)
+  int updateOne(int i, const FieldFeature& f, Status& st);
+  // seeding (mhkf_seed.cpp)
+  bool seedFrom(std::span<const FieldFeature> features, const Hypothesis* keep);
+  double seedScore(const Eigen::Vector3d& s, std::span<const FieldFeature> features) const;
+
+  MhkfParams params_;
+  std::array<Hypothesis, kCapacity> hyps_{};
+  int n_ = 0;
+  std::uint32_t next_id_ = 1;
+  std::int64_t now_us_ = 0;
+  bool have_time_ = false;
+  bool needs_seed_ = true;
+  bool keep_on_seed_ = false;  // an automatic re-seed keeps the previous best lightly
+  // Disagreement streak per channel (features, heading): either one re-seeds.
+  std::array<int, 2> bad_count_{};
+  std::array<std::int64_t, 2> bad_since_us_{};
+  // Last fresh heading likelihood's modes, for seeding.
+  std::array<HeadingMode, HeadingLikelihood::kMaxModes> seed_modes_{};
+  int n_seed_modes_ = 0;
+  std::int64_t seed_modes_stamp_us_ = 0;
+  Diagnostics diag_;
+};
+
+}  // namespace natlm::mhkf

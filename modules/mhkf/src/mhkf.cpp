@@ -1,0 +1,318 @@
+// Mhkf: construction, prediction from odometry, and hypothesis management (repair, merge, prune).
+#include "natlm/mhkf/mhkf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "natlm/core/angles.hpp"
+
+namespace natlm::mhkf {
+
+namespace {
+double wrapPi(double a) { return wrap180(a * kDegPerRad) * kRadPerDeg; }
+bool finite(const Hypothesis& h) { return std::isfinite(h.weight) && h.mean.allFinite() && h.cov.allFinite(); }
+}  // namespace
+
+double Hypothesis::headingDeg() const { return wrap360(mean.z() * kDegPerRad); }
+
+Mhkf::Mhkf(const MhkfParams& params) : params_(params) { resetUnknown(); }
+
+void Mhkf::reset(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
+  n_ = 1;
+  hyps_[0] = Hypothesis{1.0, mean, cov, next_id_++};
+  hyps_[0].mean.z() = wrapPi(mean.z());
+  needs_seed_ = false;
+  keep_on_seed_ = false;
+  bad_count_ = {};
+}
+
+void Mhkf::resetUnknown() {
+  // Placeholder spread until the next features arrive: six positions over the field, two headings
+  // each (broad, so nothing is ruled out); seedFrom() replaces them from what the robot sees.
+  n_ = 0;
+  const double hx = params_.field_length_m / 3.0, hy = params_.field_width_m / 4.0;
+  const double sxy = std::min(params_.max_sigma_xy_m, 1.5), sth = std::numbers::pi / 2.0;
+  for (int ix = -1; ix <= 1; ++ix)
+    for (int iy = -1; iy <= 1; iy += 2)
+      for (int it = 0; it < 2 && n_ < params_.max_hypotheses; ++it) {
+        Hypothesis& h = hyps_[static_cast<std::size_t>(n_++)];
+        h.weight = 1.0;
+        h.mean = {hx * ix, hy * iy, it == 0 ? 0.0 : std::numbers::pi - 1e-9};
+        h.cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, sth * sth).asDiagonal();
+        h.id = next_id_++;
+      }
+  normalise();
+  needs_seed_ = true;
+  keep_on_seed_ = false;
+  bad_count_ = {};
+}
+
+Status Mhkf::setHypotheses(std::span<const Hypothesis> hyps) {
+  n_ = 0;
+  for (const Hypothesis& h : hyps) {
+    if (n_ == kCapacity) break;
+    hyps_[static_cast<std::size_t>(n_)] = h;
+    hyps_[static_cast<std::size_t>(n_++)].id = next_id_++;
+  }
+  needs_seed_ = false;
+  keep_on_seed_ = false;
+  bad_count_ = {};
+  return condition();
+}
+
+void Mhkf::kidnapped() {
+  ++diag_.reseeds;
+  resetUnknown();
+}
+
+const Hypothesis& Mhkf::best() const {
+  int b = 0;
+  for (int i = 1; i < n_; ++i)
+    if (hyps_[static_cast<std::size_t>(i)].weight > hyps_[static_cast<std::size_t>(b)].weight) b = i;
+  return hyps_[static_cast<std::size_t>(b)];
+}
+
+bool Mhkf::advanceTime(std::int64_t stamp_us, double& dt_s) {
+  if (!have_time_) {
+    have_time_ = true;
+    now_us_ = stamp_us;
+    dt_s = 0.0;
+    return true;
+  }
+  if (stamp_us < now_us_) return false;  // time going backwards: out-of-order input
+  dt_s = std::min(static_cast<double>(stamp_us - now_us_) * 1e-6, 5.0);
+  now_us_ = stamp_us;
+  return true;
+}
+
+void Mhkf::addProcessNoise(Hypothesis& h, double dt_s, double xy_sigma, double theta_sigma_rad) {
+  // Isotropic in x-y, so it needs no rotation into the field frame.
+  const double vxy = xy_sigma * xy_sigma, vth = theta_sigma_rad * theta_sigma_rad;
+  (void)dt_s;
+  h.cov(0, 0) += vxy;
+  h.cov(1, 1) += vxy;
+  h.cov(2, 2) += vth;
+  // Cap: a hypothesis that drifted for a long time stays within the linearisable range.
+  const double cap = params_.max_sigma_xy_m * params_.max_sigma_xy_m;
+  for (int k = 0; k < 2; ++k)
+    if (h.cov(k, k) > cap) {
+      const double s = std::sqrt(cap / h.cov(k, k));
+      h.cov.row(k) *= s;
+      h.cov.col(k) *= s;
+    }
+  if (h.cov(2, 2) > std::numbers::pi * std::numbers::pi) {
+    const double s = std::numbers::pi / std::sqrt(h.cov(2, 2));
+    h.cov.row(2) *= s;
+    h.cov.col(2) *= s;
+  }
+}
+
+Status Mhkf::predict(const Odometry& odom, std::int64_t stamp_us) {
+  const bool plausible = std::isfinite(odom.dx_m) && std::isfinite(odom.dy_m) && std::isfinite(odom.dtheta_deg) &&
+                         std::fabs(odom.dx_m) < 2.0 && std::fabs(odom.dy_m) < 2.0 && std::fabs(odom.dtheta_deg) <= 360.0;
+  if (!plausible) {
+    ++diag_.rejected_inputs;
+    Status st = predictWithoutOdometry(stamp_us);
+    st.flags |= kRejectedInput;
+    return st;
+  }
+  Status st;
+  double dt_s = 0.0;
+  if (!advanceTime(stamp_us, dt_s)) {
+    ++diag_.rejected_inputs;
+    st.flags |= kRejectedInput;
+    return st;
+  }
+  const double dth = odom.dtheta_deg * kRadPerDeg;
+  const double d = std::hypot(odom.dx_m, odom.dy_m);
+  // Noise grows with motion: sigma_xy = k_t * d, sigma_theta = k_r * |dtheta| + k_rm * d, plus a
+  // random walk in time (sigma^2 proportional to dt).
+  const double sxy = std::sqrt(std::pow(params_.odom_trans_sigma_per_m * d, 2) +
+                               std::pow(params_.process_xy_sigma_m_per_sqrt_s, 2) * dt_s);
+  const double sth = std::sqrt(
+      std::pow(params_.odom_rot_sigma_per_rad * std::fabs(dth) + params_.odom_rot_sigma_per_m * d, 2) +
+      std::pow(params_.process_theta_sigma_deg_per_sqrt_s * kRadPerDeg, 2) * dt_s);
+  for (int i = 0; i < n_; ++i) {
+    Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    const double c = std::cos(h.mean.z()), s = std::sin(h.mean.z());
+    // x' = x + c dx - s dy, y' = y + s dx + c dy, theta' = theta + dtheta; F = d(x', y', theta')/d(x, y, theta).
+    Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+    f(0, 2) = -s * odom.dx_m - c * odom.dy_m;
+    f(1, 2) = c * odom.dx_m - s * odom.dy_m;
+    h.mean.x() += c * odom.dx_m - s * odom.dy_m;
+    h.mean.y() += s * odom.dx_m + c * odom.dy_m;
+    h.mean.z() = wrapPi(h.mean.z() + dth);
+    h.cov = f * h.cov * f.transpose();
+    addProcessNoise(h, dt_s, sxy, sth);
+  }
+  Status c = condition();
+  st.flags |= c.flags;
+  return st;
+}
+
+Status Mhkf::predictWithoutOdometry(std::int64_t stamp_us) {
+  Status st;
+  double dt_s = 0.0;
+  if (!advanceTime(stamp_us, dt_s)) {
+    ++diag_.rejected_inputs;
+    st.flags |= kRejectedInput;
+    return st;
+  }
+  const double sxy = params_.missing_odom_xy_sigma_m_per_sqrt_s * std::sqrt(dt_s);
+  const double sth = params_.missing_odom_theta_sigma_deg_per_sqrt_s * kRadPerDeg * std::sqrt(dt_s);
+  for (int i = 0; i < n_; ++i) addProcessNoise(hyps_[static_cast<std::size_t>(i)], dt_s, sxy, sth);
+  st.flags |= condition().flags;
+  return st;
+}
+
+bool Mhkf::repair(Hypothesis& h) {
+  // Eigen's LLT reports failure through info() (no exception): that is the "not positive definite"
+  // status; the repair clamps the eigenvalues of the symmetric part to the configured floors.
+  h.cov = 0.5 * (h.cov + h.cov.transpose()).eval();
+  Eigen::LLT<Eigen::Matrix3d> llt(h.cov);
+  if (llt.info() == Eigen::Success && h.cov(0, 0) >= params_.min_var_xy_m2 * 0.5 &&
+      h.cov(1, 1) >= params_.min_var_xy_m2 * 0.5 && h.cov(2, 2) >= params_.min_var_theta_rad2 * 0.5)
+    return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(h.cov);
+  Eigen::Vector3d ev = es.eigenvalues();
+  const double floor_v = std::min(params_.min_var_xy_m2, params_.min_var_theta_rad2);
+  for (int k = 0; k < 3; ++k) ev(k) = std::max(ev(k), floor_v);
+  h.cov = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+  h.cov(0, 0) = std::max(h.cov(0, 0), params_.min_var_xy_m2);
+  h.cov(1, 1) = std::max(h.cov(1, 1), params_.min_var_xy_m2);
+  h.cov(2, 2) = std::max(h.cov(2, 2), params_.min_var_theta_rad2);
+  return true;
+}
+
+Status Mhkf::condition() {
+  Status st;
+  for (int i = 0; i < n_;) {
+    Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    if (!finite(h) || !(h.weight >= 0.0)) {
+      h = hyps_[static_cast<std::size_t>(--n_)];
+      st.flags |= kDroppedHypothesis;
+      ++diag_.dropped_hypotheses;
+      continue;
+    }
+    h.mean.z() = wrapPi(h.mean.z());
+    if (repair(h)) {
+      st.flags |= kRepairedCovariance;
+      ++diag_.repaired_covariances;
+    }
+    ++i;
+  }
+  if (n_ == 0) {
+    resetUnknown();
+    st.flags |= kReseeded;
+    ++diag_.reseeds;
+    return st;
+  }
+  normalise();
+  mergeClose();
+  pruneAndCap();
+  return st;
+}
+
+void Mhkf::normalise() {
+  double sum = 0.0;
+  for (int i = 0; i < n_; ++i) sum += hyps_[static_cast<std::size_t>(i)].weight;
+  if (!(sum > 1e-300) || !std::isfinite(sum)) {
+    for (int i = 0; i < n_; ++i) hyps_[static_cast<std::size_t>(i)].weight = 1.0 / n_;
+    return;
+  }
+  for (int i = 0; i < n_; ++i) hyps_[static_cast<std::size_t>(i)].weight /= sum;
+}
+
+void Mhkf::mergeClose() {
+  // Moment matching (Gaussian-sum reduction, as rUNSWift's MMCMKF): w = wi + wj,
+  // mu = (wi mu_i + wj mu_j) / w, P = sum_k wk (P_k + d_k d_k^T) / w with d_k = mu_k - mu (heading wrapped).
+  for (int i = 0; i < n_; ++i) {
+    for (int j = i + 1; j < n_;) {
+      Hypothesis& a = hyps_[static_cast<std::size_t>(i)];
+      Hypothesis& b = hyps_[static_cast<std::size_t>(j)];
+      Eigen::Vector3d d = b.mean - a.mean;
+      d.z() = wrapPi(d.z());
+      const Eigen::Matrix3d s = a.cov + b.cov;
+      const double d2 = d.dot(s.inverse() * d);
+      if (!(d2 < params_.merge_chi2)) {
+        ++j;
+        continue;
+      }
+      const double w = a.weight + b.weight;
+      const double fa = w > 0.0 ? a.weight / w : 0.5, fb = 1.0 - fa;
+      Eigen::Vector3d mu = a.mean + fb * d;
+      const Eigen::Vector3d da = -fb * d, db = fa * d;
+      const Eigen::Matrix3d p = fa * (a.cov + da * da.transpose()) + fb * (b.cov + db * db.transpose());
+      const std::uint32_t id = a.weight >= b.weight ? a.id : b.id;
+      mu.z() = wrapPi(mu.z());
+      a = Hypothesis{w, mu, p, id};
+      hyps_[static_cast<std::size_t>(j)] = hyps_[static_cast<std::size_t>(--n_)];
+      ++diag_.merges;
+    }
+  }
+}
+
+void Mhkf::pruneAndCap() {
+  normalise();
+  const std::uint32_t best_id = best().id;
+  for (int i = 0; i < n_ && n_ > 1;) {
+    const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    if (h.weight < params_.prune_weight && h.id != best_id)
+      hyps_[static_cast<std::size_t>(i)] = hyps_[static_cast<std::size_t>(--n_)];
+    else
+      ++i;
+  }
+  while (n_ > params_.max_hypotheses) {
+    int lightest = 0;
+    for (int i = 1; i < n_; ++i)
+      if (hyps_[static_cast<std::size_t>(i)].weight < hyps_[static_cast<std::size_t>(lightest)].weight) lightest = i;
+    hyps_[static_cast<std::size_t>(lightest)] = hyps_[static_cast<std::size_t>(--n_)];
+  }
+  normalise();
+}
+
+void Mhkf::noteAgreement(Channel ch, bool good, Status& st) {
+  // Channels count separately: after a kidnap to near the mirror image the features keep fitting
+  // (the twin) while only the heading disagrees.
+  int& count = bad_count_[static_cast<std::size_t>(ch)];
+  std::int64_t& since = bad_since_us_[static_cast<std::size_t>(ch)];
+  if (good) {
+    count = 0;
+    return;
+  }
+  if (count++ == 0) since = now_us_;
+  if (count >= params_.reseed_min_bad_updates && static_cast<double>(now_us_ - since) >= params_.reseed_after_bad_s * 1e6 &&
+      !needs_seed_) {
+    // Everything disagrees with what the robot sees for a while: it was moved (B-Human's SelfLocator
+    // resets on low validity the same way). Re-seed at the next features, keeping the old best lightly.
+    needs_seed_ = true;
+    keep_on_seed_ = true;
+    bad_count_ = {};
+    st.flags |= kReseeded;
+  }
+}
+
+double Mhkf::centreHeadingDeg(const Eigen::Vector3d& s) const {
+  return params_.surround.centreHeadingDeg(s.x(), s.y(), s.z());
+}
+
+Eigen::RowVector3d Mhkf::centreHeadingJacobian(const Eigen::Vector3d& s) const {
+  // Forward differences: exact enough for a smooth outline, and valid for a per-bearing table too.
+  constexpr double kEpsXy = 1e-3, kEpsTh = 1e-4;
+  const double c0 = centreHeadingDeg(s);
+  Eigen::RowVector3d j;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d t = s;
+    const double eps = k < 2 ? kEpsXy : kEpsTh;
+    t(k) += eps;
+    j(k) = wrap180(centreHeadingDeg(t) - c0) / eps;
+  }
+  return j;
+}
+
+}  // namespace natlm::mhkf

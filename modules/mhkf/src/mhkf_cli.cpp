@@ -1,0 +1,112 @@
+// natlm track: the multi-hypothesis filter over a dataset's sequence, pose estimates as JSON Lines.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "natlm/cli/options.hpp"
+#include "natlm/cli/registry.hpp"
+#include "natlm/core/config.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/mhkf/params.hpp"
+#include "natlm/mhkf/simulated_heading.hpp"
+#include "natlm/mhkf/track.hpp"
+#ifdef NATLM_MHKF_HAVE_VISION
+#include "vision_heading.hpp"
+#endif
+
+namespace {
+
+namespace po = natlm::cli::po;
+
+std::string defaultConfig() {
+  if (const char* d = std::getenv("NATLM_CONFIG_DIR"); d && *d) return std::string(d) + "/mhkf.yml";
+  return NATLM_MHKF_DEFAULT_CONFIG;
+}
+
+int track(const std::vector<std::string>& args) {
+  po::options_description desc("natlm track");
+  po::variables_map vm;
+  std::string dataset, ring, out_path, config, method;
+  double sim_sigma = 0.0;
+  std::uint64_t seed = 1;
+  desc.add_options()("dataset", po::value(&dataset)->required(), "dataset folder with a sequence (sequence.csv)")(
+      "ring", po::value(&ring), "ring file (natlm ring build) for rows with images")(
+      "out", po::value(&out_path)->required(), "pose estimates, JSON Lines (one per sequence row)")(
+      "no-heading", "ignore heading likelihoods (the symmetric baseline)")(
+      "config", po::value(&config)->default_value(defaultConfig()), "filter parameters (config/mhkf.yml)")(
+      "method", po::value(&method)->default_value("default"), "heading estimator for rows with images")(
+      "simulated-heading", po::value(&sim_sigma),
+      "SIMULATION AID (off by default): synthesise likelihoods from the truth centre_heading_deg with this "
+      "noise, degrees, plus wrong modes and flat frames")(
+      "seed", po::value(&seed)->default_value(1), "random seed of --simulated-heading");
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm,
+                                         "natlm track --dataset DIR --ring RING --out POSES.jsonl [--no-heading] "
+                                         "[--simulated-heading SIGMA_DEG] [--config FILE]"))
+    return *rc;
+  try {
+    natlm::mhkf::MhkfParams params = natlm::mhkf::loadParams(natlm::Config::load(config));
+    if (vm.count("no-heading")) params.use_heading = false;
+    const natlm::dataset::Dataset ds = natlm::dataset::loadDataset(dataset);
+    for (const auto& e : ds.row_errors) std::cerr << "natlm track: skipped row: " << e << "\n";
+    if (ds.sequence.empty()) {
+      std::cerr << "natlm track: " << dataset << " has no sequence (dataset.yml must name sequence: ...)\n";
+      return 1;
+    }
+    std::unique_ptr<natlm::mhkf::HeadingSource> source;
+    if (vm.count("simulated-heading")) {
+      if (!(sim_sigma > 0.0 && sim_sigma <= 90.0)) {
+        std::cerr << "natlm track: --simulated-heading must be in (0, 90] degrees\n";
+        return 2;
+      }
+      natlm::mhkf::SimulatedHeadingParams sp;
+      sp.sigma_deg = sim_sigma;
+      sp.seed = seed;
+      source = std::make_unique<natlm::mhkf::SimulatedHeadingSource>(sp);
+    } else if (!ring.empty()) {
+#ifdef NATLM_MHKF_HAVE_VISION
+      source = natlm::mhkf::makeVisionHeading(ds, ring, method);
+#else
+      std::cerr << "natlm track: this build has no horizon/ring/heading modules; use --simulated-heading\n";
+      return 1;
+#endif
+    } else if (params.use_heading) {
+      std::cerr << "natlm track: no --ring and no --simulated-heading: running without heading likelihoods\n";
+    }
+    std::ofstream out(out_path);
+    if (!out) {
+      std::cerr << "natlm track: cannot write " << out_path << "\n";
+      return 1;
+    }
+    const auto sum = natlm::mhkf::runTrack(ds, params, source.get(), out);
+    out.close();
+    if (!out) {
+      std::cerr << "natlm track: error writing " << out_path << "\n";
+      return 1;
+    }
+    std::cout << "natlm track: " << sum.rows << " rows, " << sum.feature_updates << " feature updates, "
+              << sum.heading_updates << " heading updates, " << sum.reseeds << " re-seeds, " << sum.rejected_inputs
+              << " rejected inputs -> " << out_path << "\n";
+    if (sum.unknown_feature_kinds) std::cerr << "natlm track: " << sum.unknown_feature_kinds << " observations of unknown kind ignored\n";
+    if (sum.with_truth > 0) {
+      using natlm::mhkf::quantile;
+      std::printf("truth on %zu rows: position error median %.3f m, p95 %.3f m; heading error median %.2f deg, "
+                  "p95 %.2f deg; correct half %.2f %%\n",
+                  sum.with_truth, quantile(sum.position_error_m, 0.5), quantile(sum.position_error_m, 0.95),
+                  quantile(sum.heading_error_deg, 0.5), quantile(sum.heading_error_deg, 0.95),
+                  100.0 * static_cast<double>(sum.correct_half) / static_cast<double>(sum.with_truth));
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "natlm track: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+NATLM_REGISTER_COMMAND("track", "Run the multi-hypothesis filter over a sequence; pose estimates as JSON Lines", track);

@@ -1,0 +1,92 @@
+// Mhkf: updates from symmetric field features with ambiguous identity.
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/LU>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/mhkf/feature_model.hpp"
+#include "natlm/mhkf/mhkf.hpp"
+
+namespace natlm::mhkf {
+
+namespace {
+bool valid(const FieldFeature& f, double max_range_m) {
+  return std::isfinite(f.range_m) && std::isfinite(f.bearing_deg) && std::isfinite(f.range_sigma_m) &&
+         std::isfinite(f.bearing_sigma_deg) && f.range_m > 0.0 && f.range_m <= max_range_m &&
+         f.range_sigma_m >= 0.0 && f.bearing_sigma_deg >= 0.0;
+}
+}  // namespace
+
+Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
+  Status st;
+  // Valid features only (a NaN or implausible one is rejected with a status, the rest still count).
+  std::array<FieldFeature, kMaxFeaturesPerUpdate> buf{};
+  std::size_t n_valid = 0;
+  for (const FieldFeature& f : features) {
+    if (!valid(f, params_.feature_max_range_m)) {
+      st.flags |= kRejectedInput;
+      ++diag_.rejected_inputs;
+      continue;
+    }
+    if (n_valid < buf.size()) buf[n_valid++] = f;
+  }
+  const std::span<const FieldFeature> obs(buf.data(), n_valid);
+  if (obs.empty()) return st;
+  if (needs_seed_) {
+    const Hypothesis keep = best();
+    if (seedFrom(obs, keep_on_seed_ ? &keep : nullptr)) {
+      st.flags |= kReseeded;
+      needs_seed_ = false;
+      keep_on_seed_ = false;
+      ++diag_.reseeds;
+    }
+  }
+  // Sequential updates, one observation at a time; each hypothesis picks its own association.
+  double best_fit = 0.0;
+  for (const FieldFeature& f : obs) {
+    double fit = 0.0;  // prior weight of the hypotheses this feature fits (inside the gate)
+    const int n0 = n_;
+    for (int i = 0; i < n0; ++i) {
+      const double w = hyps_[static_cast<std::size_t>(i)].weight;
+      if (updateOne(i, f, st)) fit += w;
+    }
+    best_fit = std::max(best_fit, fit);
+    normalise();
+  }
+  if (best_fit < 0.5) st.flags |= kAllOutliers;
+  // Good when some feature fits the bulk of the weight; a burst of false features next to real
+  // ones is still good, a kidnap (nothing fits) is not.
+  noteAgreement(kFeatureChannel, best_fit >= 0.5, st);
+  st.flags |= condition().flags;
+  return st;
+}
+
+int Mhkf::updateOne(int i, const FieldFeature& f, Status& st) {
+  Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+  const FeatureModel model(params_, f);
+  const double p_out = params_.feature_outlier_prob;
+  const double outlier_density = model.outlierDensity();
+  Association a1, a2;
+  model.associate(h.mean, h.cov, a1, a2);
+  if (!a1.valid || a1.d2 > params_.feature_gate_chi2) {
+    h.weight *= p_out * outlier_density;
+    return 0;
+  }
+  // Spawn the alternative association when it is nearly as likely (the twin the first would lose).
+  if (a2.valid && a2.d2 <= params_.feature_gate_chi2 && a2.likelihood >= params_.spawn_likelihood_ratio * a1.likelihood &&
+      n_ < kCapacity) {
+    Hypothesis& child = hyps_[static_cast<std::size_t>(n_++)];
+    child = h;
+    child.id = next_id_++;
+    model.apply(child.mean, child.cov, a2);
+    child.weight *= (1.0 - p_out) * a2.likelihood + p_out * outlier_density;
+    st.flags |= kSpawned;
+    ++diag_.spawns;
+  }
+  model.apply(h.mean, h.cov, a1);
+  h.weight *= (1.0 - p_out) * a1.likelihood + p_out * outlier_density;
+  return 1;
+}
+
+}  // namespace natlm::mhkf

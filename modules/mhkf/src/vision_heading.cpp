@@ -1,0 +1,65 @@
+#include "vision_heading.hpp"
+
+#include <iostream>
+
+#include <opencv2/core.hpp>
+
+#include "natlm/core/error.hpp"
+#include "natlm/heading/estimator.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/ring/ring.hpp"
+
+namespace natlm::mhkf {
+
+namespace {
+
+class VisionHeading final : public HeadingSource {
+ public:
+  VisionHeading(const dataset::Dataset& ds, const std::string& ring_path, const std::string& method)
+      : ds_(ds), ring_(ring::loadRing(ring_path)), sampler_(horizon::SamplerParams{}),
+        estimator_(heading::makeEstimator(method)) {
+    estimator_->prepare(ring_);
+    scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
+  }
+
+  bool headingFor(const dataset::SequenceRow& row, std::int64_t stamp_us, HeadingLikelihood& out) override {
+    if (!row.image) return false;
+    try {
+      const cv::Mat img = dataset::loadImage(ds_, *row.image, row.line, "sequence.csv");
+      CameraFrame frame;
+      frame.stamp_us = stamp_us;
+      frame.player = static_cast<std::uint8_t>(row.robot);
+      frame.image = ImageView{img.data, img.cols, img.rows, img.step, PixelFormat::kBgr8};
+      frame.horizon = row.horizon;
+      frame.intrinsics = ds_.camera;
+      sampler_.sample(frame, scan_);
+      if (out.p.size() != static_cast<std::size_t>(HeadingLikelihood::kDefaultBins))
+        out.p.assign(static_cast<std::size_t>(HeadingLikelihood::kDefaultBins), 0.0f);
+      out.n_modes = 0;
+      estimator_->estimate(scan_, out);
+      if (out.n_modes == 0) heading::summarise(out);
+      out.stamp_us = stamp_us;
+      return true;
+    } catch (const std::exception& e) {
+      // A bad frame costs this row's heading, not the run.
+      std::cerr << "natlm track: " << e.what() << "\n";
+      return false;
+    }
+  }
+
+ private:
+  const dataset::Dataset& ds_;
+  ring::Ring ring_;
+  horizon::HorizonSampler sampler_;
+  std::unique_ptr<heading::Estimator> estimator_;
+  HorizonScan scan_;
+};
+
+}  // namespace
+
+std::unique_ptr<HeadingSource> makeVisionHeading(const dataset::Dataset& ds, const std::string& ring_path,
+                                                 const std::string& method) {
+  return std::make_unique<VisionHeading>(ds, ring_path, method);
+}
+
+}  // namespace natlm::mhkf

@@ -1,0 +1,15 @@
+#pragma once
+// The heading source of `natlm track` for rows with an image: horizon sampler + ring + estimator.
+// Built only when the horizon, ring and heading modules are (NATLM_MHKF_HAVE_VISION).
+#include <memory>
+#include <string>
+
+#include "natlm/mhkf/track.hpp"
+
+namespace natlm::mhkf {
+
+/// Throws InputError for an unreadable ring; per-row image errors are reported by headingFor's caller.
+std::unique_ptr<HeadingSource> makeVisionHeading(const dataset::Dataset& ds, const std::string& ring_path,
+                                                 const std::string& method);
+
+}  // namespace natlm::mhkf
