@@ -1,0 +1,71 @@
+// The dataset reader: values, ground-truth columns, bad rows named by file and line.
+#include <gtest/gtest.h>
+
+#include "fixture.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/dataset/csv.hpp"
+#include "natlm/dataset/dataset.hpp"
+
+using namespace natlm;
+
+TEST(Csv, NamesFileLineAndColumnOfABadValue) {
+  const auto t = dataset::CsvTable::parse("a,b\n1,2\n3,nan\n4,x\n", "t.csv");
+  EXPECT_EQ(t.number(0, "b"), 2.0);
+  try {
+    (void)t.number(1, "b");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.csv:3: field 'b': 'nan' is not a finite number");
+  }
+  EXPECT_THROW((void)t.number(2, "b"), InputError);
+  EXPECT_THROW(dataset::CsvTable::parse("a,b\n1,2,3\n", "t.csv"), InputError);
+  EXPECT_THROW(t.requireColumns({"c"}), InputError);
+  EXPECT_FALSE(t.optionalNumber(0, "missing").has_value());
+}
+
+TEST(Dataset, ReadsFramesAndKeepsGoodRowsWhenSomeAreBad) {
+  const auto d = test::tempDir("ds");
+  test::writeYaml(d);
+  test::writeRingFrames(d);
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg,extra\n"
+                                     "images/a.png,0,100,319,104,1.5,-2,10,3,0.5,12.5,ignored\n"
+                                     "images/b.png,0,NaN,319,104,1.5,-2,10,3,0.5,12.5,x\n"
+                                     "images/c.png,0,100,319,104,,,,,,,\n";
+  const auto ds = dataset::loadDataset(d.string());
+  EXPECT_EQ(ds.camera.width, 320);
+  EXPECT_DOUBLE_EQ(ds.camera.fx, 299.0);
+  ASSERT_EQ(ds.ring_frames.size(), 9u);
+  ASSERT_EQ(ds.frames.size(), 2u);
+  EXPECT_EQ(ds.frames[0].image, "images/a.png");
+  EXPECT_DOUBLE_EQ(ds.frames[0].horizon.v1, 104.0);
+  ASSERT_TRUE(ds.frames[0].truth.has_value());
+  EXPECT_DOUBLE_EQ(ds.frames[0].truth->y_m, -2.0);
+  EXPECT_DOUBLE_EQ(*ds.frames[0].centre_heading_deg, 12.5);
+  EXPECT_FALSE(ds.frames[1].truth.has_value());
+  ASSERT_EQ(ds.row_errors.size(), 1u);
+  EXPECT_NE(ds.row_errors[0].find("frames.csv:3: field 'v0'"), std::string::npos) << ds.row_errors[0];
+  std::filesystem::remove_all(d);
+}
+
+TEST(Dataset, ImageErrorsNameTheImage) {
+  const auto d = test::tempDir("img");
+  test::writeYaml(d);
+  test::writeRingFrames(d);
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1\n";
+  cv::imwrite((d / "images/small.png").string(), cv::Mat(10, 10, CV_8UC3, cv::Scalar(1, 2, 3)));
+  std::ofstream(d / "images/corrupt.png") << "not a png";
+  const auto ds = dataset::loadDataset(d.string());
+  auto msg = [&](const std::string& img) {
+    try {
+      (void)dataset::loadImage(ds, img, 7, "frames.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg("images/missing.png").find("frames.csv:7"), std::string::npos);
+  EXPECT_NE(msg("images/small.png").find("is 10x10, camera is 320x240"), std::string::npos);
+  EXPECT_NE(msg("images/corrupt.png").find("corrupt"), std::string::npos);
+  EXPECT_THROW(dataset::loadDataset((d / "nowhere").string()), InputError);
+  std::filesystem::remove_all(d);
+}

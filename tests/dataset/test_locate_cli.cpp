@@ -1,0 +1,56 @@
+// natlm ring build + locate end to end on a fixture, with bad frames in the middle: locate reports
+// each by file and line and goes on, keeping every line it wrote.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "fixture.hpp"
+
+namespace {
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
+  const auto d = natlm::test::tempDir("cli");
+  natlm::test::writeYaml(d);
+  natlm::test::writeRingFrames(d);
+  cv::imwrite((d / "images/f0.png").string(), natlm::test::stripes(30.0));
+  cv::imwrite((d / "images/f1.png").string(), natlm::test::stripes(200.0));
+  cv::imwrite((d / "images/small.png").string(), cv::Mat(20, 20, CV_8UC3, cv::Scalar(0, 0, 0)));
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1,centre_heading_deg\n"
+                                     "images/f0.png,0,119.5,319,119.5,30\n"
+                                     "images/missing.png,0,119.5,319,119.5,0\n"
+                                     "images/small.png,0,119.5,319,119.5,0\n"
+                                     "images/f0.png,0,nan,319,119.5,0\n"
+                                     "images/f0.png,0,-900,319,-900,0\n"
+                                     "images/f1.png,0,119.5,319,119.5,200\n";
+  const std::string natlm = std::string(NATLM_BINARY_DIR) + "/bin/natlm";
+  const std::string cfg = " --config-dir " + std::string(NATLM_SOURCE_DIR) + "/config";
+  const std::string ring = (d / "ring.yml").string();
+  ASSERT_EQ(std::system((natlm + " ring build --dataset " + d.string() + " --out " + ring + cfg + " > " +
+                         (d / "ring.log").string() + " 2>&1").c_str()), 0) << slurp(d / "ring.log");
+  const std::string out = (d / "res.jsonl").string();
+  const int rc = std::system((natlm + " locate --dataset " + d.string() + " --ring " + ring +
+                              " --method xcorr --method default --out " + out + cfg + " > " + (d / "loc.log").string() +
+                              " 2>&1").c_str());
+  EXPECT_EQ(rc, 0);
+  const std::string log = slurp(d / "loc.log");
+  EXPECT_NE(log.find("frames.csv:3"), std::string::npos) << log;   // missing image
+  EXPECT_NE(log.find("frames.csv:4"), std::string::npos) << log;   // wrong size
+  EXPECT_NE(log.find("frames.csv:5"), std::string::npos) << log;   // NaN
+  EXPECT_NE(log.find("frames.csv:6"), std::string::npos) << log;   // horizon outside the image
+  const std::string res = slurp(out);
+  int lines = 0;
+  for (char c : res) lines += c == '\n';
+  EXPECT_EQ(lines, 4);  // two good frames x two methods
+  EXPECT_NE(res.find("\"image\": \"images/f1.png\", \"method\": \"default\""), std::string::npos);
+  EXPECT_NE(res.find("\"elapsed_us\": "), std::string::npos);
+  std::filesystem::remove_all(d);
+}

@@ -1,0 +1,82 @@
+// The report's two methods on synthetic rings whose answer is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "natlm/heading/baselines.hpp"
+#include "natlm/heading/estimator.hpp"
+#include "synthetic.hpp"
+
+using namespace natlm;
+
+namespace {
+
+double runArgmaxDeg(heading::Estimator& e, const ring::Ring& ring, const HorizonScan& scan) {
+  e.prepare(ring);
+  HeadingLikelihood h;
+  h.p.assign(360, 0.0f);
+  e.estimate(scan, h);
+  const double sum = std::accumulate(h.p.begin(), h.p.end(), 0.0);
+  EXPECT_NEAR(sum, 1.0, 1e-4);
+  for (float x : h.p) EXPECT_GE(x, 0.0f);
+  return test::argmax(h.p) * h.binWidthDeg();
+}
+
+}  // namespace
+
+TEST(CrossCorrelation, FindsTheHeadingOfASyntheticView) {
+  const auto world = test::SegmentWorld::random(3, 24);
+  const auto ring = test::ringOf(world);
+  heading::CrossCorrelation xc({});
+  for (double h : {12.0, 100.0, 359.0, 0.5, 181.0}) {
+    const double est = runArgmaxDeg(xc, ring, test::scanOf(world, h));
+    EXPECT_LE(angularDistance(est, h), 1.0) << "true heading " << h;
+  }
+}
+
+TEST(CrossCorrelation, WrapsAroundTheSeam) {
+  // A view centred on 0 deg straddles the ring's seam: displacements near N must wrap.
+  const auto world = test::SegmentWorld::random(5, 30);
+  const auto ring = test::ringOf(world);
+  heading::CrossCorrelation xc({});
+  EXPECT_LE(angularDistance(runArgmaxDeg(xc, ring, test::scanOf(world, 2.0)), 2.0), 1.0);
+  EXPECT_LE(angularDistance(runArgmaxDeg(xc, ring, test::scanOf(world, 358.0)), 358.0), 1.0);
+}
+
+TEST(CrossCorrelation, UniformRingGivesAFlatDistribution) {
+  const auto world = test::SegmentWorld::uniform(120, 128, 128);
+  const auto ring = test::ringOf(world);
+  heading::CrossCorrelation xc({});
+  xc.prepare(ring);
+  HeadingLikelihood h;
+  h.p.assign(360, 0.0f);
+  xc.estimate(test::scanOf(world, 40.0), h);
+  for (float x : h.p) EXPECT_NEAR(x, 1.0f / 360.0f, 1e-6f);
+  EXPECT_LT(h.confidence, 1e-3f);
+}
+
+TEST(RegionBinning, VotesForTheRegionWhoseColoursAreSeen) {
+  // Two colours only: one 40-degree arc is red-ish, the rest grey; a view into the red arc must make
+  // the regions inside it win.
+  test::SegmentWorld w;
+  w.start_deg = {0.0, 100.0, 140.0};
+  w.y = {100, 80, 100};
+  w.u = {128, 90, 128};
+  w.v = {128, 200, 128};
+  const auto ring = test::ringOf(w);
+  heading::RegionBinning rb({36, 30.0f, 360});
+  rb.prepare(ring);
+  HeadingLikelihood h;
+  h.p.assign(360, 0.0f);
+  rb.estimate(test::scanOf(w, 120.0), h);
+  const double est = test::argmax(h.p);
+  EXPECT_GE(est, 100.0);
+  EXPECT_LE(est, 140.0);
+  EXPECT_NEAR(std::accumulate(h.p.begin(), h.p.end(), 0.0), 1.0, 1e-4);
+}
+
+TEST(Factory, KnowsTheMethodsAndRejectsOthers) {
+  for (const auto& m : heading::methodNames()) EXPECT_EQ(heading::makeEstimator(m)->name(), m);
+  EXPECT_THROW(heading::makeEstimator("nonsense"), std::invalid_argument);
+}

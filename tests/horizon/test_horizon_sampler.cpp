@@ -1,0 +1,106 @@
+// Horizon sampling: bearings, sloped lines, bilinear values, masks, YUYV input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/horizon/frame_from_mat.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/horizon/yuv.hpp"
+
+using namespace natlm;
+
+namespace {
+CameraIntrinsics cam() { return {320, 240, 299.0, 299.0, 159.5, 119.5, 0.5}; }
+
+// B = u, G = v, R = 100: bilinear interpolation reproduces a linear image exactly.
+cv::Mat rampImage() {
+  cv::Mat m(240, 320, CV_8UC3);
+  for (int v = 0; v < 240; ++v)
+    for (int u = 0; u < 320; ++u) m.at<cv::Vec3b>(v, u) = cv::Vec3b(static_cast<uchar>(u * 255 / 319), static_cast<uchar>(v), 100);
+  return m;
+}
+}  // namespace
+
+TEST(Bearing, LevelCameraMatchesAtan) {
+  // d = 0: atan2(s, f) with s = cx - u.
+  EXPECT_NEAR(horizon::bearingAlongHorizon(159.5, 0.0, 299.0), std::atan2(159.5, 299.0) * kDegPerRad, 1e-12);
+  EXPECT_NEAR(horizon::bearingAlongHorizon(0.0, 50.0, 299.0), 0.0, 1e-12);
+  // Pitched camera: the horizon lies d px from the principal point; bearings shrink by sqrt(f^2+d^2).
+  EXPECT_NEAR(horizon::bearingAlongHorizon(100.0, 80.0, 299.0), std::atan2(100.0, std::hypot(299.0, 80.0)) * kDegPerRad, 1e-12);
+}
+
+TEST(HorizonSampler, LevelLineSamplesTheRowAndItsBearings) {
+  const cv::Mat img = rampImage();
+  horizon::HorizonSampler s({3, 2.0, 1.0, 1024});
+  HorizonScan scan;
+  s.sample(horizon::frameFromMat(img, {0, 119.5, 319, 119.5}, cam()), scan);
+  ASSERT_EQ(scan.cols, 320);
+  ASSERT_EQ(scan.rows, 3);
+  EXPECT_FLOAT_EQ(scan.row_offset_px[0], -2.0f);
+  EXPECT_NEAR(scan.bearing_deg[0], std::atan2(159.5, 299.0) * kDegPerRad, 1e-4);
+  EXPECT_NEAR(scan.bearing_deg[319], -std::atan2(159.5, 299.0) * kDegPerRad, 1e-4);
+  // Middle row at v = 119.5: G = 119.5 (bilinear between rows 119 and 120); B = u*255/319 at u = 10.
+  const auto yuv = horizon::bgrToYuv(static_cast<float>(10 * 255 / 319), 119.5f, 100.0f);
+  EXPECT_NEAR(scan.y[scan.at(1, 10)], yuv.y, 0.6);
+  EXPECT_NEAR(scan.u[scan.at(1, 10)], yuv.u, 0.6);
+  EXPECT_EQ(scan.valid[scan.at(0, 10)], 1);
+}
+
+TEST(HorizonSampler, SlopedLineFollowsTheLineAndMasksWhatLeavesTheImage) {
+  const cv::Mat img = rampImage();
+  horizon::HorizonSampler s({5, 4.0, 1.0, 1024});
+  HorizonScan scan;
+  // A steep line from (0, 2) to (319, 60): the upper band rows leave the image on the left.
+  s.sample(horizon::frameFromMat(img, {0, 2, 319, 60}, cam()), scan);
+  const double len = std::hypot(319.0, 58.0);
+  EXPECT_EQ(scan.cols, static_cast<int>(std::floor(len)) + 1);
+  EXPECT_EQ(scan.valid[scan.at(0, 0)], 0);  // 8 px above (0, 2) is outside
+  EXPECT_EQ(scan.valid[scan.at(2, 0)], 1);
+  // The centre row at sample c lies at (c * 319/len, 2 + c * 58/len): G equals v there.
+  const int c = 150;
+  const double v = 2 + c * 58.0 / len, u = c * 319.0 / len;
+  const auto want = horizon::bgrToYuv(static_cast<float>(u * 255.0 / 319.0), static_cast<float>(v), 100.0f);
+  EXPECT_NEAR(scan.y[scan.at(2, c)], want.y, 1.0);
+  // Bearings still decrease left to right and are zero at the foot of the principal point.
+  EXPECT_GT(scan.bearing_deg[0], scan.bearing_deg[static_cast<std::size_t>(scan.cols - 1)]);
+}
+
+TEST(HorizonSampler, YuyvInputGivesTheSameColours) {
+  const cv::Mat img = rampImage();
+  // Pack the BGR ramp into YUYV with the same conversion; chroma shared per pixel pair.
+  std::vector<std::uint8_t> yuyv(320 * 240 * 2);
+  for (int v = 0; v < 240; ++v)
+    for (int u = 0; u < 320; u += 2) {
+      const auto a = img.at<cv::Vec3b>(v, u), b = img.at<cv::Vec3b>(v, u + 1);
+      const auto ya = horizon::bgrToYuv(a[0], a[1], a[2]), yb = horizon::bgrToYuv(b[0], b[1], b[2]);
+      std::uint8_t* p = &yuyv[static_cast<std::size_t>(v * 640 + u * 2)];
+      p[0] = static_cast<std::uint8_t>(std::lround(ya.y));
+      p[1] = static_cast<std::uint8_t>(std::lround(0.5f * (ya.u + yb.u)));
+      p[2] = static_cast<std::uint8_t>(std::lround(yb.y));
+      p[3] = static_cast<std::uint8_t>(std::lround(0.5f * (ya.v + yb.v)));
+    }
+  CameraFrame f;
+  f.image = {yuyv.data(), 320, 240, 640, PixelFormat::kYuyv};
+  f.horizon = {0, 100.5, 319, 100.5};
+  f.intrinsics = cam();
+  horizon::HorizonSampler s({1, 1.0, 1.0, 1024});
+  HorizonScan a, b;
+  s.sample(f, a);
+  s.sample(horizon::frameFromMat(img, f.horizon, cam()), b);
+  for (int c = 0; c < 320; c += 37) {
+    EXPECT_NEAR(a.y[a.at(0, c)], b.y[b.at(0, c)], 1.5) << c;
+    EXPECT_NEAR(a.u[a.at(0, c)], b.u[b.at(0, c)], 2.0) << c;
+  }
+}
+
+TEST(HorizonSampler, RejectsBadLines) {
+  const cv::Mat img = rampImage();
+  horizon::HorizonSampler s({3, 2.0, 1.0, 1024});
+  HorizonScan scan;
+  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, NAN, 319, 100}, cam()), scan), std::invalid_argument);
+  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {10, 10, 10.2, 10.2}, cam()), scan), std::invalid_argument);
+  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, -500, 319, -500}, cam()), scan), std::invalid_argument);
+}

@@ -1,0 +1,77 @@
+// Ring stitching across the seam, gaps, and ring files.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "natlm/core/error.hpp"
+#include "natlm/ring/ring.hpp"
+#include "synthetic.hpp"
+
+using namespace natlm;
+
+TEST(Ring, StitchesNineViewsAcrossTheSeam) {
+  const auto world = test::SegmentWorld::random(7, 20);
+  ring::RingBuildReport rep;
+  std::vector<HorizonScan> scans;
+  std::vector<ring::CalibrationView> views;
+  const double half = std::atan2(159.5, 299.0) * kDegPerRad;
+  for (int i = 0; i < 9; ++i) scans.push_back(test::scanOf(world, 40.0 * i - half, 320, 299.0, 3));
+  for (int i = 0; i < 9; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
+  const auto ring = ring::buildRing(views, 0.25, &rep);
+  EXPECT_EQ(ring.bins, 1440);
+  EXPECT_EQ(rep.gap_bins, 0);
+  // Bins well inside segments carry the segment's colour, including just either side of 0/360.
+  for (double deg : {0.5, 359.5, 90.0, 200.0}) {
+    const int k = static_cast<int>(deg / 0.25);
+    const auto s = static_cast<std::size_t>(world.at(deg));
+    if (std::fabs(world.start_deg[s] - deg) < 1.0) continue;
+    EXPECT_NEAR(ring.y[ring.at(1, k)], world.y[s], 1.0) << deg;
+    EXPECT_NEAR(ring.v[ring.at(1, k)], world.v[s], 1.0) << deg;
+  }
+  EXPECT_LT(rep.mean_overlap_disagreement, 5.0);
+}
+
+TEST(Ring, ReportsGaps) {
+  const auto world = test::SegmentWorld::random(8, 20);
+  std::vector<HorizonScan> scans;
+  std::vector<ring::CalibrationView> views;
+  for (int i = 0; i < 4; ++i) scans.push_back(test::scanOf(world, 90.0 * i, 320, 299.0, 1));
+  for (int i = 0; i < 4; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 90.0 * i});
+  ring::RingBuildReport rep;
+  const auto ring = ring::buildRing(views, 0.5, &rep);
+  // Each view covers 2 * atan(159.5/299) = 56.2 deg: four of them leave 4 gaps of ~33.8 deg.
+  EXPECT_NEAR(rep.largest_gap_deg, 90.0 - 56.2, 1.5);
+  EXPECT_NEAR(rep.gap_bins * 0.5, 4 * (90.0 - 56.2), 6.0);
+  EXPECT_FALSE(ring.valid(static_cast<int>(45.0 / 0.5)));
+}
+
+TEST(RingFile, RoundTripsAndRejectsCorruptFiles) {
+  const auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
+  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ring_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "ring.yml").string();
+  ring::saveRing(ring, path);
+  const auto back = ring::loadRing(path);
+  EXPECT_EQ(back.bins, ring.bins);
+  EXPECT_EQ(back.rows, ring.rows);
+  EXPECT_EQ(back.y, ring.y);
+  EXPECT_EQ(back.weight, ring.weight);
+  // Truncated: half of the file.
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string cut = (dir / "cut.yml").string();
+  std::ofstream(cut) << text.substr(0, text.size() / 2);
+  try {
+    ring::loadRing(cut);
+    FAIL() << "a truncated ring loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.yml"), std::string::npos) << e.what();
+  }
+  const std::string other = (dir / "other.yml").string();
+  std::ofstream(other) << "%YAML:1.0\n---\nfoo: 1\n";
+  EXPECT_THROW(ring::loadRing(other), InputError);
+  EXPECT_THROW(ring::loadRing((dir / "missing.yml").string()), InputError);
+  std::filesystem::remove_all(dir);
+}
