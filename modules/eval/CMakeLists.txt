@@ -4,3 +4,4 @@ natlm_add_module(NAME eval
           src/sequence_scoring.cpp src/sequence_report.cpp src/plots.cpp
   DEPS natlm::core natlm::dataset opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)
+natlm_add_cli(NAME eval SOURCES src/eval_cli.cpp DEPS natlm::eval)

@@ -36,7 +36,7 @@ const FrameScore* findFrame(const HeadingScores& s, const std::string& image) {
 // One method's distribution over 0..360 deg: bars, truth, argmax, ticks every 45 deg, title.
 cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::string& method, const PlotStyle& st) {
   cv::Mat img(st.panel_height_px, st.width_px, CV_8UC3, kWhite);
-  const double left = 44, right = st.width_px - 10.0, top = 22, bottom = st.panel_height_px - 20.0;
+  const double left = 44, right = st.width_px - 10.0, top = 30, bottom = st.panel_height_px - 20.0;
   const double w = right - left, h = bottom - top;
   auto xOf = [&](double deg) { return left + deg / 360.0 * w; };
   const double pmax = std::max(*std::max_element(p.begin(), p.end()), 1e-300);
@@ -58,7 +58,7 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
   }
   cv::line(img, pt(xOf(f.truth_deg), top), pt(xOf(f.truth_deg), bottom), kRed, 2);
   const double ax = xOf(f.argmax_deg);
-  const std::vector<cv::Point> tri{pt(ax - 5, top - 8), pt(ax + 5, top - 8), pt(ax, top)};
+  const std::vector<cv::Point> tri{pt(ax - 5, top - 9), pt(ax + 5, top - 9), pt(ax, top)};
   cv::fillConvexPoly(img, tri, kGreen, cv::LINE_AA);
   cv::rectangle(img, pt(left, top), pt(right, bottom), kGrey, 1);
   char ymax[32];
@@ -69,7 +69,8 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
   char title[160];
   std::snprintf(title, sizeof title, "%s: %s  (argmax %.0f, truth %.1f, err %.1f deg)", method.c_str(), verdict,
                 f.argmax_deg, f.truth_deg, f.error_deg);
-  text(img, title, left, 15, 0.45, f.global_hit ? kGreen : f.local_hit ? cv::Scalar(0, 120, 200) : kRed, 1);
+  text(img, "deg", right - 22, top + 12, 0.35, kGrey);
+  text(img, title, left, 14, 0.45, f.global_hit ? kGreen : f.local_hit ? cv::Scalar(0, 120, 200) : kRed, 1);
   return img;
 }
 
@@ -134,7 +135,7 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
 }
 
 cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotStyle& st) {
-  const int half = st.width_px / 2, H = 340;
+  const int half = std::max(st.width_px / 2, 480), H = 360;
   cv::Mat img(H, 2 * half, CV_8UC3, kWhite);
   // Left: argmax error histogram, 5 deg bins over 0..180, as one line per method (share of frames).
   constexpr int kBins = 36;
@@ -169,7 +170,7 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
   char ymax[32];
   std::snprintf(ymax, sizeof ymax, "%.2f", smax);
   text(img, ymax, 4, t + 8, 0.33);
-  text(img, "argmax error (deg), share of frames per 5 deg", l, 18, 0.42);
+  text(img, "argmax error histogram (share per 5 deg)", l, 18, 0.42);
   // Right: reliability diagram over [0,1] x [0,1] with the diagonal.
   const double L = half + 44.0, R = 2 * half - 12.0, T = 30, B = H - 40.0;
   cv::rectangle(img, pt(L, T), pt(R, B), kLight, cv::FILLED);
@@ -179,6 +180,9 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
     text(img, std::to_string(i / 10) + "." + std::to_string(i % 10), L + v * (R - L) - 8, B + 16, 0.35);
     text(img, std::to_string(i / 10) + "." + std::to_string(i % 10), L - 26, B - v * (B - T) + 4, 0.35);
   }
+  text(img, "predicted", R - 70, B + 30, 0.38);
+  text(img, "observed", L + 4, T + 14, 0.38);
+  text(img, "error deg", r - 70, b + 30, 0.38);
   for (std::size_t m = 0; m < scores.size(); ++m) {
     const cv::Scalar c = kPalette[m % std::size(kPalette)];
     cv::Point prev(-1, -1);
@@ -190,7 +194,7 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
       prev = q;
     }
   }
-  text(img, "reliability: predicted mass near peak (x) vs hit rate (y)", L - 30, 18, 0.42);
+  text(img, "reliability: mass within 5 deg of peak vs hit rate", L - 30, 18, 0.42);
   return img;
 }
 

@@ -1,0 +1,141 @@
+// natlm evaluate: scores heading results (and pose sequences) against a dataset's ground truth.
+// Thin glue: options, reading, printing; the figures come from heading_scoring / sequence_scoring.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "natlm/cli/options.hpp"
+#include "natlm/cli/progress.hpp"
+#include "natlm/cli/registry.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/eval/heading_scoring.hpp"
+#include "natlm/eval/plots.hpp"
+#include "natlm/eval/results_io.hpp"
+#include "natlm/eval/sequence_scoring.hpp"
+
+namespace natlm::eval::cli {
+namespace {
+
+constexpr std::size_t kMaxMessages = 20;  // per kind; the rest are counted
+
+void report(const std::vector<std::string>& msgs, const char* kind, const char* consequence) {
+  for (std::size_t i = 0; i < msgs.size() && i < kMaxMessages; ++i)
+    std::cerr << kind << ": " << msgs[i] << consequence << "\n";
+  if (msgs.size() > kMaxMessages) std::cerr << kind << ": ... and " << msgs.size() - kMaxMessages << " more\n";
+}
+
+std::ofstream openOut(const std::string& path) {
+  std::ofstream os(path);
+  if (!os) throw InputError(path, 0, "", "cannot write file");
+  return os;
+}
+
+void writePlots(const dataset::Dataset& ds, const ResultsFile& results, const std::vector<HeadingScores>& scores,
+                const std::string& dir, int k) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, 0, "", "cannot create plot folder: " + ec.message());
+  const auto frames = framesToPlot(ds, scores, k);
+  natlm::cli::Progress progress("plots", frames.size() + 1);
+  std::size_t imageWarnings = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    std::string warning;
+    const cv::Mat img = renderFramePlot(ds, *frames[i], results, scores, warning);
+    if (!warning.empty() && imageWarnings++ < kMaxMessages) std::cerr << "\nwarning: " << warning << " (grey box)\n";
+    writePng((std::filesystem::path(dir) / framePlotName(static_cast<int>(i), frames[i]->image)).string(), img);
+    progress.step();
+  }
+  writePng((std::filesystem::path(dir) / "summary.png").string(), renderSummaryPlot(scores));
+  progress.step();
+  progress.finish();
+  std::cerr << "plots: " << frames.size() << " frame(s) and summary.png in " << dir << "\n";
+}
+
+int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::vector<std::string> methods,
+             const std::string& plotsDir, int plotFrames, const std::string& jsonPath) {
+  const ResultsFile results = readResults(resultsPath);
+  report(results.errors, "error", " (line skipped)");
+  report(results.warnings, "warning", "");
+  const std::vector<std::string> present = methodsIn(results);
+  if (methods.empty()) methods = present;
+  if (methods.empty()) {
+    std::cerr << "natlm evaluate: no usable line in " << resultsPath << "\n";
+    return 1;
+  }
+  std::vector<HeadingScores> scores;
+  for (const auto& m : methods) {
+    if (std::find(present.begin(), present.end(), m) == present.end()) {
+      std::cerr << "natlm evaluate: no results for method \"" << m << "\" in " << resultsPath << "\n";
+      return 1;
+    }
+    scores.push_back(scoreHeading(ds, results, m));
+    const auto& s = scores.back();
+    if (s.results_unmatched)
+      std::cerr << "warning: " << s.results_unmatched << " result(s) of \"" << m << "\" name images not in frames.csv\n";
+  }
+  std::cout << "dataset " << ds.name << ": " << ds.frames.size() << " frames, " << scores.front().frames_with_truth
+            << " with a true centre-heading; results " << resultsPath << ": " << results.records.size()
+            << " lines used, " << results.errors.size() << " skipped\n\n";
+  printHeadingTable(std::cout, scores);
+  if (!jsonPath.empty()) {
+    auto os = openOut(jsonPath);
+    writeHeadingJson(os, scores, ds.name);
+  }
+  if (!plotsDir.empty()) writePlots(ds, results, scores, plotsDir, plotFrames);
+  std::size_t scored = 0;
+  for (const auto& s : scores) scored += s.frames_scored;
+  return scored ? 0 : 1;
+}
+
+int sequence(const dataset::Dataset& ds, const std::string& posesPath, const std::string& jsonPath) {
+  const PosesFile poses = readPoses(posesPath);
+  report(poses.errors, "error", " (line skipped)");
+  const SequenceScores s = scoreSequence(ds, poses.poses);
+  std::cout << "dataset " << ds.name << ": " << ds.sequence.size() << " sequence rows; poses " << posesPath << ": "
+            << poses.poses.size() << " lines used, " << poses.errors.size() << " skipped\n\n";
+  printSequenceTable(std::cout, s);
+  if (!jsonPath.empty()) {
+    auto os = openOut(jsonPath);
+    writeSequenceJson(os, s, ds.name);
+  }
+  return s.overall.scored ? 0 : 1;
+}
+
+int evaluate(const std::vector<std::string>& args) {
+  namespace po = natlm::cli::po;
+  po::options_description desc("natlm evaluate");
+  std::string datasetDir, resultsPath, posesPath, plotsDir, jsonPath;
+  std::vector<std::string> methods;
+  int plotFrames = 12;
+  desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
+      "results", po::value(&resultsPath), "heading results from 'natlm locate' (JSON Lines)")(
+      "poses", po::value(&posesPath), "pose estimates of a sequence (JSON Lines)")(
+      "method", po::value(&methods)->multitoken(), "methods to score (repeatable; default: all in the results)")(
+      "plots", po::value(&plotsDir), "folder for per-frame plots and summary.png")(
+      "plot-frames", po::value(&plotFrames), "how many frames to plot (default 12)")(
+      "json", po::value(&jsonPath), "write every figure to this JSON file");
+  po::variables_map vm;
+  const std::string usage =
+      "natlm evaluate --dataset DIR --results RESULTS.jsonl [--method NAME ...] [--plots DIR] [--plot-frames K] "
+      "[--json FILE]\n       natlm evaluate --dataset DIR --poses POSES.jsonl [--json FILE]";
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
+  if (resultsPath.empty() == posesPath.empty()) {
+    std::cerr << "natlm evaluate: give exactly one of --results or --poses\nusage: " << usage << "\n";
+    return 2;
+  }
+  if (plotFrames < 0 || plotFrames > 10000) {
+    std::cerr << "natlm evaluate: --plot-frames must be in 0..10000\n";
+    return 2;
+  }
+  const dataset::Dataset ds = dataset::loadDataset(datasetDir);
+  report(ds.row_errors, "error", " (row skipped)");
+  if (!resultsPath.empty()) return headings(ds, resultsPath, methods, plotsDir, plotFrames, jsonPath);
+  return sequence(ds, posesPath, jsonPath);
+}
+
+}  // namespace
+}  // namespace natlm::eval::cli
+
+NATLM_REGISTER_COMMAND("evaluate", "Score heading results or pose sequences against a dataset's truth",
+                       natlm::eval::cli::evaluate);
