@@ -6,6 +6,7 @@ binning:                  # the report's Region Binning (3.2), kept faithful
   regions: 36             # equal arcs the ring is split into, [2, 3600]
   equal_threshold: 30.0   # |dY|+|dU|+|dV| at or below which two pixels are "equal", [0, 765]
 default:                  # the project's estimator (docs/heading.md)
+  work_bins: 180          # correlation shifts over 360 degrees (template resolution 2 deg), [36, 3600]
   scales: [0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3]  # magnifications of the view against the ring searched (parallax), (0.1, 10)
   view_half_deg: 40.0     # half view angle the warps are tabulated for, degrees, [5, 89]
   centre_sigma_deg: 30.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]

@@ -51,6 +51,10 @@ TEST(Json, RejectsNonJsonNumbers) {
   EXPECT_THROW(parseJson("-1e309"), JsonError);
   EXPECT_EQ(parseJson("1e-400").number(), 0.0);   // underflow is just 0
   EXPECT_EQ(parseJson("-0").number(), 0.0);
+  EXPECT_EQ(parseJson("123e-400").number(), 0.0);
+  EXPECT_EQ(parseJson("0." + std::string(400, '0') + "1").number(), 0.0);
+  EXPECT_THROW(parseJson("1" + std::string(400, '0') + "e-10"), JsonError);  // still 1e390
+  EXPECT_EQ(parseJson("1" + std::string(400, '0') + "e-398").number(), 100.0);
   EXPECT_EQ(parseJson("123456789012345678901234567890").number(), 1.2345678901234568e29);
 }
 

@@ -1,6 +1,7 @@
 // Strict JSON parser (RFC 8259): recursive descent with an explicit depth bound. See json.hpp.
 #include "natlm/eval/json.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -291,6 +292,32 @@ class Parser {
     }
   }
 
+  // Order of magnitude of a grammatical JSON number (about log10 |x|), saturating; for out-of-range only.
+  static long decimalMagnitude(std::string_view t) {
+    std::size_t i = (t[0] == '-') ? 1 : 0;
+    long mag = 0;
+    bool seenNonZero = false;
+    for (; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) {
+      if (t[i] != '0') seenNonZero = true;
+      if (seenNonZero && mag < 100000) ++mag;
+    }
+    if (i < t.size() && t[i] == '.') {
+      for (++i; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) {
+        if (t[i] != '0') seenNonZero = true;
+        if (!seenNonZero && mag > -100000) --mag;
+      }
+    }
+    long ex = 0;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+      ++i;
+      const bool neg = i < t.size() && t[i] == '-';
+      if (i < t.size() && (t[i] == '-' || t[i] == '+')) ++i;
+      for (; i < t.size(); ++i) ex = std::min<long>(ex * 10 + (t[i] - '0'), 1000000);
+      if (neg) ex = -ex;
+    }
+    return mag + ex;
+  }
+
   // RFC 8259 number grammar: -? (0 | [1-9][0-9]*) (. [0-9]+)? ([eE] [+-]? [0-9]+)?
   double number() {
     const std::size_t start = pos_;
@@ -305,14 +332,13 @@ class Parser {
     } else if (digits() == 0) {
       fail(pos_, "invalid number");
     }
-    bool negExp = false;
     if (peek() == '.') {
       ++pos_;
       if (digits() == 0) fail(pos_, "digits expected after '.'");
     }
     if (peek() == 'e' || peek() == 'E') {
       ++pos_;
-      if (peek() == '+' || peek() == '-') negExp = s_[pos_++] == '-';
+      if (peek() == '+' || peek() == '-') ++pos_;
       if (digits() == 0) fail(pos_, "digits expected in exponent");
     }
     const char* b = s_.data() + start;
@@ -320,9 +346,11 @@ class Parser {
     double x = 0.0;
     const auto r = std::from_chars(b, e, x);
     if (r.ec == std::errc::result_out_of_range) {
-      // Underflow is harmless (the value is 0 to double precision); overflow is not a number we can use.
-      const bool tiny = negExp || (e - b > 1 && (b[0] == '0' || (b[0] == '-' && b[1] == '0')));
-      if (!tiny) fail(start, "number out of range of a double");
+      // Underflow is harmless (the value is 0 to double precision); overflow is not a number we can
+      // use. Tell them apart by the decimal magnitude: significant integer digits (or minus the zeros
+      // after the point) plus the exponent.
+      if (decimalMagnitude(std::string_view(b, static_cast<std::size_t>(e - b))) > 0)
+        fail(start, "number out of range of a double");
       return (b[0] == '-') ? -0.0 : 0.0;
     }
     if (r.ec != std::errc() || r.ptr != e || !std::isfinite(x)) fail(start, "invalid number");

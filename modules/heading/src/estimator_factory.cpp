@@ -26,6 +26,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
     if (params) p.bins = params->integer("bins", 8, 3600);
     if (params && params->has("default")) {
       const Config c = params->section("default");
+      p.work_bins = c.integer("work_bins", 36, 3600);
       p.scales = c.numbers("scales");
       p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
       p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);

@@ -30,6 +30,7 @@ void correlateKernel(const float* line, int span, const float* ring, int n, floa
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (p_.bins < 8 || p_.bins > 3600) throw std::invalid_argument("bins must be in [8, 3600]");
+  if (p_.work_bins < 36 || p_.work_bins > 3600) throw std::invalid_argument("work_bins must be in [36, 3600]");
   if (p_.scales.empty() || p_.ring_rows_px.empty() || p_.offsets_px.empty())
     throw std::invalid_argument("scales, ring_rows_px and offsets_px need at least one value each");
   for (double s : p_.scales)
@@ -38,7 +39,7 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
-  n_ = p_.bins;
+  n_ = p_.work_bins;
   step_ = 360.0 / n_;
   pad_ = n_;  // three turns of the ring: windows never need a modulo
   const int total = n_ + 2 * pad_;
@@ -193,7 +194,7 @@ void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l,
 }
 
 void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
-  out.p.resize(sz(n_));
+  out.p.resize(sz(p_.bins));
   out.stamp_us = scan.stamp_us;
   bearing_ = &scan.bearing_deg;
   std::fill(best_.begin(), best_.end(), 0.0);
@@ -217,13 +218,19 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
     }
   }
   const double mx = any ? *std::max_element(best_.begin(), best_.end()) : 0.0;
+  // Scores live on work_bins; output bin k (centre k * 360 / bins) interpolates them linearly.
   double sum = 0.0;
-  for (int c = 0; c < n_; ++c) {
-    const double e = any ? std::exp((best_[sz(c)] - mx) / p_.temperature) : 1.0;
-    out.p[sz(c)] = static_cast<float>(e);
+  const double ratio = static_cast<double>(n_) / p_.bins;
+  for (int k = 0; k < p_.bins; ++k) {
+    const double pos = k * ratio;
+    const int a = static_cast<int>(std::floor(pos));
+    const double f = pos - a;
+    const double sc = (1.0 - f) * best_[sz(wrapIndex(a, n_))] + f * best_[sz(wrapIndex(a + 1, n_))];
+    const double e = any ? std::exp((sc - mx) / p_.temperature) : 1.0;
+    out.p[sz(k)] = static_cast<float>(e);
     sum += e;
   }
-  const double floor = p_.uniform_floor / n_;
+  const double floor = p_.uniform_floor / p_.bins;
   for (auto& x : out.p) x = static_cast<float>((1.0 - p_.uniform_floor) * x / sum + floor);
   summarise(out);
 }

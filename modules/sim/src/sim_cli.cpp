@@ -20,6 +20,7 @@ namespace po = boost::program_options;
 struct WorldOptions {
   std::string world_file, preset = "lab", config_dir, params_file;
   std::int64_t random_world = -1;
+  std::string style = "lab";
   int width = 0, height = 0;
 };
 
@@ -27,6 +28,7 @@ void addWorldOptions(po::options_description& d, WorldOptions& o) {
   d.add_options()("world", po::value(&o.world_file), "world file (YAML, keys in docs/sim.md)")(
       "preset", po::value(&o.preset)->default_value("lab"), "world preset: lab, lab-uncluttered, venue, blank")(
       "random-world", po::value(&o.random_world), "a random world from this seed (instead of a preset)")(
+      "style", po::value(&o.style)->default_value("lab"), "with --random-world: lab, lab-uncluttered, venue, blank")(
       "config-dir", po::value(&o.config_dir), "natlm config folder (default $NATLM_CONFIG_DIR or the source tree's)")(
       "params", po::value(&o.params_file), "simulator parameters (default <config-dir>/sim/sim.yml)")(
       "width", po::value(&o.width), "image width, pixels (default from the parameters: 320)")(
@@ -36,7 +38,7 @@ void addWorldOptions(po::options_description& d, WorldOptions& o) {
 World resolveWorld(const WorldOptions& o, const po::variables_map& vm) {
   const std::string dir = o.config_dir.empty() ? defaultConfigDir() : o.config_dir;
   if (!o.world_file.empty()) return loadWorld(o.world_file);
-  if (vm.count("random-world")) return randomWorld(static_cast<std::uint64_t>(o.random_world));
+  if (vm.count("random-world")) return randomWorld(static_cast<std::uint64_t>(o.random_world), randomWorldStyle(o.style));
   return presetWorld(o.preset, dir);
 }
 

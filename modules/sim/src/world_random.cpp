@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "natlm/core/error.hpp"
 #include "natlm/sim/rng.hpp"
 #include "natlm/sim/world.hpp"
 
@@ -119,9 +120,32 @@ World randomWorld(std::uint64_t seed, const RandomWorldParams& p) {
     o.name = std::string(shapeName(o.shape)) + "_" + std::to_string(i);
     w.objects.push_back(o);
   }
-  w.dynamic.robots_min = std::min(2, p.robots_max), w.dynamic.robots_max = p.robots_max;
-  w.dynamic.people_min = 0, w.dynamic.people_max = p.people_max;
+  w.dynamic.robots_min = p.robots_min, w.dynamic.robots_max = std::max(p.robots_min, p.robots_max);
+  w.dynamic.people_min = p.people_min, w.dynamic.people_max = std::max(p.people_min, p.people_max);
+  w.dynamic.people_band_m = p.people_band_m;
   return w;
+}
+
+RandomWorldParams randomWorldStyle(const std::string& style) {
+  RandomWorldParams p;
+  if (style == "lab") return p;
+  if (style == "lab-uncluttered") {
+    p.segments_per_wall_min = 1, p.segments_per_wall_max = 3, p.objects_min = 2, p.objects_max = 5;
+    p.robots_min = 0, p.robots_max = 2, p.people_max = 0;
+    return p;
+  }
+  if (style == "venue") {
+    p.segments_per_wall_min = 2, p.segments_per_wall_max = 5, p.objects_min = 3, p.objects_max = 8;
+    p.robots_min = 3, p.robots_max = 7, p.people_min = 8, p.people_max = 25, p.people_band_m = 2.5;
+    p.wall_distance_min_m = 3.0, p.wall_distance_max_m = 6.0;
+    return p;
+  }
+  if (style == "blank") {
+    p.segments_per_wall_min = 0, p.segments_per_wall_max = 1, p.objects_min = 0, p.objects_max = 1;
+    p.robots_min = 0, p.robots_max = 2, p.people_max = 0;
+    return p;
+  }
+  throw ConfigError("unknown random-world style '" + style + "' (lab, lab-uncluttered, venue, blank)");
 }
 
 std::vector<Occluder> placeOccluders(const World& world, Rng& rng, double x_m, double y_m, double keep_clear_m) {

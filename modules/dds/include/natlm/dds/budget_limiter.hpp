@@ -30,7 +30,7 @@ struct BudgetParams {
   double confidence_change = 0.25;    ///< significant heading confidence change, 0..1
   int max_payload_bytes = 128;        ///< league limit on one message, bytes (>= kTeamSummaryBytes)
 
-  /// Reads every key of config/dds/team.yaml's `budget` section; throws ConfigError naming a
+  /// Reads every key of config/dds/team.yml's `budget` section; throws ConfigError naming a
   /// missing or out-of-range key, or a payload limit below the codec's size.
   static BudgetParams fromConfig(const Config& config);
 };

@@ -17,7 +17,8 @@ class HorizonMatcher final : public Estimator {
  public:
   static constexpr int kChannels = 4;  // Y, U, V, dY/dbearing
   struct Params {
-    int bins = HeadingLikelihood::kDefaultBins;  ///< output bins (and correlation shifts)
+    int bins = HeadingLikelihood::kDefaultBins;  ///< output bins
+    int work_bins = 180;  ///< correlation shifts over 360 degrees (the template's angular resolution)
     std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0, 16.0};  ///< template rows, px from the horizon (ring frames)
     std::vector<double> offsets_px{-5.0, 0.0, 5.0};                  ///< horizon errors searched, px

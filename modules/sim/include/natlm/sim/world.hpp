@@ -111,9 +111,13 @@ std::string defaultConfigDir();
 struct RandomWorldParams {
   int segments_per_wall_min = 3, segments_per_wall_max = 7;
   int objects_min = 6, objects_max = 14;
-  int robots_max = 5, people_max = 2;
+  int robots_min = 2, robots_max = 5, people_min = 0, people_max = 2;
+  double people_band_m = 1.0;
   double wall_distance_min_m = 0.8, wall_distance_max_m = 3.0;  ///< beyond the carpet edge
 };
+/// Generator settings of the presets: "lab" (cluttered), "lab-uncluttered", "venue" (far walls,
+/// spectators), "blank" (nearly blank walls). Throws ConfigError for another name.
+RandomWorldParams randomWorldStyle(const std::string& style);
 /// A random room around the field, deterministic for `seed`.
 World randomWorld(std::uint64_t seed, const RandomWorldParams& params = {});
 
