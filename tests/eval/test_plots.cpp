@@ -1,0 +1,92 @@
+// Plots: layout, the truth line where the truth is, a missing image degrades to a grey box.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "fixture.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/dataset/dataset.hpp"
+#include "natlm/eval/plots.hpp"
+
+namespace natlm::eval {
+namespace {
+
+struct PlotFixture {
+  test::TempDir dir;
+  dataset::Dataset ds;
+  ResultsFile results;
+  std::vector<HeadingScores> scores;
+  PlotFixture() {
+    dir.write("dataset.yml", test::datasetYml(true, false));
+    dir.write("frames.csv",
+              "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
+              "images/a.png,0,12,31,12,0,0,90,0,0,90\n"
+              "images/missing.png,0,12,31,12,0,0,90,0,0,270\n");
+    std::filesystem::create_directories(dir.file("images"));
+    cv::imwrite(dir.file("images/a.png"), cv::Mat(24, 32, CV_8UC3, cv::Scalar(40, 160, 40)));
+    ds = dataset::loadDataset(dir.str());
+    for (const char* img : {"images/a.png", "images/missing.png"}) {
+      ResultRecord r;
+      r.image = img;
+      r.method = "m";
+      r.likelihood.assign(360, 0.5 / 359.0);
+      r.likelihood[90] = 0.5;
+      results.records.push_back(r);
+    }
+    scores.push_back(scoreHeading(ds, results, "m"));
+  }
+};
+
+TEST(Plots, FramePlotLayoutAndTruthLine) {
+  PlotFixture f;
+  PlotStyle st;
+  std::string warning;
+  const cv::Mat img = renderFramePlot(f.ds, f.ds.frames[0], f.results, f.scores, warning, st);
+  EXPECT_TRUE(warning.empty()) << warning;
+  ASSERT_EQ(img.type(), CV_8UC3);
+  // Title strip (22 px) + image scaled 720/32 = 22.5 -> 540 px high + one panel.
+  EXPECT_EQ(img.cols, st.width_px);
+  EXPECT_EQ(img.rows, 22 + 540 + st.panel_height_px);
+  // The truth (90 deg) is a red vertical line a quarter of the way across the plot area [44, 710].
+  const int x = static_cast<int>(std::lround(44 + 90.0 / 360.0 * (st.width_px - 10.0 - 44)));
+  const cv::Vec3b px = img.at<cv::Vec3b>(22 + 540 + st.panel_height_px / 2, x);
+  EXPECT_GT(px[2], 180);
+  EXPECT_LT(px[0], 60);
+  EXPECT_LT(px[1], 60);
+  // The camera image is in the top part (green, as written).
+  const cv::Vec3b cam = img.at<cv::Vec3b>(22 + 100, 100);
+  EXPECT_EQ(cam, cv::Vec3b(40, 160, 40));
+}
+
+TEST(Plots, MissingImageGivesAWarningAndAGreyBox) {
+  PlotFixture f;
+  std::string warning;
+  const cv::Mat img = renderFramePlot(f.ds, f.ds.frames[1], f.results, f.scores, warning);
+  EXPECT_NE(warning.find("missing.png"), std::string::npos) << warning;
+  EXPECT_EQ(img.at<cv::Vec3b>(22 + 300, 600), cv::Vec3b(170, 170, 170));
+}
+
+TEST(Plots, FramesToPlotAndNames) {
+  PlotFixture f;
+  EXPECT_EQ(framesToPlot(f.ds, f.scores, 12).size(), 2u);
+  EXPECT_EQ(framesToPlot(f.ds, f.scores, 1).size(), 1u);
+  EXPECT_EQ(framePlotName(3, "images/frame 0001.png"), "003_frame_0001.png");
+}
+
+TEST(Plots, SummaryWritesAPng) {
+  PlotFixture f;
+  const cv::Mat img = renderSummaryPlot(f.scores);
+  EXPECT_EQ(img.cols, 960);
+  EXPECT_EQ(img.rows, 360);
+  writePng(f.dir.file("summary.png"), img);
+  const cv::Mat back = cv::imread(f.dir.file("summary.png"));
+  EXPECT_EQ(back.size(), img.size());
+  EXPECT_THROW(writePng("/nonexistent/dir/x.png", img), InputError);
+}
+
+}  // namespace
+}  // namespace natlm::eval
