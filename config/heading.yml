@@ -13,6 +13,8 @@ default:                  # the project's estimator (docs/heading.md)
   ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, pixels from the horizon in the ring frames (+ is down)
   offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, pixels
   band_half_px: 3.0       # vertical averaging around each template row, pixels (ring space), [0, 100]
+  segments: 1             # parts of the view correlated separately (occlusion, local parallax), [1, 16]
+  segment_floor: -1.0     # lowest correlation one part contributes (clips occluded parts), [-1, 1]
   temperature: 1.0        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]

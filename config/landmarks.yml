@@ -31,6 +31,8 @@ relocalisation:
   min_cluster_votes: 3     # a dominant cluster has at least this many candidates; [1, 1000]
   dominance_ratio: 1.5     # and this times the runner-up's weight; [1, 100]
   verify_deg: 3.0          # circle method: tolerance on the reproduced inscribed angles, degrees; [0.01, 45]
+  refine_gate_deg: 3.0     # refinement: observation within this of a landmark's predicted bearing is an inlier, degrees; [0.01, 45]
+  refine_iterations: 5     # Gauss-Newton steps refining each cluster's x, y, heading; 0 = off; [0, 100]
 ring_distance:
   max_gap_deg: 25.0        # interpolate between landmarks at most this far apart seen from the centre, degrees; [0, 360]
   min_distance_m: 1.0      # landmarks nearer the centre are ignored, metres; [0, 100]

@@ -33,6 +33,8 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.ring_rows_px = c.numbers("ring_rows_px");
       p.offsets_px = c.numbers("offsets_px");
       p.band_half_px = c.number("band_half_px", 0.0, 100.0);
+      p.segments = c.integer("segments", 1, 16);
+      p.segment_floor = c.number("segment_floor", -1.0, 1.0);
       p.temperature = c.number("temperature", 1e-4, 100.0);
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);

@@ -171,25 +171,42 @@ bool HorizonMatcher::sampleLine(double scale) {
 }
 
 void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l, double weight, double minStd) {
-  // Zero-mean normalised correlation of the weighted line with every ring window:
-  // score[c] += w * sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
-  double mu = 0.0, var = 0.0;
-  for (int j = a0_; j <= a1_; ++j) mu += lineW_[sz(j)] * l[sz(j)];
-  mu /= wsum_;
-  for (int j = a0_; j <= a1_; ++j) var += lineW_[sz(j)] * (l[sz(j)] - mu) * (l[sz(j)] - mu);
-  if (std::sqrt(var / wsum_) < minStd) return;  // a flat channel says nothing
-  for (int j = a0_; j <= a1_; ++j) lz_[sz(j)] = static_cast<float>(lineW_[sz(j)] * (l[sz(j)] - mu));
-  const double k = weight / std::sqrt(var * wsum_);
+  // The visible span is split into `segments` parts, each correlated on its own, so an occluder or a
+  // local parallax error spoils one part only; each part's score is clipped below at segment_floor.
   const int span = a1_ - a0_ + 1;
-  const int first = pad_ + jmin_ + a0_;  // ring index of line sample a0_ at shift 0
-  correlateKernel(lz_.data() + a0_, span, ring.r.data() + first, n_, acc_.data());
+  const int parts = std::max(1, std::min(p_.segments, span / 5));
+  for (int s = 0; s < parts; ++s) {
+    const int b0 = a0_ + s * span / parts, b1 = a0_ + (s + 1) * span / parts - 1;
+    correlatePart(ring, l, b0, b1, weight / parts, minStd);
+  }
+}
+
+void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1, double weight,
+                                   double minStd) {
+  // Zero-mean normalised correlation of the weighted line part with every ring window:
+  // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
+  double w = 0.0, mu = 0.0, var = 0.0;
+  for (int j = b0; j <= b1; ++j) {
+    w += lineW_[sz(j)];
+    mu += lineW_[sz(j)] * l[sz(j)];
+  }
+  if (w < 1.0) return;
+  mu /= w;
+  for (int j = b0; j <= b1; ++j) var += lineW_[sz(j)] * (l[sz(j)] - mu) * (l[sz(j)] - mu);
+  if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
+  for (int j = b0; j <= b1; ++j) lz_[sz(j)] = static_cast<float>(lineW_[sz(j)] * (l[sz(j)] - mu));
+  const double k = 1.0 / std::sqrt(var * w);
+  const int span = b1 - b0 + 1;
+  const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
+  correlateKernel(lz_.data() + b0, span, ring.r.data() + first, n_, acc_.data());
   const double minVar = minStd * minStd;
   const double* s1 = ring.sum.data() + first;
   const double* s2 = ring.sum2.data() + first;
+  const double fl = p_.segment_floor;
   for (int c = 0; c < n_; ++c) {
     const double m = (s1[c + span] - s1[c]) / span;
     const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, minVar);
-    score_[sz(c)] += k * acc_[sz(c)] / std::sqrt(rv);
+    score_[sz(c)] += weight * std::max(fl, k * acc_[sz(c)] / std::sqrt(rv));
   }
 }
 

@@ -39,6 +39,8 @@ LandmarksParams loadParams(const Config& cfg) {
   p.relocalisation.min_cluster_votes = r.integer("min_cluster_votes", 1, 1000);
   p.relocalisation.dominance_ratio = r.number("dominance_ratio", 1.0, 100.0);
   p.relocalisation.verify_deg = r.number("verify_deg", 0.01, 45.0);
+  p.relocalisation.refine_gate_deg = r.number("refine_gate_deg", 0.01, 45.0);
+  p.relocalisation.refine_iterations = r.integer("refine_iterations", 0, 100);
 
   const Config d = cfg.section("ring_distance");
   p.ring_distance.max_gap_deg = d.number("max_gap_deg", 0.0, 360.0);

@@ -39,7 +39,91 @@ bool insideField(double x, double y, const RelocParams& p) {
 
 double bearingDeg(double fx, double fy, double tx, double ty) { return wrap360(std::atan2(ty - fy, tx - fx) * kDegPerRad); }
 
+// Observations the pose explains: for each, the compatible landmark whose predicted relative
+// bearing is nearest, if within the gate. Returns the count; fills (obs, landmark) pairs.
+int inliersOf(const PoseCandidate& c, const std::vector<Observation>& obs, const std::vector<Landmark>& map,
+              const std::vector<std::vector<int>>& assoc, double gate_deg, std::vector<std::pair<int, int>>& out) {
+  out.clear();
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    int best = -1;
+    double best_e = gate_deg;
+    for (int k : assoc[i]) {
+      const Landmark& l = map[static_cast<std::size_t>(k)];
+      const double e = angularDistance(bearingDeg(c.x_m, c.y_m, l.x_m, l.y_m) - c.heading_deg, obs[i].bearing_deg);
+      if (e <= best_e) { best_e = e; best = k; }
+    }
+    if (best >= 0) out.emplace_back(static_cast<int>(i), best);
+  }
+  return static_cast<int>(out.size());
+}
+
+// Gauss-Newton on (x, y, heading): residual r = bearing(P -> L) - heading - beta (radians),
+// dr/dx = (Ly - y) / d^2, dr/dy = -(Lx - x) / d^2, dr/dheading = -1.
+void refineOne(PoseCandidate& c, const std::vector<Observation>& obs, const std::vector<Landmark>& map,
+               const std::vector<std::vector<int>>& assoc, const RelocParams& p) {
+  std::vector<std::pair<int, int>> in;
+  for (int it = 0; it < p.refine_iterations; ++it) {
+    if (inliersOf(c, obs, map, assoc, p.refine_gate_deg, in) < 3) break;
+    double a[3][3] = {}, b[3] = {};
+    for (auto [i, k] : in) {
+      const Landmark& l = map[static_cast<std::size_t>(k)];
+      const double dx = l.x_m - c.x_m, dy = l.y_m - c.y_m, d2 = std::max(dx * dx + dy * dy, 1e-6);
+      const double r = wrap180(bearingDeg(c.x_m, c.y_m, l.x_m, l.y_m) - c.heading_deg - obs[static_cast<std::size_t>(i)].bearing_deg) * kRadPerDeg;
+      const double j[3] = {dy / d2, -dx / d2, -1.0};
+      for (int u = 0; u < 3; ++u) {
+        b[u] -= j[u] * r;
+        for (int v = 0; v < 3; ++v) a[u][v] += j[u] * j[v];
+      }
+    }
+    // Solve the 3 x 3 normal equations by Cramer's rule (tiny, and singular cases are skipped).
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    if (std::fabs(det) < 1e-12) break;
+    auto solve = [&](int col) {
+      double m[3][3];
+      for (int u = 0; u < 3; ++u)
+        for (int v = 0; v < 3; ++v) m[u][v] = v == col ? b[u] : a[u][v];
+      return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+              m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) / det;
+    };
+    const double sx = solve(0), sy = solve(1), sh = solve(2);
+    if (std::hypot(sx, sy) > 1.0) break;  // a wild step: keep the cluster's own estimate
+    c.x_m += sx;
+    c.y_m += sy;
+    c.heading_deg = wrap360(c.heading_deg + sh * kDegPerRad);
+    if (std::hypot(sx, sy) < 1e-4 && std::fabs(sh) < 1e-5) break;
+  }
+  c.inliers = inliersOf(c, obs, map, assoc, p.refine_gate_deg, in);
+}
+
+RelocResult finish(const std::vector<Observation>& obs, const std::vector<Landmark>& map, const RelocParams& p,
+                   const std::vector<PoseCandidate>& raw) {
+  RelocResult r = clusterCandidates(raw, p);
+  if (p.refine_iterations > 0) refineClusters(obs, map, p, r);
+  return r;
+}
+
 }  // namespace
+
+void refineClusters(const std::vector<Observation>& obs, const std::vector<Landmark>& map, const RelocParams& params,
+                    RelocResult& result) {
+  if (result.clusters.empty()) return;
+  const auto assoc = associate(obs, map, params.colour_threshold);
+  double total = 0.0;
+  for (PoseCandidate& c : result.clusters) {
+    refineOne(c, obs, map, assoc, params);
+    total += c.inliers;
+  }
+  if (total <= 0.0) return;
+  // Rank by explained observations; raw votes break ties.
+  std::stable_sort(result.clusters.begin(), result.clusters.end(), [](const PoseCandidate& a, const PoseCandidate& b) {
+    return a.inliers != b.inliers ? a.inliers > b.inliers : a.votes > b.votes;
+  });
+  for (PoseCandidate& c : result.clusters) c.weight = c.inliers / total;
+  const auto& cl = result.clusters;
+  result.dominant = cl[0].votes >= params.min_cluster_votes &&
+                    (cl.size() == 1 || cl[0].weight >= params.dominance_ratio * cl[1].weight);
+}
 
 void observationsFromBands(const std::vector<ColourBand>& bands, bool edges, std::vector<Observation>& out) {
   out.clear();
@@ -98,14 +182,14 @@ RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std
             if (si <= 0.0 || sj <= 0.0) continue;  // both landmarks must be in front
             const double px = lk.x_m - si * dix, py = lk.y_m - si * diy;
             if (!insideField(px, py, params)) continue;
-            raw.push_back({px, py, wrap360(h.heading_deg), h.weight, 1});
-            if (static_cast<int>(raw.size()) >= params.max_candidates) return clusterCandidates(raw, params);
+            raw.push_back({px, py, wrap360(h.heading_deg), h.weight, 1, 0});
+            if (static_cast<int>(raw.size()) >= params.max_candidates) return finish(obs, map, params, raw);
           }
         }
       }
     }
   }
-  return clusterCandidates(raw, params);
+  return finish(obs, map, params, raw);
 }
 
 RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const std::vector<Landmark>& map,
@@ -153,14 +237,14 @@ RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const 
             // Only the sign choice whose arcs reproduce both signed angles is the fix.
             if (angularDistance(bearingDeg(px, py, B.x_m, B.y_m) - ba, gij) > params.verify_deg) continue;
             if (angularDistance(bearingDeg(px, py, C.x_m, C.y_m) - ba, gim) > params.verify_deg) continue;
-            raw.push_back({px, py, wrap360(ba - obs[i].bearing_deg), 1.0, 1});
-            if (static_cast<int>(raw.size()) >= params.max_candidates) return clusterCandidates(raw, params);
+            raw.push_back({px, py, wrap360(ba - obs[i].bearing_deg), 1.0, 1, 0});
+            if (static_cast<int>(raw.size()) >= params.max_candidates) return finish(obs, map, params, raw);
           }
         }
       }
     }
   }
-  return clusterCandidates(raw, params);
+  return finish(obs, map, params, raw);
 }
 
 RelocResult clusterCandidates(const std::vector<PoseCandidate>& raw, const RelocParams& params) {

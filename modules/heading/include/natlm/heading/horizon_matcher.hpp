@@ -25,6 +25,8 @@ class HorizonMatcher final : public Estimator {
     double band_half_px = 3.0;       ///< vertical averaging around each template row, px (ring space)
     double centre_sigma_deg = 30.0;  ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
+    int segments = 1;              ///< parts of the view correlated separately (occlusion, local parallax)
+    double segment_floor = -1.0;   ///< lowest correlation a part contributes (clips occluded parts)
     double temperature = 1.0;        ///< score units per e-fold of probability
     double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;       ///< line std (0..255 units) below which a channel carries no information
@@ -43,6 +45,7 @@ class HorizonMatcher final : public Estimator {
   void columnsAt(const HorizonScan& scan, double offset_px, double half_px);
   bool sampleLine(double scale);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
+  void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight, double min_std);
 
   Params p_;
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;

@@ -42,12 +42,15 @@ struct RelocParams {
   int min_cluster_votes = 3;           ///< a dominant cluster needs at least this many candidates ...
   double dominance_ratio = 1.5;        ///< ... and this times the weight of the runner-up
   double verify_deg = 3.0;             ///< circle method: the third bearing must agree within this
+  double refine_gate_deg = 3.0;        ///< refinement: an observation within this of a landmark's predicted bearing is an inlier
+  int refine_iterations = 5;           ///< Gauss-Newton steps of the pose refinement (0 = off)
 };
 
 struct PoseCandidate {
   double x_m = 0.0, y_m = 0.0, heading_deg = 0.0;
   double weight = 0.0;  ///< normalised over the returned clusters
   int votes = 0;        ///< raw candidates in the cluster
+  int inliers = 0;      ///< observations explained by the refined pose (0 = not refined)
 };
 
 struct RelocResult {
@@ -63,6 +66,13 @@ RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std
 /// Relocalises without a heading (circle intersections of observation triples).
 RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const std::vector<Landmark>& map,
                                      const RelocParams& params);
+
+/// Refines every cluster's pose by Gauss-Newton on the bearing residuals of the observations it
+/// explains (nearest compatible landmark within refine_gate_deg), then ranks the clusters by the
+/// number of explained observations: a heading error shifts all candidates alike, and only a fit
+/// of x, y and heading together undoes it. Updates weights and `dominant`.
+void refineClusters(const std::vector<Observation>& obs, const std::vector<Landmark>& map, const RelocParams& params,
+                    RelocResult& result);
 
 /// Weighted clustering of raw candidates (greedy densest-first, then mean-shift refinement within
 /// the radius). Exposed for tests.

@@ -41,7 +41,8 @@ struct FieldFeature {
   double x_m = 0.0, y_m = 0.0;
 };
 /// All symmetric features of the field: 4 posts, centre circle, 2 penalty spots, 12 L corners
-/// (field, penalty-area and goal-area corners), 6 T junctions.
+/// (field, penalty-area and goal-area corners), 10 T junctions (goal line with the penalty- and
+/// goal-area lines, halfway line with the touch lines).
 std::vector<FieldFeature> fieldFeatures(const FieldSpec& field);
 
 struct MatchResult {
