@@ -55,7 +55,7 @@ void Renderer::castBins(const RobotPose& pose, int v_min, int v_max) {
   const CameraIntrinsics& k = cam_.intr;
   const CameraAxes ax = cameraAxes(pose);
   const double heading = pose.heading_deg * kRadPerDeg;
-  // Bearing span of the rendered rows: extremes lie on the border of the row block.
+  // Bearing span of the image: extremes lie on its border (the nadir is never in view).
   double lo = 1e9, hi = -1e9;
   auto consider = [&](double u, double v) {
     const double a = (u - k.cx) / k.fx, b = (v - k.cy) / k.fy;
@@ -64,9 +64,13 @@ void Renderer::castBins(const RobotPose& pose, int v_min, int v_max) {
     const double rel = wrapPi(std::atan2(dy, dx) - heading);
     lo = std::min(lo, rel), hi = std::max(hi, rel);
   };
-  for (int u = 0; u < k.width; u += 4) consider(u, v_min), consider(u, v_max);
-  for (int v = v_min; v <= v_max; v += 4) consider(0, v), consider(k.width - 1, v);
-  consider(k.width - 1, v_min), consider(k.width - 1, v_max);
+  // The whole frame's span even for a band: the bins, and so every pixel, come out the same as in
+  // a full render (a band is a crop, not an approximation).
+  (void)v_min, (void)v_max;
+  const int v_last = k.height - 1;
+  for (int u = 0; u < k.width; u += 4) consider(u, 0), consider(u, v_last);
+  for (int v = 0; v <= v_last; v += 4) consider(0, v), consider(k.width - 1, v);
+  consider(k.width - 1, 0), consider(k.width - 1, v_last);
   const double margin = 2.0 / k.fx;
   lo -= margin, hi += margin;
   bin_rad_ = std::max(0.5 / k.fx, (hi - lo) / (max_bins_ - 1));
