@@ -64,6 +64,22 @@ TEST(Json, RejectsTruncatedAndTrailing) {
     EXPECT_THROW(parseJson(bad), JsonError) << "'" << bad << "'";
 }
 
+TEST(Json, NumberArraysAreCompactAndStillGeneric) {
+  const JsonValue a = parseJson("[1, 2.5, -3]");
+  ASSERT_TRUE(a.isNumberArray());
+  EXPECT_EQ(a.numbers(), (std::vector<double>{1.0, 2.5, -3.0}));
+  EXPECT_EQ(a.arraySize(), 3u);
+  ASSERT_EQ(a.array().size(), 3u);  // the generic form on demand
+  EXPECT_EQ(a.array()[1].number(), 2.5);
+  const JsonValue m = parseJson("[1, \"x\", 3]");
+  EXPECT_FALSE(m.isNumberArray());
+  ASSERT_EQ(m.arraySize(), 3u);
+  EXPECT_EQ(m.array()[0].number(), 1.0);
+  EXPECT_EQ(m.array()[1].string(), "x");
+  EXPECT_FALSE(parseJson("[]").isNumberArray());
+  EXPECT_EQ(parseJson("[]").arraySize(), 0u);
+}
+
 TEST(Json, RejectsDuplicateKeys) { EXPECT_THROW(parseJson(R"({"a": 1, "a": 2})"), JsonError); }
 
 TEST(Json, DepthLimitStopsDeepNesting) {

@@ -27,7 +27,19 @@ const std::string& JsonValue::string() const {
 }
 const std::vector<JsonValue>& JsonValue::array() const {
   if (type_ != Type::kArray) throw std::logic_error("JsonValue: not an array");
+  if (items_.empty() && !numbers_.empty()) {
+    items_.reserve(numbers_.size());
+    for (double x : numbers_) items_.push_back(makeNumber(x));
+  }
   return items_;
+}
+const std::vector<double>& JsonValue::numbers() const {
+  if (!isNumberArray()) throw std::logic_error("JsonValue: not a number array");
+  return numbers_;
+}
+std::size_t JsonValue::arraySize() const {
+  if (type_ != Type::kArray) throw std::logic_error("JsonValue: not an array");
+  return numbers_.empty() ? items_.size() : numbers_.size();
 }
 const std::vector<std::string>& JsonValue::keys() const {
   if (type_ != Type::kObject) throw std::logic_error("JsonValue: not an object");
@@ -62,6 +74,11 @@ JsonValue JsonValue::makeString(std::string s) {
 JsonValue JsonValue::makeArray(std::vector<JsonValue> items) {
   JsonValue v(Type::kArray);
   v.items_ = std::move(items);
+  return v;
+}
+JsonValue JsonValue::makeNumberArray(std::vector<double> items) {
+  JsonValue v(Type::kArray);
+  v.numbers_ = std::move(items);
   return v;
 }
 JsonValue JsonValue::makeObject(std::vector<std::string> keys, std::vector<JsonValue> values) {
@@ -126,6 +143,8 @@ class Parser {
     checkDepth(depth);
     ++pos_;  // '['
     std::vector<JsonValue> items;
+    std::vector<double> nums;  // while every item so far is a number
+    bool allNumbers = true;
     skipSpace();
     if (peek() == ']') {
       ++pos_;
@@ -133,8 +152,19 @@ class Parser {
     }
     for (;;) {
       skipSpace();
-      items.push_back(value(depth));
-      if (items.size() > lim_.max_items) fail(pos_, "array has too many elements");
+      JsonValue v = value(depth);
+      if (allNumbers && v.isNumber()) {
+        nums.push_back(v.number());
+      } else {
+        if (allNumbers) {  // the first non-number: switch to the generic form
+          allNumbers = false;
+          items.reserve(nums.size() + 1);
+          for (double x : nums) items.push_back(JsonValue::makeNumber(x));
+          nums.clear();
+        }
+        items.push_back(std::move(v));
+      }
+      if (items.size() + nums.size() > lim_.max_items) fail(pos_, "array has too many elements");
       skipSpace();
       if (atEnd()) fail(pos_, "unterminated array");
       if (s_[pos_] == ',') {
@@ -143,7 +173,7 @@ class Parser {
       }
       if (s_[pos_] == ']') {
         ++pos_;
-        return JsonValue::makeArray(std::move(items));
+        return allNumbers ? JsonValue::makeNumberArray(std::move(nums)) : JsonValue::makeArray(std::move(items));
       }
       fail(pos_, "expected ',' or ']' in array");
     }

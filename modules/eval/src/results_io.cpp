@@ -82,21 +82,24 @@ void parseResultLine(const std::string& text, const std::string& origin, long li
   r.method = requireString(obj, "method", origin, line);
   const JsonValue& lk = require(obj, "likelihood", origin, line);
   if (!lk.isArray()) throw InputError(origin, line, "likelihood", "must be an array of numbers");
-  const auto& items = lk.array();
-  if (items.empty()) throw InputError(origin, line, "likelihood", "is empty");
-  if (items.size() < kMinBins || items.size() > kMaxBins)
+  const std::size_t n = lk.arraySize();
+  if (n == 0) throw InputError(origin, line, "likelihood", "is empty");
+  if (n < kMinBins || n > kMaxBins)
     throw InputError(origin, line, "likelihood",
-                     "has " + std::to_string(items.size()) + " bins; expected " + std::to_string(kMinBins) +
-                         ".." + std::to_string(kMaxBins));
-  r.likelihood.reserve(items.size());
+                     "has " + std::to_string(n) + " bins; expected " + std::to_string(kMinBins) + ".." +
+                         std::to_string(kMaxBins));
+  if (!lk.isNumberArray()) {  // name the first item that is not a number
+    const auto& items = lk.array();
+    for (std::size_t k = 0; k < items.size(); ++k)
+      if (!items[k].isNumber())
+        throw InputError(origin, line, "likelihood[" + std::to_string(k) + "]", "must be a number");
+  }
+  r.likelihood = lk.numbers();
   double sum = 0.0;
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const std::string field = "likelihood[" + std::to_string(k) + "]";
-    if (!items[k].isNumber()) throw InputError(origin, line, field, "must be a number");
-    const double p = items[k].number();
-    if (!std::isfinite(p)) throw InputError(origin, line, field, "is not finite");
-    if (p < 0.0) throw InputError(origin, line, field, "is negative");
-    r.likelihood.push_back(p);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double p = r.likelihood[k];
+    if (!std::isfinite(p)) throw InputError(origin, line, "likelihood[" + std::to_string(k) + "]", "is not finite");
+    if (p < 0.0) throw InputError(origin, line, "likelihood[" + std::to_string(k) + "]", "is negative");
     sum += p;
   }
   // A sum below 1e-300 is 0 for our purposes (and dividing by a subnormal loses the shape).

@@ -38,7 +38,15 @@ class JsonValue {
   [[nodiscard]] bool boolean() const;
   [[nodiscard]] double number() const;
   [[nodiscard]] const std::string& string() const;
+  /// Array items. A non-empty array of numbers only is stored compactly (see numbers()); array()
+  /// then builds the generic form on first use.
   [[nodiscard]] const std::vector<JsonValue>& array() const;
+  /// True for a non-empty array whose items are all numbers.
+  [[nodiscard]] bool isNumberArray() const { return type_ == Type::kArray && !numbers_.empty(); }
+  /// The items of a number array (isNumberArray()), 8 bytes each: the fast path for likelihoods.
+  [[nodiscard]] const std::vector<double>& numbers() const;
+  /// Number of items of an array (either form).
+  [[nodiscard]] std::size_t arraySize() const;
   /// Object members in document order.
   [[nodiscard]] const std::vector<std::string>& keys() const;
   [[nodiscard]] const std::vector<JsonValue>& values() const;
@@ -50,6 +58,7 @@ class JsonValue {
   static JsonValue makeNumber(double x);
   static JsonValue makeString(std::string s);
   static JsonValue makeArray(std::vector<JsonValue> items);
+  static JsonValue makeNumberArray(std::vector<double> items);
   static JsonValue makeObject(std::vector<std::string> keys, std::vector<JsonValue> values);
 
  private:
@@ -58,7 +67,9 @@ class JsonValue {
   bool bool_ = false;
   double number_ = 0.0;
   std::string string_;
-  std::vector<JsonValue> items_;  // array items or object values
+  mutable std::vector<JsonValue> items_;  // array items (built lazily from numbers_) or object values
+  std::vector<double> numbers_;   // a number array's items (why: 8 instead of ~100 bytes per bin,
+                                  // and no large reallocations per line)
   std::vector<std::string> keys_;  // object keys, parallel to items_
 };
 
