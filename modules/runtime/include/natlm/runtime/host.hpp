@@ -1,0 +1,69 @@
+#pragma once
+// The natlm host: reads a config naming the module plugins to load, their config files, rates and
+// topic wiring; runs them on one thread over a HybridBus (in-process + Fast DDS); prints a status
+// line per period. `natlm run --config FILE` is this class; docs/embedding.md shows how a
+// firmware does the same with its own loop.
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "natlm/dds/dds_bus.hpp"
+#include "natlm/runtime/plugin_library.hpp"
+
+namespace natlm::runtime {
+
+struct ModuleSpec {
+  std::string name;                 ///< instance name (status lines, errors)
+  std::string plugin;               ///< plugin name (libnatlm_plugin_<name>.so) or a path
+  std::filesystem::path config;     ///< the module's own config file
+  double rate_hz = 30.0;            ///< tick rate, Hz
+  std::map<std::string, std::string, std::less<>> remap;  ///< module topic -> system topic
+};
+
+struct HostConfig {
+  std::vector<std::filesystem::path> plugin_dirs;  ///< searched before defaultPluginDirs()
+  double status_period_s = 1.0;
+  std::optional<dds::DdsBusOptions> dds;           ///< none: in-process only
+  VerifyContext verify;                            ///< in-process checks (known players, ...)
+  std::vector<ModuleSpec> modules;
+
+  /// Reads config/runtime/*.yml (keys documented in config/runtime/demo_local.yml); relative
+  /// paths are relative to the file. Throws ConfigError naming the file and key.
+  static HostConfig load(const std::string& path);
+};
+
+class Host {
+ public:
+  explicit Host(const HostConfig& config);
+  ~Host();
+  Host(const Host&) = delete;
+  Host& operator=(const Host&) = delete;
+
+  /// Ticks every module at its rate until `stop` is set or `seconds` passed (<= 0: no limit),
+  /// delivering DDS samples in between. Writes a status line per period to `status` (if set).
+  void run(double seconds, const std::atomic<bool>& stop, std::ostream* status);
+
+  [[nodiscard]] Bus& bus();
+  [[nodiscard]] std::size_t moduleCount() const;
+  [[nodiscard]] const ModuleInfo& moduleInfo(std::size_t i) const;
+  /// One status line: per topic, samples/s published and received, drops, deadline misses, latency.
+  [[nodiscard]] std::string statusLine(double elapsed_s, double period_s);
+
+ private:
+  struct Instance;
+  // Destruction order matters: the buses (holding callbacks whose code lives in the plugins) go
+  // first, then the modules, then the plugin libraries (inside instances_).
+  std::vector<std::unique_ptr<Instance>> instances_;
+  std::unique_ptr<InProcessBus> local_;
+  std::unique_ptr<dds::DdsBus> remote_;
+  std::unique_ptr<Bus> bus_;
+  std::map<std::string, TopicStats, std::less<>> last_stats_;
+  HostConfig config_;
+};
+
+}  // namespace natlm::runtime

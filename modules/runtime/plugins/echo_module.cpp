@@ -1,0 +1,46 @@
+// echo: the test module of the runtime. Takes every HeadingLikelihood on its input, keeps the
+// latest, and on each tick republishes it on its output (when a new one came in) with the
+// stamp unchanged, so a chain source -> echo -> subscriber measures the host's wiring and delay.
+#include "natlm/core/config.hpp"
+#include "natlm/interfaces/plugin.hpp"
+
+namespace natlm::runtime {
+
+class EchoModule final : public Module {
+ public:
+  explicit EchoModule(const Config& c) : max_age_us_(static_cast<std::int64_t>(c.number("max_age_ms", 0.0, 60000.0) * 1000.0)) {
+    info_ = ModuleInfo{"echo", "0.1.0",
+                       {port<HeadingLikelihood>("in", "any heading likelihood")},
+                       {port<HeadingLikelihood>("out", "the latest input, unchanged")},
+                       {{"max_age_ms", "ms", 0, 60000, "inputs older than this at tick time are not echoed (0: no limit)"}}};
+    latest_.p.reserve(3600);
+  }
+  [[nodiscard]] const ModuleInfo& info() const override { return info_; }
+  void connect(Bus& bus) override {
+    bus.subscribe<HeadingLikelihood>("in", [this](const HeadingLikelihood& h) {
+      latest_.stamp_us = h.stamp_us;
+      latest_.player = h.player;
+      latest_.p.assign(h.p.begin(), h.p.end());  // within the reserved capacity: no allocation
+      latest_.confidence = h.confidence;
+      latest_.n_modes = h.n_modes;
+      latest_.modes = h.modes;
+      fresh_ = true;
+    });
+  }
+  void tick(Bus& bus, std::int64_t now_us) override {
+    if (!fresh_) return;
+    fresh_ = false;
+    if (max_age_us_ > 0 && now_us - latest_.stamp_us > max_age_us_) return;
+    bus.publish("out", latest_);
+  }
+
+ private:
+  ModuleInfo info_;
+  std::int64_t max_age_us_;
+  HeadingLikelihood latest_;
+  bool fresh_ = false;
+};
+
+}  // namespace natlm::runtime
+
+NATLM_REGISTER_MODULE(natlm::runtime::EchoModule, "echo", "0.1.0");

@@ -1,0 +1,83 @@
+// heading: the firmware-facing heading module. A CameraFrame in (in-process: the host hands over
+// its image), the horizon band sampled at once (the image is only valid during the callback), and
+// on tick the heading estimator's HeadingLikelihood out (source report, 3 and 4; the methods live
+// in modules/horizon, modules/ring and modules/heading; this class is only the glue).
+#include <filesystem>
+#include <memory>
+
+#include "natlm/core/config.hpp"
+#include "natlm/heading/estimator.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/horizon/params.hpp"
+#include "natlm/interfaces/plugin.hpp"
+#include "natlm/ring/ring.hpp"
+
+namespace natlm::runtime {
+namespace {
+
+std::string besides(const Config& c, const std::string& key) {
+  const std::filesystem::path p(c.string(key));
+  return p.is_absolute() ? p.string() : (std::filesystem::path(c.origin()).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace
+
+class HeadingModule final : public Module {
+ public:
+  explicit HeadingModule(const Config& c)
+      : player_(static_cast<std::uint8_t>(c.integer("player", 1, 7))),
+        sampler_(horizon::loadSamplerParams(Config::load(besides(c, "horizon_config")))),
+        ring_(ring::loadRing(besides(c, "ring"))) {
+    const Config heading_cfg = Config::load(besides(c, "heading_config"));
+    estimator_ = heading::makeEstimator(c.string("method"), &heading_cfg);
+    estimator_->prepare(ring_);
+    const int bins = heading_cfg.integer("bins", 8, 3600);
+    out_.p.resize(static_cast<std::size_t>(bins));
+    scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
+    info_ = ModuleInfo{"heading", "0.1.0",
+                       {port<CameraFrame>("natlm/camera", "camera frame with the kinematic horizon (in-process)")},
+                       {port<HeadingLikelihood>("natlm/heading", "distribution over the centre-heading")},
+                       {{"player", "", 1, 7, "player number written into the output"},
+                        {"method", "", 0, 0, "estimator: binning | xcorr | default"},
+                        {"ring", "path", 0, 0, "ring file recorded on the centre spot"},
+                        {"horizon_config", "path", 0, 0, "horizon sampler parameters (config/horizon.yml)"},
+                        {"heading_config", "path", 0, 0, "estimator parameters (config/heading.yml)"}}};
+  }
+  [[nodiscard]] const ModuleInfo& info() const override { return info_; }
+  void connect(Bus& bus) override {
+    bus.subscribe<CameraFrame>("natlm/camera", [this](const CameraFrame& f) {
+      try {
+        sampler_.sample(f, scan_);
+        stamp_us_ = f.stamp_us;
+        fresh_ = true;
+      } catch (const std::invalid_argument&) {
+        ++bad_frames_;  // no horizon in this frame: no output this cycle
+      }
+    });
+  }
+  void tick(Bus& bus, std::int64_t) override {
+    if (!fresh_) return;
+    fresh_ = false;
+    estimator_->estimate(scan_, out_);
+    out_.stamp_us = stamp_us_;
+    out_.player = player_;
+    bus.publish("natlm/heading", out_);
+  }
+  [[nodiscard]] std::uint64_t badFrames() const { return bad_frames_; }
+
+ private:
+  ModuleInfo info_;
+  std::uint8_t player_;
+  horizon::HorizonSampler sampler_;
+  ring::Ring ring_;
+  std::unique_ptr<heading::Estimator> estimator_;
+  HorizonScan scan_;
+  HeadingLikelihood out_;
+  std::int64_t stamp_us_ = 0;
+  bool fresh_ = false;
+  std::uint64_t bad_frames_ = 0;
+};
+
+}  // namespace natlm::runtime
+
+NATLM_REGISTER_MODULE(natlm::runtime::HeadingModule, "heading", "0.1.0");

@@ -1,0 +1,106 @@
+// The host loop (host.hpp).
+#include "natlm/runtime/host.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "natlm/core/config.hpp"
+#include "natlm/runtime/hybrid_bus.hpp"
+
+namespace natlm::runtime {
+
+struct Host::Instance {
+  ModuleSpec spec;
+  LoadedModule loaded;
+  std::unique_ptr<RemappingBus> bus;
+  std::chrono::steady_clock::duration period{};
+  std::chrono::steady_clock::time_point next{};
+};
+
+Host::Host(const HostConfig& config) : config_(config) {
+  local_ = std::make_unique<InProcessBus>(config.verify);
+  if (config.dds) remote_ = std::make_unique<dds::DdsBus>(*config.dds);
+  bus_ = std::make_unique<HybridBus>(*local_, remote_.get());
+  auto dirs = config.plugin_dirs;
+  for (auto& d : defaultPluginDirs()) dirs.push_back(d);
+  for (const auto& spec : config.modules) {
+    auto inst = std::make_unique<Instance>();
+    inst->spec = spec;
+    try {
+      inst->loaded = createModule(spec.plugin, dirs, Config::load(spec.config.string()));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("module '" + spec.name + "': " + e.what());
+    }
+    inst->bus = std::make_unique<RemappingBus>(*bus_, spec.remap);
+    inst->period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / spec.rate_hz));
+    instances_.push_back(std::move(inst));
+  }
+  // Connect after every module exists, so a module's first publish finds its subscribers.
+  for (auto& inst : instances_) inst->loaded.module->connect(*inst->bus);
+}
+
+Host::~Host() = default;
+
+Bus& Host::bus() { return *bus_; }
+std::size_t Host::moduleCount() const { return instances_.size(); }
+const ModuleInfo& Host::moduleInfo(std::size_t i) const { return instances_.at(i)->loaded.module->info(); }
+
+std::string Host::statusLine(double elapsed_s, double period_s) {
+  std::string line;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "t=%.0fs", elapsed_s);
+  line += buf;
+  for (const auto& topic : bus_->topics()) {
+    const TopicStats s = bus_->stats(topic);
+    TopicStats& last = last_stats_[topic];
+    const double pub = static_cast<double>(s.published - last.published) / period_s;
+    const double rx = static_cast<double>(s.received - last.received) / period_s;
+    const auto drops = (s.dropped_invalid + s.dropped_injected) - (last.dropped_invalid + last.dropped_injected);
+    std::snprintf(buf, sizeof buf, " | %s pub %.0f/s rx %.0f/s drop %llu deadline %llu lat %.2f/%.2f ms", topic.c_str(), pub, rx,
+                  static_cast<unsigned long long>(drops), static_cast<unsigned long long>(s.deadline_missed - last.deadline_missed),
+                  static_cast<double>(s.latency_last_us) / 1000.0, static_cast<double>(s.latency_max_us) / 1000.0);
+    line += buf;
+    last = s;
+  }
+  if (remote_) remote_->resetLatency();
+  return line;
+}
+
+void Host::run(double seconds, const std::atomic<bool>& stop, std::ostream* status) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const auto end = seconds > 0.0 ? start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds))
+                                 : clock::time_point::max();
+  const auto status_period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(config_.status_period_s));
+  auto next_status = start + status_period;
+  for (auto& inst : instances_) inst->next = start;
+  while (!stop.load() && clock::now() < end) {
+    const auto now = clock::now();
+    const auto now_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+    for (auto& inst : instances_) {
+      if (now < inst->next) continue;
+      inst->loaded.module->tick(*inst->bus, now_us);
+      inst->next += inst->period;
+      if (inst->next < now) inst->next = now + inst->period;  // fell behind: skip, do not burst
+    }
+    bus_->poll();
+    if (status != nullptr && now >= next_status) {
+      *status << statusLine(std::chrono::duration<double>(now - start).count(), config_.status_period_s) << std::endl;
+      next_status += status_period;
+    }
+    // Sleep until the next tick, waking early for DDS data.
+    auto wake = std::min(end, next_status);
+    for (const auto& inst : instances_) wake = std::min(wake, inst->next);
+    const auto wait = std::max(clock::duration::zero(), wake - clock::now());
+    const auto capped = std::min<clock::duration>(wait, std::chrono::milliseconds(50));  // re-check stop
+    if (remote_)
+      remote_->waitForData(std::chrono::duration_cast<std::chrono::microseconds>(capped));
+    else
+      std::this_thread::sleep_for(capped);
+  }
+  bus_->poll();
+}
+
+}  // namespace natlm::runtime

@@ -1,0 +1,89 @@
+// Plugin loading with Boost.DLL (plugin_library.hpp).
+#include "natlm/runtime/plugin_library.hpp"
+
+#include <cstdlib>
+#include <sstream>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+
+namespace natlm::runtime {
+
+struct PluginLibrary::Handle {
+  boost::dll::shared_library lib;
+};
+
+PluginLibrary::~PluginLibrary() = default;
+
+std::shared_ptr<PluginLibrary> PluginLibrary::load(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw PluginError("plugin library not found: " + path.string());
+  std::shared_ptr<PluginLibrary> p(new PluginLibrary());
+  p->path_ = path;
+  p->handle_ = std::make_unique<Handle>();
+  boost::dll::fs::error_code ec;
+  p->handle_->lib.load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);
+  if (ec) throw PluginError("plugin library " + path.string() + " could not be loaded: " + ec.message());
+  auto& lib = p->handle_->lib;
+  if (!lib.has("natlm_plugin_abi") || !lib.has("natlm_plugin_entry"))
+    throw PluginError("plugin library " + path.string() +
+                      " has no natlm entry point (symbols natlm_plugin_abi / natlm_plugin_entry): "
+                      "is NATLM_REGISTER_MODULE the last line of its module and was it built with natlm_add_plugin?");
+  // The ABI number first: it is a plain function whatever else changed.
+  const std::uint32_t abi = lib.get_alias<std::uint32_t()>("natlm_plugin_abi")();
+  if (abi != kPluginAbiVersion) {
+    std::ostringstream s;
+    s << "plugin library " << path.string() << " was built for natlm plugin ABI " << abi << ", this host speaks ABI "
+      << kPluginAbiVersion << ": rebuild the plugin against this natlm";
+    throw PluginError(s.str());
+  }
+  p->entry_ = lib.get_alias<const PluginEntry*()>("natlm_plugin_entry")();
+  if (p->entry_ == nullptr || p->entry_->create == nullptr || p->entry_->abi_version != kPluginAbiVersion)
+    throw PluginError("plugin library " + path.string() + " returned an invalid entry");
+  return p;
+}
+
+std::filesystem::path findPlugin(const std::string& name_or_path, const std::vector<std::filesystem::path>& dirs) {
+  const std::filesystem::path direct(name_or_path);
+  if (name_or_path.find('/') != std::string::npos || direct.extension() == ".so") {
+    if (!std::filesystem::exists(direct)) throw PluginError("plugin library not found: " + name_or_path);
+    return direct;
+  }
+  const std::string file = "libnatlm_plugin_" + name_or_path + ".so";
+  std::string searched;
+  for (const auto& d : dirs) {
+    const auto candidate = d / file;
+    if (std::filesystem::exists(candidate)) return candidate;
+    searched += "\n  " + candidate.string();
+  }
+  throw PluginError("plugin '" + name_or_path + "' not found; looked for:" + (searched.empty() ? std::string(" (no plugin dirs)") : searched));
+}
+
+std::vector<std::filesystem::path> defaultPluginDirs() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("NATLM_PLUGIN_PATH")) {
+    std::stringstream s(env);
+    std::string item;
+    while (std::getline(s, item, ':'))
+      if (!item.empty()) dirs.emplace_back(item);
+  }
+  boost::dll::fs::error_code ec;
+  const auto exe = boost::dll::program_location(ec);
+  if (!ec) dirs.push_back((std::filesystem::path(exe).parent_path() / ".." / "lib" / "natlm" / "plugins").lexically_normal());
+  return dirs;
+}
+
+LoadedModule createModule(const std::string& name_or_path, const std::vector<std::filesystem::path>& dirs,
+                          const Config& config) {
+  LoadedModule m;
+  for (const PluginEntry* e : staticModules()) {
+    if (name_or_path == e->name) {
+      m.module = e->create(config);
+      return m;
+    }
+  }
+  m.library = PluginLibrary::load(findPlugin(name_or_path, dirs));
+  m.module = m.library->entry().create(config);
+  return m;
+}
+
+}  // namespace natlm::runtime

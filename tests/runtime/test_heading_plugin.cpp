@@ -1,0 +1,75 @@
+// The heading plugin end to end: a ring and a camera frame made here, the plugin loaded by name,
+// a CameraFrame in, a verified 360-bin HeadingLikelihood out with the frame's stamp.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "natlm/core/config.hpp"
+#include "natlm/ring/ring.hpp"
+#include "natlm/runtime/plugin_library.hpp"
+
+using namespace natlm;
+namespace fs = std::filesystem;
+
+TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
+  const fs::path dir = fs::temp_directory_path() / ("natlm_heading_plugin_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // A ring with three colour cycles around the field (so the scan is not uniform).
+  ring::Ring r;
+  r.resolution_deg = 0.25;
+  r.bins = 1440;
+  r.rows = 1;
+  r.row_offset_px = {0.0f};
+  for (int k = 0; k < r.bins; ++k) {
+    const double a = k * 0.25 * 3.14159265358979 / 180.0;
+    r.y.push_back(static_cast<float>(128 + 90 * std::sin(3 * a)));
+    r.u.push_back(static_cast<float>(128 + 40 * std::cos(2 * a)));
+    r.v.push_back(static_cast<float>(128 + 30 * std::sin(5 * a)));
+  }
+  r.weight.assign(static_cast<std::size_t>(r.bins), 1.0f);
+  r.stability.assign(static_cast<std::size_t>(r.bins), 1.0f);
+  ring::saveRing(r, (dir / "ring.yml").string());
+  std::ofstream(dir / "heading.yml") << "%YAML:1.0\n---\nplayer: 2\nmethod: xcorr\nring: ring.yml\n"
+                                     << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
+                                     << "heading_config: " << NATLM_SOURCE_DIR << "/config/heading.yml\n";
+  auto loaded = runtime::createModule("heading", {NATLM_PLUGIN_DIR}, Config::load((dir / "heading.yml").string()));
+  ASSERT_TRUE(loaded.module);
+  EXPECT_EQ(loaded.module->info().name, "heading");
+
+  // A BGR frame of vertical stripes, level horizon through the middle.
+  constexpr int kW = 320, kH = 240;
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(kW * kH * 3));
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u)
+      for (int c = 0; c < 3; ++c)
+        img[static_cast<std::size_t>((v * kW + u) * 3 + c)] = static_cast<std::uint8_t>(128 + 100 * std::sin(u * 0.05 + c));
+  CameraFrame f;
+  f.stamp_us = 777;
+  f.player = 2;
+  f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
+  f.horizon = HorizonLine{0.0, 120.0, 319.0, 120.0};
+  f.intrinsics = CameraIntrinsics{kW, kH, 300.0, 300.0, 159.5, 119.5, 0.5};
+
+  InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
+  loaded.module->connect(bus);
+  int got = 0;
+  bus.subscribe<HeadingLikelihood>("natlm/heading", [&](const HeadingLikelihood& h) {
+    EXPECT_EQ(h.bins(), 360);
+    EXPECT_EQ(h.stamp_us, 777);
+    EXPECT_EQ(h.player, 2);
+    ++got;
+  });
+  loaded.module->tick(bus, 1000);  // no frame yet: no output
+  EXPECT_EQ(got, 0);
+  bus.publish("natlm/camera", f);
+  loaded.module->tick(bus, 2000);
+  EXPECT_EQ(got, 1);
+  EXPECT_EQ(bus.stats("natlm/heading").dropped_invalid, 0u);  // the output passed verify()
+  loaded = {};
+  fs::remove_all(dir);
+}

@@ -1,0 +1,173 @@
+// The host: config parsing, in-process and DDS wiring, and `natlm run` as a process (status lines,
+// --seconds, clean stop on SIGTERM).
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "natlm/core/config.hpp"
+#include "natlm/runtime/host.hpp"
+
+extern char** environ;
+
+using namespace natlm;
+using namespace natlm::runtime;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A temp folder with a runtime config over the project's module configs and profiles.
+class HostFixture : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("natlm_rt_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    domain_ = static_cast<int>((std::hash<std::string>{}(info->name()) ^ static_cast<std::size_t>(::getpid())) % 233);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string writeConfig(const std::string& bus, const std::string& participant = "natlm_local_shm") {
+    const std::string src = NATLM_SOURCE_DIR;
+    std::ostringstream y;
+    y << "%YAML:1.0\n---\nstatus_period_s: 0.2\nplugin_dirs: [ \"" << NATLM_PLUGIN_DIR << "\" ]\nbus: " << bus << "\n"
+      << "dds:\n  profile_files: [ \"" << src << "/config/dds/local.xml\" ]\n  participant_profile: " << participant
+      << "\n  domain_id: " << domain_ << "\n  team: 0\n  writer_profile: natlm_sensor_writer\n"
+      << "  reader_profile: natlm_sensor_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
+      << "  allow_builtin_transports: false\n"
+      << "modules:\n  - { name: source, plugin: synthetic_heading, config: \"" << src
+      << "/config/runtime/synthetic_heading.yml\", rate_hz: 50.0 }\n"
+      << "  - { name: echo, plugin: echo, config: \"" << src << "/config/runtime/echo.yml\", rate_hz: 50.0,\n"
+      << "      remap: [ { from: in, to: natlm/heading }, { from: out, to: natlm/heading_echo } ] }\n";
+    const auto path = (dir_ / "host.yml").string();
+    std::ofstream(path) << y.str();
+    return path;
+  }
+
+  fs::path dir_;
+  int domain_ = 0;
+};
+
+}  // namespace
+
+TEST_F(HostFixture, ConfigNamesModulesRatesAndWiring) {
+  const HostConfig c = HostConfig::load(writeConfig("inprocess"));
+  ASSERT_EQ(c.modules.size(), 2u);
+  EXPECT_EQ(c.modules[1].plugin, "echo");
+  EXPECT_DOUBLE_EQ(c.modules[1].rate_hz, 50.0);
+  EXPECT_EQ(c.modules[1].remap.at("out"), "natlm/heading_echo");
+  EXPECT_FALSE(c.dds.has_value());
+  EXPECT_TRUE(HostConfig::load(writeConfig("dds")).dds.has_value());
+}
+
+TEST_F(HostFixture, BadConfigFailsNamingTheKey) {
+  const auto path = (dir_ / "bad.yml").string();
+  std::ofstream(path) << "%YAML:1.0\n---\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: carrier_pigeon\nmodules: []\n";
+  try {
+    (void)HostConfig::load(path);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'bus'"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(HostFixture, InProcessChainDeliversAtTheConfiguredRate) {
+  Host host(HostConfig::load(writeConfig("inprocess")));
+  ASSERT_EQ(host.moduleCount(), 2u);
+  int echoed = 0;
+  host.bus().subscribe<HeadingLikelihood>("natlm/heading_echo", [&](const HeadingLikelihood& h) {
+    EXPECT_EQ(h.player, 1);
+    ++echoed;
+  });
+  std::atomic<bool> stop{false};
+  host.run(0.5, stop, nullptr);
+  EXPECT_GE(host.bus().stats("natlm/heading").published, 20u);  // 50 Hz for 0.5 s, 25 nominal
+  EXPECT_LE(host.bus().stats("natlm/heading").published, 27u);
+  EXPECT_GE(echoed, 20);
+  const std::string line = host.statusLine(1.0, 1.0);
+  EXPECT_NE(line.find("natlm/heading_echo"), std::string::npos) << line;
+}
+
+TEST_F(HostFixture, DdsHostReachesAnotherParticipant) {
+  Host host(HostConfig::load(writeConfig("dds")));
+  dds::DdsBusOptions o = *HostConfig::load(writeConfig("dds")).dds;
+  dds::DdsBus remote(o);
+  int got = 0;
+  remote.subscribe<HeadingLikelihood>("natlm/heading_echo", [&](const HeadingLikelihood&) { ++got; });
+  std::atomic<bool> stop{false};
+  for (int i = 0; i < 30 && got < 5; ++i) {  // at most 3 s, usually a few hundred ms
+    host.run(0.1, stop, nullptr);
+    remote.poll();
+  }
+  EXPECT_GE(got, 5);
+  // Local delivery happened once (in-process); DDS did not deliver the host's own samples back.
+  EXPECT_EQ(host.bus().stats("natlm/heading").dropped_invalid, 0u);
+}
+
+namespace {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+/// Runs `natlm run --config CONFIG extra...`; sends SIGTERM after `term_after` if positive.
+RunResult runNatlm(const std::string& config, std::vector<std::string> extra, std::chrono::milliseconds term_after,
+             const fs::path& out_file) {
+  std::vector<std::string> args{NATLM_EXE, "run", "--config", config};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  RunResult r;
+  if (posix_spawn(&pid, NATLM_EXE, &fa, nullptr, argv.data(), environ) != 0) return r;
+  posix_spawn_file_actions_destroy(&fa);
+  if (term_after.count() > 0) {
+    std::this_thread::sleep_for(term_after);
+    kill(pid, SIGTERM);
+  }
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > end) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  std::ifstream in(out_file);
+  r.output.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+}  // namespace
+
+TEST_F(HostFixture, NatlmRunPrintsStatusLinesAndStopsAfterSeconds) {
+  const RunResult r = runNatlm(writeConfig("dds"), {"--seconds", "1.0"}, std::chrono::milliseconds(0), dir_ / "out.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 module(s): synthetic_heading 0.1.0 echo 0.1.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("natlm/heading pub 50/s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("natlm run: stopped\n"), std::string::npos) << r.output;
+}
+
+TEST_F(HostFixture, NatlmRunStopsCleanlyOnSigterm) {
+  const RunResult r = runNatlm(writeConfig("dds", "natlm_local_udp"), {}, std::chrono::milliseconds(700), dir_ / "out.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stopped (signal)"), std::string::npos) << r.output;
+}

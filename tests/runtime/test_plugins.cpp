@@ -1,0 +1,73 @@
+// Plugin loading: a real plugin by name, and the three errors a host must report clearly.
+#include <gtest/gtest.h>
+
+#include "natlm/core/config.hpp"
+#include "natlm/runtime/plugin_library.hpp"
+
+using namespace natlm;
+using namespace natlm::runtime;
+
+namespace {
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Plugins, EchoLoadsByNameAndDeclaresItsPorts) {
+  const auto path = findPlugin("echo", {NATLM_PLUGIN_DIR});
+  EXPECT_EQ(path.filename(), "libnatlm_plugin_echo.so");
+  auto lib = PluginLibrary::load(path);
+  EXPECT_STREQ(lib->entry().name, "echo");
+  EXPECT_EQ(lib->entry().abi_version, kPluginAbiVersion);
+  auto m = lib->entry().create(Config::fromString("%YAML:1.0\nmax_age_ms: 0\n"));
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->info().name, "echo");
+  ASSERT_EQ(m->info().inputs.size(), 1u);
+  EXPECT_EQ(m->info().inputs[0].type, "HeadingLikelihood");
+  // The module works through a bus: an input sample comes out on the next tick.
+  InProcessBus bus;
+  m->connect(bus);
+  int out = 0;
+  bus.subscribe<HeadingLikelihood>("out", [&](const HeadingLikelihood& h) { out += h.player; });
+  HeadingLikelihood h;
+  h.stamp_us = 1;
+  h.player = 3;
+  h.p.assign(360, 1.0f / 360.0f);
+  bus.publish("in", h);
+  m->tick(bus, 2);
+  m->tick(bus, 3);  // nothing new: no second output
+  EXPECT_EQ(out, 3);
+  m.reset();  // the module goes before its library
+}
+
+TEST(Plugins, MissingConfigKeyFailsNamingIt) {
+  auto lib = PluginLibrary::load(findPlugin("echo", {NATLM_PLUGIN_DIR}));
+  const std::string e = errorOf([&] { (void)lib->entry().create(Config::fromString("%YAML:1.0\nother: 1\n", "echo.yml")); });
+  EXPECT_NE(e.find("max_age_ms"), std::string::npos) << e;
+}
+
+TEST(Plugins, MissingLibraryIsNamed) {
+  const std::string e = errorOf([] { (void)findPlugin("no_such_module", {"/nonexistent/dir"}); });
+  EXPECT_NE(e.find("libnatlm_plugin_no_such_module.so"), std::string::npos) << e;
+  EXPECT_NE(e.find("/nonexistent/dir"), std::string::npos) << e;
+  const std::string e2 = errorOf([] { (void)PluginLibrary::load("/nonexistent/libx.so"); });
+  EXPECT_NE(e2.find("not found: /nonexistent/libx.so"), std::string::npos) << e2;
+}
+
+TEST(Plugins, LibraryWithoutEntryPointIsRefused) {
+  const std::string e = errorOf([] { (void)PluginLibrary::load(NATLM_NOT_A_PLUGIN); });
+  EXPECT_NE(e.find("no natlm entry point"), std::string::npos) << e;
+}
+
+TEST(Plugins, AbiMismatchIsRefusedNamingBothVersions) {
+  const std::string e = errorOf([] { (void)PluginLibrary::load(NATLM_WRONG_ABI_PLUGIN); });
+  EXPECT_NE(e.find("ABI 999"), std::string::npos) << e;
+  EXPECT_NE(e.find("ABI " + std::to_string(kPluginAbiVersion)), std::string::npos) << e;
+}
