@@ -72,8 +72,9 @@ void encodeTeamSummary(const TeamSummary& s, std::span<std::uint8_t, kTeamSummar
     std::uint8_t* q = p + kModeOffset + kModeBytes * static_cast<std::size_t>(i);
     put16(q, quantiseAngle(m.mean_deg));
     put16(q + 2, quantise<std::uint16_t>(m.kappa, 10.0));
-    // Floor, not round: the decoded weights must not sum above 1 (verify() checks that).
-    q[4] = static_cast<std::uint8_t>(std::clamp(std::isfinite(m.weight) ? std::floor(m.weight * 255.0f) : 0.0f, 0.0f, 255.0f));
+    // Floor, not round: the decoded weights must not sum above 1 (verify() checks that). The 1e-3
+    // keeps q/255 -> float -> q exact, so decode-encode is the identity (the fuzz target checks it).
+    q[4] = static_cast<std::uint8_t>(std::clamp(std::isfinite(m.weight) ? std::floor(m.weight * 255.0f + 1e-3f) : 0.0f, 0.0f, 255.0f));
   }
   put16(p + kCrcOffset, crc16(std::span<const std::uint8_t>(p, kCrcOffset)));
 }
@@ -104,11 +105,15 @@ const char* decodeTeamSummary(std::span<const std::uint8_t> in, TeamSummary& out
   out.theta_deg = static_cast<float>(theta) / 100.0f;
   out.std_x_m = static_cast<float>(get16(p + 20)) / 1000.0f;
   out.std_y_m = static_cast<float>(get16(p + 22)) / 1000.0f;
-  out.corr_xy = std::clamp(static_cast<float>(static_cast<std::int8_t>(p[24])) / 127.0f, -1.0f, 1.0f);
+  if (static_cast<std::int8_t>(p[24]) == -128) return "correlation out of range";
+  out.corr_xy = static_cast<float>(static_cast<std::int8_t>(p[24])) / 127.0f;
   out.std_theta_deg = static_cast<float>(get16(p + 25)) / 100.0f;
   out.heading_confidence = static_cast<float>(p[27]) / 255.0f;
   if (p[28] > TeamSummary::kMaxModes) return "mode count";
   out.n_modes = p[28];
+  // Unused mode slots must be zero: one spelling per value (a receiver can compare payloads).
+  for (std::size_t b = kModeOffset + kModeBytes * out.n_modes; b < kModeOffset + kModeBytes * TeamSummary::kMaxModes; ++b)
+    if (p[b] != 0) return "unused mode bytes";
   out.modes = {};
   float weights = 0.0f;
   for (int i = 0; i < out.n_modes; ++i) {
