@@ -9,12 +9,14 @@ default:                  # the project's estimator (docs/heading.md)
   work_bins: 180          # correlation shifts over 360 degrees (template resolution 2 deg), [36, 3600]
   scales: [0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3]  # magnifications of the view against the ring searched (parallax), (0.1, 10)
   view_half_deg: 40.0     # half view angle the warps are tabulated for, degrees, [5, 89]
-  centre_sigma_deg: 30.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
+  centre_sigma_deg: 100.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
+  skews: [0.0]            # oblique-view skews searched: view bearing = s*d*(1 + skew*s*d/30deg), unitless
   ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, pixels from the horizon in the ring frames (+ is down)
   offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, pixels
   band_half_px: 3.0       # vertical averaging around each template row, pixels (ring space), [0, 100]
   segments: 1             # parts of the view correlated separately (occlusion, local parallax), [1, 16]
   segment_floor: -1.0     # lowest correlation one part contributes (clips occluded parts), [-1, 1]
+  marginalise: 1          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
   temperature: 1.0        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]

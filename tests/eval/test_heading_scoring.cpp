@@ -134,6 +134,7 @@ TEST(HeadingFigures, RatioAsTheReportPrintsIt) {
   EXPECT_DOUBLE_EQ(g.within10_pct, 5.5);  // errors 0..10
   EXPECT_DOUBLE_EQ(g.mean_elapsed_us, 100.5);
   EXPECT_DOUBLE_EQ(g.p95_elapsed_us, 190.0);  // nearest rank: the 190th of 200
+  EXPECT_NEAR(g.sd_elapsed_us, std::sqrt(200.0 * 201.0 / 12.0), 1e-9);  // 1..200: n(n+1)/12
   EXPECT_TRUE(std::isnan(summariseFrames({}).ratio_pct));
 }
 

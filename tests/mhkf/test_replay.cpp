@@ -99,7 +99,7 @@ TEST_F(Replay, ReachesTheIssueFiguresWithHeading) {
     if (t.t_s < 3.0 || in_recovery) continue;
     ++counted;
     pos_err.push_back(e);
-    if (onCorrectHalf(p.x, p.heading_deg, t.x, t.th_deg)) ++correct;
+    if (onCorrectHalf(p.x, p.y, p.heading_deg, t.x, t.y, t.th_deg)) ++correct;
   }
   ASSERT_GT(recovered_at, 0.0) << "robot 2 never recovered from the kidnap";
   EXPECT_LE(recovered_at - 8.0, 3.0);

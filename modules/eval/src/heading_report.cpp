@@ -31,7 +31,8 @@ void figuresJson(std::ostream& out, const HeadingFigures& g) {
       << ", \"median_error_deg\": " << jnum(g.median_error_deg) << ", \"within_10deg_pct\": " << jnum(g.within10_pct)
       << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth) << ", \"mean_nll_per_deg\": "
       << jnum(g.mean_nll) << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
-      << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us) << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us)
+      << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us) << ", \"sd_elapsed_us\": " << jnum(g.sd_elapsed_us)
+      << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us)
       << "}";
 }
 
@@ -47,13 +48,14 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
   // 2. The further figures.
   out << "\n"
       << pad("method", mw) << pad("median err deg", 15) << pad("<=10 deg %", 11) << pad("mass 5deg", 10)
-      << pad("NLL/deg", 8) << pad("top-half acc %", 15) << pad("mean us", 10) << pad("p95 us", 10)
+      << pad("NLL/deg", 8) << pad("top-half acc %", 15) << pad("mean us", 10) << pad("sd us", 9) << pad("p95 us", 10)
       << pad("scored", 7) << pad("missing", 8) << "\n";
   for (const auto& s : scores)
     out << pad(s.method, mw) << pad(fmt(s.all.median_error_deg, 1), 15) << pad(fmt(s.all.within10_pct, 1), 11)
         << pad(fmt(s.all.mean_mass_near_truth, 3), 10) << pad(fmt(s.all.mean_nll, 3), 8)
         << pad(fmt(s.all.confident_half_pct, 1), 15) << pad(fmt(s.all.mean_elapsed_us, 1), 10)
-        << pad(fmt(s.all.p95_elapsed_us, 1), 10) << pad(std::to_string(s.frames_scored), 7)
+        << pad(fmt(s.all.sd_elapsed_us, 1), 9) << pad(fmt(s.all.p95_elapsed_us, 1), 10)
+        << pad(std::to_string(s.frames_scored), 7)
         << pad(std::to_string(s.frames_missing), 8) << "\n";
   // 3. Near / far from the centre spot (parallax grows with the distance; report section 5).
   out << "\n"

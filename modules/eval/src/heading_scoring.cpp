@@ -105,6 +105,12 @@ HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
   g.mean_nll = mean(nll);
   g.mean_elapsed_us = mean(elapsed);
   g.p95_elapsed_us = percentile(elapsed, 0.95);
+  g.sd_elapsed_us = kNaN;
+  if (elapsed.size() > 1) {
+    double ss = 0.0;
+    for (double e : elapsed) ss += (e - g.mean_elapsed_us) * (e - g.mean_elapsed_us);
+    g.sd_elapsed_us = std::sqrt(ss / static_cast<double>(elapsed.size() - 1));
+  }
   // Most confident half: ceil(n/2) frames by confidence, ties in frames.csv order.
   std::vector<std::size_t> order(frames.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

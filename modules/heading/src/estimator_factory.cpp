@@ -28,6 +28,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       const Config c = params->section("default");
       p.work_bins = c.integer("work_bins", 36, 3600);
       p.scales = c.numbers("scales");
+      p.skews = c.numbers("skews");
       p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
       p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
       p.ring_rows_px = c.numbers("ring_rows_px");
@@ -36,6 +37,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.segments = c.integer("segments", 1, 16);
       p.segment_floor = c.number("segment_floor", -1.0, 1.0);
       p.temperature = c.number("temperature", 1e-4, 100.0);
+      p.marginalise = c.boolean("marginalise");
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);
       const auto w = c.numbers("channel_weight");

@@ -120,39 +120,48 @@ void HorizonMatcher::columnsAt(const HorizonScan& scan, double offset_px, double
   }
 }
 
-bool HorizonMatcher::sampleLine(double scale) {
-  // Line sample j is ring offset j bins from the centre-heading, seen at view bearing scale * j * step_;
-  // each sample box-averages the columns in its footprint (anti-aliasing).
+bool HorizonMatcher::sampleLine(double scale, double skew) {
+  // Line sample j is ring offset d = j * step_ from the centre-heading, seen at view bearing
+  // beta(d) = scale * d * (1 + skew * scale * d / 30 deg): magnification for parallax, and a skew for
+  // oblique views (one side compressed, the other stretched). Each sample box-averages the columns in
+  // its footprint (anti-aliasing).
   const std::vector<float>& bearing = *bearing_;
   const int cols = static_cast<int>(bearing.size());
-  const double sampleDeg = scale * step_;
-  jmax_ = static_cast<int>(std::floor(std::min(p_.view_half_deg, static_cast<double>(bearing.front())) / sampleDeg - 0.5));
-  jmin_ = static_cast<int>(std::ceil(std::max(-p_.view_half_deg, static_cast<double>(bearing.back())) / sampleDeg + 0.5));
+  auto beta = [&](double d) {
+    const double b = scale * d;
+    return b * (1.0 + skew * std::clamp(b / 30.0, -1.5, 1.5));
+  };
+  const double left = std::min(p_.view_half_deg, static_cast<double>(bearing.front()));
+  const double right = std::max(-p_.view_half_deg, static_cast<double>(bearing.back()));
+  jmax_ = 0;
+  while (jmax_ < n_ / 4 && beta((jmax_ + 1.5) * step_) <= left) ++jmax_;
+  jmin_ = 0;
+  while (jmin_ > -n_ / 4 && beta((jmin_ - 1.5) * step_) >= right) --jmin_;
   const int len = jmax_ - jmin_ + 1;
-  if (len < 5 || len > n_ / 2) return false;
+  if (len < 5) return false;
   for (auto& l : line_) l.resize(sz(len));
   lineW_.resize(sz(len));
   const double s2 = 2.0 * p_.centre_sigma_deg * p_.centre_sigma_deg;
   int col = cols - 1;
   for (int j = jmin_; j <= jmax_; ++j) {
-    const double lo = (j - 0.5) * sampleDeg, hi = (j + 0.5) * sampleDeg;
+    const double lo = beta((j - 0.5) * step_), hi = beta((j + 0.5) * step_);
     while (col > 0 && bearing[sz(col)] < lo) --col;
-    float s[3] = {0, 0, 0};
+    float sacc[3] = {0, 0, 0};
     int cnt = 0, bad = 0;
     for (int k = col; k >= 0 && bearing[sz(k)] <= hi; --k) {
       if (!colValid_[sz(k)]) {
         ++bad;
         continue;
       }
-      s[0] += col_[kY][sz(k)];
-      s[1] += col_[kU][sz(k)];
-      s[2] += col_[kV][sz(k)];
+      sacc[0] += col_[kY][sz(k)];
+      sacc[1] += col_[kU][sz(k)];
+      sacc[2] += col_[kV][sz(k)];
       ++cnt;
     }
     const auto sj = sz(j - jmin_);
     const float inv = cnt ? 1.0f / static_cast<float>(cnt) : 0.0f;
-    for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = s[c] * inv;
-    const double b = j * sampleDeg;
+    for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = sacc[c] * inv;
+    const double b = 0.5 * (lo + hi);
     lineW_[sj] = (cnt > 0 && cnt >= bad) ? static_cast<float>(std::exp(-b * b / s2)) : 0.0f;
   }
   for (int j = 0; j < len; ++j) {
@@ -217,12 +226,13 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   std::fill(best_.begin(), best_.end(), 0.0);
   bool any = false;
   for (double s : p_.scales) {
+    for (double q : p_.skews) {
     for (double d : p_.offsets_px) {
       std::fill(score_.begin(), score_.end(), 0.0);
       bool used = false;
       for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
         columnsAt(scan, s * p_.ring_rows_px[k] + d, std::max(s * p_.band_half_px, 1.0));
-        if (!sampleLine(s)) continue;
+        if (!sampleLine(s, q)) continue;
         used = true;
         for (int ch = 0; ch < kChannels; ++ch)
           correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
@@ -230,8 +240,19 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
       }
       if (!used) continue;
       if (!any) std::copy(score_.begin(), score_.end(), best_.begin());
+      if (any) {
+        if (p_.marginalise) {  // best = T log(exp(best / T) + exp(score / T)): a sum over hypotheses
+          const double t = p_.temperature;
+          for (int c = 0; c < n_; ++c) {
+            const double a = best_[sz(c)], b = score_[sz(c)], m = std::max(a, b);
+            best_[sz(c)] = m + t * std::log1p(std::exp(-std::fabs(a - b) / t));
+          }
+        } else {
+          for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
+        }
+      }
       any = true;
-      for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
+    }
     }
   }
   const double mx = any ? *std::max_element(best_.begin(), best_.end()) : 0.0;

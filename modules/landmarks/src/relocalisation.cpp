@@ -119,6 +119,19 @@ void refineClusters(const std::vector<Observation>& obs, const std::vector<Landm
   std::stable_sort(result.clusters.begin(), result.clusters.end(), [](const PoseCandidate& a, const PoseCandidate& b) {
     return a.inliers != b.inliers ? a.inliers > b.inliers : a.votes > b.votes;
   });
+  // Clusters that refined onto the same pose are one hypothesis.
+  std::vector<PoseCandidate> merged;
+  for (const PoseCandidate& c : result.clusters) {
+    auto same = std::find_if(merged.begin(), merged.end(), [&](const PoseCandidate& m) {
+      return std::hypot(m.x_m - c.x_m, m.y_m - c.y_m) <= params.cluster_radius_m &&
+             angularDistance(m.heading_deg, c.heading_deg) <= params.cluster_heading_deg;
+    });
+    if (same == merged.end()) merged.push_back(c);
+    else same->votes += c.votes;
+  }
+  result.clusters = std::move(merged);
+  total = 0.0;
+  for (const PoseCandidate& c : result.clusters) total += c.inliers;
   for (PoseCandidate& c : result.clusters) c.weight = c.inliers / total;
   const auto& cl = result.clusters;
   result.dominant = cl[0].votes >= params.min_cluster_votes &&

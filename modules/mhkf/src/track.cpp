@@ -22,8 +22,10 @@ void writePoseLine(std::ostream& out, double t_s, int robot, const Mhkf& filter)
   out << buf;
 }
 
-bool onCorrectHalf(double x_est, double heading_est_deg, double x_true, double heading_true_deg) {
-  return angularDistance(heading_est_deg, heading_true_deg) < 90.0 && std::fabs(x_est - x_true) < std::fabs(x_est + x_true);
+bool onCorrectHalf(double x_est, double y_est, double heading_est_deg, double x_true, double y_true,
+                   double heading_true_deg) {
+  return angularDistance(heading_est_deg, heading_true_deg) < 90.0 &&
+         std::hypot(x_est - x_true, y_est - y_true) <= std::hypot(x_est + x_true, y_est + y_true);
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -66,6 +68,12 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
     RobotState& s = stateOf(row.robot);
     const auto stamp_us = static_cast<std::int64_t>(std::llround(row.t_s * 1e6));
     s.filter.predict({row.odom_dx_m, row.odom_dy_m, row.odom_dtheta_deg}, stamp_us);
+    // The heading first: a filter waiting to seed then seeds from features AND heading modes.
+    if (heading && params.use_heading && heading->headingFor(row, stamp_us, h)) {
+      h.player = static_cast<std::uint8_t>(row.robot);
+      s.filter.updateHeading(h);
+      ++sum.heading_updates;
+    }
     // Features seen up to this row's time (and after the previous row's).
     s.features.clear();
     while (s.next_obs < s.obs.size() && ds.observations[s.obs[s.next_obs]].t_s <= row.t_s + 1e-6) {
@@ -82,11 +90,6 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
       s.filter.updateFeatures(s.features);
       ++sum.feature_updates;
     }
-    if (heading && params.use_heading && heading->headingFor(row, stamp_us, h)) {
-      h.player = static_cast<std::uint8_t>(row.robot);
-      s.filter.updateHeading(h);
-      ++sum.heading_updates;
-    }
     writePoseLine(out, row.t_s, row.robot, s.filter);
     ++sum.rows;
     if (row.x_m && row.y_m && row.heading_deg) {
@@ -94,7 +97,7 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
       ++sum.with_truth;
       sum.position_error_m.push_back(std::hypot(b.mean.x() - *row.x_m, b.mean.y() - *row.y_m));
       sum.heading_error_deg.push_back(angularDistance(b.headingDeg(), *row.heading_deg));
-      if (onCorrectHalf(b.mean.x(), b.headingDeg(), *row.x_m, *row.heading_deg)) ++sum.correct_half;
+      if (onCorrectHalf(b.mean.x(), b.mean.y(), b.headingDeg(), *row.x_m, *row.y_m, *row.heading_deg)) ++sum.correct_half;
     }
   }
   for (const auto& [id, s] : robots) {

@@ -43,9 +43,15 @@ std::ofstream openOut(const std::string& path) {
   return out;
 }
 
-void writeImage(const std::string& path, const cv::Mat& img) {
-  if (!cv::imwrite(path, img)) throw InputError(path, 0, "", "cannot write image");
+}  // namespace
+
+void writePng(const std::string& path, const cv::Mat& img) {
+  // Strongest deflate: noisy frames barely compress, and datasets get committed as samples.
+  static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 9};
+  if (!cv::imwrite(path, img, kParams)) throw InputError(path, 0, "", "cannot write image");
 }
+
+namespace {
 
 std::string horizonCells(const HorizonLine& h) {
   return fmt3(h.u0) + "," + fmt3(h.v0) + "," + fmt3(h.u1) + "," + fmt3(h.v1);
@@ -86,7 +92,7 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
     const Effects fx = drawEffects(params.effects, rng, true);
     char name[64];
     std::snprintf(name, sizeof name, "images/ring_%02d.png", i);
-    writeImage((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
+    writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
     csv << name << "," << horizonCells(trueHorizon(params.camera, pose)) << ",0.000,0.000,"
         << fmtDeg(pose.heading_deg) << "\n";
   }
@@ -114,7 +120,7 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
         kinematicHorizon(params.camera, pose, params.horizon.pitch_sigma_deg, params.horizon.roll_sigma_deg, rng);
     char name[64];
     std::snprintf(name, sizeof name, "images/frame_%04d.png", i);
-    writeImage((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
+    writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
     // Each row is flushed as soon as its image exists: an interrupted run keeps what it made.
     csv << name << "," << horizonCells(kin) << "," << fmt3(pose.x_m) << "," << fmt3(pose.y_m) << ","
         << fmtDeg(pose.heading_deg) << "," << fmt3(pose.pitch_deg) << "," << fmt3(pose.roll_deg) << ","

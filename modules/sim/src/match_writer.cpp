@@ -3,8 +3,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "natlm/core/error.hpp"
 #include "natlm/sim/dataset_writer.hpp"
 #include "natlm/sim/match.hpp"
@@ -64,7 +62,7 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
       char name[64];
       std::snprintf(name, sizeof name, "images/r%d_%05zu.png", row.robot, step);
       const std::string path = (fs::path(dir) / name).string();
-      if (!cv::imwrite(path, renderer->render(row.camera, fx, rng))) throw InputError(path, 0, "", "cannot write");
+      writePng(path, renderer->render(row.camera, fx, rng));
       image_cells = std::string(name) + "," + fmt3(kin.u0) + "," + fmt3(kin.v0) + "," + fmt3(kin.u1) + "," +
                     fmt3(kin.v1);
       ++sum.images;

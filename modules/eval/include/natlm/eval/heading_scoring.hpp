@@ -70,6 +70,7 @@ struct HeadingFigures {
   double mean_nll = 0.0;           ///< nats; uniform = ln 360 = 5.886
   double confident_half_pct = 0.0; ///< global-max accuracy on the ceil(n/2) most confident frames
   double mean_elapsed_us = 0.0, p95_elapsed_us = 0.0;
+  double sd_elapsed_us = 0.0;      ///< sample standard deviation (n-1), as the report's speed table
 };
 HeadingFigures summariseFrames(const std::vector<FrameScore>& frames);
 

@@ -20,6 +20,7 @@ class HorizonMatcher final : public Estimator {
     int bins = HeadingLikelihood::kDefaultBins;  ///< output bins
     int work_bins = 180;  ///< correlation shifts over 360 degrees (the template's angular resolution)
     std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
+    std::vector<double> skews{0.0};  ///< oblique-view skews searched (see sampleLine), unitless
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0, 16.0};  ///< template rows, px from the horizon (ring frames)
     std::vector<double> offsets_px{-5.0, 0.0, 5.0};                  ///< horizon errors searched, px
     double band_half_px = 3.0;       ///< vertical averaging around each template row, px (ring space)
@@ -27,6 +28,7 @@ class HorizonMatcher final : public Estimator {
     double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
     int segments = 1;              ///< parts of the view correlated separately (occlusion, local parallax)
     double segment_floor = -1.0;   ///< lowest correlation a part contributes (clips occluded parts)
+    bool marginalise = false;      ///< sum the hypotheses' likelihoods (true) or take the best one (false)
     double temperature = 1.0;        ///< score units per e-fold of probability
     double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;       ///< line std (0..255 units) below which a channel carries no information
@@ -43,7 +45,7 @@ class HorizonMatcher final : public Estimator {
     std::vector<double> sum, sum2;  // prefix sums of r and r^2
   };
   void columnsAt(const HorizonScan& scan, double offset_px, double half_px);
-  bool sampleLine(double scale);
+  bool sampleLine(double scale, double skew);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight, double min_std);
 

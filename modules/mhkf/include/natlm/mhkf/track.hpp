@@ -34,9 +34,11 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
 /// {"t_s": .., "robot": .., "x": .., "y": .., "heading_deg": .., "hypotheses": .., "weight": ..}
 void writePoseLine(std::ostream& out, double t_s, int robot, const Mhkf& filter);
 
-/// Correct half (the definition made exact): the estimate's heading within 90 degrees of
-/// the truth, and its x nearer the true x than the mirrored -x.
-bool onCorrectHalf(double x_est, double heading_est_deg, double x_true, double heading_true_deg);
+/// Correct half (the definition made exact for a point-symmetric field): the estimate's
+/// heading within 90 degrees of the truth, and its position nearer the true (x, y) than the mirrored
+/// twin (-x, -y). Unlike "same sign of x" it does not flip for robots standing on the centre line.
+bool onCorrectHalf(double x_est, double y_est, double heading_est_deg, double x_true, double y_true,
+                   double heading_true_deg);
 
 /// q-quantile (0..1) of `v` (sorted copy, linear interpolation); NaN for an empty vector.
 double quantile(std::vector<double> v, double q);

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include <opencv2/core/mat.hpp>
+
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
 
@@ -36,6 +38,9 @@ struct FramesOptions {
 /// be written; rows written before an error stay on disk.
 void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,
                         const std::string& dir);
+
+/// Writes a PNG (maximum compression). Throws InputError naming the path.
+void writePng(const std::string& path, const cv::Mat& img);
 
 /// Formats `v` with 3 decimals ("-0.000" printed as "0.000").
 std::string fmt3(double v);
