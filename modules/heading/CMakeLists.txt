@@ -6,4 +6,4 @@ natlm_add_cli(NAME heading
   SOURCES src/cli/pipeline.cpp src/cli/ring_cli.cpp src/cli/locate_cli.cpp
   DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset)
 # The estimator's inner loops: -O3 for vectorisation in every build type.
-set_source_files_properties(src/horizon_matcher.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(src/horizon_matcher.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

@@ -38,6 +38,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.segment_floor = c.number("segment_floor", -1.0, 1.0);
       p.temperature = c.number("temperature", 1e-4, 100.0);
       p.marginalise = c.boolean("marginalise");
+      p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);
       const auto w = c.numbers("channel_weight");

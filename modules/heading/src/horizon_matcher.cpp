@@ -84,9 +84,44 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   for (auto& l : line_) l.reserve(sz(maxLen));
   lineW_.reserve(sz(maxLen));
   lz_.resize(sz(maxLen));
+  hyps_.clear();
+  for (double sc : p_.scales)
+    for (double q : p_.skews)
+      for (double d : p_.offsets_px) hyps_.push_back({sc, q, d, 0.0, hyps_.size()});
+  invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels * sz(p_.segments), InvStd{});
+  for (auto& e : invStd_) e.inv.assign(sz(n_), 0.0f);
+  scoreF_.assign(sz(n_), 0.0f);
+  kept_.assign(std::min(hyps_.size(), sz(std::max(1, p_.prescreen_keep))), Hypothesis{});
+  centreRow_ = 0;
+  for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
+    if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
+  for (auto& v : vpre_) v.reserve(64 * kMaxCols);
+  vbad_.reserve(64 * kMaxCols);
   score_.assign(sz(n_), 0.0);
   acc_.assign(sz(n_), 0.0f);
   best_.assign(sz(n_), 0.0);
+}
+
+void HorizonMatcher::prefixRows(const HorizonScan& scan) {
+  // Per column, prefix sums over the band rows: any vertical window's mean is then O(1) per column.
+  const auto stride = sz(scan.cols);
+  const auto n = sz(scan.rows + 1) * stride;
+  for (auto& v : vpre_) v.resize(n);
+  vbad_.resize(n);
+  for (std::size_t c = 0; c < stride; ++c) {
+    vpre_[0][c] = vpre_[1][c] = vpre_[2][c] = 0.0f;
+    vbad_[c] = 0;
+  }
+  for (int r = 0; r < scan.rows; ++r) {
+    const std::size_t o = sz(r) * stride, o1 = o + stride;
+    for (std::size_t c = 0; c < stride; ++c) {
+      const std::size_t i = o + c;
+      vpre_[0][o1 + c] = vpre_[0][o + c] + scan.y[i];
+      vpre_[1][o1 + c] = vpre_[1][o + c] + scan.u[i];
+      vpre_[2][o1 + c] = vpre_[2][o + c] + scan.v[i];
+      vbad_[o1 + c] = vbad_[o + c] + (scan.valid[i] ? 0 : 1);
+    }
+  }
 }
 
 void HorizonMatcher::columnsAt(const HorizonScan& scan, double offset_px, double half_px) {
@@ -103,20 +138,10 @@ void HorizonMatcher::columnsAt(const HorizonScan& scan, double offset_px, double
   colValid_.resize(cols);
   for (auto& c : col_) c.resize(cols);
   const float inv = 1.0f / static_cast<float>(r1 - r0 + 1);
-  for (int c = 0; c < scan.cols; ++c) {
-    float sy = 0, su = 0, sv = 0;
-    bool ok = true;
-    for (int r = r0; r <= r1; ++r) {
-      const std::size_t i = scan.at(r, c);
-      ok = ok && scan.valid[i];
-      sy += scan.y[i];
-      su += scan.u[i];
-      sv += scan.v[i];
-    }
-    colValid_[sz(c)] = ok ? 1 : 0;
-    col_[kY][sz(c)] = sy * inv;
-    col_[kU][sz(c)] = su * inv;
-    col_[kV][sz(c)] = sv * inv;
+  const std::size_t lo = sz(r0) * cols, hi = sz(r1 + 1) * cols;
+  for (std::size_t c = 0; c < cols; ++c) {
+    colValid_[c] = vbad_[hi + c] == vbad_[lo + c] ? 1 : 0;
+    for (int ch = 0; ch < 3; ++ch) col_[sz(ch)][c] = (vpre_[sz(ch)][hi + c] - vpre_[sz(ch)][lo + c]) * inv;
   }
 }
 
@@ -208,14 +233,39 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
   correlateKernel(lz_.data() + b0, span, ring.r.data() + first, n_, acc_.data());
-  const double minVar = minStd * minStd;
-  const double* s1 = ring.sum.data() + first;
-  const double* s2 = ring.sum2.data() + first;
-  const double fl = p_.segment_floor;
-  for (int c = 0; c < n_; ++c) {
-    const double m = (s1[c + span] - s1[c]) / span;
-    const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, minVar);
-    score_[sz(c)] += weight * std::max(fl, k * acc_[sz(c)] / std::sqrt(rv));
+  // 1 / std of every ring window: the same for every frame while the visible span does not change,
+  // so it is cached per (hypothesis, template row, channel, part) and recomputed only when it does.
+  InvStd& cache = invStd_[cacheIndex_++];
+  if (cache.first != first || cache.span != span || cache.ring != &ring) {
+    const double minVar = minStd * minStd;
+    const double* s1 = ring.sum.data() + first;
+    const double* s2 = ring.sum2.data() + first;
+    for (int c = 0; c < n_; ++c) {
+      const double m = (s1[c + span] - s1[c]) / span;
+      const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, minVar);
+      cache.inv[sz(c)] = static_cast<float>(1.0 / std::sqrt(rv));
+    }
+    cache.first = first;
+    cache.span = span;
+    cache.ring = &ring;
+  }
+  const float kw = static_cast<float>(weight * k), fl = static_cast<float>(weight * p_.segment_floor);
+  const float* inv = cache.inv.data();
+  const float* acc = acc_.data();
+  float* sc = scoreF_.data();
+  for (int c = 0; c < n_; ++c) sc[c] += std::max(fl, kw * acc[c] * inv[c]);
+}
+
+void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
+                                     std::size_t rowEnd) {
+  std::fill(scoreF_.begin(), scoreF_.end(), 0.0f);
+  for (std::size_t k = rowBegin; k < rowEnd; ++k) {
+    cacheIndex_ = ((h.index * p_.ring_rows_px.size() + k) * kChannels) * sz(p_.segments);
+    columnsAt(scan, h.scale * p_.ring_rows_px[k] + h.offset_px, std::max(h.scale * p_.band_half_px, 1.0));
+    if (!sampleLine(h.scale, h.skew)) continue;
+    for (int ch = 0; ch < kChannels; ++ch)
+      correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
+                ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
   }
 }
 
@@ -223,38 +273,39 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   out.p.resize(sz(p_.bins));
   out.stamp_us = scan.stamp_us;
   bearing_ = &scan.bearing_deg;
+  prefixRows(scan);
+  // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.
+  const std::size_t rows = p_.ring_rows_px.size();
+  const bool screen = p_.prescreen_keep > 0 && sz(p_.prescreen_keep) < hyps_.size();
+  if (screen) {
+    for (auto& h : hyps_) {
+      scoreHypothesis(scan, h, centreRow_, centreRow_ + 1);
+      h.screen = *std::max_element(scoreF_.begin(), scoreF_.end());
+    }
+    std::partial_sort_copy(hyps_.begin(), hyps_.end(), kept_.begin(), kept_.end(),
+                           [](const Hypothesis& a, const Hypothesis& b) { return a.screen > b.screen; });
+  }
+  const auto& chosen = screen ? kept_ : hyps_;
+  // Pass 2: the whole template for the chosen hypotheses, combined per heading.
   std::fill(best_.begin(), best_.end(), 0.0);
   bool any = false;
-  for (double s : p_.scales) {
-    for (double q : p_.skews) {
-    for (double d : p_.offsets_px) {
-      std::fill(score_.begin(), score_.end(), 0.0);
-      bool used = false;
-      for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
-        columnsAt(scan, s * p_.ring_rows_px[k] + d, std::max(s * p_.band_half_px, 1.0));
-        if (!sampleLine(s, q)) continue;
-        used = true;
-        for (int ch = 0; ch < kChannels; ++ch)
-          correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
-                    ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
-      }
-      if (!used) continue;
-      if (!any) std::copy(score_.begin(), score_.end(), best_.begin());
-      if (any) {
-        if (p_.marginalise) {  // best = T log(exp(best / T) + exp(score / T)): a sum over hypotheses
-          const double t = p_.temperature;
-          for (int c = 0; c < n_; ++c) {
-            const double a = best_[sz(c)], b = score_[sz(c)], m = std::max(a, b);
-            best_[sz(c)] = m + t * std::log1p(std::exp(-std::fabs(a - b) / t));
-          }
-        } else {
-          for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
-        }
-      }
+  for (const auto& h : chosen) {
+    scoreHypothesis(scan, h, 0, rows);
+    std::copy(scoreF_.begin(), scoreF_.end(), score_.begin());
+    if (!any) {
+      std::copy(score_.begin(), score_.end(), best_.begin());
       any = true;
-    }
+    } else if (p_.marginalise) {  // best = T log(exp(best / T) + exp(score / T)): a sum over hypotheses
+      const double t = p_.temperature;
+      for (int c = 0; c < n_; ++c) {
+        const double a = best_[sz(c)], b = score_[sz(c)], m = std::max(a, b);
+        best_[sz(c)] = m + t * std::log1p(std::exp(-std::fabs(a - b) / t));
+      }
+    } else {
+      for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
     }
   }
+  any = any && *std::max_element(best_.begin(), best_.end()) > *std::min_element(best_.begin(), best_.end());
   const double mx = any ? *std::max_element(best_.begin(), best_.end()) : 0.0;
   // Scores live on work_bins; output bin k (centre k * 360 / bins) interpolates them linearly.
   double sum = 0.0;

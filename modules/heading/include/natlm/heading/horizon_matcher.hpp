@@ -28,6 +28,7 @@ class HorizonMatcher final : public Estimator {
     double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
     int segments = 1;              ///< parts of the view correlated separately (occlusion, local parallax)
     double segment_floor = -1.0;   ///< lowest correlation a part contributes (clips occluded parts)
+    int prescreen_keep = 0;        ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
     bool marginalise = false;      ///< sum the hypotheses' likelihoods (true) or take the best one (false)
     double temperature = 1.0;        ///< score units per e-fold of probability
     double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
@@ -44,7 +45,13 @@ class HorizonMatcher final : public Estimator {
     std::vector<float> r;
     std::vector<double> sum, sum2;  // prefix sums of r and r^2
   };
+  struct Hypothesis {
+    double scale, skew, offset_px, screen;
+    std::size_t index;
+  };
+  void prefixRows(const HorizonScan& scan);
   void columnsAt(const HorizonScan& scan, double offset_px, double half_px);
+  void scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin, std::size_t rowEnd);
   bool sampleLine(double scale, double skew);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight, double min_std);
@@ -59,6 +66,18 @@ class HorizonMatcher final : public Estimator {
   std::array<std::vector<float>, kChannels> line_;
   std::vector<float> lineW_, lz_, acc_;
   std::vector<double> score_, best_;
+  std::vector<Hypothesis> hyps_, kept_;
+  struct InvStd {
+    int first = -1, span = -1;
+    const Channel* ring = nullptr;
+    std::vector<float> inv;
+  };
+  std::vector<InvStd> invStd_;
+  std::size_t cacheIndex_ = 0;
+  std::vector<float> scoreF_;
+  std::size_t centreRow_ = 0;
+  std::array<std::vector<float>, 3> vpre_;
+  std::vector<int> vbad_;
   const std::vector<float>* bearing_ = nullptr;
 };
 
