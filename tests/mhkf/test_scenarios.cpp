@@ -1,8 +1,6 @@
 // Scenarios: the field's symmetry that only the heading likelihood resolves, kidnap recovery, and
 // robustness (missing odometry, a burst of false features, a stale likelihood, NaN input).
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <vector>
 
@@ -202,10 +200,6 @@ TEST(Kidnap, RecoversWithinThreeSecondsWithHeading) {
   int recovered_at = -1;
   for (int i = 0; i < 90 && recovered_at < 0; ++i) {
     sc.step(f, true, &sh);
-    if (std::getenv("MHKF_DEBUG"))
-      for (const auto& h : f.hypotheses())
-        std::printf("%d seeding=%d id=%u w=%.3f (%.2f %.2f %.1f) sd=%.2f\n", i, f.seeding(), h.id, h.weight, h.mean.x(),
-                    h.mean.y(), h.headingDeg(), std::sqrt(h.cov(0, 0)));
     if (std::hypot(f.best().mean.x() - sc.x, f.best().mean.y() - sc.y) < 0.3 &&
         angularDistance(f.best().headingDeg(), sc.th_deg) < 10.0)
       recovered_at = i;

@@ -286,8 +286,10 @@ void Mhkf::noteAgreement(Channel ch, bool good, Status& st) {
     return;
   }
   if (count++ == 0) since = now_us_;
-  if (count >= params_.reseed_min_bad_updates && static_cast<double>(now_us_ - since) >= params_.reseed_after_bad_s * 1e6 &&
-      !needs_seed_) {
+  // Lone features (one per frame, each may be a false positive) need three times the evidence.
+  const int k = ch == kLoneFeatureChannel ? 3 : 1;
+  if (count >= k * params_.reseed_min_bad_updates &&
+      static_cast<double>(now_us_ - since) >= k * params_.reseed_after_bad_s * 1e6 && !needs_seed_) {
     // Everything disagrees with what the robot sees for a while: it was moved (B-Human's SelfLocator
     // resets on low validity the same way). Re-seed at the next features, keeping the old best lightly.
     needs_seed_ = true;

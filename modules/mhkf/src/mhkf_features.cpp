@@ -33,13 +33,13 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
   }
   const std::span<const FieldFeature> obs(buf.data(), n_valid);
   if (obs.empty()) return st;
-  // Seeding needs two features, or one plus a fresh heading likelihood (after an explicit reset): a
-  // single false positive would otherwise place every candidate. The batch that seeded is not
+  // Seeding needs two features, or one plus a fresh heading likelihood: a single false positive
+  // alone would otherwise place every candidate (and the kept previous best still competes). The batch that seeded is not
   // applied again (the candidates were built from it; counting it twice would wipe out the kept
   // previous best before the next frames can vote).
   const bool fresh_modes = params_.use_heading && n_seed_modes_ > 0 &&
                            std::fabs(static_cast<double>(now_us_ - seed_modes_stamp_us_)) <= 2.0 * params_.heading_max_age_s * 1e6;
-  if (needs_seed_ && (obs.size() >= 2 || (!keep_on_seed_ && fresh_modes))) {
+  if (needs_seed_ && (obs.size() >= 2 || fresh_modes)) {
     const Hypothesis keep = best();
     if (seedFrom(obs, keep_on_seed_ ? &keep : nullptr)) {
       st.flags |= kReseeded;
@@ -65,8 +65,9 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
   if (best_fit < 0.5) st.flags |= kAllOutliers;
   // Good when some feature fits the bulk of the weight; a burst of false features next to real
   // ones is still good, a kidnap (nothing fits) is not. A lone feature that fits nothing is more
-  // likely a false positive than a kidnap: it does not count against the pose.
+  // likely a false positive than a kidnap: it counts on a slower channel of its own.
   if (best_fit >= 0.5 || obs.size() >= 2) noteAgreement(kFeatureChannel, best_fit >= 0.5, st);
+  if (best_fit >= 0.5 || obs.size() == 1) noteAgreement(kLoneFeatureChannel, best_fit >= 0.5, st);
   st.flags |= condition().flags;
   return st;
 }

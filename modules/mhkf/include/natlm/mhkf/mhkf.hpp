@@ -105,7 +105,7 @@ class Mhkf {
   void mergeClose();
   void pruneAndCap();
   void normalise();
-  enum Channel { kFeatureChannel = 0, kHeadingChannel = 1 };
+  enum Channel { kFeatureChannel = 0, kHeadingChannel = 1, kLoneFeatureChannel = 2 };
   void noteAgreement(Channel ch, bool good, Status& st);
   // features (mhkf_features.cpp)
   int updateOne(int i, const FieldFeature& f, Status& st);
@@ -121,9 +121,9 @@ class Mhkf {
   bool have_time_ = false;
   bool needs_seed_ = true;
   bool keep_on_seed_ = false;  // an automatic re-seed keeps the previous best lightly
-  // Disagreement streak per channel (features, heading): either one re-seeds.
-  std::array<int, 2> bad_count_{};
-  std::array<std::int64_t, 2> bad_since_us_{};
+  // Disagreement streak per channel (features, heading, lone features): any one re-seeds.
+  std::array<int, 3> bad_count_{};
+  std::array<std::int64_t, 3> bad_since_us_{};
   // Last fresh heading likelihood's modes, for seeding.
   std::array<HeadingMode, HeadingLikelihood::kMaxModes> seed_modes_{};
   int n_seed_modes_ = 0;
