@@ -1,0 +1,115 @@
+// `natlm evaluate` end to end through its registered handler: exit codes, stdout table, --json
+// read back with the module's own parser, --plots files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fixture.hpp"
+#include "natlm/cli/registry.hpp"
+#include "natlm/eval/json.hpp"
+
+namespace natlm::eval {
+namespace {
+
+int runEvaluate(const std::vector<std::string>& args, std::string* out = nullptr) {
+  for (const auto& c : cli::commands())
+    if (c.name == "evaluate") {
+      std::ostringstream captured;
+      std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
+      const int rc = c.handler(args);
+      std::cout.rdbuf(old);
+      if (out) *out = captured.str();
+      return rc;
+    }
+  ADD_FAILURE() << "evaluate is not registered";
+  return -1;
+}
+
+std::string lk(int peakBin) {
+  std::string s = "[";
+  for (int k = 0; k < 360; ++k) s += std::string(k ? "," : "") + (k == peakBin ? "0.641" : "0.001");
+  return s + "]";
+}
+
+struct CliFixture {
+  test::TempDir d;
+  CliFixture() {
+    d.write("dataset.yml", test::datasetYml(true, false));
+    d.write("frames.csv",
+            "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
+            "images/a.png,0,12,31,12,0.5,0,90,0,0,90\n"
+            "images/b.png,0,12,31,12,3,0,180,0,0,180\n");
+    d.write("r.jsonl", "{\"image\": \"images/a.png\", \"method\": \"m\", \"likelihood\": " + lk(91) +
+                           ", \"elapsed_us\": 10}\n"
+                           "not json\n"
+                           "{\"image\": \"images/b.png\", \"method\": \"m\", \"likelihood\": " + lk(0) +
+                           ", \"elapsed_us\": 30}\n");
+  }
+};
+
+TEST(EvaluateCli, TableJsonAndPlots) {
+  CliFixture f;
+  std::string out;
+  const int rc = runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--json",
+                              f.d.file("s.json"), "--plots", f.d.file("plots"), "--plot-frames", "1"},
+                             &out);
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(out.find("2 lines used, 1 skipped"), std::string::npos) << out;
+  std::ifstream in(f.d.file("s.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const JsonValue j = parseJson(text);
+  const JsonValue& m = j.find("methods")->array().at(0);
+  EXPECT_EQ(m.find("method")->string(), "m");
+  EXPECT_EQ(m.find("frames_scored")->number(), 2.0);
+  const JsonValue& all = *m.find("all");
+  EXPECT_DOUBLE_EQ(all.find("global_max_pct")->number(), 50.0);  // a: 1 deg off; b: 180 deg off
+  EXPECT_DOUBLE_EQ(all.find("local_max_pct")->number(), 50.0);
+  EXPECT_DOUBLE_EQ(all.find("ratio_pct")->number(), 100.0);
+  EXPECT_DOUBLE_EQ(all.find("mean_elapsed_us")->number(), 20.0);
+  EXPECT_EQ(m.find("near")->find("frames")->number(), 1.0);
+  EXPECT_TRUE(std::filesystem::exists(f.d.file("plots/000_a.png")));
+  EXPECT_FALSE(std::filesystem::exists(f.d.file("plots/001_b.png")));  // --plot-frames 1
+  EXPECT_TRUE(std::filesystem::exists(f.d.file("plots/summary.png")));
+}
+
+TEST(EvaluateCli, UsageErrorsAndUnknownMethod) {
+  CliFixture f;
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str()}), 2);  // neither --results nor --poses
+  EXPECT_EQ(runEvaluate({"--results", f.d.file("r.jsonl")}), 2);  // no --dataset
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--method", "nope"}), 1);
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--bogus"}), 2);
+}
+
+TEST(EvaluateCli, PosesOfASequence) {
+  test::TempDir d;
+  d.write("dataset.yml", test::datasetYml(false, true));
+  d.write("sequence.csv",
+          "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg\n"
+          "0.0,1,,,,,,0,0,0,2.0,0.0,0.0,\n"
+          "0.5,1,,,,,,0,0,0,2.0,0.0,0.0,\n"
+          "1.0,1,,,,,,0,0,0,2.0,0.0,0.0,\n");
+  d.write("p.jsonl",
+          "{\"t_s\": 0.0, \"robot\": 1, \"x\": 2.3, \"y\": 0.4, \"heading_deg\": 10}\n"
+          "{\"t_s\": 0.5, \"robot\": 1, \"x\": -2.0, \"y\": 0.0, \"heading_deg\": 180}\n"
+          "{\"t_s\": 1.0, \"robot\": 1, \"x\": 2.0, \"y\": 0.0}\n");  // no heading: skipped
+  std::string out;
+  EXPECT_EQ(runEvaluate({"--dataset", d.str(), "--poses", d.file("p.jsonl"), "--json", d.file("s.json")}, &out), 0);
+  EXPECT_NE(out.find("2 lines used, 1 skipped"), std::string::npos) << out;
+  std::ifstream in(d.file("s.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const JsonValue doc = parseJson(text);
+  ASSERT_NE(doc.find("overall"), nullptr) << text;
+  const JsonValue& all = *doc.find("overall");
+  EXPECT_EQ(all.find("scored")->number(), 2.0);
+  EXPECT_EQ(all.find("missing")->number(), 1.0);
+  EXPECT_DOUBLE_EQ(all.find("correct_half_pct")->number(), 50.0);
+  EXPECT_DOUBLE_EQ(all.find("position_median_m")->number(), 0.5 * (0.5 + 4.0));  // errors 0.5 and 4
+}
+
+}  // namespace
+}  // namespace natlm::eval
