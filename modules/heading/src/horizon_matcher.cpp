@@ -19,11 +19,16 @@ inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 __attribute__((target_clones("avx2,fma", "default")))
 #endif
 void correlateKernel(const float* line, int span, const float* ring, int n, float* acc) {
-  for (int c = 0; c < n; ++c) acc[c] = 0.0f;
-  for (int j = 0; j < span; ++j) {
-    const float l = line[j];
-    const float* r = ring + j;
-    for (int c = 0; c < n; ++c) acc[c] += l * r[c];
+  constexpr int kBlock = 32;  // shifts kept in registers while the line is swept
+  // The last block runs past n: `acc` has kBlock spare entries and the ring is padded by a full turn.
+  for (int c0 = 0; c0 < n; c0 += kBlock) {
+    float a[kBlock] = {};
+    for (int j = 0; j < span; ++j) {
+      const float l = line[j];
+      const float* r = ring + c0 + j;
+      for (int t = 0; t < kBlock; ++t) a[t] += l * r[t];
+    }
+    for (int t = 0; t < kBlock; ++t) acc[c0 + t] = a[t];
   }
 }
 }  // namespace
@@ -78,8 +83,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
       ch.sum2[sz(i + 1)] = ch.sum2[sz(i)] + x * x;
     }
   }
-  for (auto& c : col_) c.reserve(kMaxCols);
-  colValid_.reserve(kMaxCols);
+
   const int maxLen = n_ / 2 + 1;
   for (auto& l : line_) l.reserve(sz(maxLen));
   lineW_.reserve(sz(maxLen));
@@ -88,6 +92,12 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   for (double sc : p_.scales)
     for (double q : p_.skews)
       for (double d : p_.offsets_px) hyps_.push_back({sc, q, d, 0.0, hyps_.size()});
+  geom_.assign(hyps_.size(), Geometry{});
+  for (auto& g : geom_) {
+    g.k0.assign(sz(n_ / 2 + 2), 0);
+    g.k1.assign(sz(n_ / 2 + 2), 0);
+    g.w.assign(sz(n_ / 2 + 2), 0.0f);
+  }
   invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels * sz(p_.segments), InvStd{});
   for (auto& e : invStd_) e.inv.assign(sz(n_), 0.0f);
   scoreF_.assign(sz(n_), 0.0f);
@@ -95,37 +105,47 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   centreRow_ = 0;
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
     if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
-  for (auto& v : vpre_) v.reserve(64 * kMaxCols);
-  vbad_.reserve(64 * kMaxCols);
+  for (auto& v : integral_) v.reserve(64 * kMaxCols);
+  bad_.reserve(64 * kMaxCols);
   score_.assign(sz(n_), 0.0);
-  acc_.assign(sz(n_), 0.0f);
+  acc_.assign(sz(n_ + 64), 0.0f);
   best_.assign(sz(n_), 0.0);
 }
 
-void HorizonMatcher::prefixRows(const HorizonScan& scan) {
-  // Per column, prefix sums over the band rows: any vertical window's mean is then O(1) per column.
-  const auto stride = sz(scan.cols);
-  const auto n = sz(scan.rows + 1) * stride;
-  for (auto& v : vpre_) v.resize(n);
-  vbad_.resize(n);
-  for (std::size_t c = 0; c < stride; ++c) {
-    vpre_[0][c] = vpre_[1][c] = vpre_[2][c] = 0.0f;
-    vbad_[c] = 0;
+void HorizonMatcher::integrate(const HorizonScan& scan) {
+  // Integral images of Y, U, V (centred on 128 for float precision) and of invalid samples: any
+  // rows x columns box of the band is then four lookups.
+  const auto w = sz(scan.cols + 1), h = sz(scan.rows + 1);
+  for (auto& v : integral_) v.resize(w * h);
+  bad_.resize(w * h);
+  for (std::size_t c = 0; c < w; ++c) {
+    integral_[0][c] = integral_[1][c] = integral_[2][c] = 0.0f;
+    bad_[c] = 0;
   }
   for (int r = 0; r < scan.rows; ++r) {
-    const std::size_t o = sz(r) * stride, o1 = o + stride;
-    for (std::size_t c = 0; c < stride; ++c) {
-      const std::size_t i = o + c;
-      vpre_[0][o1 + c] = vpre_[0][o + c] + scan.y[i];
-      vpre_[1][o1 + c] = vpre_[1][o + c] + scan.u[i];
-      vpre_[2][o1 + c] = vpre_[2][o + c] + scan.v[i];
-      vbad_[o1 + c] = vbad_[o + c] + (scan.valid[i] ? 0 : 1);
+    const std::size_t o = sz(r + 1) * w, up = sz(r) * w;
+    float ry = 0, ru = 0, rv = 0;
+    int rb = 0;
+    integral_[0][o] = integral_[1][o] = integral_[2][o] = 0.0f;
+    bad_[o] = 0;
+    for (int c = 0; c < scan.cols; ++c) {
+      const std::size_t i = scan.at(r, c);
+      ry += scan.y[i] - 128.0f;
+      ru += scan.u[i] - 128.0f;
+      rv += scan.v[i] - 128.0f;
+      rb += scan.valid[i] ? 0 : 1;
+      const std::size_t k = o + sz(c + 1);
+      integral_[0][k] = integral_[0][up + sz(c + 1)] + ry;
+      integral_[1][k] = integral_[1][up + sz(c + 1)] + ru;
+      integral_[2][k] = integral_[2][up + sz(c + 1)] + rv;
+      bad_[k] = bad_[up + sz(c + 1)] + rb;
     }
   }
+  stride_ = w;
 }
 
-void HorizonMatcher::columnsAt(const HorizonScan& scan, double offset_px, double half_px) {
-  // Per column: mean of the scan rows within half_px of offset_px (at least the nearest row).
+void HorizonMatcher::rowWindow(const HorizonScan& scan, double offset_px, double half_px) {
+  // The scan rows within half_px of offset_px (at least the nearest row).
   int r0 = scan.rows, r1 = -1, nearest = 0;
   double bestD = 1e9;
   for (int r = 0; r < scan.rows; ++r) {
@@ -134,60 +154,69 @@ void HorizonMatcher::columnsAt(const HorizonScan& scan, double offset_px, double
     if (d <= half_px) r0 = std::min(r0, r), r1 = std::max(r1, r);
   }
   if (r1 < r0) r0 = r1 = nearest;
-  const auto cols = sz(scan.cols);
-  colValid_.resize(cols);
-  for (auto& c : col_) c.resize(cols);
-  const float inv = 1.0f / static_cast<float>(r1 - r0 + 1);
-  const std::size_t lo = sz(r0) * cols, hi = sz(r1 + 1) * cols;
-  for (std::size_t c = 0; c < cols; ++c) {
-    colValid_[c] = vbad_[hi + c] == vbad_[lo + c] ? 1 : 0;
-    for (int ch = 0; ch < 3; ++ch) col_[sz(ch)][c] = (vpre_[sz(ch)][hi + c] - vpre_[sz(ch)][lo + c]) * inv;
-  }
+  r0_ = r0;
+  r1_ = r1;
 }
 
-bool HorizonMatcher::sampleLine(double scale, double skew) {
+void HorizonMatcher::buildGeometry(const Hypothesis& h, Geometry& g) const {
   // Line sample j is ring offset d = j * step_ from the centre-heading, seen at view bearing
   // beta(d) = scale * d * (1 + skew * scale * d / 30 deg): magnification for parallax, and a skew for
-  // oblique views (one side compressed, the other stretched). Each sample box-averages the columns in
-  // its footprint (anti-aliasing).
+  // oblique views (one side compressed, the other stretched). Each sample covers the columns whose
+  // bearing falls in its footprint [beta(d - step/2), beta(d + step/2)] (anti-aliasing).
   const std::vector<float>& bearing = *bearing_;
   const int cols = static_cast<int>(bearing.size());
   auto beta = [&](double d) {
-    const double b = scale * d;
-    return b * (1.0 + skew * std::clamp(b / 30.0, -1.5, 1.5));
+    const double b = h.scale * d;
+    return b * (1.0 + h.skew * std::clamp(b / 30.0, -1.5, 1.5));
   };
-  const double left = std::min(p_.view_half_deg, static_cast<double>(bearing.front()));
-  const double right = std::max(-p_.view_half_deg, static_cast<double>(bearing.back()));
-  jmax_ = 0;
-  while (jmax_ < n_ / 4 && beta((jmax_ + 1.5) * step_) <= left) ++jmax_;
-  jmin_ = 0;
-  while (jmin_ > -n_ / 4 && beta((jmin_ - 1.5) * step_) >= right) --jmin_;
+  g.front = bearing.front();
+  g.back = bearing.back();
+  g.cols = cols;
+  const double left = std::min(p_.view_half_deg, static_cast<double>(g.front));
+  const double right = std::max(-p_.view_half_deg, static_cast<double>(g.back));
+  g.jmax = 0;
+  while (g.jmax < n_ / 4 && beta((g.jmax + 1.5) * step_) <= left) ++g.jmax;
+  g.jmin = 0;
+  while (g.jmin > -n_ / 4 && beta((g.jmin - 1.5) * step_) >= right) --g.jmin;
+  const double s2 = 2.0 * p_.centre_sigma_deg * p_.centre_sigma_deg;
+  int col = cols - 1;  // bearings decrease with the column index: walk from the right
+  for (int j = g.jmin; j <= g.jmax; ++j) {
+    const auto sj = sz(j - g.jmin);
+    const double lo = beta((j - 0.5) * step_), hi = beta((j + 0.5) * step_);
+    while (col > 0 && bearing[sz(col)] < lo) --col;
+    int k0 = col;
+    while (k0 > 0 && bearing[sz(k0 - 1)] <= hi) --k0;
+    g.k0[sj] = k0;
+    g.k1[sj] = std::max(k0, col);
+    const double b = 0.5 * (lo + hi);
+    g.w[sj] = static_cast<float>(std::exp(-b * b / s2));
+  }
+}
+
+bool HorizonMatcher::sampleLine(const Hypothesis& h) {
+  Geometry& g = geom_[h.index];
+  const std::vector<float>& bearing = *bearing_;
+  if (g.cols != static_cast<int>(bearing.size()) || g.front != bearing.front() || g.back != bearing.back())
+    buildGeometry(h, g);  // the camera's bearings changed (first frame, other horizon slope)
+  jmin_ = g.jmin;
+  jmax_ = g.jmax;
   const int len = jmax_ - jmin_ + 1;
   if (len < 5) return false;
   for (auto& l : line_) l.resize(sz(len));
   lineW_.resize(sz(len));
-  const double s2 = 2.0 * p_.centre_sigma_deg * p_.centre_sigma_deg;
-  int col = cols - 1;
-  for (int j = jmin_; j <= jmax_; ++j) {
-    const double lo = beta((j - 0.5) * step_), hi = beta((j + 0.5) * step_);
-    while (col > 0 && bearing[sz(col)] < lo) --col;
-    float sacc[3] = {0, 0, 0};
-    int cnt = 0, bad = 0;
-    for (int k = col; k >= 0 && bearing[sz(k)] <= hi; --k) {
-      if (!colValid_[sz(k)]) {
-        ++bad;
-        continue;
-      }
-      sacc[0] += col_[kY][sz(k)];
-      sacc[1] += col_[kU][sz(k)];
-      sacc[2] += col_[kV][sz(k)];
-      ++cnt;
+  const std::size_t top = sz(r0_) * stride_, bottom = sz(r1_ + 1) * stride_;
+  const int rowsIn = r1_ - r0_ + 1;
+  for (int j = 0; j < len; ++j) {
+    const auto sj = sz(j);
+    const auto k0 = sz(g.k0[sj]), k1 = sz(g.k1[sj] + 1);
+    const int cnt = static_cast<int>(k1 - k0) * rowsIn;
+    const int bad = bad_[bottom + k1] - bad_[top + k1] - bad_[bottom + k0] + bad_[top + k0];
+    const float inv = 1.0f / static_cast<float>(cnt);
+    for (int c = 0; c < 3; ++c) {
+      const auto& I = integral_[sz(c)];
+      line_[sz(c)][sj] = 128.0f + (I[bottom + k1] - I[top + k1] - I[bottom + k0] + I[top + k0]) * inv;
     }
-    const auto sj = sz(j - jmin_);
-    const float inv = cnt ? 1.0f / static_cast<float>(cnt) : 0.0f;
-    for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = sacc[c] * inv;
-    const double b = 0.5 * (lo + hi);
-    lineW_[sj] = (cnt > 0 && cnt >= bad) ? static_cast<float>(std::exp(-b * b / s2)) : 0.0f;
+    lineW_[sj] = 2 * bad <= cnt ? g.w[sj] : 0.0f;
   }
   for (int j = 0; j < len; ++j) {
     const int jl = std::max(0, j - 1), jr = std::min(len - 1, j + 1);
@@ -261,8 +290,8 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
   std::fill(scoreF_.begin(), scoreF_.end(), 0.0f);
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
     cacheIndex_ = ((h.index * p_.ring_rows_px.size() + k) * kChannels) * sz(p_.segments);
-    columnsAt(scan, h.scale * p_.ring_rows_px[k] + h.offset_px, std::max(h.scale * p_.band_half_px, 1.0));
-    if (!sampleLine(h.scale, h.skew)) continue;
+    rowWindow(scan, h.scale * p_.ring_rows_px[k] + h.offset_px, std::max(h.scale * p_.band_half_px, 1.0));
+    if (!sampleLine(h)) continue;
     for (int ch = 0; ch < kChannels; ++ch)
       correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
                 ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
@@ -273,7 +302,7 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   out.p.resize(sz(p_.bins));
   out.stamp_us = scan.stamp_us;
   bearing_ = &scan.bearing_deg;
-  prefixRows(scan);
+  integrate(scan);
   // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.
   const std::size_t rows = p_.ring_rows_px.size();
   const bool screen = p_.prescreen_keep > 0 && sz(p_.prescreen_keep) < hyps_.size();

@@ -49,10 +49,17 @@ class HorizonMatcher final : public Estimator {
     double scale, skew, offset_px, screen;
     std::size_t index;
   };
-  void prefixRows(const HorizonScan& scan);
-  void columnsAt(const HorizonScan& scan, double offset_px, double half_px);
+  void integrate(const HorizonScan& scan);
+  void rowWindow(const HorizonScan& scan, double offset_px, double half_px);
   void scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin, std::size_t rowEnd);
-  bool sampleLine(double scale, double skew);
+  struct Geometry {  // where each line sample of a hypothesis falls, for the current camera
+    int cols = -1, jmin = 0, jmax = -1;
+    float front = 0, back = 0;
+    std::vector<int> k0, k1;
+    std::vector<float> w;
+  };
+  void buildGeometry(const Hypothesis& h, Geometry& g) const;
+  bool sampleLine(const Hypothesis& h);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight, double min_std);
 
@@ -61,8 +68,7 @@ class HorizonMatcher final : public Estimator {
   double step_ = 1.0, wsum_ = 0.0;
   std::vector<Channel> ring_;  // [row * kChannels + channel]
   // per-frame buffers, sized at prepare()
-  std::array<std::vector<float>, 3> col_;
-  std::vector<unsigned char> colValid_;
+  std::vector<Geometry> geom_;
   std::array<std::vector<float>, kChannels> line_;
   std::vector<float> lineW_, lz_, acc_;
   std::vector<double> score_, best_;
@@ -76,8 +82,10 @@ class HorizonMatcher final : public Estimator {
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::size_t centreRow_ = 0;
-  std::array<std::vector<float>, 3> vpre_;
-  std::vector<int> vbad_;
+  std::array<std::vector<float>, 3> integral_;
+  std::vector<int> bad_;
+  std::size_t stride_ = 0;
+  int r0_ = 0, r1_ = 0;
   const std::vector<float>* bearing_ = nullptr;
 };
 
