@@ -35,7 +35,7 @@ match:                       # natlm sim match
    rate_hz: 30.0             # camera frames (sequence rows) per second per robot, [1, 120]
    walk_speed_max_mps: 0.3   # metres per second [0.01, 2]
    turn_rate_max_dps: 60.0   # degrees per second [1, 360]
-   kidnap_rate_per_min: 0.5  # referee pick-ups per robot per minute, [0, 60]
+   kidnap_rate_per_min: 1.0  # referee pick-ups per robot per minute, [0, 60]
    odom_scale_sigma: 0.05    # per-robot systematic translation scale error (sigma), [0, 0.5]
    odom_drift_deg_per_m: 3.0 # per-robot systematic heading drift per metre (sigma), degrees [0, 90]
    odom_trans_noise: 0.05    # random translation error per step, fraction of the step [0, 1]

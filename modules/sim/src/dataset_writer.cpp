@@ -46,9 +46,8 @@ std::ofstream openOut(const std::string& path) {
 }  // namespace
 
 void writePng(const std::string& path, const cv::Mat& img) {
-  // Strongest deflate: noisy frames barely compress, and datasets get committed as samples.
-  static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 9};
-  if (!cv::imwrite(path, img, kParams)) throw InputError(path, 0, "", "cannot write image");
+  // OpenCV's default PNG settings: a stronger deflate level gains nothing on noisy frames.
+  if (!cv::imwrite(path, img)) throw InputError(path, 0, "", "cannot write image");
 }
 
 namespace {

@@ -39,7 +39,7 @@ struct FramesOptions {
 void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,
                         const std::string& dir);
 
-/// Writes a PNG (maximum compression). Throws InputError naming the path.
+/// Writes a PNG. Throws InputError naming the path.
 void writePng(const std::string& path, const cv::Mat& img);
 
 /// Formats `v` with 3 decimals ("-0.000" printed as "0.000").

@@ -38,7 +38,7 @@ struct MatchParams {
   double rate_hz = 30.0;               ///< camera frame (sequence row) rate
   double walk_speed_max_mps = 0.3;
   double turn_rate_max_dps = 60.0;
-  double kidnap_rate_per_min = 0.5;    ///< referee pick-ups per robot
+  double kidnap_rate_per_min = 1.0;    ///< referee pick-ups per robot
   double odom_scale_sigma = 0.05;      ///< per-robot systematic scale error of translation
   double odom_drift_deg_per_m = 3.0;   ///< per-robot systematic heading drift per metre walked (sigma)
   double odom_trans_noise = 0.05;      ///< random error per step, fraction of the step
