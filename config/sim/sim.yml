@@ -15,7 +15,7 @@ pose:                        # random frame poses
    field_margin_m: 0.0       # poses within the field lines plus this margin, metres [-2, 2]
 horizon_error:               # joint-angle error behind the kinematic horizon (source report, section 5)
    pitch_sigma_deg: 0.7      # degrees [0, 10]
-   roll_sigma_deg: 0.7       # degrees [0, 10]
+   roll_sigma_deg: 0.5       # degrees [0, 10] (dev-sim: 0.66 pitch, 0.46 roll rms)
 effects:                     # photometric effects, drawn per frame
    gain_min: 0.75            # exposure gain (lighting change), [0.1, 3]
    gain_max: 1.25            # [gain_min, 3]
@@ -23,7 +23,7 @@ effects:                     # photometric effects, drawn per frame
    vignetting_min: 0.10      # darkening at the image corners, [0, 0.99]
    vignetting_max: 0.35      # [vignetting_min, 0.99]
    noise_sigma_min: 2.0      # Gaussian sensor noise per channel, grey levels [0, 64]
-   noise_sigma_max: 6.0      # [noise_sigma_min, 64]
+   noise_sigma_max: 5.0      # [noise_sigma_min, 64]
    blur_probability: 0.6     # share of frames with horizontal motion blur, [0, 1]
    blur_max_px: 12           # blur box length, pixels, uniform in [2, max]; [0, 200]
    chroma_422: 1             # pixel pairs share chroma like the Nao's YUV422 (1/0)
@@ -40,7 +40,7 @@ match:                       # natlm sim match
    odom_drift_deg_per_m: 3.0 # per-robot systematic heading drift per metre (sigma), degrees [0, 90]
    odom_trans_noise: 0.05    # random translation error per step, fraction of the step [0, 1]
    odom_rot_noise: 0.05      # random rotation error per step, fraction of the turn [0, 1]
-   odom_rot_per_m_deg: 2.0   # random rotation error per metre walked (sigma), degrees [0, 90]
+   odom_rot_per_m_deg: 2.0   # random-walk heading error, sigma in degrees per sqrt(metre walked) [0, 90]
    slip_rate_per_min: 1.0    # foot slips per robot per minute (unodometered motion), [0, 60]
    slip_size_m: 0.10         # slip displacement sigma, metres [0, 2]
    slip_turn_deg: 10.0       # slip rotation sigma, degrees [0, 180]

@@ -23,46 +23,43 @@ field:                       # SPL field, metres
    line_colour: [235, 235, 235]
    goal_colour: [240, 240, 240]
 room:                        # wall planes (field frame, m) and ceiling height
-   x_min_m: -6.2945
-   x_max_m: 6.3001
-   y_min_m: -5.4927
-   y_max_m: 4.5463
-   height_m: 2.8807
+   x_min_m: -7.7073
+   x_max_m: 7.2322
+   y_min_m: -6.2662
+   y_max_m: 6.2758
+   height_m: 2.8780
    baseboard_height_m: 0.0800
-   wall_colour: [223, 213, 221]
-   floor_colour: [118, 94, 122]
-   ceiling_colour: [33, 27, 44]
+   wall_colour: [187, 197, 197]
+   floor_colour: [134, 91, 123]
+   ceiling_colour: [39, 27, 34]
    baseboard_colour: [60, 60, 60]
 segments:                    # coloured wall rectangles; from/to along the wall (x on north/south, y on east/west)
-   north_panel_0: { wall: "north", kind: "panel", from_m: 2.9280, to_m: 4.0409, bottom_m: 0.0945, top_m: 2.7663, colour: [89, 46, 133] }
-   north_poster_1: { wall: "north", kind: "poster", from_m: -5.0022, to_m: -3.8265, bottom_m: 0.3691, top_m: 1.3249, colour: [28, 41, 145] }
-   north_window_2: { wall: "north", kind: "window", from_m: -1.9197, to_m: -0.3069, bottom_m: 0.9791, top_m: 2.3000, colour: [152, 199, 242] }
-   north_poster_3: { wall: "north", kind: "poster", from_m: 3.8863, to_m: 4.9811, bottom_m: 0.8205, top_m: 1.2361, colour: [18, 169, 175] }
-   north_panel_4: { wall: "north", kind: "panel", from_m: 2.5516, to_m: 5.0053, bottom_m: 0.2785, top_m: 2.6830, colour: [20, 70, 92] }
-   north_panel_5: { wall: "north", kind: "panel", from_m: -4.2513, to_m: -2.8067, bottom_m: 0.0672, top_m: 2.8758, colour: [109, 85, 60] }
-   south_poster_0: { wall: "south", kind: "poster", from_m: -0.4259, to_m: 1.9877, bottom_m: 0.3244, top_m: 1.3363, colour: [137, 47, 228] }
-   south_poster_1: { wall: "south", kind: "poster", from_m: -0.9976, to_m: 0.6880, bottom_m: 1.2614, top_m: 2.1902, colour: [48, 140, 170] }
-   south_shelf_2: { wall: "south", kind: "shelf", from_m: 1.3812, to_m: 3.3263, bottom_m: 0.0000, top_m: 1.5996, colour: [174, 140, 98] }
-   south_panel_3: { wall: "south", kind: "panel", from_m: -4.5681, to_m: -4.0443, bottom_m: 0.2550, top_m: 2.5685, colour: [135, 198, 96] }
-   south_poster_4: { wall: "south", kind: "poster", from_m: 4.4358, to_m: 5.9308, bottom_m: 0.9818, top_m: 1.8931, colour: [96, 20, 75] }
-   south_door_5: { wall: "south", kind: "door", from_m: -3.5372, to_m: -2.5071, bottom_m: 0.0000, top_m: 2.0140, colour: [145, 96, 62] }
-   east_shelf_0: { wall: "east", kind: "shelf", from_m: -3.3272, to_m: -2.6149, bottom_m: 0.0000, top_m: 1.2889, colour: [128, 97, 60] }
-   east_panel_1: { wall: "east", kind: "panel", from_m: 1.7965, to_m: 2.7680, bottom_m: 0.0531, top_m: 2.5661, colour: [69, 161, 160] }
-   east_poster_2: { wall: "east", kind: "poster", from_m: -2.3333, to_m: -0.7975, bottom_m: 0.5269, top_m: 1.1531, colour: [100, 203, 148] }
-   east_panel_3: { wall: "east", kind: "panel", from_m: 1.2498, to_m: 3.5476, bottom_m: 0.1651, top_m: 2.5962, colour: [182, 49, 28] }
-   east_poster_4: { wall: "east", kind: "poster", from_m: -2.5274, to_m: -0.5092, bottom_m: 0.8132, top_m: 1.7046, colour: [70, 187, 93] }
-   west_panel_0: { wall: "west", kind: "panel", from_m: -0.4106, to_m: 1.0654, bottom_m: 0.0082, top_m: 2.6878, colour: [43, 103, 79] }
-   west_window_1: { wall: "west", kind: "window", from_m: -4.3368, to_m: -3.1482, bottom_m: 1.0481, top_m: 2.3000, colour: [188, 191, 233] }
-   west_panel_2: { wall: "west", kind: "panel", from_m: -2.5552, to_m: -1.6135, bottom_m: 0.3241, top_m: 2.6493, colour: [49, 121, 128] }
-   west_poster_3: { wall: "west", kind: "poster", from_m: -0.0534, to_m: 1.3779, bottom_m: 1.2080, top_m: 2.1189, colour: [39, 81, 119] }
-   west_panel_4: { wall: "west", kind: "panel", from_m: -1.0666, to_m: -0.1246, bottom_m: 0.3196, top_m: 2.7718, colour: [35, 120, 96] }
+   north_door_0: { wall: "north", kind: "door", from_m: -0.5992, to_m: 0.2102, bottom_m: 0.0000, top_m: 2.0704, colour: [182, 136, 93] }
+   north_window_1: { wall: "north", kind: "window", from_m: 3.8336, to_m: 5.2703, bottom_m: 0.8621, top_m: 2.3000, colour: [160, 212, 231] }
+   north_window_2: { wall: "north", kind: "window", from_m: -7.2384, to_m: -5.7062, bottom_m: 1.0357, top_m: 2.3000, colour: [179, 205, 236] }
+   south_panel_0: { wall: "south", kind: "panel", from_m: 3.6868, to_m: 5.3864, bottom_m: 0.2582, top_m: 2.6846, colour: [161, 85, 115] }
+   south_panel_1: { wall: "south", kind: "panel", from_m: 3.7501, to_m: 4.7937, bottom_m: 0.0505, top_m: 2.7765, colour: [79, 170, 128] }
+   south_panel_2: { wall: "south", kind: "panel", from_m: -0.2532, to_m: 2.1674, bottom_m: 0.2223, top_m: 2.8109, colour: [32, 47, 186] }
+   east_panel_0: { wall: "east", kind: "panel", from_m: 0.2760, to_m: 1.7228, bottom_m: 0.3000, top_m: 2.6983, colour: [101, 15, 121] }
+   east_poster_1: { wall: "east", kind: "poster", from_m: 2.7933, to_m: 5.3889, bottom_m: 0.7484, top_m: 1.2312, colour: [123, 83, 180] }
+   east_panel_2: { wall: "east", kind: "panel", from_m: 0.3425, to_m: 2.5467, bottom_m: 0.1491, top_m: 2.6150, colour: [56, 55, 112] }
+   east_panel_3: { wall: "east", kind: "panel", from_m: -1.7315, to_m: -0.9748, bottom_m: 0.2372, top_m: 2.7382, colour: [113, 66, 48] }
+   east_poster_4: { wall: "east", kind: "poster", from_m: -2.4417, to_m: -0.0140, bottom_m: 1.2601, top_m: 2.3766, colour: [177, 18, 101] }
+   east_panel_5: { wall: "east", kind: "panel", from_m: 0.8283, to_m: 1.3726, bottom_m: 0.0910, top_m: 2.5808, colour: [142, 144, 68] }
+   east_window_6: { wall: "east", kind: "window", from_m: 1.8650, to_m: 2.8134, bottom_m: 0.9534, top_m: 2.3000, colour: [186, 193, 241] }
+   west_panel_0: { wall: "west", kind: "panel", from_m: 4.0162, to_m: 6.1230, bottom_m: 0.0073, top_m: 2.8559, colour: [165, 53, 218] }
+   west_door_1: { wall: "west", kind: "door", from_m: 4.9833, to_m: 6.2758, bottom_m: 0.0000, top_m: 2.1450, colour: [159, 90, 50] }
+   west_panel_2: { wall: "west", kind: "panel", from_m: -5.2288, to_m: -2.7194, bottom_m: 0.3390, top_m: 2.7155, colour: [173, 131, 51] }
+   west_window_3: { wall: "west", kind: "window", from_m: -1.9396, to_m: -0.6567, bottom_m: 0.9096, top_m: 2.3000, colour: [179, 201, 223] }
 objects:                     # static objects outside the carpet
-   cylinder_0: { shape: "cylinder", x_m: 2.4849, y_m: -4.4350, yaw_deg: 0.0000, radius_m: 0.2505, bottom_m: 0.0000, height_m: 2.8807, colour: [195, 115, 71] }
-   desk_1: { shape: "desk", x_m: 2.2519, y_m: -4.6671, yaw_deg: -6.9072, size_x_m: 1.1484, size_y_m: 0.8509, bottom_m: 0.0000, height_m: 0.7472, colour: [184, 121, 99] }
-   box_3: { shape: "box", x_m: -5.7764, y_m: 2.2433, yaw_deg: 0.0000, size_x_m: 0.5845, size_y_m: 0.3789, bottom_m: 0.0000, height_m: 0.7377, colour: [168, 101, 63] }
-   cylinder_4: { shape: "cylinder", x_m: -4.8684, y_m: 4.3304, yaw_deg: 0.0000, radius_m: 0.1106, bottom_m: 0.0000, height_m: 1.7409, colour: [73, 73, 67] }
-   box_5: { shape: "box", x_m: 0.4138, y_m: -4.5903, yaw_deg: -30.8975, size_x_m: 0.9274, size_y_m: 0.7315, bottom_m: 0.0000, height_m: 0.5999, colour: [19, 166, 178] }
-   box_6: { shape: "box", x_m: -2.0689, y_m: -4.7195, yaw_deg: -43.4817, size_x_m: 0.8900, size_y_m: 0.3494, bottom_m: 0.0000, height_m: 0.7069, colour: [224, 231, 233] }
+   box_0: { shape: "box", x_m: -4.7528, y_m: 4.6279, yaw_deg: -24.1199, size_x_m: 1.0312, size_y_m: 0.5663, bottom_m: 0.0000, height_m: 1.4150, colour: [137, 88, 39] }
+   box_1: { shape: "box", x_m: -6.5934, y_m: 0.3904, yaw_deg: 0.0000, size_x_m: 0.8693, size_y_m: 1.1778, bottom_m: 0.0000, height_m: 1.4230, colour: [91, 118, 182] }
+   cylinder_2: { shape: "cylinder", x_m: -4.9957, y_m: -4.2894, yaw_deg: 28.1937, radius_m: 0.2478, bottom_m: 0.0000, height_m: 0.9007, colour: [115, 14, 111] }
+   box_3: { shape: "box", x_m: 1.5583, y_m: 4.5801, yaw_deg: 0.0000, size_x_m: 0.5969, size_y_m: 0.9120, bottom_m: 0.0000, height_m: 1.2275, colour: [136, 40, 171] }
+   cylinder_4: { shape: "cylinder", x_m: -6.5934, y_m: 3.4579, yaw_deg: -44.8676, radius_m: 0.1718, bottom_m: 0.0000, height_m: 1.9793, colour: [221, 235, 233] }
+   box_5: { shape: "box", x_m: 6.0691, y_m: -5.7020, yaw_deg: 0.0000, size_x_m: 0.7091, size_y_m: 0.8260, bottom_m: 0.0000, height_m: 0.7901, colour: [105, 74, 37] }
+   box_6: { shape: "box", x_m: 3.3693, y_m: 4.4856, yaw_deg: 0.0000, size_x_m: 0.7739, size_y_m: 0.5455, bottom_m: 0.0000, height_m: 1.5099, colour: [91, 228, 50] }
+   desk_7: { shape: "desk", x_m: -6.9210, y_m: 2.1961, yaw_deg: 0.0000, size_x_m: 1.1112, size_y_m: 0.8792, bottom_m: 0.0000, height_m: 0.7225, colour: [228, 243, 225] }
 dynamic:                     # occluders placed anew in every frame
    robots_min: 2
    robots_max: 5

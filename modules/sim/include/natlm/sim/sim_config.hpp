@@ -43,7 +43,7 @@ struct MatchParams {
   double odom_drift_deg_per_m = 3.0;   ///< per-robot systematic heading drift per metre walked (sigma)
   double odom_trans_noise = 0.05;      ///< random error per step, fraction of the step
   double odom_rot_noise = 0.05;        ///< random rotation error per step, fraction of the turn
-  double odom_rot_per_m_deg = 2.0;     ///< random rotation error per metre walked (sigma)
+  double odom_rot_per_m_deg = 2.0;     ///< random-walk heading error, sigma deg per sqrt(m) walked
   double slip_rate_per_min = 1.0;      ///< foot slips: a sudden unodometered displacement
   double slip_size_m = 0.1, slip_turn_deg = 10.0;
   double detect_probability = 0.6;     ///< per feature in view, per frame
