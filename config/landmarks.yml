@@ -6,6 +6,7 @@ edges:
   min_band_px: 4           # bands narrower than this are noise, samples; [1, 200]
   centre_row_only: 0       # 1: colour profile from the horizon row only; 0: mean over the band's valid rows
   max_bands: 128           # bands kept per scan (buffer capacity); [1, 4096]
+  normalise_gain: 1        # 1: scale each scan to a median Y of 128 before edges and colours (exposure differences)
 matching:
   colour_threshold: 30.0   # two bands have the "same" colour when |dY|+|dU|+|dV| <= this; [1, 765]
   colour_cost: 0.5         # matchBands: cost of a match at the threshold (0 for equal colours), deletions cost 1; [0, 1]
@@ -18,6 +19,7 @@ triangulation:
   min_intersection_angle_deg: 5.0  # rays meeting at a smaller angle are rejected, degrees; [0, 90]
   max_range_m: 12.0        # landmarks farther than this from either robot are rejected, metres; [0.1, 100]
   max_sigma_m: 0.5         # reject when the larger 1-sigma axis of the covariance exceeds this, metres; [0.001, 100]
+  consistent_edges: 1      # 1: an edge counts only when the bands on both its sides match in both views
 relocalisation:
   colour_threshold: 30.0   # association of an observation with a landmark, |dY|+|dU|+|dV|; [1, 765]
   min_angle_deg: 10.0      # rays / inscribed angles smaller than this give no candidate, degrees; [0, 90]

@@ -75,7 +75,8 @@ TEST(Triangulation, PairsGiveCentresAndEdges) {
   const std::vector<ColourBand> ba{closedBand(rel(-1.0, -0.5, 4.0), rel(-1.0, 0.5, 4.0))};
   const std::vector<ColourBand> bb{closedBand(rel(1.0, -0.5, 4.0), rel(1.0, 0.5, 4.0))};
   std::vector<Landmark> out;
-  const TriangulationParams p;
+  TriangulationParams p;
+  p.consistent_edges = false;  // a lone band: no neighbours to check the edges against
   ASSERT_EQ(triangulatePairs(a, ba, b, bb, {{0, 0}}, p, true, out), 3);
   EXPECT_EQ(out[1].kind, FeatureKind::kLeftEdge);
   EXPECT_NEAR(out[1].x_m, -0.5, 1e-5);
@@ -96,6 +97,37 @@ TEST(Triangulation, PairsGiveCentresAndEdges) {
   EXPECT_EQ(out[0].kind, FeatureKind::kLeftEdge);
   out.clear();
   EXPECT_EQ(triangulatePairs(a, ba, b, bb_open, {{0, 0}}, p, false, out), 0);
+}
+
+TEST(Triangulation, ConsistentEdgesNeedMatchedNeighbours) {
+  // Three adjacent bands in both views; only bands 0 and 1 are matched. The edge between 0 and 1
+  // is the same colour change in both views; the edge 1|2 is not confirmed (band 2 unmatched).
+  auto rel = [](double px, double x, double y) { return static_cast<float>(std::atan2(y, x - px) * 180.0 / std::numbers::pi - 90.0); };
+  const Pose2 a{-1.0, 0.0, 90.0}, b{1.0, 0.0, 90.0};
+  auto bands = [&](double px) {
+    std::vector<ColourBand> v(3);
+    const double xs[4] = {-1.5, -0.5, 0.5, 1.5};
+    for (int k = 0; k < 3; ++k) {
+      v[static_cast<std::size_t>(k)] = closedBand(rel(px, xs[k], 4.0), rel(px, xs[k + 1], 4.0));
+      v[static_cast<std::size_t>(k)].first_col = 10 * k;
+      v[static_cast<std::size_t>(k)].last_col = 10 * k + 9;
+    }
+    return v;
+  };
+  const auto ba = bands(-1.0), bb = bands(1.0);
+  std::vector<Landmark> out;
+  const TriangulationParams p;  // consistent_edges on
+  ASSERT_EQ(triangulatePairs(a, ba, b, bb, {{0, 0}, {1, 1}}, p, true, out), 2);
+  EXPECT_EQ(out[0].kind, FeatureKind::kRightEdge);  // band 0's right edge = band 1's left edge at x = -0.5
+  EXPECT_NEAR(out[0].x_m, -0.5, 1e-5);
+  EXPECT_EQ(out[1].kind, FeatureKind::kLeftEdge);
+  EXPECT_NEAR(out[1].x_m, -0.5, 1e-5);
+  // All three matched: band 1 has two confirmed edges and so a centre too.
+  out.clear();
+  EXPECT_EQ(triangulatePairs(a, ba, b, bb, {{0, 0}, {1, 1}, {2, 2}}, p, true, out), 5);
+  // The report's mode ignores neighbours: the centre of every closed band.
+  out.clear();
+  EXPECT_EQ(triangulatePairs(a, ba, b, bb, {{0, 0}, {1, 1}}, p, false, out), 2);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "natlm/landmarks/bands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,7 +13,7 @@ float colourDistance(const ColourBand& a, const ColourBand& b) {
 BandExtractor::BandExtractor(const BandParams& params, int max_cols) : params_(params) {
   if (max_cols < 2) throw std::invalid_argument("BandExtractor: max_cols must be >= 2");
   const auto n = static_cast<std::size_t>(max_cols);
-  py_.reserve(n); pu_.reserve(n); pv_.reserve(n); pvalid_.reserve(n); grad_.reserve(n);
+  py_.reserve(n); pu_.reserve(n); pv_.reserve(n); pvalid_.reserve(n); grad_.reserve(n); scratch_.reserve(n);
   edges_.reserve(n / 2 + 1);
 }
 
@@ -37,6 +38,22 @@ void BandExtractor::profile(const HorizonScan& scan) {
     const auto k = static_cast<std::size_t>(c);
     const float inv = 1.0f / static_cast<float>(n);
     py_[k] = sy * inv; pu_[k] = su * inv; pv_[k] = sv * inv; pvalid_[k] = 1;
+  }
+  if (!params_.normalise_gain) return;
+  // An exposure or lighting change multiplies R, G, B and so Y, U - 128 and V - 128 alike: divide
+  // it out with the scan's median brightness (lighting is an error source of the report, section 5).
+  scratch_.clear();
+  for (std::size_t k = 0; k < cols; ++k)
+    if (pvalid_[k]) scratch_.push_back(py_[k]);
+  if (scratch_.empty()) return;
+  const auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 2);
+  std::nth_element(scratch_.begin(), mid, scratch_.end());
+  if (*mid < 1.0f) return;
+  const float g = 128.0f / *mid;
+  for (std::size_t k = 0; k < cols; ++k) {
+    py_[k] *= g;
+    pu_[k] = 128.0f + (pu_[k] - 128.0f) * g;
+    pv_[k] = 128.0f + (pv_[k] - 128.0f) * g;
   }
 }
 

@@ -11,6 +11,7 @@ LandmarksParams loadParams(const Config& cfg) {
   p.bands.min_band_px = e.integer("min_band_px", 1, 200);
   p.bands.centre_row_only = e.boolean("centre_row_only");
   p.bands.max_bands = e.integer("max_bands", 1, 4096);
+  p.bands.normalise_gain = e.boolean("normalise_gain");
 
   const Config m = cfg.section("matching");
   p.matching.colour_threshold = m.number("colour_threshold", 1.0, 765.0);
@@ -25,6 +26,7 @@ LandmarksParams loadParams(const Config& cfg) {
   p.triangulation.min_intersection_angle_deg = t.number("min_intersection_angle_deg", 0.0, 90.0);
   p.triangulation.max_range_m = t.number("max_range_m", 0.1, 100.0);
   p.triangulation.max_sigma_m = t.number("max_sigma_m", 0.001, 100.0);
+  p.triangulation.consistent_edges = t.boolean("consistent_edges");
 
   const Config r = cfg.section("relocalisation");
   p.relocalisation.colour_threshold = r.number("colour_threshold", 1.0, 765.0);

@@ -70,31 +70,45 @@ int triangulatePairs(const Pose2& pose_a, const std::vector<ColourBand>& bands_a
     return triangulateBearings(pose_a.x_m, pose_a.y_m, pose_a.heading_deg + rel_a, pose_b.x_m, pose_b.y_m,
                                pose_b.heading_deg + rel_b, params);
   };
-  for (const BandPair& p : pairs) {
+  auto adjacent = [](const std::vector<ColourBand>& bands, int left, int right) {
+    return bands[static_cast<std::size_t>(left)].last_col + 1 == bands[static_cast<std::size_t>(right)].first_col;
+  };
+  for (std::size_t idx = 0; idx < pairs.size(); ++idx) {
+    const BandPair& p = pairs[idx];
     const ColourBand& a = bands_a[static_cast<std::size_t>(p.a)];
     const ColourBand& b = bands_b[static_cast<std::size_t>(p.b)];
     // The band's neighbour beyond an edge, when it is the adjacent band in the sequence.
-    auto neighbour = [&](int idx, int step) -> const ColourBand* {
-      const int n = idx + step;
+    auto neighbour = [&](int i, int step) -> const ColourBand* {
+      const int n = i + step;
       if (n < 0 || n >= static_cast<int>(bands_a.size())) return nullptr;
-      const ColourBand& c = bands_a[static_cast<std::size_t>(n)];
-      return (step < 0 ? c.last_col + 1 == a.first_col : c.first_col == a.last_col + 1) ? &c : nullptr;
+      return (step < 0 ? adjacent(bands_a, n, i) : adjacent(bands_a, i, n)) ? &bands_a[static_cast<std::size_t>(n)] : nullptr;
     };
+    // An edge is the same physical colour change in both views when the bands on its far side
+    // are matched to each other as well (pairs are ordered, so that is the neighbouring pair).
+    bool left_ok = !a.open_left && !b.open_left;
+    bool right_ok = !a.open_right && !b.open_right;
+    if (edges && params.consistent_edges) {
+      left_ok = left_ok && idx > 0 && pairs[idx - 1] == BandPair{p.a - 1, p.b - 1} && adjacent(bands_a, p.a - 1, p.a) &&
+                adjacent(bands_b, p.b - 1, p.b);
+      right_ok = right_ok && idx + 1 < pairs.size() && pairs[idx + 1] == BandPair{p.a + 1, p.b + 1} &&
+                 adjacent(bands_a, p.a, p.a + 1) && adjacent(bands_b, p.b, p.b + 1);
+    }
     // The report's landmark: the centre of the band in both views. A band cut by the image border
     // has no meaningful centre, so it is skipped.
-    if (!a.open_left && !a.open_right && !b.open_left && !b.open_right) {
+    const bool centre_ok = edges ? (left_ok && right_ok) : (!a.open_left && !a.open_right && !b.open_left && !b.open_right);
+    if (centre_ok) {
       const auto t = tri(a.centreDeg(), b.centreDeg());
       if (t.status == TriangulationStatus::kOk) { push(t, FeatureKind::kCentre, a, nullptr, p.a, p.b, out); ++added; }
     }
     if (!edges) continue;
-    if (!a.open_left && !b.open_left) {
+    if (left_ok) {
       const auto t = tri(a.bearing_left_deg, b.bearing_left_deg);
       if (t.status == TriangulationStatus::kOk) {
         push(t, FeatureKind::kLeftEdge, a, neighbour(p.a, -1), p.a, p.b, out);
         ++added;
       }
     }
-    if (!a.open_right && !b.open_right) {
+    if (right_ok) {
       const auto t = tri(a.bearing_right_deg, b.bearing_right_deg);
       if (t.status == TriangulationStatus::kOk) {
         push(t, FeatureKind::kRightEdge, a, neighbour(p.a, +1), p.a, p.b, out);

@@ -16,6 +16,7 @@ struct BandParams {
   int min_band_px = 4;           ///< bands narrower than this many samples are noise and dropped
   bool centre_row_only = false;  ///< true: use only the band row at the horizon; false: mean over valid rows
   int max_bands = 128;           ///< capacity reserved for bands (no allocation per frame below it)
+  bool normalise_gain = false;   ///< scale each scan so its median Y is 128 (exposure / lighting differences)
 };
 
 /// One edge: between samples `col` and `col + 1` of the scan.
@@ -58,6 +59,7 @@ class BandExtractor {
   BandParams params_;
   std::vector<float> py_, pu_, pv_;  // per-column colour profile
   std::vector<std::uint8_t> pvalid_;
+  std::vector<float> scratch_;       // median of Y for the gain normalisation
   std::vector<float> grad_;          // gradient between column c and c+1; < 0 where undefined
   std::vector<Edge> edges_;
 };

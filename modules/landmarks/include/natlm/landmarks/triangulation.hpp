@@ -23,6 +23,8 @@ struct TriangulationParams {
   double min_intersection_angle_deg = 5.0;  ///< rays meeting at a smaller angle are ill-conditioned
   double max_range_m = 12.0;                ///< a landmark farther than this from either robot is rejected
   double max_sigma_m = 1.0;                 ///< reject when the larger covariance axis exceeds this (1-sigma)
+  bool consistent_edges = true;             ///< edges mode: an edge counts only when the bands on both of
+                                            ///< its sides are matched to each other in both views
 };
 
 /// Which bearing of a band a landmark point was triangulated from.
@@ -55,9 +57,12 @@ struct TriangulationResult {
 TriangulationResult triangulateBearings(double pa_x, double pa_y, double bearing_a_deg, double pb_x, double pb_y,
                                         double bearing_b_deg, const TriangulationParams& params);
 
-/// Appends the landmarks of the matched bands of robots A and B: always the band centres (the
-/// report's method) and, when `edges` is true, every band boundary that is a real edge (not an
-/// image border) in both views. Ill-conditioned pairs are skipped; returns the number appended.
+/// Appends the landmarks of the matched bands of robots A and B. `edges` false: the band centres
+/// of bands closed in both views (the report's method). `edges` true: also every band boundary that
+/// is a real edge in both views; with `consistent_edges` only edges whose neighbouring bands are
+/// matched too (the same colour change seen from both robots, not an occlusion boundary that
+/// covers different things), and centres only of bands with two such edges. Ill-conditioned
+/// pairs are skipped; returns the number appended.
 int triangulatePairs(const Pose2& pose_a, const std::vector<ColourBand>& bands_a, const Pose2& pose_b,
                      const std::vector<ColourBand>& bands_b, const std::vector<BandPair>& pairs,
                      const TriangulationParams& params, bool edges, std::vector<Landmark>& out);
