@@ -160,17 +160,18 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
     const cv::Scalar c = kPalette[m % std::size(kPalette)];
     for (int k = 0; k < kBins; ++k) {
       const double x0 = l + k * (r - l) / kBins, x1 = l + (k + 1) * (r - l) / kBins;
-      const double y = b - share[m][static_cast<std::size_t>(k)] / smax * (b - t);
+      // Square-root scale: the first bins of a good method would flatten everything else.
+      auto yOf = [&](int bin) { return b - std::sqrt(share[m][static_cast<std::size_t>(bin)] / smax) * (b - t); };
+      const double y = yOf(k);
       cv::line(img, pt(x0, y), pt(x1, y), c, 2);
-      if (k + 1 < kBins)
-        cv::line(img, pt(x1, y), pt(x1, b - share[m][static_cast<std::size_t>(k + 1)] / smax * (b - t)), c, 1);
+      if (k + 1 < kBins) cv::line(img, pt(x1, y), pt(x1, yOf(k + 1)), c, 1);
     }
-    text(img, scores[m].method, l + 8, t + 16 + 16.0 * static_cast<double>(m), 0.45, c, 1);
+    text(img, scores[m].method, r - 110, t + 16 + 16.0 * static_cast<double>(m), 0.45, c, 1);
   }
   char ymax[32];
   std::snprintf(ymax, sizeof ymax, "%.2f", smax);
   text(img, ymax, 4, t + 8, 0.33);
-  text(img, "argmax error histogram (share per 5 deg)", l, 18, 0.42);
+  text(img, "argmax error histogram (share per 5 deg, sqrt scale)", l, 18, 0.42);
   // Right: reliability diagram over [0,1] x [0,1] with the diagonal.
   const double L = half + 44.0, R = 2 * half - 12.0, T = 30, B = H - 40.0;
   cv::rectangle(img, pt(L, T), pt(R, B), kLight, cv::FILLED);
