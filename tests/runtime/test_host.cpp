@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -173,7 +174,9 @@ TEST_F(HostFixture, NatlmRunPrintsStatusLinesAndStopsAfterSeconds) {
   const RunResult r = runNatlm(writeConfig("dds"), {"--seconds", "1.0"}, std::chrono::milliseconds(0), dir_ / "out.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("2 module(s): synthetic_heading 0.1.0 echo 0.1.0"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("natlm/heading pub 50/s"), std::string::npos) << r.output;
+  // A status line per period with the topics and their rates (the numbers depend on the machine's load).
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("t=[0-9]+s \\| natlm/heading pub [0-9]+/s rx [0-9]+/s drop 0 deadline [0-9]+ lat")))
+      << r.output;
   EXPECT_NE(r.output.find("natlm run: stopped\n"), std::string::npos) << r.output;
 }
 
