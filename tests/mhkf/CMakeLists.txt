@@ -9,3 +9,6 @@ natlm_add_test(NAME test_mhkf
   DEPS natlm::mhkf natlm_mhkf_testsim
   LABELS mhkf)
 target_compile_definitions(test_mhkf PRIVATE NATLM_MHKF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Its own binary: it replaces the global operator new to count allocations.
+natlm_add_test(NAME test_mhkf_no_alloc SOURCES test_no_alloc.cpp DEPS natlm::mhkf LABELS mhkf)
