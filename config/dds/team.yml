@@ -9,9 +9,9 @@ budget:
   reserve_open_s: 60.0           # the reserve opens this many seconds before the end; 0..36000
   burst: 3                       # messages the pacing may run ahead of its line; 0..100
   min_interval_s: 1.0            # seconds between two messages of one robot, at least; 0..600
-  heartbeat_s: 10.0              # seconds: send at least this often when the budget allows; 0..3600
-  pose_change_m: 0.5             # metres: a pose move this large is news; 0..20
-  theta_change_deg: 20.0         # degrees: a heading change this large is news; 0..180
-  mode_change_deg: 20.0          # degrees: a heading mode moving this much is news; 0..180
+  heartbeat_s: 10.0              # seconds - send at least this often when the budget allows; 0..3600
+  pose_change_m: 0.5             # metres - a pose move this large is news; 0..20
+  theta_change_deg: 20.0         # degrees - a heading change this large is news; 0..180
+  mode_change_deg: 20.0          # degrees - a heading mode moving this much is news; 0..180
   confidence_change: 0.25        # heading confidence change that is news; 0..1
   max_payload_bytes: 128         # bytes, league limit on one message; >= 48 (the codec's size)

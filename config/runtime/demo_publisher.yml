@@ -5,16 +5,16 @@
 # Keys of every runtime config (modules/runtime/include/natlm/runtime/host.hpp):
 status_period_s: 1.0            # seconds between status lines, [0.05, 3600]
 plugin_dirs: []                 # searched first (relative to this file), then $NATLM_PLUGIN_PATH, <exe>/../lib/natlm/plugins
-bus: dds                        # dds: in-process + Fast DDS; inprocess: no DDS at all
+bus: "dds"                        # dds - in-process + Fast DDS; inprocess - no DDS at all
 dds:
   profile_files: [ "../dds/local.xml" ]     # XML QoS profiles, loaded by explicit path
-  participant_profile: natlm_local_udp      # natlm_local_shm | natlm_local_udp (loopback only)
+  participant_profile: "natlm_local_udp"      # natlm_local_shm | natlm_local_udp (loopback only)
   domain_id: 42                             # DDS domain, [0, 232]
   team: 0                                   # team key of this robot's samples, [0, 255]
-  writer_profile: natlm_sensor_writer       # default data writer profile
-  reader_profile: natlm_sensor_reader       # default data reader profile
+  writer_profile: "natlm_sensor_writer"       # default data writer profile
+  reader_profile: "natlm_sensor_reader"       # default data reader profile
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]    # players whose samples are accepted, each [0, 31]
-  check_stamp_age: false                    # reject stale / future stamps (same-host clocks only)
-  allow_builtin_transports: false           # true would let Fast DDS multicast on every interface
+  check_stamp_age: 0                        # 1 = reject stale / future stamps (same-host clocks only)
+  allow_builtin_transports: 0               # 1 would let Fast DDS multicast on every interface
 modules:
   - { name: source, plugin: synthetic_heading, config: synthetic_heading.yml, rate_hz: 30.0 }

@@ -2,7 +2,7 @@
 ---
 # heading module (modules/runtime/plugins/heading_module.cpp). Paths are relative to this file.
 player: 1                          # player number written into the output, [1, 7]
-method: default                    # estimator: binning | xcorr | default
-ring: ../../data/ring.yml          # ring recorded on the centre spot (natlm ring build)
-horizon_config: ../horizon.yml     # horizon sampler parameters
-heading_config: ../heading.yml     # estimator parameters
+method: "default"                    # estimator - binning | xcorr | default
+ring: "../../data/ring.yml"          # ring recorded on the centre spot (natlm ring build)
+horizon_config: "../horizon.yml"     # horizon sampler parameters
+heading_config: "../heading.yml"     # estimator parameters

@@ -37,18 +37,24 @@ class HostFixture : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  std::string writeConfig(const std::string& bus, const std::string& participant = "natlm_local_shm") {
+  std::string writeConfig(const std::string& bus, const std::string& participant = "natlm_local_shm", bool team = false) {
     const std::string src = NATLM_SOURCE_DIR;
     std::ostringstream y;
     y << "%YAML:1.0\n---\nstatus_period_s: 0.2\nplugin_dirs: [ \"" << NATLM_PLUGIN_DIR << "\" ]\nbus: " << bus << "\n"
       << "dds:\n  profile_files: [ \"" << src << "/config/dds/local.xml\" ]\n  participant_profile: " << participant
       << "\n  domain_id: " << domain_ << "\n  team: 0\n  writer_profile: natlm_sensor_writer\n"
       << "  reader_profile: natlm_sensor_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
-      << "  allow_builtin_transports: false\n"
-      << "modules:\n  - { name: source, plugin: synthetic_heading, config: \"" << src
+      << "  allow_builtin_transports: false\n";
+    if (team)
+      y << "team_dds:\n  profile_files: [ \"" << src << "/config/dds/team.xml\" ]\n  participant_profile: natlm_team\n"
+        << "  domain_id: " << (domain_ + 1) % 233 << "\n  team: 0\n  writer_profile: natlm_team_writer\n"
+        << "  reader_profile: natlm_team_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
+        << "  allow_builtin_transports: false\n";
+    y << "modules:\n  - { name: source, plugin: synthetic_heading, config: \"" << src
       << "/config/runtime/synthetic_heading.yml\", rate_hz: 50.0 }\n"
       << "  - { name: echo, plugin: echo, config: \"" << src << "/config/runtime/echo.yml\", rate_hz: 50.0,\n"
       << "      remap: [ { from: in, to: natlm/heading }, { from: out, to: natlm/heading_echo } ] }\n";
+    if (team) y << "  - { name: team, plugin: team_summary, config: \"" << src << "/config/runtime/team_summary.yml\", rate_hz: 10.0 }\n";
     const auto path = (dir_ / "host.yml").string();
     std::ofstream(path) << y.str();
     return path;
@@ -115,6 +121,31 @@ TEST_F(HostFixture, DdsHostReachesAnotherParticipant) {
   EXPECT_GE(got, 5);
   // Local delivery happened once (in-process); DDS did not deliver the host's own samples back.
   EXPECT_EQ(host.bus().stats("natlm/heading").dropped_invalid, 0u);
+}
+
+TEST_F(HostFixture, TeamSummaryTravelsOnTheTeamParticipant) {
+  const HostConfig config = HostConfig::load(writeConfig("dds", "natlm_local_shm", true));
+  ASSERT_TRUE(config.team_dds.has_value());
+  Host host(config);
+  dds::DdsBus teammate(*config.team_dds);  // another robot's team participant
+  std::vector<TeamSummary> got;
+  teammate.subscribe<TeamSummary>("natlm/team/summary", [&](const TeamSummary& s) { got.push_back(s); });
+  std::atomic<bool> stop{false};
+  for (int i = 0; i < 30 && got.empty(); ++i) {  // the first summary goes out at once; discovery bounds the wait
+    host.run(0.1, stop, nullptr);
+    teammate.poll();
+  }
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got[0].player, 1);
+  EXPECT_TRUE((got[0].flags & TeamSummary::kHeadingValid) != 0);
+  EXPECT_FALSE((got[0].flags & TeamSummary::kPoseValid) != 0);  // no filter running: no pose
+  ASSERT_GE(got[0].n_modes, 1);
+  EXPECT_GT(got[0].modes[0].kappa, 10.0f);  // the source's peak: kappa 40
+  // Budget-limited: at most one summary per second (min_interval_s), however fast the host ticks;
+  // the first may go out before the teammate is discovered.
+  const auto published = host.bus().stats("natlm/team/summary").published;
+  EXPECT_GE(published, got.size());
+  EXPECT_LE(published, 4u);
 }
 
 namespace {

@@ -22,7 +22,8 @@ struct Host::Instance {
 Host::Host(const HostConfig& config) : config_(config) {
   local_ = std::make_unique<InProcessBus>(config.verify);
   if (config.dds) remote_ = std::make_unique<dds::DdsBus>(*config.dds);
-  bus_ = std::make_unique<HybridBus>(*local_, remote_.get());
+  if (config.dds && config.team_dds) team_ = std::make_unique<dds::DdsBus>(*config.team_dds);
+  bus_ = std::make_unique<HybridBus>(*local_, remote_.get(), team_.get());
   auto dirs = config.plugin_dirs;
   for (auto& d : defaultPluginDirs()) dirs.push_back(d);
   for (const auto& spec : config.modules) {
@@ -65,6 +66,7 @@ std::string Host::statusLine(double elapsed_s, double period_s) {
     last = s;
   }
   if (remote_) remote_->resetLatency();
+  if (team_) team_->resetLatency();
   return line;
 }
 

@@ -35,6 +35,7 @@ HostConfig HostConfig::load(const std::string& path) {
   if (bus == "dds") {
     h.dds = dds::DdsBusOptions::fromConfig(c.section("dds"), base.string());
     h.verify = h.dds->verify;
+    if (c.has("team_dds")) h.team_dds = dds::DdsBusOptions::fromConfig(c.section("team_dds"), base.string());
   } else if (bus != "inprocess") {
     throw ConfigError(path + ": key 'bus' must be 'dds' or 'inprocess', not '" + bus + "'");
   }

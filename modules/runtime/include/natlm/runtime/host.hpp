@@ -29,6 +29,7 @@ struct HostConfig {
   std::vector<std::filesystem::path> plugin_dirs;  ///< searched before defaultPluginDirs()
   double status_period_s = 1.0;
   std::optional<dds::DdsBusOptions> dds;           ///< none: in-process only
+  std::optional<dds::DdsBusOptions> team_dds;      ///< participant for natlm/team/* topics (optional)
   VerifyContext verify;                            ///< in-process checks (known players, ...)
   std::vector<ModuleSpec> modules;
 
@@ -61,6 +62,7 @@ class Host {
   std::vector<std::unique_ptr<Instance>> instances_;
   std::unique_ptr<InProcessBus> local_;
   std::unique_ptr<dds::DdsBus> remote_;
+  std::unique_ptr<dds::DdsBus> team_;
   std::unique_ptr<Bus> bus_;
   std::map<std::string, TopicStats, std::less<>> last_stats_;
   HostConfig config_;

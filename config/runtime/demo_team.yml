@@ -1,0 +1,34 @@
+%YAML:1.0
+---
+# natlm run --config config/runtime/demo_team.yml: demo_local.yml plus the team summary: the
+# team_summary module compacts the heading (and the filter's pose, when one runs) and sends it,
+# budget-limited, on natlm/team/summary through the team participant (config/dds/team.xml).
+# Keys of every runtime config (modules/runtime/include/natlm/runtime/host.hpp):
+status_period_s: 1.0            # seconds between status lines, [0.05, 3600]
+plugin_dirs: []                 # searched first (relative to this file), then $NATLM_PLUGIN_PATH, <exe>/../lib/natlm/plugins
+bus: "dds"                        # dds - in-process + Fast DDS; inprocess - no DDS at all
+dds:
+  profile_files: [ "../dds/local.xml" ]     # XML QoS profiles, loaded by explicit path
+  participant_profile: "natlm_local_shm"      # natlm_local_shm | natlm_local_udp (loopback only)
+  domain_id: 42                             # DDS domain, [0, 232]
+  team: 0                                   # team key of this robot's samples, [0, 255]
+  writer_profile: "natlm_sensor_writer"       # default data writer profile
+  reader_profile: "natlm_sensor_reader"       # default data reader profile
+  known_players: [ 1, 2, 3, 4, 5, 6, 7 ]    # players whose samples are accepted, each [0, 31]
+  check_stamp_age: 0                        # 1 = reject stale / future stamps (same-host clocks only)
+  allow_builtin_transports: 0               # 1 would let Fast DDS multicast on every interface
+team_dds:                       # optional - a second participant for the natlm/team/* topics
+  profile_files: [ "../dds/team.xml" ]
+  participant_profile: natlm_team
+  domain_id: 43
+  team: 0
+  writer_profile: natlm_team_writer
+  reader_profile: natlm_team_reader
+  known_players: [ 1, 2, 3, 4, 5, 6, 7 ]
+  check_stamp_age: false
+  allow_builtin_transports: false
+modules:
+  - { name: source, plugin: synthetic_heading, config: synthetic_heading.yml, rate_hz: 30.0 }
+  - { name: echo, plugin: echo, config: echo.yml, rate_hz: 30.0,
+      remap: [ { from: in, to: natlm/heading }, { from: out, to: natlm/heading_echo } ] }
+  - { name: team, plugin: team_summary, config: team_summary.yml, rate_hz: 10.0 }
