@@ -15,6 +15,7 @@ if(NATLM_FUZZ)
     message(FATAL_ERROR "NATLM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   target_compile_options(natlm_fuzz_targets PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(natlm_fuzz_targets INTERFACE -fsanitize=address,undefined)  # the replay test too
   foreach(t verifySample teamSummary)
     string(REGEX REPLACE "([A-Z])" "_\\1" snake ${t})
     string(TOLOWER ${snake} snake)
