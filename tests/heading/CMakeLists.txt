@@ -1,2 +1,7 @@
 natlm_add_test(NAME test_heading SOURCES test_baselines.cpp test_horizon_matcher.cpp DEPS natlm::heading natlm::ring natlm::core)
 target_include_directories(test_heading PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET natlm_sim)
+  natlm_add_test(NAME test_heading_regression SOURCES test_regression.cpp
+                 DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset natlm::sim)
+  target_include_directories(test_heading_regression PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
