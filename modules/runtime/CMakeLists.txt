@@ -9,7 +9,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/natlm_plugin.cmake)
 natlm_add_module(NAME runtime
   SOURCES src/plugin_library.cpp src/host_config.cpp src/host.cpp
   DEPS natlm::interfaces natlm::core natlm::dds ${CMAKE_DL_LIBS})
-target_compile_definitions(natlm_runtime PRIVATE BOOST_DLL_USE_STD_FS)
+target_compile_definitions(natlm_runtime PRIVATE BOOST_DLL_USE_STD_FS NATLM_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 install(FILES cmake/natlm_plugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/natlm)
 
 natlm_add_cli(NAME runtime SOURCES src/run_cli.cpp DEPS natlm::runtime)

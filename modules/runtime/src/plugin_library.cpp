@@ -68,7 +68,14 @@ std::vector<std::filesystem::path> defaultPluginDirs() {
   }
   boost::dll::fs::error_code ec;
   const auto exe = boost::dll::program_location(ec);
-  if (!ec) dirs.push_back((std::filesystem::path(exe).parent_path() / ".." / "lib" / "natlm" / "plugins").lexically_normal());
+  if (!ec) {
+    const auto prefix = std::filesystem::path(exe).parent_path() / "..";
+    dirs.push_back((prefix / "lib" / "natlm" / "plugins").lexically_normal());  // build tree
+#ifdef NATLM_INSTALL_LIBDIR
+    if (std::string(NATLM_INSTALL_LIBDIR) != "lib")  // an install tree, e.g. lib/x86_64-linux-gnu
+      dirs.push_back((prefix / NATLM_INSTALL_LIBDIR / "natlm" / "plugins").lexically_normal());
+#endif
+  }
   return dirs;
 }
 
