@@ -29,7 +29,7 @@ relocalisation:
   cluster_radius_m: 0.3    # candidates within this distance vote together, metres; [0.01, 5]
   cluster_heading_deg: 10.0  # and within this heading difference, degrees; [0.1, 180]
   max_candidates: 6000     # cap on raw candidates per relocalisation; [1, 1000000]
-  max_clusters: 8          # pose hypotheses returned; [1, 64]
+  max_clusters: 16         # pose hypotheses refined and returned; [1, 64]
   min_cluster_votes: 3     # a dominant cluster has at least this many candidates; [1, 1000]
   dominance_ratio: 1.5     # and this times the runner-up's weight; [1, 100]
   verify_deg: 3.0          # circle method: tolerance on the reproduced inscribed angles, degrees; [0.01, 45]

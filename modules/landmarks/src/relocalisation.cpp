@@ -63,7 +63,10 @@ void refineOne(PoseCandidate& c, const std::vector<Observation>& obs, const std:
                const std::vector<std::vector<int>>& assoc, const RelocParams& p) {
   std::vector<std::pair<int, int>> in;
   for (int it = 0; it < p.refine_iterations; ++it) {
-    if (inliersOf(c, obs, map, assoc, p.refine_gate_deg, in) < 3) break;
+    // The gate narrows in the second half: first gather the inliers near the cluster, then fit
+    // only the observations that agree closely (a wrong association within 3 deg pulls the fit).
+    const double gate = 2 * it < p.refine_iterations ? p.refine_gate_deg : 0.5 * p.refine_gate_deg;
+    if (inliersOf(c, obs, map, assoc, gate, in) < 3) break;
     double a[3][3] = {}, b[3] = {};
     for (auto [i, k] : in) {
       const Landmark& l = map[static_cast<std::size_t>(k)];
