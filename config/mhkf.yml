@@ -42,6 +42,9 @@ reseed:                              # after a kidnap, or when everything disagr
   after_bad_s: 0.5                   # disagreement lasting this long re-seeds, s, [0, 60]
   min_bad_updates: 3                 # ... over at least this many updates, [1, 1000]
   keep_weight: 0.05                  # weight the previous best keeps after an automatic re-seed, [0, 0.5]
+  feature_fit_alpha: 0.15            # step of the running share of fitting feature updates (a lone
+                                     # feature moves it half as much), [0.001, 1]
+  feature_fit_threshold: 0.3         # running share below this re-seeds, [0, 1]
   sigma_xy_m: 0.25                   # position sigma of a seeded hypothesis, m, [0.01, 5]
   sigma_theta_deg: 8.0               # heading sigma of a seed with a known heading, deg, [0.1, 90]
   blind_sigma_theta_deg: 25.0        # heading sigma of a seed on the 45-degree grid, deg, [0.1, 90]

@@ -28,7 +28,8 @@ void Mhkf::reset(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
   hyps_[0].mean.z() = wrapPi(mean.z());
   needs_seed_ = false;
   keep_on_seed_ = false;
-  bad_count_ = {};
+  bad_count_ = 0;
+  feature_fit_ = 1.0;
 }
 
 void Mhkf::resetUnknown() {
@@ -49,7 +50,8 @@ void Mhkf::resetUnknown() {
   normalise();
   needs_seed_ = true;
   keep_on_seed_ = false;
-  bad_count_ = {};
+  bad_count_ = 0;
+  feature_fit_ = 1.0;
 }
 
 Status Mhkf::setHypotheses(std::span<const Hypothesis> hyps) {
@@ -61,7 +63,8 @@ Status Mhkf::setHypotheses(std::span<const Hypothesis> hyps) {
   }
   needs_seed_ = false;
   keep_on_seed_ = false;
-  bad_count_ = {};
+  bad_count_ = 0;
+  feature_fit_ = 1.0;
   return condition();
 }
 
@@ -276,27 +279,34 @@ void Mhkf::pruneAndCap() {
   normalise();
 }
 
-void Mhkf::noteAgreement(Channel ch, bool good, Status& st) {
-  // Channels count separately: after a kidnap to near the mirror image the features keep fitting
-  // (the twin) while only the heading disagrees.
-  int& count = bad_count_[static_cast<std::size_t>(ch)];
-  std::int64_t& since = bad_since_us_[static_cast<std::size_t>(ch)];
+void Mhkf::requestReseed(Status& st) {
+  // Everything disagrees with what the robot sees for a while: it was moved (B-Human's SelfLocator
+  // resets on low validity the same way). Re-seed at the next features, keeping the old best lightly.
+  if (needs_seed_) return;
+  needs_seed_ = true;
+  keep_on_seed_ = true;
+  bad_count_ = 0;
+  feature_fit_ = 1.0;
+  st.flags |= kReseeded;
+}
+
+void Mhkf::noteHeadingAgreement(bool good, Status& st) {
   if (good) {
-    count = 0;
+    bad_count_ = 0;
     return;
   }
-  if (count++ == 0) since = now_us_;
-  // Lone features (one per frame, each may be a false positive) need three times the evidence.
-  const int k = ch == kLoneFeatureChannel ? 3 : 1;
-  if (count >= k * params_.reseed_min_bad_updates &&
-      static_cast<double>(now_us_ - since) >= k * params_.reseed_after_bad_s * 1e6 && !needs_seed_) {
-    // Everything disagrees with what the robot sees for a while: it was moved (B-Human's SelfLocator
-    // resets on low validity the same way). Re-seed at the next features, keeping the old best lightly.
-    needs_seed_ = true;
-    keep_on_seed_ = true;
-    bad_count_ = {};
-    st.flags |= kReseeded;
-  }
+  if (bad_count_++ == 0) bad_since_us_ = now_us_;
+  if (bad_count_ >= params_.reseed_min_bad_updates &&
+      static_cast<double>(now_us_ - bad_since_us_) >= params_.reseed_after_bad_s * 1e6)
+    requestReseed(st);
+}
+
+void Mhkf::noteFeatureFit(bool fits, bool lone, Status& st) {
+  // A running share rather than a streak: an occasional accidental fit (or a false feature among
+  // good ones) must neither hide a kidnap nor cause one. A lone feature counts half: it may be false.
+  const double a = lone ? 0.5 * params_.feature_fit_alpha : params_.feature_fit_alpha;
+  feature_fit_ += a * ((fits ? 1.0 : 0.0) - feature_fit_);
+  if (feature_fit_ < params_.feature_fit_threshold) requestReseed(st);
 }
 
 double Mhkf::centreHeadingDeg(const Eigen::Vector3d& s) const {

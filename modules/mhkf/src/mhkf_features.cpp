@@ -63,11 +63,9 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
     normalise();
   }
   if (best_fit < 0.5) st.flags |= kAllOutliers;
-  // Good when some feature fits the bulk of the weight; a burst of false features next to real
-  // ones is still good, a kidnap (nothing fits) is not. A lone feature that fits nothing is more
-  // likely a false positive than a kidnap: it counts on a slower channel of its own.
-  if (best_fit >= 0.5 || obs.size() >= 2) noteAgreement(kFeatureChannel, best_fit >= 0.5, st);
-  if (best_fit >= 0.5 || obs.size() == 1) noteAgreement(kLoneFeatureChannel, best_fit >= 0.5, st);
+  // Fits when some feature fits the bulk of the weight; a burst of false features next to real
+  // ones still fits, a kidnap (nothing fits, frame after frame) does not.
+  noteFeatureFit(best_fit >= 0.5, obs.size() == 1, st);
   st.flags |= condition().flags;
   return st;
 }

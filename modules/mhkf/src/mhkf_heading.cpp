@@ -120,7 +120,7 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
   if (conf >= params_.heading_ekf_min_confidence) {
     const bool good = mean_mult >= params_.heading_disagree_multiplier;
     if (!good) st.flags |= kHeadingDisagrees;
-    noteAgreement(kHeadingChannel, good, st);
+    noteHeadingAgreement(good, st);
   }
   st.flags |= condition().flags;
   return st;

@@ -175,7 +175,8 @@ bool Mhkf::seedFrom(std::span<const FieldFeature> features, const Hypothesis* ke
     hyps_[static_cast<std::size_t>(n_)] = *keep;
     hyps_[static_cast<std::size_t>(n_++)].weight = params_.reseed_keep_weight;
   }
-  bad_count_ = {};
+  bad_count_ = 0;
+  feature_fit_ = 1.0;
   return true;
 }
 

@@ -53,6 +53,8 @@ MhkfParams loadParams(const Config& cfg) {
   p.reseed_after_bad_s = re.number("after_bad_s", 0.0, 60.0);
   p.reseed_min_bad_updates = re.integer("min_bad_updates", 1, 1000);
   p.reseed_keep_weight = re.number("keep_weight", 0.0, 0.5);
+  p.feature_fit_alpha = re.number("feature_fit_alpha", 0.001, 1.0);
+  p.feature_fit_threshold = re.number("feature_fit_threshold", 0.0, 1.0);
   p.seed_sigma_xy_m = re.number("sigma_xy_m", 0.01, 5.0);
   p.seed_sigma_theta_deg = re.number("sigma_theta_deg", 0.1, 90.0);
   p.seed_blind_sigma_theta_deg = re.number("blind_sigma_theta_deg", 0.1, 90.0);

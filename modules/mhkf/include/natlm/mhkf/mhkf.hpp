@@ -105,8 +105,9 @@ class Mhkf {
   void mergeClose();
   void pruneAndCap();
   void normalise();
-  enum Channel { kFeatureChannel = 0, kHeadingChannel = 1, kLoneFeatureChannel = 2 };
-  void noteAgreement(Channel ch, bool good, Status& st);
+  void noteHeadingAgreement(bool good, Status& st);
+  void noteFeatureFit(bool fits, bool lone, Status& st);
+  void requestReseed(Status& st);
   // features (mhkf_features.cpp)
   int updateOne(int i, const FieldFeature& f, Status& st);
   // seeding (mhkf_seed.cpp)
@@ -121,9 +122,10 @@ class Mhkf {
   bool have_time_ = false;
   bool needs_seed_ = true;
   bool keep_on_seed_ = false;  // an automatic re-seed keeps the previous best lightly
-  // Disagreement streak per channel (features, heading, lone features): any one re-seeds.
-  std::array<int, 3> bad_count_{};
-  std::array<std::int64_t, 3> bad_since_us_{};
+  // Heading disagreement streak, and the running share of feature updates that fit (either re-seeds).
+  int bad_count_ = 0;
+  std::int64_t bad_since_us_ = 0;
+  double feature_fit_ = 1.0;
   // Last fresh heading likelihood's modes, for seeding.
   std::array<HeadingMode, HeadingLikelihood::kMaxModes> seed_modes_{};
   int n_seed_modes_ = 0;

@@ -56,6 +56,8 @@ struct MhkfParams {
   double reseed_after_bad_s = 0.5;  ///< disagreement lasting this long re-seeds, seconds
   int reseed_min_bad_updates = 3;   ///< ... and counting at least this many updates
   double reseed_keep_weight = 0.05; ///< weight the previous best keeps after an automatic re-seed
+  double feature_fit_alpha = 0.15;  ///< step of the running feature-fit average per update (lone: half)
+  double feature_fit_threshold = 0.3;  ///< running fit below this re-seeds, [0, 1]
   double seed_sigma_xy_m = 0.25;    ///< sigma of a hypothesis seeded from a feature, metres
   double seed_sigma_theta_deg = 8.0;  ///< ... with a heading from a confident mode, degrees
   double seed_blind_sigma_theta_deg = 25.0;  ///< ... with a heading guessed on a 45-degree grid
