@@ -105,6 +105,8 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <!-- heartbeat every 100 ms (default 3 s): losses are repaired and acknowledgments complete fast -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="natlm_reliable_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
