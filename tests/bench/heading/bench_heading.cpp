@@ -1,0 +1,33 @@
+// Per-frame cost of each heading method on the same input: a 320-pixel horizon band (45 rows) against a
+// 0.25-degree ring. Run: build/bin/bench_heading (see README "Figures").
+#include <benchmark/benchmark.h>
+
+#include "natlm/heading/estimator.hpp"
+#include "synthetic.hpp"
+
+namespace {
+
+void runMethod(benchmark::State& state, const char* method) {
+  const auto world = natlm::test::SegmentWorld::random(1, 40);
+  const auto ring = natlm::test::ringOf(world, 0.25, 45);
+  const auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
+  auto est = natlm::heading::makeEstimator(method);
+  est->prepare(ring);
+  natlm::HeadingLikelihood h;
+  h.p.assign(360, 0.0f);
+  for (auto _ : state) {
+    est->estimate(scan, h);
+    benchmark::DoNotOptimize(h.p.data());
+  }
+}
+
+void BM_Binning(benchmark::State& s) { runMethod(s, "binning"); }
+void BM_CrossCorrelation(benchmark::State& s) { runMethod(s, "xcorr"); }
+void BM_Default(benchmark::State& s) { runMethod(s, "default"); }
+
+}  // namespace
+
+BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
