@@ -39,3 +39,7 @@ ring_distance:
   max_gap_deg: 25.0        # interpolate between landmarks at most this far apart seen from the centre, degrees; [0, 360]
   min_distance_m: 1.0      # landmarks nearer the centre are ignored, metres; [0, 100]
   max_sigma_m: 0.5         # landmarks with a larger 1-sigma are ignored, metres; [0.001, 100]
+map:
+  fuse_radius_m: 0.2       # sightings of one kind closer than this are one landmark, metres; [0, 5]
+  colour_threshold: 30.0   # ... when their colours differ by at most |dY|+|dU|+|dV|; [1, 765]
+  min_support: 2           # relocalise only from landmarks seen by at least this many robot pairs; [1, 1000]

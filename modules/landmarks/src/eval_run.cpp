@@ -121,6 +121,8 @@ SceneStats runScene(Scene& scene, const LandmarksParams& params, const EvalOptio
                    ba.size(), bb.size(), extractor.edges().size(), m.pairs.size(), mr.pairs.size(), lm.size(),
                    lm_report.size());
   }
+  // Fuse repeated sightings; relocalise from the landmarks enough pairs agree on.
+  map = fuseLandmarks(map, params.map);
   st.map_size = static_cast<int>(map.size());
 
   // 2. Relocalisation from random field poses (steps 8-9).

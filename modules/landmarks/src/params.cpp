@@ -48,6 +48,10 @@ LandmarksParams loadParams(const Config& cfg) {
   p.ring_distance.max_gap_deg = d.number("max_gap_deg", 0.0, 360.0);
   p.ring_distance.min_distance_m = d.number("min_distance_m", 0.0, 100.0);
   p.ring_distance.max_sigma_m = d.number("max_sigma_m", 0.001, 100.0);
+  const Config mp = cfg.section("map");
+  p.map.fuse_radius_m = mp.number("fuse_radius_m", 0.0, 5.0);
+  p.map.colour_threshold = mp.number("colour_threshold", 1.0, 765.0);
+  p.map.min_support = mp.integer("min_support", 1, 1000);
   return p;
 }
 

@@ -4,6 +4,7 @@
 
 #include "natlm/landmarks/bands.hpp"
 #include "natlm/landmarks/edit_distance.hpp"
+#include "natlm/landmarks/landmark_map.hpp"
 #include "natlm/landmarks/relocalisation.hpp"
 #include "natlm/landmarks/ring_distance.hpp"
 #include "natlm/landmarks/triangulation.hpp"
@@ -22,6 +23,7 @@ struct LandmarksParams {
   TriangulationParams triangulation;
   RelocParams relocalisation;
   RingDistanceParams ring_distance;
+  MapParams map;
 };
 
 /// Reads every section; a missing key or a value out of range throws ConfigError naming it.

@@ -40,6 +40,7 @@ struct Landmark {
   double range_a_m = 0.0, range_b_m = 0.0;  ///< distances from the two robots
   double intersection_angle_deg = 0.0;
   int band_a = -1, band_b = -1;         ///< source bands in each robot's sequence
+  int support = 1;                      ///< sightings fused into this landmark (landmark_map.hpp)
 };
 
 enum class TriangulationStatus : unsigned char { kOk, kParallel, kBehind, kTooFar, kTooUncertain };
