@@ -21,4 +21,4 @@ default:                  # the project's estimator (docs/heading.md)
   temperature: 1.0        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
-  channel_weight: [1.0, 1.0, 1.0, 1.0]  # Y, U, V, dY/dbearing, [0, 10] each
+  channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel

@@ -293,7 +293,8 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
     rowWindow(scan, h.scale * p_.ring_rows_px[k] + h.offset_px, std::max(h.scale * p_.band_half_px, 1.0));
     if (!sampleLine(h)) continue;
     for (int ch = 0; ch < kChannels; ++ch)
-      correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
+      if (p_.channel_weight[sz(ch)] > 0.0)  // a channel switched off costs nothing
+        correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
                 ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
   }
 }
