@@ -1,0 +1,26 @@
+#pragma once
+// The demo's PNG plots (OpenCV): true and estimated paths on the field, one colour per robot; and
+// one robot's heading likelihood against time as a heat map (time x bins, the true centre-heading
+// drawn over it), the picture of source report section 4.3's distributions over a whole match.
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "natlm/dataset/dataset.hpp"
+#include "natlm/eval/results_io.hpp"
+#include "natlm/sim/world.hpp"
+
+namespace natlm::demo {
+
+/// Field (lines, centre circle) with each robot's true path (solid, broken at kidnaps) and its
+/// estimates (dots, lighter). BGR8.
+cv::Mat renderPathsPlot(const dataset::Dataset& ds, const std::vector<eval::PoseRecord>& poses,
+                        const sim::FieldSpec& field, double px_per_m);
+
+/// Reads heading_r<R>.f32 (robot_process.hpp) and draws it: x = time, y = centre-heading 0..360
+/// (0 at the bottom), colour = likelihood relative to the frame's peak; white dots = truth. Throws
+/// InputError naming the file when it is missing, truncated or empty.
+cv::Mat renderHeadingHeatmap(const std::string& path, double seconds);
+
+}  // namespace natlm::demo

@@ -1,0 +1,37 @@
+#pragma once
+// What `natlm demo` prints and writes after a run: the per-robot and overall table (figures from
+// eval::scoreSequence, docs/evaluate.md "Sequence figures"), the side-by-side comparison of a run
+// with and without heading likelihoods, and the --summary JSON.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "natlm/demo/match_runner.hpp"
+#include "natlm/eval/results_io.hpp"
+#include "natlm/eval/sequence_scoring.hpp"
+
+namespace natlm::demo {
+
+struct RunReport {
+  std::string name;  ///< "with heading" / "no heading"
+  eval::SequenceScores scores;
+  MatchRun run;
+  std::vector<std::string> warnings;  ///< bad pose lines, unmatched estimates
+};
+
+/// Every poses_r<R>.jsonl of `run_dir` (robots 1..robots) in one list; bad lines go to `warnings`.
+std::vector<eval::PoseRecord> readRunPoses(const std::string& run_dir, int robots, std::vector<std::string>& warnings);
+
+/// Team totals of a run.
+struct TeamTotals {
+  std::uint64_t messages = 0, bytes = 0, max_payload = 0, received = 0;
+};
+TeamTotals teamTotals(const MatchRun& run);
+
+void printRunTable(std::ostream& out, const RunReport& report);
+void printComparison(std::ostream& out, const RunReport& with, const RunReport& without);
+/// JSON with the keys (correct_half_pct, median_position_error_m, median_heading_error_deg,
+/// team_messages, max_team_payload_bytes, ...) for `main`, per robot, and `other` under "no_heading".
+void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed, double seconds);
+
+}  // namespace natlm::demo

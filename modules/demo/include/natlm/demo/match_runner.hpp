@@ -1,0 +1,50 @@
+#pragma once
+// The parent's side of one demo run: starts one `natlm demo robot` process per robot, listens on
+// each robot's natlm/pose (its own DDS domain) and on the team topic, prints a live line per
+// simulated second from the children's `sec` lines, and collects their end-of-run counters.
+// Bounded: a run that overstays its deadline, or a stop request (SIGINT), ends every child.
+#include <atomic>
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "natlm/demo/demo_params.hpp"
+
+namespace natlm::demo {
+
+struct MatchRunOptions {
+  int robots = 3;
+  double seconds = 60.0;
+  std::uint64_t seed = 1;
+  std::string exe;            ///< the natlm executable (selfExecutable())
+  std::string world_file, sim_params, demo_config, ring;
+  std::string run_dir;        ///< poses_r<R>.jsonl, heading_r<R>.f32, robot_<R>.log
+  bool use_heading = true;
+  double speed = 0.0;         ///< simulated seconds per wall second; <= 0: as fast as it goes
+  int domain_base = 0;
+  std::ostream* live = nullptr;  ///< live lines (none: quiet)
+};
+
+struct RobotRun {
+  int robot = 0;
+  int exit_code = -1;
+  bool ready = false, ended = false;
+  std::uint64_t frames = 0, heading_updates = 0;
+  std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0, team_received = 0;  ///< the child's counts
+  std::uint64_t poses_published = 0;
+  std::uint64_t poses_received = 0;       ///< natlm/pose samples the parent received over DDS
+  std::uint64_t team_seen_by_parent = 0;  ///< this robot's team summaries the parent received over DDS
+};
+
+struct MatchRun {
+  std::vector<RobotRun> robots;
+  double wall_s = 0.0;
+  bool interrupted = false, timed_out = false;
+  [[nodiscard]] bool allExitedCleanly() const;
+};
+
+/// Runs the match's robots as child processes and waits for them (or `stop`).
+MatchRun runMatch(const MatchRunOptions& options, const DemoParams& params, const std::atomic<bool>& stop);
+
+}  // namespace natlm::demo

@@ -1,0 +1,209 @@
+// natlm demo: the simulated match with one process per robot (docs/demo.md), and `natlm demo robot`,
+// the child each of those processes runs.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "natlm/cli/options.hpp"
+#include "natlm/cli/registry.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/dataset/dataset.hpp"
+#include "natlm/demo/child_process.hpp"
+#include "natlm/demo/demo_params.hpp"
+#include "natlm/demo/demo_plots.hpp"
+#include "natlm/demo/demo_report.hpp"
+#include "natlm/demo/match_runner.hpp"
+#include "natlm/demo/robot_process.hpp"
+#include "natlm/eval/plots.hpp"
+#include "natlm/sim/match.hpp"
+#include "natlm/sim/sim_config.hpp"
+
+namespace natlm::demo {
+namespace {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+void onDemoSignal(int) { g_stop.store(true); }
+
+void installSignals() {
+  std::signal(SIGINT, onDemoSignal);
+  std::signal(SIGTERM, onDemoSignal);
+}
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << "natlm demo: config error: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "natlm demo: " << e.what() << "\n";
+  }
+  return 1;
+}
+
+int demoRobot(const std::vector<std::string>& args) {
+  RobotOptions o;
+  po::options_description d("natlm demo robot (started by natlm demo)");
+  d.add_options()("robot", po::value(&o.robot)->required(), "this robot, 1..robots")(
+      "robots", po::value(&o.robots)->required(), "robots in the match")(
+      "seconds", po::value(&o.seconds)->required(), "match length, s")("seed", po::value(&o.seed)->required(), "match seed")(
+      "world", po::value(&o.world_file)->required(), "world file")("params", po::value(&o.sim_params)->required(),
+                                                                   "simulator parameters (sim.yml)")(
+      "config", po::value(&o.demo_config)->required(), "demo config (demo.yml)")(
+      "ring", po::value(&o.ring)->required(), "ring file")("out", po::value(&o.out_dir)->required(), "run folder")(
+      "speed", po::value(&o.speed)->default_value(0.0), "simulated seconds per wall second (0: as fast as it goes)")(
+      "domain-base", po::value(&o.domain_base)->required(), "team DDS domain; own domain = base + robot")(
+      "no-heading", "the filter ignores heading likelihoods");
+  po::variables_map vm;
+  if (auto rc = cli::parseOptions(args, d, vm, "natlm demo robot --robot R --robots N ... (internal)")) return *rc;
+  o.use_heading = vm.count("no-heading") == 0;
+  installSignals();
+  return guarded([&] { return runRobot(o, g_stop, std::cout); });
+}
+
+/// Builds the ring with `natlm ring build` on the dataset's calibration frames.
+void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
+               const std::string& log) {
+  ChildProcess p(exe, {"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir}, log);
+  std::vector<std::string> lines;
+  while (p.readLines(lines) || !p.poll()) {
+    if (g_stop.load()) throw InputError("interrupted while building the ring");
+    ::usleep(10000);
+    p.poll();
+    if (p.exited() && p.fd() < 0) break;
+  }
+  while (!p.poll()) ::usleep(10000);
+  if (p.exitCode() != 0) throw InputError("natlm ring build failed (exit " + std::to_string(p.exitCode()) + "), see " + log);
+}
+
+int demoMain(const std::vector<std::string>& args) {
+  int robots = 3;
+  double seconds = 60.0, speed = 0.0;
+  std::uint64_t seed = 1;
+  std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(), demo_cfg;
+  int domain_base = -1;
+  po::options_description d("natlm demo");
+  d.add_options()("robots", po::value(&robots)->default_value(3), "robots, each its own process, 1..7")(
+      "seconds", po::value(&seconds)->default_value(60.0), "simulated seconds")(
+      "seed", po::value(&seed)->default_value(1), "match seed (the same seed gives the same match)")(
+      "world", po::value(&world_file), "world file (instead of --preset)")(
+      "preset", po::value(&preset)->default_value("lab"), "world preset: lab, lab-uncluttered, venue, blank")(
+      "no-heading", "the filter ignores heading likelihoods (the symmetric baseline)")(
+      "compare", "run with and without heading likelihoods and print both")(
+      "out", po::value(&out)->default_value("natlm-demo"), "output folder (dataset, ring, poses, plots)")(
+      "summary", po::value(&summary), "write the figures as JSON to this file")(
+      "speed", po::value(&speed)->default_value(0.0), "simulated seconds per wall second (0: as fast as it goes)")(
+      "config-dir", po::value(&config_dir), "natlm config folder")(
+      "config", po::value(&demo_cfg), "demo config (default <config-dir>/demo/demo.yml)")(
+      "domain-base", po::value(&domain_base), "DDS domain of the team topic; robot r uses base + r (default from the pid)")(
+      "quiet", "no live lines");
+  po::variables_map vm;
+  if (auto rc = cli::parseOptions(args, d, vm,
+                                  "natlm demo [--robots 3] [--seconds 60] [--seed N] [--world CFG|--preset lab] "
+                                  "[--no-heading] [--compare] [--out DIR] [--summary FILE] [--speed X]"))
+    return *rc;
+  installSignals();
+  return guarded([&]() -> int {
+    if (robots < 1 || robots > 7) throw InputError("--robots must be in 1..7");
+    if (!(seconds > 0.0) || seconds > 3600.0) throw InputError("--seconds must be in (0, 3600]");
+    if (speed < 0.0) throw InputError("--speed must be >= 0");
+    if (domain_base < 0) domain_base = domainBaseFor(static_cast<long>(::getpid()));
+    if (domain_base + robots > 232) throw InputError("--domain-base + robots must stay within 0..232");
+    if (demo_cfg.empty()) demo_cfg = defaultDemoConfigPath(config_dir);
+    demo_cfg = fs::absolute(demo_cfg).string();
+    const DemoParams params = DemoParams::load(demo_cfg);
+    const std::string exe = selfExecutable();
+    fs::create_directories(out);
+    const fs::path root = fs::absolute(out);
+
+    // The world as a file the children read back; the dataset comes from the same read-back world.
+    const std::string world_path = (root / "world.yml").string();
+    sim::saveWorld(world_file.empty() ? sim::presetWorld(preset, config_dir) : sim::loadWorld(world_file), world_path);
+    const sim::World world = sim::loadWorld(world_path);
+    const std::string sim_params = fs::absolute(sim::defaultSimParamsPath(config_dir)).string();
+    const sim::SimParams sp = sim::loadSimParams(sim_params);
+    sim::MatchOptions mo;
+    mo.seed = seed;
+    mo.robots = robots;
+    mo.seconds = seconds;
+    mo.name = "demo-match";
+    const std::string dataset_dir = (root / "dataset").string();
+    const sim::MatchSummary ms = sim::writeMatchDataset(world, sp, mo, dataset_dir);
+    const std::string ring = (root / "ring.yml").string();
+    buildRing(exe, dataset_dir, ring, config_dir, (root / "ring_build.log").string());
+    std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds << " s, seed " << seed
+              << ", " << ms.kidnaps << " kidnaps; ring " << ring << "; DDS domains " << domain_base << ".."
+              << domain_base + robots << " (loopback)\n";
+    const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
+
+    std::vector<bool> modes;
+    if (vm.count("compare")) modes = {true, false};
+    else modes = {vm.count("no-heading") == 0};
+    std::vector<RunReport> reports;
+    for (const bool use_heading : modes) {
+      MatchRunOptions ro;
+      ro.robots = robots;
+      ro.seconds = seconds;
+      ro.seed = seed;
+      ro.exe = exe;
+      ro.world_file = world_path;
+      ro.sim_params = sim_params;
+      ro.demo_config = demo_cfg;
+      ro.ring = ring;
+      ro.run_dir = (root / (use_heading ? "heading" : "no_heading")).string();
+      ro.use_heading = use_heading;
+      ro.speed = speed;
+      ro.domain_base = domain_base;
+      ro.live = vm.count("quiet") ? nullptr : &std::cout;
+      std::cout << "\n-- run " << (use_heading ? "with heading likelihoods" : "without heading likelihoods")
+                << " (live: per robot position error, heading error, hypotheses, heading confidence, team messages sent)\n";
+      RunReport rep;
+      rep.name = use_heading ? "with heading" : "no heading";
+      rep.run = runMatch(ro, params, g_stop);
+      const auto poses = readRunPoses(ro.run_dir, robots, rep.warnings);
+      rep.scores = eval::scoreSequence(ds, poses);
+      if (rep.scores.poses_unmatched > 0)
+        rep.warnings.push_back(std::to_string(rep.scores.poses_unmatched) + " pose estimates matched no sequence row");
+      eval::writePng((fs::path(ro.run_dir) / "paths.png").string(), renderPathsPlot(ds, poses, world.field, params.field_px_per_m));
+      const fs::path heat = fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".f32");
+      if (params.heatmap_robot <= robots) {
+        try {
+          eval::writePng((fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string(),
+                         renderHeadingHeatmap(heat.string(), seconds));
+        } catch (const InputError& e) {
+          rep.warnings.push_back(std::string("no heat map: ") + e.what());
+        }
+      }
+      printRunTable(std::cout, rep);
+      std::cout << "plots: " << (fs::path(ro.run_dir) / "paths.png").string() << ", "
+                << (fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string() << "\n";
+      reports.push_back(std::move(rep));
+      if (g_stop.load()) break;
+    }
+    if (reports.size() == 2) printComparison(std::cout, reports[0], reports[1]);
+    if (!summary.empty()) {
+      writeSummaryJson(summary, reports[0], reports.size() == 2 ? &reports[1] : nullptr, static_cast<int>(seed), seconds);
+      std::cout << "summary: " << summary << "\n";
+    }
+    if (g_stop.load()) return 130;
+    for (const auto& r : reports)
+      if (!r.run.allExitedCleanly()) {
+        std::cerr << "natlm demo: a robot process failed (see " << (root / "*/robot_*.log").string() << ")\n";
+        return 1;
+      }
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace natlm::demo
+
+NATLM_REGISTER_COMMAND("demo", "Simulated match: one process per robot over Fast DDS on loopback, with figures and plots",
+                       natlm::demo::demoMain);
+NATLM_REGISTER_COMMAND("demo robot", "One robot of natlm demo (started by natlm demo)", natlm::demo::demoRobot);

@@ -1,0 +1,50 @@
+#include "natlm/demo/perception_module.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "natlm/horizon/frame_from_mat.hpp"
+#include "natlm/sim/camera_model.hpp"
+
+namespace natlm::demo {
+
+PerceptionModule::PerceptionModule(const sim::World& world, const sim::SimParams& params, std::uint8_t player,
+                                   double band_half_px, std::uint64_t seed, int max_occluders)
+    : params_(params),
+      renderer_(world, params.camera, max_occluders),
+      rng_(seed),
+      player_(player),
+      band_half_px_(band_half_px) {
+  info_ = ModuleInfo{"perception", "0.1.0",
+                     {},
+                     {port<CameraFrame>("natlm/camera", "horizon band of the simulated camera (in-process)")},
+                     {{"band_half_px", "px", 1, 500, "rows rendered either side of the kinematic horizon"}}};
+}
+
+void PerceptionModule::setPose(const sim::RobotPose& camera, const std::vector<sim::Occluder>& occluders) {
+  pose_ = sim::withHeight(camera, params_.camera);
+  renderer_.setOccluders(occluders);
+  have_pose_ = true;
+}
+
+void PerceptionModule::tick(Bus& bus, std::int64_t now_us) {
+  if (!have_pose_) return;
+  have_pose_ = false;
+  const HorizonLine line = sim::kinematicHorizon(params_.camera, pose_, params_.horizon.pitch_sigma_deg,
+                                                 params_.horizon.roll_sigma_deg, rng_);
+  // The sampler reads band_half_px either side of the kinematic line, perpendicular to it: the rows
+  // between the line's ends widened by that much (plus one for bilinear interpolation) suffice.
+  const double lo = std::min(line.v0, line.v1) - band_half_px_ - 1.0;
+  const double hi = std::max(line.v0, line.v1) + band_half_px_ + 1.0;
+  const int height = params_.camera.intr.height;
+  const int v_min = std::clamp(static_cast<int>(std::floor(lo)), 0, height - 1);
+  const int v_max = std::clamp(static_cast<int>(std::ceil(hi)), 0, height - 1);
+  const sim::Effects fx = sim::drawEffects(params_.effects, rng_);
+  const cv::Mat& img = renderer_.renderRows(pose_, v_min, v_max, fx, rng_);
+  CameraFrame frame = horizon::frameFromMat(img, line, params_.camera.intr, now_us);
+  frame.player = player_;
+  bus.publish("natlm/camera", frame);
+  ++frames_;
+}
+
+}  // namespace natlm::demo
