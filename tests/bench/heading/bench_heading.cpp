@@ -2,6 +2,7 @@
 // 0.25-degree ring. Run: build/bin/bench_heading (see README "Figures").
 #include <benchmark/benchmark.h>
 
+#include "natlm/core/config.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "synthetic.hpp"
 
@@ -11,7 +12,9 @@ void runMethod(benchmark::State& state, const char* method) {
   const auto world = natlm::test::SegmentWorld::random(1, 40);
   const auto ring = natlm::test::ringOf(world, 0.25, 45);
   const auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
-  auto est = natlm::heading::makeEstimator(method);
+  // The shipped parameters (config/heading.yml), as natlm locate and the plugins use them.
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto est = natlm::heading::makeEstimator(method, &cfg);
   est->prepare(ring);
   natlm::HeadingLikelihood h;
   h.p.assign(360, 0.0f);

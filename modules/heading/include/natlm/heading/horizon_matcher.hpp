@@ -24,7 +24,7 @@ class HorizonMatcher final : public Estimator {
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0, 16.0};  ///< template rows, px from the horizon (ring frames)
     std::vector<double> offsets_px{-5.0, 0.0, 5.0};                  ///< horizon errors searched, px
     double band_half_px = 3.0;       ///< vertical averaging around each template row, px (ring space)
-    double centre_sigma_deg = 30.0;  ///< Gaussian column weight around the optical axis, view degrees
+    double centre_sigma_deg = 100.0; ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
     int segments = 1;              ///< parts of the view correlated separately (occlusion, local parallax)
     double segment_floor = -1.0;   ///< lowest correlation a part contributes (clips occluded parts)
@@ -33,7 +33,7 @@ class HorizonMatcher final : public Estimator {
     double temperature = 1.0;        ///< score units per e-fold of probability
     double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;       ///< line std (0..255 units) below which a channel carries no information
-    std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 1.0};
+    std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
   };
   explicit HorizonMatcher(const Params& p);
   [[nodiscard]] std::string_view name() const override { return "default"; }
