@@ -99,7 +99,7 @@ cv::Mat renderHeadingHeatmap(const std::string& path, double seconds) {
   for (const auto& r : rows) {
     const int x = std::clamp(static_cast<int>(r[0] / t_max * (width - 1)), 0, width - 1);
     const int y = std::clamp(height - 1 - static_cast<int>(r[1] / 360.0f * static_cast<float>(height)), 0, height - 1);
-    colour.at<cv::Vec3b>(y, x) = {255, 255, 255};
+    colour.at<cv::Vec3b>(y, x) = {255, 255, 0};  // truth in cyan over the heat
   }
   cv::Mat img(height + bottom + 10, width + left + 10, CV_8UC3, cv::Scalar(255, 255, 255));
   colour.copyTo(img(cv::Rect(left, 10, width, height)));

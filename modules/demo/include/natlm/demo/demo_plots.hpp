@@ -19,7 +19,7 @@ cv::Mat renderPathsPlot(const dataset::Dataset& ds, const std::vector<eval::Pose
                         const sim::FieldSpec& field, double px_per_m);
 
 /// Reads heading_r<R>.f32 (robot_process.hpp) and draws it: x = time, y = centre-heading 0..360
-/// (0 at the bottom), colour = likelihood relative to the frame's peak; white dots = truth. Throws
+/// (0 at the bottom), colour = likelihood relative to the frame's peak; cyan dots = truth. Throws
 /// InputError naming the file when it is missing, truncated or empty.
 cv::Mat renderHeadingHeatmap(const std::string& path, double seconds);
 

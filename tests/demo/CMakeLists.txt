@@ -1,0 +1,7 @@
+if(NOT TARGET natlm_demo)
+  return()
+endif()
+natlm_add_test(NAME test_demo_units SOURCES demo_units_test.cpp DEPS natlm::demo natlm::eval LABELS demo)
+natlm_add_test(NAME test_demo_run SOURCES demo_run_test.cpp DEPS natlm::demo natlm::eval LABELS demo)
+# The run test starts build/bin/natlm (the children load the heading and team_summary plugins).
+add_dependencies(test_demo_run natlm)

@@ -1,0 +1,77 @@
+// A short `natlm demo` run end to end: separate robot processes over Fast DDS on loopback (a domain
+// range of its own, from the pid), every child exits 0, samples flowed (team summaries sent and
+// received, every robot's poses reached the parent), and the summary JSON carries finite figures.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "natlm/demo/robot_process.hpp"
+#include "natlm/eval/json.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+double finiteNumber(const natlm::eval::JsonValue& obj, const char* key) {
+  const auto* v = obj.find(key);
+  if (v == nullptr || !v->isNumber()) {
+    ADD_FAILURE() << "summary has no number '" << key << "'";
+    return NAN;
+  }
+  EXPECT_TRUE(std::isfinite(v->number())) << key;
+  return v->number();
+}
+
+}  // namespace
+
+TEST(DemoRun, ThreeRobotProcessesExchangeSamplesAndScore) {
+  const fs::path dir = fs::temp_directory_path() / ("natlm_demo_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  // Domains of this test's own: offset from natlm demo's default so a demo run by hand does not meet it.
+  const int base = (natlm::demo::domainBaseFor(::getpid()) + 4) % 216 + 8;
+  const std::string cmd = std::string(NATLM_BINARY_DIR) + "/bin/natlm demo --robots 3 --seconds 8 --seed 2 --quiet" +
+                          " --config-dir " + NATLM_SOURCE_DIR + "/config --out " + dir.string() + " --summary " +
+                          (dir / "summary.json").string() + " --domain-base " + std::to_string(base) + " > " +
+                          (dir.string() + ".out") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_EQ(rc, 0) << readAll(dir.string() + ".out");
+  const natlm::eval::JsonValue s = natlm::eval::parseJson(readAll(dir / "summary.json"));
+  ASSERT_TRUE(s.isObject());
+  const double half = finiteNumber(s, "correct_half_pct");
+  EXPECT_GE(half, 0.0);
+  EXPECT_LE(half, 100.0);
+  EXPECT_GE(finiteNumber(s, "median_position_error_m"), 0.0);
+  EXPECT_GE(finiteNumber(s, "median_heading_error_deg"), 0.0);
+  EXPECT_GT(finiteNumber(s, "team_messages"), 0.0);
+  EXPECT_GT(finiteNumber(s, "team_messages_received"), 0.0);  // teammates heard each other over DDS
+  // The codec's payload: 48 bytes, within the league's 128.
+  EXPECT_EQ(finiteNumber(s, "max_team_payload_bytes"), 48.0);
+  EXPECT_EQ(finiteNumber(s, "team_bytes"), 48.0 * finiteNumber(s, "team_messages"));
+  ASSERT_NE(s.find("children_ok"), nullptr);
+  EXPECT_TRUE(s.find("children_ok")->boolean());
+  const auto* robots = s.find("robots");
+  ASSERT_NE(robots, nullptr);
+  ASSERT_EQ(robots->arraySize(), 3u);
+  for (const auto& r : robots->array()) {
+    EXPECT_EQ(finiteNumber(r, "exit_code"), 0.0);
+    EXPECT_EQ(finiteNumber(r, "frames"), 240.0);  // 8 s at 30 Hz
+    EXPECT_GT(finiteNumber(r, "poses_received"), 0.0);  // natlm/pose reached the parent over DDS
+    EXPECT_GT(finiteNumber(r, "heading_updates"), 0.0);
+  }
+  for (const char* f : {"heading/poses_r1.jsonl", "heading/poses_r3.jsonl", "heading/paths.png", "heading/heading_r1.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".out");
+}
