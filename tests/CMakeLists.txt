@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One folder per module (unit + component tests), plus integration/ and fuzz/.
-foreach(d core dataset horizon ring heading eval sim landmarks mhkf dds runtime demo integration fuzz)
+foreach(d core dataset horizon ring heading eval sim landmarks mhkf dds runtime demo integration integration_bands fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()
