@@ -17,9 +17,10 @@ inline std::filesystem::path tempDir(const std::string& name) {
 }
 
 inline void writeYaml(const std::filesystem::path& d) {
-  std::ofstream(d / "dataset.yml") << "%YAML:1.0\n---\nname: \"fixture\"\ncamera:\n   width: 320\n   height: 240\n"
-                                      "   fx: 299.0\n   fy: 299.0\n   cx: 159.5\n   cy: 119.5\n   height_m: 0.5\n"
-                                      "ring_frames: \"ring_frames.csv\"\nframes: \"frames.csv\"\n";
+  std::ofstream(d / "dataset.yml")
+      << "%YAML:1.0\n---\nname: \"fixture\"\ncamera:\n   width: 320\n   height: 240\n"
+         "   fx: 299.0\n   fy: 299.0\n   cx: 159.5\n   cy: 119.5\n   height_m: 0.5\n"
+         "ring_frames: \"ring_frames.csv\"\nframes: \"frames.csv\"\n";
 }
 
 /// An image of vertical stripes whose colour depends on the bearing seen (heading + atan2(cx-u, fx)).

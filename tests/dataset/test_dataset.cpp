@@ -27,10 +27,11 @@ TEST(Dataset, ReadsFramesAndKeepsGoodRowsWhenSomeAreBad) {
   const auto d = test::tempDir("ds");
   test::writeYaml(d);
   test::writeRingFrames(d);
-  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg,extra\n"
-                                     "images/a.png,0,100,319,104,1.5,-2,10,3,0.5,12.5,ignored\n"
-                                     "images/b.png,0,NaN,319,104,1.5,-2,10,3,0.5,12.5,x\n"
-                                     "images/c.png,0,100,319,104,,,,,,,\n";
+  std::ofstream(d / "frames.csv")
+      << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg,extra\n"
+         "images/a.png,0,100,319,104,1.5,-2,10,3,0.5,12.5,ignored\n"
+         "images/b.png,0,NaN,319,104,1.5,-2,10,3,0.5,12.5,x\n"
+         "images/c.png,0,100,319,104,,,,,,,\n";
   const auto ds = dataset::loadDataset(d.string());
   EXPECT_EQ(ds.camera.width, 320);
   EXPECT_DOUBLE_EQ(ds.camera.fx, 299.0);

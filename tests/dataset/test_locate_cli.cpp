@@ -35,17 +35,21 @@ TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
   const std::string cfg = " --config-dir " + std::string(NATLM_SOURCE_DIR) + "/config";
   const std::string ring = (d / "ring.yml").string();
   ASSERT_EQ(std::system((natlm + " ring build --dataset " + d.string() + " --out " + ring + cfg + " > " +
-                         (d / "ring.log").string() + " 2>&1").c_str()), 0) << slurp(d / "ring.log");
+                         (d / "ring.log").string() + " 2>&1")
+                            .c_str()),
+            0)
+      << slurp(d / "ring.log");
   const std::string out = (d / "res.jsonl").string();
   const int rc = std::system((natlm + " locate --dataset " + d.string() + " --ring " + ring +
-                              " --method xcorr --method default --out " + out + cfg + " > " + (d / "loc.log").string() +
-                              " 2>&1").c_str());
+                              " --method xcorr --method default --out " + out + cfg + " > " +
+                              (d / "loc.log").string() + " 2>&1")
+                                 .c_str());
   EXPECT_EQ(rc, 0);
   const std::string log = slurp(d / "loc.log");
-  EXPECT_NE(log.find("frames.csv:3"), std::string::npos) << log;   // missing image
-  EXPECT_NE(log.find("frames.csv:4"), std::string::npos) << log;   // wrong size
-  EXPECT_NE(log.find("frames.csv:5"), std::string::npos) << log;   // NaN
-  EXPECT_NE(log.find("frames.csv:6"), std::string::npos) << log;   // horizon outside the image
+  EXPECT_NE(log.find("frames.csv:3"), std::string::npos) << log;  // missing image
+  EXPECT_NE(log.find("frames.csv:4"), std::string::npos) << log;  // wrong size
+  EXPECT_NE(log.find("frames.csv:5"), std::string::npos) << log;  // NaN
+  EXPECT_NE(log.find("frames.csv:6"), std::string::npos) << log;  // horizon outside the image
   const std::string res = slurp(out);
   int lines = 0;
   for (char c : res) lines += c == '\n';

@@ -20,7 +20,8 @@ struct SegmentWorld {
     std::uniform_real_distribution<double> col(40.0, 215.0);
     SegmentWorld w;
     for (int k = 0; k < segments; ++k) {
-      w.start_deg.push_back(360.0 * k / segments + (k ? std::uniform_real_distribution<double>(-3, 3)(rng) : 0.0));
+      w.start_deg.push_back(360.0 * k / segments +
+                            (k ? std::uniform_real_distribution<double>(-3, 3)(rng) : 0.0));
       w.y.push_back(static_cast<float>(col(rng)));
       w.u.push_back(static_cast<float>(col(rng)));
       w.v.push_back(static_cast<float>(col(rng)));
@@ -44,11 +45,13 @@ struct SegmentWorld {
 };
 
 /// A scan of `rows` identical rows (offsets spaced 2 px) seen with the optical axis at heading_deg.
-inline HorizonScan scanOf(const SegmentWorld& w, double heading_deg, int cols = 320, double fx = 299.0, int rows = 45) {
+inline HorizonScan scanOf(const SegmentWorld& w, double heading_deg, int cols = 320, double fx = 299.0,
+                          int rows = 45) {
   HorizonScan s;
   s.resize(rows, cols);
   const double cx = 0.5 * (cols - 1);
-  for (int r = 0; r < rows; ++r) s.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>(2.0 * (r - rows / 2));
+  for (int r = 0; r < rows; ++r)
+    s.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>(2.0 * (r - rows / 2));
   for (int c = 0; c < cols; ++c) {
     const double b = std::atan2(cx - c, fx) * kDegPerRad;
     s.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(b);

@@ -20,13 +20,14 @@ using namespace natlm;
 
 TEST(HeadingRegression, DefaultBeatsTheReportOnASimulatedLab) {
   const std::string cfgDir = std::string(NATLM_SOURCE_DIR) + "/config";
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_regression_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("natlm_regression_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   sim::FramesOptions opt;
   opt.seed = 7;
   opt.frames = 40;
-  sim::writeFramesDataset(sim::presetWorld("lab", cfgDir), sim::loadSimParams(sim::defaultSimParamsPath(cfgDir)), opt,
-                          dir.string());
+  sim::writeFramesDataset(sim::presetWorld("lab", cfgDir),
+                          sim::loadSimParams(sim::defaultSimParamsPath(cfgDir)), opt, dir.string());
   const auto ds = dataset::loadDataset(dir.string());
   ASSERT_EQ(ds.frames.size(), 40u);
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(Config::load(cfgDir + "/horizon.yml")));
@@ -58,7 +59,8 @@ TEST(HeadingRegression, DefaultBeatsTheReportOnASimulatedLab) {
     h.p.assign(360, 0.0f);
     def->estimate(scan, h);
     hitsD += angularDistance(test::argmax(h.p), truth) <= 5.0;
-    nllD -= std::log(std::max(1e-12, static_cast<double>(h.p[static_cast<std::size_t>(std::lround(truth)) % 360])));
+    nllD -= std::log(
+        std::max(1e-12, static_cast<double>(h.p[static_cast<std::size_t>(std::lround(truth)) % 360])));
   }
   std::filesystem::remove_all(dir);
   // Measured when written: xcorr about 45-55% and default about 75-85% on such sets.

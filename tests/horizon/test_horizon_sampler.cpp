@@ -19,7 +19,8 @@ CameraIntrinsics cam() { return {320, 240, 299.0, 299.0, 159.5, 119.5, 0.5}; }
 cv::Mat rampImage() {
   cv::Mat m(240, 320, CV_8UC3);
   for (int v = 0; v < 240; ++v)
-    for (int u = 0; u < 320; ++u) m.at<cv::Vec3b>(v, u) = cv::Vec3b(static_cast<uchar>(u * 255 / 319), static_cast<uchar>(v), 100);
+    for (int u = 0; u < 320; ++u)
+      m.at<cv::Vec3b>(v, u) = cv::Vec3b(static_cast<uchar>(u * 255 / 319), static_cast<uchar>(v), 100);
   return m;
 }
 }  // namespace
@@ -29,7 +30,8 @@ TEST(Bearing, LevelCameraMatchesAtan) {
   EXPECT_NEAR(horizon::bearingAlongHorizon(159.5, 0.0, 299.0), std::atan2(159.5, 299.0) * kDegPerRad, 1e-12);
   EXPECT_NEAR(horizon::bearingAlongHorizon(0.0, 50.0, 299.0), 0.0, 1e-12);
   // Pitched camera: the horizon lies d px from the principal point; bearings shrink by sqrt(f^2+d^2).
-  EXPECT_NEAR(horizon::bearingAlongHorizon(100.0, 80.0, 299.0), std::atan2(100.0, std::hypot(299.0, 80.0)) * kDegPerRad, 1e-12);
+  EXPECT_NEAR(horizon::bearingAlongHorizon(100.0, 80.0, 299.0),
+              std::atan2(100.0, std::hypot(299.0, 80.0)) * kDegPerRad, 1e-12);
 }
 
 TEST(HorizonSampler, LevelLineSamplesTheRowAndItsBearings) {
@@ -101,6 +103,8 @@ TEST(HorizonSampler, RejectsBadLines) {
   horizon::HorizonSampler s({3, 2.0, 1.0, 1024});
   HorizonScan scan;
   EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, NAN, 319, 100}, cam()), scan), std::invalid_argument);
-  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {10, 10, 10.2, 10.2}, cam()), scan), std::invalid_argument);
-  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, -500, 319, -500}, cam()), scan), std::invalid_argument);
+  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {10, 10, 10.2, 10.2}, cam()), scan),
+               std::invalid_argument);
+  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, -500, 319, -500}, cam()), scan),
+               std::invalid_argument);
 }

@@ -15,8 +15,9 @@ void usage() {
                "commands:\n";
   auto cmds = natlm::cli::commands();
   std::sort(cmds.begin(), cmds.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  for (const auto& c : cmds) std::cout << "  " << c.name << std::string(c.name.size() < 16 ? 16 - c.name.size() : 1, ' ')
-                                       << c.summary << "\n";
+  for (const auto& c : cmds)
+    std::cout << "  " << c.name << std::string(c.name.size() < 16 ? 16 - c.name.size() : 1, ' ') << c.summary
+              << "\n";
   std::cout << "\n'natlm <command> --help' describes a command's options.\n";
 }
 

@@ -9,8 +9,11 @@ namespace natlm::cli {
 bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
 
 Progress::Progress(std::string label, std::size_t total)
-    : label_(std::move(label)), total_(total), tty_(stderrIsTerminal()),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      tty_(stderrIsTerminal()),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 Progress::~Progress() { finish(); }
 

@@ -2,7 +2,8 @@
 
 namespace natlm {
 namespace {
-std::string describe(const std::string& file, long line, const std::string& field, const std::string& message) {
+std::string describe(const std::string& file, long line, const std::string& field,
+                     const std::string& message) {
   std::string s = file;
   if (line > 0) s += ":" + std::to_string(line);
   if (!field.empty()) s += ": field '" + field + "'";
@@ -10,7 +11,8 @@ std::string describe(const std::string& file, long line, const std::string& fiel
 }
 }  // namespace
 
-InputError::InputError(const std::string& file, long line, const std::string& field, const std::string& message)
+InputError::InputError(const std::string& file, long line, const std::string& field,
+                       const std::string& message)
     : std::runtime_error(describe(file, line, field, message)), file_(file), line_(line), field_(field) {}
 
 }  // namespace natlm

@@ -15,9 +15,11 @@ std::string Dataset::pathOf(const std::string& image) const { return (fs::path(r
 
 namespace {
 
-double requireReal(const cv::FileNode& parent, const char* key, const std::string& file, const std::string& ctx) {
+double requireReal(const cv::FileNode& parent, const char* key, const std::string& file,
+                   const std::string& ctx) {
   cv::FileNode n = parent[key];
-  if (n.empty() || (!n.isReal() && !n.isInt())) throw InputError(file, 0, ctx + key, "missing or not a number");
+  if (n.empty() || (!n.isReal() && !n.isInt()))
+    throw InputError(file, 0, ctx + key, "missing or not a number");
   return n.real();
 }
 

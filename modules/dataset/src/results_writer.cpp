@@ -10,11 +10,21 @@ std::string jsonEscape(const std::string& s) {
   o.reserve(s.size() + 2);
   for (unsigned char c : s) {
     switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
+      case '"':
+        o += "\\\"";
+        break;
+      case '\\':
+        o += "\\\\";
+        break;
+      case '\n':
+        o += "\\n";
+        break;
+      case '\t':
+        o += "\\t";
+        break;
+      case '\r':
+        o += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -38,7 +48,8 @@ void writeResultLine(std::ostream& out, const std::string& image, const std::str
       << "\", \"likelihood\": [";
   for (std::size_t k = 0; k < n; ++k) {
     double x = static_cast<double>(h.p[k]);
-    x = (sum > 0.0 && std::isfinite(x) && x > 0.0) ? x / sum : (sum > 0.0 ? 0.0 : 1.0 / static_cast<double>(n));
+    x = (sum > 0.0 && std::isfinite(x) && x > 0.0) ? x / sum
+                                                   : (sum > 0.0 ? 0.0 : 1.0 / static_cast<double>(n));
     std::snprintf(buf, sizeof buf, "%s%.6g", k ? ", " : "", x);
     out << buf;
   }
@@ -48,8 +59,9 @@ void writeResultLine(std::ostream& out, const std::string& image, const std::str
   out << ", \"confidence\": " << buf << ", \"modes\": [";
   for (int m = 0; m < h.n_modes; ++m) {
     const auto& md = h.modes[static_cast<std::size_t>(m)];
-    std::snprintf(buf, sizeof buf, "%s[%.2f, %.4f, %.2f]", m ? ", " : "", static_cast<double>(md.centre_heading_deg),
-                  static_cast<double>(md.mass), static_cast<double>(md.spread_deg));
+    std::snprintf(buf, sizeof buf, "%s[%.2f, %.4f, %.2f]", m ? ", " : "",
+                  static_cast<double>(md.centre_heading_deg), static_cast<double>(md.mass),
+                  static_cast<double>(md.spread_deg));
     out << buf;
   }
   out << "]}\n";

@@ -42,12 +42,14 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);
       const auto w = c.numbers("channel_weight");
-      if (w.size() != p.channel_weight.size()) throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");
+      if (w.size() != p.channel_weight.size())
+        throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");
       std::copy(w.begin(), w.end(), p.channel_weight.begin());
     }
     return std::make_unique<HorizonMatcher>(p);
   }
-  throw std::invalid_argument("unknown heading method '" + std::string(method) + "' (known: binning, xcorr, default)");
+  throw std::invalid_argument("unknown heading method '" + std::string(method) +
+                              "' (known: binning, xcorr, default)");
 }
 
 }  // namespace natlm::heading

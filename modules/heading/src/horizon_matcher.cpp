@@ -35,7 +35,8 @@ void correlateKernel(const float* line, int span, const float* ring, int n, floa
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (p_.bins < 8 || p_.bins > 3600) throw std::invalid_argument("bins must be in [8, 3600]");
-  if (p_.work_bins < 36 || p_.work_bins > 3600) throw std::invalid_argument("work_bins must be in [36, 3600]");
+  if (p_.work_bins < 36 || p_.work_bins > 3600)
+    throw std::invalid_argument("work_bins must be in [36, 3600]");
   if (p_.scales.empty() || p_.ring_rows_px.empty() || p_.offsets_px.empty())
     throw std::invalid_argument("scales, ring_rows_px and offsets_px need at least one value each");
   for (double s : p_.scales)
@@ -233,7 +234,8 @@ bool HorizonMatcher::sampleLine(const Hypothesis& h) {
   return a1_ - a0_ >= 4 && wsum_ >= 3.0;
 }
 
-void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l, double weight, double minStd) {
+void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l, double weight,
+                               double minStd) {
   // The visible span is split into `segments` parts, each correlated on its own, so an occluder or a
   // local parallax error spoils one part only; each part's score is clipped below at segment_floor.
   const int span = a1_ - a0_ + 1;
@@ -244,8 +246,8 @@ void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l,
   }
 }
 
-void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1, double weight,
-                                   double minStd) {
+void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1,
+                                   double weight, double minStd) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
   double w = 0.0, mu = 0.0, var = 0.0;
@@ -295,7 +297,7 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
     for (int ch = 0; ch < kChannels; ++ch)
       if (p_.channel_weight[sz(ch)] > 0.0)  // a channel switched off costs nothing
         correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
-                ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
+                  ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
   }
 }
 

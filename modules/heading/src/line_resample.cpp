@@ -33,7 +33,8 @@ void resampleByBearing(const HorizonScan& scan, int row, double step_deg, Resamp
   for (int j = 0; j < n; ++j) {
     const double b = bRight + j * step_deg;
     while (c > 1 && scan.bearing_deg[static_cast<std::size_t>(c - 1)] < b) --c;
-    const double b0 = scan.bearing_deg[static_cast<std::size_t>(c)], b1 = scan.bearing_deg[static_cast<std::size_t>(c - 1)];
+    const double b0 = scan.bearing_deg[static_cast<std::size_t>(c)],
+                 b1 = scan.bearing_deg[static_cast<std::size_t>(c - 1)];
     const float f = static_cast<float>(b1 > b0 ? std::clamp((b - b0) / (b1 - b0), 0.0, 1.0) : 0.0);
     float sy = 0, su = 0, sv = 0;
     int cnt = 0;

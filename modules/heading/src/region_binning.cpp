@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "natlm/heading/line_resample.hpp"
 #include "natlm/core/angles.hpp"
 #include "natlm/heading/baselines.hpp"
+#include "natlm/heading/line_resample.hpp"
 
 namespace natlm::heading {
 

@@ -18,8 +18,8 @@ void summarise(HeadingLikelihood& h) {
     if (x > 0.0f) ent -= static_cast<double>(x) * std::log(static_cast<double>(x));
   h.confidence = static_cast<float>(std::clamp(1.0 - ent / std::log(static_cast<double>(n)), 0.0, 1.0));
   const double w = h.binWidthDeg();
-  const int win = std::max(1, static_cast<int>(std::lround(10.0 / w)));   // +-10 deg: a mode's extent
-  const int sup = std::max(1, static_cast<int>(std::lround(15.0 / w)));   // modes at least 15 deg apart
+  const int win = std::max(1, static_cast<int>(std::lround(10.0 / w)));  // +-10 deg: a mode's extent
+  const int sup = std::max(1, static_cast<int>(std::lround(15.0 / w)));  // modes at least 15 deg apart
   // Greedy: take the largest remaining bin that is at least `sup` from the modes taken.
   for (int m = 0; m < HeadingLikelihood::kMaxModes; ++m) {
     int best = -1;
@@ -29,12 +29,14 @@ void summarise(HeadingLikelihood& h) {
       if (x <= bestP) continue;
       bool far = true;
       for (int t = 0; t < h.n_modes && far; ++t) {
-        const int c = static_cast<int>(std::lround(h.modes[static_cast<std::size_t>(t)].centre_heading_deg / w));
+        const int c =
+            static_cast<int>(std::lround(h.modes[static_cast<std::size_t>(t)].centre_heading_deg / w));
         far = std::abs(wrapIndex(k - c + n / 2, n) - n / 2) >= sup;
       }
       if (!far) continue;
       // must be a local maximum
-      const float l = h.p[static_cast<std::size_t>(wrapIndex(k - 1, n))], r = h.p[static_cast<std::size_t>(wrapIndex(k + 1, n))];
+      const float l = h.p[static_cast<std::size_t>(wrapIndex(k - 1, n))],
+                  r = h.p[static_cast<std::size_t>(wrapIndex(k + 1, n))];
       if (x < l || x < r) continue;
       best = k;
       bestP = x;

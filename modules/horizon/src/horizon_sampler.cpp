@@ -18,7 +18,8 @@ double bearingAlongHorizon(double s_px, double d_px, double f_px) {
 }
 
 HorizonSampler::HorizonSampler(const SamplerParams& params) : params_(params) {
-  if (params_.band_rows < 1 || params_.band_rows > 63) throw std::invalid_argument("band_rows must be in [1, 63]");
+  if (params_.band_rows < 1 || params_.band_rows > 63)
+    throw std::invalid_argument("band_rows must be in [1, 63]");
   if (!(params_.row_spacing_px > 0.0) || !(params_.column_step_px >= 0.25))
     throw std::invalid_argument("row_spacing_px must be > 0 and column_step_px >= 0.25");
 }
@@ -60,12 +61,15 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const CameraIntrinsics& k = frame.intrinsics;
   if (!im.data || im.width < 2 || im.height < 2) throw std::invalid_argument("empty image");
   const std::size_t bpp = im.format == PixelFormat::kBgr8 ? 3 : 2;
-  if (im.stride < static_cast<std::size_t>(im.width) * bpp) throw std::invalid_argument("image stride too small");
-  if (im.format == PixelFormat::kYuyv && im.width % 2 != 0) throw std::invalid_argument("YUYV width must be even");
+  if (im.stride < static_cast<std::size_t>(im.width) * bpp)
+    throw std::invalid_argument("image stride too small");
+  if (im.format == PixelFormat::kYuyv && im.width % 2 != 0)
+    throw std::invalid_argument("YUYV width must be even");
   const HorizonLine& h = frame.horizon;
   if (!std::isfinite(h.u0) || !std::isfinite(h.v0) || !std::isfinite(h.u1) || !std::isfinite(h.v1))
     throw std::invalid_argument("horizon line is not finite");
-  if (!(k.fx > 0.0) || !std::isfinite(k.cx) || !std::isfinite(k.cy)) throw std::invalid_argument("bad intrinsics");
+  if (!(k.fx > 0.0) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
+    throw std::invalid_argument("bad intrinsics");
   double du = h.u1 - h.u0, dv = h.v1 - h.v0;
   const double len = std::hypot(du, dv);
   if (len < 1.0) throw std::invalid_argument("horizon line points coincide");
@@ -90,7 +94,8 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   out.resize(rows, cols);
   out.stamp_us = frame.stamp_us;
   const double mid = 0.5 * (rows - 1);
-  for (int r = 0; r < rows; ++r) out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);
+  for (int r = 0; r < rows; ++r)
+    out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);
   int validCount = 0;
   for (int c = 0; c < cols; ++c) {
     const double s = sMin + c * params_.column_step_px;

@@ -11,7 +11,8 @@ namespace natlm::ring {
 
 Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg, RingBuildReport* report) {
   if (views.empty()) throw std::invalid_argument("no calibration views");
-  if (!(resolution_deg >= 0.01 && resolution_deg <= 10.0)) throw std::invalid_argument("resolution_deg must be in [0.01, 10]");
+  if (!(resolution_deg >= 0.01 && resolution_deg <= 10.0))
+    throw std::invalid_argument("resolution_deg must be in [0.01, 10]");
   const double binsD = 360.0 / resolution_deg;
   const int bins = static_cast<int>(std::lround(binsD));
   if (std::fabs(binsD - bins) > 1e-6) throw std::invalid_argument("resolution_deg must divide 360");
@@ -29,7 +30,8 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
   std::vector<double> sy(n, 0.0), su(n, 0.0), sv(n, 0.0), sw(n, 0.0);
   // Per bin of the centre row: per-view means, to measure how well overlapping views agree.
   std::vector<double> wsum(static_cast<std::size_t>(bins), 0.0);
-  std::vector<double> disagreeSum(static_cast<std::size_t>(bins), 0.0), disagreeW(static_cast<std::size_t>(bins), 0.0);
+  std::vector<double> disagreeSum(static_cast<std::size_t>(bins), 0.0),
+      disagreeW(static_cast<std::size_t>(bins), 0.0);
   std::vector<double> vy(static_cast<std::size_t>(bins)), vu(vy.size()), vv(vy.size()), vw(vy.size());
   const int cr = rows / 2;
   double overlapSum = 0.0;
@@ -41,7 +43,8 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
     std::fill(vu.begin(), vu.end(), 0.0);
     std::fill(vv.begin(), vv.end(), 0.0);
     for (int c = 0; c < s.cols; ++c) {
-      const double pos = wrap360(view.heading_deg + s.bearing_deg[static_cast<std::size_t>(c)]) / resolution_deg;
+      const double pos =
+          wrap360(view.heading_deg + s.bearing_deg[static_cast<std::size_t>(c)]) / resolution_deg;
       const int k0 = static_cast<int>(std::floor(pos));
       const double f = pos - k0;
       const int ks[2] = {wrapIndex(k0, bins), wrapIndex(k0 + 1, bins)};
@@ -91,7 +94,8 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
   for (int k = 0; k < bins; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     ring.weight[kk] = static_cast<float>(wsum[kk]);
-    if (disagreeW[kk] > 0.0) ring.stability[kk] = static_cast<float>(std::exp(-disagreeSum[kk] / disagreeW[kk] / 30.0));
+    if (disagreeW[kk] > 0.0)
+      ring.stability[kk] = static_cast<float>(std::exp(-disagreeSum[kk] / disagreeW[kk] / 30.0));
     for (int r = 0; r < rows; ++r) {
       const std::size_t j = ring.at(r, k);
       if (sw[j] > 0.0) {

@@ -16,7 +16,8 @@ cv::Mat asMat(const std::vector<float>& v, int rows, int cols) {
   return cv::Mat(rows, cols, CV_32F, const_cast<float*>(v.data())).clone();
 }
 
-std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const char* key, int rows, int cols) {
+std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const char* key, int rows,
+                           int cols) {
   cv::Mat m;
   try {
     n[key] >> m;
@@ -59,11 +60,13 @@ Ring loadRing(const std::string& path) {
   }
   if (!fs.isOpened()) throw InputError(path, 0, "", "cannot open ring file");
   const cv::FileNode root = fs.root();
-  if (root["natlm_ring_version"].empty()) throw InputError(path, 0, "natlm_ring_version", "missing: not a natlm ring file");
+  if (root["natlm_ring_version"].empty())
+    throw InputError(path, 0, "natlm_ring_version", "missing: not a natlm ring file");
   const int version = static_cast<int>(root["natlm_ring_version"]);
   if (version != kFormatVersion)
-    throw InputError(path, 0, "natlm_ring_version", "version " + std::to_string(version) + " is not supported (expected " +
-                                                         std::to_string(kFormatVersion) + ")");
+    throw InputError(path, 0, "natlm_ring_version",
+                     "version " + std::to_string(version) + " is not supported (expected " +
+                         std::to_string(kFormatVersion) + ")");
   Ring ring;
   if (root["resolution_deg"].empty() || root["bins"].empty() || root["rows"].empty())
     throw InputError(path, 0, "resolution_deg/bins/rows", "missing");

@@ -7,7 +7,8 @@
 
 int main() {
   const auto cfg = natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/heading.yml");
-  const auto hp = natlm::horizon::loadSamplerParams(natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/horizon.yml"));
+  const auto hp =
+      natlm::horizon::loadSamplerParams(natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/horizon.yml"));
   natlm::ring::Ring ring;
   ring.bins = 360;
   ring.resolution_deg = 1.0;
@@ -22,6 +23,7 @@ int main() {
   }
   auto est = natlm::heading::makeEstimator("default", &cfg);
   est->prepare(ring);
-  std::printf("consumer: %s estimator ready, band of %d rows\n", std::string(est->name()).c_str(), hp.band_rows);
+  std::printf("consumer: %s estimator ready, band of %d rows\n", std::string(est->name()).c_str(),
+              hp.band_rows);
   return est->name() == "default" ? 0 : 1;
 }

@@ -8,13 +8,13 @@ namespace natlm {
 
 /// Pinhole intrinsics with square pixels (dataset-format.md, "Conventions").
 struct CameraIntrinsics {
-  int width = 0;           ///< pixels
-  int height = 0;          ///< pixels
-  double fx = 0.0;         ///< focal length, pixels
-  double fy = 0.0;         ///< focal length, pixels
-  double cx = 0.0;         ///< principal point, pixels (origin at the top-left pixel centre)
-  double cy = 0.0;         ///< principal point, pixels
-  double height_m = 0.5;   ///< camera height above the floor, metres
+  int width = 0;          ///< pixels
+  int height = 0;         ///< pixels
+  double fx = 0.0;        ///< focal length, pixels
+  double fy = 0.0;        ///< focal length, pixels
+  double cx = 0.0;        ///< principal point, pixels (origin at the top-left pixel centre)
+  double cy = 0.0;        ///< principal point, pixels
+  double height_m = 0.5;  ///< camera height above the floor, metres
 };
 
 /// Two points of the horizon line in the image, as kinematics reports it (pixels).
@@ -30,18 +30,18 @@ enum class PixelFormat : std::uint8_t {
 /// Non-owning view of an image buffer.
 struct ImageView {
   const std::uint8_t* data = nullptr;
-  int width = 0;                ///< pixels
-  int height = 0;               ///< pixels
-  std::size_t stride = 0;       ///< bytes per row
+  int width = 0;           ///< pixels
+  int height = 0;          ///< pixels
+  std::size_t stride = 0;  ///< bytes per row
   PixelFormat format = PixelFormat::kBgr8;
 };
 
 /// One camera frame: what the horizon module consumes.
 struct CameraFrame {
-  std::int64_t stamp_us = 0;    ///< capture time, microseconds (host clock)
-  std::uint8_t player = 0;      ///< player number 1..7 (0 = unknown)
+  std::int64_t stamp_us = 0;  ///< capture time, microseconds (host clock)
+  std::uint8_t player = 0;    ///< player number 1..7 (0 = unknown)
   ImageView image;
-  HorizonLine horizon;          ///< from kinematics: close to, not exactly, the true horizon
+  HorizonLine horizon;  ///< from kinematics: close to, not exactly, the true horizon
   CameraIntrinsics intrinsics;
 };
 

@@ -23,7 +23,10 @@ struct HorizonScan {
     const auto n = static_cast<std::size_t>(max_rows) * static_cast<std::size_t>(max_cols);
     row_offset_px.reserve(static_cast<std::size_t>(max_rows));
     bearing_deg.reserve(static_cast<std::size_t>(max_cols));
-    y.reserve(n); u.reserve(n); v.reserve(n); valid.reserve(n);
+    y.reserve(n);
+    u.reserve(n);
+    v.reserve(n);
+    valid.reserve(n);
   }
   /// Resize within the reserved capacity (no allocation after the first frame of that size).
   void resize(int r, int c) {
@@ -32,7 +35,10 @@ struct HorizonScan {
     const auto n = static_cast<std::size_t>(r) * static_cast<std::size_t>(c);
     row_offset_px.resize(static_cast<std::size_t>(r));
     bearing_deg.resize(static_cast<std::size_t>(c));
-    y.resize(n); u.resize(n); v.resize(n); valid.resize(n);
+    y.resize(n);
+    u.resize(n);
+    v.resize(n);
+    valid.resize(n);
   }
   [[nodiscard]] std::size_t at(int r, int c) const {
     return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c);

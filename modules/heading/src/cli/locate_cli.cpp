@@ -37,13 +37,15 @@ int locate(const std::vector<std::string>& args) {
   std::vector<std::string> methods;
   desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
       "ring", po::value(&ringPath)->required(), "ring file from 'natlm ring build'")(
-      "method", po::value(&methods)->multitoken(), "binning, xcorr, default, all (repeatable; default: default)")(
-      "out", po::value(&out)->required(), "results file to write (JSON Lines)")(
+      "method", po::value(&methods)->multitoken(),
+      "binning, xcorr, default, all (repeatable; default: default)")("out", po::value(&out)->required(),
+                                                                     "results file to write (JSON Lines)")(
       "config-dir", po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml");
   po::variables_map vm;
-  if (auto rc = natlm::cli::parseOptions(args, desc, vm,
-                                         "natlm locate --dataset DIR --ring RING --method NAME [--method NAME ...] "
-                                         "--out RESULTS.jsonl"))
+  if (auto rc =
+          natlm::cli::parseOptions(args, desc, vm,
+                                   "natlm locate --dataset DIR --ring RING --method NAME [--method NAME ...] "
+                                   "--out RESULTS.jsonl"))
     return *rc;
   if (methods.empty()) methods = {"default"};
   methods = expandMethods(methods);
@@ -82,7 +84,8 @@ int locate(const std::vector<std::string>& args) {
       h.p.assign(static_cast<std::size_t>(bins), 0.0f);
       const auto t0 = std::chrono::steady_clock::now();
       est[m]->estimate(scan, h);
-      const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
       total[m] += us;
       dataset::writeResultLine(os, fr.image, methods[m], h, us);
     }
@@ -92,11 +95,13 @@ int locate(const std::vector<std::string>& args) {
   progress.finish();
   std::printf("located %zu of %zu frames (%d errors) -> %s\n", done, ds.frames.size(), errors, out.c_str());
   for (std::size_t m = 0; m < est.size(); ++m)
-    std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(), done ? total[m] / static_cast<double>(done) : 0.0);
+    std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(),
+                done ? total[m] / static_cast<double>(done) : 0.0);
   return errors > 0 && done == 0 ? 1 : 0;
 }
 
 }  // namespace
 }  // namespace natlm::heading::cli
 
-NATLM_REGISTER_COMMAND("locate", "estimate a heading likelihood for every frame of a dataset", natlm::heading::cli::locate);
+NATLM_REGISTER_COMMAND("locate", "estimate a heading likelihood for every frame of a dataset",
+                       natlm::heading::cli::locate);

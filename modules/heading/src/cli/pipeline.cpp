@@ -10,7 +10,8 @@ namespace natlm::heading::cli {
 
 Configs loadConfigs(const std::string& dir) {
   namespace fs = std::filesystem;
-  return {Config::load((fs::path(dir) / "horizon.yml").string()), Config::load((fs::path(dir) / "ring.yml").string()),
+  return {Config::load((fs::path(dir) / "horizon.yml").string()),
+          Config::load((fs::path(dir) / "ring.yml").string()),
           Config::load((fs::path(dir) / "heading.yml").string())};
 }
 

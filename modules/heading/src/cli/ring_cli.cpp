@@ -16,18 +16,21 @@ namespace {
 int ringBuild(const std::vector<std::string>& args) {
   natlm::cli::po::options_description desc("natlm ring build");
   std::string datasetDir, out, configDir = natlm::cli::defaultConfigDir();
-  desc.add_options()("dataset", natlm::cli::po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
-      "out", natlm::cli::po::value(&out)->required(), "ring file to write (.yml, .yml.gz or .json)")(
+  desc.add_options()("dataset", natlm::cli::po::value(&datasetDir)->required(),
+                     "dataset folder (dataset.yml)")("out", natlm::cli::po::value(&out)->required(),
+                                                     "ring file to write (.yml, .yml.gz or .json)")(
       "config-dir", natlm::cli::po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml");
   natlm::cli::po::variables_map vm;
-  if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring build --dataset DIR --out RING")) return *rc;
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring build --dataset DIR --out RING"))
+    return *rc;
 
   const Configs cfg = loadConfigs(configDir);
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(cfg.horizon));
   const double resolution = cfg.ring.number("resolution_deg", 0.01, 10.0);
   const dataset::Dataset ds = dataset::loadDataset(datasetDir);
   for (const auto& e : ds.row_errors) std::cerr << "warning: " << e << "\n";
-  if (ds.ring_frames.empty()) throw InputError(datasetDir + "/dataset.yml", 0, "ring_frames", "no calibration frames");
+  if (ds.ring_frames.empty())
+    throw InputError(datasetDir + "/dataset.yml", 0, "ring_frames", "no calibration frames");
   const std::string csv = ds.pathOf("ring_frames.csv");
   std::vector<HorizonScan> scans;
   std::vector<ring::CalibrationView> views;
@@ -43,8 +46,8 @@ int ringBuild(const std::vector<std::string>& args) {
       scans.pop_back();
     }
     if (std::hypot(rf.x_m, rf.y_m) > 0.05)
-      std::cerr << "warning: " << csv << ":" << rf.line << ": calibration frame taken " << std::hypot(rf.x_m, rf.y_m)
-                << " m from the centre spot; the ring assumes the centre\n";
+      std::cerr << "warning: " << csv << ":" << rf.line << ": calibration frame taken "
+                << std::hypot(rf.x_m, rf.y_m) << " m from the centre spot; the ring assumes the centre\n";
     progress.step();
   }
   progress.finish();
@@ -53,10 +56,11 @@ int ringBuild(const std::vector<std::string>& args) {
   ring::RingBuildReport report;
   const ring::Ring ring = ring::buildRing(views, resolution, &report);
   ring::saveRing(ring, out);
-  std::printf("ring: %d bins at %.3f deg from %zu frames; %d gap bins (%.2f deg of 360, largest %.2f deg); "
-              "mean overlap disagreement %.1f (|dY|+|dU|+|dV|)\nwrote %s\n",
-              ring.bins, ring.resolution_deg, views.size(), report.gap_bins, report.gap_bins * ring.resolution_deg,
-              report.largest_gap_deg, report.mean_overlap_disagreement, out.c_str());
+  std::printf(
+      "ring: %d bins at %.3f deg from %zu frames; %d gap bins (%.2f deg of 360, largest %.2f deg); "
+      "mean overlap disagreement %.1f (|dY|+|dU|+|dV|)\nwrote %s\n",
+      ring.bins, ring.resolution_deg, views.size(), report.gap_bins, report.gap_bins * ring.resolution_deg,
+      report.largest_gap_deg, report.mean_overlap_disagreement, out.c_str());
   if (report.gap_bins > 0)
     std::cerr << "warning: the calibration frames leave gaps; record more headings to cover the circle\n";
   return 0;

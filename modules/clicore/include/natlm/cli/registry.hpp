@@ -22,6 +22,6 @@ const std::vector<Command>& commands();
 
 #define NATLM_CLI_CONCAT2(a, b) a##b
 #define NATLM_CLI_CONCAT(a, b) NATLM_CLI_CONCAT2(a, b)
-#define NATLM_REGISTER_COMMAND(name, summary, handler)                          \
+#define NATLM_REGISTER_COMMAND(name, summary, handler)                            \
   [[maybe_unused]] static const bool NATLM_CLI_CONCAT(natlm_cmd_reg_, __LINE__) = \
       ::natlm::cli::registerCommand(name, summary, handler)

@@ -21,18 +21,19 @@ class HorizonMatcher final : public Estimator {
     int work_bins = 180;  ///< correlation shifts over 360 degrees (the template's angular resolution)
     std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
     std::vector<double> skews{0.0};  ///< oblique-view skews searched (see sampleLine), unitless
-    std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0, 16.0};  ///< template rows, px from the horizon (ring frames)
-    std::vector<double> offsets_px{-5.0, 0.0, 5.0};                  ///< horizon errors searched, px
-    double band_half_px = 3.0;       ///< vertical averaging around each template row, px (ring space)
-    double centre_sigma_deg = 100.0; ///< Gaussian column weight around the optical axis, view degrees
-    double view_half_deg = 40.0;     ///< widest half view angle handled, degrees
-    int segments = 1;              ///< parts of the view correlated separately (occlusion, local parallax)
-    double segment_floor = -1.0;   ///< lowest correlation a part contributes (clips occluded parts)
-    int prescreen_keep = 0;        ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
-    bool marginalise = false;      ///< sum the hypotheses' likelihoods (true) or take the best one (false)
-    double temperature = 1.0;        ///< score units per e-fold of probability
-    double uniform_floor = 0.02;     ///< share of a uniform distribution mixed in (the view may mislead)
-    double min_contrast = 4.0;       ///< line std (0..255 units) below which a channel carries no information
+    std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0,
+                                     16.0};          ///< template rows, px from the horizon (ring frames)
+    std::vector<double> offsets_px{-5.0, 0.0, 5.0};  ///< horizon errors searched, px
+    double band_half_px = 3.0;        ///< vertical averaging around each template row, px (ring space)
+    double centre_sigma_deg = 100.0;  ///< Gaussian column weight around the optical axis, view degrees
+    double view_half_deg = 40.0;      ///< widest half view angle handled, degrees
+    int segments = 1;                 ///< parts of the view correlated separately (occlusion, local parallax)
+    double segment_floor = -1.0;      ///< lowest correlation a part contributes (clips occluded parts)
+    int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
+    bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
+    double temperature = 1.0;     ///< score units per e-fold of probability
+    double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
+    double min_contrast = 4.0;    ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
   };
   explicit HorizonMatcher(const Params& p);
@@ -51,7 +52,8 @@ class HorizonMatcher final : public Estimator {
   };
   void integrate(const HorizonScan& scan);
   void rowWindow(const HorizonScan& scan, double offset_px, double half_px);
-  void scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin, std::size_t rowEnd);
+  void scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
+                       std::size_t rowEnd);
   struct Geometry {  // where each line sample of a hypothesis falls, for the current camera
     int cols = -1, jmin = 0, jmax = -1;
     float front = 0, back = 0;
@@ -61,7 +63,8 @@ class HorizonMatcher final : public Estimator {
   void buildGeometry(const Hypothesis& h, Geometry& g) const;
   bool sampleLine(const Hypothesis& h);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
-  void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight, double min_std);
+  void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
+                     double min_std);
 
   Params p_;
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;

@@ -8,10 +8,10 @@
 namespace natlm::horizon {
 
 struct SamplerParams {
-  int band_rows = 9;             ///< rows in the band (odd: the middle one is the horizon itself)
-  double row_spacing_px = 2.0;   ///< perpendicular distance between band rows, pixels
-  double column_step_px = 1.0;   ///< step along the line between samples, pixels
-  int max_cols = 1024;           ///< capacity reserved for columns
+  int band_rows = 9;            ///< rows in the band (odd: the middle one is the horizon itself)
+  double row_spacing_px = 2.0;  ///< perpendicular distance between band rows, pixels
+  double column_step_px = 1.0;  ///< step along the line between samples, pixels
+  int max_cols = 1024;          ///< capacity reserved for columns
 };
 
 /// Bearing (degrees, CCW/left positive) relative to the optical axis of the point at signed

@@ -11,12 +11,12 @@ namespace natlm::ring {
 struct Ring {
   double resolution_deg = 0.25;
   int bins = 0;
-  int rows = 1;                    ///< band rows kept per bin (row r at row_offset_px[r] from the horizon)
+  int rows = 1;  ///< band rows kept per bin (row r at row_offset_px[r] from the horizon)
   std::vector<float> row_offset_px;
-  std::vector<float> y, u, v;      ///< [rows*bins], index r * bins + k; 0..255
-  std::vector<float> weight;       ///< [bins] how much calibration data fell in the bin (0 = gap)
-  std::vector<float> stability;    ///< [bins] 0..1, agreement between overlapping frames (1 = stable)
-  std::vector<float> distance_m;   ///< [bins] distance of the surroundings from the centre; empty = unknown
+  std::vector<float> y, u, v;     ///< [rows*bins], index r * bins + k; 0..255
+  std::vector<float> weight;      ///< [bins] how much calibration data fell in the bin (0 = gap)
+  std::vector<float> stability;   ///< [bins] 0..1, agreement between overlapping frames (1 = stable)
+  std::vector<float> distance_m;  ///< [bins] distance of the surroundings from the centre; empty = unknown
 
   [[nodiscard]] std::size_t at(int r, int k) const {
     return static_cast<std::size_t>(r) * static_cast<std::size_t>(bins) + static_cast<std::size_t>(k);
@@ -33,13 +33,14 @@ struct CalibrationView {
 };
 
 struct RingBuildReport {
-  int gap_bins = 0;                 ///< bins that no frame covered (filled by interpolation, weight 0)
+  int gap_bins = 0;  ///< bins that no frame covered (filled by interpolation, weight 0)
   double largest_gap_deg = 0.0;
   double mean_overlap_disagreement = 0.0;  ///< mean |dY|+|dU|+|dV| where frames overlap
 };
 
 /// Stitches calibration views into a ring at `resolution_deg`, averaging where frames overlap.
-Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg, RingBuildReport* report = nullptr);
+Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
+               RingBuildReport* report = nullptr);
 
 /// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension).
 void saveRing(const Ring& ring, const std::string& path);
