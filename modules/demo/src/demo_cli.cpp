@@ -71,14 +71,14 @@ int demoRobot(const std::vector<std::string>& args) {
 void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
                const std::string& log) {
   ChildProcess p(exe, {"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir}, log);
-  std::vector<std::string> lines;
-  while (p.readLines(lines) || !p.poll()) {
+  std::vector<std::string> lines;  // its stdout (a summary line) is not needed
+  for (;;) {
+    lines.clear();
+    const bool open = p.readLines(lines);
+    if (p.poll() && !open) break;
     if (g_stop.load()) throw InputError("interrupted while building the ring");
     ::usleep(10000);
-    p.poll();
-    if (p.exited() && p.fd() < 0) break;
   }
-  while (!p.poll()) ::usleep(10000);
   if (p.exitCode() != 0) throw InputError("natlm ring build failed (exit " + std::to_string(p.exitCode()) + "), see " + log);
 }
 
