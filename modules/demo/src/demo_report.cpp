@@ -29,9 +29,12 @@ std::string recoveries(const eval::RobotScores& s) {
 
 void row(std::ostream& out, const std::string& who, const eval::RobotScores& s, std::uint64_t msgs, std::uint64_t bytes,
          std::uint64_t max_payload, const std::string& dds) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-8s %8.3f %9.1f %9.1f %10zu  %-20s %6llu %7llu %5llu  %s\n", who.c_str(),
-                s.position_median_m, s.heading_median_deg, s.correct_half_settled_pct, s.settled, recoveries(s).c_str(),
+  char buf[256], half[16];
+  // No settled rows (a short or interrupted run): no share to show.
+  if (s.settled == 0) std::snprintf(half, sizeof half, "-");
+  else std::snprintf(half, sizeof half, "%.1f", s.correct_half_settled_pct);
+  std::snprintf(buf, sizeof buf, "%-8s %8.3f %9.1f %9s %10zu  %-20s %6llu %7llu %5llu  %s\n", who.c_str(),
+                s.position_median_m, s.heading_median_deg, half, s.settled, recoveries(s).c_str(),
                 static_cast<unsigned long long>(msgs), static_cast<unsigned long long>(bytes),
                 static_cast<unsigned long long>(max_payload), dds.c_str());
   out << buf;
@@ -48,7 +51,7 @@ std::string num(double v) {
 void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
   const TeamTotals t = teamTotals(r.run);
   const auto& o = r.scores.overall;
-  j << indent << "\"correct_half_pct\": " << num(o.correct_half_settled_pct) << ",\n"
+  j << indent << "\"correct_half_pct\": " << num(o.settled > 0 ? o.correct_half_settled_pct : NAN) << ",\n"
     << indent << "\"correct_half_all_rows_pct\": " << num(o.correct_half_pct) << ",\n"
     << indent << "\"median_position_error_m\": " << num(o.position_median_m) << ",\n"
     << indent << "\"p95_position_error_m\": " << num(o.position_p95_m) << ",\n"
@@ -75,7 +78,7 @@ void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
     if (s != nullptr)
       j << ", \"median_position_error_m\": " << num(s->position_median_m)
         << ", \"median_heading_error_deg\": " << num(s->heading_median_deg)
-        << ", \"correct_half_pct\": " << num(s->correct_half_settled_pct) << ", \"kidnaps\": " << s->kidnaps
+        << ", \"correct_half_pct\": " << num(s->settled > 0 ? s->correct_half_settled_pct : NAN) << ", \"kidnaps\": " << s->kidnaps
         << ", \"recovered\": " << s->recovered;
     j << "}" << (i + 1 < r.run.robots.size() ? "," : "") << "\n";
   }
