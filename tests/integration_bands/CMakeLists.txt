@@ -7,8 +7,9 @@ endif()
 
 # bands_message.cpp belongs to natlm_landmarks; until its CMakeLists lists it, compile it here.
 get_target_property(_lm_sources natlm_landmarks SOURCES)
+list(FILTER _lm_sources INCLUDE REGEX "bands_message\\.cpp$")
 set(_bands_msg)
-if(NOT "src/bands_message.cpp" IN_LIST _lm_sources)
+if(NOT _lm_sources)
   set(_bands_msg ${PROJECT_SOURCE_DIR}/modules/landmarks/src/bands_message.cpp)
 endif()
 

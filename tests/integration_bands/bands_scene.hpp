@@ -24,7 +24,9 @@ inline const FlatWorld& world() {
 }
 
 /// Player 1 and player 2 look at the same wall from 2.5 m apart (the geometry of test_pipeline).
-inline Pose2 poseOf(std::uint8_t player) { return player == 1 ? Pose2{-1.0, -1.0, 90.0} : Pose2{1.5, -1.0, 95.0}; }
+inline Pose2 poseOf(std::uint8_t player) {
+  return player == 1 ? Pose2{-1.0, -1.0, 90.0} : Pose2{1.5, -1.0, 95.0};
+}
 
 /// The shipped config, except that a map from one pair of robots keeps landmarks seen once.
 inline LandmarksParams params() {
@@ -64,7 +66,8 @@ inline std::vector<Landmark> buildMap(const Pose2& pa, const std::vector<ColourB
 }
 
 /// The map from two messages, as a receiver computes it.
-inline std::vector<Landmark> mapFromMessages(const ColourBands& m1, const ColourBands& m2, const LandmarksParams& p) {
+inline std::vector<Landmark> mapFromMessages(const ColourBands& m1, const ColourBands& m2,
+                                             const LandmarksParams& p) {
   Pose2 pa, pb;
   std::vector<ColourBand> ba, bb;
   fromMessage(m1.player < m2.player ? m1 : m2, pa, ba);

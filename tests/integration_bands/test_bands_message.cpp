@@ -89,7 +89,8 @@ TEST(BandsMessage, ASideNextToAGapIsOpenOnReceipt) {
 TEST(BandsMessage, TooManyBandsAreCutToTheCapacity) {
   std::vector<ColourBand> many;
   for (int i = 0; i < 40; ++i)
-    many.push_back(band(5 * i, 5 * i + 4, 30.0f - static_cast<float>(i), 29.0f - static_cast<float>(i), 60.0f));
+    many.push_back(
+        band(5 * i, 5 * i + 4, 30.0f - static_cast<float>(i), 29.0f - static_cast<float>(i), 60.0f));
   const ColourBands m = toMessage(1, 0, 1, Pose2{}, many);
   EXPECT_EQ(m.n, ColourBands::kMax);
   EXPECT_NEAR(m.bands[31].bearing_end_deg, wrap360(29.0 - 31.0), 1e-4);  // the first 32, in order
@@ -132,7 +133,8 @@ TEST(BandsMessage, MapFromMessagesEqualsMapFromTheExtractorsBands) {
   ASSERT_GE(b1.size(), 4u);
   ASSERT_LE(b1.size(), static_cast<std::size_t>(ColourBands::kMax));
   const auto direct = bands_test::buildMap(bands_test::poseOf(1), b1, bands_test::poseOf(2), b2, p);
-  const auto viaMsg = bands_test::mapFromMessages(bands_test::messageOf(2, p), bands_test::messageOf(1, p), p);
+  const auto viaMsg =
+      bands_test::mapFromMessages(bands_test::messageOf(2, p), bands_test::messageOf(1, p), p);
   ASSERT_GE(direct.size(), 5u);
   ASSERT_EQ(viaMsg.size(), direct.size());
   for (std::size_t i = 0; i < direct.size(); ++i) {

@@ -100,7 +100,8 @@ double truthError(const Landmark& l, const FlatWorld& w) {
     if (l.kind == FeatureKind::kCentre) {
       best = std::min(best, pointSegment(l.x_m, l.y_m, s));
     } else {
-      best = std::min({best, std::hypot(l.x_m - s.x0_m, l.y_m - s.y0_m), std::hypot(l.x_m - s.x1_m, l.y_m - s.y1_m)});
+      best = std::min(
+          {best, std::hypot(l.x_m - s.x0_m, l.y_m - s.y0_m), std::hypot(l.x_m - s.x1_m, l.y_m - s.y1_m)});
     }
   }
   return best;
@@ -138,7 +139,8 @@ TEST_P(BandsOverDds, TwoRobotsBuildTheSameMapAsOneProcess) {
   bus.publish(bands_test::kTopic, own);
 
   const auto end = std::chrono::steady_clock::now() + 10s;
-  while ((!teammate || bus.stats(bands_test::kTopic).dropped_invalid < 2) && std::chrono::steady_clock::now() < end) {
+  while ((!teammate || bus.stats(bands_test::kTopic).dropped_invalid < 2) &&
+         std::chrono::steady_clock::now() < end) {
     bus.waitForData(20ms);
     bus.poll();
   }
@@ -160,8 +162,8 @@ TEST_P(BandsOverDds, TwoRobotsBuildTheSameMapAsOneProcess) {
     EXPECT_NEAR(received[i].x_m, local[i].x_m, 1e-4) << i;
     EXPECT_NEAR(received[i].y_m, local[i].y_m, 1e-4) << i;
     EXPECT_EQ(received[i].support, local[i].support) << i;
-    EXPECT_LE(truthError(received[i], bands_test::world()), 0.3) << "landmark " << i << " at " << received[i].x_m
-                                                                  << ", " << received[i].y_m;
+    EXPECT_LE(truthError(received[i], bands_test::world()), 0.3)
+        << "landmark " << i << " at " << received[i].x_m << ", " << received[i].y_m;
   }
 
   // The teammate's map, from the same two messages the other way round.

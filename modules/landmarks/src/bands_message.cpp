@@ -62,17 +62,18 @@ bool fromMessage(const ColourBands& msg, Pose2& pose, std::vector<ColourBand>& b
       continue;
     }
     ColourBand b;
-    b.bearing_left_deg = static_cast<float>(wrap180(static_cast<double>(m.bearing_start_deg) - msg.theta_deg));
+    b.bearing_left_deg =
+        static_cast<float>(wrap180(static_cast<double>(m.bearing_start_deg) - msg.theta_deg));
     b.bearing_right_deg = static_cast<float>(wrap180(static_cast<double>(m.bearing_end_deg) - msg.theta_deg));
     b.y = m.y;
     b.u = m.u;
     b.v = m.v;
     // Touching the previous band: its right edge is this band's left edge.
-    const bool touches = !bands.empty() &&
-                         angularDistance(bands.back().bearing_right_deg, b.bearing_left_deg) < kTouchToleranceDeg;
+    const bool touches = !bands.empty() && angularDistance(bands.back().bearing_right_deg,
+                                                           b.bearing_left_deg) < kTouchToleranceDeg;
     if (!bands.empty()) bands.back().open_right = !touches;
     b.open_left = !touches;
-    b.open_right = true;  // until a touching successor closes it
+    b.open_right = true;                    // until a touching successor closes it
     b.first_col = touches ? col : col + 1;  // a gap of one ordinal column between bands that do not touch
     b.last_col = b.first_col;
     col = b.last_col + 1;
