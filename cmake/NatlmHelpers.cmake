@@ -39,6 +39,7 @@ function(natlm_add_test)
   cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${A_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${A_NAME} PRIVATE NATLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                NATLM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   natlm_target_settings(${A_NAME})

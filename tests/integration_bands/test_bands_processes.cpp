@@ -23,48 +23,18 @@
 
 #include "bands_scene.hpp"
 #include "natlm/dds/dds_bus.hpp"
+#include "peer_process.hpp"
 
-extern char** environ;
 
 namespace natlm::landmarks {
 namespace {
 
 using namespace std::chrono_literals;
 
-class Peer {
+/// The peer executable of this test, with its arguments.
+class Peer : public natlm::testsupport::PeerProcess {
  public:
-  explicit Peer(std::vector<std::string> args) {
-    args.insert(args.begin(), NATLM_BANDS_PEER);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, NATLM_BANDS_PEER, nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~Peer() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  Peer(const Peer&) = delete;
-  Peer& operator=(const Peer&) = delete;
-  /// Exit code, or -1 if it did not exit within `timeout`.
-  int wait(std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(5ms);
-    }
-    return -1;
-  }
-  [[nodiscard]] bool started() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
+  explicit Peer(std::vector<std::string> args) : PeerProcess(NATLM_BANDS_PEER, std::move(args)) {}
 };
 
 int domainFor(const std::string& salt) {
