@@ -33,7 +33,7 @@ void Mhkf::reset(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
 }
 
 void Mhkf::resetUnknown() {
-  // Placeholder spread until the next features arrive: six positions over the field, two headings
+  // An initial spread until the next features arrive: six positions over the field, two headings
   // each (broad, so nothing is ruled out); seedFrom() replaces them from what the robot sees.
   n_ = 0;
   const double hx = params_.field_length_m / 3.0, hy = params_.field_width_m / 4.0;
