@@ -103,5 +103,5 @@ int locate(const std::vector<std::string>& args) {
 }  // namespace
 }  // namespace natlm::heading::cli
 
-NATLM_REGISTER_COMMAND("locate", "estimate a heading likelihood for every frame of a dataset",
+NATLM_REGISTER_COMMAND("locate", "Estimate a heading likelihood for every frame of a dataset, per method",
                        natlm::heading::cli::locate);

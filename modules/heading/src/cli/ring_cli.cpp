@@ -69,5 +69,5 @@ int ringBuild(const std::vector<std::string>& args) {
 }  // namespace
 }  // namespace natlm::heading::cli
 
-NATLM_REGISTER_COMMAND("ring build", "calibrate a 360-degree ring from a dataset's centre-spot frames",
+NATLM_REGISTER_COMMAND("ring build", "Calibrate a 360-degree ring from a dataset's centre-spot frames",
                        natlm::heading::cli::ringBuild);
