@@ -5,3 +5,6 @@ if(TARGET natlm_sim)
                  DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset natlm::sim)
   target_include_directories(test_heading_regression PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+# Its own binary: it replaces the global operator new to count allocations.
+natlm_add_test(NAME test_heading_no_alloc SOURCES test_no_alloc.cpp DEPS natlm::heading natlm::horizon natlm::ring opencv_core)
+target_include_directories(test_heading_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

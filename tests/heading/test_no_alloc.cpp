@@ -1,0 +1,54 @@
+// The per-frame path allocates nothing: global operator new is counted around horizon sampling and
+// every heading method's estimate() after the first frame (which sizes the buffers).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <opencv2/core.hpp>
+
+#include "natlm/heading/estimator.hpp"
+#include "natlm/horizon/frame_from_mat.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "synthetic.hpp"
+
+namespace {
+std::atomic<long> g_allocs{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace natlm;
+
+TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
+  const auto world = test::SegmentWorld::random(5, 30);
+  const auto ring = test::ringOf(world);
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 120, 150));
+  cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
+  const CameraIntrinsics cam{320, 240, 299.0, 299.0, 159.5, 119.5, 0.5};
+  horizon::HorizonSampler sampler({45, 2.0, 1.0, 1024});
+  HorizonScan frameScan;
+  const auto scan = test::scanOf(world, 77.0);
+  for (const auto& method : heading::methodNames()) {
+    auto est = heading::makeEstimator(method);
+    est->prepare(ring);
+    HeadingLikelihood h;
+    h.p.assign(360, 0.0f);
+    est->estimate(scan, h);  // first frame: buffers take their size
+    sampler.sample(horizon::frameFromMat(img, {0, 110, 319, 118}, cam), frameScan);
+    const long before = g_allocs.load();
+    ASSERT_GT(before, 0) << "the counting operator new is not in use";
+    for (int i = 0; i < 5; ++i) {
+      sampler.sample(horizon::frameFromMat(img, {0, 110.0 + i, 319, 118.0 - i}, cam), frameScan);
+      est->estimate(scan, h);
+    }
+    EXPECT_EQ(g_allocs.load() - before, 0) << method << " allocated on the per-frame path";
+  }
+}
