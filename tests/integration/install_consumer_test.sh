@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # cmake --install natlm into a temporary prefix, then configure, build and run a consumer project
-# that uses find_package(natlm). Args: BUILD_DIR SOURCE_DIR
+# that uses find_package(natlm). Args: BUILD_DIR SOURCE_DIR [CONSUMER_CXX_FLAGS]
 set -euo pipefail
-build=$1; src=$2
+build=$1; src=$2; flags=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" > "$tmp/install.log"
@@ -11,7 +11,8 @@ for f in lib/cmake/natlm/natlmConfig.cmake lib/cmake/natlm/natlmTargets.cmake sh
   [ -e "$tmp/prefix/$f" ] || { echo "missing after install: $f"; exit 1; }
 done
 ls "$tmp/prefix/lib/natlm/plugins/"*.so > /dev/null 2>&1 || { echo "no plugins installed under lib/natlm/plugins"; exit 1; }
-cmake -S "$src/tests/integration/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/configure.log"
+cmake -S "$src/tests/integration/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$tmp/configure.log"
 cmake --build "$tmp/consumer" -j2 > "$tmp/build.log"
 "$tmp/consumer/consumer"
 # The installed CLI finds its installed config.
