@@ -12,7 +12,7 @@ heading:
   heading_config: "../heading.yml"   # estimator parameters
 filter:
   config: "../mhkf.yml"         # the filter's parameters
-  pickup_signal: 0              # 1 = the referee's pick-up reaches the filter (kidnapped()), 0 = it must notice
+  pickup_signal: 1              # 1 = the referee's pick-up reaches the filter (kidnapped()), 0 = it must notice
 team:
   config: "../runtime/team_summary.yml"   # team_summary module and budget limiter (player is set per robot)
   every_n_frames: 3             # team_summary ticks on every N-th frame (30 Hz / N), [1, 300]
