@@ -2,9 +2,6 @@
 // every heading method's estimate() after the first frame (which sizes the buffers).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include <opencv2/core.hpp>
 
@@ -13,17 +10,7 @@
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "synthetic.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "counting_new.hpp"
 
 using namespace natlm;
 
@@ -43,12 +30,12 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
     h.p.assign(360, 0.0f);
     est->estimate(scan, h);  // first frame: buffers take their size
     sampler.sample(horizon::frameFromMat(img, {0, 110, 319, 118}, cam), frameScan);
-    const long before = g_allocs.load();
+    const long before = natlm::testsupport::allocations();
     ASSERT_GT(before, 0) << "the counting operator new is not in use";
     for (int i = 0; i < 5; ++i) {
       sampler.sample(horizon::frameFromMat(img, {0, 110.0 + i, 319, 118.0 - i}, cam), frameScan);
       est->estimate(scan, h);
     }
-    EXPECT_EQ(g_allocs.load() - before, 0) << method << " allocated on the per-frame path";
+    EXPECT_EQ(natlm::testsupport::allocations() - before, 0) << method << " allocated on the per-frame path";
   }
 }

@@ -1,7 +1,4 @@
 // The per-frame path allocates nothing: global operator new is counted around filter cycles.
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
 
@@ -9,17 +6,7 @@
 #include "natlm/mhkf/mhkf.hpp"
 #include "natlm/mhkf/simulated_heading.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "counting_new.hpp"
 
 namespace natlm::mhkf {
 namespace {
@@ -33,7 +20,7 @@ TEST(NoAllocation, FilterCyclesAfterStartUp) {
                                           FieldFeature{FeatureKind::kCorner, 2.3, 27.0, 0.1, 2.0},
                                           FieldFeature{FeatureKind::kTJunction, 3.2, 35.0, 0.1, 2.0}};
   sh.make(10.0, 0, 1, h);  // sizes the likelihood once
-  const long before = g_allocs.load();
+  const long before = natlm::testsupport::allocations();
   ASSERT_GT(before, 0) << "the counting operator new is not in use";
   for (int i = 0; i < 200; ++i) {
     const std::int64_t t = 33333 * (i + 1);
@@ -43,7 +30,7 @@ TEST(NoAllocation, FilterCyclesAfterStartUp) {
     sh.make(10.0 + 0.3 * i, t, 1, h);
     f.updateHeading(h);
   }
-  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_EQ(natlm::testsupport::allocations() - before, 0);
 }
 
 }  // namespace
