@@ -4,6 +4,11 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/heading/estimator.hpp"
+#include "natlm/horizon/frame_from_mat.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/horizon/params.hpp"
+
+#include <opencv2/core.hpp>
 #include "synthetic.hpp"
 
 namespace {
@@ -24,12 +29,27 @@ void runMethod(benchmark::State& state, const char* method) {
   }
 }
 
+// The sampling that comes before any method: a 320x240 BGR frame, the shipped config/horizon.yml band.
+void BM_HorizonSampler(benchmark::State& state) {
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/horizon.yml");
+  const natlm::horizon::HorizonSampler sampler(natlm::horizon::loadSamplerParams(cfg));
+  cv::Mat img(240, 320, CV_8UC3);
+  cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
+  const natlm::CameraIntrinsics cam{320, 240, 299.0, 299.0, 159.5, 119.5, 0.5};
+  natlm::HorizonScan scan;
+  for (auto _ : state) {
+    sampler.sample(natlm::horizon::frameFromMat(img, {0, 100, 319, 112}, cam), scan);
+    benchmark::DoNotOptimize(scan.y.data());
+  }
+}
+
 void BM_Binning(benchmark::State& s) { runMethod(s, "binning"); }
 void BM_CrossCorrelation(benchmark::State& s) { runMethod(s, "xcorr"); }
 void BM_Default(benchmark::State& s) { runMethod(s, "default"); }
 
 }  // namespace
 
+BENCHMARK(BM_HorizonSampler)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
