@@ -107,7 +107,7 @@ TEST(Robustness, MissingOdometryGrowsTheCovarianceAndKeepsTheMean) {
   Mhkf f(p);
   f.reset({1.0, 1.0, 0.5}, Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal());
   f.predict({}, 0);
-  Status st = f.predictWithoutOdometry(1000000);
+  Status st = f.predictNoOdometry(1000000);
   EXPECT_TRUE(st.ok());
   // sigma^2 grows by (0.3 m/sqrt(s))^2 * 1 s and (30 deg/sqrt(s))^2 * 1 s.
   EXPECT_NEAR(f.best().cov(0, 0), 0.01 + 0.09, 1e-9);

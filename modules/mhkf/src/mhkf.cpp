@@ -120,7 +120,7 @@ Status Mhkf::predict(const Odometry& odom, std::int64_t stamp_us) {
                          std::fabs(odom.dx_m) < 2.0 && std::fabs(odom.dy_m) < 2.0 && std::fabs(odom.dtheta_deg) <= 360.0;
   if (!plausible) {
     ++diag_.rejected_inputs;
-    Status st = predictWithoutOdometry(stamp_us);
+    Status st = predictNoOdometry(stamp_us);
     st.flags |= kRejectedInput;
     return st;
   }
@@ -158,7 +158,7 @@ Status Mhkf::predict(const Odometry& odom, std::int64_t stamp_us) {
   return st;
 }
 
-Status Mhkf::predictWithoutOdometry(std::int64_t stamp_us) {
+Status Mhkf::predictNoOdometry(std::int64_t stamp_us) {
   Status st;
   double dt_s = 0.0;
   if (!advanceTime(stamp_us, dt_s)) {

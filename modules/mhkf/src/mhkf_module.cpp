@@ -54,7 +54,7 @@ MhkfModule::MhkfModule(const Config& cfg, std::uint8_t player) : MhkfModule(load
 MhkfModule::MhkfModule(const MhkfParams& params, std::uint8_t player) : filter_(params) { out_.player = player; }
 
 void MhkfModule::onOdometry(const Odometry& odom, std::int64_t stamp_us) { status_ |= filter_.predict(odom, stamp_us).flags; }
-void MhkfModule::onMissingOdometry(std::int64_t stamp_us) { status_ |= filter_.predictWithoutOdometry(stamp_us).flags; }
+void MhkfModule::onMissingOdometry(std::int64_t stamp_us) { status_ |= filter_.predictNoOdometry(stamp_us).flags; }
 void MhkfModule::onFeatures(std::span<const FieldFeature> features) { status_ |= filter_.updateFeatures(features).flags; }
 void MhkfModule::onHeading(const HeadingLikelihood& h) { status_ |= filter_.updateHeading(h).flags; }
 void MhkfModule::onPickedUp() {

@@ -76,7 +76,7 @@ class Mhkf {
   /// Time advances to stamp_us and odometry moves every hypothesis.
   Status predict(const Odometry& odom, std::int64_t stamp_us);
   /// Time advances without odometry (missing): covariance grows by the missing-odometry noise.
-  Status predictWithoutOdometry(std::int64_t stamp_us);
+  Status predictNoOdometry(std::int64_t stamp_us);
   /// Field features observed at the current time (after predict).
   Status updateFeatures(std::span<const FieldFeature> features);
   /// A heading likelihood over the centre-heading; ignored when older than heading_max_age_s.
