@@ -20,19 +20,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-dds::DdsBusOptions listenerOptions(const std::string& file, const std::string& participant, int domain,
-                                   const dds::TopicQos& qos) {
-  dds::DdsBusOptions o;
-  o.profile_files = {file};
-  o.participant_profile = participant;
-  o.domain_id = domain;
-  o.default_qos = qos;
-  return o;
-}
-
 /// Applies one protocol line of a child (robot_process.hpp) to `r`; `sec` lines go to `live`.
-void parseLine(const std::string& line, RobotRun& r, std::map<int, std::vector<std::optional<std::string>>>& live,
-               int robots) {
+void parseLine(const std::string& line, RobotRun& r,
+               std::map<int, std::vector<std::optional<std::string>>>& live, int robots) {
   std::istringstream in(line);
   std::string kind;
   in >> kind;
@@ -44,7 +34,8 @@ void parseLine(const std::string& line, RobotRun& r, std::map<int, std::vector<s
     unsigned long long sent = 0;
     if (!(in >> sec >> robot >> pos >> head >> hyp >> conf >> sent) || robot < 1 || robot > robots) return;
     char buf[128];
-    std::snprintf(buf, sizeof buf, "r%d %5.2f m %5.1f deg h%-2d c%.2f tm%-3llu", robot, pos, head, hyp, conf, sent);
+    std::snprintf(buf, sizeof buf, "r%d %5.2f m %5.1f deg h%-2d c%.2f tm%-3llu", robot, pos, head, hyp, conf,
+                  sent);
     auto& slot = live[sec];
     slot.resize(static_cast<std::size_t>(robots));
     slot[static_cast<std::size_t>(robot - 1)] = buf;
@@ -64,7 +55,8 @@ void parseLine(const std::string& line, RobotRun& r, std::map<int, std::vector<s
   }
 }
 
-void printLive(std::ostream* out, std::map<int, std::vector<std::optional<std::string>>>& live, bool flush_all) {
+void printLive(std::ostream* out, std::map<int, std::vector<std::optional<std::string>>>& live,
+               bool flush_all) {
   while (!live.empty()) {
     auto it = live.begin();
     bool complete = true;
@@ -98,8 +90,9 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
   std::vector<std::unique_ptr<dds::DdsBus>> pose_buses;
   for (int r = 1; r <= o.robots; ++r) {
     run.robots[static_cast<std::size_t>(r - 1)].robot = r;
-    dds::DdsBusOptions options = listenerOptions(p.local_profile_file, p.local_participant, o.domain_base + r,
-                                                 {"natlm_sensor_writer", "natlm_sensor_reader"});
+    dds::DdsBusOptions options =
+        dds::DdsBusOptions::forProfile(p.local_profile_file, p.local_participant, o.domain_base + r,
+                                       {"natlm_sensor_writer", "natlm_sensor_reader"});
     options.topic_qos["natlm/pose"] = poseQos();
     auto bus = std::make_unique<dds::DdsBus>(options);
     RobotRun* rr = &run.robots[static_cast<std::size_t>(r - 1)];
@@ -108,8 +101,8 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
     });
     pose_buses.push_back(std::move(bus));
   }
-  dds::DdsBus team(listenerOptions(p.team_profile_file, p.team_participant, o.domain_base,
-                                   {"natlm_team_writer", "natlm_team_reader"}));
+  dds::DdsBus team(dds::DdsBusOptions::forProfile(p.team_profile_file, p.team_participant, o.domain_base,
+                                                  {"natlm_team_writer", "natlm_team_reader"}));
   team.subscribe<TeamSummary>("natlm/team/summary", [&run](const TeamSummary& s) {
     if (s.player >= 1 && s.player <= run.robots.size()) ++run.robots[s.player - 1u].team_seen_by_parent;
   });
@@ -117,20 +110,21 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
   const auto start = Clock::now();
   std::vector<std::unique_ptr<ChildProcess>> children;
   for (int r = 1; r <= o.robots; ++r) {
-    std::vector<std::string> args = {"demo",        "robot",
-                                     "--robot",     std::to_string(r),
-                                     "--robots",    std::to_string(o.robots),
-                                     "--seconds",   std::to_string(o.seconds),
-                                     "--seed",      std::to_string(o.seed),
-                                     "--world",     o.world_file,
-                                     "--params",    o.sim_params,
-                                     "--config",    o.demo_config,
-                                     "--ring",      o.ring,
-                                     "--out",       o.run_dir,
-                                     "--speed",     std::to_string(o.speed),
+    std::vector<std::string> args = {"demo",          "robot",
+                                     "--robot",       std::to_string(r),
+                                     "--robots",      std::to_string(o.robots),
+                                     "--seconds",     std::to_string(o.seconds),
+                                     "--seed",        std::to_string(o.seed),
+                                     "--world",       o.world_file,
+                                     "--params",      o.sim_params,
+                                     "--config",      o.demo_config,
+                                     "--ring",        o.ring,
+                                     "--out",         o.run_dir,
+                                     "--speed",       std::to_string(o.speed),
                                      "--domain-base", std::to_string(o.domain_base)};
     if (!o.use_heading) args.push_back("--no-heading");
-    const std::string log = (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(r) + ".log")).string();
+    const std::string log =
+        (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(r) + ".log")).string();
     children.push_back(std::make_unique<ChildProcess>(o.exe, args, log));
   }
   // Bounded: a generous wall-clock limit for the whole run.

@@ -51,13 +51,15 @@ RobotFeed buildFeed(const sim::MatchResult& m, int robot, int robots) {
     if (o.robot == robot) mine.push_back(&o);
   std::stable_sort(mine.begin(), mine.end(), [](auto* a, auto* b) { return a->t_s < b->t_s; });
   for (std::size_t k = 0; k < steps; ++k) {
-    const sim::SequenceRecord& r = m.rows[k * static_cast<std::size_t>(robots) + static_cast<std::size_t>(robot - 1)];
+    const sim::SequenceRecord& r =
+        m.rows[k * static_cast<std::size_t>(robots) + static_cast<std::size_t>(robot - 1)];
     if (r.robot != robot) throw std::runtime_error("match rows are not in robot order");
     f.rows.push_back(r);
     auto& feats = f.features.emplace_back();
     while (next_obs < mine.size() && mine[next_obs]->t_s <= r.t_s + 1e-6) {
       const sim::FeatureObservation& o = *mine[next_obs++];
-      if (const auto kind = mhkf::parseFeatureKind(o.kind); kind && feats.size() < mhkf::kMaxFeaturesPerUpdate)
+      if (const auto kind = mhkf::parseFeatureKind(o.kind);
+          kind && feats.size() < mhkf::kMaxFeaturesPerUpdate)
         feats.push_back({*kind, o.range_m, o.bearing_deg, o.range_sigma_m, o.bearing_sigma_deg});
     }
     auto& occ = f.others.emplace_back();
@@ -101,16 +103,6 @@ Config headingConfig(const DemoParams& p, const std::string& ring, int robot) {
   return Config::fromString(y, "demo heading config (robot " + std::to_string(robot) + ")");
 }
 
-dds::DdsBusOptions ddsOptions(const std::string& profile_file, const std::string& participant, int domain,
-                              const dds::TopicQos& qos) {
-  dds::DdsBusOptions o;
-  o.profile_files = {profile_file};
-  o.participant_profile = participant;
-  o.domain_id = domain;
-  o.default_qos = qos;
-  return o;
-}
-
 }  // namespace
 
 dds::TopicQos poseQos() { return {"natlm_reliable_writer", "natlm_reliable_reader"}; }
@@ -118,15 +110,18 @@ dds::TopicQos poseQos() { return {"natlm_reliable_writer", "natlm_reliable_reade
 int domainBaseFor(long pid) { return 8 + static_cast<int>(pid % 27) * 8; }  // 8..216, + up to 7 robots
 
 int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream& lines) {
-  if (o.robot < 1 || o.robot > o.robots || o.robots > 7) throw InputError("robot must be in 1..robots (<= 7)");
-  if (o.domain_base < 0 || o.domain_base + o.robots > 232) throw InputError("domain ids must stay within 0..232");
+  if (o.robot < 1 || o.robot > o.robots || o.robots > 7)
+    throw InputError("robot must be in 1..robots (<= 7)");
+  if (o.domain_base < 0 || o.domain_base + o.robots > 232)
+    throw InputError("domain ids must stay within 0..232");
   const DemoParams p = DemoParams::load(o.demo_config);
   const sim::World world = sim::loadWorld(o.world_file);
   const sim::SimParams sp = sim::loadSimParams(o.sim_params);
   const auto player = static_cast<std::uint8_t>(o.robot);
 
   // --- start-up: everything allocated here ---
-  const RobotFeed feed = buildFeed(sim::simulateMatch(world, sp, o.robots, o.seconds, o.seed), o.robot, o.robots);
+  const RobotFeed feed =
+      buildFeed(sim::simulateMatch(world, sp, o.robots, o.seconds, o.seed), o.robot, o.robots);
   const horizon::SamplerParams sampler = horizon::loadSamplerParams(Config::load(p.horizon_config));
   const double band_half_px = 0.5 * (sampler.band_rows - 1) * sampler.row_spacing_px + p.band_margin_px;
   const int bins = Config::load(p.heading_config).integer("bins", 8, 3600);
@@ -135,20 +130,23 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
 
   const auto dirs = runtime::defaultPluginDirs();
   runtime::LoadedModule heading = runtime::createModule("heading", dirs, headingConfig(p, o.ring, o.robot));
-  runtime::LoadedModule team = runtime::createModule("team_summary", dirs, teamConfig(p.team_config, o.robot));
-  PerceptionModule perception(world, sp, player, band_half_px, o.seed * 1000003ULL + static_cast<std::uint64_t>(o.robot));
+  runtime::LoadedModule team =
+      runtime::createModule("team_summary", dirs, teamConfig(p.team_config, o.robot));
+  PerceptionModule perception(world, sp, player, band_half_px,
+                              o.seed * 1000003ULL + static_cast<std::uint64_t>(o.robot));
   FilterModule filter(mp, player, bins, p.pickup_signal);
 
   std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0, team_received = 0, poses = 0;
   dds::TeamSummaryPayload payload{};
   // Buses after the modules: destroyed first (their callbacks point into plugin code).
   InProcessBus local;
-  dds::DdsBusOptions own_options = ddsOptions(p.local_profile_file, p.local_participant, o.domain_base + o.robot,
-                                              {"natlm_sensor_writer", "natlm_sensor_reader"});
+  dds::DdsBusOptions own_options =
+      dds::DdsBusOptions::forProfile(p.local_profile_file, p.local_participant, o.domain_base + o.robot,
+                                     {"natlm_sensor_writer", "natlm_sensor_reader"});
   own_options.topic_qos["natlm/pose"] = poseQos();
   dds::DdsBus own(own_options);
-  dds::DdsBus team_bus(ddsOptions(p.team_profile_file, p.team_participant, o.domain_base,
-                                  {"natlm_team_writer", "natlm_team_reader"}));
+  dds::DdsBus team_bus(dds::DdsBusOptions::forProfile(p.team_profile_file, p.team_participant, o.domain_base,
+                                                      {"natlm_team_writer", "natlm_team_reader"}));
   runtime::HybridBus bus(local, &own, &team_bus);
   heading.module->connect(bus);
   filter.connect(bus);
@@ -172,17 +170,19 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   const bool pose_matched = own.waitForMatch("natlm/pose", 1, wait);
   // The team writer matches this robot's own reader, its teammates' and the parent's.
   const bool team_matched = team_bus.waitForMatch("natlm/team/summary", o.robots + 1, wait);
-  std::cerr << "robot " << o.robot << ": discovery " << (pose_matched ? "complete" : "INCOMPLETE (pose)") << ", "
-            << (team_matched ? "complete" : "INCOMPLETE (team)") << " after "
+  std::cerr << "robot " << o.robot << ": discovery " << (pose_matched ? "complete" : "INCOMPLETE (pose)")
+            << ", " << (team_matched ? "complete" : "INCOMPLETE (team)") << " after "
             << std::chrono::duration<double>(Clock::now() - discovery_start).count() << " s\n";
   lines << "ready " << o.robot << " " << (pose_matched ? 1 : 0) << " " << (team_matched ? 1 : 0) << std::endl;
 
   std::filesystem::create_directories(o.out_dir);
-  std::ofstream pose_out((std::filesystem::path(o.out_dir) / ("poses_r" + std::to_string(o.robot) + ".jsonl")).string());
+  std::ofstream pose_out(
+      (std::filesystem::path(o.out_dir) / ("poses_r" + std::to_string(o.robot) + ".jsonl")).string());
   std::ofstream heat_out;
   if (o.robot == p.heatmap_robot) {
-    heat_out.open((std::filesystem::path(o.out_dir) / ("heading_r" + std::to_string(o.robot) + ".f32")).string(),
-                  std::ios::binary);
+    heat_out.open(
+        (std::filesystem::path(o.out_dir) / ("heading_r" + std::to_string(o.robot) + ".f32")).string(),
+        std::ios::binary);
     const auto b = static_cast<std::int32_t>(bins);
     heat_out.write(reinterpret_cast<const char*>(&b), sizeof b);
   }
@@ -215,7 +215,8 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
       const float rec[2] = {static_cast<float>(row.t_s), static_cast<float>(row.centre_heading_deg)};
       heat_out.write(reinterpret_cast<const char*>(rec), sizeof rec);
       const auto& hp = filter.lastHeading().p;
-      heat_out.write(reinterpret_cast<const char*>(hp.data()), static_cast<std::streamsize>(hp.size() * sizeof(float)));
+      heat_out.write(reinterpret_cast<const char*>(hp.data()),
+                     static_cast<std::streamsize>(hp.size() * sizeof(float)));
     }
     const int sec = static_cast<int>(std::floor(row.t_s));
     if (sec != last_sec) {
@@ -236,8 +237,8 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
     bus.poll();
   }
   own.waitForAcknowledgments("natlm/pose", wait);  // the parent has every pose before we go
-  lines << "end " << o.robot << " " << frames << " " << filter.headingUpdates() << " " << team_sent << " " << team_bytes
-        << " " << team_max_payload << " " << team_received << " " << poses << std::endl;
+  lines << "end " << o.robot << " " << frames << " " << filter.headingUpdates() << " " << team_sent << " "
+        << team_bytes << " " << team_max_payload << " " << team_received << " " << poses << std::endl;
   return 0;
 }
 

@@ -3,7 +3,6 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/heading/baselines.hpp"
-#include "natlm/heading/line_resample.hpp"
 
 namespace natlm::heading {
 

@@ -56,6 +56,16 @@ struct DdsBusOptions {
   /// domain_id, team, writer_profile, reader_profile, known_players (list), check_stamp_age,
   /// allow_builtin_transports, optional `topics` map of {writer_profile, reader_profile}.
   static DdsBusOptions fromConfig(const Config& section, const std::string& base_dir);
+  /// One profile file, a participant profile from it, a domain and the default topic QoS.
+  static DdsBusOptions forProfile(const std::string& profile_file, const std::string& participant, int domain,
+                                  const TopicQos& qos) {
+    DdsBusOptions o;
+    o.profile_files = {profile_file};
+    o.participant_profile = participant;
+    o.domain_id = domain;
+    o.default_qos = qos;
+    return o;
+  }
 };
 
 class DdsBus final : public Bus {

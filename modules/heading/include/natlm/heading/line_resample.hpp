@@ -8,8 +8,7 @@
 namespace natlm::heading {
 
 /// The row's pixels at bearings start_deg + j * step_deg (j = 0..count-1), increasing bearing, i.e.
-/// from the image's right border to its left. start_deg is the smallest bearing of the scan rounded
-/// up to the step grid is not assumed: it is exactly the rightmost column's bearing.
+/// from the image's right border to its left; start_deg is the rightmost column's bearing.
 struct ResampledLine {
   double start_deg = 0.0;
   double step_deg = 0.0;
