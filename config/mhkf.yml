@@ -41,7 +41,18 @@ hypotheses:
 reseed:                              # after a kidnap, or when everything disagrees for a while
   after_bad_s: 0.5                   # disagreement lasting this long re-seeds, s, [0, 60]
   min_bad_updates: 3                 # ... over at least this many updates, [1, 1000]
-  keep_weight: 0.05                  # weight the previous best keeps after an automatic re-seed, [0, 0.5]
+  max_gap_s: 0.2                     # confident disagreements further apart than this are not one streak, s, [0, 60]
+  keep_weight: 0.05                  # floor of the incumbent's weight while challengers are verified, [0, 0.5]
+  twin_min_feature_fit: 0.6          # heading disagrees while the features fit at least this well (running
+                                     # share): challenge with the mirrored twin instead of re-seeding, [0, 1]
+  verify_s: 0.5                      # a challenger (re-seed candidate, twin) is verified this late at the earliest, s, [0, 10]
+  verify_min_features: 3             # ... after at least this many features scored, [0, 1000]
+  verify_weight_ratio: 3.0           # ... when it outweighs the incumbent this many times, [1, 1000]
+  verify_ll_margin: 3.0              # ... and explains the features at most this much worse, nats, [0, 1000]
+  verify_decisive_ll: 12.0           # explains the features this much better: verified at once, nats, [0, 1000]
+  verify_max_s: 2.0                  # a challenger not verified after this long is dropped, s, [0, 60]
+  verify_min_headings: 5             # ... with heading: after at least this many confident likelihoods, [0, 1000]
+  verify_heading_agree: 0.6          # ... of which this share rated it above uniform, [0, 1]
   feature_fit_alpha: 0.15            # step of the running share of fitting feature updates (a lone
                                      # feature moves it half as much), [0.001, 1]
   feature_fit_threshold: 0.3         # running share below this re-seeds, [0, 1]

@@ -42,6 +42,7 @@ void Mhkf::resetUnknown() {
     for (int iy = -1; iy <= 1; iy += 2)
       for (int it = 0; it < 2 && n_ < params_.max_hypotheses; ++it) {
         Hypothesis& h = hyps_[static_cast<std::size_t>(n_++)];
+        h = Hypothesis{};
         h.weight = 1.0;
         h.mean = {hx * ix, hy * iy, it == 0 ? 0.0 : std::numbers::pi - 1e-9};
         h.cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, sth * sth).asDiagonal();
@@ -74,6 +75,8 @@ void Mhkf::kidnapped() {
 }
 
 const Hypothesis& Mhkf::best() const {
+  const int inc = incumbentIndex();
+  if (inc >= 0) return hyps_[static_cast<std::size_t>(inc)];
   int b = 0;
   for (int i = 1; i < n_; ++i)
     if (hyps_[static_cast<std::size_t>(i)].weight > hyps_[static_cast<std::size_t>(b)].weight) b = i;
@@ -217,6 +220,8 @@ Status Mhkf::condition() {
   }
   normalise();
   mergeClose();
+  verifyChallengers(st);
+  protectIncumbent();
   pruneAndCap();
   return st;
 }
@@ -248,12 +253,19 @@ void Mhkf::mergeClose() {
       }
       const double w = a.weight + b.weight;
       const double fa = w > 0.0 ? a.weight / w : 0.5, fb = 1.0 - fa;
-      Eigen::Vector3d mu = a.mean + fb * d;
+      const Eigen::Vector3d mu = a.mean + fb * d;
       const Eigen::Vector3d da = -fb * d, db = fa * d;
       const Eigen::Matrix3d p = fa * (a.cov + da * da.transpose()) + fb * (b.cov + db * db.transpose());
-      const std::uint32_t id = a.weight >= b.weight ? a.id : b.id;
-      mu.z() = wrapPi(mu.z());
-      a = Hypothesis{w, mu, p, id};
+      // The heavier one names the result; a challenger that meets a verified hypothesis is no
+      // challenger any more (it found the same pose), two challengers stay one.
+      const Hypothesis& heavy = a.weight >= b.weight ? a : b;
+      Hypothesis merged = heavy;
+      merged.weight = w;
+      merged.mean = mu;
+      merged.cov = p;
+      merged.mean.z() = wrapPi(mu.z());
+      merged.tentative = a.tentative && b.tentative;
+      a = merged;
       hyps_[static_cast<std::size_t>(j)] = hyps_[static_cast<std::size_t>(--n_)];
       ++diag_.merges;
     }
@@ -262,6 +274,8 @@ void Mhkf::mergeClose() {
 
 void Mhkf::pruneAndCap() {
   normalise();
+  // The output (the verified incumbent) is never pruned: while challengers are verified it keeps
+  // its floor weight; otherwise it is the heaviest anyway.
   const std::uint32_t best_id = best().id;
   for (int i = 0; i < n_ && n_ > 1;) {
     const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
@@ -271,9 +285,11 @@ void Mhkf::pruneAndCap() {
       ++i;
   }
   while (n_ > params_.max_hypotheses) {
-    int lightest = 0;
-    for (int i = 1; i < n_; ++i)
-      if (hyps_[static_cast<std::size_t>(i)].weight < hyps_[static_cast<std::size_t>(lightest)].weight) lightest = i;
+    int lightest = -1;
+    for (int i = 0; i < n_; ++i) {
+      const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+      if (h.id != best_id && (lightest < 0 || h.weight < hyps_[static_cast<std::size_t>(lightest)].weight)) lightest = i;
+    }
     hyps_[static_cast<std::size_t>(lightest)] = hyps_[static_cast<std::size_t>(--n_)];
   }
   normalise();
@@ -295,10 +311,27 @@ void Mhkf::noteHeadingAgreement(bool good, Status& st) {
     bad_count_ = 0;
     return;
   }
+  // Sustained disagreement only: confident disagreements scattered among uninformative frames (a
+  // likelihood that lost its landmarks wanders) are not one streak.
+  if (bad_count_ > 0 && static_cast<double>(now_us_ - bad_last_us_) > params_.reseed_max_gap_s * 1e6) bad_count_ = 0;
   if (bad_count_++ == 0) bad_since_us_ = now_us_;
-  if (bad_count_ >= params_.reseed_min_bad_updates &&
-      static_cast<double>(now_us_ - bad_since_us_) >= params_.reseed_after_bad_s * 1e6)
-    requestReseed(st);
+  bad_last_us_ = now_us_;
+  if (bad_count_ < params_.reseed_min_bad_updates ||
+      static_cast<double>(now_us_ - bad_since_us_) < params_.reseed_after_bad_s * 1e6)
+    return;
+  // The features still fit: the heading says "wrong half", and the one pose the features cannot
+  // tell apart from this one is its mirrored twin. Challenge with it rather than re-seeding from a
+  // frame or two of sparse features (which lands anywhere along the centre-heading line).
+  // If the twin was tried lately and the disagreement is back, the pose itself is wrong (a seed at
+  // the wrong place that happens to fit some features): re-seed, the candidates verified as well.
+  const bool twin_tried = twin_tried_us_ >= 0 && static_cast<double>(now_us_ - twin_tried_us_) <= 2.0 * params_.verify_max_s * 1e6;
+  if (feature_fit_ >= params_.twin_min_feature_fit && !twin_tried) {
+    bad_count_ = 0;
+    twin_tried_us_ = now_us_;
+    challengeWithTwin(st);
+    return;
+  }
+  requestReseed(st);
 }
 
 void Mhkf::noteFeatureFit(bool fits, bool lone, Status& st) {

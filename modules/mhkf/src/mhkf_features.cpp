@@ -40,8 +40,7 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
   const bool fresh_modes = params_.use_heading && n_seed_modes_ > 0 &&
                            std::fabs(static_cast<double>(now_us_ - seed_modes_stamp_us_)) <= 2.0 * params_.heading_max_age_s * 1e6;
   if (needs_seed_ && (obs.size() >= 2 || fresh_modes)) {
-    const Hypothesis keep = best();
-    if (seedFrom(obs, keep_on_seed_ ? &keep : nullptr)) {
+    if (seedFrom(obs, keep_on_seed_)) {
       st.flags |= kReseeded;
       needs_seed_ = false;
       keep_on_seed_ = false;
@@ -52,14 +51,16 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
   }
   // Sequential updates, one observation at a time; each hypothesis picks its own association.
   double best_fit = 0.0;
+  std::array<double, kCapacity> ll{};  // log-likelihood of this feature per hypothesis (challengers' score)
   for (const FieldFeature& f : obs) {
     double fit = 0.0;  // prior weight of the hypotheses this feature fits (inside the gate)
     const int n0 = n_;
     for (int i = 0; i < n0; ++i) {
       const double w = hyps_[static_cast<std::size_t>(i)].weight;
-      if (updateOne(i, f, st)) fit += w;
+      if (updateOne(i, f, st, ll)) fit += w;
     }
     best_fit = std::max(best_fit, fit);
+    scoreChallengers(ll);
     normalise();
   }
   if (best_fit < 0.5) st.flags |= kAllOutliers;
@@ -70,7 +71,7 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
   return st;
 }
 
-int Mhkf::updateOne(int i, const FieldFeature& f, Status& st) {
+int Mhkf::updateOne(int i, const FieldFeature& f, Status& st, std::array<double, kCapacity>& ll) {
   Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
   const FeatureModel model(params_, f);
   const double p_out = params_.feature_outlier_prob;
@@ -79,6 +80,7 @@ int Mhkf::updateOne(int i, const FieldFeature& f, Status& st) {
   model.associate(h.mean, h.cov, a1, a2);
   if (!a1.valid || a1.d2 > params_.feature_gate_chi2) {
     h.weight *= p_out * outlier_density;
+    ll[static_cast<std::size_t>(i)] = std::log(p_out * outlier_density);
     return 0;
   }
   // Spawn the alternative association when it is nearly as likely (the twin the first would lose).
@@ -88,12 +90,16 @@ int Mhkf::updateOne(int i, const FieldFeature& f, Status& st) {
     child = h;
     child.id = next_id_++;
     model.apply(child.mean, child.cov, a2);
-    child.weight *= (1.0 - p_out) * a2.likelihood + p_out * outlier_density;
+    const double lc = (1.0 - p_out) * a2.likelihood + p_out * outlier_density;
+    child.weight *= lc;
+    ll[static_cast<std::size_t>(n_ - 1)] = std::log(lc);
     st.flags |= kSpawned;
     ++diag_.spawns;
   }
   model.apply(h.mean, h.cov, a1);
-  h.weight *= (1.0 - p_out) * a1.likelihood + p_out * outlier_density;
+  const double l = (1.0 - p_out) * a1.likelihood + p_out * outlier_density;
+  h.weight *= l;
+  ll[static_cast<std::size_t>(i)] = std::log(l);
   return 1;
 }
 

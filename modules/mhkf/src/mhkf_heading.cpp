@@ -102,6 +102,11 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
                                        params_.heading_max_multiplier);
     mean_mult += hy.weight * m;
     hy.weight *= m;
+    if (hy.tentative && conf >= params_.heading_ekf_min_confidence) {
+      // A challenger's votes: does a confident likelihood rate it above uniform (verification)?
+      ++hy.heading_votes;
+      if (m >= 1.0) ++hy.heading_agree;
+    }
     if (!unimodal) continue;
     // EKF step on a confident, unimodal likelihood: z = mode, h(s) = centre-heading(s), H = dh/ds.
     const double nu = wrap180(static_cast<double>(top->centre_heading_deg) - c);

@@ -29,8 +29,13 @@ void toPoseHypotheses(const Mhkf& filter, PoseHypotheses& out) {
   std::array<int, Mhkf::kCapacity> order{};
   const int n = static_cast<int>(hs.size());
   for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
-  std::sort(order.begin(), order.begin() + n,
-            [&](int a, int b) { return hs[static_cast<std::size_t>(a)].weight > hs[static_cast<std::size_t>(b)].weight; });
+  // The output (best(): the heaviest verified hypothesis) first, then by weight.
+  const std::uint32_t best_id = filter.best().id;
+  std::sort(order.begin(), order.begin() + n, [&](int a, int b) {
+    const Hypothesis &ha = hs[static_cast<std::size_t>(a)], &hb = hs[static_cast<std::size_t>(b)];
+    if ((ha.id == best_id) != (hb.id == best_id)) return ha.id == best_id;
+    return ha.weight > hb.weight;
+  });
   out.count = static_cast<std::uint8_t>(std::min(n, PoseHypotheses::kMax));
   out.stamp_us = filter.now_us();
   double sum = 0.0;

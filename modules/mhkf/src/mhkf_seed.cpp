@@ -88,7 +88,7 @@ double Mhkf::seedScore(const Eigen::Vector3d& s, std::span<const FieldFeature> f
   return log_score;
 }
 
-bool Mhkf::seedFrom(std::span<const FieldFeature> features, const Hypothesis* keep) {
+bool Mhkf::seedFrom(std::span<const FieldFeature> features, bool challenge) {
   if (features.empty()) return false;
   const bool have_modes = params_.use_heading && n_seed_modes_ > 0 &&
                           std::fabs(static_cast<double>(now_us_ - seed_modes_stamp_us_)) <= 2.0 * params_.heading_max_age_s * 1e6;
@@ -158,23 +158,29 @@ bool Mhkf::seedFrom(std::span<const FieldFeature> features, const Hypothesis* ke
   if (top.size() == 0) return false;
   double max_log = -1e300;
   for (int i = 0; i < top.size(); ++i) max_log = std::max(max_log, top[i].log_score);
-  n_ = 0;
-  for (int i = 0; i < top.size(); ++i) {
+  // After a kidnap the candidates replace everything. An automatic re-seed keeps every hypothesis
+  // (together at keep_weight) and adds the candidates as challengers: they are the output only once
+  // verified over several cycles of features and heading (mhkf_verify.cpp), so a burst of bad
+  // observations or a seed from one sparse frame cannot carry the pose away.
+  const int first = challenge ? n_ : 0;
+  if (challenge)
+    for (int i = 0; i < n_; ++i) hyps_[static_cast<std::size_t>(i)].weight *= params_.reseed_keep_weight;
+  double sum = 0.0;
+  for (int i = 0; i < top.size(); ++i) sum += std::exp(top[i].log_score - max_log);
+  n_ = first;
+  for (int i = 0; i < top.size() && n_ < kCapacity; ++i) {
     const Candidate& c = top[i];
     Hypothesis& h = hyps_[static_cast<std::size_t>(n_++)];
-    h.weight = std::exp(c.log_score - max_log);
+    h = Hypothesis{};
+    h.weight = std::exp(c.log_score - max_log) / sum * (challenge ? 1.0 - params_.reseed_keep_weight : 1.0);
     h.mean = c.s;
     h.cov = Eigen::Vector3d(c.sigma_xy_m * c.sigma_xy_m, c.sigma_xy_m * c.sigma_xy_m, c.sigma_theta_rad * c.sigma_theta_rad)
                 .asDiagonal();
     h.id = next_id_++;
+    h.tentative = challenge && first > 0;
+    h.born_us = now_us_;
   }
   normalise();
-  if (keep && n_ < kCapacity) {
-    // The previous best stays, lightly: if the disagreement was a burst of bad observations it wins back.
-    for (int i = 0; i < n_; ++i) hyps_[static_cast<std::size_t>(i)].weight *= 1.0 - params_.reseed_keep_weight;
-    hyps_[static_cast<std::size_t>(n_)] = *keep;
-    hyps_[static_cast<std::size_t>(n_++)].weight = params_.reseed_keep_weight;
-  }
   bad_count_ = 0;
   feature_fit_ = 1.0;
   return true;

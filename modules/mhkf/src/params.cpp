@@ -52,7 +52,17 @@ MhkfParams loadParams(const Config& cfg) {
   const Config re = cfg.section("reseed");
   p.reseed_after_bad_s = re.number("after_bad_s", 0.0, 60.0);
   p.reseed_min_bad_updates = re.integer("min_bad_updates", 1, 1000);
+  p.reseed_max_gap_s = re.number("max_gap_s", 0.0, 60.0);
   p.reseed_keep_weight = re.number("keep_weight", 0.0, 0.5);
+  p.twin_min_feature_fit = re.number("twin_min_feature_fit", 0.0, 1.0);
+  p.verify_s = re.number("verify_s", 0.0, 10.0);
+  p.verify_min_features = re.integer("verify_min_features", 0, 1000);
+  p.verify_weight_ratio = re.number("verify_weight_ratio", 1.0, 1000.0);
+  p.verify_ll_margin = re.number("verify_ll_margin", 0.0, 1000.0);
+  p.verify_decisive_ll = re.number("verify_decisive_ll", 0.0, 1000.0);
+  p.verify_max_s = re.number("verify_max_s", 0.0, 60.0);
+  p.verify_min_headings = re.integer("verify_min_headings", 0, 1000);
+  p.verify_heading_agree = re.number("verify_heading_agree", 0.0, 1.0);
   p.feature_fit_alpha = re.number("feature_fit_alpha", 0.001, 1.0);
   p.feature_fit_threshold = re.number("feature_fit_threshold", 0.0, 1.0);
   p.seed_sigma_xy_m = re.number("sigma_xy_m", 0.01, 5.0);

@@ -29,6 +29,14 @@ struct Hypothesis {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Identity();
   std::uint32_t id = 0;  ///< stable while the hypothesis lives (merges keep the heavier one's)
+  /// A challenger from an automatic re-seed or a twin challenge: it competes in every update but is
+  /// not the output (best()) until verified against several cycles of features and heading.
+  bool tentative = false;
+  std::int64_t born_us = 0;      ///< filter time the challenger was made
+  double rel_feature_ll = 0.0;   ///< sum over features since birth of log l(this) - log l(incumbent), nats
+  int feature_updates = 0;       ///< features scored since birth
+  int heading_votes = 0;         ///< confident heading likelihoods since birth
+  int heading_agree = 0;         ///< ... of which rated it above uniform (multiplier >= 1)
   [[nodiscard]] double headingDeg() const;
 };
 
@@ -43,6 +51,8 @@ enum StatusFlag : std::uint32_t {
   kAllOutliers = 1u << 5,         ///< no observation fitted any hypothesis
   kHeadingDisagrees = 1u << 6,    ///< a confident heading likelihood fitted no hypothesis
   kSpawned = 1u << 7,             ///< an alternative association spawned a hypothesis
+  kChallenged = 1u << 8,          ///< challengers (re-seed candidates or the mirrored twin) were added
+  kConfirmed = 1u << 9,           ///< a challenger passed verification and may be the output now
 };
 
 struct Status {
@@ -55,6 +65,7 @@ struct Status {
 struct Diagnostics {
   std::uint64_t rejected_inputs = 0, stale_headings = 0, repaired_covariances = 0, dropped_hypotheses = 0;
   std::uint64_t reseeds = 0, spawns = 0, merges = 0, heading_ekf_updates = 0;
+  std::uint64_t twin_challenges = 0, confirmed_challengers = 0, rejected_challengers = 0;
 };
 
 class Mhkf {
@@ -84,7 +95,8 @@ class Mhkf {
 
   [[nodiscard]] std::span<const Hypothesis> hypotheses() const { return {hyps_.data(), static_cast<std::size_t>(n_)}; }
   [[nodiscard]] int size() const { return n_; }
-  /// The heaviest hypothesis (there is always at least one).
+  /// The output: the heaviest verified hypothesis (a challenger only once verified, or when no
+  /// verified one is left). There is always at least one.
   [[nodiscard]] const Hypothesis& best() const;
   [[nodiscard]] const Diagnostics& diagnostics() const { return diag_; }
   [[nodiscard]] const MhkfParams& params() const { return params_; }
@@ -108,10 +120,17 @@ class Mhkf {
   void noteHeadingAgreement(bool good, Status& st);
   void noteFeatureFit(bool fits, bool lone, Status& st);
   void requestReseed(Status& st);
+  // challengers: twin challenge, incumbent protection, verification (mhkf_verify.cpp)
+  [[nodiscard]] int incumbentIndex() const;
+  [[nodiscard]] bool haveChallengers() const;
+  void challengeWithTwin(Status& st);
+  void protectIncumbent();
+  void verifyChallengers(Status& st);
+  void scoreChallengers(const std::array<double, kCapacity>& ll);
   // features (mhkf_features.cpp)
-  int updateOne(int i, const FieldFeature& f, Status& st);
+  int updateOne(int i, const FieldFeature& f, Status& st, std::array<double, kCapacity>& ll);
   // seeding (mhkf_seed.cpp)
-  bool seedFrom(std::span<const FieldFeature> features, const Hypothesis* keep);
+  bool seedFrom(std::span<const FieldFeature> features, bool challenge);
   double seedScore(const Eigen::Vector3d& s, std::span<const FieldFeature> features) const;
 
   MhkfParams params_;
@@ -121,10 +140,11 @@ class Mhkf {
   std::int64_t now_us_ = 0;
   bool have_time_ = false;
   bool needs_seed_ = true;
-  bool keep_on_seed_ = false;  // an automatic re-seed keeps the previous best lightly
+  bool keep_on_seed_ = false;  // an automatic re-seed keeps the hypotheses and adds challengers
   // Heading disagreement streak, and the running share of feature updates that fit (either re-seeds).
   int bad_count_ = 0;
-  std::int64_t bad_since_us_ = 0;
+  std::int64_t bad_since_us_ = 0, bad_last_us_ = 0;
+  std::int64_t twin_tried_us_ = -1;  // last twin challenge (a repeated disagreement re-seeds)
   double feature_fit_ = 1.0;
   // Last fresh heading likelihood's modes, for seeding.
   std::array<HeadingMode, HeadingLikelihood::kMaxModes> seed_modes_{};

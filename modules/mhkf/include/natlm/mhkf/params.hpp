@@ -55,7 +55,17 @@ struct MhkfParams {
   // Re-seeding.
   double reseed_after_bad_s = 0.5;  ///< disagreement lasting this long re-seeds, seconds
   int reseed_min_bad_updates = 3;   ///< ... and counting at least this many updates
-  double reseed_keep_weight = 0.05; ///< weight the previous best keeps after an automatic re-seed
+  double reseed_max_gap_s = 0.2;    ///< confident disagreements further apart than this break the streak
+  double reseed_keep_weight = 0.05; ///< floor of the incumbent's weight while challengers are verified
+  double twin_min_feature_fit = 0.6;  ///< heading disagrees but features fit this well: challenge with the twin
+  double verify_s = 0.5;            ///< a challenger is verified after this long at the earliest, seconds
+  int verify_min_features = 3;      ///< ... and after at least this many features scored
+  double verify_weight_ratio = 3.0; ///< ... when it outweighs the incumbent this many times
+  double verify_ll_margin = 3.0;    ///< ... and explains the features at most this much worse (nats)
+  double verify_decisive_ll = 12.0; ///< explains the features this much better (nats): verified at once
+  int verify_min_headings = 5;      ///< confident heading likelihoods needed to verify (with heading)
+  double verify_heading_agree = 0.6;  ///< share of them that must rate the challenger above uniform
+  double verify_max_s = 2.0;        ///< not verified after this long: dropped, seconds
   double feature_fit_alpha = 0.15;  ///< step of the running feature-fit average per update (lone: half)
   double feature_fit_threshold = 0.3;  ///< running fit below this re-seeds, [0, 1]
   double seed_sigma_xy_m = 0.25;    ///< sigma of a hypothesis seeded from a feature, metres

@@ -1,0 +1,151 @@
+// Mhkf: challengers and their verification. An automatic re-seed (docs/mhkf.md, "Re-seeding") or a
+// twin challenge adds hypotheses that compete in every update but do not become the output until
+// they have been verified against several cycles of features and heading likelihoods:
+//
+//   - the incumbent (the heaviest verified hypothesis) stays the output and keeps at least
+//     keep_weight, so a run of wrong heading likelihoods cannot prune it within a few frames;
+//   - each challenger sums, per feature, log l(challenger) - log l(incumbent): it must explain what
+//     the robot sees about as well as the incumbent (verify_ll_margin), and outweigh it clearly
+//     (verify_weight_ratio) for verify_s, or explain the features decisively better (a kidnap);
+//   - a challenger that explains the features clearly worse, or is not verified within
+//     verify_max_s, is dropped.
+//
+// Why: features at sparse places fit many poses, and the centre-heading (source report, 3.1) is the
+// same along a whole line of poses (parallax), so a seed from one frame can land metres away while
+// the heading likelihood keeps approving it; the heading may also be confidently wrong for seconds
+// (occlusion). Only the mirrored twin is indistinguishable by features; that is the case the heading
+// is there to decide (report, 1.1), and the one a heading disagreement with fitting features tests.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/LU>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/mhkf/mhkf.hpp"
+
+namespace natlm::mhkf {
+
+int Mhkf::incumbentIndex() const {
+  int b = -1;
+  for (int i = 0; i < n_; ++i) {
+    const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    if (!h.tentative && (b < 0 || h.weight > hyps_[static_cast<std::size_t>(b)].weight)) b = i;
+  }
+  return b;
+}
+
+bool Mhkf::haveChallengers() const {
+  for (int i = 0; i < n_; ++i)
+    if (hyps_[static_cast<std::size_t>(i)].tentative) return true;
+  return false;
+}
+
+void Mhkf::challengeWithTwin(Status& st) {
+  const int inc = incumbentIndex();
+  if (inc < 0 || n_ >= kCapacity) return;
+  const Hypothesis& b = hyps_[static_cast<std::size_t>(inc)];
+  // The twin (-x, -y, theta + 180): the field's point symmetry maps every feature of one onto the
+  // other, so it explains the features exactly as well. Its covariance is D P D, D = diag(-1, -1, 1).
+  const Eigen::Vector3d twin(-b.mean.x(), -b.mean.y(), wrap180((b.mean.z() + std::numbers::pi) * kDegPerRad) * kRadPerDeg);
+  for (int i = 0; i < n_; ++i) {
+    const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    Eigen::Vector3d d = h.mean - twin;
+    d.z() = wrap180(d.z() * kDegPerRad) * kRadPerDeg;
+    if (d.dot((h.cov + b.cov).inverse() * d) < params_.feature_gate_chi2) return;  // it competes already
+  }
+  Hypothesis t = b;
+  t.mean = twin;
+  t.cov(0, 2) = -t.cov(0, 2);
+  t.cov(2, 0) = -t.cov(2, 0);
+  t.cov(1, 2) = -t.cov(1, 2);
+  t.cov(2, 1) = -t.cov(2, 1);
+  t.id = next_id_++;
+  t.tentative = true;
+  t.born_us = now_us_;
+  t.rel_feature_ll = 0.0;
+  t.feature_updates = 0;
+  t.heading_votes = 0;
+  t.heading_agree = 0;
+  // As heavy as the incumbent: the features cannot tell them apart, the heading has to.
+  hyps_[static_cast<std::size_t>(n_++)] = t;
+  normalise();
+  st.flags |= kChallenged;
+  ++diag_.twin_challenges;
+}
+
+void Mhkf::scoreChallengers(const std::array<double, kCapacity>& ll) {
+  const int inc = incumbentIndex();
+  if (inc < 0) return;
+  const double l_inc = ll[static_cast<std::size_t>(inc)];
+  for (int i = 0; i < n_; ++i) {
+    Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    if (!h.tentative) continue;
+    h.rel_feature_ll += ll[static_cast<std::size_t>(i)] - l_inc;
+    ++h.feature_updates;
+  }
+}
+
+void Mhkf::verifyChallengers(Status& st) {
+  const int inc = incumbentIndex();
+  if (inc < 0) {
+    // Nothing verified is left (all were dropped): the challengers are all there is.
+    for (int i = 0; i < n_; ++i) hyps_[static_cast<std::size_t>(i)].tentative = false;
+    return;
+  }
+  // Drop the challengers that explain the features clearly worse or waited too long.
+  for (int i = 0; i < n_;) {
+    const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
+    if (h.tentative && (h.rel_feature_ll < -2.0 * params_.verify_ll_margin || age_s > params_.verify_max_s)) {
+      hyps_[static_cast<std::size_t>(i)] = hyps_[static_cast<std::size_t>(--n_)];
+      ++diag_.rejected_challengers;
+      continue;
+    }
+    ++i;
+  }
+  // Only the heaviest challenger can pass, and only when it stands out from every other hypothesis
+  // (incumbent and fellow challengers): a single sparse feature fits many poses equally well.
+  int c = -1;
+  for (int i = 0; i < n_; ++i) {
+    const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    if (h.tentative && (c < 0 || h.weight > hyps_[static_cast<std::size_t>(c)].weight)) c = i;
+  }
+  if (c < 0) return;
+  Hypothesis& h = hyps_[static_cast<std::size_t>(c)];
+  double w_other = 0.0;
+  for (int i = 0; i < n_; ++i)
+    if (i != c) w_other = std::max(w_other, hyps_[static_cast<std::size_t>(i)].weight);
+  const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
+  const bool leads = h.weight >= params_.verify_weight_ratio * w_other && h.feature_updates >= params_.verify_min_features;
+  // The heading must agree with it, not merely disagree with the incumbent: a likelihood that is
+  // wrong for a while (occlusion) rates both low, and the weights alone would then drift.
+  const bool heading_ok = !params_.use_heading || (h.heading_votes >= params_.verify_min_headings &&
+                                                   h.heading_agree >= params_.verify_heading_agree * h.heading_votes);
+  // Decisive: the features say the incumbent is wrong (a kidnap) and this one is the clear answer
+  // (no need to wait verify_s); the heading still has to agree, since after a drift or a kidnap
+  // one feature at a time fits a whole family of poses.
+  const bool decisive = h.rel_feature_ll >= params_.verify_decisive_ll && heading_ok;
+  const bool earned = age_s >= params_.verify_s && heading_ok && h.rel_feature_ll >= -params_.verify_ll_margin;
+  if (leads && (decisive || earned)) {
+    h.tentative = false;
+    st.flags |= kConfirmed;
+    ++diag_.confirmed_challengers;
+  }
+  normalise();
+}
+
+void Mhkf::protectIncumbent() {
+  if (!haveChallengers()) return;
+  const int inc = incumbentIndex();
+  if (inc < 0) return;
+  normalise();
+  Hypothesis& b = hyps_[static_cast<std::size_t>(inc)];
+  const double floor_w = params_.reseed_keep_weight;
+  if (b.weight >= floor_w || b.weight >= 1.0) return;
+  const double scale = (1.0 - floor_w) / (1.0 - b.weight);
+  for (int i = 0; i < n_; ++i) hyps_[static_cast<std::size_t>(i)].weight *= scale;
+  b.weight = floor_w;
+}
+
+}  // namespace natlm::mhkf
