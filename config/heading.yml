@@ -11,6 +11,7 @@ default:                  # the project's estimator (docs/heading.md)
   view_half_deg: 40.0     # half view angle the warps are tabulated for, degrees, [5, 89]
   centre_sigma_deg: 100.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
   skews: [0.0]            # oblique-view skews searched: view bearing = s*d*(1 + skew*s*d/30deg), unitless
+  obliques_deg: []        # circle warp (docs/heading.md) when not empty: view obliquities searched, degrees, (-80, 80)
   ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, pixels from the horizon in the ring frames (+ is down)
   offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, pixels
   band_half_px: 3.0       # vertical averaging around each template row, pixels (ring space), [0, 100]

@@ -107,3 +107,33 @@ TEST(HorizonMatcher, MaskedColumnsDoNotCount) {
   const auto masked = run(m, scan);
   EXPECT_LE(angularDistance(test::argmax(masked.p), 90.0), 1.5);
 }
+
+TEST(HorizonMatcher, CircleWarpAtTheCentreIsTheScaleWarp) {
+  // Scale 1, no obliquity: the robot stands on the centre and the circle warp maps every ring offset
+  // to itself, exactly as the scale warp does.
+  const auto world = test::SegmentWorld::random(17, 30);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher::Params ps;
+  ps.scales = {1.0};
+  heading::HorizonMatcher::Params pc = ps;
+  pc.obliques_deg = {0.0};
+  heading::HorizonMatcher scaleWarp(ps), circleWarp(pc);
+  scaleWarp.prepare(ring);
+  circleWarp.prepare(ring);
+  const auto scan = test::scanOf(world, 211.0);
+  const auto a = run(scaleWarp, scan), b = run(circleWarp, scan);
+  for (std::size_t k = 0; k < a.p.size(); ++k) ASSERT_NEAR(a.p[k], b.p[k], 1e-4f) << "bin " << k;
+}
+
+TEST(HorizonMatcher, CircleWarpFindsShiftedViews) {
+  const auto world = test::SegmentWorld::random(23, 28);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher::Params p;
+  p.obliques_deg = {-30.0, 0.0, 30.0};
+  heading::HorizonMatcher m(p);
+  m.prepare(ring);
+  for (double h : {5.0, 140.0, 300.0}) {
+    const auto l = run(m, test::scanOf(world, h));
+    EXPECT_LE(angularDistance(test::argmax(l.p), h), 1.5) << "true heading " << h;
+  }
+}

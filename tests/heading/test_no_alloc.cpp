@@ -2,10 +2,10 @@
 // every heading method's estimate() after the first frame (which sizes the buffers).
 #include <gtest/gtest.h>
 
-
 #include <opencv2/core.hpp>
 
 #include "natlm/heading/estimator.hpp"
+#include "natlm/heading/horizon_matcher.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "synthetic.hpp"
@@ -19,12 +19,21 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
   const auto ring = test::ringOf(world);
   cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 120, 150));
   cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
+  img.rowRange(150, 240).setTo(cv::Scalar(40, 140, 40));  // field, with a box standing on it: the
+  img(cv::Rect(100, 60, 40, 160)).setTo(cv::Scalar(230, 230, 230));  // occluder mask has work to do
   const CameraIntrinsics cam{320, 240, 299.0, 299.0, 159.5, 119.5, 0.5};
-  horizon::HorizonSampler sampler({45, 2.0, 1.0, 1024});
+  horizon::SamplerParams sp{45, 2.0, 1.0, 1024, {}};
+  sp.occluders.enabled = true;
+  horizon::HorizonSampler sampler(sp);
   HorizonScan frameScan;
   const auto scan = test::scanOf(world, 77.0);
-  for (const auto& method : heading::methodNames()) {
-    auto est = heading::makeEstimator(method);
+  auto names = heading::methodNames();
+  names.emplace_back("circle warp");
+  for (const auto& method : names) {
+    heading::HorizonMatcher::Params circle;
+    circle.obliques_deg = {-30.0, 0.0, 30.0};
+    auto est = method == "circle warp" ? std::make_unique<heading::HorizonMatcher>(circle)
+                                       : heading::makeEstimator(method);
     est->prepare(ring);
     HeadingLikelihood h;
     h.p.assign(360, 0.0f);
@@ -37,5 +46,6 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
       est->estimate(scan, h);
     }
     EXPECT_EQ(natlm::testsupport::allocations() - before, 0) << method << " allocated on the per-frame path";
+    EXPECT_GT(sampler.maskedColumns(), 0);
   }
 }

@@ -36,7 +36,7 @@ TEST(Bearing, LevelCameraMatchesAtan) {
 
 TEST(HorizonSampler, LevelLineSamplesTheRowAndItsBearings) {
   const cv::Mat img = rampImage();
-  horizon::HorizonSampler s({3, 2.0, 1.0, 1024});
+  horizon::HorizonSampler s({3, 2.0, 1.0, 1024, {}});
   HorizonScan scan;
   s.sample(horizon::frameFromMat(img, {0, 119.5, 319, 119.5}, cam()), scan);
   ASSERT_EQ(scan.cols, 320);
@@ -53,7 +53,7 @@ TEST(HorizonSampler, LevelLineSamplesTheRowAndItsBearings) {
 
 TEST(HorizonSampler, SlopedLineFollowsTheLineAndMasksWhatLeavesTheImage) {
   const cv::Mat img = rampImage();
-  horizon::HorizonSampler s({5, 4.0, 1.0, 1024});
+  horizon::HorizonSampler s({5, 4.0, 1.0, 1024, {}});
   HorizonScan scan;
   // A steep line from (0, 2) to (319, 60): the upper band rows leave the image on the left.
   s.sample(horizon::frameFromMat(img, {0, 2, 319, 60}, cam()), scan);
@@ -88,7 +88,7 @@ TEST(HorizonSampler, YuyvInputGivesTheSameColours) {
   f.image = {yuyv.data(), 320, 240, 640, PixelFormat::kYuyv};
   f.horizon = {0, 100.5, 319, 100.5};
   f.intrinsics = cam();
-  horizon::HorizonSampler s({1, 1.0, 1.0, 1024});
+  horizon::HorizonSampler s({1, 1.0, 1.0, 1024, {}});
   HorizonScan a, b;
   s.sample(f, a);
   s.sample(horizon::frameFromMat(img, f.horizon, cam()), b);
@@ -100,7 +100,7 @@ TEST(HorizonSampler, YuyvInputGivesTheSameColours) {
 
 TEST(HorizonSampler, RejectsBadLines) {
   const cv::Mat img = rampImage();
-  horizon::HorizonSampler s({3, 2.0, 1.0, 1024});
+  horizon::HorizonSampler s({3, 2.0, 1.0, 1024, {}});
   HorizonScan scan;
   EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, NAN, 319, 100}, cam()), scan), std::invalid_argument);
   EXPECT_THROW(s.sample(horizon::frameFromMat(img, {10, 10, 10.2, 10.2}, cam()), scan),

@@ -29,6 +29,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.work_bins = c.integer("work_bins", 36, 3600);
       p.scales = c.numbers("scales");
       p.skews = c.numbers("skews");
+      p.obliques_deg = c.numbers("obliques_deg");
       p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
       p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
       p.ring_rows_px = c.numbers("ring_rows_px");

@@ -41,6 +41,8 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
     throw std::invalid_argument("scales, ring_rows_px and offsets_px need at least one value each");
   for (double s : p_.scales)
     if (!(s > 0.1 && s < 10.0)) throw std::invalid_argument("scales must be in (0.1, 10)");
+  for (double o : p_.obliques_deg)
+    if (!(std::fabs(o) < 80.0)) throw std::invalid_argument("obliques_deg must be in (-80, 80)");
   if (!(p_.temperature > 0.0)) throw std::invalid_argument("temperature must be > 0");
 }
 
@@ -90,14 +92,24 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   lineW_.reserve(sz(maxLen));
   lz_.resize(sz(maxLen));
   hyps_.clear();
+  const std::vector<double> none{0.0};
+  const auto& obliques = p_.obliques_deg.empty() ? none : p_.obliques_deg;
   for (double sc : p_.scales)
     for (double q : p_.skews)
-      for (double d : p_.offsets_px) hyps_.push_back({sc, q, d, 0.0, hyps_.size()});
+      for (double ob : obliques) {
+        // Circle warp: the robot must stand inside the circle, |A - L v| < 1, i.e. L < 2 cos(oblique).
+        if (!p_.obliques_deg.empty() && 1.0 / sc >= 1.9 * std::cos((ob) * kRadPerDeg)) continue;
+        for (double d : p_.offsets_px) hyps_.push_back({sc, q, ob, d, 0.0, hyps_.size()});
+      }
+  if (hyps_.empty()) throw std::invalid_argument("no usable (scale, oblique) hypothesis");
+  maxLen_ = sz(n_ / 2 + 2);
   geom_.assign(hyps_.size(), Geometry{});
   for (auto& g : geom_) {
-    g.k0.assign(sz(n_ / 2 + 2), 0);
-    g.k1.assign(sz(n_ / 2 + 2), 0);
-    g.w.assign(sz(n_ / 2 + 2), 0.0f);
+    g.k0.assign(maxLen_, 0);
+    g.k1.assign(maxLen_, 0);
+    g.w.assign(maxLen_, 0.0f);
+    g.r0.assign(maxLen_ * p_.ring_rows_px.size(), 0);
+    g.r1.assign(maxLen_ * p_.ring_rows_px.size(), 0);
   }
   invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels * sz(p_.segments), InvStd{});
   for (auto& e : invStd_) e.inv.assign(sz(n_), 0.0f);
@@ -145,40 +157,69 @@ void HorizonMatcher::integrate(const HorizonScan& scan) {
   stride_ = w;
 }
 
-void HorizonMatcher::rowWindow(const HorizonScan& scan, double offset_px, double half_px) {
-  // The scan rows within half_px of offset_px (at least the nearest row).
-  int r0 = scan.rows, r1 = -1, nearest = 0;
-  double bestD = 1e9;
-  for (int r = 0; r < scan.rows; ++r) {
-    const double d = std::fabs(scan.row_offset_px[sz(r)] - offset_px);
-    if (d < bestD) bestD = d, nearest = r;
-    if (d <= half_px) r0 = std::min(r0, r), r1 = std::max(r1, r);
+namespace {
+// The scan rows within half_px of offset_px (at least the nearest row); rows are evenly spaced.
+// A window wholly outside the band gives r0 = r1 = -1: the sample is not seen.
+void rowWindow(float row0, float row1, int rows, double offset_px, double half_px, int& r0, int& r1) {
+  const double sp = rows > 1 ? (static_cast<double>(row1) - row0) / (rows - 1) : 1.0;
+  const double lo = (offset_px - half_px - row0) / sp, hi = (offset_px + half_px - row0) / sp;
+  if (lo > rows - 0.5 || hi < -0.5) {
+    r0 = r1 = -1;
+    return;
   }
-  if (r1 < r0) r0 = r1 = nearest;
-  r0_ = r0;
-  r1_ = r1;
+  r0 = std::max(0, static_cast<int>(std::ceil(lo - 1e-9)));
+  r1 = std::min(rows - 1, static_cast<int>(std::floor(hi + 1e-9)));
+  if (r1 < r0) r0 = r1 = std::clamp(static_cast<int>(std::lround((offset_px - row0) / sp)), 0, rows - 1);
 }
+}  // namespace
 
-void HorizonMatcher::buildGeometry(const Hypothesis& h, Geometry& g) const {
-  // Line sample j is ring offset d = j * step_ from the centre-heading, seen at view bearing
-  // beta(d) = scale * d * (1 + skew * scale * d / 30 deg): magnification for parallax, and a skew for
-  // oblique views (one side compressed, the other stretched). Each sample covers the columns whose
-  // bearing falls in its footprint [beta(d - step/2), beta(d + step/2)] (anti-aliasing).
-  const std::vector<float>& bearing = *bearing_;
+void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h, Geometry& g) const {
+  // Line sample j is ring offset d = j * step_ from the centre-heading, seen at view bearing beta(d),
+  // its template rows magnified vertically by vscale(d).
+  // Scale warp: beta(d) = scale * d * (1 + skew * scale * d / 30 deg), vscale = scale: magnification
+  // for parallax, and a skew for oblique views (one side compressed, the other stretched).
+  // Circle warp: the surroundings lie on a circle of radius 1 about the centre; the robot stands at
+  // P = A - L v, L = 1 / scale, where A is the point at the centre-heading and v the optical axis,
+  // oblique_deg off the radial direction at A. Then beta(d) is the bearing of the circle point at d
+  // seen from P, and vscale(d) = 1 / |Q(d) - P| (nearer things look taller). Both are exact for a
+  // round world and capture the two effects a scale alone cannot: an oblique view compresses the
+  // view horizontally (cos of the obliquity) but not vertically, and the magnification changes
+  // across the view.
+  // Each sample covers the columns whose bearing falls in its footprint [beta(d - step/2),
+  // beta(d + step/2)] (anti-aliasing).
+  const std::vector<float>& bearing = scan.bearing_deg;
   const int cols = static_cast<int>(bearing.size());
+  const bool circle = !p_.obliques_deg.empty();
+  const double L = 1.0 / h.scale, gam = (h.oblique_deg) * kRadPerDeg;
+  const double vx = std::cos(gam), vy = std::sin(gam), px = 1.0 - L * vx, py = -L * vy;
   auto beta = [&](double d) {
+    if (circle) {
+      const double t = (d) * kRadPerDeg, qx = std::cos(t) - px, qy = std::sin(t) - py;
+      return kDegPerRad * std::atan2(vx * qy - vy * qx, vx * qx + vy * qy);
+    }
     const double b = h.scale * d;
     return b * (1.0 + h.skew * std::clamp(b / 30.0, -1.5, 1.5));
+  };
+  auto vscale = [&](double d) {
+    if (!circle) return h.scale;
+    const double t = (d) * kRadPerDeg;
+    return 1.0 / std::hypot(std::cos(t) - px, std::sin(t) - py);
   };
   g.front = bearing.front();
   g.back = bearing.back();
   g.cols = cols;
+  g.rows = scan.rows;
+  g.row0 = scan.row_offset_px.front();
+  g.row1 = scan.row_offset_px.back();
   const double left = std::min(p_.view_half_deg, static_cast<double>(g.front));
   const double right = std::max(-p_.view_half_deg, static_cast<double>(g.back));
+  // Circle warp: beyond +-90 deg of the centre-heading the mapping is no longer needed (or monotonic
+  // for a robot near the circle); the view never spans that much of the ring.
+  const int reach = circle ? std::min(n_ / 4, static_cast<int>(90.0 / step_)) : n_ / 4;
   g.jmax = 0;
-  while (g.jmax < n_ / 4 && beta((g.jmax + 1.5) * step_) <= left) ++g.jmax;
+  while (g.jmax < reach && beta((g.jmax + 1.5) * step_) <= left) ++g.jmax;
   g.jmin = 0;
-  while (g.jmin > -n_ / 4 && beta((g.jmin - 1.5) * step_) >= right) --g.jmin;
+  while (g.jmin > -reach && beta((g.jmin - 1.5) * step_) >= right) --g.jmin;
   const double s2 = 2.0 * p_.centre_sigma_deg * p_.centre_sigma_deg;
   int col = cols - 1;  // bearings decrease with the column index: walk from the right
   for (int j = g.jmin; j <= g.jmax; ++j) {
@@ -191,26 +232,37 @@ void HorizonMatcher::buildGeometry(const Hypothesis& h, Geometry& g) const {
     g.k1[sj] = std::max(k0, col);
     const double b = 0.5 * (lo + hi);
     g.w[sj] = static_cast<float>(std::exp(-b * b / s2));
+    const double vs = vscale(j * step_);
+    for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
+      rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
+                std::max(vs * p_.band_half_px, 1.0), g.r0[k * maxLen_ + sj], g.r1[k * maxLen_ + sj]);
   }
 }
 
-bool HorizonMatcher::sampleLine(const Hypothesis& h) {
+bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row) {
   Geometry& g = geom_[h.index];
-  const std::vector<float>& bearing = *bearing_;
-  if (g.cols != static_cast<int>(bearing.size()) || g.front != bearing.front() || g.back != bearing.back())
-    buildGeometry(h, g);  // the camera's bearings changed (first frame, other horizon slope)
+  const std::vector<float>& bearing = scan.bearing_deg;
+  if (g.cols != static_cast<int>(bearing.size()) || g.front != bearing.front() || g.back != bearing.back() ||
+      g.rows != scan.rows || g.row0 != scan.row_offset_px.front() || g.row1 != scan.row_offset_px.back())
+    buildGeometry(scan, h, g);  // the camera's bearings changed (first frame, other horizon slope)
   jmin_ = g.jmin;
   jmax_ = g.jmax;
   const int len = jmax_ - jmin_ + 1;
   if (len < 5) return false;
   for (auto& l : line_) l.resize(sz(len));
   lineW_.resize(sz(len));
-  const std::size_t top = sz(r0_) * stride_, bottom = sz(r1_ + 1) * stride_;
-  const int rowsIn = r1_ - r0_ + 1;
+  const int* r0 = g.r0.data() + row * maxLen_;
+  const int* r1 = g.r1.data() + row * maxLen_;
   for (int j = 0; j < len; ++j) {
     const auto sj = sz(j);
     const auto k0 = sz(g.k0[sj]), k1 = sz(g.k1[sj] + 1);
-    const int cnt = static_cast<int>(k1 - k0) * rowsIn;
+    if (r0[sj] < 0) {  // this template row falls outside the band at this sample's magnification
+      for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = 128.0f;
+      lineW_[sj] = 0.0f;
+      continue;
+    }
+    const std::size_t top = sz(r0[sj]) * stride_, bottom = sz(r1[sj] + 1) * stride_;
+    const int cnt = static_cast<int>(k1 - k0) * (r1[sj] - r0[sj] + 1);
     const int bad = bad_[bottom + k1] - bad_[top + k1] - bad_[bottom + k0] + bad_[top + k0];
     const float inv = 1.0f / static_cast<float>(cnt);
     for (int c = 0; c < 3; ++c) {
@@ -258,7 +310,8 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
   if (w < 1.0) return;
   mu /= w;
   for (int j = b0; j <= b1; ++j) var += lineW_[sz(j)] * (l[sz(j)] - mu) * (l[sz(j)] - mu);
-  if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
+  const double sd = std::sqrt(var / w);
+  if (sd < minStd) return;  // a flat channel says nothing
   for (int j = b0; j <= b1; ++j) lz_[sz(j)] = static_cast<float>(lineW_[sz(j)] * (l[sz(j)] - mu));
   const double k = 1.0 / std::sqrt(var * w);
   const int span = b1 - b0 + 1;
@@ -292,8 +345,7 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
   std::fill(scoreF_.begin(), scoreF_.end(), 0.0f);
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
     cacheIndex_ = ((h.index * p_.ring_rows_px.size() + k) * kChannels) * sz(p_.segments);
-    rowWindow(scan, h.scale * p_.ring_rows_px[k] + h.offset_px, std::max(h.scale * p_.band_half_px, 1.0));
-    if (!sampleLine(h)) continue;
+    if (!sampleLine(scan, h, k)) continue;
     for (int ch = 0; ch < kChannels; ++ch)
       if (p_.channel_weight[sz(ch)] > 0.0)  // a channel switched off costs nothing
         correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
@@ -304,7 +356,6 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
 void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   out.p.resize(sz(p_.bins));
   out.stamp_us = scan.stamp_us;
-  bearing_ = &scan.bearing_deg;
   integrate(scan);
   // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.
   const std::size_t rows = p_.ring_rows_px.size();

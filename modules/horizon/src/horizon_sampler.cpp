@@ -17,7 +17,8 @@ double bearingAlongHorizon(double s_px, double d_px, double f_px) {
   return std::atan2(s_px, std::sqrt(f_px * f_px + d_px * d_px)) * kDegPerRad;
 }
 
-HorizonSampler::HorizonSampler(const SamplerParams& params) : params_(params) {
+HorizonSampler::HorizonSampler(const SamplerParams& params)
+    : params_(params), mask_(params.occluders, params.max_cols) {
   if (params_.band_rows < 1 || params_.band_rows > 63)
     throw std::invalid_argument("band_rows must be in [1, 63]");
   if (!(params_.row_spacing_px > 0.0) || !(params_.column_step_px >= 0.25))
@@ -115,6 +116,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
     }
   }
   if (validCount == 0) throw std::invalid_argument("horizon line lies outside the image");
+  masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, params_.column_step_px}, out);
 }
 
 }  // namespace natlm::horizon

@@ -21,6 +21,10 @@ class HorizonMatcher final : public Estimator {
     int work_bins = 180;  ///< correlation shifts over 360 degrees (the template's angular resolution)
     std::vector<double> scales{0.55, 0.7, 0.85, 1.0, 1.2, 1.45, 1.8, 2.3};  ///< magnifications searched
     std::vector<double> skews{0.0};  ///< oblique-view skews searched (see sampleLine), unitless
+    /// Empty: the view is a magnified copy of the ring (scale warp). Otherwise the circle warp: the
+    /// surroundings on a circle about the centre, the robot at 1/scale of its radius from the point it
+    /// looks at, its view this many degrees off the radial direction (see buildGeometry).
+    std::vector<double> obliques_deg{};
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0,
                                      16.0};          ///< template rows, px from the horizon (ring frames)
     std::vector<double> offsets_px{-5.0, 0.0, 5.0};  ///< horizon errors searched, px
@@ -47,21 +51,21 @@ class HorizonMatcher final : public Estimator {
     std::vector<double> sum, sum2;  // prefix sums of r and r^2
   };
   struct Hypothesis {
-    double scale, skew, offset_px, screen;
+    double scale, skew, oblique_deg, offset_px, screen;
     std::size_t index;
   };
   void integrate(const HorizonScan& scan);
-  void rowWindow(const HorizonScan& scan, double offset_px, double half_px);
   void scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
                        std::size_t rowEnd);
   struct Geometry {  // where each line sample of a hypothesis falls, for the current camera
-    int cols = -1, jmin = 0, jmax = -1;
-    float front = 0, back = 0;
-    std::vector<int> k0, k1;
+    int cols = -1, jmin = 0, jmax = -1, rows = -1;
+    float front = 0, back = 0, row0 = 0, row1 = 0;
+    std::vector<int> k0, k1;  // column footprint of sample j
+    std::vector<int> r0, r1;  // row window of template row k, sample j: [k * maxLen + j]
     std::vector<float> w;
   };
-  void buildGeometry(const Hypothesis& h, Geometry& g) const;
-  bool sampleLine(const Hypothesis& h);
+  void buildGeometry(const HorizonScan& scan, const Hypothesis& h, Geometry& g) const;
+  bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                      double min_std);
@@ -87,9 +91,7 @@ class HorizonMatcher final : public Estimator {
   std::size_t centreRow_ = 0;
   std::array<std::vector<float>, 3> integral_;
   std::vector<int> bad_;
-  std::size_t stride_ = 0;
-  int r0_ = 0, r1_ = 0;
-  const std::vector<float>* bearing_ = nullptr;
+  std::size_t stride_ = 0, maxLen_ = 0;
 };
 
 }  // namespace natlm::heading

@@ -2,6 +2,7 @@
 // HorizonSampler: samples a camera image along the kinematic horizon line.
 // A band of rows parallel to the line (not one row), bilinear interpolation, YUV output, the bearing
 // of every column relative to the optical axis, and a validity mask (outside the image, ...).
+#include "natlm/horizon/occluder_mask.hpp"
 #include "natlm/interfaces/camera.hpp"
 #include "natlm/interfaces/horizon_scan.hpp"
 
@@ -12,6 +13,7 @@ struct SamplerParams {
   double row_spacing_px = 2.0;  ///< perpendicular distance between band rows, pixels
   double column_step_px = 1.0;  ///< step along the line between samples, pixels
   int max_cols = 1024;          ///< capacity reserved for columns
+  OccluderParams occluders;     ///< masking of occluders standing on the field (off by default)
 };
 
 /// Bearing (degrees, CCW/left positive) relative to the optical axis of the point at signed
@@ -23,7 +25,9 @@ double bearingAlongHorizon(double s_px, double d_px, double f_px);
 class HorizonSampler {
  public:
   explicit HorizonSampler(const SamplerParams& params);
-  /// Fills `out` (reusing its buffers). Samples outside the image are marked invalid.
+  /// Fills `out` (reusing its buffers). Samples outside the image, and columns an occluder standing
+  /// on the field hides (when params.occluders.enabled), are marked invalid. Not thread-safe: the
+  /// occluder mask keeps scratch buffers (one sampler per thread).
   /// Throws std::invalid_argument for an empty image, non-finite or degenerate horizon, or a
   /// horizon line that does not cross the image at all.
   void sample(const CameraFrame& frame, HorizonScan& out) const;
@@ -31,6 +35,12 @@ class HorizonSampler {
 
  private:
   SamplerParams params_;
+  mutable OccluderMask mask_;
+  mutable int masked_ = 0;
+
+ public:
+  /// Columns the occluder mask removed from the last frame.
+  [[nodiscard]] int maskedColumns() const { return masked_; }
 };
 
 }  // namespace natlm::horizon
