@@ -29,12 +29,17 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
   const auto scan = test::scanOf(world, 77.0);
   auto names = heading::methodNames();
   names.emplace_back("circle warp");
+  names.emplace_back("ring with distances");
+  auto withDistances = ring;
+  withDistances.distance_m.assign(static_cast<std::size_t>(ring.bins), 5.0f);
   for (const auto& method : names) {
     heading::HorizonMatcher::Params circle;
     circle.obliques_deg = {-30.0, 0.0, 30.0};
-    auto est = method == "circle warp" ? std::make_unique<heading::HorizonMatcher>(circle)
-                                       : heading::makeEstimator(method);
-    est->prepare(ring);
+    std::unique_ptr<heading::Estimator> est;
+    if (method == "circle warp") est = std::make_unique<heading::HorizonMatcher>(circle);
+    else if (method == "ring with distances") est = heading::makeEstimator("default");  // warps: the ring knows distances
+    else est = heading::makeEstimator(method);
+    est->prepare(method == "ring with distances" ? withDistances : ring);
     HeadingLikelihood h;
     h.p.assign(360, 0.0f);
     est->estimate(scan, h);  // first frame: buffers take their size

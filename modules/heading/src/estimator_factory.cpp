@@ -5,6 +5,7 @@
 #include "natlm/heading/baselines.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
+#include "natlm/heading/position_matcher.hpp"
 
 namespace natlm::heading {
 
@@ -47,7 +48,21 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
         throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");
       std::copy(w.begin(), w.end(), p.channel_weight.begin());
     }
-    return std::make_unique<HorizonMatcher>(p);
+    PositionMatcher::Params pm;
+    pm.plain = p;
+    pm.warped = p;
+    pm.warped.obliques_deg.clear();
+    pm.warped.scales = {0.85, 1.0, 1.18};
+    if (params && params->has("default")) {
+      const Config c = params->section("default").section("positions");
+      pm.spacing_m = c.number("spacing_m", 0.0, 100.0);
+      pm.half_length_m = c.number("half_length_m", 0.0, 100.0);
+      pm.half_width_m = c.number("half_width_m", 0.0, 100.0);
+      pm.min_clearance_m = c.number("min_clearance_m", 0.0, 100.0);
+      pm.min_coverage = c.number("min_coverage", 0.0, 1.0);
+      pm.warped.scales = c.numbers("scales");
+    }
+    return std::make_unique<PositionMatcher>(pm);
   }
   throw std::invalid_argument("unknown heading method '" + std::string(method) +
                               "' (known: binning, xcorr, default)");

@@ -353,9 +353,7 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
   }
 }
 
-void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
-  out.p.resize(sz(p_.bins));
-  out.stamp_us = scan.stamp_us;
+bool HorizonMatcher::score(const HorizonScan& scan) {
   integrate(scan);
   // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.
   const std::size_t rows = p_.ring_rows_px.size();
@@ -388,22 +386,34 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
       for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
     }
   }
-  any = any && *std::max_element(best_.begin(), best_.end()) > *std::min_element(best_.begin(), best_.end());
-  const double mx = any ? *std::max_element(best_.begin(), best_.end()) : 0.0;
-  // Scores live on work_bins; output bin k (centre k * 360 / bins) interpolates them linearly.
+  return any && *std::max_element(best_.begin(), best_.end()) > *std::min_element(best_.begin(), best_.end());
+}
+
+void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
+  out.p.resize(sz(p_.bins));
+  out.stamp_us = scan.stamp_us;
+  const bool informative = score(scan);
+  likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out);
+}
+
+void likelihoodFromScores(const std::vector<double>& best, bool informative, double temperature,
+                          double uniform_floor, HeadingLikelihood& out) {
+  const int n = static_cast<int>(best.size()), bins = out.bins();
+  const double mx = informative ? *std::max_element(best.begin(), best.end()) : 0.0;
+  // Scores live on n work bins; output bin k (centre k * 360 / bins) interpolates them linearly.
   double sum = 0.0;
-  const double ratio = static_cast<double>(n_) / p_.bins;
-  for (int k = 0; k < p_.bins; ++k) {
+  const double ratio = static_cast<double>(n) / bins;
+  for (int k = 0; k < bins; ++k) {
     const double pos = k * ratio;
     const int a = static_cast<int>(std::floor(pos));
     const double f = pos - a;
-    const double sc = (1.0 - f) * best_[sz(wrapIndex(a, n_))] + f * best_[sz(wrapIndex(a + 1, n_))];
-    const double e = any ? std::exp((sc - mx) / p_.temperature) : 1.0;
+    const double sc = (1.0 - f) * best[sz(wrapIndex(a, n))] + f * best[sz(wrapIndex(a + 1, n))];
+    const double e = informative ? std::exp((sc - mx) / temperature) : 1.0;
     out.p[sz(k)] = static_cast<float>(e);
     sum += e;
   }
-  const double floor = p_.uniform_floor / p_.bins;
-  for (auto& x : out.p) x = static_cast<float>((1.0 - p_.uniform_floor) * x / sum + floor);
+  const double floor = uniform_floor / bins;
+  for (auto& x : out.p) x = static_cast<float>((1.0 - uniform_floor) * x / sum + floor);
   summarise(out);
 }
 

@@ -96,6 +96,20 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
         << fmtDeg(pose.heading_deg) << "\n";
   }
   if (!csv) throw InputError(dir + "/ring_frames.csv", 0, "", "write failed");
+  writeSurroundings(world, params.camera.intr.height_m, 0.25, (fs::path(dir) / "surroundings.csv").string());
+}
+
+void writeSurroundings(const World& world, double height_m, double step_deg, const std::string& path) {
+  const StaticWorld truth(world);
+  std::ofstream csv = openOut(path);
+  csv << "bearing_deg,distance_m\n";
+  const int n = static_cast<int>(std::lround(360.0 / step_deg));
+  for (int k = 0; k < n; ++k) {
+    const double b = k * step_deg;
+    const double d = truth.rangeFromCentre(b, height_m);
+    csv << fmtDeg(b) << "," << (std::isfinite(d) && d > 0.0 ? fmt3(d) : std::string("")) << "\n";
+  }
+  if (!csv) throw InputError(path, 0, "", "write failed");
 }
 
 void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,

@@ -1,4 +1,5 @@
 // natlm ring build: calibrate a ring from a dataset's centre-spot frames (report, 4.1).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,17 +10,21 @@
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
 #include "pipeline.hpp"
+#include "surroundings.hpp"
 
 namespace natlm::heading::cli {
 namespace {
 
 int ringBuild(const std::vector<std::string>& args) {
   natlm::cli::po::options_description desc("natlm ring build");
-  std::string datasetDir, out, configDir = natlm::cli::defaultConfigDir();
+  std::string datasetDir, out, distances, configDir = natlm::cli::defaultConfigDir();
   desc.add_options()("dataset", natlm::cli::po::value(&datasetDir)->required(),
                      "dataset folder (dataset.yml)")("out", natlm::cli::po::value(&out)->required(),
                                                      "ring file to write (.yml, .yml.gz or .json)")(
-      "config-dir", natlm::cli::po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml");
+      "config-dir", natlm::cli::po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml")(
+      "distances", natlm::cli::po::value(&distances),
+      "CSV bearing_deg,distance_m of the surroundings from the centre (e.g. the dataset's surroundings.csv): "
+      "a ring that knows distances");
   natlm::cli::po::variables_map vm;
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring build --dataset DIR --out RING"))
     return *rc;
@@ -54,7 +59,13 @@ int ringBuild(const std::vector<std::string>& args) {
   if (views.empty()) throw InputError(csv, 0, "", "no usable calibration frame");
   for (std::size_t i = 0; i < views.size(); ++i) views[i].scan = &scans[i];
   ring::RingBuildReport report;
-  const ring::Ring ring = ring::buildRing(views, resolution, &report);
+  ring::Ring ring = ring::buildRing(views, resolution, &report);
+  if (!distances.empty()) {
+    ring.distance_m = loadSurroundings(distances, ring.bins, ring.resolution_deg);
+    const auto known = std::count_if(ring.distance_m.begin(), ring.distance_m.end(), [](float d) { return d > 0; });
+    std::printf("distances: %.1f%% of the ring's bins from %s\n", 100.0 * static_cast<double>(known) / ring.bins,
+                distances.c_str());
+  }
   ring::saveRing(ring, out);
   std::printf(
       "ring: %d bins at %.3f deg from %zu frames; %d gap bins (%.2f deg of 360, largest %.2f deg); "

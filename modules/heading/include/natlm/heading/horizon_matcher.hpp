@@ -44,6 +44,12 @@ class HorizonMatcher final : public Estimator {
   [[nodiscard]] std::string_view name() const override { return "default"; }
   void prepare(const ring::Ring& ring) override;
   void estimate(const HorizonScan& scan, HeadingLikelihood& out) override;
+  /// The scores alone (what estimate() turns into a distribution): workScores()[c] for the view's
+  /// optical axis at c * 360 / workBins() degrees of the ring. False when the view carries no
+  /// information (every score equal).
+  bool score(const HorizonScan& scan);
+  [[nodiscard]] const std::vector<double>& workScores() const { return best_; }
+  [[nodiscard]] const Params& params() const { return p_; }
 
  private:
   struct Channel {  // one template row and colour channel of the ring, padded circularly
@@ -93,5 +99,10 @@ class HorizonMatcher final : public Estimator {
   std::vector<int> bad_;
   std::size_t stride_ = 0, maxLen_ = 0;
 };
+
+/// exp((score - max) / temperature) over work bins, interpolated into out.p's bins, mixed with a
+/// uniform share, then summarised; a flat distribution when `informative` is false.
+void likelihoodFromScores(const std::vector<double>& scores, bool informative, double temperature,
+                          double uniform_floor, HeadingLikelihood& out);
 
 }  // namespace natlm::heading

@@ -26,6 +26,11 @@ void writeDatasetYml(const std::string& path, const std::string& name, const Cam
 /// Renders and writes the nine (360 / ring_step_deg) calibration frames into `dir`: images/ring_NN.png
 /// and ring_frames.csv. Level camera at the centre spot, heading = k * step - hfov/2.
 void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed, const std::string& dir);
+/// Ground truth for rings that know distances: surroundings.csv, `bearing_deg,distance_m` every
+/// `step_deg` from the field centre at camera height (empty distance: nothing is hit). Written beside
+/// ring_frames.csv; `natlm ring build --distances` reads it (or a file triangulated by the landmarks
+/// module in the same format).
+void writeSurroundings(const World& world, double height_m, double step_deg, const std::string& path);
 
 struct FramesOptions {
   std::uint64_t seed = 1;
