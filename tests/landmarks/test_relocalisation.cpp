@@ -80,6 +80,76 @@ TEST(Relocalisation, NoAssociationNoCandidates) {
   EXPECT_FALSE(r.dominant);
 }
 
+// Hypothesise and verify: a cluster with many votes that explains two observations loses to a
+// cluster with three votes near the pose that explains all of them, once both are refined.
+TEST(Relocalisation, VerificationPrefersThePoseThatExplainsAllObservations) {
+  const auto obs = observe(kMap, 1.0, -0.5, 30.0);
+  RelocResult r;
+  r.clusters.push_back({-3.0, 2.0, 30.0, 0.9, 100, 0, 0.0});   // dense but wrong
+  r.clusters.push_back({1.15, -0.4, 30.0, 0.1, 3, 0, 0.0});    // 0.18 m off
+  RelocParams p;
+  p.colour_threshold = 200.0;  // every landmark is a candidate for every observation
+  refineClusters(obs, kMap, p, r, true);
+  ASSERT_FALSE(r.clusters.empty());
+  EXPECT_NEAR(r.clusters[0].x_m, 1.0, 1e-4);
+  EXPECT_NEAR(r.clusters[0].y_m, -0.5, 1e-4);
+  EXPECT_EQ(r.clusters[0].inliers, 5);
+  EXPECT_TRUE(r.dominant);
+}
+
+// A heading hypothesis 4 deg off: every candidate is displaced alike; the heading sweep and the
+// joint fit of x, y and heading recover the pose (the prior only pulls by (sigma / 3 deg)^2).
+TEST(Relocalisation, HeadingErrorIsUndoneByTheRefinement) {
+  const auto obs = observe(kMap, -1.0, 1.5, 120.0);
+  RelocParams p;
+  p.heading_sigma_deg = 3.0;
+  const RelocResult r = relocaliseWithHeading(obs, kMap, {{124.0, 1.0}}, p);
+  ASSERT_FALSE(r.clusters.empty());
+  EXPECT_NEAR(r.clusters[0].x_m, -1.0, 0.01);
+  EXPECT_NEAR(r.clusters[0].y_m, 1.5, 0.01);
+  EXPECT_NEAR(r.clusters[0].heading_deg, 120.0, 0.1);
+}
+
+// An observation of nothing in the map, and one with a bearing 2 deg off (a wrong association
+// within the first gate), do not move the verified pose: the fit is reweighted robustly.
+TEST(Relocalisation, OutlierObservationsDoNotMoveThePose) {
+  auto obs = observe(kMap, 0.5, 0.5, -45.0);
+  obs[1].bearing_deg += 2.0;
+  Observation stray = obs[0];
+  stray.bearing_deg += 17.0;
+  obs.push_back(stray);
+  RelocParams p;
+  const RelocResult r = relocaliseWithHeading(obs, kMap, {{-45.0, 1.0}}, p);
+  ASSERT_FALSE(r.clusters.empty());
+  EXPECT_NEAR(r.clusters[0].x_m, 0.5, 1e-3);
+  EXPECT_NEAR(r.clusters[0].y_m, 0.5, 1e-3);
+  EXPECT_EQ(r.clusters[0].inliers, 4);  // all but the shifted one; the stray explains nothing
+}
+
+// Negative evidence: of two poses that explain the same observations, the one that predicts an
+// extra landmark in view which nobody saw scores one miss_penalty less.
+TEST(Relocalisation, UnseenPredictedLandmarkCostsTheMissPenalty) {
+  std::vector<Landmark> map = kMap;
+  const auto obs = observe(map, 1.0, -0.5, 30.0);
+  RelocParams p;
+  p.miss_range_m = 100.0;
+  p.miss_penalty = 0.0;
+  RelocResult a;
+  a.clusters.push_back({1.0, -0.5, 30.0, 1.0, 1, 0, 0.0});
+  refineClusters(obs, map, p, a, true);
+  // A landmark of an unseen colour between two seen bearings, straight ahead of the pose.
+  Landmark extra = centreLandmark(1.0 + 3.0 * std::cos(30.0 * kRadPerDeg), -0.5 + 3.0 * std::sin(30.0 * kRadPerDeg), 250.0f);
+  map.push_back(extra);
+  p.miss_penalty = 0.25;
+  RelocResult b;
+  b.clusters.push_back({1.0, -0.5, 30.0, 1.0, 1, 0, 0.0});
+  refineClusters(obs, map, p, b, true);
+  ASSERT_EQ(a.clusters.size(), 1u);
+  ASSERT_EQ(b.clusters.size(), 1u);
+  EXPECT_NEAR(a.clusters[0].score, 5.0, 1e-6);  // five exact observations, equal colours
+  EXPECT_NEAR(b.clusters[0].score, 5.0 - 0.25, 1e-6);
+}
+
 TEST(Clustering, DominantClusterDespiteOutliers) {
   std::vector<PoseCandidate> raw;
   // 20 candidates within 5 cm of (1, 1), 5 near (-2, 2), 10 scattered outliers.

@@ -6,139 +6,50 @@
 #include <numeric>
 
 #include "natlm/core/angles.hpp"
+#include "reloc_detail.hpp"
 
 namespace natlm::landmarks {
+using detail::bearingDeg;
+using detail::insideField;
 namespace {
 
-float colourDist(float y0, float u0, float v0, float y1, float u1, float v1) {
-  return std::fabs(y0 - y1) + std::fabs(u0 - u1) + std::fabs(v0 - v1);
-}
-
-bool compatible(const Observation& o, const Landmark& l, double thr) {
-  if (o.kind != l.kind) return false;
-  if (colourDist(o.y, o.u, o.v, l.y, l.u, l.v) > thr) return false;
-  // For an edge, the colour beyond it must agree too (both sides of the transition identify it).
-  if (o.kind != FeatureKind::kCentre && colourDist(o.y2, o.u2, o.v2, l.y2, l.u2, l.v2) > thr) return false;
-  return true;
-}
-
-// For every observation, the landmarks it may be.
-std::vector<std::vector<int>> associate(const std::vector<Observation>& obs, const std::vector<Landmark>& map,
-                                        double thr) {
-  std::vector<std::vector<int>> a(obs.size());
-  for (std::size_t i = 0; i < obs.size(); ++i)
-    for (std::size_t k = 0; k < map.size(); ++k)
-      if (compatible(obs[i], map[k], thr)) a[i].push_back(static_cast<int>(k));
-  return a;
-}
-
-bool insideField(double x, double y, const RelocParams& p) {
-  return std::fabs(x) <= p.field_half_length_m + p.field_margin_m &&
-         std::fabs(y) <= p.field_half_width_m + p.field_margin_m;
-}
-
-double bearingDeg(double fx, double fy, double tx, double ty) { return wrap360(std::atan2(ty - fy, tx - fx) * kDegPerRad); }
-
-// Observations the pose explains: for each, the compatible landmark whose predicted relative
-// bearing is nearest, if within the gate. Returns the count; fills (obs, landmark) pairs.
-int inliersOf(const PoseCandidate& c, const std::vector<Observation>& obs, const std::vector<Landmark>& map,
-              const std::vector<std::vector<int>>& assoc, double gate_deg, std::vector<std::pair<int, int>>& out) {
-  out.clear();
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    int best = -1;
-    double best_e = gate_deg;
-    for (int k : assoc[i]) {
-      const Landmark& l = map[static_cast<std::size_t>(k)];
-      const double e = angularDistance(bearingDeg(c.x_m, c.y_m, l.x_m, l.y_m) - c.heading_deg, obs[i].bearing_deg);
-      if (e <= best_e) { best_e = e; best = k; }
-    }
-    if (best >= 0) out.emplace_back(static_cast<int>(i), best);
-  }
-  return static_cast<int>(out.size());
-}
-
-// Gauss-Newton on (x, y, heading): residual r = bearing(P -> L) - heading - beta (radians),
-// dr/dx = (Ly - y) / d^2, dr/dy = -(Lx - x) / d^2, dr/dheading = -1.
-void refineOne(PoseCandidate& c, const std::vector<Observation>& obs, const std::vector<Landmark>& map,
-               const std::vector<std::vector<int>>& assoc, const RelocParams& p) {
-  std::vector<std::pair<int, int>> in;
-  for (int it = 0; it < p.refine_iterations; ++it) {
-    // The gate narrows in the second half: first gather the inliers near the cluster, then fit
-    // only the observations that agree closely (a wrong association within 3 deg pulls the fit).
-    const double gate = 2 * it < p.refine_iterations ? p.refine_gate_deg : 0.5 * p.refine_gate_deg;
-    if (inliersOf(c, obs, map, assoc, gate, in) < 3) break;
-    double a[3][3] = {}, b[3] = {};
-    for (auto [i, k] : in) {
-      const Landmark& l = map[static_cast<std::size_t>(k)];
-      const double dx = l.x_m - c.x_m, dy = l.y_m - c.y_m, d2 = std::max(dx * dx + dy * dy, 1e-6);
-      const double r = wrap180(bearingDeg(c.x_m, c.y_m, l.x_m, l.y_m) - c.heading_deg - obs[static_cast<std::size_t>(i)].bearing_deg) * kRadPerDeg;
-      const double j[3] = {dy / d2, -dx / d2, -1.0};
-      for (int u = 0; u < 3; ++u) {
-        b[u] -= j[u] * r;
-        for (int v = 0; v < 3; ++v) a[u][v] += j[u] * j[v];
-      }
-    }
-    // Solve the 3 x 3 normal equations by Cramer's rule (tiny, and singular cases are skipped).
-    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    if (std::fabs(det) < 1e-12) break;
-    auto solve = [&](int col) {
-      double m[3][3];
-      for (int u = 0; u < 3; ++u)
-        for (int v = 0; v < 3; ++v) m[u][v] = v == col ? b[u] : a[u][v];
-      return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-              m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) / det;
-    };
-    const double sx = solve(0), sy = solve(1), sh = solve(2);
-    if (std::hypot(sx, sy) > 1.0) break;  // a wild step: keep the cluster's own estimate
-    c.x_m += sx;
-    c.y_m += sy;
-    c.heading_deg = wrap360(c.heading_deg + sh * kDegPerRad);
-    if (std::hypot(sx, sy) < 1e-4 && std::fabs(sh) < 1e-5) break;
-  }
-  c.inliers = inliersOf(c, obs, map, assoc, p.refine_gate_deg, in);
-}
-
 RelocResult finish(const std::vector<Observation>& obs, const std::vector<Landmark>& map, const RelocParams& p,
+                   const std::vector<std::vector<detail::Association>>& assoc, bool heading_prior,
                    const std::vector<PoseCandidate>& raw) {
   RelocResult r = clusterCandidates(raw, p);
-  if (p.refine_iterations > 0) refineClusters(obs, map, p, r);
+  if (p.refine_iterations > 0) detail::verifyClusters(obs, map, assoc, p, heading_prior, r);
   return r;
 }
 
 }  // namespace
 
 void refineClusters(const std::vector<Observation>& obs, const std::vector<Landmark>& map, const RelocParams& params,
-                    RelocResult& result) {
-  if (result.clusters.empty()) return;
-  const auto assoc = associate(obs, map, params.colour_threshold);
-  double total = 0.0;
-  for (PoseCandidate& c : result.clusters) {
-    refineOne(c, obs, map, assoc, params);
-    total += c.inliers;
+                    RelocResult& result, bool heading_prior) {
+  detail::verifyClusters(obs, map, detail::associate(obs, map, params), params, heading_prior, result);
+}
+
+std::vector<std::vector<detail::Association>> detail::associate(const std::vector<Observation>& obs,
+                                                                const std::vector<Landmark>& map,
+                                                                const RelocParams& params) {
+  const double thr = params.colour_threshold;
+  auto dist = [](float y0, float u0, float v0, float y1, float u1, float v1) {
+    return static_cast<double>(std::fabs(y0 - y1) + std::fabs(u0 - u1) + std::fabs(v0 - v1));
+  };
+  std::vector<std::vector<Association>> a(obs.size());
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    const Observation& o = obs[i];
+    for (std::size_t k = 0; k < map.size(); ++k) {
+      const Landmark& l = map[k];
+      if (o.kind != l.kind) continue;
+      const double kind_w = o.kind == FeatureKind::kCentre ? params.centre_weight : 1.0;
+      if (kind_w <= 0.0) continue;
+      double d = dist(o.y, o.u, o.v, l.y, l.u, l.v);
+      // For an edge the colour beyond it must agree too (both sides of the transition identify it).
+      if (o.kind != FeatureKind::kCentre) d = std::max(d, dist(o.y2, o.u2, o.v2, l.y2, l.u2, l.v2));
+      if (d <= thr) a[i].push_back({static_cast<int>(k), kind_w * (1.0 - 0.5 * d / thr)});
+    }
   }
-  if (total <= 0.0) return;
-  // Rank by explained observations; raw votes break ties.
-  std::stable_sort(result.clusters.begin(), result.clusters.end(), [](const PoseCandidate& a, const PoseCandidate& b) {
-    return a.inliers != b.inliers ? a.inliers > b.inliers : a.votes > b.votes;
-  });
-  // Clusters that refined onto the same pose are one hypothesis.
-  std::vector<PoseCandidate> merged;
-  for (const PoseCandidate& c : result.clusters) {
-    auto same = std::find_if(merged.begin(), merged.end(), [&](const PoseCandidate& m) {
-      return std::hypot(m.x_m - c.x_m, m.y_m - c.y_m) <= params.cluster_radius_m &&
-             angularDistance(m.heading_deg, c.heading_deg) <= params.cluster_heading_deg;
-    });
-    if (same == merged.end()) merged.push_back(c);
-    else same->votes += c.votes;
-  }
-  result.clusters = std::move(merged);
-  total = 0.0;
-  for (const PoseCandidate& c : result.clusters) total += c.inliers;
-  for (PoseCandidate& c : result.clusters) c.weight = c.inliers / total;
-  const auto& cl = result.clusters;
-  result.dominant = cl[0].votes >= params.min_cluster_votes &&
-                    (cl.size() == 1 || cl[0].weight >= params.dominance_ratio * cl[1].weight);
+  return a;
 }
 
 void observationsFromBands(const std::vector<ColourBand>& bands, bool edges, std::vector<Observation>& out) {
@@ -174,7 +85,7 @@ void observationsFromBands(const std::vector<ColourBand>& bands, bool edges, std
 
 RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std::vector<Landmark>& map,
                                   const std::vector<HeadingHypothesis>& headings, const RelocParams& params) {
-  const auto assoc = associate(obs, map, params.colour_threshold);
+  const auto assoc = detail::associate(obs, map, params);
   std::vector<PoseCandidate> raw;
   const double min_sin = std::sin(params.min_angle_deg * kRadPerDeg);
   for (const HeadingHypothesis& h : headings) {
@@ -186,8 +97,9 @@ RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std
         const double djx = std::cos(tj), djy = std::sin(tj);
         const double cross = dix * djy - diy * djx;
         if (std::fabs(cross) < min_sin) continue;
-        for (int k : assoc[i]) {
-          for (int l : assoc[j]) {
+        for (const detail::Association& ak : assoc[i]) {
+          for (const detail::Association& al : assoc[j]) {
+            const int k = ak.landmark, l = al.landmark;
             if (k == l) continue;
             // P + ti di = Lk, P + tj dj = Ll  =>  ti di - tj dj = Lk - Ll (Cramer's rule).
             const Landmark& lk = map[static_cast<std::size_t>(k)];
@@ -198,19 +110,19 @@ RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std
             if (si <= 0.0 || sj <= 0.0) continue;  // both landmarks must be in front
             const double px = lk.x_m - si * dix, py = lk.y_m - si * diy;
             if (!insideField(px, py, params)) continue;
-            raw.push_back({px, py, wrap360(h.heading_deg), h.weight, 1, 0});
-            if (static_cast<int>(raw.size()) >= params.max_candidates) return finish(obs, map, params, raw);
+            raw.push_back({px, py, wrap360(h.heading_deg), h.weight * ak.weight * al.weight, 1, 0, 0.0});
+            if (static_cast<int>(raw.size()) >= params.max_candidates) return finish(obs, map, params, assoc, true, raw);
           }
         }
       }
     }
   }
-  return finish(obs, map, params, raw);
+  return finish(obs, map, params, assoc, true, raw);
 }
 
 RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const std::vector<Landmark>& map,
                                      const RelocParams& params) {
-  const auto assoc = associate(obs, map, params.colour_threshold);
+  const auto assoc = detail::associate(obs, map, params);
   std::vector<PoseCandidate> raw;
   const std::size_t n = obs.size();
   // Centre of the circle of points from which the chord A->B subtends the signed angle g (inscribed
@@ -234,7 +146,8 @@ RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const 
         if (m == i) continue;
         const double gim = wrap180(obs[m].bearing_deg - obs[i].bearing_deg);
         if (!angleOk(gim)) continue;
-        for (int ka : assoc[i]) for (int kb : assoc[j]) for (int kc : assoc[m]) {
+        for (const auto& aa : assoc[i]) for (const auto& ab : assoc[j]) for (const auto& ac : assoc[m]) {
+          const int ka = aa.landmark, kb = ab.landmark, kc = ac.landmark;
           if (ka == kb || ka == kc || kb == kc) continue;
           const Landmark& A = map[static_cast<std::size_t>(ka)];
           const Landmark& B = map[static_cast<std::size_t>(kb)];
@@ -253,14 +166,14 @@ RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const 
             // Only the sign choice whose arcs reproduce both signed angles is the fix.
             if (angularDistance(bearingDeg(px, py, B.x_m, B.y_m) - ba, gij) > params.verify_deg) continue;
             if (angularDistance(bearingDeg(px, py, C.x_m, C.y_m) - ba, gim) > params.verify_deg) continue;
-            raw.push_back({px, py, wrap360(ba - obs[i].bearing_deg), 1.0, 1, 0});
-            if (static_cast<int>(raw.size()) >= params.max_candidates) return finish(obs, map, params, raw);
+            raw.push_back({px, py, wrap360(ba - obs[i].bearing_deg), aa.weight * ab.weight * ac.weight, 1, 0, 0.0});
+            if (static_cast<int>(raw.size()) >= params.max_candidates) return finish(obs, map, params, assoc, false, raw);
           }
         }
       }
     }
   }
-  return finish(obs, map, params, raw);
+  return finish(obs, map, params, assoc, false, raw);
 }
 
 RelocResult clusterCandidates(const std::vector<PoseCandidate>& raw, const RelocParams& params) {

@@ -31,6 +31,7 @@ struct HeadingHypothesis {
 
 struct RelocParams {
   double colour_threshold = 30.0;      ///< association: |dY|+|dU|+|dV| <= this between observation and landmark
+                                       ///< (each side of an edge); the colour weight falls from 1 to 0.5 at it
   double min_angle_deg = 10.0;         ///< two rays / circles meeting at a smaller angle give no candidate
   double field_half_length_m = 4.5;    ///< candidates must lie inside the field ...
   double field_half_width_m = 3.0;
@@ -38,12 +39,18 @@ struct RelocParams {
   double cluster_radius_m = 0.3;       ///< candidates within this distance vote for the same cluster
   double cluster_heading_deg = 10.0;   ///< and within this heading difference
   int max_candidates = 4000;           ///< cap on raw candidates (the report saw "from none to 400")
-  int max_clusters = 8;
-  int min_cluster_votes = 3;           ///< a dominant cluster needs at least this many candidates ...
-  double dominance_ratio = 1.5;        ///< ... and this times the weight of the runner-up
+  int max_clusters = 64;
+  int min_cluster_votes = 3;           ///< clustering alone: a dominant cluster needs this many candidates
+  double dominance_ratio = 1.5;        ///< ... and this times the weight (after verification: score) of the runner-up
   double verify_deg = 3.0;             ///< circle method: the third bearing must agree within this
   double refine_gate_deg = 3.0;        ///< refinement: an observation within this of a landmark's predicted bearing is an inlier
-  int refine_iterations = 5;           ///< Gauss-Newton steps of the pose refinement (0 = off)
+  int refine_iterations = 8;           ///< Gauss-Newton steps of the pose refinement (0 = off)
+  double heading_sigma_deg = 3.0;      ///< 1-sigma error of a heading hypothesis (prior of the refinement; 0 = none)
+  double inlier_sigma_deg = 0.3;       ///< bearing error of a verified observation (soft score); inlier within 2 sigma
+  double centre_weight = 1.0;          ///< weight of band-centre associations against edges (0 = edges only)
+  double miss_penalty = 0.0;           ///< score cost of a map landmark predicted in view (within miss_range_m) but unseen
+  double miss_range_m = 6.0;
+  int min_inliers = 3;                 ///< a dominant hypothesis explains at least this many observations ...
 };
 
 struct PoseCandidate {
@@ -51,6 +58,7 @@ struct PoseCandidate {
   double weight = 0.0;  ///< normalised over the returned clusters
   int votes = 0;        ///< raw candidates in the cluster
   int inliers = 0;      ///< observations explained by the refined pose (0 = not refined)
+  double score = 0.0;   ///< soft support over all observations after verification (0 = not verified)
 };
 
 struct RelocResult {
@@ -67,12 +75,15 @@ RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std
 RelocResult relocaliseWithoutHeading(const std::vector<Observation>& obs, const std::vector<Landmark>& map,
                                      const RelocParams& params);
 
-/// Refines every cluster's pose by Gauss-Newton on the bearing residuals of the observations it
-/// explains (nearest compatible landmark within refine_gate_deg), then ranks the clusters by the
-/// number of explained observations: a heading error shifts all candidates alike, and only a fit
-/// of x, y and heading together undoes it. Updates weights and `dominant`.
+/// Verifies every cluster against all observations (hypothesise and verify): with `heading_prior`
+/// (the clusters' headings are hypotheses with error heading_sigma_deg) first the heading offset
+/// that explains the most observations, then Gauss-Newton on x, y and heading over the bearing
+/// residuals of the observations it explains (nearest associated landmark within a gate narrowing
+/// from refine_gate_deg to 2 inlier sigmas), then a soft score: the sum over observations of the
+/// colour weight x exp(-e^2 / 2 inlier_sigma^2). Clusters are ranked by score, merged when they
+/// refined onto one pose; weights = normalised scores; `dominant` from the score ratio.
 void refineClusters(const std::vector<Observation>& obs, const std::vector<Landmark>& map, const RelocParams& params,
-                    RelocResult& result);
+                    RelocResult& result, bool heading_prior = false);
 
 /// Weighted clustering of raw candidates (greedy densest-first, then mean-shift refinement within
 /// the radius). Exposed for tests.
