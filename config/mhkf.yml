@@ -46,7 +46,7 @@ reseed:                              # after a kidnap, or when everything disagr
   twin_min_feature_fit: 0.6          # heading disagrees while the features fit at least this well (running
                                      # share): challenge with the mirrored twin instead of re-seeding, [0, 1]
   verify_s: 0.5                      # a challenger (re-seed candidate, twin) is verified this late at the earliest, s, [0, 10]
-  verify_min_features: 3             # ... after at least this many features scored, [0, 1000]
+  verify_min_features: 3             # ... after at least this many features fitted it (in the gate), [0, 1000]
   verify_weight_ratio: 3.0           # ... when it outweighs the incumbent this many times, [1, 1000]
   verify_ll_margin: 3.0              # ... and explains the features at most this much worse, nats, [0, 1000]
   verify_decisive_ll: 12.0           # explains the features this much better: verified at once, nats, [0, 1000]

@@ -65,6 +65,7 @@ void Mhkf::challengeWithTwin(Status& st) {
   t.born_us = now_us_;
   t.rel_feature_ll = 0.0;
   t.feature_updates = 0;
+  t.feature_fits = 0;
   t.heading_votes = 0;
   t.heading_agree = 0;
   // As heavy as the incumbent: the features cannot tell them apart, the heading has to.
@@ -78,11 +79,14 @@ void Mhkf::scoreChallengers(const std::array<double, kCapacity>& ll) {
   const int inc = incumbentIndex();
   if (inc < 0) return;
   const double l_inc = ll[static_cast<std::size_t>(inc)];
+  // Outside the gate a feature scores exactly log(p_out u) (mhkf_features.cpp).
+  const double l_outlier = std::log(params_.feature_outlier_prob / (params_.feature_max_range_m * 2.0 * std::numbers::pi));
   for (int i = 0; i < n_; ++i) {
     Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     if (!h.tentative) continue;
     h.rel_feature_ll += ll[static_cast<std::size_t>(i)] - l_inc;
     ++h.feature_updates;
+    if (ll[static_cast<std::size_t>(i)] > l_outlier + 1e-9) ++h.feature_fits;
   }
 }
 
@@ -117,7 +121,8 @@ void Mhkf::verifyChallengers(Status& st) {
   for (int i = 0; i < n_; ++i)
     if (i != c) w_other = std::max(w_other, hyps_[static_cast<std::size_t>(i)].weight);
   const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
-  const bool leads = h.weight >= params_.verify_weight_ratio * w_other && h.feature_updates >= params_.verify_min_features;
+  // It must fit features itself, not only be no worse than an incumbent that fits none (a kidnap).
+  const bool leads = h.weight >= params_.verify_weight_ratio * w_other && h.feature_fits >= params_.verify_min_features;
   // The heading must agree with it, not merely disagree with the incumbent: a likelihood that is
   // wrong for a while (occlusion) rates both low, and the weights alone would then drift.
   const bool heading_ok = !params_.use_heading || (h.heading_votes >= params_.verify_min_headings &&

@@ -35,6 +35,7 @@ struct Hypothesis {
   std::int64_t born_us = 0;      ///< filter time the challenger was made
   double rel_feature_ll = 0.0;   ///< sum over features since birth of log l(this) - log l(incumbent), nats
   int feature_updates = 0;       ///< features scored since birth
+  int feature_fits = 0;          ///< ... of which fitted it (inside the gate)
   int heading_votes = 0;         ///< confident heading likelihoods since birth
   int heading_agree = 0;         ///< ... of which rated it above uniform (multiplier >= 1)
   [[nodiscard]] double headingDeg() const;

@@ -59,7 +59,7 @@ struct MhkfParams {
   double reseed_keep_weight = 0.05; ///< floor of the incumbent's weight while challengers are verified
   double twin_min_feature_fit = 0.6;  ///< heading disagrees but features fit this well: challenge with the twin
   double verify_s = 0.5;            ///< a challenger is verified after this long at the earliest, seconds
-  int verify_min_features = 3;      ///< ... and after at least this many features scored
+  int verify_min_features = 3;      ///< ... and after at least this many features fitted it (in the gate)
   double verify_weight_ratio = 3.0; ///< ... when it outweighs the incumbent this many times
   double verify_ll_margin = 3.0;    ///< ... and explains the features at most this much worse (nats)
   double verify_decisive_ll = 12.0; ///< explains the features this much better (nats): verified at once
