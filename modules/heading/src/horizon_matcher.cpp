@@ -10,13 +10,13 @@
 namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
-constexpr std::size_t kMaxCols = 4096;
+constexpr std::size_t kMaxCols = 1025;  // band columns reserved for (the sampler's max_cols + 1)
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // acc[c] = sum_j line[j] * ring[c + j] for c in [0, n): the hot loop. Shifts run innermost so it
 // vectorises without reassociating a reduction; built for AVX2 and a baseline, chosen at run time.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2,fma", "default")))
+__attribute__((target_clones("avx512f", "avx2,fma", "default")))
 #endif
 void correlateKernel(const float* line, int span, const float* ring, int n, float* acc) {
   constexpr int kBlock = 32;  // shifts kept in registers while the line is swept
@@ -30,6 +30,14 @@ void correlateKernel(const float* line, int span, const float* ring, int n, floa
     }
     for (int t = 0; t < kBlock; ++t) acc[c0 + t] = a[t];
   }
+}
+
+// score[c] += max(floor, k * acc[c] * inv[c]): the normalised correlation, clipped, summed up.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2,fma", "default")))
+#endif
+void accumulateScores(const float* acc, const float* inv, int n, float k, float floor, float* score) {
+  for (int c = 0; c < n; ++c) score[c] += std::max(floor, k * acc[c] * inv[c]);
 }
 }  // namespace
 
@@ -118,41 +126,42 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   centreRow_ = 0;
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
     if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
-  for (auto& v : integral_) v.reserve(64 * kMaxCols);
-  bad_.reserve(64 * kMaxCols);
+  if (shared_ == nullptr) integral_.reserve(4 * 64 * kMaxCols);
   score_.assign(sz(n_), 0.0);
   acc_.assign(sz(n_ + 64), 0.0f);
   best_.assign(sz(n_), 0.0);
 }
 
 void HorizonMatcher::integrate(const HorizonScan& scan) {
-  // Integral images of Y, U, V (centred on 128 for float precision) and of invalid samples: any
-  // rows x columns box of the band is then four lookups.
+  // One integral image of (Y, U, V centred on 128 for float precision, invalid count), interleaved
+  // so that a box of the band is four 4-float lookups. Built column sums first (vectorises across
+  // columns), then prefix sums along each row (independent chains the core overlaps).
   const auto w = sz(scan.cols + 1), h = sz(scan.rows + 1);
-  for (auto& v : integral_) v.resize(w * h);
-  bad_.resize(w * h);
-  for (std::size_t c = 0; c < w; ++c) {
-    integral_[0][c] = integral_[1][c] = integral_[2][c] = 0.0f;
-    bad_[c] = 0;
-  }
+  integral_.resize(4 * w * h);
+  float* I = integral_.data();
+  std::fill(I, I + 4 * w, 0.0f);
   for (int r = 0; r < scan.rows; ++r) {
-    const std::size_t o = sz(r + 1) * w, up = sz(r) * w;
-    float ry = 0, ru = 0, rv = 0;
-    int rb = 0;
-    integral_[0][o] = integral_[1][o] = integral_[2][o] = 0.0f;
-    bad_[o] = 0;
-    for (int c = 0; c < scan.cols; ++c) {
-      const std::size_t i = scan.at(r, c);
-      ry += scan.y[i] - 128.0f;
-      ru += scan.u[i] - 128.0f;
-      rv += scan.v[i] - 128.0f;
-      rb += scan.valid[i] ? 0 : 1;
-      const std::size_t k = o + sz(c + 1);
-      integral_[0][k] = integral_[0][up + sz(c + 1)] + ry;
-      integral_[1][k] = integral_[1][up + sz(c + 1)] + ru;
-      integral_[2][k] = integral_[2][up + sz(c + 1)] + rv;
-      bad_[k] = bad_[up + sz(c + 1)] + rb;
+    float* row = I + 4 * sz(r + 1) * w;
+    const float* up = row - 4 * w;
+    row[0] = row[1] = row[2] = row[3] = 0.0f;
+    const std::size_t base = scan.at(r, 0);
+    const float* y = scan.y.data() + base;
+    const float* u = scan.u.data() + base;
+    const float* v = scan.v.data() + base;
+    const std::uint8_t* ok = scan.valid.data() + base;
+    for (int c = 0; c < scan.cols; ++c) {  // column sums: up + this row's value
+      float* q = row + 4 * sz(c + 1);
+      const float* p = up + 4 * sz(c + 1);
+      q[0] = p[0] + (y[c] - 128.0f);
+      q[1] = p[1] + (u[c] - 128.0f);
+      q[2] = p[2] + (v[c] - 128.0f);
+      q[3] = p[3] + (ok[c] ? 0.0f : 1.0f);
     }
+  }
+  for (std::size_t r = 1; r < h; ++r) {  // then along each row
+    float* row = I + 4 * r * w;
+    for (std::size_t c = 1; c < w; ++c)
+      for (std::size_t q = 0; q < 4; ++q) row[4 * c + q] += row[4 * (c - 1) + q];
   }
   stride_ = w;
 }
@@ -253,6 +262,9 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
   lineW_.resize(sz(len));
   const int* r0 = g.r0.data() + row * maxLen_;
   const int* r1 = g.r1.data() + row * maxLen_;
+  const HorizonMatcher& owner = shared_ ? *shared_ : *this;
+  const float* band = owner.integral_.data();
+  const std::size_t stride = owner.stride_;
   for (int j = 0; j < len; ++j) {
     const auto sj = sz(j);
     const auto k0 = sz(g.k0[sj]), k1 = sz(g.k1[sj] + 1);
@@ -261,15 +273,17 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
       lineW_[sj] = 0.0f;
       continue;
     }
-    const std::size_t top = sz(r0[sj]) * stride_, bottom = sz(r1[sj] + 1) * stride_;
+    const std::size_t top = sz(r0[sj]) * stride, bottom = sz(r1[sj] + 1) * stride;
     const int cnt = static_cast<int>(k1 - k0) * (r1[sj] - r0[sj] + 1);
-    const int bad = bad_[bottom + k1] - bad_[top + k1] - bad_[bottom + k0] + bad_[top + k0];
+    const float* a = band + 4 * (bottom + k1);
+    const float* b = band + 4 * (top + k1);
+    const float* c0 = band + 4 * (bottom + k0);
+    const float* d = band + 4 * (top + k0);
+    float box[4];
+    for (int q = 0; q < 4; ++q) box[q] = a[q] - b[q] - c0[q] + d[q];
     const float inv = 1.0f / static_cast<float>(cnt);
-    for (int c = 0; c < 3; ++c) {
-      const auto& I = integral_[sz(c)];
-      line_[sz(c)][sj] = 128.0f + (I[bottom + k1] - I[top + k1] - I[bottom + k0] + I[top + k0]) * inv;
-    }
-    lineW_[sj] = 2 * bad <= cnt ? g.w[sj] : 0.0f;
+    for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = 128.0f + box[c] * inv;
+    lineW_[sj] = 2.0f * box[3] <= static_cast<float>(cnt) + 0.5f ? g.w[sj] : 0.0f;
   }
   for (int j = 0; j < len; ++j) {
     const int jl = std::max(0, j - 1), jr = std::min(len - 1, j + 1);
@@ -302,17 +316,21 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
                                    double weight, double minStd) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
-  double w = 0.0, mu = 0.0, var = 0.0;
+  // One pass for the weighted moments (centred on 128: float keeps them exact enough).
+  float sw = 0.0f, m1 = 0.0f, m2 = 0.0f;
   for (int j = b0; j <= b1; ++j) {
-    w += lineW_[sz(j)];
-    mu += lineW_[sz(j)] * l[sz(j)];
+    const float a = lineW_[sz(j)], x = l[sz(j)] - 128.0f;
+    sw += a;
+    m1 += a * x;
+    m2 += a * x * x;
   }
+  const double w = sw;
   if (w < 1.0) return;
-  mu /= w;
-  for (int j = b0; j <= b1; ++j) var += lineW_[sz(j)] * (l[sz(j)] - mu) * (l[sz(j)] - mu);
-  const double sd = std::sqrt(var / w);
-  if (sd < minStd) return;  // a flat channel says nothing
-  for (int j = b0; j <= b1; ++j) lz_[sz(j)] = static_cast<float>(lineW_[sz(j)] * (l[sz(j)] - mu));
+  const double mu = 128.0 + m1 / w;
+  const double var = std::max(0.0, static_cast<double>(m2) - static_cast<double>(m1) * m1 / w);
+  if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
+  const float muF = static_cast<float>(mu);
+  for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
   const double k = 1.0 / std::sqrt(var * w);
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
@@ -334,10 +352,7 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
     cache.ring = &ring;
   }
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(weight * p_.segment_floor);
-  const float* inv = cache.inv.data();
-  const float* acc = acc_.data();
-  float* sc = scoreF_.data();
-  for (int c = 0; c < n_; ++c) sc[c] += std::max(fl, kw * acc[c] * inv[c]);
+  accumulateScores(acc_.data(), cache.inv.data(), n_, kw, fl, scoreF_.data());
 }
 
 void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
@@ -353,8 +368,10 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
   }
 }
 
+void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
+
 bool HorizonMatcher::score(const HorizonScan& scan) {
-  integrate(scan);
+  if (shared_ == nullptr) integrate(scan);  // else the owner of the band has integrated this scan
   // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.
   const std::size_t rows = p_.ring_rows_px.size();
   const bool screen = p_.prescreen_keep > 0 && sz(p_.prescreen_keep) < hyps_.size();

@@ -128,6 +128,7 @@ void PositionMatcher::prepare(const ring::Ring& ring) {
       const ring::Ring w = warpRing(ring, x, y, fallback, centre);
       Position pos;
       pos.matcher = std::make_unique<HorizonMatcher>(p_.warped);
+      pos.matcher->useBandOf(&plain_);  // one integral image of the band per frame, not one per position
       pos.matcher->prepare(w);
       pos.centre_bin.resize(sz(n_));
       for (int b = 0; b < n_; ++b) {
@@ -150,6 +151,7 @@ void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) 
   constexpr double kUnset = -std::numeric_limits<double>::infinity();
   std::fill(best_.begin(), best_.end(), kUnset);
   bool informative = false;
+  plain_.integrateBand(scan);
   for (auto& pos : at_) {
     if (!pos.matcher->score(scan)) continue;
     informative = true;

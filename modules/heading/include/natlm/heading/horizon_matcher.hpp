@@ -49,6 +49,10 @@ class HorizonMatcher final : public Estimator {
   /// information (every score equal).
   bool score(const HorizonScan& scan);
   [[nodiscard]] const std::vector<double>& workScores() const { return best_; }
+  /// Several matchers on the same frames (PositionMatcher): this one reads the band `other` has
+  /// integrated (other->integrateBand(scan) first, then score(scan) here) instead of its own.
+  void useBandOf(const HorizonMatcher* other);
+  void integrateBand(const HorizonScan& scan) { integrate(scan); }
   [[nodiscard]] const Params& params() const { return p_; }
 
  private:
@@ -95,8 +99,8 @@ class HorizonMatcher final : public Estimator {
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::size_t centreRow_ = 0;
-  std::array<std::vector<float>, 3> integral_;
-  std::vector<int> bad_;
+  std::vector<float> integral_;  // [(row * stride_ + col) * 4 + {Y, U, V, invalid}]
+  const HorizonMatcher* shared_ = nullptr;  // whose integral image to read (null: our own)
   std::size_t stride_ = 0, maxLen_ = 0;
 };
 
