@@ -77,6 +77,21 @@ TEST(EvaluateCli, TableJsonAndPlots) {
   EXPECT_TRUE(std::filesystem::exists(f.d.file("plots/summary.png")));
 }
 
+TEST(EvaluateCli, MinDistanceScoresOnlyFarFrames) {
+  // a is 0.5 m from the centre (hit), b 3 m (missed): beyond 2 m only b counts.
+  CliFixture f;
+  const int rc = runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--min-distance", "2",
+                              "--json", f.d.file("far.json")});
+  EXPECT_EQ(rc, 0);
+  std::ifstream in(f.d.file("far.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const JsonValue j = parseJson(text);
+  const JsonValue& m = j.find("methods")->array().at(0);
+  EXPECT_EQ(m.find("frames_scored")->number(), 1.0);
+  EXPECT_DOUBLE_EQ(m.find("all")->find("global_max_pct")->number(), 0.0);
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--min-distance", "-1"}), 2);
+}
+
 TEST(EvaluateCli, UsageErrorsAndUnknownMethod) {
   CliFixture f;
   EXPECT_EQ(runEvaluate({"--dataset", f.d.str()}), 2);  // neither --results nor --poses

@@ -1,5 +1,6 @@
 // natlm evaluate: scores heading results (and pose sequences) against a dataset's ground truth.
 // Thin glue: options, reading, printing; the figures come from heading_scoring / sequence_scoring.
+#include <cmath>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -52,6 +53,8 @@ void writePlots(const dataset::Dataset& ds, const ResultsFile& results, const st
   std::cerr << "plots: " << frames.size() << " frame(s) and summary.png in " << dir << "\n";
 }
 
+bool g_filtered = false;  // --min-distance dropped frames: their results are unmatched on purpose
+
 int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::vector<std::string> methods,
              const std::string& plotsDir, int plotFrames, const std::string& jsonPath) {
   const ResultsFile results = readResults(resultsPath);
@@ -71,7 +74,7 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
     }
     scores.push_back(scoreHeading(ds, results, m));
     const auto& s = scores.back();
-    if (s.results_unmatched)
+    if (s.results_unmatched && !g_filtered)
       std::cerr << "warning: " << s.results_unmatched << " result(s) of \"" << m << "\" name images not in frames.csv\n";
   }
   std::cout << "dataset " << ds.name << ": " << ds.frames.size() << " frames, " << scores.front().frames_with_truth
@@ -108,13 +111,16 @@ int evaluate(const std::vector<std::string>& args) {
   std::string datasetDir, resultsPath, posesPath, plotsDir, jsonPath;
   std::vector<std::string> methods;
   int plotFrames = 12;
+  double minDistance = -1.0;
   desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
       "results", po::value(&resultsPath), "heading results from 'natlm locate' (JSON Lines)")(
       "poses", po::value(&posesPath), "pose estimates of a sequence (JSON Lines)")(
       "method", po::value(&methods)->multitoken(), "methods to score (repeatable; default: all in the results)")(
       "plots", po::value(&plotsDir), "folder for per-frame plots and summary.png")(
       "plot-frames", po::value(&plotFrames), "how many frames to plot (default 12)")(
-      "json", po::value(&jsonPath), "write every figure to this JSON file");
+      "json", po::value(&jsonPath), "write every figure to this JSON file")(
+      "min-distance", po::value(&minDistance),
+      "score only frames whose true position is more than this many metres from the centre (parallax)");
   po::variables_map vm;
   const std::string usage =
       "natlm evaluate --dataset DIR --results RESULTS.jsonl [--method NAME ...] [--plots DIR] [--plot-frames K] "
@@ -128,8 +134,21 @@ int evaluate(const std::vector<std::string>& args) {
     std::cerr << "natlm evaluate: --plot-frames must be in 0..10000\n";
     return 2;
   }
-  const dataset::Dataset ds = dataset::loadDataset(datasetDir);
+  dataset::Dataset ds = dataset::loadDataset(datasetDir);
   report(ds.row_errors, "error", " (row skipped)");
+  if (vm.count("min-distance")) {
+    if (!(minDistance >= 0.0)) {
+      std::cerr << "natlm evaluate: --min-distance must be >= 0\n";
+      return 2;
+    }
+    const std::size_t before = ds.frames.size();
+    g_filtered = true;
+    std::erase_if(ds.frames, [&](const dataset::FrameRecord& f) {
+      return !f.truth || std::hypot(f.truth->x_m, f.truth->y_m) <= minDistance;
+    });
+    std::cerr << "natlm evaluate: " << ds.frames.size() << " of " << before << " frames are more than " << minDistance
+              << " m from the centre\n";
+  }
   if (!resultsPath.empty()) return headings(ds, resultsPath, methods, plotsDir, plotFrames, jsonPath);
   return sequence(ds, posesPath, jsonPath);
 }
