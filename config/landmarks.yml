@@ -36,10 +36,12 @@ relocalisation:
   refine_gate_deg: 3.0     # refinement: first inlier gate on the bearing error, narrowing to 3 inlier sigmas, degrees; [0.01, 45]
   refine_iterations: 8     # Gauss-Newton steps refining each cluster's x, y, heading; 0 = off; [0, 100]
   heading_sigma_deg: 3.0   # 1-sigma error of a heading hypothesis: prior of the refinement, degrees; 0 = none; [0, 90]
+  heading_samples: 3       # with a heading: candidates from rays cast at this many headings, heading_sigma_deg apart; [1, 15]
   inlier_sigma_deg: 0.3    # bearing error of a verified observation (soft score; inlier within 2 sigma), degrees; [0.01, 30]
   centre_weight: 0.0       # weight of band-centre associations against edges (a centre is no physical point); 0 = edges only; [0, 1]
   miss_penalty: 0.3        # score cost of a landmark the pose predicts in the observed span but nothing explains; 0 = off; [0, 10]
   miss_range_m: 6.0        # ... counted for landmarks within this distance of the pose, metres; [0, 100]
+  min_support: 2           # relocalise from map landmarks seen by at least this many robot pairs (the ring: map.min_support); [1, 1000]
   min_inliers: 3           # a dominant hypothesis explains at least this many observations; [1, 1000]
 ring_distance:
   max_gap_deg: 25.0        # interpolate between landmarks at most this far apart seen from the centre, degrees; [0, 360]
@@ -48,4 +50,4 @@ ring_distance:
 map:
   fuse_radius_m: 0.2       # sightings of one kind closer than this are one landmark, metres; [0, 5]
   colour_threshold: 30.0   # ... when their colours differ by at most |dY|+|dU|+|dV|; [1, 765]
-  min_support: 2           # relocalise only from landmarks seen by at least this many robot pairs; [1, 1000]
+  min_support: 2           # landmarks for the ring distances: seen by at least this many robot pairs; [1, 1000]

@@ -122,7 +122,17 @@ SceneStats runScene(Scene& scene, const LandmarksParams& params, const EvalOptio
                    lm_report.size());
   }
   // Fuse repeated sightings; relocalise from the landmarks enough pairs agree on.
-  map = fuseLandmarks(map, params.map);
+  // The ring keeps map.min_support; relocalisation has its own (it verifies every pose against
+  // all observations, so it tolerates the odd wrong landmark and gains from a denser map).
+  MapParams fuse_all = params.map;
+  fuse_all.min_support = 1;
+  const std::vector<Landmark> fused = fuseLandmarks(map, fuse_all);
+  std::vector<Landmark> reloc_map;
+  map.clear();
+  for (const Landmark& l : fused) {
+    if (l.support >= params.map.min_support) map.push_back(l);
+    if (l.support >= params.relocalisation.min_support) reloc_map.push_back(l);
+  }
   st.map_size = static_cast<int>(map.size());
 
   // 2. Relocalisation from random field poses (steps 8-9).
@@ -144,7 +154,7 @@ SceneStats runScene(Scene& scene, const LandmarksParams& params, const EvalOptio
       obs.insert(obs.end(), part.begin(), part.end());
     }
     const double h = wrap360(truth.heading_deg + draw.normal(opt.heading_sigma_deg));
-    const RelocResult r = relocaliseWithHeading(obs, map, {{h, 1.0}}, rp);
+    const RelocResult r = relocaliseWithHeading(obs, reloc_map, {{h, 1.0}}, rp);
     ++st.trials;
     st.raw_candidates.push_back(r.raw_candidates);
     if (r.raw_candidates == 0) ++st.no_candidates;
@@ -158,7 +168,7 @@ SceneStats runScene(Scene& scene, const LandmarksParams& params, const EvalOptio
     if (ok) ++st.ok;
     if (ok && r.dominant) ++st.ok_when_dominant;
     if (opt.no_heading) {
-      const RelocResult c = relocaliseWithoutHeading(obs, map, rp);
+      const RelocResult c = relocaliseWithoutHeading(obs, reloc_map, rp);
       if (!c.clusters.empty() && std::hypot(c.clusters[0].x_m - truth.x_m, c.clusters[0].y_m - truth.y_m) <= 0.30)
         ++st.ok_noheading;
     }

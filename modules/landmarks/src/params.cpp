@@ -44,10 +44,12 @@ LandmarksParams loadParams(const Config& cfg) {
   p.relocalisation.refine_gate_deg = r.number("refine_gate_deg", 0.01, 45.0);
   p.relocalisation.refine_iterations = r.integer("refine_iterations", 0, 100);
   p.relocalisation.heading_sigma_deg = r.number("heading_sigma_deg", 0.0, 90.0);
+  p.relocalisation.heading_samples = r.integer("heading_samples", 1, 15);
   p.relocalisation.inlier_sigma_deg = r.number("inlier_sigma_deg", 0.01, 30.0);
   p.relocalisation.centre_weight = r.number("centre_weight", 0.0, 1.0);
   p.relocalisation.miss_penalty = r.number("miss_penalty", 0.0, 10.0);
   p.relocalisation.miss_range_m = r.number("miss_range_m", 0.0, 100.0);
+  p.relocalisation.min_support = r.integer("min_support", 1, 1000);
   p.relocalisation.min_inliers = r.integer("min_inliers", 1, 1000);
 
   const Config d = cfg.section("ring_distance");

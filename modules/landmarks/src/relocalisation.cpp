@@ -88,12 +88,20 @@ RelocResult relocaliseWithHeading(const std::vector<Observation>& obs, const std
   const auto assoc = detail::associate(obs, map, params);
   std::vector<PoseCandidate> raw;
   const double min_sin = std::sin(params.min_angle_deg * kRadPerDeg);
-  for (const HeadingHypothesis& h : headings) {
+  // A heading error displaces the candidates of each pair differently (by range x error), which
+  // spreads the true cluster; rays are therefore also cast at headings spread over the
+  // hypothesis' error (heading_samples, heading_sigma_deg apart). Candidates keep the hypothesis'
+  // heading: it is the prior centre of the verification, which fits the heading itself.
+  const int ns = std::max(1, params.heading_samples);
+  for (std::size_t q = 0; q < headings.size() * static_cast<std::size_t>(ns); ++q) {
+    const HeadingHypothesis& h = headings[q / static_cast<std::size_t>(ns)];
+    const int sample = static_cast<int>(q % static_cast<std::size_t>(ns));
+    const double cast_deg = h.heading_deg + (sample - (ns - 1) / 2.0) * params.heading_sigma_deg;
     for (std::size_t i = 0; i < obs.size(); ++i) {
-      const double ti = (h.heading_deg + obs[i].bearing_deg) * kRadPerDeg;
+      const double ti = (cast_deg + obs[i].bearing_deg) * kRadPerDeg;
       const double dix = std::cos(ti), diy = std::sin(ti);
       for (std::size_t j = i + 1; j < obs.size(); ++j) {
-        const double tj = (h.heading_deg + obs[j].bearing_deg) * kRadPerDeg;
+        const double tj = (cast_deg + obs[j].bearing_deg) * kRadPerDeg;
         const double djx = std::cos(tj), djy = std::sin(tj);
         const double cross = dix * djy - diy * djx;
         if (std::fabs(cross) < min_sin) continue;

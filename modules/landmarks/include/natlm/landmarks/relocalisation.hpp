@@ -46,10 +46,12 @@ struct RelocParams {
   double refine_gate_deg = 3.0;        ///< refinement: an observation within this of a landmark's predicted bearing is an inlier
   int refine_iterations = 8;           ///< Gauss-Newton steps of the pose refinement (0 = off)
   double heading_sigma_deg = 3.0;      ///< 1-sigma error of a heading hypothesis (prior of the refinement; 0 = none)
+  int heading_samples = 1;             ///< with a heading: rays cast at this many headings, heading_sigma_deg apart
   double inlier_sigma_deg = 0.3;       ///< bearing error of a verified observation (soft score); inlier within 2 sigma
   double centre_weight = 1.0;          ///< weight of band-centre associations against edges (0 = edges only)
   double miss_penalty = 0.0;           ///< score cost of a map landmark predicted in view (within miss_range_m) but unseen
   double miss_range_m = 6.0;
+  int min_support = 2;                 ///< map landmarks used: seen by at least this many pairs (landmark_map.hpp)
   int min_inliers = 3;                 ///< a dominant hypothesis explains at least this many observations ...
 };
 
