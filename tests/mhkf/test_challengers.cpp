@@ -38,7 +38,9 @@ struct Still {
     sim.detect_prob = 1.0;
     sim.max_range_m = 7.0;
   }
-  [[nodiscard]] double trueCentreDeg() const { return params.surround.centreHeadingDeg(x, y, th_deg * kRadPerDeg); }
+  [[nodiscard]] double trueCentreDeg() const {
+    return params.surround.centreHeadingDeg(x, y, th_deg * kRadPerDeg);
+  }
 
   void step(Mhkf& f, bool flat, double centre_deg) {
     t_us += kFrameUs;
@@ -55,12 +57,15 @@ struct Still {
     testing::observe(params.landmarks, x, y, th_deg, sim, rng, 0.0, 1, obs);
     std::vector<FieldFeature> feats;
     for (const SimObs& o : obs)
-      if (feats.size() < max_features) feats.push_back({o.kind, o.range_m, o.bearing_deg, o.range_sigma_m, o.bearing_sigma_deg});
+      if (feats.size() < max_features)
+        feats.push_back({o.kind, o.range_m, o.bearing_deg, o.range_sigma_m, o.bearing_sigma_deg});
     f.updateFeatures(feats);
   }
 };
 
-double posError(const Mhkf& f, double x, double y) { return std::hypot(f.best().mean.x() - x, f.best().mean.y() - y); }
+double posError(const Mhkf& f, double x, double y) {
+  return std::hypot(f.best().mean.x() - x, f.best().mean.y() - y);
+}
 
 TEST(Challengers, TheMirroredTwinTakesOverOnlyAfterVerification) {
   // The robot stands at (-2, -1, 210 deg); the filter believes the twin (2, 1, 30 deg), which sees
@@ -72,7 +77,8 @@ TEST(Challengers, TheMirroredTwinTakesOverOnlyAfterVerification) {
   for (int i = 0; i < 120 && switched_at < 0; ++i) {
     sc.step(f, false, sc.trueCentreDeg());
     if (challenged_at < 0 && f.diagnostics().twin_challenges > 0) challenged_at = i;
-    if (posError(f, sc.x, sc.y) < 0.3 && angularDistance(f.best().headingDeg(), sc.th_deg) < 10.0) switched_at = i;
+    if (posError(f, sc.x, sc.y) < 0.3 && angularDistance(f.best().headingDeg(), sc.th_deg) < 10.0)
+      switched_at = i;
   }
   ASSERT_GE(challenged_at, 0) << "no twin challenge";
   ASSERT_GE(switched_at, 0) << "the twin never took over (4 s)";

@@ -47,7 +47,8 @@ void Mhkf::challengeWithTwin(Status& st) {
   const Hypothesis& b = hyps_[static_cast<std::size_t>(inc)];
   // The twin (-x, -y, theta + 180): the field's point symmetry maps every feature of one onto the
   // other, so it explains the features exactly as well. Its covariance is D P D, D = diag(-1, -1, 1).
-  const Eigen::Vector3d twin(-b.mean.x(), -b.mean.y(), wrap180((b.mean.z() + std::numbers::pi) * kDegPerRad) * kRadPerDeg);
+  const Eigen::Vector3d twin(-b.mean.x(), -b.mean.y(),
+                             wrap180((b.mean.z() + std::numbers::pi) * kDegPerRad) * kRadPerDeg);
   for (int i = 0; i < n_; ++i) {
     const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     Eigen::Vector3d d = h.mean - twin;
@@ -80,7 +81,8 @@ void Mhkf::scoreChallengers(const std::array<double, kCapacity>& ll) {
   if (inc < 0) return;
   const double l_inc = ll[static_cast<std::size_t>(inc)];
   // Outside the gate a feature scores exactly log(p_out u) (mhkf_features.cpp).
-  const double l_outlier = std::log(params_.feature_outlier_prob / (params_.feature_max_range_m * 2.0 * std::numbers::pi));
+  const double l_outlier =
+      std::log(params_.feature_outlier_prob / (params_.feature_max_range_m * 2.0 * std::numbers::pi));
   for (int i = 0; i < n_; ++i) {
     Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     if (!h.tentative) continue;
@@ -122,16 +124,19 @@ void Mhkf::verifyChallengers(Status& st) {
     if (i != c) w_other = std::max(w_other, hyps_[static_cast<std::size_t>(i)].weight);
   const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
   // It must fit features itself, not only be no worse than an incumbent that fits none (a kidnap).
-  const bool leads = h.weight >= params_.verify_weight_ratio * w_other && h.feature_fits >= params_.verify_min_features;
+  const bool leads =
+      h.weight >= params_.verify_weight_ratio * w_other && h.feature_fits >= params_.verify_min_features;
   // The heading must agree with it, not merely disagree with the incumbent: a likelihood that is
   // wrong for a while (occlusion) rates both low, and the weights alone would then drift.
-  const bool heading_ok = !params_.use_heading || (h.heading_votes >= params_.verify_min_headings &&
-                                                   h.heading_agree >= params_.verify_heading_agree * h.heading_votes);
+  const bool heading_ok =
+      !params_.use_heading || (h.heading_votes >= params_.verify_min_headings &&
+                               h.heading_agree >= params_.verify_heading_agree * h.heading_votes);
   // Decisive: the features say the incumbent is wrong (a kidnap) and this one is the clear answer
   // (no need to wait verify_s); the heading still has to agree, since after a drift or a kidnap
   // one feature at a time fits a whole family of poses.
   const bool decisive = h.rel_feature_ll >= params_.verify_decisive_ll && heading_ok;
-  const bool earned = age_s >= params_.verify_s && heading_ok && h.rel_feature_ll >= -params_.verify_ll_margin;
+  const bool earned =
+      age_s >= params_.verify_s && heading_ok && h.rel_feature_ll >= -params_.verify_ll_margin;
   if (leads && (decisive || earned)) {
     h.tentative = false;
     st.flags |= kConfirmed;
