@@ -8,3 +8,6 @@ endif()
 # Its own binary: it replaces the global operator new to count allocations.
 natlm_add_test(NAME test_heading_no_alloc SOURCES test_no_alloc.cpp DEPS natlm::heading natlm::horizon natlm::ring opencv_core)
 target_include_directories(test_heading_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The CLI's surroundings reader (ring build --distances): linked from the CLI part's objects.
+natlm_add_test(NAME test_heading_surroundings SOURCES test_surroundings.cpp DEPS natlm_heading_cli natlm::dataset natlm::core)
+target_include_directories(test_heading_surroundings PRIVATE ${PROJECT_SOURCE_DIR}/modules/heading/src/cli)

@@ -1,0 +1,49 @@
+// Surroundings distances for a ring (natlm ring build --distances): interpolation, gaps, bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "natlm/core/error.hpp"
+#include "surroundings.hpp"
+
+namespace {
+std::string writeCsv(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("natlm_surroundings_" + name + ".csv");
+  std::ofstream(p) << text;
+  return p.string();
+}
+}  // namespace
+
+TEST(Surroundings, InterpolatesInBearingAndLeavesWideGapsUnknown) {
+  // Known at 0 (4 m), 4 (6 m) and 350 (5 m); 4..350 is wider than the 10-degree limit.
+  const auto path = writeCsv("ok", "bearing_deg,distance_m\n0,4\n4,6\n10,\n350,5\n");
+  const auto d = natlm::heading::cli::loadSurroundings(path, 360, 1.0);
+  ASSERT_EQ(d.size(), 360u);
+  EXPECT_FLOAT_EQ(d[0], 4.0f);
+  EXPECT_FLOAT_EQ(d[2], 5.0f);       // halfway between 0 and 4 deg
+  EXPECT_FLOAT_EQ(d[355], 4.5f);     // across the seam: halfway between 350 and 360
+  EXPECT_FLOAT_EQ(d[100], 0.0f);     // 4..350: unknown
+  std::filesystem::remove(path);
+}
+
+TEST(Surroundings, BadRowsNameFileAndLine) {
+  const auto neg = writeCsv("neg", "bearing_deg,distance_m\n0,4\n5,-1\n");
+  try {
+    natlm::heading::cli::loadSurroundings(neg, 360, 1.0);
+    FAIL() << "a negative distance was accepted";
+  } catch (const natlm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("distance_m"), std::string::npos) << e.what();
+  }
+  const auto nan = writeCsv("nan", "bearing_deg,distance_m\nnan,4\n");
+  EXPECT_THROW(natlm::heading::cli::loadSurroundings(nan, 360, 1.0), natlm::InputError);
+  const auto range = writeCsv("range", "bearing_deg,distance_m\n360,4\n");
+  EXPECT_THROW(natlm::heading::cli::loadSurroundings(range, 360, 1.0), natlm::InputError);
+  const auto none = writeCsv("none", "bearing_deg,distance_m\n0,\n");
+  EXPECT_THROW(natlm::heading::cli::loadSurroundings(none, 360, 1.0), natlm::InputError);
+  const auto cols = writeCsv("cols", "bearing,distance\n0,4\n");
+  EXPECT_THROW(natlm::heading::cli::loadSurroundings(cols, 360, 1.0), natlm::InputError);
+  EXPECT_THROW(natlm::heading::cli::loadSurroundings("/nonexistent/s.csv", 360, 1.0), natlm::InputError);
+  for (const auto& p : {neg, nan, range, none, cols}) std::filesystem::remove(p);
+}
