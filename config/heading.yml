@@ -29,4 +29,5 @@ default:                  # the project's estimator (docs/heading.md)
     half_width_m: 3.0     # grid extent along y from the centre, metres, [0, 100]
     min_clearance_m: 0.5  # positions nearer the surroundings than this are skipped, metres
     min_coverage: 0.8     # share of ring bins with a distance needed to warp, [0, 1]
+    keep_positions: 0     # >0: only this many positions, the best on a horizon-row look, are matched fully
     scales: [0.85, 1.0, 1.18]  # residual magnifications searched against each position's panorama

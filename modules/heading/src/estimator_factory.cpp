@@ -60,6 +60,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       pm.half_width_m = c.number("half_width_m", 0.0, 100.0);
       pm.min_clearance_m = c.number("min_clearance_m", 0.0, 100.0);
       pm.min_coverage = c.number("min_coverage", 0.0, 1.0);
+      pm.keep_positions = c.integer("keep_positions", 0, 10000);
       pm.warped.scales = c.numbers("scales");
     }
     return std::make_unique<PositionMatcher>(pm);

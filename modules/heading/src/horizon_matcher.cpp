@@ -370,6 +370,16 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
 
 void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
 
+double HorizonMatcher::screen(const HorizonScan& scan) {
+  if (shared_ == nullptr) integrate(scan);
+  double best = -1e30;
+  for (const auto& h : hyps_) {
+    scoreHypothesis(scan, h, centreRow_, centreRow_ + 1);
+    best = std::max(best, static_cast<double>(*std::max_element(scoreF_.begin(), scoreF_.end())));
+  }
+  return best;
+}
+
 bool HorizonMatcher::score(const HorizonScan& scan) {
   if (shared_ == nullptr) integrate(scan);  // else the owner of the band has integrated this scan
   // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.

@@ -139,6 +139,7 @@ void PositionMatcher::prepare(const ring::Ring& ring) {
       positions_.emplace_back(x, y);
     }
   best_.assign(sz(n_), 0.0);
+  screened_.reserve(at_.size());
 }
 
 void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
@@ -152,7 +153,18 @@ void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) 
   std::fill(best_.begin(), best_.end(), kUnset);
   bool informative = false;
   plain_.integrateBand(scan);
-  for (auto& pos : at_) {
+  // Optionally a cheap look at every position first (the horizon row only), then the full template
+  // for the most promising ones.
+  screened_.clear();
+  const bool prune = p_.keep_positions > 0 && sz(p_.keep_positions) < at_.size();
+  for (std::size_t i = 0; i < at_.size(); ++i) screened_.emplace_back(prune ? at_[i].matcher->screen(scan) : 0.0, i);
+  if (prune) {
+    std::partial_sort(screened_.begin(), screened_.begin() + p_.keep_positions, screened_.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    screened_.resize(sz(p_.keep_positions));
+  }
+  for (const auto& [screenScore, index] : screened_) {
+    auto& pos = at_[index];
     if (!pos.matcher->score(scan)) continue;
     informative = true;
     const auto& s = pos.matcher->workScores();

@@ -53,6 +53,8 @@ class HorizonMatcher final : public Estimator {
   /// integrated (other->integrateBand(scan) first, then score(scan) here) instead of its own.
   void useBandOf(const HorizonMatcher* other);
   void integrateBand(const HorizonScan& scan) { integrate(scan); }
+  /// A cheap look: the best score of any hypothesis and heading on the horizon's template row alone.
+  double screen(const HorizonScan& scan);
   [[nodiscard]] const Params& params() const { return p_; }
 
  private:

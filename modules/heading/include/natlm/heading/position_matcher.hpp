@@ -24,6 +24,7 @@ class PositionMatcher final : public Estimator {
     double half_width_m = 3.0;         ///< grid extent along y, metres from the centre
     double min_clearance_m = 0.5;      ///< positions nearer the surroundings than this are skipped, m
     double min_coverage = 0.8;         ///< share of ring bins with a distance needed to warp
+    int keep_positions = 0;            ///< >0: only the best this many positions on a horizon-row look are matched fully
   };
   explicit PositionMatcher(const Params& p);
   [[nodiscard]] std::string_view name() const override { return "default"; }
@@ -42,6 +43,7 @@ class PositionMatcher final : public Estimator {
   std::vector<Position> at_;
   std::vector<std::pair<double, double>> positions_;
   std::vector<double> best_;
+  std::vector<std::pair<double, std::size_t>> screened_;  // (horizon-row score, position)
   int n_ = 0;
 };
 
