@@ -47,8 +47,8 @@ struct CliFixture {
     d.write("r.jsonl", "{\"image\": \"images/a.png\", \"method\": \"m\", \"likelihood\": " + lk(91) +
                            ", \"elapsed_us\": 10}\n"
                            "not json\n"
-                           "{\"image\": \"images/b.png\", \"method\": \"m\", \"likelihood\": " + lk(0) +
-                           ", \"elapsed_us\": 30}\n");
+                           "{\"image\": \"images/b.png\", \"method\": \"m\", \"likelihood\": " +
+                           lk(0) + ", \"elapsed_us\": 30}\n");
   }
 };
 
@@ -89,12 +89,13 @@ TEST(EvaluateCli, MinDistanceScoresOnlyFarFrames) {
   const JsonValue& m = j.find("methods")->array().at(0);
   EXPECT_EQ(m.find("frames_scored")->number(), 1.0);
   EXPECT_DOUBLE_EQ(m.find("all")->find("global_max_pct")->number(), 0.0);
-  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--min-distance", "-1"}), 2);
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--min-distance", "-1"}),
+            2);
 }
 
 TEST(EvaluateCli, UsageErrorsAndUnknownMethod) {
   CliFixture f;
-  EXPECT_EQ(runEvaluate({"--dataset", f.d.str()}), 2);  // neither --results nor --poses
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str()}), 2);            // neither --results nor --poses
   EXPECT_EQ(runEvaluate({"--results", f.d.file("r.jsonl")}), 2);  // no --dataset
   EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--method", "nope"}), 1);
   EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--bogus"}), 2);
@@ -103,17 +104,19 @@ TEST(EvaluateCli, UsageErrorsAndUnknownMethod) {
 TEST(EvaluateCli, PosesOfASequence) {
   test::TempDir d;
   d.write("dataset.yml", test::datasetYml(false, true));
-  d.write("sequence.csv",
-          "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg\n"
-          "0.0,1,,,,,,0,0,0,2.0,0.0,0.0,\n"
-          "0.5,1,,,,,,0,0,0,2.0,0.0,0.0,\n"
-          "1.0,1,,,,,,0,0,0,2.0,0.0,0.0,\n");
+  d.write(
+      "sequence.csv",
+      "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg\n"
+      "0.0,1,,,,,,0,0,0,2.0,0.0,0.0,\n"
+      "0.5,1,,,,,,0,0,0,2.0,0.0,0.0,\n"
+      "1.0,1,,,,,,0,0,0,2.0,0.0,0.0,\n");
   d.write("p.jsonl",
           "{\"t_s\": 0.0, \"robot\": 1, \"x\": 2.3, \"y\": 0.4, \"heading_deg\": 10}\n"
           "{\"t_s\": 0.5, \"robot\": 1, \"x\": -2.0, \"y\": 0.0, \"heading_deg\": 180}\n"
           "{\"t_s\": 1.0, \"robot\": 1, \"x\": 2.0, \"y\": 0.0}\n");  // no heading: skipped
   std::string out;
-  EXPECT_EQ(runEvaluate({"--dataset", d.str(), "--poses", d.file("p.jsonl"), "--json", d.file("s.json")}, &out), 0);
+  EXPECT_EQ(
+      runEvaluate({"--dataset", d.str(), "--poses", d.file("p.jsonl"), "--json", d.file("s.json")}, &out), 0);
   EXPECT_NE(out.find("2 lines used, 1 skipped"), std::string::npos) << out;
   std::ifstream in(d.file("s.json"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -19,7 +19,7 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
   const auto ring = test::ringOf(world);
   cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 120, 150));
   cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
-  img.rowRange(150, 240).setTo(cv::Scalar(40, 140, 40));  // field, with a box standing on it: the
+  img.rowRange(150, 240).setTo(cv::Scalar(40, 140, 40));             // field, with a box standing on it: the
   img(cv::Rect(100, 60, 40, 160)).setTo(cv::Scalar(230, 230, 230));  // occluder mask has work to do
   const CameraIntrinsics cam{320, 240, 299.0, 299.0, 159.5, 119.5, 0.5};
   horizon::SamplerParams sp{45, 2.0, 1.0, 1024, {}};
@@ -36,9 +36,12 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
     heading::HorizonMatcher::Params circle;
     circle.obliques_deg = {-30.0, 0.0, 30.0};
     std::unique_ptr<heading::Estimator> est;
-    if (method == "circle warp") est = std::make_unique<heading::HorizonMatcher>(circle);
-    else if (method == "ring with distances") est = heading::makeEstimator("default");  // warps: the ring knows distances
-    else est = heading::makeEstimator(method);
+    if (method == "circle warp")
+      est = std::make_unique<heading::HorizonMatcher>(circle);
+    else if (method == "ring with distances")
+      est = heading::makeEstimator("default");  // warps: the ring knows distances
+    else
+      est = heading::makeEstimator(method);
     est->prepare(method == "ring with distances" ? withDistances : ring);
     HeadingLikelihood h;
     h.p.assign(360, 0.0f);

@@ -24,7 +24,8 @@ double viewFrom(const test::SegmentWorld& w, double x, double y, double heading_
     return wrap360(std::atan2(y + t * uy, x + t * ux) * kDegPerRad);
   };
   for (int c = 0; c < s.cols; ++c) {
-    const auto k = static_cast<std::size_t>(w.at(hit(heading_deg + s.bearing_deg[static_cast<std::size_t>(c)])));
+    const auto k =
+        static_cast<std::size_t>(w.at(hit(heading_deg + s.bearing_deg[static_cast<std::size_t>(c)])));
     for (int r = 0; r < s.rows; ++r) {
       const std::size_t i = s.at(r, c);
       s.y[i] = w.y[k];
@@ -67,10 +68,12 @@ TEST(WarpRing, NearerSurroundingsLookWider) {
   const auto ring = roundRoom(world);
   std::vector<float> centre;
   heading::warpRing(ring, 3.0, 0.0, kRadius, centre);
-  const auto at = [&](double deg) { return centre[static_cast<std::size_t>(std::lround(deg / ring.resolution_deg))]; };
+  const auto at = [&](double deg) {
+    return centre[static_cast<std::size_t>(std::lround(deg / ring.resolution_deg))];
+  };
   EXPECT_NEAR(at(0.0), 0.0, 0.3);
   EXPECT_NEAR(at(180.0), 180.0, 0.3);
-  EXPECT_LT(wrap180(at(20.0)), 10.0);          // 20 deg seen from (3, 0) is less than 10 deg of the ring
+  EXPECT_LT(wrap180(at(20.0)), 10.0);           // 20 deg seen from (3, 0) is less than 10 deg of the ring
   EXPECT_GT(wrap360(at(160.0)), 160.0 - 60.0);  // the far side: compressed, not reordered
 }
 
@@ -82,11 +85,12 @@ TEST(PositionMatcher, OffCentreViewsGiveTheirCentreHeading) {
   HorizonScan scan;
   HeadingLikelihood h;
   h.p.assign(360, 0.0f);
-  for (const auto& [x, y, heading] : {std::array<double, 3>{3.0, 0.0, 90.0}, {-3.0, 1.5, 10.0},
-                                      {1.5, -1.5, 250.0}, {2.2, 1.0, 140.0}}) {
+  for (const auto& [x, y, heading] :
+       {std::array<double, 3>{3.0, 0.0, 90.0}, {-3.0, 1.5, 10.0}, {1.5, -1.5, 250.0}, {2.2, 1.0, 140.0}}) {
     const double truth = viewFrom(world, x, y, heading, scan);
     m.estimate(scan, h);
-    EXPECT_LE(angularDistance(test::argmax(h.p), truth), 3.0) << "at (" << x << ", " << y << ") heading " << heading;
+    EXPECT_LE(angularDistance(test::argmax(h.p), truth), 3.0)
+        << "at (" << x << ", " << y << ") heading " << heading;
   }
 }
 

@@ -21,9 +21,9 @@ TEST(Surroundings, InterpolatesInBearingAndLeavesWideGapsUnknown) {
   const auto d = natlm::heading::cli::loadSurroundings(path, 360, 1.0);
   ASSERT_EQ(d.size(), 360u);
   EXPECT_FLOAT_EQ(d[0], 4.0f);
-  EXPECT_FLOAT_EQ(d[2], 5.0f);       // halfway between 0 and 4 deg
-  EXPECT_FLOAT_EQ(d[355], 4.5f);     // across the seam: halfway between 350 and 360
-  EXPECT_FLOAT_EQ(d[100], 0.0f);     // 4..350: unknown
+  EXPECT_FLOAT_EQ(d[2], 5.0f);    // halfway between 0 and 4 deg
+  EXPECT_FLOAT_EQ(d[355], 4.5f);  // across the seam: halfway between 350 and 360
+  EXPECT_FLOAT_EQ(d[100], 0.0f);  // 4..350: unknown
   std::filesystem::remove(path);
 }
 

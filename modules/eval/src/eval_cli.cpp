@@ -1,7 +1,7 @@
 // natlm evaluate: scores heading results (and pose sequences) against a dataset's ground truth.
 // Thin glue: options, reading, printing; the figures come from heading_scoring / sequence_scoring.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,7 +23,8 @@ constexpr std::size_t kMaxMessages = 20;  // per kind; the rest are counted
 void report(const std::vector<std::string>& msgs, const char* kind, const char* consequence) {
   for (std::size_t i = 0; i < msgs.size() && i < kMaxMessages; ++i)
     std::cerr << kind << ": " << msgs[i] << consequence << "\n";
-  if (msgs.size() > kMaxMessages) std::cerr << kind << ": ... and " << msgs.size() - kMaxMessages << " more\n";
+  if (msgs.size() > kMaxMessages)
+    std::cerr << kind << ": ... and " << msgs.size() - kMaxMessages << " more\n";
 }
 
 std::ofstream openOut(const std::string& path) {
@@ -32,8 +33,8 @@ std::ofstream openOut(const std::string& path) {
   return os;
 }
 
-void writePlots(const dataset::Dataset& ds, const ResultsFile& results, const std::vector<HeadingScores>& scores,
-                const std::string& dir, int k) {
+void writePlots(const dataset::Dataset& ds, const ResultsFile& results,
+                const std::vector<HeadingScores>& scores, const std::string& dir, int k) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, 0, "", "cannot create plot folder: " + ec.message());
@@ -43,8 +44,10 @@ void writePlots(const dataset::Dataset& ds, const ResultsFile& results, const st
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::string warning;
     const cv::Mat img = renderFramePlot(ds, *frames[i], results, scores, warning);
-    if (!warning.empty() && imageWarnings++ < kMaxMessages) std::cerr << "\nwarning: " << warning << " (grey box)\n";
-    writePng((std::filesystem::path(dir) / framePlotName(static_cast<int>(i), frames[i]->image)).string(), img);
+    if (!warning.empty() && imageWarnings++ < kMaxMessages)
+      std::cerr << "\nwarning: " << warning << " (grey box)\n";
+    writePng((std::filesystem::path(dir) / framePlotName(static_cast<int>(i), frames[i]->image)).string(),
+             img);
     progress.step();
   }
   writePng((std::filesystem::path(dir) / "summary.png").string(), renderSummaryPlot(scores));
@@ -75,11 +78,12 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
     scores.push_back(scoreHeading(ds, results, m));
     const auto& s = scores.back();
     if (s.results_unmatched && !g_filtered)
-      std::cerr << "warning: " << s.results_unmatched << " result(s) of \"" << m << "\" name images not in frames.csv\n";
+      std::cerr << "warning: " << s.results_unmatched << " result(s) of \"" << m
+                << "\" name images not in frames.csv\n";
   }
-  std::cout << "dataset " << ds.name << ": " << ds.frames.size() << " frames, " << scores.front().frames_with_truth
-            << " with a true centre-heading; results " << resultsPath << ": " << results.records.size()
-            << " lines used, " << results.errors.size() << " skipped\n\n";
+  std::cout << "dataset " << ds.name << ": " << ds.frames.size() << " frames, "
+            << scores.front().frames_with_truth << " with a true centre-heading; results " << resultsPath
+            << ": " << results.records.size() << " lines used, " << results.errors.size() << " skipped\n\n";
   printHeadingTable(std::cout, scores);
   if (!jsonPath.empty()) {
     auto os = openOut(jsonPath);
@@ -95,8 +99,8 @@ int sequence(const dataset::Dataset& ds, const std::string& posesPath, const std
   const PosesFile poses = readPoses(posesPath);
   report(poses.errors, "error", " (line skipped)");
   const SequenceScores s = scoreSequence(ds, poses.poses);
-  std::cout << "dataset " << ds.name << ": " << ds.sequence.size() << " sequence rows; poses " << posesPath << ": "
-            << poses.poses.size() << " lines used, " << poses.errors.size() << " skipped\n\n";
+  std::cout << "dataset " << ds.name << ": " << ds.sequence.size() << " sequence rows; poses " << posesPath
+            << ": " << poses.poses.size() << " lines used, " << poses.errors.size() << " skipped\n\n";
   printSequenceTable(std::cout, s);
   if (!jsonPath.empty()) {
     auto os = openOut(jsonPath);
@@ -115,7 +119,8 @@ int evaluate(const std::vector<std::string>& args) {
   desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
       "results", po::value(&resultsPath), "heading results from 'natlm locate' (JSON Lines)")(
       "poses", po::value(&posesPath), "pose estimates of a sequence (JSON Lines)")(
-      "method", po::value(&methods)->multitoken(), "methods to score (repeatable; default: all in the results)")(
+      "method", po::value(&methods)->multitoken(),
+      "methods to score (repeatable; default: all in the results)")(
       "plots", po::value(&plotsDir), "folder for per-frame plots and summary.png")(
       "plot-frames", po::value(&plotFrames), "how many frames to plot (default 12)")(
       "json", po::value(&jsonPath), "write every figure to this JSON file")(
@@ -123,7 +128,8 @@ int evaluate(const std::vector<std::string>& args) {
       "score only frames whose true position is more than this many metres from the centre (parallax)");
   po::variables_map vm;
   const std::string usage =
-      "natlm evaluate --dataset DIR --results RESULTS.jsonl [--method NAME ...] [--plots DIR] [--plot-frames K] "
+      "natlm evaluate --dataset DIR --results RESULTS.jsonl [--method NAME ...] [--plots DIR] [--plot-frames "
+      "K] "
       "[--json FILE]\n       natlm evaluate --dataset DIR --poses POSES.jsonl [--json FILE]";
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
   if (resultsPath.empty() == posesPath.empty()) {
@@ -146,8 +152,8 @@ int evaluate(const std::vector<std::string>& args) {
     std::erase_if(ds.frames, [&](const dataset::FrameRecord& f) {
       return !f.truth || std::hypot(f.truth->x_m, f.truth->y_m) <= minDistance;
     });
-    std::cerr << "natlm evaluate: " << ds.frames.size() << " of " << before << " frames are more than " << minDistance
-              << " m from the centre\n";
+    std::cerr << "natlm evaluate: " << ds.frames.size() << " of " << before << " frames are more than "
+              << minDistance << " m from the centre\n";
   }
   if (!resultsPath.empty()) return headings(ds, resultsPath, methods, plotsDir, plotFrames, jsonPath);
   return sequence(ds, posesPath, jsonPath);

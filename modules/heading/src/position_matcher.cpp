@@ -13,7 +13,8 @@ namespace {
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
-ring::Ring warpRing(const ring::Ring& r, double x_m, double y_m, double fallback_m, std::vector<float>& centre_deg) {
+ring::Ring warpRing(const ring::Ring& r, double x_m, double y_m, double fallback_m,
+                    std::vector<float>& centre_deg) {
   const int n = r.bins, rows = r.rows;
   const double res = r.resolution_deg;
   ring::Ring w;
@@ -97,7 +98,8 @@ ring::Ring warpRing(const ring::Ring& r, double x_m, double y_m, double fallback
 PositionMatcher::PositionMatcher(const Params& p) : p_(p), plain_(p.plain) {
   if (!(p_.spacing_m >= 0.0) || !(p_.half_length_m >= 0.0) || !(p_.half_width_m >= 0.0))
     throw std::invalid_argument("positions: spacing_m, half_length_m and half_width_m must be >= 0");
-  if (p_.spacing_m > 0.0 && p_.spacing_m < 0.2) throw std::invalid_argument("positions: spacing_m must be >= 0.2");
+  if (p_.spacing_m > 0.0 && p_.spacing_m < 0.2)
+    throw std::invalid_argument("positions: spacing_m must be >= 0.2");
   HorizonMatcher check(p_.warped);  // validates the warped parameters now, not at prepare()
 }
 
@@ -121,8 +123,9 @@ void PositionMatcher::prepare(const ring::Ring& ring) {
     for (int j = -iy; j <= iy; ++j) {
       const double x = i * p_.spacing_m, y = j * p_.spacing_m;
       // Inside the surroundings, with some clearance, in the direction of the position.
-      const int k = wrapIndex(static_cast<int>(std::lround(wrap360(std::atan2(y, x) * kDegPerRad) / ring.resolution_deg)),
-                              ring.bins);
+      const int k = wrapIndex(
+          static_cast<int>(std::lround(wrap360(std::atan2(y, x) * kDegPerRad) / ring.resolution_deg)),
+          ring.bins);
       const double d = ring.distance_m[sz(k)] > 0.0f ? ring.distance_m[sz(k)] : fallback;
       if (std::hypot(x, y) + p_.min_clearance_m > d) continue;
       const ring::Ring w = warpRing(ring, x, y, fallback, centre);
@@ -157,7 +160,8 @@ void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) 
   // for the most promising ones.
   screened_.clear();
   const bool prune = p_.keep_positions > 0 && sz(p_.keep_positions) < at_.size();
-  for (std::size_t i = 0; i < at_.size(); ++i) screened_.emplace_back(prune ? at_[i].matcher->screen(scan) : 0.0, i);
+  for (std::size_t i = 0; i < at_.size(); ++i)
+    screened_.emplace_back(prune ? at_[i].matcher->screen(scan) : 0.0, i);
   if (prune) {
     std::partial_sort(screened_.begin(), screened_.begin() + p_.keep_positions, screened_.end(),
                       [](const auto& a, const auto& b) { return a.first > b.first; });

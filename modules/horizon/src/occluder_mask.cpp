@@ -14,8 +14,7 @@ inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 // Nearest pixel, YUV; the caller keeps (x, y) inside the image.
 Yuv pixelAt(const ImageView& im, int x, int y) {
   const std::uint8_t* row = im.data + sz(y) * im.stride;
-  if (im.format == PixelFormat::kBgr8)
-    return bgrToYuv(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
+  if (im.format == PixelFormat::kBgr8) return bgrToYuv(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
   return {static_cast<float>(row[2 * x]), static_cast<float>(row[4 * (x / 2) + 1]),
           static_cast<float>(row[4 * (x / 2) + 3])};
 }
@@ -23,8 +22,9 @@ Yuv pixelAt(const ImageView& im, int x, int y) {
 
 OccluderMask::OccluderMask(const OccluderParams& p, int max_cols) : p_(p) {
   if (!(p_.column_step_px >= 1.0) || !(p_.scan_step_px >= 0.5) || !(p_.gap_px >= 0.0) || p_.dilate_px < 0)
-    throw std::invalid_argument("occluder mask: column_step_px >= 1, scan_step_px >= 0.5, gap_px >= 0, "
-                                "dilate_px >= 0");
+    throw std::invalid_argument(
+        "occluder mask: column_step_px >= 1, scan_step_px >= 0.5, gap_px >= 0, "
+        "dilate_px >= 0");
   const auto n = sz(max_cols + 2);
   x_.reserve(n);
   b_.reserve(n);
@@ -78,8 +78,8 @@ int OccluderMask::apply(const ImageView& im, const BandGeometry& g, HorizonScan&
   };
   const float my = median(fy_), mu = median(fu_), mv = median(fv_);
   auto field = [&](const Yuv& q) {
-    return greenish(q) && std::fabs(q.u - mu) <= p_.chroma_tolerance && std::fabs(q.v - mv) <= p_.chroma_tolerance &&
-           std::fabs(q.y - my) <= p_.luma_tolerance;
+    return greenish(q) && std::fabs(q.u - mu) <= p_.chroma_tolerance &&
+           std::fabs(q.v - mv) <= p_.chroma_tolerance && std::fabs(q.y - my) <= p_.luma_tolerance;
   };
   for (int c = 0; c < scan.cols; c += every) {
     const double s = g.s_min + c * g.step;
@@ -109,8 +109,10 @@ int OccluderMask::apply(const ImageView& im, const BandGeometry& g, HorizonScan&
       const int a = idx_[idx_.size() - 2], b = idx_.back();
       const double cross = (x_[sz(b)] - x_[sz(a)]) * (b_[sz(i)] - b_[sz(a)]) -
                            (b_[sz(b)] - b_[sz(a)]) * (x_[sz(i)] - x_[sz(a)]);
-      if (cross <= 0.0) idx_.pop_back();  // b lies on or above the chord a-i: not on the lower hull
-      else break;
+      if (cross <= 0.0)
+        idx_.pop_back();  // b lies on or above the chord a-i: not on the lower hull
+      else
+        break;
     }
     idx_.push_back(i);
   }

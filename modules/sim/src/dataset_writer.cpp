@@ -62,20 +62,23 @@ void writeDatasetYml(const std::string& path, const std::string& name, const Cam
                      const FieldSpec& field, const std::string& extra, bool with_frames) {
   std::ofstream out = openOut(path);
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%%YAML:1.0\n---\nname: \"%s\"\ncamera:\n   width: %d\n   height: %d\n   fx: %.4f\n   fy: %.4f\n"
-                "   cx: %.4f\n   cy: %.4f\n   height_m: %.3f\n",
-                name.c_str(), cam.intr.width, cam.intr.height, cam.intr.fx, cam.intr.fy, cam.intr.cx, cam.intr.cy,
-                cam.intr.height_m);
+  std::snprintf(
+      buf, sizeof buf,
+      "%%YAML:1.0\n---\nname: \"%s\"\ncamera:\n   width: %d\n   height: %d\n   fx: %.4f\n   fy: %.4f\n"
+      "   cx: %.4f\n   cy: %.4f\n   height_m: %.3f\n",
+      name.c_str(), cam.intr.width, cam.intr.height, cam.intr.fx, cam.intr.fy, cam.intr.cx, cam.intr.cy,
+      cam.intr.height_m);
   out << buf << "ring_frames: \"ring_frames.csv\"\n";
   if (with_frames) out << "frames: \"frames.csv\"\n";
   out << extra;
-  std::snprintf(buf, sizeof buf, "field:\n   length_m: %.2f\n   width_m: %.2f\n", field.length_m, field.width_m);
+  std::snprintf(buf, sizeof buf, "field:\n   length_m: %.2f\n   width_m: %.2f\n", field.length_m,
+                field.width_m);
   out << buf;
   if (!out) throw InputError(path, 0, "", "write failed");
 }
 
-void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed, const std::string& dir) {
+void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed,
+                     const std::string& dir) {
   fs::create_directories(fs::path(dir) / "images");
   Renderer renderer(world, params.camera);
   std::ofstream csv = openOut((fs::path(dir) / "ring_frames.csv").string());
@@ -129,8 +132,8 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
     const RobotPose pose = drawPose(params, world.field, rng);
     renderer.setOccluders(placeOccluders(world, rng, pose.x_m, pose.y_m));
     const Effects fx = drawEffects(params.effects, rng);
-    const HorizonLine kin =
-        kinematicHorizon(params.camera, pose, params.horizon.pitch_sigma_deg, params.horizon.roll_sigma_deg, rng);
+    const HorizonLine kin = kinematicHorizon(params.camera, pose, params.horizon.pitch_sigma_deg,
+                                             params.horizon.roll_sigma_deg, rng);
     char name[64];
     std::snprintf(name, sizeof name, "images/frame_%04d.png", i);
     writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));

@@ -62,9 +62,10 @@ int ringBuild(const std::vector<std::string>& args) {
   ring::Ring ring = ring::buildRing(views, resolution, &report);
   if (!distances.empty()) {
     ring.distance_m = loadSurroundings(distances, ring.bins, ring.resolution_deg);
-    const auto known = std::count_if(ring.distance_m.begin(), ring.distance_m.end(), [](float d) { return d > 0; });
-    std::printf("distances: %.1f%% of the ring's bins from %s\n", 100.0 * static_cast<double>(known) / ring.bins,
-                distances.c_str());
+    const auto known =
+        std::count_if(ring.distance_m.begin(), ring.distance_m.end(), [](float d) { return d > 0; });
+    std::printf("distances: %.1f%% of the ring's bins from %s\n",
+                100.0 * static_cast<double>(known) / ring.bins, distances.c_str());
   }
   ring::saveRing(ring, out);
   std::printf(

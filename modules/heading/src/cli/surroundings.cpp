@@ -10,7 +10,8 @@
 
 namespace natlm::heading::cli {
 
-std::vector<float> loadSurroundings(const std::string& path, int bins, double resolution_deg, double max_gap_deg) {
+std::vector<float> loadSurroundings(const std::string& path, int bins, double resolution_deg,
+                                    double max_gap_deg) {
   const auto t = dataset::CsvTable::read(path);
   t.requireColumns({"bearing_deg", "distance_m"});
   std::vector<std::pair<double, double>> known;  // (bearing, distance)
@@ -34,12 +35,14 @@ std::vector<float> loadSurroundings(const std::string& path, int bins, double re
     const std::size_t lo = (hi + n - 1) % n;
     const double span = wrap360(known[hi].first - known[lo].first), off = wrap360(b - known[lo].first);
     if (span == 0.0 || n == 1) {
-      if (angularDistance(known[hi].first, b) <= max_gap_deg / 2) out[static_cast<std::size_t>(k)] = static_cast<float>(known[hi].second);
+      if (angularDistance(known[hi].first, b) <= max_gap_deg / 2)
+        out[static_cast<std::size_t>(k)] = static_cast<float>(known[hi].second);
       continue;
     }
     if (span > max_gap_deg) continue;
     const double f = off / span;
-    out[static_cast<std::size_t>(k)] = static_cast<float>((1.0 - f) * known[lo].second + f * known[hi].second);
+    out[static_cast<std::size_t>(k)] =
+        static_cast<float>((1.0 - f) * known[lo].second + f * known[hi].second);
   }
   return out;
 }

@@ -101,7 +101,7 @@ class HorizonMatcher final : public Estimator {
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::size_t centreRow_ = 0;
-  std::vector<float> integral_;  // [(row * stride_ + col) * 4 + {Y, U, V, invalid}]
+  std::vector<float> integral_;             // [(row * stride_ + col) * 4 + {Y, U, V, invalid}]
   const HorizonMatcher* shared_ = nullptr;  // whose integral image to read (null: our own)
   std::size_t stride_ = 0, maxLen_ = 0;
 };

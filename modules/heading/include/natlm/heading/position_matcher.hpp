@@ -17,14 +17,15 @@ namespace natlm::heading {
 class PositionMatcher final : public Estimator {
  public:
   struct Params {
-    HorizonMatcher::Params plain;      ///< without distances: the whole estimator
-    HorizonMatcher::Params warped;     ///< against each position's panorama (scales near 1)
-    double spacing_m = 1.5;            ///< grid of hypothesised positions, metres apart (0: never warp)
-    double half_length_m = 4.5;        ///< grid extent along x, metres from the centre
-    double half_width_m = 3.0;         ///< grid extent along y, metres from the centre
-    double min_clearance_m = 0.5;      ///< positions nearer the surroundings than this are skipped, m
-    double min_coverage = 0.8;         ///< share of ring bins with a distance needed to warp
-    int keep_positions = 0;            ///< >0: only the best this many positions on a horizon-row look are matched fully
+    HorizonMatcher::Params plain;   ///< without distances: the whole estimator
+    HorizonMatcher::Params warped;  ///< against each position's panorama (scales near 1)
+    double spacing_m = 1.5;         ///< grid of hypothesised positions, metres apart (0: never warp)
+    double half_length_m = 4.5;     ///< grid extent along x, metres from the centre
+    double half_width_m = 3.0;      ///< grid extent along y, metres from the centre
+    double min_clearance_m = 0.5;   ///< positions nearer the surroundings than this are skipped, m
+    double min_coverage = 0.8;      ///< share of ring bins with a distance needed to warp
+    int keep_positions =
+        0;  ///< >0: only the best this many positions on a horizon-row look are matched fully
   };
   explicit PositionMatcher(const Params& p);
   [[nodiscard]] std::string_view name() const override { return "default"; }
