@@ -75,3 +75,5 @@ surround:                            # distance of the static surroundings from 
   mode: "constant"                   # "constant" (distance_m) or "table" (distances_m per bearing bin)
   distance_m: 8.0                    # constant mode: radius of the room, m, [0.5, 1000]
   distances_m: [ ]                   # table mode: N distances (m) at bearings k * 360 / N from +x
+  use_ring_distances: 1              # 1 = a ring that knows distances (ring build --distances, landmarks)
+                                     # replaces the model above; its unknown bins keep the model above, {0, 1}

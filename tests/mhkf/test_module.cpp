@@ -29,6 +29,7 @@ TEST(Config, TheShippedFileLoadsWithItsValues) {
   EXPECT_NEAR(p.landmarks.at(FeatureKind::kPenaltySpot, 1).x_m, -3.2, 1e-12);
   EXPECT_TRUE(p.surround.isConstant());
   EXPECT_DOUBLE_EQ(p.surround.distanceAt(123.0), 8.0);
+  EXPECT_TRUE(p.use_ring_distances);
 }
 
 TEST(Config, AMissingKeyFailsNamingIt) {

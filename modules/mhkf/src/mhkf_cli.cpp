@@ -57,6 +57,15 @@ int track(const std::vector<std::string>& args) {
       std::cerr << "natlm track: " << dataset << " has no sequence (dataset.yml must name sequence: ...)\n";
       return 1;
     }
+    if (!ring.empty()) {
+#ifdef NATLM_MHKF_HAVE_VISION
+      // The ring's distances (if it knows them) drive the centre-heading model (docs/mhkf.md).
+      std::cerr << "natlm track: " << natlm::mhkf::applyRingDistances(params, natlm::mhkf::ringDistances(ring)) << "\n";
+#endif
+    } else {
+      std::cerr << "natlm track: centre-heading model: configured, " << natlm::mhkf::describeSurround(params.surround)
+                << " (no --ring)\n";
+    }
     std::unique_ptr<natlm::mhkf::HeadingSource> source;
     if (vm.count("simulated-heading")) {
       if (!(sim_sigma > 0.0 && sim_sigma <= 90.0)) {

@@ -1,5 +1,7 @@
 #include "natlm/mhkf/params.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "natlm/core/config.hpp"
@@ -77,6 +79,7 @@ MhkfParams loadParams(const Config& cfg) {
 
   const Config su = cfg.section("surround");
   const std::string mode = su.string("mode");
+  p.use_ring_distances = su.boolean("use_ring_distances");
   try {
     if (mode == "constant") {
       p.surround = SurroundDistance::constant(su.number("distance_m", 0.5, 1000.0));
@@ -89,6 +92,37 @@ MhkfParams loadParams(const Config& cfg) {
     throw ConfigError(cfg.origin() + ": surround: " + e.what());
   }
   return p;
+}
+
+std::string describeSurround(const SurroundDistance& s) {
+  char buf[128];
+  if (s.isConstant()) {
+    std::snprintf(buf, sizeof buf, "constant %.2f m", s.distanceAt(0.0));
+    return buf;
+  }
+  double lo = 1e300, hi = 0.0;
+  const int n = s.bins();
+  for (int k = 0; k < n; ++k) {
+    const double d = s.distanceAt(360.0 * k / n);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  std::snprintf(buf, sizeof buf, "table of %d bins, %.2f..%.2f m", n, lo, hi);
+  return buf;
+}
+
+std::string applyRingDistances(MhkfParams& p, std::span<const float> ring_distance_m) {
+  const std::string configured = describeSurround(p.surround);
+  if (!p.use_ring_distances)
+    return "centre-heading model: configured, " + configured + " (surround.use_ring_distances: 0)";
+  int known = 0;
+  SurroundDistance s = SurroundDistance::fromRing(ring_distance_m, p.surround, &known);
+  if (known == 0)
+    return "centre-heading model: configured, " + configured + " (the ring knows no distances)";
+  p.surround = std::move(s);
+  return "centre-heading model: the ring's distances, " + std::to_string(known) + " of " +
+         std::to_string(ring_distance_m.size()) + " bins known (" + describeSurround(p.surround) +
+         "; unknown bins: configured " + configured + ")";
 }
 
 }  // namespace natlm::mhkf

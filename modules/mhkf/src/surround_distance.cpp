@@ -28,6 +28,30 @@ SurroundDistance SurroundDistance::table(std::vector<double> distance_m) {
   return s;
 }
 
+SurroundDistance SurroundDistance::fromRing(std::span<const float> distance_m, const SurroundDistance& fallback,
+                                            int* known_bins) {
+  int known = 0;
+  std::vector<double> d(distance_m.size());
+  const double bin_deg = distance_m.empty() ? 1.0 : 360.0 / static_cast<double>(distance_m.size());
+  for (std::size_t k = 0; k < distance_m.size(); ++k) {
+    const double v = static_cast<double>(distance_m[k]);
+    // The same "unknown" as the heading module's PositionMatcher (<= 0), plus anything table() would
+    // reject: a surroundings point inside the centre circle is no distance a ring can mean.
+    if (std::isfinite(v) && v > 0.5) {
+      d[k] = v;
+      ++known;
+    } else {
+      d[k] = fallback.distanceAt(static_cast<double>(k) * bin_deg);
+    }
+  }
+  if (known_bins) *known_bins = known;
+  if (known == 0 || d.size() < 4) {
+    if (known_bins) *known_bins = 0;
+    return fallback;
+  }
+  return table(std::move(d));
+}
+
 double SurroundDistance::distanceAt(double bearing_deg) const {
   if (table_.empty()) return constant_m_;
   const int n = static_cast<int>(table_.size());

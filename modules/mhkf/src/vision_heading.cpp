@@ -62,4 +62,6 @@ std::unique_ptr<HeadingSource> makeVisionHeading(const dataset::Dataset& ds, con
   return std::make_unique<VisionHeading>(ds, ring_path, method);
 }
 
+std::vector<float> ringDistances(const std::string& ring_path) { return ring::loadRing(ring_path).distance_m; }
+
 }  // namespace natlm::mhkf

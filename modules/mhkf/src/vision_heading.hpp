@@ -3,6 +3,7 @@
 // Built only when the horizon, ring and heading modules are (NATLM_MHKF_HAVE_VISION).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "natlm/mhkf/track.hpp"
 
@@ -11,5 +12,9 @@ namespace natlm::mhkf {
 /// Throws InputError for an unreadable ring; per-row image errors are reported by headingFor's caller.
 std::unique_ptr<HeadingSource> makeVisionHeading(const dataset::Dataset& ds, const std::string& ring_path,
                                                  const std::string& method);
+
+/// The ring's per-bin distances (ring::Ring::distance_m; empty when the ring knows none), for the
+/// filter's centre-heading model. Throws InputError for an unreadable ring.
+std::vector<float> ringDistances(const std::string& ring_path);
 
 }  // namespace natlm::mhkf

@@ -1,5 +1,6 @@
 #pragma once
 // Parameters of the multi-hypothesis Kalman filter (config/mhkf.yml; docs/mhkf.md explains each).
+#include <span>
 #include <string>
 
 #include "natlm/mhkf/field_model.hpp"
@@ -76,9 +77,20 @@ struct MhkfParams {
 
   FieldLandmarks landmarks = FieldLandmarks::splDefault();
   SurroundDistance surround = SurroundDistance::constant(8.0);
+  /// surround.use_ring_distances: a ring that knows distances replaces `surround` (applyRingDistances)
+  bool use_ring_distances = true;
 };
 
 /// Reads every key (a missing or out-of-range one throws ConfigError naming it).
 MhkfParams loadParams(const Config& cfg);
+
+/// The centre-heading model for a filter that runs with a ring (issue #6: "from config or from the
+/// ring's per-bin distances"): when `use_ring_distances` is on and the ring knows distances
+/// (ring::Ring::distance_m, empty = unknown), `surround` becomes SurroundDistance::fromRing of them,
+/// the configured model filling the unknown bins. Returns the line to log, naming the model in use.
+std::string applyRingDistances(MhkfParams& p, std::span<const float> ring_distance_m);
+
+/// One line naming the centre-heading model of `s` ("constant 8.0 m", "table of 72 bins, 4.1..9.3 m").
+std::string describeSurround(const SurroundDistance& s);
 
 }  // namespace natlm::mhkf
