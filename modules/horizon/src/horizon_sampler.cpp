@@ -27,8 +27,10 @@ HorizonSampler::HorizonSampler(const SamplerParams& params)
 
 namespace {
 
-// Bilinear sample of a BGR8 or YUYV image at (u, v); false outside [0, w-1] x [0, h-1].
-bool sampleYuv(const ImageView& im, double u, double v, Yuv& out) {
+// Bilinear sample of a BGR8 or YUYV image at (u, v); false outside [0, w-1] x [0, h-1]. The format
+// is a template parameter so that the per-sample path has no format branch.
+template <PixelFormat F>
+inline bool sampleYuv(const ImageView& im, double u, double v, Yuv& out) {
   if (!(u >= 0.0) || !(v >= 0.0) || u > im.width - 1 || v > im.height - 1) return false;
   const int u0 = std::min(static_cast<int>(u), im.width - 2 < 0 ? 0 : im.width - 2);
   const int v0 = std::min(static_cast<int>(v), im.height - 2 < 0 ? 0 : im.height - 2);
@@ -37,22 +39,48 @@ bool sampleYuv(const ImageView& im, double u, double v, Yuv& out) {
   const float w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
   const std::uint8_t* r0 = im.data + static_cast<std::size_t>(v0) * im.stride;
   const std::uint8_t* r1 = im.data + static_cast<std::size_t>(v1) * im.stride;
-  if (im.format == PixelFormat::kBgr8) {
+  if constexpr (F == PixelFormat::kBgr8) {
     float c[3];
     for (int k = 0; k < 3; ++k) {
       c[k] = w00 * r0[u0 * 3 + k] + w10 * r0[u1 * 3 + k] + w01 * r1[u0 * 3 + k] + w11 * r1[u1 * 3 + k];
     }
     out = bgrToYuv(c[0], c[1], c[2]);
     return true;
+  } else {
+    // YUYV: Y at every pixel (byte 2u), U at byte 4*(u/2)+1 and V at 4*(u/2)+3 shared by a pixel pair.
+    auto yAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[2 * x]); };
+    auto uAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[4 * (x / 2) + 1]); };
+    auto vAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[4 * (x / 2) + 3]); };
+    out.y = w00 * yAt(r0, u0) + w10 * yAt(r0, u1) + w01 * yAt(r1, u0) + w11 * yAt(r1, u1);
+    out.u = w00 * uAt(r0, u0) + w10 * uAt(r0, u1) + w01 * uAt(r1, u0) + w11 * uAt(r1, u1);
+    out.v = w00 * vAt(r0, u0) + w10 * vAt(r0, u1) + w01 * vAt(r1, u0) + w11 * vAt(r1, u1);
+    return true;
   }
-  // YUYV: Y at every pixel (byte 2u), U at byte 4*(u/2)+1 and V at 4*(u/2)+3 shared by a pixel pair.
-  auto yAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[2 * x]); };
-  auto uAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[4 * (x / 2) + 1]); };
-  auto vAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[4 * (x / 2) + 3]); };
-  out.y = w00 * yAt(r0, u0) + w10 * yAt(r0, u1) + w01 * yAt(r1, u0) + w11 * yAt(r1, u1);
-  out.u = w00 * uAt(r0, u0) + w10 * uAt(r0, u1) + w01 * uAt(r1, u0) + w11 * uAt(r1, u1);
-  out.v = w00 * vAt(r0, u0) + w10 * vAt(r0, u1) + w01 * vAt(r1, u0) + w11 * vAt(r1, u1);
-  return true;
+}
+
+// Every band sample: row r at offset o along the normal from the line point of column c.
+template <PixelFormat F>
+int sampleBand(const ImageView& im, double pu, double pv, double du, double dv, double nu, double nv,
+               double sMin, double step, double f_px, double dist, HorizonScan& out) {
+  int validCount = 0;
+  for (int c = 0; c < out.cols; ++c) {
+    const double s = sMin + c * step;
+    // s grows to the right; bearings grow to the left (CCW).
+    out.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(bearingAlongHorizon(-s, dist, f_px));
+    const double lu = pu + s * du, lv = pv + s * dv;
+    for (int r = 0; r < out.rows; ++r) {
+      const double o = out.row_offset_px[static_cast<std::size_t>(r)];
+      Yuv yuv{0, 0, 0};
+      const bool ok = sampleYuv<F>(im, lu + o * nu, lv + o * nv, yuv);
+      const std::size_t i = out.at(r, c);
+      out.y[i] = yuv.y;
+      out.u[i] = yuv.u;
+      out.v[i] = yuv.v;
+      out.valid[i] = ok ? 1 : 0;
+      validCount += ok;
+    }
+  }
+  return validCount;
 }
 
 }  // namespace
@@ -97,24 +125,11 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const double mid = 0.5 * (rows - 1);
   for (int r = 0; r < rows; ++r)
     out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);
-  int validCount = 0;
-  for (int c = 0; c < cols; ++c) {
-    const double s = sMin + c * params_.column_step_px;
-    // s grows to the right; bearings grow to the left (CCW).
-    out.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(bearingAlongHorizon(-s, dist, k.fx));
-    for (int r = 0; r < rows; ++r) {
-      const double o = out.row_offset_px[static_cast<std::size_t>(r)];
-      const double u = pu + s * du + o * nu, v = pv + s * dv + o * nv;
-      Yuv yuv{0, 0, 0};
-      const bool ok = sampleYuv(im, u, v, yuv);
-      const std::size_t i = out.at(r, c);
-      out.y[i] = yuv.y;
-      out.u[i] = yuv.u;
-      out.v[i] = yuv.v;
-      out.valid[i] = ok ? 1 : 0;
-      validCount += ok;
-    }
-  }
+  const int validCount = im.format == PixelFormat::kBgr8
+                             ? sampleBand<PixelFormat::kBgr8>(im, pu, pv, du, dv, nu, nv, sMin,
+                                                              params_.column_step_px, k.fx, dist, out)
+                             : sampleBand<PixelFormat::kYuyv>(im, pu, pv, du, dv, nu, nv, sMin,
+                                                              params_.column_step_px, k.fx, dist, out);
   if (validCount == 0) throw std::invalid_argument("horizon line lies outside the image");
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, params_.column_step_px}, out);
 }
