@@ -1,11 +1,12 @@
 natlm_add_module(NAME landmarks
   SOURCES src/bands.cpp src/edit_distance.cpp src/triangulation.cpp src/relocalisation.cpp
           src/ring_distance.cpp src/landmark_map.cpp src/params.cpp src/synthetic_world.cpp
-          src/bands_message.cpp src/pose_verify.cpp
+          src/bands_message.cpp src/pose_verify.cpp src/ring_distance_io.cpp
   DEPS natlm::interfaces natlm::core)
 
 # natlm landmarks eval: on the simulator when it is built, else on the module's own flat world.
-set(_lm_cli_sources src/landmarks_cli.cpp src/eval_run.cpp src/eval_scene_flat.cpp)
+set(_lm_cli_sources src/landmarks_cli.cpp src/distances_cli.cpp src/eval_run.cpp src/eval_map.cpp
+                     src/eval_scene_flat.cpp)
 set(_lm_cli_deps natlm::landmarks)
 if(TARGET natlm_sim AND TARGET natlm_horizon)
   list(APPEND _lm_cli_sources src/eval_scene_sim.cpp)

@@ -10,6 +10,8 @@ namespace natlm::landmarks::eval {
 
 struct EvalOptions {
   int mapping_pairs = 32;          ///< pairs of robots at known poses that map the scene
+  int map_views = 1;               ///< headings per mapping pair (the pair turns together)
+  double map_pan_deg = 40.0;       ///< between those headings, degrees
   int trials = 100;                ///< relocalisation trials from random field poses
   std::uint64_t seed = 1;
   double heading_sigma_deg = 3.0;  ///< error of the heading hypothesis relocalisation is given

@@ -19,6 +19,8 @@ class Scene {
   virtual void scan(const Pose2& pose, std::uint64_t noise_seed, std::uint64_t shared_seed, HorizonScan& out) = 0;
   /// Horizontal distance from (x, y) along field bearing `bearing_deg` to the static world (+inf if none).
   [[nodiscard]] virtual double range(double x_m, double y_m, double bearing_deg) const = 0;
+  /// Distance from the field centre along `bearing_deg` to the static world, at camera height.
+  [[nodiscard]] virtual double rangeFromCentre(double bearing_deg) const { return range(0.0, 0.0, bearing_deg); }
   [[nodiscard]] virtual double fieldHalfLength() const { return 4.5; }
   [[nodiscard]] virtual double fieldHalfWidth() const { return 3.0; }
 };

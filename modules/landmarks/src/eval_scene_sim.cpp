@@ -18,8 +18,16 @@
 namespace natlm::landmarks::eval {
 namespace {
 
+// "random:<seed>[:<style>]" (style as natlm sim frames --style), "file:<path>" or "<path>.yml", else a preset.
 sim::World worldFor(const std::string& spec) {
-  if (spec.rfind("random:", 0) == 0) return sim::randomWorld(std::stoull(spec.substr(7)));
+  if (spec.rfind("random:", 0) == 0) {
+    const std::string rest = spec.substr(7);
+    const std::size_t colon = rest.find(':');
+    const std::uint64_t seed = std::stoull(rest.substr(0, colon));
+    return colon == std::string::npos ? sim::randomWorld(seed)
+                                      : sim::randomWorld(seed, sim::randomWorldStyle(rest.substr(colon + 1)));
+  }
+  if (spec.rfind("file:", 0) == 0) return sim::loadWorld(spec.substr(5));
   if (spec.size() > 4 && spec.substr(spec.size() - 4) == ".yml") return sim::loadWorld(spec);
   return sim::presetWorld(spec);
 }
@@ -59,6 +67,10 @@ class SimScene final : public Scene {
     double hx = 0.0, hy = 0.0;
     if (!truth_.hitPoint(x_m, y_m, bearing_deg, params_.camera.intr.height_m, hx, hy)) return INFINITY;
     return std::hypot(hx - x_m, hy - y_m);
+  }
+  [[nodiscard]] double rangeFromCentre(double bearing_deg) const override {
+    // The truth natlm sim frames writes as surroundings.csv.
+    return truth_.rangeFromCentre(bearing_deg, params_.camera.intr.height_m);
   }
   [[nodiscard]] double fieldHalfLength() const override { return 0.5 * world_.field.length_m; }
   [[nodiscard]] double fieldHalfWidth() const override { return 0.5 * world_.field.width_m; }

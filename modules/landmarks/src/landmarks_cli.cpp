@@ -81,6 +81,8 @@ int evalCommand(const std::vector<std::string>& args) {
       "random", po::value(&randoms), "number of random worlds (seeds seed..seed+N-1), default 3")(
       "trials", po::value(&opt.trials), "relocalisation trials per world (default 100)")(
       "pairs", po::value(&opt.mapping_pairs), "mapping robot pairs per world (default 32)")(
+      "map-views", po::value(&opt.map_views), "headings per mapping pair (default 1)")(
+      "map-pan", po::value(&opt.map_pan_deg), "between those headings, degrees (default 40)")(
       "seed", po::value(&opt.seed), "random seed (default 1)")(
       "views", po::value(&opt.views), "frames per relocalisation: 1 or 3 (head pan +-40 deg)")(
       "heading-sigma", po::value(&opt.heading_sigma_deg), "error of the heading given to relocalisation, deg (3)")(
@@ -97,7 +99,7 @@ int evalCommand(const std::vector<std::string>& args) {
                                          "[--trials N] [--seed S] [--source sim|flat]"))
     return *rc;
   opt.no_heading = !skip_noheading;
-  if (opt.trials < 1 || opt.mapping_pairs < 1 || randoms < 0) {
+  if (opt.trials < 1 || opt.mapping_pairs < 1 || opt.map_views < 1 || randoms < 0) {
     std::cerr << "natlm: --trials and --pairs must be >= 1, --random >= 0\n";
     return 2;
   }
