@@ -168,6 +168,36 @@ TEST(DemoParams, MissingKeyIsNamed) {
   fs::remove_all(dir);
 }
 
+TEST(DemoParams, RingDistancesSwitchIsReadAndRequired) {
+  const fs::path src = fs::path(NATLM_SOURCE_DIR) / "config/demo/demo.yml";
+  const fs::path dir = fs::temp_directory_path() / ("natlm_demo_ring_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // Copies the shipped file with the ring.distances value replaced (the key renamed when `value` is
+  // empty: dropping it would leave the section empty, a YAML error rather than a missing key).
+  auto variant = [&](const std::string& value) {
+    std::ifstream in(src);
+    std::ofstream out(dir / "demo.yml");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("  distances:", 0) == 0) {
+        out << (value.empty() ? "  distance_s: 1" : "  distances: " + value) << "\n";
+      } else {
+        out << line << "\n";
+      }
+    }
+    return (dir / "demo.yml").string();
+  };
+  EXPECT_TRUE(DemoParams::load(variant("1")).ring_distances);
+  EXPECT_FALSE(DemoParams::load(variant("0")).ring_distances);
+  try {
+    DemoParams::load(variant(""));
+    ADD_FAILURE() << "no error for a missing ring.distances";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("distances"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(DomainBase, StaysInTheDdsRangeForSevenRobots) {
   for (long pid = 0; pid < 5000; pid += 7) {
     const int b = domainBaseFor(pid);

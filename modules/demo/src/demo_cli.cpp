@@ -68,9 +68,16 @@ int demoRobot(const std::vector<std::string>& args) {
 }
 
 /// Builds the ring with `natlm ring build` on the dataset's calibration frames.
+/// With `distances` the ring also gets the simulator's true distances (dataset/surroundings.csv).
 void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
-               const std::string& log) {
-  ChildProcess p(exe, {"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir}, log);
+               bool distances, const std::string& log) {
+  std::vector<std::string> args{"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir};
+  if (distances) {
+    const std::string csv = (fs::path(dataset) / "surroundings.csv").string();
+    if (!fs::exists(csv)) throw InputError(csv, 0, "", "ring.distances is 1 but the dataset has no surroundings.csv");
+    args.insert(args.end(), {"--distances", csv});
+  }
+  ChildProcess p(exe, args, log);
   std::vector<std::string> lines;  // its stdout (a summary line) is not needed
   for (;;) {
     lines.clear();
@@ -136,9 +143,9 @@ int demoMain(const std::vector<std::string>& args) {
     const std::string dataset_dir = (root / "dataset").string();
     const sim::MatchSummary ms = sim::writeMatchDataset(world, sp, mo, dataset_dir);
     const std::string ring = (root / "ring.yml").string();
-    buildRing(exe, dataset_dir, ring, config_dir, (root / "ring_build.log").string());
+    buildRing(exe, dataset_dir, ring, config_dir, params.ring_distances, (root / "ring_build.log").string());
     std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds << " s, seed " << seed
-              << ", " << ms.kidnaps << " kidnaps; ring " << ring << "; DDS domains " << domain_base << ".."
+              << ", " << ms.kidnaps << " kidnaps; ring " << ring << (params.ring_distances ? " (with distances)" : "") << "; DDS domains " << domain_base << ".."
               << domain_base + robots << " (loopback)\n";
     const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
 

@@ -22,6 +22,7 @@ DemoParams DemoParams::load(const std::string& path) {
   p.perception_every_n = perception.integer("every_n_frames", 1, 30);
   p.band_margin_px = perception.integer("band_margin_px", 0, 100);
   p.occluders = perception.boolean("occluders");
+  p.ring_distances = c.section("ring").boolean("distances");
   const Config heading = c.section("heading");
   p.heading_method = heading.string("method");
   p.horizon_config = besides(heading, "horizon_config");

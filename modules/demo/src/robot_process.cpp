@@ -22,6 +22,7 @@
 #include "natlm/horizon/params.hpp"
 #include "natlm/mhkf/feature_model.hpp"
 #include "natlm/mhkf/track.hpp"
+#include "natlm/ring/ring.hpp"
 #include "natlm/runtime/hybrid_bus.hpp"
 #include "natlm/runtime/plugin_library.hpp"
 #include "natlm/sim/match.hpp"
@@ -127,6 +128,8 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   const int bins = Config::load(p.heading_config).integer("bins", 8, 3600);
   mhkf::MhkfParams mp = mhkf::loadParams(Config::load(p.filter_config));
   mp.use_heading = o.use_heading;
+  // A ring that knows distances drives the filter's centre-heading model too (docs/mhkf.md).
+  std::cerr << "robot " << o.robot << ": " << mhkf::applyRingDistances(mp, ring::loadRing(o.ring).distance_m) << "\n";
 
   const auto dirs = runtime::defaultPluginDirs();
   runtime::LoadedModule heading = runtime::createModule("heading", dirs, headingConfig(p, o.ring, o.robot));

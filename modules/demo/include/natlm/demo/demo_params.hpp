@@ -9,6 +9,7 @@ struct DemoParams {
   int perception_every_n = 1;   ///< heading on every N-th camera frame
   int band_margin_px = 3;       ///< rows rendered beyond the sampler's band, pixels
   bool occluders = true;        ///< teammates drawn into each other's frames
+  bool ring_distances = false;  ///< build the ring with the dataset's surroundings.csv (a ring that knows distances)
   std::string heading_method = "default";
   std::string horizon_config, heading_config;  ///< absolute paths
   std::string filter_config;                   ///< absolute path (config/mhkf.yml)
