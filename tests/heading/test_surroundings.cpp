@@ -1,8 +1,10 @@
 // Surroundings distances for a ring (natlm ring build --distances): interpolation, gaps, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "natlm/core/error.hpp"
 #include "surroundings.hpp"
@@ -46,4 +48,31 @@ TEST(Surroundings, BadRowsNameFileAndLine) {
   EXPECT_THROW(natlm::heading::cli::loadSurroundings(cols, 360, 1.0), natlm::InputError);
   EXPECT_THROW(natlm::heading::cli::loadSurroundings("/nonexistent/s.csv", 360, 1.0), natlm::InputError);
   for (const auto& p : {neg, nan, range, none, cols}) std::filesystem::remove(p);
+}
+
+TEST(Surroundings, MutatedFilesLoadOrNameTheFile) {
+  const std::string good = "bearing_deg,distance_m\n0,4.5\n0.25,4.5\n90,\n180,7.25\n359.75,4.5\n";
+  static const std::string alphabet = ",\n-.e0123456789naif ";
+  std::mt19937 rng(99);
+  const auto path = writeCsv("fuzz", good);
+  for (int i = 0; i < 500; ++i) {
+    std::string s = good;
+    for (int e = 0; e < 1 + static_cast<int>(rng() % 4); ++e) {
+      const std::size_t at = rng() % s.size();
+      if (rng() % 2)
+        s[at] = alphabet[rng() % alphabet.size()];
+      else
+        s.erase(at, 1 + rng() % 5);
+      if (s.empty()) s = ",";
+    }
+    std::ofstream(path) << s;
+    try {
+      const auto d = natlm::heading::cli::loadSurroundings(path, 1440, 0.25);
+      ASSERT_EQ(d.size(), 1440u);
+      for (float x : d) ASSERT_TRUE(std::isfinite(x) && x >= 0.0f) << s;
+    } catch (const natlm::InputError& e) {
+      ASSERT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
 }

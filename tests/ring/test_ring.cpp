@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
@@ -73,5 +74,47 @@ TEST(RingFile, RoundTripsAndRejectsCorruptFiles) {
   std::ofstream(other) << "%YAML:1.0\n---\nfoo: 1\n";
   EXPECT_THROW(ring::loadRing(other), InputError);
   EXPECT_THROW(ring::loadRing((dir / "missing.yml").string()), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
+  // A ring file with distances, mutated many ways: it loads into a consistent ring or fails with an
+  // InputError naming the file, never with anything else.
+  auto ring = test::ringOf(test::SegmentWorld::random(10, 12), 5.0, 3);
+  ring.distance_m.assign(static_cast<std::size_t>(ring.bins), 6.5f);
+  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ringfuzz_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string good = (dir / "good.yml").string(), bad = (dir / "bad.yml").string();
+  ring::saveRing(ring, good);
+  std::ifstream in(good);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  static const std::string alphabet = ":,[]-.e0123456789 \n\"abc";
+  std::mt19937 rng(5);
+  for (int i = 0; i < 300; ++i) {
+    std::string s = text;
+    for (int e = 0; e < 1 + static_cast<int>(rng() % 4); ++e) {
+      const std::size_t at = rng() % s.size();
+      switch (rng() % 3) {
+        case 0:
+          s[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          s.erase(at, 1 + rng() % 12);
+          break;
+        default:
+          s.insert(at, 1, alphabet[rng() % alphabet.size()]);
+          break;
+      }
+    }
+    std::ofstream(bad) << s;
+    try {
+      const auto r = ring::loadRing(bad);
+      ASSERT_EQ(r.y.size(), static_cast<std::size_t>(r.bins * r.rows));
+      ASSERT_EQ(r.weight.size(), static_cast<std::size_t>(r.bins));
+      ASSERT_TRUE(r.distance_m.empty() || r.distance_m.size() == static_cast<std::size_t>(r.bins));
+    } catch (const InputError& e) {
+      ASSERT_NE(std::string(e.what()).find("bad.yml"), std::string::npos) << e.what();
+    }
+  }
   std::filesystem::remove_all(dir);
 }

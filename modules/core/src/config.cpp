@@ -14,11 +14,12 @@ Config Config::load(const std::string& path) {
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and std::length_error for some malformed keys
     throw ConfigError(path + ": not a valid YAML/JSON config: " + e.what());
   }
   if (!fs.isOpened()) throw ConfigError(path + ": cannot open config file");
   cv::FileNode root = fs.root();
+  if (!root.isMap()) throw ConfigError(path + ": not a valid config: the top level must be a map of keys");
   return Config(std::move(fs), root, path, "");
 }
 
@@ -26,11 +27,12 @@ Config Config::fromString(const std::string& yaml, const std::string& origin) {
   cv::FileStorage fs;
   try {
     fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
     throw ConfigError(origin + ": not a valid YAML/JSON config: " + e.what());
   }
   if (!fs.isOpened()) throw ConfigError(origin + ": cannot parse config");
   cv::FileNode root = fs.root();
+  if (!root.isMap()) throw ConfigError(origin + ": not a valid config: the top level must be a map of keys");
   return Config(std::move(fs), root, origin, "");
 }
 

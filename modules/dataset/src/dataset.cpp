@@ -120,6 +120,10 @@ void readObservations(Dataset& ds, const std::string& path) {
 
 }  // namespace
 
+namespace {
+void readHeader(const cv::FileStorage& f, const std::string& yml, const std::string& dir, Dataset& ds);
+}  // namespace
+
 Dataset loadDataset(const std::string& dir) {
   Dataset ds;
   ds.root = dir;
@@ -128,10 +132,23 @@ Dataset loadDataset(const std::string& dir) {
   cv::FileStorage f;
   try {
     f.open(yml, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and std::length_error for some malformed keys
     throw InputError(yml, 0, "", std::string("malformed YAML: ") + e.what());
   }
   if (!f.isOpened()) throw InputError(yml, 0, "", "cannot open");
+  if (!f.root().isMap()) throw InputError(yml, 0, "", "malformed YAML: the top level must be a map of keys");
+  try {
+    readHeader(f, yml, dir, ds);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // a node of the wrong kind deep in the file
+    throw InputError(yml, 0, "", std::string("malformed YAML: ") + e.what());
+  }
+  return ds;
+}
+
+namespace {
+void readHeader(const cv::FileStorage& f, const std::string& yml, const std::string& dir, Dataset& ds) {
   ds.name = f["name"].empty() ? fs::path(dir).filename().string() : static_cast<std::string>(f["name"]);
   cv::FileNode cam = f["camera"];
   if (cam.empty() || !cam.isMap()) throw InputError(yml, 0, "camera", "missing camera section");
@@ -160,8 +177,8 @@ Dataset loadDataset(const std::string& dir) {
   if (auto p = table("frames"); !p.empty()) readFrames(ds, p);
   if (auto p = table("sequence"); !p.empty()) readSequence(ds, p);
   if (auto p = table("observations"); !p.empty()) readObservations(ds, p);
-  return ds;
 }
+}  // namespace
 
 cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const std::string& csv) {
   const std::string path = ds.pathOf(image);

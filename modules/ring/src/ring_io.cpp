@@ -50,16 +50,32 @@ void saveRing(const Ring& ring, const std::string& path) {
   fs.release();
 }
 
+namespace {
+Ring readRing(const cv::FileNode& root, const std::string& path);
+}  // namespace
+
 Ring loadRing(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "ring file not found");
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and std::length_error for some malformed keys
     throw InputError(path, 0, "", std::string("corrupt ring file: ") + e.what());
   }
   if (!fs.isOpened()) throw InputError(path, 0, "", "cannot open ring file");
-  const cv::FileNode root = fs.root();
+  if (!fs.root().isMap())
+    throw InputError(path, 0, "", "corrupt ring file: the top level is not a map of keys");
+  try {
+    return readRing(fs.root(), path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // a node of the wrong kind
+    throw InputError(path, 0, "", std::string("corrupt ring file: ") + e.what());
+  }
+}
+
+namespace {
+Ring readRing(const cv::FileNode& root, const std::string& path) {
   if (root["natlm_ring_version"].empty())
     throw InputError(path, 0, "natlm_ring_version", "missing: not a natlm ring file");
   const int version = static_cast<int>(root["natlm_ring_version"]);
@@ -82,8 +98,13 @@ Ring loadRing(const std::string& path) {
   ring.v = readMat(root, path, "v", ring.rows, ring.bins);
   ring.weight = readMat(root, path, "weight", 1, ring.bins);
   ring.stability = readMat(root, path, "stability", 1, ring.bins);
-  if (!root["distance_m"].empty()) ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
+  if (!root["distance_m"].empty()) {
+    ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
+    for (float d : ring.distance_m)
+      if (d < 0.0f) throw InputError(path, 0, "distance_m", "holds a negative distance (0 means unknown)");
+  }
   return ring;
 }
+}  // namespace
 
 }  // namespace natlm::ring

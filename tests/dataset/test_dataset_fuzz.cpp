@@ -1,0 +1,106 @@
+// Mutated dataset tables and dataset.yml: every input either loads (bad rows reported, none
+// crashing) or fails with natlm's InputError naming the file. Deterministic seeds: a failure reproduces.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "fixture.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/dataset/csv.hpp"
+#include "natlm/dataset/dataset.hpp"
+
+using namespace natlm;
+
+namespace {
+std::string mutate(std::string s, std::mt19937& rng) {
+  static const std::string alphabet = ",\n\r\"-.e0123456789nanifNaNInf \t;#";
+  std::uniform_int_distribution<int> kind(0, 4);
+  const int edits = 1 + static_cast<int>(rng() % 6);
+  for (int e = 0; e < edits && !s.empty(); ++e) {
+    const std::size_t at = rng() % s.size();
+    switch (kind(rng)) {
+      case 0:
+        s[at] = alphabet[rng() % alphabet.size()];
+        break;  // replace
+      case 1:
+        s.insert(at, 1, alphabet[rng() % alphabet.size()]);
+        break;  // insert
+      case 2:
+        s.erase(at, 1 + rng() % 8);
+        break;  // delete a run
+      case 3:
+        s.resize(at);
+        break;  // truncate
+      default:
+        s[at] = static_cast<char>(rng() % 256);
+        break;  // any byte
+    }
+  }
+  return s;
+}
+}  // namespace
+
+TEST(DatasetFuzz, MutatedCsvTextParsesOrNamesItsOrigin) {
+  const std::string good =
+      "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
+      "images/a.png,0,12.5,319,14,0.5,-1,90,1.5,0,91.25\n"
+      "images/b.png,0,100,319,100,,,,,,\n";
+  std::mt19937 rng(20261214);
+  int parsed = 0, rejected = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const std::string text = mutate(good, rng);
+    try {
+      const auto t = dataset::CsvTable::parse(text, "fuzz.csv");
+      ++parsed;
+      for (std::size_t r = 0; r < t.rows(); ++r) {
+        if (!t.hasColumn("x")) break;
+        try {
+          (void)t.optionalNumber(r, "x");  // a number, empty, or InputError: never garbage
+        } catch (const InputError& e) {
+          ASSERT_NE(std::string(e.what()).find("fuzz.csv"), std::string::npos) << e.what();
+        }
+      }
+    } catch (const InputError& e) {
+      ++rejected;
+      ASSERT_NE(std::string(e.what()).find("fuzz.csv"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(parsed, 100);
+  EXPECT_GT(rejected, 100);
+}
+
+TEST(DatasetFuzz, MutatedDatasetFolderLoadsOrNamesTheFile) {
+  const auto d = test::tempDir("dsfuzz");
+  test::writeYaml(d);
+  std::string yml;
+  {
+    std::ifstream in(d / "dataset.yml");
+    yml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string frames =
+      "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
+      "images/a.png,0,12,319,14,0.5,-1,90,1.5,0,91\n";
+  const std::string ring = "image,u0,v0,u1,v1,x,y,heading_deg\nimages/r.png,0,119.5,319,119.5,0,0,0\n";
+  std::mt19937 rng(7);
+  for (int i = 0; i < 400; ++i) {
+    const int which = i % 3;
+    std::ofstream(d / "dataset.yml") << (which == 0 ? mutate(yml, rng) : yml);
+    std::ofstream(d / "frames.csv") << (which == 1 ? mutate(frames, rng) : frames);
+    std::ofstream(d / "ring_frames.csv") << (which == 2 ? mutate(ring, rng) : ring);
+    try {
+      const auto ds = dataset::loadDataset(d.string());
+      for (const auto& f : ds.frames) ASSERT_FALSE(f.image.empty());
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      ASSERT_NE(what.find(d.string()), std::string::npos) << what;  // names a file of the dataset
+    } catch (const std::exception& e) {
+      std::ifstream in(d / (which == 0 ? "dataset.yml" : which == 1 ? "frames.csv" : "ring_frames.csv"));
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      FAIL() << "iteration " << i << ": " << e.what() << " for:\n" << text;
+    }
+  }
+  std::filesystem::remove_all(d);
+}
