@@ -1,6 +1,7 @@
 // A short `natlm demo` run end to end: separate robot processes over Fast DDS on loopback (a domain
 // range of its own, from the pid), every child exits 0, samples flowed (team summaries sent and
-// received, every robot's poses reached the parent), and the summary JSON carries finite figures.
+// received, every robot's poses reached the parent), the summary JSON carries finite figures, and the
+// filters use the centre-heading model the shipped ring.distances asks for.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "natlm/demo/demo_params.hpp"
 #include "natlm/demo/robot_process.hpp"
 #include "natlm/eval/json.hpp"
 
@@ -69,6 +71,16 @@ TEST(DemoRun, ThreeRobotProcessesExchangeSamplesAndScore) {
     EXPECT_EQ(finiteNumber(r, "frames"), 240.0);  // 8 s at 30 Hz
     EXPECT_GT(finiteNumber(r, "poses_received"), 0.0);  // natlm/pose reached the parent over DDS
     EXPECT_GT(finiteNumber(r, "heading_updates"), 0.0);
+  }
+  // ring.distances: 1 gives the ring the dataset's surroundings.csv, and every filter then logs that
+  // its centre-heading model is the ring's table; 0 keeps the configured constant.
+  const bool distances =
+      natlm::demo::DemoParams::load(std::string(NATLM_SOURCE_DIR) + "/config/demo/demo.yml").ring_distances;
+  for (int r = 1; r <= 3; ++r) {
+    const std::string log = readAll(dir / ("heading/robot_" + std::to_string(r) + ".log"));
+    EXPECT_NE(log.find(distances ? "centre-heading model: the ring's distances" : "the ring knows no distances"),
+              std::string::npos)
+        << log;
   }
   for (const char* f : {"heading/poses_r1.jsonl", "heading/poses_r3.jsonl", "heading/paths.png", "heading/heading_r1.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
