@@ -8,8 +8,9 @@ perception:
   occluders: 1                  # 1 = teammates are drawn into the frame at their true poses, 0 = not
 ring:
   distances: 1                  # 1 = the ring knows distances (ring build --distances <dataset>/surroundings.csv):
- instead of ~0.3) and the filter.s centre-heading model uses them, {0, 1}# the heading plugin predicts views from a grid of positions (~5 ms per frame
- instead of ~0.3) and the filter.s centre-heading model uses them, {0, 1}# instead of ~0.3) and the filter's centre-heading model uses them, {0, 1}
+                                # the heading plugin predicts views from a grid of positions (~5 ms per frame
+                                # instead of ~0.3) and the filter's centre-heading model uses them; shipped 1
+                                # (docs/demo.md: lower p95 position error, about 10 s more wall per run), {0, 1}
 heading:
   method: "default"             # estimator - binning | xcorr | default
   horizon_config: "../horizon.yml"   # horizon sampler parameters
