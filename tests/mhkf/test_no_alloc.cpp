@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "natlm/core/angles.hpp"
+#include <array>
+
 #include "natlm/mhkf/mhkf.hpp"
+#include "natlm/mhkf/params.hpp"
 #include "natlm/mhkf/simulated_heading.hpp"
 
 #include "counting_new.hpp"
@@ -11,8 +14,8 @@
 namespace natlm::mhkf {
 namespace {
 
-TEST(NoAllocation, FilterCyclesAfterStartUp) {
-  MhkfParams params;
+// The cycles, with the configured constant model or with a ring's distances (a 1440-bin table).
+void runCycles(const MhkfParams& params) {
   Mhkf f(params);
   SimulatedHeading sh(SimulatedHeadingParams{});
   HeadingLikelihood h;
@@ -31,6 +34,19 @@ TEST(NoAllocation, FilterCyclesAfterStartUp) {
     f.updateHeading(h);
   }
   EXPECT_EQ(natlm::testsupport::allocations() - before, 0);
+}
+
+TEST(NoAllocation, FilterCyclesAfterStartUp) { runCycles(MhkfParams{}); }
+
+TEST(NoAllocation, FilterCyclesWithARingThatKnowsDistances) {
+  MhkfParams params;
+  // A static array, not a vector: this file replaces operator new, so no heap use of its own here.
+  static std::array<float, 1440> ring;
+  ring.fill(6.0f);
+  for (std::size_t k = 0; k < 200; ++k) ring[k] = 0.0f;  // unknown bins: the configured constant
+  applyRingDistances(params, ring);
+  ASSERT_FALSE(params.surround.isConstant());
+  runCycles(params);
 }
 
 }  // namespace
