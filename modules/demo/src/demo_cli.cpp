@@ -145,7 +145,8 @@ int demoMain(const std::vector<std::string>& args) {
     const std::string ring = (root / "ring.yml").string();
     buildRing(exe, dataset_dir, ring, config_dir, params.ring_distances, (root / "ring_build.log").string());
     std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds << " s, seed " << seed
-              << ", " << ms.kidnaps << " kidnaps; ring " << ring << (params.ring_distances ? " (with distances)" : "") << "; DDS domains " << domain_base << ".."
+              << ", " << ms.kidnaps << " kidnaps; ring " << ring << (params.ring_distances ? " (with distances)" : "")
+              << "; DDS domains " << domain_base << ".."
               << domain_base + robots << " (loopback)\n";
     const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
 
