@@ -39,7 +39,7 @@ relocalisation:
   heading_samples: 3       # with a heading: candidates from rays cast at this many headings, heading_sigma_deg apart; [1, 15]
   inlier_sigma_deg: 0.3    # bearing error of a verified observation (soft score; inlier within 2 sigma), degrees; [0.01, 30]
   centre_weight: 0.0       # weight of band-centre associations against edges (a centre is no physical point); 0 = edges only; [0, 1]
-  miss_penalty: 0.3        # score cost of a landmark the pose predicts in the observed span but nothing explains; 0 = off; [0, 10]
+  miss_penalty: 0.15       # score cost of a landmark the pose predicts in the observed span but nothing explains; 0 = off; [0, 10]
   miss_range_m: 6.0        # ... counted for landmarks within this distance of the pose, metres; [0, 100]
   min_support: 2           # relocalise from map landmarks seen by at least this many robot pairs (the ring: map.min_support); [1, 1000]
   min_inliers: 3           # a dominant hypothesis explains at least this many observations; [1, 1000]
