@@ -13,9 +13,12 @@
 
 namespace {
 
-void runMethod(benchmark::State& state, const char* method) {
+void runMethod(benchmark::State& state, const char* method, double distance_m = 0.0) {
   const auto world = natlm::test::SegmentWorld::random(1, 40);
-  const auto ring = natlm::test::ringOf(world, 0.25, 45);
+  auto ring = natlm::test::ringOf(world, 0.25, 45);
+  // A ring that knows distances (a round room of this radius): "default" then warps it to every
+  // position of its grid (docs/heading.md).
+  if (distance_m > 0.0) ring.distance_m.assign(static_cast<std::size_t>(ring.bins), static_cast<float>(distance_m));
   const auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
   // The shipped parameters (config/heading.yml), as natlm locate and the plugins use them.
   const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
@@ -46,6 +49,7 @@ void BM_HorizonSampler(benchmark::State& state) {
 void BM_Binning(benchmark::State& s) { runMethod(s, "binning"); }
 void BM_CrossCorrelation(benchmark::State& s) { runMethod(s, "xcorr"); }
 void BM_Default(benchmark::State& s) { runMethod(s, "default"); }
+void BM_DefaultRingWithDistances(benchmark::State& s) { runMethod(s, "default", 6.0); }
 
 }  // namespace
 
@@ -53,4 +57,5 @@ BENCHMARK(BM_HorizonSampler)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultRingWithDistances)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
