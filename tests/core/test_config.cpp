@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "mutate.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 
@@ -48,21 +49,7 @@ TEST(Config, MutatedShippedConfigsLoadOrNameTheirOrigin) {
     std::ifstream in(entry.path());
     const std::string text((std::istreambuf_iterator<char>(in)), {});
     for (int i = 0; i < 150; ++i) {
-      std::string s = text;
-      for (int e = 0; e < 1 + static_cast<int>(rng() % 4); ++e) {
-        const std::size_t at = rng() % s.size();
-        switch (rng() % 3) {
-          case 0:
-            s[at] = alphabet[rng() % alphabet.size()];
-            break;
-          case 1:
-            s.erase(at, 1 + rng() % 10);
-            break;
-          default:
-            s.insert(at, 1, alphabet[rng() % alphabet.size()]);
-            break;
-        }
-      }
+      const std::string s = natlm::testsupport::mutate(text, rng, alphabet);
       try {
         const Config c = Config::fromString(s, "mutated.yml");
         (void)c.has("bins");

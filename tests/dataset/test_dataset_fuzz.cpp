@@ -8,6 +8,7 @@
 #include <string>
 
 #include "fixture.hpp"
+#include "mutate.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/dataset.hpp"
@@ -15,31 +16,9 @@
 using namespace natlm;
 
 namespace {
-std::string mutate(std::string s, std::mt19937& rng) {
-  static const std::string alphabet = ",\n\r\"-.e0123456789nanifNaNInf \t;#";
-  std::uniform_int_distribution<int> kind(0, 4);
-  const int edits = 1 + static_cast<int>(rng() % 6);
-  for (int e = 0; e < edits && !s.empty(); ++e) {
-    const std::size_t at = rng() % s.size();
-    switch (kind(rng)) {
-      case 0:
-        s[at] = alphabet[rng() % alphabet.size()];
-        break;  // replace
-      case 1:
-        s.insert(at, 1, alphabet[rng() % alphabet.size()]);
-        break;  // insert
-      case 2:
-        s.erase(at, 1 + rng() % 8);
-        break;  // delete a run
-      case 3:
-        s.resize(at);
-        break;  // truncate
-      default:
-        s[at] = static_cast<char>(rng() % 256);
-        break;  // any byte
-    }
-  }
-  return s;
+const std::string kAlphabet = ",\n\r\"-.e0123456789nanifNaNInf \t;#";
+std::string mutate(const std::string& s, std::mt19937& rng) {
+  return natlm::testsupport::mutate(s, rng, kAlphabet, 6);
 }
 }  // namespace
 

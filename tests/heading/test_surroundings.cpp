@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 
+#include "mutate.hpp"
 #include "natlm/core/error.hpp"
 #include "surroundings.hpp"
 
@@ -56,15 +57,7 @@ TEST(Surroundings, MutatedFilesLoadOrNameTheFile) {
   std::mt19937 rng(99);
   const auto path = writeCsv("fuzz", good);
   for (int i = 0; i < 500; ++i) {
-    std::string s = good;
-    for (int e = 0; e < 1 + static_cast<int>(rng() % 4); ++e) {
-      const std::size_t at = rng() % s.size();
-      if (rng() % 2)
-        s[at] = alphabet[rng() % alphabet.size()];
-      else
-        s.erase(at, 1 + rng() % 5);
-      if (s.empty()) s = ",";
-    }
+    const std::string s = natlm::testsupport::mutate(good, rng, alphabet);
     std::ofstream(path) << s;
     try {
       const auto d = natlm::heading::cli::loadSurroundings(path, 1440, 0.25);

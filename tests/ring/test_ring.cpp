@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 
+#include "mutate.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
 #include "synthetic.hpp"
@@ -91,22 +92,7 @@ TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
   static const std::string alphabet = ":,[]-.e0123456789 \n\"abc";
   std::mt19937 rng(5);
   for (int i = 0; i < 300; ++i) {
-    std::string s = text;
-    for (int e = 0; e < 1 + static_cast<int>(rng() % 4); ++e) {
-      const std::size_t at = rng() % s.size();
-      switch (rng() % 3) {
-        case 0:
-          s[at] = alphabet[rng() % alphabet.size()];
-          break;
-        case 1:
-          s.erase(at, 1 + rng() % 12);
-          break;
-        default:
-          s.insert(at, 1, alphabet[rng() % alphabet.size()]);
-          break;
-      }
-    }
-    std::ofstream(bad) << s;
+    std::ofstream(bad) << natlm::testsupport::mutate(text, rng, alphabet);
     try {
       const auto r = ring::loadRing(bad);
       ASSERT_EQ(r.y.size(), static_cast<std::size_t>(r.bins * r.rows));
