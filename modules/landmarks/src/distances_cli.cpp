@@ -31,7 +31,8 @@ double median(std::vector<double> v) {
 int distancesCommand(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;
   po::options_description desc("natlm landmarks distances");
-  std::string config = natlm::cli::defaultConfigDir() + "/landmarks.yml", out, world_file, preset = "lab", style = "lab";
+  std::string config = natlm::cli::defaultConfigDir() + "/landmarks.yml", out, world_file, preset = "lab",
+              style = "lab";
   std::int64_t random_world = -1;
   double resolution_deg = 0.25;
   EvalOptions opt;
@@ -43,24 +44,25 @@ int distancesCommand(const std::vector<std::string>& args) {
       "style", po::value(&style), "with --random-world: lab (default), lab-uncluttered, venue, blank")(
       "out", po::value(&out)->required(), "CSV to write: bearing_deg,distance_m (empty = unknown)")(
       "resolution", po::value(&resolution_deg), "bin width of the file, degrees (default 0.25, the ring's)")(
-      "pairs", po::value(&opt.mapping_pairs), "mapping robot pairs (default 128)")(
-      "map-views", po::value(&opt.map_views), "headings per mapping pair (default 1)")(
-      "map-pan", po::value(&opt.map_pan_deg), "between those headings, degrees (default 40)")(
       "seed", po::value(&opt.seed), "seed of the mapping poses, occluders and noise (default 1)")(
       "no-occluders", po::bool_switch(&no_occluders), "no robots or people in the mapping frames")(
       "config", po::value(&config), "landmarks config (default <config-dir>/landmarks.yml)");
+  addMappingOptions(desc, opt);
   po::variables_map vm;
-  if (auto rc = natlm::cli::parseOptions(args, desc, vm,
-                                         "natlm landmarks distances [--preset NAME | --random-world SEED [--style S] "
-                                         "| --world CFG] --out FILE.csv"))
+  if (auto rc = natlm::cli::parseOptions(
+          args, desc, vm,
+          "natlm landmarks distances [--preset NAME | --random-world SEED [--style S] "
+          "| --world CFG] --out FILE.csv"))
     return *rc;
   if (opt.mapping_pairs < 1 || opt.map_views < 1 || !(resolution_deg > 0.0 && resolution_deg <= 90.0)) {
     std::cerr << "natlm: --pairs and --map-views must be >= 1, --resolution in (0, 90]\n";
     return 2;
   }
   std::string spec = preset;
-  if (!world_file.empty()) spec = "file:" + world_file;
-  else if (random_world >= 0) spec = "random:" + std::to_string(random_world) + ":" + style;
+  if (!world_file.empty())
+    spec = "file:" + world_file;
+  else if (random_world >= 0)
+    spec = "random:" + std::to_string(random_world) + ":" + style;
   try {
     const LandmarksParams params = loadParams(config);
     std::unique_ptr<Scene> scene = makeSimScene(spec, !no_occluders);
@@ -76,13 +78,15 @@ int distancesCommand(const std::vector<std::string>& args) {
     const std::vector<float> dist = ringDistances(ring_map, bins, resolution_deg, params.ring_distance);
     writeRingDistances(out, dist, resolution_deg);
     const RingAccuracy acc = ringAccuracy(*scene, dist, resolution_deg);
-    std::printf("%s: %d pairs x %d views, %zu landmarks (%zu for the ring, support >= %d), landmark error median "
-                "%.3f m (n = %zu, within %.0f m of both robots)\n",
-                scene->name().c_str(), opt.mapping_pairs, opt.map_views, st.err_clean_all.size(), ring_map.size(),
-                params.map.min_support, median(st.err_clean), st.err_clean.size(), opt.near_m);
-    std::printf("ring distances: coverage %.1f%% of %d bins, median error %.3f m against the true distances "
-                "(n = %d) -> %s\n",
-                100.0 * acc.coverage, bins, acc.median_error_m, acc.compared, out.c_str());
+    std::printf(
+        "%s: %d pairs x %d views, %zu landmarks (%zu for the ring, support >= %d), landmark error median "
+        "%.3f m (n = %zu, within %.0f m of both robots)\n",
+        scene->name().c_str(), opt.mapping_pairs, opt.map_views, st.err_clean_all.size(), ring_map.size(),
+        params.map.min_support, median(st.err_clean), st.err_clean.size(), opt.near_m);
+    std::printf(
+        "ring distances: coverage %.1f%% of %d bins, median error %.3f m against the true distances "
+        "(n = %d) -> %s\n",
+        100.0 * acc.coverage, bins, acc.median_error_m, acc.compared, out.c_str());
   } catch (const std::exception& e) {
     std::cerr << "natlm: " << e.what() << "\n";
     return 1;
@@ -93,6 +97,7 @@ int distancesCommand(const std::vector<std::string>& args) {
 }  // namespace
 }  // namespace natlm::landmarks::eval
 
-NATLM_REGISTER_COMMAND("landmarks distances",
-                       "Ring distances triangulated from the landmark map of a simulated world, as a CSV for ring build",
-                       natlm::landmarks::eval::distancesCommand);
+NATLM_REGISTER_COMMAND(
+    "landmarks distances",
+    "Ring distances triangulated from the landmark map of a simulated world, as a CSV for ring build",
+    natlm::landmarks::eval::distancesCommand);

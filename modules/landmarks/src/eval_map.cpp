@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "natlm/core/angles.hpp"
 #include "natlm/landmarks/landmark_map.hpp"
@@ -24,10 +25,13 @@ double radialError(const Scene& s, const Pose2& p, const Landmark& l) {
 }
 
 Pose2 noisy(const Pose2& p, Draw& d, const EvalOptions& o) {
-  return {p.x_m + d.normal(o.pose_noise_m), p.y_m + d.normal(o.pose_noise_m), p.heading_deg + d.normal(o.pose_noise_deg)};
+  return {p.x_m + d.normal(o.pose_noise_m), p.y_m + d.normal(o.pose_noise_m),
+          p.heading_deg + d.normal(o.pose_noise_deg)};
 }
 
-double bearingTo(double fx, double fy, double tx, double ty) { return std::atan2(ty - fy, tx - fx) * kDegPerRad; }
+double bearingTo(double fx, double fy, double tx, double ty) {
+  return std::atan2(ty - fy, tx - fx) * kDegPerRad;
+}
 
 // Pan offset of mapping view v: 0, +pan, -pan, +2 pan, -2 pan, ...
 double viewOffset(int v, double pan_deg) {
@@ -38,8 +42,8 @@ double viewOffset(int v, double pan_deg) {
 
 }  // namespace
 
-std::vector<Landmark> mapScene(Scene& scene, const LandmarksParams& params, const EvalOptions& opt, Draw& draw,
-                               SceneStats& st) {
+std::vector<Landmark> mapScene(Scene& scene, const LandmarksParams& params, const EvalOptions& opt,
+                               Draw& draw, SceneStats& st) {
   const double hl = scene.fieldHalfLength(), hw = scene.fieldHalfWidth();
   BandExtractor extractor(params.bands);
   BandMatcher matcher(params.matching);
@@ -78,13 +82,16 @@ std::vector<Landmark> mapScene(Scene& scene, const LandmarksParams& params, cons
       const Pose2 ka = noisy(ta, draw, opt), kb = noisy(tb, draw, opt);
       lm.clear();
       lm_report.clear();
-      const PairGate gate = params.use_gate ? triangulationGate(ka, ba, kb, bb, params.triangulation) : PairGate{};
+      const PairGate gate =
+          params.use_gate ? triangulationGate(ka, ba, kb, bb, params.triangulation) : PairGate{};
       const MatchResult& m = matcher.match(ba, bb, gate);
       triangulatePairs(ka, ba, kb, bb, m.pairs, params.triangulation, params.use_edges, lm);
       // The report's pipeline: its edit distance, band centres only.
       const MatchResult mr = editDistanceReport(ba, bb, params.matching.colour_threshold);
       triangulatePairs(ka, ba, kb, bb, mr.pairs, params.triangulation, false, lm_report);
-      auto score = [&](const Landmark& l) { return std::max(radialError(scene, ta, l), radialError(scene, tb, l)); };
+      auto score = [&](const Landmark& l) {
+        return std::max(radialError(scene, ta, l), radialError(scene, tb, l));
+      };
       auto isNear = [&](const Landmark& l) { return l.range_a_m <= opt.near_m && l.range_b_m <= opt.near_m; };
       for (const Landmark& l : lm) {
         const double e = score(l);
@@ -97,17 +104,19 @@ std::vector<Landmark> mapScene(Scene& scene, const LandmarksParams& params, cons
         if (isNear(l)) st.err_report.push_back(score(l));
       map.insert(map.end(), lm.begin(), lm.end());
       if (opt.verbose)
-        std::fprintf(stderr, "pair %2d view %d: poses (%.2f %.2f %.1f) (%.2f %.2f %.1f), bands %zu / %zu, matched %zu "
-                     "(report %zu), landmarks %zu (report %zu)\n", k, v, ta.x_m, ta.y_m, ta.heading_deg, tb.x_m,
-                     tb.y_m, tb.heading_deg, ba.size(), bb.size(), m.pairs.size(), mr.pairs.size(), lm.size(),
-                     lm_report.size());
+        std::fprintf(
+            stderr,
+            "pair %2d view %d: poses (%.2f %.2f %.1f) (%.2f %.2f %.1f), bands %zu / %zu, matched %zu "
+            "(report %zu), landmarks %zu (report %zu)\n",
+            k, v, ta.x_m, ta.y_m, ta.heading_deg, tb.x_m, tb.y_m, tb.heading_deg, ba.size(), bb.size(),
+            m.pairs.size(), mr.pairs.size(), lm.size(), lm_report.size());
     }
   }
   return map;
 }
 
-void splitMaps(const std::vector<Landmark>& sightings, const LandmarksParams& params, std::vector<Landmark>& ring_map,
-               std::vector<Landmark>& reloc_map) {
+void splitMaps(const std::vector<Landmark>& sightings, const LandmarksParams& params,
+               std::vector<Landmark>& ring_map, std::vector<Landmark>& reloc_map) {
   // The ring keeps map.min_support; relocalisation has its own (it verifies every pose against
   // all observations, so it tolerates the odd wrong landmark and gains from a denser map).
   MapParams fuse_all = params.map;
@@ -137,6 +146,15 @@ RingAccuracy ringAccuracy(const Scene& scene, const std::vector<float>& distance
     a.median_error_m = err[err.size() / 2];
   }
   return a;
+}
+
+void addMappingOptions(natlm::cli::po::options_description& desc, EvalOptions& opt) {
+  namespace po = natlm::cli::po;
+  const std::string pairs =
+      "mapping robot pairs per world (default " + std::to_string(opt.mapping_pairs) + ")";
+  desc.add_options()("pairs", po::value(&opt.mapping_pairs), pairs.c_str())(
+      "map-views", po::value(&opt.map_views), "headings per mapping pair (default 1)")(
+      "map-pan", po::value(&opt.map_pan_deg), "between those headings, degrees (default 40)");
 }
 
 }  // namespace natlm::landmarks::eval

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "eval_map.hpp"
 #include "eval_run.hpp"
 #include "eval_scene.hpp"
 #include "natlm/cli/options.hpp"
@@ -30,40 +31,56 @@ double mean(const std::vector<double>& v) {
 }
 double share(const std::vector<double>& v, double thr) {
   if (v.empty()) return 0.0;
-  return 100.0 * static_cast<double>(std::count_if(v.begin(), v.end(), [thr](double x) { return x <= thr; })) /
+  return 100.0 *
+         static_cast<double>(std::count_if(v.begin(), v.end(), [thr](double x) { return x <= thr; })) /
          static_cast<double>(v.size());
 }
 double pct(int a, int b) { return b > 0 ? 100.0 * a / b : 0.0; }
 
 void append(SceneStats& all, const SceneStats& s) {
-  auto cat = [](std::vector<double>& a, const std::vector<double>& b) { a.insert(a.end(), b.begin(), b.end()); };
-  cat(all.err_clean, s.err_clean); cat(all.err_clean_centres, s.err_clean_centres);
-  cat(all.err_clean_edges, s.err_clean_edges); cat(all.err_report, s.err_report);
+  auto cat = [](std::vector<double>& a, const std::vector<double>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+  };
+  cat(all.err_clean, s.err_clean);
+  cat(all.err_clean_centres, s.err_clean_centres);
+  cat(all.err_clean_edges, s.err_clean_edges);
+  cat(all.err_report, s.err_report);
   cat(all.err_clean_all, s.err_clean_all);
-  cat(all.ch_err_distances, s.ch_err_distances); cat(all.ch_err_constant, s.ch_err_constant);
+  cat(all.ch_err_distances, s.ch_err_distances);
+  cat(all.ch_err_constant, s.ch_err_constant);
   cat(all.ch_err_heading, s.ch_err_heading);
   all.raw_candidates.insert(all.raw_candidates.end(), s.raw_candidates.begin(), s.raw_candidates.end());
-  all.map_size += s.map_size; all.trials += s.trials; all.ok += s.ok; all.ok_noheading += s.ok_noheading;
-  all.dominant += s.dominant; all.no_candidates += s.no_candidates; all.ok_when_dominant += s.ok_when_dominant;
-  all.ring_coverage += s.ring_coverage; all.ring_median_error_m += s.ring_median_error_m;
+  all.map_size += s.map_size;
+  all.trials += s.trials;
+  all.ok += s.ok;
+  all.ok_noheading += s.ok_noheading;
+  all.dominant += s.dominant;
+  all.no_candidates += s.no_candidates;
+  all.ok_when_dominant += s.ok_when_dominant;
+  all.ring_coverage += s.ring_coverage;
+  all.ring_median_error_m += s.ring_median_error_m;
 }
 
 void printRow(std::ostream& os, const std::string& name, const SceneStats& s, int scenes, bool no_heading) {
   char buf[640];
   int mx = 0;
   for (int c : s.raw_candidates) mx = std::max(mx, c);
-  std::snprintf(buf, sizeof buf,
-                "%-18s lm %5zu  med %.3f m (centres %.3f, edges %.3f; report %.3f n=%zu) | reloc %5.1f%%  "
-                "dominant %5.1f%%  no-dominant %5.1f%%  none %4.1f%%  cand<=%d%s | ring cov %3.0f%% err %.2f m | "
-                "centre-heading >2 m: <=5deg %5.1f%% / %5.1f%% / %5.1f%%, mean %.1f / %.1f / %.1f deg "
-                "(distances / constant / none)\n",
-                name.c_str(), s.err_clean.size(), median(s.err_clean), median(s.err_clean_centres),
-                median(s.err_clean_edges), median(s.err_report), s.err_report.size(), pct(s.ok, s.trials),
-                pct(s.dominant, s.trials), 100.0 - pct(s.dominant, s.trials), pct(s.no_candidates, s.trials), mx,
-                no_heading ? (" no-heading " + std::to_string(static_cast<int>(pct(s.ok_noheading, s.trials) + 0.5)) + "%").c_str() : "",
-                100.0 * s.ring_coverage / scenes, s.ring_median_error_m / scenes, share(s.ch_err_distances, 5.0),
-                share(s.ch_err_constant, 5.0), share(s.ch_err_heading, 5.0), mean(s.ch_err_distances),
-                mean(s.ch_err_constant), mean(s.ch_err_heading));
+  std::snprintf(
+      buf, sizeof buf,
+      "%-18s lm %5zu  med %.3f m (centres %.3f, edges %.3f; report %.3f n=%zu) | reloc %5.1f%%  "
+      "dominant %5.1f%%  no-dominant %5.1f%%  none %4.1f%%  cand<=%d%s | ring cov %3.0f%% err %.2f m | "
+      "centre-heading >2 m: <=5deg %5.1f%% / %5.1f%% / %5.1f%%, mean %.1f / %.1f / %.1f deg "
+      "(distances / constant / none)\n",
+      name.c_str(), s.err_clean.size(), median(s.err_clean), median(s.err_clean_centres),
+      median(s.err_clean_edges), median(s.err_report), s.err_report.size(), pct(s.ok, s.trials),
+      pct(s.dominant, s.trials), 100.0 - pct(s.dominant, s.trials), pct(s.no_candidates, s.trials), mx,
+      no_heading
+          ? (" no-heading " + std::to_string(static_cast<int>(pct(s.ok_noheading, s.trials) + 0.5)) + "%")
+                .c_str()
+          : "",
+      100.0 * s.ring_coverage / scenes, s.ring_median_error_m / scenes, share(s.ch_err_distances, 5.0),
+      share(s.ch_err_constant, 5.0), share(s.ch_err_heading, 5.0), mean(s.ch_err_distances),
+      mean(s.ch_err_constant), mean(s.ch_err_heading));
   os << buf;
 }
 
@@ -75,17 +92,16 @@ int evalCommand(const std::vector<std::string>& args) {
   int randoms = 3;
   EvalOptions opt;
   bool no_occluders = false, skip_noheading = false;
-  desc.add_options()("source", po::value(&source), "sim, flat (the module's own flat world) or auto (sim if built)")(
+  desc.add_options()("source", po::value(&source),
+                     "sim, flat (the module's own flat world) or auto (sim if built)")(
       "preset", po::value(&presets)->multitoken(), "sim preset world(s), e.g. lab (repeatable)")(
       "world", po::value(&worlds)->multitoken(), "sim world file(s) (.yml)")(
       "random", po::value(&randoms), "number of random worlds (seeds seed..seed+N-1), default 3")(
       "trials", po::value(&opt.trials), "relocalisation trials per world (default 100)")(
-      "pairs", po::value(&opt.mapping_pairs), "mapping robot pairs per world (default 32)")(
-      "map-views", po::value(&opt.map_views), "headings per mapping pair (default 1)")(
-      "map-pan", po::value(&opt.map_pan_deg), "between those headings, degrees (default 40)")(
       "seed", po::value(&opt.seed), "random seed (default 1)")(
       "views", po::value(&opt.views), "frames per relocalisation: 1 or 3 (head pan +-40 deg)")(
-      "heading-sigma", po::value(&opt.heading_sigma_deg), "error of the heading given to relocalisation, deg (3)")(
+      "heading-sigma", po::value(&opt.heading_sigma_deg),
+      "error of the heading given to relocalisation, deg (3)")(
       "pose-noise-m", po::value(&opt.pose_noise_m), "error of the mapping robots' known positions, m (0)")(
       "pose-noise-deg", po::value(&opt.pose_noise_deg), "error of their known headings, deg (0)")(
       "no-occluders", po::bool_switch(&no_occluders), "sim: no robots or people in the frames")(
@@ -93,6 +109,7 @@ int evalCommand(const std::vector<std::string>& args) {
       "verbose", po::bool_switch(&opt.verbose), "per pair and trial details on stderr")(
       "config", po::value(&config), "landmarks config (default <config-dir>/landmarks.yml)")(
       "out", po::value(&out), "also write the table to this file");
+  addMappingOptions(desc, opt);
   po::variables_map vm;
   if (auto rc = natlm::cli::parseOptions(args, desc, vm,
                                          "natlm landmarks eval [--preset NAME|--world CFG] [--random N] "
@@ -117,7 +134,8 @@ int evalCommand(const std::vector<std::string>& args) {
     std::vector<std::string> specs = presets;
     specs.insert(specs.end(), worlds.begin(), worlds.end());
     if (specs.empty() && want_sim) specs.push_back("lab");
-    for (int i = 0; i < randoms; ++i) specs.push_back("random:" + std::to_string(opt.seed + static_cast<std::uint64_t>(i)));
+    for (int i = 0; i < randoms; ++i)
+      specs.push_back("random:" + std::to_string(opt.seed + static_cast<std::uint64_t>(i)));
     for (const std::string& s : specs) {
       std::unique_ptr<Scene> sc = want_sim ? makeSimScene(s, !no_occluders) : nullptr;
       if (!sc && source == "sim") {
@@ -176,6 +194,7 @@ int evalCommand(const std::vector<std::string>& args) {
 }  // namespace
 }  // namespace natlm::landmarks::eval
 
-NATLM_REGISTER_COMMAND("landmarks eval",
-                       "Cooperative landmarks: triangulation error, relocalisation rate, ring distances (simulated)",
-                       natlm::landmarks::eval::evalCommand);
+NATLM_REGISTER_COMMAND(
+    "landmarks eval",
+    "Cooperative landmarks: triangulation error, relocalisation rate, ring distances (simulated)",
+    natlm::landmarks::eval::evalCommand);
