@@ -4,3 +4,9 @@ natlm_add_test(NAME test_landmarks
           test_ring_distance_io.cpp
   DEPS natlm::landmarks natlm::dataset
   LABELS unit landmarks)
+# The evaluation's relocalisation protocol (head sweep of 1, 3 or 5 frames) on the flat world.
+natlm_add_test(NAME test_landmarks_eval
+  SOURCES test_eval_views.cpp
+  DEPS natlm_landmarks_cli natlm::landmarks
+  LABELS unit landmarks)
+target_include_directories(test_landmarks_eval PRIVATE ${PROJECT_SOURCE_DIR}/modules/landmarks/src)

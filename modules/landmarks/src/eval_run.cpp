@@ -31,9 +31,11 @@ SceneStats runScene(Scene& scene, const LandmarksParams& params, const EvalOptio
     const Pose2 truth{draw.uniform(-hl, hl), draw.uniform(-hw, hw), draw.uniform(0.0, 360.0)};
     obs.clear();
     const std::uint64_t shared = draw.seed();
-    const int nv = opt.views >= 3 ? 3 : 1;
+    // The head pans in 40-degree steps: 0, +40, -40, +80, -80 (a Nao's head yaw reaches +-119 deg).
+    static constexpr double kPanDeg[] = {0.0, 40.0, -40.0, 80.0, -80.0};
+    const int nv = std::clamp(opt.views, 1, 5);  // 1, 3 or 5 (the CLI checks)
     for (int v = 0; v < nv; ++v) {
-      const double off = v == 0 ? 0.0 : (v == 1 ? 40.0 : -40.0);
+      const double off = kPanDeg[v];
       scene.scan({truth.x_m, truth.y_m, wrap360(truth.heading_deg + off)}, draw.seed(), shared, sa);
       extractor.extract(sa, ba);
       observationsFromBands(ba, params.use_edges, part);

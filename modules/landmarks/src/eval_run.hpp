@@ -17,7 +17,7 @@ struct EvalOptions {
   double heading_sigma_deg = 3.0;  ///< error of the heading hypothesis relocalisation is given
   double pose_noise_m = 0.0;       ///< error of the mapping robots' "known" positions (1-sigma)
   double pose_noise_deg = 0.0;     ///< and headings
-  int views = 1;                   ///< frames per relocalisation (1, or 3 with the head panned +-40 deg)
+  int views = 1;                   ///< frames per relocalisation (1; 3: head panned +-40 deg; 5: also +-80)
   double near_m = 6.0;             ///< landmark errors are scored within this distance of both robots
   bool no_heading = true;          ///< also run the circle (no-heading) relocalisation
   bool verbose = false;            ///< per pair / trial lines on stderr

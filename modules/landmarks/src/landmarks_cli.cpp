@@ -99,7 +99,7 @@ int evalCommand(const std::vector<std::string>& args) {
       "random", po::value(&randoms), "number of random worlds (seeds seed..seed+N-1), default 3")(
       "trials", po::value(&opt.trials), "relocalisation trials per world (default 100)")(
       "seed", po::value(&opt.seed), "random seed (default 1)")(
-      "views", po::value(&opt.views), "frames per relocalisation: 1 or 3 (head pan +-40 deg)")(
+      "views", po::value(&opt.views), "frames per relocalisation: 1, 3 (head pan +-40 deg) or 5 (+-40, +-80 deg)")(
       "heading-sigma", po::value(&opt.heading_sigma_deg),
       "error of the heading given to relocalisation, deg (3)")(
       "pose-noise-m", po::value(&opt.pose_noise_m), "error of the mapping robots' known positions, m (0)")(
@@ -118,6 +118,10 @@ int evalCommand(const std::vector<std::string>& args) {
   opt.no_heading = !skip_noheading;
   if (opt.trials < 1 || opt.mapping_pairs < 1 || opt.map_views < 1 || randoms < 0) {
     std::cerr << "natlm: --trials and --pairs must be >= 1, --random >= 0\n";
+    return 2;
+  }
+  if (opt.views != 1 && opt.views != 3 && opt.views != 5) {
+    std::cerr << "natlm: --views must be 1, 3 or 5 (got " << opt.views << ")\n";
     return 2;
   }
   LandmarksParams params;
