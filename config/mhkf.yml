@@ -59,6 +59,13 @@ reseed:                              # after a kidnap, or when everything disagr
   sigma_xy_m: 0.25                   # position sigma of a seeded hypothesis, m, [0.01, 5]
   sigma_theta_deg: 8.0               # heading sigma of a seed with a known heading, deg, [0.1, 90]
   blind_sigma_theta_deg: 25.0        # heading sigma of a seed on the 45-degree grid, deg, [0.1, 90]
+pose_candidates:                     # candidate poses from relocalisation on the surroundings (landmarks module)
+  outlier_prob: 0.2                  # share of candidate sets that are wrong, [0, 0.9]
+  gate_chi2: 16.3                    # Mahalanobis^2 gate of a candidate (3 dof; 16.3 = 99.9 %), [1, 100]
+  spawn_min_weight: 0.3              # a candidate no hypothesis explains, this heavy (normalised), becomes a
+                                     # challenger (verified like a re-seed's), [0, 1]
+  min_sigma_xy_m: 0.05               # floor of a candidate's position sigma, m, [0.001, 5]
+  min_sigma_theta_deg: 1.0           # floor of a candidate's heading sigma, deg, [0.01, 90]
 field:
   length_m: 9.0                      # field length (x), m, [1, 30]
   width_m: 6.0                       # field width (y), m, [1, 20]

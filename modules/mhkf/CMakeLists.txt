@@ -1,7 +1,7 @@
 # natlm::mhkf — the multi-hypothesis Kalman filter (core + module class) and `natlm track`.
 natlm_add_module(NAME mhkf
   SOURCES src/field_model.cpp src/surround_distance.cpp src/params.cpp src/feature_model.cpp src/mhkf.cpp
-          src/mhkf_features.cpp src/mhkf_heading.cpp src/mhkf_seed.cpp src/mhkf_verify.cpp src/mhkf_module.cpp
+          src/mhkf_features.cpp src/mhkf_heading.cpp src/mhkf_seed.cpp src/mhkf_verify.cpp src/mhkf_pose.cpp src/mhkf_module.cpp
           src/simulated_heading.cpp src/track.cpp
   DEPS natlm::core natlm::dataset natlm::interfaces Eigen3::Eigen)
 

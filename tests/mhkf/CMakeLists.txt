@@ -6,7 +6,7 @@ natlm_target_settings(natlm_mhkf_testsim)
 
 natlm_add_test(NAME test_mhkf
   SOURCES test_filter_math.cpp test_scenarios.cpp test_replay.cpp test_module.cpp test_challengers.cpp
-          test_ring_distances.cpp
+          test_ring_distances.cpp test_pose_candidates.cpp
   DEPS natlm::mhkf natlm_mhkf_testsim
   LABELS mhkf)
 target_compile_definitions(test_mhkf PRIVATE NATLM_MHKF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -32,6 +32,11 @@ void runCycles(const MhkfParams& params) {
     f.updateFeatures(feats);
     sh.make(10.0 + 0.3 * i, t, 1, h);
     f.updateHeading(h);
+    if (i % 20 == 0) {  // a relocalisation now and then (after the kidnap it seeds)
+      const std::array<PoseCandidate, 2> c{PoseCandidate{0.7, 1.0, 0.5, 20.0, 0.2, 3.0},
+                                           PoseCandidate{0.3, -1.0, -0.5, 200.0, 0.2, 3.0}};
+      f.updatePoseCandidates(c);
+    }
   }
   EXPECT_EQ(natlm::testsupport::allocations() - before, 0);
 }

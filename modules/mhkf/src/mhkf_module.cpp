@@ -1,6 +1,7 @@
 #include "natlm/mhkf/mhkf_module.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "natlm/core/angles.hpp"
@@ -62,6 +63,23 @@ void MhkfModule::onOdometry(const Odometry& odom, std::int64_t stamp_us) { statu
 void MhkfModule::onMissingOdometry(std::int64_t stamp_us) { status_ |= filter_.predictNoOdometry(stamp_us).flags; }
 void MhkfModule::onFeatures(std::span<const FieldFeature> features) { status_ |= filter_.updateFeatures(features).flags; }
 void MhkfModule::onHeading(const HeadingLikelihood& h) { status_ |= filter_.updateHeading(h).flags; }
+void MhkfModule::onPoseCandidates(const PoseHypotheses& msg) {
+  if (!msg.verify()) {
+    status_ |= kRejectedInput;
+    return;
+  }
+  std::array<PoseCandidate, PoseHypotheses::kMax> c{};
+  const int n = std::min<int>(msg.count, PoseHypotheses::kMax);
+  for (int i = 0; i < n; ++i) {
+    const PoseHypothesis& p = msg.h[static_cast<std::size_t>(i)];
+    // The candidate's own spread: the larger position sigma, the heading sigma (cov in deg^2).
+    c[static_cast<std::size_t>(i)] = {p.weight, p.x_m, p.y_m, p.theta_deg,
+                                      std::sqrt(std::max({static_cast<double>(p.cov[0]), static_cast<double>(p.cov[3]), 1e-12})),
+                                      std::sqrt(std::max(static_cast<double>(p.cov[5]), 1e-12))};
+  }
+  status_ |= filter_.updatePoseCandidates({c.data(), static_cast<std::size_t>(n)}).flags;
+}
+
 void MhkfModule::onPickedUp() {
   filter_.kidnapped();
   status_ |= kReseeded;

@@ -71,6 +71,13 @@ MhkfParams loadParams(const Config& cfg) {
   p.seed_sigma_theta_deg = re.number("sigma_theta_deg", 0.1, 90.0);
   p.seed_blind_sigma_theta_deg = re.number("blind_sigma_theta_deg", 0.1, 90.0);
 
+  const Config po = cfg.section("pose_candidates");
+  p.pose_outlier_prob = po.number("outlier_prob", 0.0, 0.9);
+  p.pose_gate_chi2 = po.number("gate_chi2", 1.0, 100.0);
+  p.pose_spawn_min_weight = po.number("spawn_min_weight", 0.0, 1.0);
+  p.pose_min_sigma_xy_m = po.number("min_sigma_xy_m", 0.001, 5.0);
+  p.pose_min_sigma_theta_deg = po.number("min_sigma_theta_deg", 0.01, 90.0);
+
   const Config fi = cfg.section("field");
   p.field_length_m = fi.number("length_m", 1.0, 30.0);
   p.field_width_m = fi.number("width_m", 1.0, 20.0);

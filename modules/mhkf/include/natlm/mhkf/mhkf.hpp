@@ -41,6 +41,15 @@ struct Hypothesis {
   [[nodiscard]] double headingDeg() const;
 };
 
+/// A weighted candidate pose from recognising the surroundings (the landmarks module's
+/// relocalisation, report appendix 8.1.1 step 9). Unlike field features it is not symmetric: it
+/// says which half the robot is on. theta in degrees; sigmas are 1-sigma errors of the candidate.
+struct PoseCandidate {
+  double weight = 0.0;  ///< relative, >= 0 (normalised over the call)
+  double x_m = 0.0, y_m = 0.0, theta_deg = 0.0;
+  double sigma_xy_m = 0.3, sigma_theta_deg = 5.0;
+};
+
 /// Bit flags; several may be set by one call.
 enum StatusFlag : std::uint32_t {
   kStatusOk = 0,
@@ -67,11 +76,13 @@ struct Diagnostics {
   std::uint64_t rejected_inputs = 0, stale_headings = 0, repaired_covariances = 0, dropped_hypotheses = 0;
   std::uint64_t reseeds = 0, spawns = 0, merges = 0, heading_ekf_updates = 0;
   std::uint64_t twin_challenges = 0, confirmed_challengers = 0, rejected_challengers = 0;
+  std::uint64_t pose_updates = 0, pose_seeds = 0, pose_challengers = 0;
 };
 
 class Mhkf {
  public:
   static constexpr int kCapacity = 32;  ///< working set (spawns) before pruning to max_hypotheses
+  static constexpr int kMaxPoseCandidates = 16;  ///< per updatePoseCandidates call
 
   explicit Mhkf(const MhkfParams& params);
 
@@ -93,6 +104,12 @@ class Mhkf {
   Status updateFeatures(std::span<const FieldFeature> features);
   /// A heading likelihood over the centre-heading; ignored when older than heading_max_age_s.
   Status updateHeading(const HeadingLikelihood& h);
+  /// Candidate poses from a relocalisation (mhkf_pose.cpp): while seeding (after a kidnap) they
+  /// become the hypotheses; otherwise a Gaussian-mixture measurement (each hypothesis is weighed by
+  /// the mixture and updated with its best candidate in the gate), and a heavy candidate that no
+  /// hypothesis explains becomes a challenger, verified like the others. All or nothing: a call
+  /// with a non-finite or implausible candidate is rejected.
+  Status updatePoseCandidates(std::span<const PoseCandidate> candidates);
 
   [[nodiscard]] std::span<const Hypothesis> hypotheses() const { return {hyps_.data(), static_cast<std::size_t>(n_)}; }
   [[nodiscard]] int size() const { return n_; }

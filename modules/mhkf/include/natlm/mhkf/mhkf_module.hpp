@@ -2,7 +2,8 @@
 // MhkfModule: the thin module around the Mhkf core (inputs in, PoseHypotheses out). The host
 // framework's contract (interfaces/) will replace the plain on*/tick methods.
 //
-//   inputs:     Odometry (robot frame, since the last), FieldFeature[] (symmetric), HeadingLikelihood
+//   inputs:     Odometry (robot frame, since the last), FieldFeature[] (symmetric), HeadingLikelihood,
+//               PoseHypotheses as pose candidates (relocalisation on the surroundings)
 //   outputs:    PoseHypotheses (per tick)
 //   parameters: config/mhkf.yml (MhkfParams, loadParams)
 #include <cstdint>
@@ -28,6 +29,9 @@ class MhkfModule {
   void onMissingOdometry(std::int64_t stamp_us);
   void onFeatures(std::span<const FieldFeature> features);
   void onHeading(const HeadingLikelihood& h);
+  /// Candidate poses from a relocalisation on the surroundings (the landmarks module), as weighted
+  /// Gaussians; a message that fails PoseHypotheses::verify() is rejected (status kRejectedInput).
+  void onPoseCandidates(const PoseHypotheses& candidates);
   /// The framework's "picked up" signal.
   void onPickedUp();
   /// Fills and returns the output of this cycle (status = the bits of every input since the last tick).

@@ -46,6 +46,13 @@ struct MhkfParams {
   double heading_disagree_multiplier = 0.5;  ///< weighted multiplier below this is a disagreement
   double heading_seed_min_mass = 0.15;  ///< modes with at least this mass seed hypotheses
 
+  // Pose candidates (relocalisation from the surroundings, updatePoseCandidates).
+  double pose_outlier_prob = 0.2;       ///< share of wrong candidate sets, [0, 0.9]
+  double pose_gate_chi2 = 16.3;         ///< Mahalanobis^2 beyond which a candidate does not update (3 dof)
+  double pose_spawn_min_weight = 0.3;   ///< an unexplained candidate this heavy becomes a challenger, [0, 1]
+  double pose_min_sigma_xy_m = 0.05;    ///< floor of a candidate's position sigma, metres
+  double pose_min_sigma_theta_deg = 1.0;  ///< floor of its heading sigma, degrees
+
   // Hypothesis management.
   double merge_chi2 = 2.0;          ///< Mahalanobis^2 between means (summed covariances) to merge
   double prune_weight = 1e-4;       ///< hypotheses lighter than this (after normalising) are dropped
