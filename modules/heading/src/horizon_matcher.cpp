@@ -6,31 +6,13 @@
 #include <stdexcept>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/heading/correlation_kernel.hpp"
 
 namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 constexpr std::size_t kMaxCols = 1025;  // band columns reserved for (the sampler's max_cols + 1)
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
-
-// acc[c] = sum_j line[j] * ring[c + j] for c in [0, n): the hot loop. Shifts run innermost so it
-// vectorises without reassociating a reduction; built for AVX2 and a baseline, chosen at run time.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx512f", "avx2,fma", "default")))
-#endif
-void correlateKernel(const float* line, int span, const float* ring, int n, float* acc) {
-  constexpr int kBlock = 32;  // shifts kept in registers while the line is swept
-  // The last block runs past n: `acc` has kBlock spare entries and the ring is padded by a full turn.
-  for (int c0 = 0; c0 < n; c0 += kBlock) {
-    float a[kBlock] = {};
-    for (int j = 0; j < span; ++j) {
-      const float l = line[j];
-      const float* r = ring + c0 + j;
-      for (int t = 0; t < kBlock; ++t) a[t] += l * r[t];
-    }
-    for (int t = 0; t < kBlock; ++t) acc[c0 + t] = a[t];
-  }
-}
 
 // score[c] += max(floor, k * acc[c] * inv[c]): the normalised correlation, clipped, summed up.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -75,7 +57,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
         w[sz(o)] += 1.0;
       }
     }
-    for (int c = 0; c < kChannels; ++c) ring_[k * kChannels + sz(c)].r.assign(sz(total), 0.0f);
+    // Beyond three turns: zeros the kernel may read (it computes whole blocks of shifts).
+    for (int c = 0; c < kChannels; ++c) ring_[k * kChannels + sz(c)].r.assign(sz(total + kKernelShiftBlock), 0.0f);
     for (int i = 0; i < total; ++i) {
       const auto b = sz(wrapIndex(i - pad_, n_));
       for (int c = 0; c < 3; ++c)
@@ -118,6 +101,9 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     g.w.assign(maxLen_, 0.0f);
     g.r0.assign(maxLen_ * p_.ring_rows_px.size(), 0);
     g.r1.assign(maxLen_ * p_.ring_rows_px.size(), 0);
+    g.box.assign(maxLen_ * p_.ring_rows_px.size(), Geometry::Box{0, 0, 0});
+    g.cnt.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
+    g.inv.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
   }
   invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels * sz(p_.segments), InvStd{});
   for (auto& e : invStd_) e.inv.assign(sz(n_), 0.0f);
@@ -127,8 +113,10 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
     if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
   if (shared_ == nullptr) integral_.reserve(4 * 64 * kMaxCols);
+  colSum_.reserve(4 * kMaxCols);
   score_.assign(sz(n_), 0.0);
-  acc_.assign(sz(n_ + 64), 0.0f);
+  acc_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
+  isa_ = bestKernelIsa();
   best_.assign(sz(n_), 0.0);
 }
 
@@ -166,7 +154,7 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
   const double k = 1.0 / std::sqrt(var * w);
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
-  correlateKernel(lz_.data() + b0, span, ring.r.data() + first, n_, acc_.data());
+  correlateShifts(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, acc_.data());
   // 1 / std of every ring window: the same for every frame while the visible span does not change,
   // so it is cached per (hypothesis, template row, channel, part) and recomputed only when it does.
   InvStd& cache = invStd_[cacheIndex_++];

@@ -3,6 +3,10 @@
 // See horizon_matcher.hpp and docs/heading.md.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "natlm/core/angles.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
@@ -11,38 +15,77 @@ namespace natlm::heading {
 namespace {
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 constexpr int kY = 0, kG = 3;
+
+// row[4 (c + 1) + k] = row[4 c + k] + plane_k[c] for c in [0, cols): the running sums along one row
+// of the integral image, from the four planes of column sums. Four columns at a time with SSE2 (a
+// transpose turns four planes into four (Y, U, V, invalid) columns); integers, so both versions
+// give the same values.
+void prefixRow(const std::int32_t* sy, const std::int32_t* su, const std::int32_t* sv, const std::int32_t* so,
+               int cols, std::int32_t* row) {
+  int c = 0;
+#if defined(__SSE2__)
+  __m128i run = _mm_setzero_si128();
+  for (; c + 4 <= cols; c += 4) {
+    const __m128i y = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sy + c));
+    const __m128i u = _mm_loadu_si128(reinterpret_cast<const __m128i*>(su + c));
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sv + c));
+    const __m128i o = _mm_loadu_si128(reinterpret_cast<const __m128i*>(so + c));
+    const __m128i yu0 = _mm_unpacklo_epi32(y, u), yu1 = _mm_unpackhi_epi32(y, u);
+    const __m128i vo0 = _mm_unpacklo_epi32(v, o), vo1 = _mm_unpackhi_epi32(v, o);
+    const __m128i col[4] = {_mm_unpacklo_epi64(yu0, vo0), _mm_unpackhi_epi64(yu0, vo0),
+                            _mm_unpacklo_epi64(yu1, vo1), _mm_unpackhi_epi64(yu1, vo1)};
+    for (int i = 0; i < 4; ++i) {
+      run = _mm_add_epi32(run, col[i]);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(row + 4 * (c + i + 1)), run);
+    }
+  }
+#endif
+  for (; c < cols; ++c) {
+    const std::int32_t* left = row + 4 * c;
+    std::int32_t* q = row + 4 * (c + 1);
+    q[0] = left[0] + sy[c];
+    q[1] = left[1] + su[c];
+    q[2] = left[2] + sv[c];
+    q[3] = left[3] + so[c];
+  }
+}
 }  // namespace
 
 void HorizonMatcher::integrate(const HorizonScan& scan) {
-  // One integral image of (Y, U, V centred on 128 for float precision, invalid count), interleaved
-  // so that a box of the band is four 4-float lookups. Built column sums first (vectorises across
-  // columns), then prefix sums along each row (independent chains the core overlaps).
-  const auto w = sz(scan.cols + 1), h = sz(scan.rows + 1);
+  // One integral image of (Y, U, V, invalid count), interleaved so that a box of the band is four
+  // 4-value lookups: entry (row r, column c) at [(r * (cols + 1) + c) * 4]. In fixed point (Y, U, V
+  // times kIntegralOne, centred on 128), because integer sums are exact: the image is the same
+  // whatever the order of the additions, so it is built in the fastest order (one row at a time:
+  // column sums, then the running sum along the row, whose additions take one cycle each) and every
+  // instruction set gives the same bits. The centred sums of a 64 x 1024 band stay below 2^30.
+  const int rows = scan.rows, cols = scan.cols;  // locals: the stores below cannot alias them
+  const auto w = sz(cols + 1), h = sz(rows + 1), plane = sz(cols + 4);
   integral_.resize(4 * w * h);
-  float* I = integral_.data();
-  std::fill(I, I + 4 * w, 0.0f);
-  for (int r = 0; r < scan.rows; ++r) {
-    float* row = I + 4 * sz(r + 1) * w;
-    const float* up = row - 4 * w;
-    row[0] = row[1] = row[2] = row[3] = 0.0f;
+  colSum_.assign(4 * plane, 0);  // four planes (Y, U, V, invalid) of the column sums
+  std::int32_t* I = integral_.data();
+  std::int32_t* sy = colSum_.data();
+  std::int32_t* su = sy + plane;
+  std::int32_t* sv = su + plane;
+  std::int32_t* so = sv + plane;
+  std::fill(I, I + 4 * w, 0);
+  constexpr float one = static_cast<float>(kIntegralOne);
+  constexpr std::int32_t centre = 128 * kIntegralOne;
+  for (int r = 0; r < rows; ++r) {
     const std::size_t base = scan.at(r, 0);
     const float* y = scan.y.data() + base;
     const float* u = scan.u.data() + base;
     const float* v = scan.v.data() + base;
     const std::uint8_t* ok = scan.valid.data() + base;
-    for (int c = 0; c < scan.cols; ++c) {  // column sums: up + this row's value
-      float* q = row + 4 * sz(c + 1);
-      const float* p = up + 4 * sz(c + 1);
-      q[0] = p[0] + (y[c] - 128.0f);
-      q[1] = p[1] + (u[c] - 128.0f);
-      q[2] = p[2] + (v[c] - 128.0f);
-      q[3] = p[3] + (ok[c] ? 0.0f : 1.0f);
+    // Rounded to the nearest step (values are 0..255, so truncating x + 0.5 rounds).
+    for (int c = 0; c < cols; ++c) {
+      sy[c] += static_cast<std::int32_t>(y[c] * one + 0.5f) - centre;
+      su[c] += static_cast<std::int32_t>(u[c] * one + 0.5f) - centre;
+      sv[c] += static_cast<std::int32_t>(v[c] * one + 0.5f) - centre;
+      so[c] += ok[c] ? 0 : 1;
     }
-  }
-  for (std::size_t r = 1; r < h; ++r) {  // then along each row
-    float* row = I + 4 * r * w;
-    for (std::size_t c = 1; c < w; ++c)
-      for (std::size_t q = 0; q < 4; ++q) row[4 * c + q] += row[4 * (c - 1) + q];
+    std::int32_t* row = I + 4 * sz(r + 1) * w;
+    for (int k = 0; k < 4; ++k) row[k] = 0;
+    prefixRow(sy, su, sv, so, cols, row);
   }
   stride_ = w;
 }
@@ -123,9 +166,18 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
     const double b = 0.5 * (lo + hi);
     g.w[sj] = static_cast<float>(std::exp(-b * b / s2));
     const double vs = vscale(j * step_);
-    for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
+    for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
+      const std::size_t i = k * maxLen_ + sj;
       rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
-                std::max(vs * p_.band_half_px, 1.0), g.r0[k * maxLen_ + sj], g.r1[k * maxLen_ + sj]);
+                std::max(vs * p_.band_half_px, 1.0), g.r0[i], g.r1[i]);
+      // The box's corners in the integral image (see integrate), its pixel count and the factor
+      // that turns its fixed-point sum into a mean.
+      const int width = g.cols + 1, top = g.r0[i], bottom = g.r1[i] + 1;
+      g.box[i] = {4 * (bottom * width + g.k0[sj]), 4 * (bottom * width + g.k1[sj] + 1), 4 * (bottom - top) * width};
+      const int cnt = (g.k1[sj] + 1 - g.k0[sj]) * (bottom - top);
+      g.cnt[i] = static_cast<float>(cnt);
+      g.inv[i] = static_cast<float>(1.0 / (static_cast<double>(cnt) * kIntegralOne));
+    }
   }
 }
 
@@ -142,42 +194,46 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
   for (auto& l : line_) l.resize(sz(len));
   lineW_.resize(sz(len));
   const int* r0 = g.r0.data() + row * maxLen_;
-  const int* r1 = g.r1.data() + row * maxLen_;
+  const Geometry::Box* box = g.box.data() + row * maxLen_;
+  const float* cnt = g.cnt.data() + row * maxLen_;
+  const float* inv = g.inv.data() + row * maxLen_;
   const HorizonMatcher& owner = shared_ ? *shared_ : *this;
-  const float* band = owner.integral_.data();
-  const std::size_t stride = owner.stride_;
+  const std::int32_t* band = owner.integral_.data();
+  float* ly = line_[0].data();
+  float* lu = line_[1].data();
+  float* lv = line_[2].data();
   for (int j = 0; j < len; ++j) {
     const auto sj = sz(j);
-    const auto k0 = sz(g.k0[sj]), k1 = sz(g.k1[sj] + 1);
     if (r0[sj] < 0) {  // this template row falls outside the band at this sample's magnification
-      for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = 128.0f;
+      ly[sj] = lu[sj] = lv[sj] = 128.0f;
       lineW_[sj] = 0.0f;
       continue;
     }
-    const std::size_t top = sz(r0[sj]) * stride, bottom = sz(r1[sj] + 1) * stride;
-    const int cnt = static_cast<int>(k1 - k0) * (r1[sj] - r0[sj] + 1);
-    const float* a = band + 4 * (bottom + k1);
-    const float* b = band + 4 * (top + k1);
-    const float* c0 = band + 4 * (bottom + k0);
-    const float* d = band + 4 * (top + k0);
-    float box[4];
-    for (int q = 0; q < 4; ++q) box[q] = a[q] - b[q] - c0[q] + d[q];
-    const float inv = 1.0f / static_cast<float>(cnt);
-    for (int c = 0; c < 3; ++c) line_[sz(c)][sj] = 128.0f + box[c] * inv;
-    lineW_[sj] = 2.0f * box[3] <= static_cast<float>(cnt) + 0.5f ? g.w[sj] : 0.0f;
+    const std::int32_t* c0 = band + box[sj].left_bottom;
+    const std::int32_t* a = band + box[sj].right_bottom;
+    const std::int32_t* b = a - box[sj].height;
+    const std::int32_t* d = c0 - box[sj].height;
+    std::int32_t sum[4];
+    for (int q = 0; q < 4; ++q) sum[q] = a[q] - b[q] - c0[q] + d[q];
+    ly[sj] = 128.0f + static_cast<float>(sum[0]) * inv[sj];
+    lu[sj] = 128.0f + static_cast<float>(sum[1]) * inv[sj];
+    lv[sj] = 128.0f + static_cast<float>(sum[2]) * inv[sj];
+    lineW_[sj] = 2.0f * static_cast<float>(sum[3]) <= cnt[sj] + 0.5f ? g.w[sj] : 0.0f;
   }
-  for (int j = 0; j < len; ++j) {
-    const int jl = std::max(0, j - 1), jr = std::min(len - 1, j + 1);
-    line_[kG][sz(j)] = (lineW_[sz(jl)] > 0 && lineW_[sz(jr)] > 0 && jr > jl)
-                           ? (line_[kY][sz(jr)] - line_[kY][sz(jl)]) / static_cast<float>(jr - jl)
-                           : 0.0f;
+  if (p_.channel_weight[kG] > 0.0) {  // the gradient channel, only when it is used
+    for (int j = 0; j < len; ++j) {
+      const int jl = std::max(0, j - 1), jr = std::min(len - 1, j + 1);
+      line_[kG][sz(j)] = (lineW_[sz(jl)] > 0 && lineW_[sz(jr)] > 0 && jr > jl)
+                             ? (line_[kY][sz(jr)] - line_[kY][sz(jl)]) / static_cast<float>(jr - jl)
+                             : 0.0f;
+    }
   }
   a0_ = 0;
   a1_ = len - 1;
   while (a0_ <= a1_ && lineW_[sz(a0_)] <= 0.0f) ++a0_;
   while (a1_ >= a0_ && lineW_[sz(a1_)] <= 0.0f) --a1_;
   wsum_ = 0.0;
-  for (float w : lineW_) wsum_ += w;
+  for (int j = a0_; j <= a1_; ++j) wsum_ += lineW_[sz(j)];  // weights outside [a0, a1] are 0
   return a1_ - a0_ >= 4 && wsum_ >= 3.0;
 }
 

@@ -7,8 +7,10 @@
 // weighted towards the optical axis. Scores become a distribution through a temperature, mixed with
 // a uniform floor; a view without contrast gives a flat distribution.
 #include <array>
+#include <cstdint>
 #include <vector>
 
+#include "natlm/heading/correlation_kernel.hpp"
 #include "natlm/heading/estimator.hpp"
 
 namespace natlm::heading {
@@ -74,6 +76,11 @@ class HorizonMatcher final : public Estimator {
     float front = 0, back = 0, row0 = 0, row1 = 0;
     std::vector<int> k0, k1;  // column footprint of sample j
     std::vector<int> r0, r1;  // row window of template row k, sample j: [k * maxLen + j]
+    struct Box {              // offsets into the integral image of sample j's box on template row k
+      int left_bottom, right_bottom, height;
+    };
+    std::vector<Box> box;        // [k * maxLen + j], as r0 / r1
+    std::vector<float> cnt, inv;  // pixels in that box and 1 / pixels
     std::vector<float> w;
   };
   void buildGeometry(const HorizonScan& scan, const Hypothesis& h, Geometry& g) const;
@@ -83,6 +90,7 @@ class HorizonMatcher final : public Estimator {
                      double min_std);
 
   Params p_;
+  KernelIsa isa_ = KernelIsa::kPortable;  // chosen at prepare(): the fastest this CPU runs
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;
   double step_ = 1.0, wsum_ = 0.0;
   std::vector<Channel> ring_;  // [row * kChannels + channel]
@@ -101,7 +109,10 @@ class HorizonMatcher final : public Estimator {
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::size_t centreRow_ = 0;
-  std::vector<float> integral_;             // [(row * stride_ + col) * 4 + {Y, U, V, invalid}]
+  /// Fixed-point step of the integral image: 1 / kIntegralOne of a 0..255 unit.
+  static constexpr int kIntegralOne = 128;
+  std::vector<std::int32_t> integral_;  // [(row * stride_ + col) * 4 + {Y, U, V, invalid}], see integrate()
+  std::vector<std::int32_t> colSum_;    // column sums of the rows integrated so far, same layout
   const HorizonMatcher* shared_ = nullptr;  // whose integral image to read (null: our own)
   std::size_t stride_ = 0, maxLen_ = 0;
 };
