@@ -1,7 +1,7 @@
 # modules/dds: the Fast DDS transport (the only code that includes Fast DDS headers) and the team
 # summary codec + budget limiter (natlm::team, usable without DDS).
 natlm_add_module(NAME team
-  SOURCES src/team_summary_codec.cpp src/von_mises.cpp src/budget_limiter.cpp
+  SOURCES src/team_summary_codec.cpp src/von_mises.cpp src/budget_limiter.cpp src/survey_codec.cpp
   DEPS natlm::interfaces natlm::core)
 
 if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND)
@@ -16,12 +16,15 @@ set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(gen_dir ${gen_root}/natlm/dds/idl)
 set(gen_srcs)
 set(gen_hdrs)
-foreach(n HeadingLikelihood PoseHypotheses TeamSummary ColourBands)
+# The representations' IDL (interfaces/idl) and this module's own byte carrier (idl/TeamPayload.idl).
+foreach(idl ${idl_dir}/HeadingLikelihood.idl ${idl_dir}/PoseHypotheses.idl ${idl_dir}/TeamSummary.idl
+            ${idl_dir}/ColourBands.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/TeamPayload.idl)
+  get_filename_component(n ${idl} NAME_WE)
   set(outs ${gen_dir}/${n}.cxx ${gen_dir}/${n}.h ${gen_dir}/${n}PubSubTypes.cxx ${gen_dir}/${n}PubSubTypes.h)
   add_custom_command(OUTPUT ${outs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
-    COMMAND ${FASTDDSGEN} -replace -d ${gen_dir} ${idl_dir}/${n}.idl
-    DEPENDS ${idl_dir}/${n}.idl
+    COMMAND ${FASTDDSGEN} -replace -d ${gen_dir} ${idl}
+    DEPENDS ${idl}
     COMMENT "fastddsgen ${n}.idl" VERBATIM)
   list(APPEND gen_srcs ${gen_dir}/${n}.cxx ${gen_dir}/${n}PubSubTypes.cxx)
   list(APPEND gen_hdrs ${gen_dir}/${n}.h ${gen_dir}/${n}PubSubTypes.h)
@@ -37,6 +40,6 @@ install(TARGETS natlm_dds_idl EXPORT natlmTargets ARCHIVE DESTINATION ${CMAKE_IN
 install(FILES ${gen_hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/natlm/dds/idl)
 
 natlm_add_module(NAME dds
-  SOURCES src/convert.cpp src/dds_channel.cpp src/dds_bus.cpp src/dds_options.cpp
+  SOURCES src/convert.cpp src/dds_channel.cpp src/dds_bus.cpp src/dds_options.cpp src/team_payload_link.cpp
   DEPS natlm::interfaces natlm::core natlm::team natlm_dds_idl
   PRIVATE_DEPS fastrtps)

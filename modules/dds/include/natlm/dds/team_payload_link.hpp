@@ -1,0 +1,67 @@
+#pragma once
+// TeamPayloadLink: one team topic of raw byte payloads (interfaces' representations do not have
+// them: the codec is the contract, e.g. survey_codec.hpp) over its own Fast DDS participant.
+// Profiles are loaded by explicit path and chosen by name, as DdsBus does; construction fails if
+// the participant would use Fast DDS's builtin (multicast, every interface) transports.
+// Fast DDS headers stay in the .cpp (fastdds-notes.md: compile time).
+//
+// Receiving: poll() takes every waiting sample on the caller's thread and hands its bytes to the
+// callback; samples this participant wrote are skipped, samples whose length field exceeds the
+// payload are dropped and counted (the callback never sees them).
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace natlm::dds {
+
+inline constexpr std::size_t kTeamPayloadMaxBytes = 128;  ///< league limit on one team message
+
+struct TeamPayloadLinkOptions {
+  std::vector<std::string> profile_files;  ///< XML profile files, loaded in order
+  std::string participant_profile = "natlm_team";
+  int domain_id = 0;                       ///< 0..232
+  std::string topic = "natlm/team/survey";
+  std::string writer_profile = "natlm_team_writer", reader_profile = "natlm_team_reader";
+  bool allow_builtin_transports = false;
+};
+
+struct TeamPayloadStats {
+  std::uint64_t sent = 0, send_failed = 0, received = 0, dropped_length = 0;
+};
+
+class TeamPayloadLink {
+ public:
+  /// Throws std::runtime_error naming what failed (profile file, participant profile, QoS profile).
+  explicit TeamPayloadLink(const TeamPayloadLinkOptions& options);
+  ~TeamPayloadLink();
+  TeamPayloadLink(const TeamPayloadLink&) = delete;
+  TeamPayloadLink& operator=(const TeamPayloadLink&) = delete;
+
+  /// Writes `bytes` (at most kTeamPayloadMaxBytes) keyed by team and player; false if too long
+  /// or the writer refused it (counted in stats().send_failed).
+  bool send(std::uint8_t team, std::uint8_t player, std::span<const std::uint8_t> bytes);
+  /// Delivers every waiting sample (player, bytes); the span is valid during the call. Returns
+  /// the samples delivered.
+  int poll(const std::function<void(std::uint8_t player, std::span<const std::uint8_t> bytes)>& on_payload);
+  /// Blocks until data waits or `timeout` passed.
+  bool waitForData(std::chrono::milliseconds timeout);
+  /// Blocks until the writer matched `count` readers and the reader `count` writers (this link's
+  /// own count too), or `timeout` passed. Both directions: a best-effort sample sent before the
+  /// receiving reader knows the writer is lost.
+  bool waitForMatch(int count, std::chrono::milliseconds timeout);
+  [[nodiscard]] int matchedReaders() const;
+  [[nodiscard]] int matchedWriters() const;
+  [[nodiscard]] const TeamPayloadStats& stats() const;
+  [[nodiscard]] bool usesBuiltinTransports() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace natlm::dds
