@@ -1,7 +1,7 @@
 natlm_add_module(NAME landmarks
   SOURCES src/bands.cpp src/edit_distance.cpp src/triangulation.cpp src/relocalisation.cpp
           src/ring_distance.cpp src/landmark_map.cpp src/params.cpp src/synthetic_world.cpp
-          src/bands_message.cpp src/pose_verify.cpp src/ring_distance_io.cpp
+          src/bands_message.cpp src/pose_verify.cpp src/ring_distance_io.cpp src/survey_map.cpp
   DEPS natlm::interfaces natlm::core)
 
 # natlm landmarks eval: on the simulator when it is built, else on the module's own flat world.
