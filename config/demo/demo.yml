@@ -7,10 +7,34 @@ perception:
   band_margin_px: 3             # rows rendered beyond the horizon sampler's band, pixels, [0, 100]
   occluders: 1                  # 1 = teammates are drawn into the frame at their true poses, 0 = not
 ring:
-  distances: 1                  # 1 = the ring knows distances (ring build --distances <dataset>/surroundings.csv):
-                                # the heading plugin predicts views from a grid of positions (~5 ms per frame
-                                # instead of ~0.3) and the filter's centre-heading model uses them; shipped 1
-                                # (docs/demo.md: lower p95 position error, about 10 s more wall per run), {0, 1}
+  distances: "truth"            # where the ring's distances come from - none | truth | map:
+                                #  none: the ring has none; the filter uses config/mhkf.yml's constant room
+                                #  truth: ring build --distances <dataset>/surroundings.csv (the simulator's truth):
+                                #    the heading plugin predicts views from positions (~5 ms per frame instead of
+                                #    ~0.3) and the filter's centre-heading model uses them
+                                #  map: the team's survey map (survey below) gives the filter its distances; the
+                                #    heading plugin runs on the plain ring
+                                # shipped truth (docs/demo.md, "The survey": map measured against it)
+survey:
+  enabled: 1                    # 1 = before kick-off every robot surveys from its start pose and the team builds a
+                                # landmark map (needed by distances: map; reported in any case), 0 = no survey
+  sideline: 1                   # 1 = a robot surveys twice: where it entered the field (on the touch line y = -W/2,
+                                # at its start x, facing the field) and at its kick-off pose; 0 = kick-off pose only
+  views: 12                     # views per pose; view k aims at the point target_range_m from the centre at
+                                # bearing 360 k / views (every robot aims at the same points), [1, 32]
+  target_range_m: 6.0           # metres from the field centre of those points, [0.5, 50]
+  max_view_offset: 1            # pair two robots' views whose numbers differ by at most this, [0, 8]
+  min_baseline_m: 0.5           # ... when the robots stand at least this far apart (shorter: ill-conditioned), metres, [0, 20]
+  max_baseline_m: 4.0           # ... and at most this far (wider: different things in a different order), metres, [0.1, 50]
+  pose_sigma_m: 0.03            # error of the start (placement) pose a robot believes, metres, 1 sigma, [0, 1]
+  pose_sigma_deg: 0.5           # error of its heading, degrees, 1 sigma (docs/demo.md: the map is sensitive to it), [0, 30]
+  timeout_s: 3.0                # wall seconds a robot waits for its teammates' views before it maps what came, [0.1, 60]
+  max_messages: 40              # survey messages per robot per game, at most 128 bytes each; the team_summary
+                                # plugin's budget gives up max_messages x its budget.robots of the team's 1200, [1, 240]
+  landmarks_config: "../landmarks.yml"   # bands, matching, triangulation, fusion, ring distances
+  profile_file: "survey_dds.xml"         # QoS profiles of the survey topic natlm/team/survey
+  writer_profile: "natlm_survey_writer"
+  reader_profile: "natlm_survey_reader"
 heading:
   method: "default"             # estimator - binning | xcorr | default
   horizon_config: "../horizon.yml"   # horizon sampler parameters

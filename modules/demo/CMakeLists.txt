@@ -1,15 +1,16 @@
 # natlm::demo — the simulated match (`natlm demo`): one process per robot running perception,
 # the heading and team_summary plugins and the filter over Fast DDS on loopback (docs/demo.md).
 if(NOT TARGET natlm_runtime OR NOT TARGET natlm_sim OR NOT TARGET natlm_mhkf OR NOT TARGET natlm_eval
-   OR NOT TARGET natlm_ring)
-  message(WARNING "natlm: natlm::demo needs runtime, sim, mhkf, eval and ring: not built")
+   OR NOT TARGET natlm_ring OR NOT TARGET natlm_landmarks)
+  message(WARNING "natlm: natlm::demo needs runtime, sim, mhkf, eval, ring and landmarks: not built")
   return()
 endif()
 natlm_add_module(NAME demo
   SOURCES src/demo_params.cpp src/perception_module.cpp src/filter_module.cpp src/robot_process.cpp
           src/child_process.cpp src/match_runner.cpp src/demo_report.cpp src/demo_plots.cpp
+          src/survey_collector.cpp src/survey.cpp
   DEPS natlm::core natlm::interfaces natlm::sim natlm::mhkf natlm::eval natlm::runtime natlm::dds
-       natlm::team natlm::dataset natlm::horizon natlm::ring opencv_core
+       natlm::team natlm::dataset natlm::horizon natlm::ring natlm::landmarks opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)
 natlm_add_cli(NAME demo SOURCES src/demo_cli.cpp DEPS natlm::demo)
 # The children load these plugins: build them with the natlm executable.

@@ -72,15 +72,35 @@ TEST(DemoRun, ThreeRobotProcessesExchangeSamplesAndScore) {
     EXPECT_GT(finiteNumber(r, "poses_received"), 0.0);  // natlm/pose reached the parent over DDS
     EXPECT_GT(finiteNumber(r, "heading_updates"), 0.0);
   }
-  // ring.distances: 1 gives the ring the dataset's surroundings.csv, and every filter then logs that
-  // its centre-heading model is the ring's table; 0 keeps the configured constant.
-  const bool distances =
-      natlm::demo::DemoParams::load(std::string(NATLM_SOURCE_DIR) + "/config/demo/demo.yml").ring_distances;
+  // ring.distances truth gives the ring the dataset's surroundings.csv and map the survey's
+  // distances; every filter then logs that its centre-heading model is the ring's table; none keeps
+  // the configured constant.
+  const natlm::demo::DemoParams shipped =
+      natlm::demo::DemoParams::load(std::string(NATLM_SOURCE_DIR) + "/config/demo/demo.yml");
+  const bool distances = shipped.ring_source != natlm::demo::RingSource::kNone;
   for (int r = 1; r <= 3; ++r) {
     const std::string log = readAll(dir / ("heading/robot_" + std::to_string(r) + ".log"));
     EXPECT_NE(log.find(distances ? "centre-heading model: the ring's distances" : "the ring knows no distances"),
               std::string::npos)
         << log;
+  }
+  // The survey before kick-off: every robot sent its views in <= 128-byte chunks, heard its
+  // teammates', and the three built the same map with landmarks and ring distances near the truth.
+  if (shipped.survey.enabled) {
+    const auto* sv = s.find("survey");
+    ASSERT_NE(sv, nullptr);
+    ASSERT_TRUE(sv->isObject());
+    EXPECT_EQ(finiteNumber(*sv, "robots"), 3.0);
+    EXPECT_GT(finiteNumber(*sv, "messages"), 3.0);
+    EXPECT_LE(finiteNumber(*sv, "max_payload_bytes"), 128.0);
+    EXPECT_GT(finiteNumber(*sv, "received"), 0.0);
+    EXPECT_EQ(finiteNumber(*sv, "rejected"), 0.0);
+    EXPECT_GT(finiteNumber(*sv, "landmarks"), 5.0);
+    EXPECT_LT(finiteNumber(*sv, "landmark_median_error_m"), 0.5);  // loose: the figure is 0.2
+    EXPECT_GT(finiteNumber(*sv, "ring_coverage"), 0.1);
+    EXPECT_LT(finiteNumber(*sv, "ring_median_error_m"), 1.0);
+    ASSERT_NE(sv->find("map_agreed"), nullptr);
+    EXPECT_TRUE(sv->find("map_agreed")->boolean());
   }
   for (const char* f : {"heading/poses_r1.jsonl", "heading/poses_r3.jsonl", "heading/paths.png", "heading/heading_r1.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;

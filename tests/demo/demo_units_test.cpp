@@ -180,15 +180,22 @@ TEST(DemoParams, RingDistancesSwitchIsReadAndRequired) {
     std::string line;
     while (std::getline(in, line)) {
       if (line.rfind("  distances:", 0) == 0) {
-        out << (value.empty() ? "  distance_s: 1" : "  distances: " + value) << "\n";
+        out << (value.empty() ? "  distance_s: \"truth\"" : "  distances: " + value) << "\n";
       } else {
         out << line << "\n";
       }
     }
     return (dir / "demo.yml").string();
   };
-  EXPECT_TRUE(DemoParams::load(variant("1")).ring_distances);
-  EXPECT_FALSE(DemoParams::load(variant("0")).ring_distances);
+  EXPECT_EQ(DemoParams::load(variant("\"none\"")).ring_source, RingSource::kNone);
+  EXPECT_EQ(DemoParams::load(variant("\"truth\"")).ring_source, RingSource::kTruth);
+  EXPECT_EQ(DemoParams::load(variant("\"map\"")).ring_source, RingSource::kMap);
+  try {
+    DemoParams::load(variant("\"survey\""));
+    ADD_FAILURE() << "no error for an unknown ring.distances";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("none, truth or map"), std::string::npos) << e.what();
+  }
   try {
     DemoParams::load(variant(""));
     ADD_FAILURE() << "no error for a missing ring.distances";

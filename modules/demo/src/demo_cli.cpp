@@ -68,7 +68,8 @@ int demoRobot(const std::vector<std::string>& args) {
 }
 
 /// Builds the ring with `natlm ring build` on the dataset's calibration frames.
-/// With `distances` the ring also gets the simulator's true distances (dataset/surroundings.csv).
+/// With `distances` (ring.distances: truth) the ring also gets the simulator's true distances
+/// (dataset/surroundings.csv).
 void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
                bool distances, const std::string& log) {
   std::vector<std::string> args{"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir};
@@ -143,9 +144,11 @@ int demoMain(const std::vector<std::string>& args) {
     const std::string dataset_dir = (root / "dataset").string();
     const sim::MatchSummary ms = sim::writeMatchDataset(world, sp, mo, dataset_dir);
     const std::string ring = (root / "ring.yml").string();
-    buildRing(exe, dataset_dir, ring, config_dir, params.ring_distances, (root / "ring_build.log").string());
+    buildRing(exe, dataset_dir, ring, config_dir, params.ring_source == RingSource::kTruth,
+              (root / "ring_build.log").string());
     std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds << " s, seed " << seed
-              << ", " << ms.kidnaps << " kidnaps; ring " << ring << (params.ring_distances ? " (with distances)" : "")
+              << ", " << ms.kidnaps << " kidnaps; ring " << ring << "; ring distances: " << ringSourceName(params.ring_source)
+              << (params.survey.enabled ? ", survey before kick-off" : "")
               << "; DDS domains " << domain_base << ".."
               << domain_base + robots << " (loopback)\n";
     const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
@@ -173,6 +176,7 @@ int demoMain(const std::vector<std::string>& args) {
                 << " (live: per robot position error, heading error, hypotheses, heading confidence, team messages sent)\n";
       RunReport rep;
       rep.name = use_heading ? "with heading" : "no heading";
+      rep.ring_source = ringSourceName(params.ring_source);
       rep.run = runMatch(ro, params, g_stop);
       const auto poses = readRunPoses(ro.run_dir, robots, rep.warnings);
       rep.scores = eval::scoreSequence(ds, poses);

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "natlm/core/config.hpp"
+#include "natlm/core/error.hpp"
 
 namespace natlm::demo {
 namespace {
@@ -15,6 +16,22 @@ std::string besides(const Config& c, const std::string& key) {
 
 }  // namespace
 
+RingSource parseRingSource(const std::string& name, const std::string& where) {
+  if (name == "none") return RingSource::kNone;
+  if (name == "truth") return RingSource::kTruth;
+  if (name == "map") return RingSource::kMap;
+  throw ConfigError(where + ": ring.distances must be none, truth or map, not '" + name + "'");
+}
+
+const char* ringSourceName(RingSource s) {
+  switch (s) {
+    case RingSource::kNone: return "none";
+    case RingSource::kTruth: return "truth";
+    case RingSource::kMap: return "map";
+  }
+  return "?";
+}
+
 DemoParams DemoParams::load(const std::string& path) {
   const Config c = Config::load(path);
   DemoParams p;
@@ -22,7 +39,26 @@ DemoParams DemoParams::load(const std::string& path) {
   p.perception_every_n = perception.integer("every_n_frames", 1, 30);
   p.band_margin_px = perception.integer("band_margin_px", 0, 100);
   p.occluders = perception.boolean("occluders");
-  p.ring_distances = c.section("ring").boolean("distances");
+  p.ring_source = parseRingSource(c.section("ring").string("distances"), path);
+  const Config survey = c.section("survey");
+  SurveyParams& s = p.survey;
+  s.enabled = survey.boolean("enabled");
+  s.views = survey.integer("views", 1, 32);
+  s.sideline = survey.boolean("sideline");
+  s.target_range_m = survey.number("target_range_m", 0.5, 50.0);
+  s.max_view_offset = survey.integer("max_view_offset", 0, 8);
+  s.min_baseline_m = survey.number("min_baseline_m", 0.0, 20.0);
+  s.max_baseline_m = survey.number("max_baseline_m", 0.1, 50.0);
+  s.pose_sigma_m = survey.number("pose_sigma_m", 0.0, 1.0);
+  s.pose_sigma_deg = survey.number("pose_sigma_deg", 0.0, 30.0);
+  s.timeout_s = survey.number("timeout_s", 0.1, 60.0);
+  s.max_messages = survey.integer("max_messages", 1, 240);
+  s.landmarks_config = besides(survey, "landmarks_config");
+  s.profile_file = besides(survey, "profile_file");
+  s.writer_profile = survey.string("writer_profile");
+  s.reader_profile = survey.string("reader_profile");
+  if (p.ring_source == RingSource::kMap && !s.enabled)
+    throw ConfigError(path + ": ring.distances is map but survey.enabled is 0 (the map comes from the survey)");
   const Config heading = c.section("heading");
   p.heading_method = heading.string("method");
   p.horizon_config = besides(heading, "horizon_config");

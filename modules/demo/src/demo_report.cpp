@@ -1,6 +1,7 @@
 #include "natlm/demo/demo_report.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,8 +49,40 @@ std::string num(double v) {
   return buf;
 }
 
+std::string orNull(double v) { return v < 0.0 ? "null" : num(v); }
+
+void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) {
+  const SurveyTotals s = surveyTotals(r.run);
+  j << indent << "\"ring_distances\": \"" << r.ring_source << "\",\n";
+  if (s.robots == 0) {
+    j << indent << "\"survey\": null,\n";
+    return;
+  }
+  j << indent << "\"survey\": {\"robots\": " << s.robots << ", \"messages\": " << s.messages
+    << ", \"bytes\": " << s.bytes << ", \"max_payload_bytes\": " << s.max_payload
+    << ", \"received\": " << s.received << ", \"rejected\": " << s.rejected
+    << ", \"view_pairs\": " << s.map.pairs << ", \"sightings\": " << s.map.sightings
+    << ", \"landmarks\": " << s.map.landmarks
+    << ", \"landmark_median_error_m\": " << orNull(s.map.landmark_median_error_m)
+    << ", \"landmark_errors\": " << s.map.landmark_errors << ", \"ring_coverage\": " << num(s.map.ring_coverage)
+    << ", \"ring_median_error_m\": " << orNull(s.map.ring_median_error_m)
+    << ", \"map_agreed\": " << (s.agreed ? "true" : "false") << ", \"per_robot\": [";
+  bool first = true;
+  for (const RobotRun& rr : r.run.robots) {
+    if (!rr.survey.present) continue;
+    const SurveyReport& q = rr.survey;
+    j << (first ? "" : ", ") << "{\"robot\": " << rr.robot << ", \"sent\": " << q.sent << ", \"bytes\": " << q.bytes
+      << ", \"received\": " << q.received << ", \"rejected\": " << q.rejected
+      << ", \"teammates_complete\": " << q.teammates_complete << ", \"landmarks\": " << q.landmarks
+      << ", \"map_crc\": " << q.map_crc << ", \"wall_s\": " << num(q.wall_s) << "}";
+    first = false;
+  }
+  j << "]},\n";
+}
+
 void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
   const TeamTotals t = teamTotals(r.run);
+  surveyJson(j, r, indent);
   const auto& o = r.scores.overall;
   j << indent << "\"correct_half_pct\": " << num(o.settled > 0 ? o.correct_half_settled_pct : NAN) << ",\n"
     << indent << "\"correct_half_all_rows_pct\": " << num(o.correct_half_pct) << ",\n"
@@ -113,6 +146,51 @@ TeamTotals teamTotals(const MatchRun& run) {
   return t;
 }
 
+SurveyTotals surveyTotals(const MatchRun& run) {
+  SurveyTotals t;
+  for (const RobotRun& r : run.robots) {
+    if (!r.survey.present) continue;
+    const SurveyReport& s = r.survey;
+    if (t.robots == 0) {
+      t.map = s;
+      t.agreed = true;
+    }
+    t.agreed = t.agreed && s.map_crc == t.map.map_crc;
+    ++t.robots;
+    t.messages += s.sent;
+    t.bytes += s.bytes;
+    t.max_payload = std::max(t.max_payload, s.max_payload);
+    t.received += s.received;
+    t.rejected += s.rejected;
+  }
+  return t;
+}
+
+void printSurvey(std::ostream& out, const MatchRun& run) {
+  const SurveyTotals s = surveyTotals(run);
+  if (s.robots == 0) return;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "survey before kick-off (natlm/team/survey): %llu chunks sent, %llu B (max %llu B), %llu received "
+                "by teammates, %llu rejected\n",
+                static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.bytes),
+                static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
+                static_cast<unsigned long long>(s.rejected));
+  out << buf;
+  const SurveyReport& m = s.map;
+  std::snprintf(buf, sizeof buf,
+                "  map: %d landmarks from %d view pairs (%d sightings); landmark error median %s m (n %d, within 6 m "
+                "of both robots)\n  ring distances: coverage %.1f %%, median error %s m against the truth; every "
+                "robot has the same map: %s (crc %u, %d robots)\n",
+                m.landmarks, m.pairs, m.sightings, orNull(m.landmark_median_error_m).c_str(), m.landmark_errors,
+                100.0 * m.ring_coverage, orNull(m.ring_median_error_m).c_str(), s.agreed ? "yes" : "NO", m.map_crc,
+                s.robots);
+  out << buf;
+  for (const RobotRun& r : run.robots)
+    if (r.survey.present && r.survey.teammates_complete + 1 < static_cast<int>(run.robots.size()))
+      out << "  r" << r.robot << ": only " << r.survey.teammates_complete << " teammates' surveys arrived complete\n";
+}
+
 void printRunTable(std::ostream& out, const RunReport& r) {
   out << "\n== " << r.name << " (" << r.run.robots.size() << " robots, " << std::fixed;
   out.precision(1);
@@ -134,6 +212,8 @@ void printRunTable(std::ostream& out, const RunReport& r) {
       "team received " + std::to_string(t.received));
   out << "half % = correct half after the first 3 s and outside kidnap recovery windows; recoveries: "
          "recovered/kidnaps, median/max seconds to a 1 s stretch within 0.5 m and 30 deg.\n";
+  out << "ring distances: " << r.ring_source << "\n";
+  printSurvey(out, r.run);
   for (const auto& w : r.warnings) out << "warning: " << w << "\n";
 }
 

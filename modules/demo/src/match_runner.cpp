@@ -28,6 +28,10 @@ void parseLine(const std::string& line, RobotRun& r,
   in >> kind;
   if (kind == "ready") {
     r.ready = true;
+  } else if (kind == "survey") {
+    int robot = 0;
+    SurveyReport sr;
+    if (in >> robot && robot == r.robot && parseSurveyFields(in, sr)) r.survey = sr;
   } else if (kind == "sec") {
     int sec = 0, robot = 0, hyp = 0;
     double pos = 0, head = 0, conf = 0;
@@ -74,6 +78,15 @@ void printLive(std::ostream* out, std::map<int, std::vector<std::optional<std::s
 }
 
 }  // namespace
+
+bool parseSurveyFields(std::istream& in, SurveyReport& s) {
+  if (!(in >> s.sent >> s.bytes >> s.max_payload >> s.received >> s.rejected >> s.views_sent >> s.teammates_complete >>
+        s.views_used >> s.pairs >> s.sightings >> s.landmarks >> s.landmark_median_error_m >> s.landmark_errors >>
+        s.ring_coverage >> s.ring_median_error_m >> s.map_crc >> s.wall_s >> s.reject_reasons))
+    return false;
+  s.present = true;
+  return true;
+}
 
 bool MatchRun::allExitedCleanly() const {
   for (const auto& r : robots)

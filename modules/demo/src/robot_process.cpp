@@ -19,6 +19,8 @@
 #include "natlm/demo/demo_params.hpp"
 #include "natlm/demo/filter_module.hpp"
 #include "natlm/demo/perception_module.hpp"
+#include "natlm/demo/survey.hpp"
+#include "natlm/landmarks/params.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/mhkf/feature_model.hpp"
 #include "natlm/mhkf/track.hpp"
@@ -81,9 +83,18 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
-/// The team_summary plugin's config with this robot's player number.
-Config teamConfig(const std::string& path, int robot) {
-  std::istringstream in(readText(path));
+/// The team_summary plugin's config with this robot's player number, and with the survey's share
+/// taken from the team's message budget (survey.max_messages for each robot the budget counts):
+/// both kinds of message count against the league's 1200 per team per game.
+Config teamConfig(const std::string& path, int robot, const SurveyParams& survey) {
+  const std::string original = readText(path);
+  const Config budget = Config::fromString(original, path).section("budget");
+  const int total = budget.integer("team_messages_per_game", 1, 100000);
+  const int share = surveyBudgetShare(survey, budget.integer("robots", 1, 20));
+  if (share >= total)
+    throw ConfigError(path + ": survey.max_messages x budget.robots (" + std::to_string(share) +
+                      ") leaves no budget.team_messages_per_game for team summaries");
+  std::istringstream in(original);
   std::string line, text;
   bool replaced = false;
   while (std::getline(in, line)) {
@@ -91,6 +102,7 @@ Config teamConfig(const std::string& path, int robot) {
       line = "player: " + std::to_string(robot);
       replaced = true;
     }
+    if (line.rfind("  team_messages_per_game:", 0) == 0) line = "  team_messages_per_game: " + std::to_string(total - share);
     text += line + "\n";
   }
   if (!replaced) throw ConfigError(path + ": key 'player' is missing");
@@ -128,13 +140,62 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   const int bins = Config::load(p.heading_config).integer("bins", 8, 3600);
   mhkf::MhkfParams mp = mhkf::loadParams(Config::load(p.filter_config));
   mp.use_heading = o.use_heading;
+  const ring::Ring ring_file = ring::loadRing(o.ring);
+  const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
+
+  // The survey before kick-off (survey.hpp): the team's landmark map from every robot's views.
+  const auto team_no = static_cast<std::uint8_t>(Config::load(p.team_config).integer("team", 0, 255));
+  if (p.survey.enabled) {
+    dds::TeamPayloadLinkOptions lo;
+    lo.profile_files = {p.team_profile_file, p.survey.profile_file};
+    lo.participant_profile = p.team_participant;
+    lo.domain_id = o.domain_base;
+    lo.writer_profile = p.survey.writer_profile;
+    lo.reader_profile = p.survey.reader_profile;
+    dds::TeamPayloadLink link(lo);
+    // Its own reader and every teammate's.
+    const bool matched = link.waitForMatch(o.robots, wait);
+    SurveyContext sc;
+    sc.robot = o.robot;
+    sc.robots = o.robots;
+    sc.team = team_no;
+    sc.seed = o.seed;
+    sc.world = &world;
+    sc.sim_params = &sp;
+    sc.sampler = sampler;
+    sc.band_half_px = band_half_px;
+    sc.start_camera = feed.rows.front().camera;
+    sc.others = feed.others.front();
+    for (int j = 1, k = 0; j <= o.robots; ++j) {
+      if (j == o.robot) {
+        sc.start_xy_m.push_back({feed.rows.front().x_m, feed.rows.front().y_m});
+      } else {
+        const sim::Occluder& q = feed.others.front()[static_cast<std::size_t>(k++)];
+        sc.start_xy_m.push_back({q.x_m, q.y_m});
+      }
+    }
+    sc.params = p.survey;
+    sc.landmarks = landmarks::loadParams(p.survey.landmarks_config);
+    sc.ring_bins = ring_file.bins;
+    sc.ring_resolution_deg = ring_file.resolution_deg;
+    const SurveyOutcome so = runSurvey(sc, link, stop);
+    std::cerr << "robot " << o.robot << ": survey " << (matched ? "" : "(discovery INCOMPLETE) ") << so.sent
+              << " chunks sent (" << so.bytes << " B), " << so.received << " received, " << so.rejected
+              << " rejected (" << so.reject_reasons << "), teammates complete " << so.teammates_complete << "/"
+              << o.robots - 1 << ", " << so.landmarks << " landmarks, ring coverage " << 100.0 * so.ring_coverage
+              << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
+    writeSurveyLine(lines, o.robot, so);
+    if (p.ring_source == RingSource::kMap)
+      std::cerr << "robot " << o.robot << ": (survey map) " << mhkf::applyRingDistances(mp, so.distance_m) << "\n";
+  }
   // A ring that knows distances drives the filter's centre-heading model too (docs/mhkf.md).
-  std::cerr << "robot " << o.robot << ": " << mhkf::applyRingDistances(mp, ring::loadRing(o.ring).distance_m) << "\n";
+  if (p.ring_source != RingSource::kMap)
+    std::cerr << "robot " << o.robot << ": " << mhkf::applyRingDistances(mp, ring_file.distance_m) << "\n";
 
   const auto dirs = runtime::defaultPluginDirs();
   runtime::LoadedModule heading = runtime::createModule("heading", dirs, headingConfig(p, o.ring, o.robot));
   runtime::LoadedModule team =
-      runtime::createModule("team_summary", dirs, teamConfig(p.team_config, o.robot));
+      runtime::createModule("team_summary", dirs, teamConfig(p.team_config, o.robot, p.survey));
   PerceptionModule perception(world, sp, player, band_half_px,
                               o.seed * 1000003ULL + static_cast<std::uint64_t>(o.robot));
   FilterModule filter(mp, player, bins, p.pickup_signal);
@@ -168,7 +229,6 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   own.advertise("natlm/pose", "PoseHypotheses");
   own.advertise("natlm/heading", "HeadingLikelihood");
   team_bus.advertise("natlm/team/summary", "TeamSummary");
-  const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
   const auto discovery_start = Clock::now();
   const bool pose_matched = own.waitForMatch("natlm/pose", 1, wait);
   // The team writer matches this robot's own reader, its teammates' and the parent's.

@@ -5,11 +5,36 @@
 
 namespace natlm::demo {
 
+/// Where the ring's distances (the filter's centre-heading model) come from: none (the configured
+/// constant room), the simulator's truth (dataset/surroundings.csv), or the team's survey map.
+enum class RingSource { kNone, kTruth, kMap };
+RingSource parseRingSource(const std::string& name, const std::string& where);
+const char* ringSourceName(RingSource s);
+
+/// The survey before kick-off (survey.hpp, docs/demo.md "The survey").
+struct SurveyParams {
+  bool enabled = true;
+  int views = 12;                  ///< views per pose, view k aimed at bearing 360 k / views from the centre
+  bool sideline = true;            ///< also survey from the sideline entry point (x as the start, on the touch line)
+  double target_range_m = 6.0;     ///< ... at a point this far from the field centre, metres
+  int max_view_offset = 1;         ///< pair views whose numbers differ by at most this
+  double min_baseline_m = 0.5;     ///< ... of robots at least this far apart, metres
+  double max_baseline_m = 4.0;     ///< ... and at most this far, metres
+  double pose_sigma_m = 0.03;      ///< error of the start pose a robot believes, metres (1 sigma)
+  double pose_sigma_deg = 0.5;     ///< ... and of its heading, degrees (1 sigma)
+  double timeout_s = 3.0;          ///< wall seconds to wait for the teammates' views
+  int max_messages = 40;           ///< survey messages per robot per game (counted against the team budget)
+  std::string landmarks_config;    ///< absolute path (config/landmarks.yml)
+  std::string profile_file;        ///< absolute path (config/demo/survey_dds.xml: the survey topic's QoS)
+  std::string writer_profile, reader_profile;
+};
+
 struct DemoParams {
   int perception_every_n = 1;   ///< heading on every N-th camera frame
   int band_margin_px = 3;       ///< rows rendered beyond the sampler's band, pixels
   bool occluders = true;        ///< teammates drawn into each other's frames
-  bool ring_distances = false;  ///< build the ring with the dataset's surroundings.csv (a ring that knows distances)
+  RingSource ring_source = RingSource::kTruth;  ///< ring.distances: none | truth | map
+  SurveyParams survey;
   std::string heading_method = "default";
   std::string horizon_config, heading_config;  ///< absolute paths
   std::string filter_config;                   ///< absolute path (config/mhkf.yml)

@@ -17,6 +17,7 @@ struct RunReport {
   eval::SequenceScores scores;
   MatchRun run;
   std::vector<std::string> warnings;  ///< bad pose lines, unmatched estimates
+  std::string ring_source;            ///< ring.distances: none | truth | map
 };
 
 /// Every poses_r<R>.jsonl of `run_dir` (robots 1..robots) in one list; bad lines go to `warnings`.
@@ -27,6 +28,17 @@ struct TeamTotals {
   std::uint64_t messages = 0, bytes = 0, max_payload = 0, received = 0;
 };
 TeamTotals teamTotals(const MatchRun& run);
+
+/// The survey of a run (survey.hpp): totals over the robots, and the map of the lowest-numbered
+/// robot that reported one (every robot builds the same map from the same views: `agreed`).
+struct SurveyTotals {
+  int robots = 0;  ///< robots that reported a survey
+  std::uint64_t messages = 0, bytes = 0, max_payload = 0, received = 0, rejected = 0;
+  SurveyReport map;     ///< the lowest-numbered reporting robot's figures
+  bool agreed = false;  ///< every reporting robot's map CRC is the same
+};
+SurveyTotals surveyTotals(const MatchRun& run);
+void printSurvey(std::ostream& out, const MatchRun& run);
 
 void printRunTable(std::ostream& out, const RunReport& report);
 void printComparison(std::ostream& out, const RunReport& with, const RunReport& without);

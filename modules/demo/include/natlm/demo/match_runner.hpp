@@ -5,6 +5,7 @@
 // Bounded: a run that overstays its deadline, or a stop request (SIGINT), ends every child.
 #include <atomic>
 #include <cstdint>
+#include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -26,6 +27,22 @@ struct MatchRunOptions {
   std::ostream* live = nullptr;  ///< live lines (none: quiet)
 };
 
+/// A robot's survey as its `survey` line reports it (survey.hpp, SurveyOutcome).
+struct SurveyReport {
+  bool present = false;
+  std::uint64_t sent = 0, bytes = 0, max_payload = 0, received = 0, rejected = 0;
+  int views_sent = 0, teammates_complete = 0, views_used = 0, pairs = 0, sightings = 0, landmarks = 0;
+  double landmark_median_error_m = -1.0;  ///< -1: none
+  int landmark_errors = 0;
+  double ring_coverage = 0.0, ring_median_error_m = -1.0;
+  unsigned map_crc = 0;
+  double wall_s = 0.0;
+  std::string reject_reasons;
+};
+
+/// Parses the fields after "survey <robot>"; false when the line is malformed.
+bool parseSurveyFields(std::istream& in, SurveyReport& out);
+
 struct RobotRun {
   int robot = 0;
   int exit_code = -1;
@@ -35,6 +52,7 @@ struct RobotRun {
   std::uint64_t poses_published = 0;
   std::uint64_t poses_received = 0;       ///< natlm/pose samples the parent received over DDS
   std::uint64_t team_seen_by_parent = 0;  ///< this robot's team summaries the parent received over DDS
+  SurveyReport survey;
 };
 
 struct MatchRun {

@@ -1,0 +1,74 @@
+#pragma once
+// The survey before kick-off (docs/demo.md, "The survey"; issue #7, "Over DDS"): a robot standing
+// at its start (placement) pose, a pose it knows well, turns to `views` headings, each aimed at a
+// point every teammate aims at too, extracts the colour bands of each view and sends them with
+// the pose it believes in survey chunks (<= 128 bytes) on natlm/team/survey. It collects its
+// teammates' chunks until every teammate's views are complete or the timeout passes (a teammate
+// that vanished leaves what it sent), then builds the landmark map from all complete views, its
+// own included after the same encode/decode (landmarks::buildSurveyMap: order-independent, so
+// every robot that received the same views has the same map; SurveyOutcome::map_crc shows it).
+//
+//   inputs:  the robot's true start camera pose and its teammates' (occluders), the world
+//   outputs: SurveyOutcome (counts, the map's ring distances, errors against the sim's truth)
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "natlm/demo/demo_params.hpp"
+#include "natlm/dds/team_payload_link.hpp"
+#include "natlm/horizon/params.hpp"
+#include "natlm/landmarks/params.hpp"
+#include "natlm/sim/camera_model.hpp"
+#include "natlm/sim/scene.hpp"
+#include "natlm/sim/sim_config.hpp"
+#include "natlm/sim/world.hpp"
+
+namespace natlm::demo {
+
+struct SurveyContext {
+  int robot = 1, robots = 3;
+  std::uint8_t team = 0;
+  std::uint64_t seed = 1;
+  const sim::World* world = nullptr;
+  const sim::SimParams* sim_params = nullptr;
+  horizon::SamplerParams sampler;
+  double band_half_px = 10.0;         ///< rows either side of the kinematic horizon rendered
+  sim::RobotPose start_camera;        ///< the robot's true camera pose at kick-off
+  std::vector<sim::Occluder> others;  ///< teammates at their start poses
+  std::vector<std::array<double, 2>> start_xy_m;  ///< every player's true start position (player - 1), for scoring only
+  SurveyParams params;
+  landmarks::LandmarksParams landmarks;
+  int ring_bins = 1440;
+  double ring_resolution_deg = 0.25;
+};
+
+struct SurveyOutcome {
+  std::uint64_t sent = 0, bytes = 0, max_payload = 0;  ///< chunks this robot sent, their bytes, the largest
+  std::uint64_t received = 0, rejected = 0;            ///< teammates' chunks taken / rejected
+  std::string reject_reasons;                          ///< "reason=count,..." ("-" when none)
+  int views_sent = 0, bands_dropped = 0;               ///< own views sent; bands beyond the chunk limit
+  int teammates_complete = 0;                          ///< teammates whose every view arrived
+  int views_used = 0, pairs = 0, sightings = 0, landmarks = 0;
+  double landmark_median_error_m = -1.0;  ///< sightings within 6 m of both robots, radial error (-1: none)
+  int landmark_errors = 0;
+  double ring_coverage = 0.0;             ///< share of ring bins with a distance, [0, 1]
+  double ring_median_error_m = -1.0;      ///< |map - truth| over the known bins (-1: none)
+  std::uint16_t map_crc = 0;              ///< CRC-16 of the ring distances in mm: equal maps, equal CRCs
+  double wall_s = 0.0;
+  std::vector<float> distance_m;          ///< the map's ring distances (0 = unknown), ring_bins
+};
+
+/// Runs the survey over `link` (created and matched by the caller). Throws on setup errors only;
+/// missing teammates are data (teammates_complete).
+SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, const std::atomic<bool>& stop);
+
+/// The protocol line of the outcome (robot_process.hpp): `survey <robot> <fields...>`.
+void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s);
+
+/// Messages the survey takes from the team budget: max_messages for each robot the budget counts.
+int surveyBudgetShare(const SurveyParams& p, int budget_robots);
+
+}  // namespace natlm::demo

@@ -1,0 +1,245 @@
+// The survey before kick-off (survey.hpp).
+#include "natlm/demo/survey.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/demo/survey_collector.hpp"
+#include "natlm/horizon/frame_from_mat.hpp"
+#include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/landmarks/bands.hpp"
+#include "natlm/landmarks/survey_map.hpp"
+#include "natlm/sim/ground_truth.hpp"
+#include "natlm/sim/renderer.hpp"
+
+namespace natlm::demo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return -1.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// The scan a standing robot sees at `camera` (the band around the kinematic horizon, as the
+/// demo's perception renders it; effects drawn with the calibration rules: standing, no blur).
+class SurveyEye {
+ public:
+  SurveyEye(const SurveyContext& ctx, std::uint64_t seed)
+      : params_(*ctx.sim_params),
+        renderer_(*ctx.world, ctx.sim_params->camera, 8),
+        sampler_(ctx.sampler),
+        rng_(seed),
+        band_half_px_(ctx.band_half_px) {
+    renderer_.setOccluders(ctx.others);
+    scan_.reserve(ctx.sampler.band_rows, 1024);
+  }
+  const HorizonScan& look(const sim::RobotPose& camera) {
+    const sim::RobotPose pose = sim::withHeight(camera, params_.camera);
+    const HorizonLine line = sim::kinematicHorizon(params_.camera, pose, params_.horizon.pitch_sigma_deg,
+                                                   params_.horizon.roll_sigma_deg, rng_);
+    const int height = params_.camera.intr.height;
+    const double lo = std::min(line.v0, line.v1) - band_half_px_ - 1.0;
+    const double hi = std::max(line.v0, line.v1) + band_half_px_ + 1.0;
+    const int v_min = std::clamp(static_cast<int>(std::floor(lo)), 0, height - 1);
+    const int v_max = std::clamp(static_cast<int>(std::ceil(hi)), 0, height - 1);
+    const sim::Effects fx = sim::drawEffects(params_.effects, rng_, true);
+    const cv::Mat& img = renderer_.renderRows(pose, v_min, v_max, fx, rng_);
+    sampler_.sample(horizon::frameFromMat(img, line, params_.camera.intr), scan_);
+    return scan_;
+  }
+
+ private:
+  sim::SimParams params_;
+  sim::Renderer renderer_;
+  horizon::HorizonSampler sampler_;
+  sim::Rng rng_;
+  double band_half_px_;
+  HorizonScan scan_;
+};
+
+std::string reasons(const SurveyCollector& c) {
+  std::string s;
+  for (const auto& [why, n] : c.rejectedByReason()) {
+    std::string w = why;
+    std::replace(w.begin(), w.end(), ' ', '_');
+    s += (s.empty() ? "" : ",") + w + "=" + std::to_string(n);
+  }
+  return s.empty() ? "-" : s;
+}
+
+/// Errors of the map against the simulator's static world (reporting only; the robots' map
+/// never sees them).
+void score(const SurveyContext& ctx, const landmarks::SurveyMap& map, SurveyOutcome& out) {
+  const sim::StaticWorld truth(*ctx.world);
+  const double z = ctx.sim_params->camera.intr.height_m;
+  const landmarks::RangeFn range = [&](double x, double y, double b) {
+    double hx = 0.0, hy = 0.0;
+    if (!truth.hitPoint(x, y, b, z, hx, hy)) return static_cast<double>(INFINITY);
+    return std::hypot(hx - x, hy - y);
+  };
+  // As natlm landmarks eval: sightings within 6 m of both robots, the larger of the two radial errors.
+  constexpr double kNearM = 6.0;
+  std::vector<double> err;
+  for (std::size_t i = 0; i < map.sightings.size(); ++i) {
+    const landmarks::Landmark& l = map.sightings[i];
+    if (l.range_a_m > kNearM || l.range_b_m > kNearM) continue;
+    // From where the two robots really stood (the map was made from the poses they believed).
+    landmarks::Pose2 truth_pose[2];
+    for (int k = 0; k < 2; ++k) {
+      const int pl = map.sighting_players[i][static_cast<std::size_t>(k)];
+      truth_pose[k] = map.sighting_poses[i][static_cast<std::size_t>(k)];
+      if (pl >= 1 && pl <= static_cast<int>(ctx.start_xy_m.size())) {
+        truth_pose[k].x_m = ctx.start_xy_m[static_cast<std::size_t>(pl - 1)][0];
+        truth_pose[k].y_m = ctx.start_xy_m[static_cast<std::size_t>(pl - 1)][1];
+        // Views before the kick-off pose's were taken on the touch line (runSurvey).
+        if (ctx.params.sideline && map.sighting_views[i][static_cast<std::size_t>(k)] < ctx.params.views)
+          truth_pose[k].y_m = -0.5 * ctx.world->field.width_m;
+      }
+    }
+    const double e =
+        std::max(landmarks::radialError(range, truth_pose[0], l), landmarks::radialError(range, truth_pose[1], l));
+    if (std::isfinite(e)) err.push_back(e);
+  }
+  out.landmark_errors = static_cast<int>(err.size());
+  out.landmark_median_error_m = median(err);
+  std::vector<double> ring_err;
+  int known = 0;
+  for (std::size_t k = 0; k < map.distance_m.size(); ++k) {
+    if (!(map.distance_m[k] > 0.0f)) continue;
+    ++known;
+    const double t = truth.rangeFromCentre(static_cast<double>(k) * ctx.ring_resolution_deg, z);
+    if (std::isfinite(t)) ring_err.push_back(std::fabs(map.distance_m[k] - t));
+  }
+  out.ring_coverage = map.distance_m.empty() ? 0.0 : static_cast<double>(known) / static_cast<double>(map.distance_m.size());
+  out.ring_median_error_m = median(ring_err);
+}
+
+std::uint16_t mapCrc(const std::vector<float>& d) {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(2 * d.size());
+  for (const float v : d) {
+    const auto mm = static_cast<std::uint16_t>(std::clamp(std::lround(v * 1000.0f), 0L, 65535L));
+    bytes.push_back(static_cast<std::uint8_t>(mm & 0xFFu));
+    bytes.push_back(static_cast<std::uint8_t>(mm >> 8));
+  }
+  return dds::crc16(bytes);
+}
+
+}  // namespace
+
+int surveyBudgetShare(const SurveyParams& p, int budget_robots) { return p.enabled ? p.max_messages * budget_robots : 0; }
+
+SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, const std::atomic<bool>& stop) {
+  const auto start = Clock::now();
+  SurveyOutcome out;
+  const SurveyParams& sp = ctx.params;
+  const auto player = static_cast<std::uint8_t>(ctx.robot);
+  sim::Rng belief(ctx.seed * 7919ULL + static_cast<std::uint64_t>(ctx.robot));
+  SurveyEye eye(ctx, ctx.seed * 1000033ULL + static_cast<std::uint64_t>(ctx.robot));
+  landmarks::BandExtractor extractor(ctx.landmarks.bands);
+  std::vector<landmarks::ColourBand> bands;
+  std::vector<dds::SurveyChunk> chunks;
+  SurveyCollector collector(ctx.team, ctx.robots);
+  dds::SurveyPayload payload{};
+  // The poses: where the robot entered the field (an SPL robot walks in from the touch line of its
+  // team's side, placed there by hand) and its kick-off pose. Both are known to a few centimetres
+  // and about a degree (survey.pose_sigma_*): the placement is, and odometry over the few metres
+  // between them adds little.
+  std::vector<sim::RobotPose> poses;
+  if (sp.sideline) {
+    sim::RobotPose side = ctx.start_camera;
+    side.y_m = -0.5 * ctx.world->field.width_m;
+    poses.push_back(side);
+  }
+  poses.push_back(ctx.start_camera);
+  const int total_views = sp.views * static_cast<int>(poses.size());
+  bool budget_left = true;
+  for (std::size_t p = 0; p < poses.size() && budget_left && !stop.load(); ++p) {
+    const double bx = poses[p].x_m + belief.normal(0.0, sp.pose_sigma_m);
+    const double by = poses[p].y_m + belief.normal(0.0, sp.pose_sigma_m);
+    const double bh = belief.normal(0.0, sp.pose_sigma_deg);
+    for (int k = 0; k < sp.views && !stop.load(); ++k) {
+      // Every robot aims view k at the same point, so two robots' views k see the same scene.
+      const double phi = 360.0 * k / sp.views;
+      const double tx = sp.target_range_m * std::cos(phi * kRadPerDeg), ty = sp.target_range_m * std::sin(phi * kRadPerDeg);
+      sim::RobotPose cam = poses[p];
+      cam.heading_deg = wrap360(std::atan2(ty - cam.y_m, tx - cam.x_m) * kDegPerRad);
+      extractor.extract(eye.look(cam), bands);
+      chunks.clear();
+      const int view = static_cast<int>(p) * sp.views + k;
+      const int sent_bands = chunkView(ctx.team, player, view, total_views, {bx, by, wrap360(cam.heading_deg + bh)}, bands, chunks);
+      out.bands_dropped += static_cast<int>(bands.size()) - sent_bands;
+      // The budget: a view goes out whole or not at all.
+      if (out.sent + chunks.size() > static_cast<std::size_t>(sp.max_messages)) {
+        budget_left = false;
+        break;
+      }
+      for (dds::SurveyChunk& c : chunks) {
+        c.sequence = static_cast<std::uint16_t>(out.sent);
+        const std::size_t n = dds::encodeSurveyChunk(c, payload);
+        const std::span<const std::uint8_t> bytes(payload.data(), n);
+        if (n == 0 || !link.send(ctx.team, player, bytes)) continue;
+        collector.acceptOwn(bytes);
+        ++out.sent;
+        out.bytes += n;
+        out.max_payload = std::max<std::uint64_t>(out.max_payload, n);
+      }
+      ++out.views_sent;
+    }
+  }
+  // Collect until every teammate is complete or the timeout passes.
+  const auto end = start + std::chrono::milliseconds(static_cast<long>(sp.timeout_s * 1000.0));
+  auto all = [&] {
+    for (int r = 1; r <= ctx.robots; ++r)
+      if (r != ctx.robot && !collector.complete(r)) return false;
+    return true;
+  };
+  const std::uint64_t own_taken = collector.taken();
+  while (!all() && Clock::now() < end && !stop.load()) {
+    link.waitForData(std::chrono::milliseconds(20));
+    link.poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); });
+  }
+  link.poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); });
+  out.received = collector.taken() - own_taken;
+  out.rejected = collector.rejected();
+  out.reject_reasons = reasons(collector);
+  for (int r = 1; r <= ctx.robots; ++r)
+    if (r != ctx.robot && collector.complete(r)) ++out.teammates_complete;
+  const std::vector<landmarks::SurveyView> views = collector.views();
+  out.views_used = static_cast<int>(views.size());
+  // The field (its carpet) is the keep-out area: nothing on it is surroundings.
+  const landmarks::SurveyPairing pairing{sp.max_view_offset, sp.views, sp.min_baseline_m, sp.max_baseline_m,
+                                         0.5 * ctx.world->field.length_m + ctx.world->field.border_m,
+                                         0.5 * ctx.world->field.width_m + ctx.world->field.border_m};
+  const landmarks::SurveyMap map =
+      landmarks::buildSurveyMap(views, ctx.landmarks, pairing, ctx.ring_bins, ctx.ring_resolution_deg);
+  out.pairs = map.pairs;
+  out.sightings = static_cast<int>(map.sightings.size());
+  out.landmarks = static_cast<int>(map.landmarks.size());
+  out.distance_m = map.distance_m;
+  out.map_crc = mapCrc(map.distance_m);
+  score(ctx, map, out);
+  out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "survey %d %llu %llu %llu %llu %llu %d %d %d %d %d %d %.4f %d %.4f %.4f %u %.3f %s", robot,
+                static_cast<unsigned long long>(s.sent), static_cast<unsigned long long>(s.bytes),
+                static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
+                static_cast<unsigned long long>(s.rejected), s.views_sent, s.teammates_complete, s.views_used, s.pairs,
+                s.sightings, s.landmarks, s.landmark_median_error_m, s.landmark_errors, s.ring_coverage,
+                s.ring_median_error_m, static_cast<unsigned>(s.map_crc), s.wall_s, s.reject_reasons.c_str());
+  out << buf << std::endl;
+}
+
+}  // namespace natlm::demo

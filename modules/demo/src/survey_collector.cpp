@@ -1,0 +1,134 @@
+// Survey chunks out and in (survey_collector.hpp).
+#include "natlm/demo/survey_collector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "natlm/core/angles.hpp"
+
+namespace natlm::demo {
+namespace {
+
+std::uint8_t colourByte(float c) {
+  return static_cast<std::uint8_t>(std::clamp(std::isfinite(c) ? std::round(c) : 0.0f, 0.0f, 255.0f));
+}
+
+bool samePose(const dds::SurveyChunk& a, const dds::SurveyChunk& b) {
+  return a.x_m == b.x_m && a.y_m == b.y_m && a.heading_deg == b.heading_deg && a.views == b.views &&
+         a.chunks == b.chunks;
+}
+
+}  // namespace
+
+int chunkView(std::uint8_t team, std::uint8_t player, int view, int views, const landmarks::Pose2& pose,
+              const std::vector<landmarks::ColourBand>& bands, std::vector<dds::SurveyChunk>& out) {
+  const int per = dds::kSurveyBandsPerChunk;
+  const int n = std::min(static_cast<int>(bands.size()), per * dds::kSurveyMaxChunks);
+  const int chunks = std::max(1, (n + per - 1) / per);
+  for (int c = 0; c < chunks; ++c) {
+    dds::SurveyChunk& k = out.emplace_back();
+    k.team = team;
+    k.player = player;
+    k.view = static_cast<std::uint8_t>(view);
+    k.views = static_cast<std::uint8_t>(views);
+    k.chunk = static_cast<std::uint8_t>(c);
+    k.chunks = static_cast<std::uint8_t>(chunks);
+    k.x_m = static_cast<float>(pose.x_m);
+    k.y_m = static_cast<float>(pose.y_m);
+    k.heading_deg = static_cast<float>(wrap360(pose.heading_deg));
+    k.n = std::min(per, n - c * per);
+    for (int i = 0; i < k.n; ++i) {
+      const landmarks::ColourBand& b = bands[static_cast<std::size_t>(c * per + i)];
+      dds::SurveyBand& s = k.bands[static_cast<std::size_t>(i)];
+      s.left_deg = b.bearing_left_deg;
+      s.right_deg = b.bearing_right_deg;
+      s.y = colourByte(b.y);
+      s.u = colourByte(b.u);
+      s.v = colourByte(b.v);
+      s.open_left = b.open_left;
+      s.open_right = b.open_right;
+    }
+  }
+  return n;
+}
+
+SurveyCollector::SurveyCollector(std::uint8_t team, int max_player) : team_(team), max_player_(max_player) {}
+
+const char* SurveyCollector::reject(const char* reason) {
+  ++rejected_total_;
+  ++rejected_[reason];
+  return reason;
+}
+
+const char* SurveyCollector::accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes) {
+  dds::SurveyChunk c;
+  if (const char* why = dds::decodeSurveyChunk(bytes, c)) return reject(why);
+  if (c.team != team_) return reject("other team");
+  if (c.player < 1 || c.player > max_player_) return reject("unknown sender");
+  if (key_player != 0 && key_player != c.player) return reject("sender differs from key");
+  PlayerSlot& p = players_[c.player];
+  if (p.views == 0) p.views = c.views;
+  if (p.views != c.views) return reject("view count changed");
+  ViewSlot& v = p.view[c.view];
+  if (v.chunks == 0) v.chunks = c.chunks;
+  const auto first = std::find(v.have.begin(), v.have.end(), true);
+  if (v.chunks != c.chunks ||
+      (first != v.have.end() && !samePose(v.chunk[static_cast<std::size_t>(first - v.have.begin())], c)))
+    return reject("chunk disagrees with its view");
+  if (v.have[c.chunk]) return reject("duplicate chunk");
+  v.have[c.chunk] = true;
+  v.chunk[c.chunk] = c;
+  ++taken_;
+  return nullptr;
+}
+
+bool SurveyCollector::complete(int player) const {
+  const auto it = players_.find(player);
+  if (it == players_.end() || static_cast<int>(it->second.view.size()) != it->second.views) return false;
+  for (const auto& [n, v] : it->second.view)
+    for (int c = 0; c < v.chunks; ++c)
+      if (!v.have[static_cast<std::size_t>(c)]) return false;
+  return true;
+}
+
+int SurveyCollector::playersHeard() const { return static_cast<int>(players_.size()); }
+
+std::vector<landmarks::SurveyView> SurveyCollector::views() const {
+  std::vector<landmarks::SurveyView> out;
+  for (const auto& [player, p] : players_) {
+    for (const auto& [n, v] : p.view) {
+      bool whole = true;
+      for (int c = 0; c < v.chunks; ++c) whole = whole && v.have[static_cast<std::size_t>(c)];
+      if (!whole) continue;
+      landmarks::SurveyView& sv = out.emplace_back();
+      sv.player = player;
+      sv.view = n;
+      sv.pose = {v.chunk[0].x_m, v.chunk[0].y_m, v.chunk[0].heading_deg};
+      int col = 0;
+      for (int c = 0; c < v.chunks; ++c) {
+        const dds::SurveyChunk& k = v.chunk[static_cast<std::size_t>(c)];
+        for (int i = 0; i < k.n; ++i) {
+          const dds::SurveyBand& s = k.bands[static_cast<std::size_t>(i)];
+          landmarks::ColourBand b;
+          b.bearing_left_deg = s.left_deg;
+          b.bearing_right_deg = s.right_deg;
+          b.y = s.y;
+          b.u = s.u;
+          b.v = s.v;
+          b.open_left = s.open_left;
+          b.open_right = s.open_right;
+          // Two bands share an edge when the bearings on the wire are equal (both are the same
+          // quantised edge); a gap (a band dropped as too narrow) leaves a column between them.
+          const bool touches = !sv.bands.empty() && sv.bands.back().bearing_right_deg == b.bearing_left_deg;
+          b.first_col = touches ? col : col + 1;
+          b.last_col = b.first_col;
+          col = b.last_col + 1;
+          sv.bands.push_back(b);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace natlm::demo
