@@ -183,6 +183,16 @@ int demoMain(const std::vector<std::string>& args) {
       if (rep.scores.poses_unmatched > 0)
         rep.warnings.push_back(std::to_string(rep.scores.poses_unmatched) + " pose estimates matched no sequence row");
       eval::writePng((fs::path(ro.run_dir) / "paths.png").string(), renderPathsPlot(ds, poses, world.field, params.field_px_per_m));
+      const fs::path survey_csv = fs::path(ro.run_dir) / "survey_map.csv";
+      if (fs::exists(survey_csv)) {
+        try {
+          eval::writePng((fs::path(ro.run_dir) / "survey_map.png").string(),
+                         renderSurveyPlot(survey_csv.string(), (fs::path(dataset_dir) / "surroundings.csv").string(),
+                                          world.field, params.field_px_per_m));
+        } catch (const InputError& e) {
+          rep.warnings.push_back(std::string("no survey plot: ") + e.what());
+        }
+      }
       const fs::path heat = fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".f32");
       if (params.heatmap_robot <= robots) {
         try {

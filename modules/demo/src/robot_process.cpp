@@ -185,6 +185,10 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
               << o.robots - 1 << ", " << so.landmarks << " landmarks, ring coverage " << 100.0 * so.ring_coverage
               << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
     writeSurveyLine(lines, o.robot, so);
+    if (o.robot == p.heatmap_robot) {
+      std::filesystem::create_directories(o.out_dir);
+      writeSurveyMapCsv((std::filesystem::path(o.out_dir) / "survey_map.csv").string(), so, ring_file.resolution_deg);
+    }
     if (p.ring_source == RingSource::kMap)
       std::cerr << "robot " << o.robot << ": (survey map) " << mhkf::applyRingDistances(mp, so.distance_m) << "\n";
   }

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/error.hpp"
 #include "natlm/dds/team_summary_codec.hpp"
 #include "natlm/demo/survey_collector.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
@@ -224,10 +226,23 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   out.sightings = static_cast<int>(map.sightings.size());
   out.landmarks = static_cast<int>(map.landmarks.size());
   out.distance_m = map.distance_m;
+  out.map = map.landmarks;
+  for (const landmarks::SurveyView& v : views) out.poses.push_back(v.pose);
   out.map_crc = mapCrc(map.distance_m);
   score(ctx, map, out);
   out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
+}
+
+void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double ring_resolution_deg) {
+  std::ofstream f(path);
+  if (!f) throw InputError(path + ": cannot write the survey map");
+  f << "kind,a,b,c\n";
+  for (const landmarks::Landmark& l : s.map) f << "landmark," << l.x_m << "," << l.y_m << "," << l.support << "\n";
+  for (const landmarks::Pose2& p : s.poses) f << "pose," << p.x_m << "," << p.y_m << ",0\n";
+  for (std::size_t k = 0; k < s.distance_m.size(); ++k)
+    if (s.distance_m[k] > 0.0f) f << "ring," << static_cast<double>(k) * ring_resolution_deg << "," << s.distance_m[k] << ",0\n";
+  if (!f) throw InputError(path + ": write failed");
 }
 
 void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s) {

@@ -18,6 +18,13 @@ namespace natlm::demo {
 cv::Mat renderPathsPlot(const dataset::Dataset& ds, const std::vector<eval::PoseRecord>& poses,
                         const sim::FieldSpec& field, double px_per_m);
 
+/// The survey map (survey_map.csv, survey.hpp) in the room around the field: the true distances of
+/// the surroundings from the centre (`surroundings_csv`, dataset-format.md; grey), the map's ring
+/// distances (orange), its landmarks (white dots, larger with more support) and the survey poses
+/// (cyan). BGR8. Throws InputError naming a file that is missing or malformed.
+cv::Mat renderSurveyPlot(const std::string& survey_csv, const std::string& surroundings_csv,
+                         const sim::FieldSpec& field, double px_per_m);
+
 /// Reads heading_r<R>.f32 (robot_process.hpp) and draws it: x = time, y = centre-heading 0..360
 /// (0 at the bottom), colour = likelihood relative to the frame's peak; cyan dots = truth. Throws
 /// InputError naming the file when it is missing, truncated or empty.

@@ -59,7 +59,13 @@ struct SurveyOutcome {
   std::uint16_t map_crc = 0;              ///< CRC-16 of the ring distances in mm: equal maps, equal CRCs
   double wall_s = 0.0;
   std::vector<float> distance_m;          ///< the map's ring distances (0 = unknown), ring_bins
+  std::vector<landmarks::Landmark> map;   ///< the fused landmarks the distances come from
+  std::vector<landmarks::Pose2> poses;    ///< the survey poses of every complete view (as believed)
 };
+
+/// Writes the map for the survey plot: `kind,a,b,c` rows - `landmark,x_m,y_m,support`,
+/// `pose,x_m,y_m,player`, `ring,bearing_deg,distance_m,0` (known bins only). Throws InputError.
+void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double ring_resolution_deg);
 
 /// Runs the survey over `link` (created and matched by the caller). Throws on setup errors only;
 /// missing teammates are data (teammates_complete).
