@@ -23,6 +23,7 @@ default:                  # the project's estimator (docs/heading.md)
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
+  fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
   positions:              # with a ring that knows distances (ring build --distances): predict the view
     spacing_m: 1.5        # grid of hypothesised positions, metres apart; 0 never warps, [0, 100]
     half_length_m: 4.5    # grid extent along x from the centre, metres, [0, 100]

@@ -4,6 +4,8 @@
 // accumulators keep the multiply-add units busy and load each ring entry once per line sample.
 #include "natlm/heading/correlation_kernel.hpp"
 
+#include <algorithm>
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #define NATLM_KERNEL_X86 1
 #include <immintrin.h>
@@ -14,8 +16,16 @@
 namespace natlm::heading {
 namespace {
 
+// What to do with a block of finished sums: store them (acc), or normalise and add them (score).
+struct Epilogue {
+  float* acc;  // non-null: acc[c] = sum
+  const float* inv;
+  float k, floor;
+  float* score;  // otherwise score[c] += max(floor, k * sum * inv[c])
+};
+
 // The portable version: blocks of 32 shifts, shifts innermost so it vectorises for the baseline ISA.
-void correlatePortable(const float* line, int span, const float* ring, int n, float* acc) {
+void correlatePortable(const float* line, int span, const float* ring, int n, const Epilogue& e) {
   constexpr int kBlock = 32;
   for (int c0 = 0; c0 < n; c0 += kBlock) {
     float a[kBlock] = {};
@@ -24,7 +34,10 @@ void correlatePortable(const float* line, int span, const float* ring, int n, fl
       const float* r = ring + c0 + j;
       for (int t = 0; t < kBlock; ++t) a[t] += l * r[t];
     }
-    for (int t = 0; t < kBlock; ++t) acc[c0 + t] = a[t];
+    if (e.acc != nullptr)
+      for (int t = 0; t < kBlock; ++t) e.acc[c0 + t] = a[t];
+    else
+      for (int t = 0; t < kBlock; ++t) e.score[c0 + t] += std::max(e.floor, e.k * a[t] * e.inv[c0 + t]);
   }
 }
 
@@ -32,7 +45,7 @@ void correlatePortable(const float* line, int span, const float* ring, int n, fl
 constexpr int kRegs = 12;  // accumulators: 12 of the 32 AVX-512 (or 16 AVX2) registers
 
 __attribute__((target("avx512f"))) void correlateAvx512(const float* line, int span, const float* ring, int n,
-                                                        float* acc) {
+                                                        const Epilogue& e) {
   constexpr int kLanes = 16;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
     __m512 a[kRegs];
@@ -44,13 +57,25 @@ __attribute__((target("avx512f"))) void correlateAvx512(const float* line, int s
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) a[t] = _mm512_fmadd_ps(l, _mm512_loadu_ps(r + t * kLanes), a[t]);
     }
+    if (e.acc != nullptr) {
 #pragma GCC unroll 12
-    for (int t = 0; t < kRegs; ++t) _mm512_storeu_ps(acc + c0 + t * kLanes, a[t]);
+      for (int t = 0; t < kRegs; ++t) _mm512_storeu_ps(e.acc + c0 + t * kLanes, a[t]);
+    } else {
+      const __m512 k = _mm512_set1_ps(e.k), floor = _mm512_set1_ps(e.floor);
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) {
+        const int c = c0 + t * kLanes;
+        const __m512 z = _mm512_mul_ps(_mm512_mul_ps(k, a[t]), _mm512_loadu_ps(e.inv + c));
+        // max(floor, z) as std::max has it (GCC 12's _mm512_max_ps trips -Wmaybe-uninitialized).
+        const __m512 m = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(floor, z, _CMP_LT_OQ), floor, z);
+        _mm512_storeu_ps(e.score + c, _mm512_add_ps(_mm512_loadu_ps(e.score + c), m));
+      }
+    }
   }
 }
 
 __attribute__((target("avx2,fma"))) void correlateAvx2(const float* line, int span, const float* ring, int n,
-                                                       float* acc) {
+                                                       const Epilogue& e) {
   constexpr int kLanes = 8;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
     __m256 a[kRegs];
@@ -62,8 +87,18 @@ __attribute__((target("avx2,fma"))) void correlateAvx2(const float* line, int sp
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) a[t] = _mm256_fmadd_ps(l, _mm256_loadu_ps(r + t * kLanes), a[t]);
     }
+    if (e.acc != nullptr) {
 #pragma GCC unroll 12
-    for (int t = 0; t < kRegs; ++t) _mm256_storeu_ps(acc + c0 + t * kLanes, a[t]);
+      for (int t = 0; t < kRegs; ++t) _mm256_storeu_ps(e.acc + c0 + t * kLanes, a[t]);
+    } else {
+      const __m256 k = _mm256_set1_ps(e.k), floor = _mm256_set1_ps(e.floor);
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) {
+        const int c = c0 + t * kLanes;
+        const __m256 z = _mm256_mul_ps(_mm256_mul_ps(k, a[t]), _mm256_loadu_ps(e.inv + c));
+        _mm256_storeu_ps(e.score + c, _mm256_add_ps(_mm256_loadu_ps(e.score + c), _mm256_max_ps(z, floor)));
+      }
+    }
   }
 }
 #endif
@@ -104,13 +139,24 @@ std::string_view kernelIsaName(KernelIsa isa) {
   }
 }
 
-void correlateShifts(KernelIsa isa, const float* line, int span, const float* ring, int n, float* acc) {
+namespace {
+void run(KernelIsa isa, const float* line, int span, const float* ring, int n, const Epilogue& e) {
 #if NATLM_KERNEL_X86
-  if (isa == KernelIsa::kAvx512) return correlateAvx512(line, span, ring, n, acc);
-  if (isa == KernelIsa::kAvx2) return correlateAvx2(line, span, ring, n, acc);
+  if (isa == KernelIsa::kAvx512) return correlateAvx512(line, span, ring, n, e);
+  if (isa == KernelIsa::kAvx2) return correlateAvx2(line, span, ring, n, e);
 #endif
   (void)isa;
-  correlatePortable(line, span, ring, n, acc);
+  correlatePortable(line, span, ring, n, e);
+}
+}  // namespace
+
+void correlateShifts(KernelIsa isa, const float* line, int span, const float* ring, int n, float* acc) {
+  run(isa, line, span, ring, n, Epilogue{acc, nullptr, 0.0f, 0.0f, nullptr});
+}
+
+void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const float* ring, int n, const float* inv,
+                            float k, float floor, float* score) {
+  run(isa, line, span, ring, n, Epilogue{nullptr, inv, k, floor, score});
 }
 
 }  // namespace natlm::heading

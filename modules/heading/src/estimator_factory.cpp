@@ -43,6 +43,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);
+      p.fixed_point = c.boolean("fixed_point");
       const auto w = c.numbers("channel_weight");
       if (w.size() != p.channel_weight.size())
         throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");

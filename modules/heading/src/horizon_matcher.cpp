@@ -14,13 +14,6 @@ constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 constexpr std::size_t kMaxCols = 1025;  // band columns reserved for (the sampler's max_cols + 1)
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
-// score[c] += max(floor, k * acc[c] * inv[c]): the normalised correlation, clipped, summed up.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx512f", "avx2,fma", "default")))
-#endif
-void accumulateScores(const float* acc, const float* inv, int n, float k, float floor, float* score) {
-  for (int c = 0; c < n; ++c) score[c] += std::max(floor, k * acc[c] * inv[c]);
-}
 }  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
@@ -69,6 +62,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     for (int i = 1; i + 1 < total; ++i) g[sz(i)] = 0.5f * (y[sz(i + 1)] - y[sz(i - 1)]);
   }
   for (auto& ch : ring_) {
+    ch.pairs.assign(ch.r.size(), 0);
+    packRingPairs(ch.r.data(), static_cast<int>(ch.r.size()), ch.pairs.data());
     ch.sum.assign(sz(total + 1), 0.0);
     ch.sum2.assign(sz(total + 1), 0.0);
     for (int i = 0; i < total; ++i) {
@@ -106,8 +101,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     g.inv.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
   }
   invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels * sz(p_.segments), InvStd{});
-  for (auto& e : invStd_) e.inv.assign(sz(n_), 0.0f);
-  scoreF_.assign(sz(n_), 0.0f);
+  for (auto& e : invStd_) e.inv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
+  scoreF_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);  // the kernel writes whole blocks
   kept_.assign(std::min(hyps_.size(), sz(std::max(1, p_.prescreen_keep))), Hypothesis{});
   centreRow_ = 0;
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
@@ -116,7 +111,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   colSum_.reserve(4 * kMaxCols);
   score_.assign(sz(n_), 0.0);
   acc_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
-  isa_ = bestKernelIsa();
+  isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
+  lzPairs_.assign(sz(maxLen / 2 + 2), 0);
   best_.assign(sz(n_), 0.0);
 }
 
@@ -134,8 +130,6 @@ void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l,
 
 void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1,
                                    double weight, double minStd) {
-  // Zero-mean normalised correlation of the weighted line part with every ring window:
-  // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
   // One pass for the weighted moments (centred on 128: float keeps them exact enough).
   float sw = 0.0f, m1 = 0.0f, m2 = 0.0f;
   for (int j = b0; j <= b1; ++j) {
@@ -144,17 +138,47 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
     m1 += a * x;
     m2 += a * x * x;
   }
-  const double w = sw;
+  correlateMoments(ring, l, b0, b1, weight, minStd, {sw, m1, m2});
+}
+
+void HorizonMatcher::correlateColours(std::size_t k) {
+  // correlatePart for Y, U and V over the whole visible span, their moments in one pass: the same
+  // sums in the same order as three passes, but the three chains of additions overlap.
+  constexpr int kColours = 3;
+  float sw = 0.0f, m1[kColours] = {}, m2[kColours] = {};
+  for (int j = a0_; j <= a1_; ++j) {
+    const float a = lineW_[sz(j)];
+    sw += a;
+    for (int c = 0; c < kColours; ++c) {
+      const float x = line_[sz(c)][sz(j)] - 128.0f;
+      m1[c] += a * x;
+      m2[c] += a * x * x;
+    }
+  }
+  for (int c = 0; c < kColours; ++c)
+    if (p_.channel_weight[sz(c)] > 0.0)
+      correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
+                       p_.min_contrast, {sw, m1[c], m2[c]});
+}
+
+void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l, int b0, int b1,
+                                      double weight, double minStd, const Moments& mo) {
+  // Zero-mean normalised correlation of the weighted line part with every ring window:
+  // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
+  const double w = mo.sw;
   if (w < 1.0) return;
-  const double mu = 128.0 + m1 / w;
-  const double var = std::max(0.0, static_cast<double>(m2) - static_cast<double>(m1) * m1 / w);
+  const double mu = 128.0 + mo.m1 / w;
+  const double var = std::max(0.0, static_cast<double>(mo.m2) - static_cast<double>(mo.m1) * mo.m1 / w);
   if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
   const float muF = static_cast<float>(mu);
-  for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
+  float maxAbs = 0.0f;  // the fixed-point scale's bound
+  for (int j = b0; j <= b1; ++j) {
+    lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
+    maxAbs = std::max(maxAbs, std::fabs(lz_[sz(j)]));
+  }
   const double k = 1.0 / std::sqrt(var * w);
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
-  correlateShifts(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, acc_.data());
   // 1 / std of every ring window: the same for every frame while the visible span does not change,
   // so it is cached per (hypothesis, template row, channel, part) and recomputed only when it does.
   InvStd& cache = invStd_[cacheIndex_++];
@@ -172,16 +196,26 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
     cache.ring = &ring;
   }
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(weight * p_.segment_floor);
-  accumulateScores(acc_.data(), cache.inv.data(), n_, kw, fl, scoreF_.data());
+  if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
+    const float s = packLinePairs(lz_.data() + b0, span, maxAbs, lzPairs_.data());
+    const float kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
+    correlateFixedAndAccumulate(isa_, lzPairs_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(), kq,
+                                fl, scoreF_.data());
+  } else {
+    correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
+                           scoreF_.data());
+  }
 }
 
 void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
                                      std::size_t rowEnd) {
-  std::fill(scoreF_.begin(), scoreF_.end(), 0.0f);
+  std::fill(scoreF_.begin(), scoreF_.begin() + n_, 0.0f);
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
     cacheIndex_ = ((h.index * p_.ring_rows_px.size() + k) * kChannels) * sz(p_.segments);
     if (!sampleLine(scan, h, k)) continue;
-    for (int ch = 0; ch < kChannels; ++ch)
+    const bool joint = p_.segments == 1;  // the colours in one pass (the usual case)
+    if (joint) correlateColours(k);
+    for (int ch = joint ? kG : 0; ch < kChannels; ++ch)
       if (p_.channel_weight[sz(ch)] > 0.0)  // a channel switched off costs nothing
         correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
                   ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
@@ -195,7 +229,7 @@ double HorizonMatcher::screen(const HorizonScan& scan) {
   double best = -1e30;
   for (const auto& h : hyps_) {
     scoreHypothesis(scan, h, centreRow_, centreRow_ + 1);
-    best = std::max(best, static_cast<double>(*std::max_element(scoreF_.begin(), scoreF_.end())));
+    best = std::max(best, static_cast<double>(*std::max_element(scoreF_.begin(), scoreF_.begin() + n_)));
   }
   return best;
 }
@@ -208,7 +242,7 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   if (screen) {
     for (auto& h : hyps_) {
       scoreHypothesis(scan, h, centreRow_, centreRow_ + 1);
-      h.screen = *std::max_element(scoreF_.begin(), scoreF_.end());
+      h.screen = *std::max_element(scoreF_.begin(), scoreF_.begin() + n_);
     }
     std::partial_sort_copy(hyps_.begin(), hyps_.end(), kept_.begin(), kept_.end(),
                            [](const Hypothesis& a, const Hypothesis& b) { return a.screen > b.screen; });
@@ -219,7 +253,7 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   bool any = false;
   for (const auto& h : chosen) {
     scoreHypothesis(scan, h, 0, rows);
-    std::copy(scoreF_.begin(), scoreF_.end(), score_.begin());
+    std::copy(scoreF_.begin(), scoreF_.begin() + n_, score_.begin());
     if (!any) {
       std::copy(score_.begin(), score_.end(), best_.begin());
       any = true;

@@ -3,6 +3,7 @@
 // with hand-vectorised versions for AVX-512 and AVX2+FMA chosen at run time (docs/heading.md, "Speed").
 // All versions add the terms of one shift in the order j = 0, 1, ..., so the two FMA versions give
 // bit-identical results; the portable one (no FMA) differs in the last bits only.
+#include <cstdint>
 #include <string_view>
 
 namespace natlm::heading {
@@ -20,8 +21,41 @@ bool kernelIsaSupported(KernelIsa isa);
 KernelIsa bestKernelIsa();
 std::string_view kernelIsaName(KernelIsa isa);
 
-/// acc[c] = sum_{j < span} line[j] * ring[c + j] for c in [0, roundUpToShiftBlock(n)).
-/// Precondition: kernelIsaSupported(isa).
+/// acc[c] = sum_{j < span} line[j] * ring[c + j] for c in [0, n); entries up to
+/// roundUpToShiftBlock(n) may be written too. Precondition: kernelIsaSupported(isa).
 void correlateShifts(KernelIsa isa, const float* line, int span, const float* ring, int n, float* acc);
+
+/// The same correlation, normalised and summed up in one go (no pass over a stored `acc`):
+/// score[c] += max(floor, k * acc[c] * inv[c]) for c in [0, roundUpToShiftBlock(n)), so `inv` and
+/// `score` must hold that many entries (those past n get values nobody should read).
+void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const float* ring, int n, const float* inv,
+                            float k, float floor, float* score);
+
+// Fixed point (`default.fixed_point`): the same correlation with int16 operands and exact int32
+// sums, two line samples per multiply-add (AVX-512 VNNI vpdpwssd, AVX2 vpmaddwd), so twice the
+// work per instruction of the float kernel; the sum of a line with zero mean (the estimator's lines
+// are) against the ring centred on 128 is the float one to about 1e-4 of its norm (tested).
+
+/// Ring values are stored as round((r - 128) * kRingOne): |q| <= 8192 for r in [0, 255].
+constexpr int kRingOne = 64;
+/// Whether the fixed-point version for `isa` runs here (AVX-512 needs the VNNI and BW extensions).
+bool fixedKernelIsaSupported(KernelIsa isa);
+KernelIsa bestFixedKernelIsa();
+
+/// pairs[i] = (q[i], q[i + 1]) as two int16 in one int32 (q[i] in the low half), q the ring in fixed
+/// point, for i in [0, count); q[count] counts as 0.
+void packRingPairs(const float* ring, int count, std::int32_t* pairs);
+/// The line in fixed point, round(line[j] * s), as pairs (j = 2m, 2m + 1) in (span + 1) / 2 int32s
+/// (an odd span gets a zero partner); s is as large as int16 and an int32 sum against any ring allow
+/// for a line with max |line[j]| = max_abs (the caller knows it). Returns s, or 0 for a line of zeros.
+float packLinePairs(const float* line, int span, float max_abs, std::int32_t* pairs);
+
+/// acc[c] = sum_{j < span} lineq[j] * ringq[c + j], exact, for c in [0, n) (whole blocks may be
+/// written, as correlateShifts). `ring` points at the pair of the ring entry line sample 0 meets at c = 0.
+void correlateFixed(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring, int n,
+                    std::int32_t* acc);
+/// score[c] += max(floor, k * acc[c] * inv[c]) as correlateAndAccumulate, acc from correlateFixed.
+void correlateFixedAndAccumulate(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring,
+                                 int n, const float* inv, float k, float floor, float* score);
 
 }  // namespace natlm::heading

@@ -41,6 +41,9 @@ class HorizonMatcher final : public Estimator {
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;    ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
+    /// Correlate in int16 fixed point (twice the samples per instruction) instead of float; the
+    /// scores agree to about 1e-4 (correlation_kernel.hpp).
+    bool fixed_point = true;
   };
   explicit HorizonMatcher(const Params& p);
   [[nodiscard]] std::string_view name() const override { return "default"; }
@@ -62,6 +65,7 @@ class HorizonMatcher final : public Estimator {
  private:
   struct Channel {  // one template row and colour channel of the ring, padded circularly
     std::vector<float> r;
+    std::vector<std::int32_t> pairs;  // r in fixed point, as the fixed-point kernel reads it
     std::vector<double> sum, sum2;  // prefix sums of r and r^2
   };
   struct Hypothesis {
@@ -88,9 +92,15 @@ class HorizonMatcher final : public Estimator {
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                      double min_std);
+  struct Moments {  // of a weighted line part: sum of weights, of weight * (x - 128), of weight * (x - 128)^2
+    float sw, m1, m2;
+  };
+  void correlateColours(std::size_t row);
+  void correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
+                        double min_std, const Moments& m);
 
   Params p_;
-  KernelIsa isa_ = KernelIsa::kPortable;  // chosen at prepare(): the fastest this CPU runs
+  KernelIsa isa_ = KernelIsa::kPortable;  // chosen at prepare(): the fastest this CPU runs (float or fixed)
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;
   double step_ = 1.0, wsum_ = 0.0;
   std::vector<Channel> ring_;  // [row * kChannels + channel]
@@ -98,6 +108,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<Geometry> geom_;
   std::array<std::vector<float>, kChannels> line_;
   std::vector<float> lineW_, lz_, acc_;
+  std::vector<std::int32_t> lzPairs_;  // lz_ in fixed point (fixed_point)
   std::vector<double> score_, best_;
   std::vector<Hypothesis> hyps_, kept_;
   struct InvStd {

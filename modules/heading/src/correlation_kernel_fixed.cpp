@@ -1,0 +1,191 @@
+// The fixed-point correlation over shifts: see correlation_kernel.hpp.
+// Why: the float kernel is bound by one 16-lane multiply-add per cycle; int16 operands with exact
+// int32 sums do two line samples per instruction (pairs of adjacent samples), and integer sums are
+// the same in every order, so every version here gives the same bits.
+#include <algorithm>
+#include <cmath>
+
+#include "natlm/heading/correlation_kernel.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define NATLM_FIXED_X86 1
+#include <immintrin.h>
+#else
+#define NATLM_FIXED_X86 0
+#endif
+
+namespace natlm::heading {
+namespace {
+
+std::int32_t pack(std::int32_t lo, std::int32_t hi) {
+  // Two's-complement halves: the low 16 bits of each, hi in the upper half.
+  const auto l = static_cast<std::uint32_t>(lo) & 0xFFFFu, h = static_cast<std::uint32_t>(hi) & 0xFFFFu;
+  return static_cast<std::int32_t>(l | (h << 16));
+}
+std::int32_t lowHalf(std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) & 0xFFFFu); }
+std::int32_t highHalf(std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) >> 16); }
+std::int32_t roundToInt(float x) { return static_cast<std::int32_t>(x >= 0.0f ? x + 0.5f : x - 0.5f); }
+
+struct Epilogue {  // as in correlation_kernel.cpp, for integer sums
+  std::int32_t* acc;
+  const float* inv;
+  float k, floor;
+  float* score;
+};
+
+void fixedPortable(const std::int32_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
+  constexpr int kBlock = 32;
+  const int pairs = (span + 1) / 2;
+  for (int c0 = 0; c0 < n; c0 += kBlock) {
+    std::int32_t a[kBlock] = {};
+    for (int m = 0; m < pairs; ++m) {
+      const std::int32_t l0 = lowHalf(line[m]), l1 = highHalf(line[m]);
+      const std::int32_t* r = ring + c0 + 2 * m;
+      for (int t = 0; t < kBlock; ++t) a[t] += l0 * lowHalf(r[t]) + l1 * highHalf(r[t]);
+    }
+    for (int t = 0; t < kBlock; ++t) {
+      if (e.acc != nullptr)
+        e.acc[c0 + t] = a[t];
+      else
+        e.score[c0 + t] += std::max(e.floor, e.k * static_cast<float>(a[t]) * e.inv[c0 + t]);
+    }
+  }
+}
+
+#if NATLM_FIXED_X86
+constexpr int kRegs = 12;
+
+__attribute__((target("avx512f,avx512bw,avx512vnni"))) void fixedAvx512(const std::int32_t* line, int span,
+                                                                       const std::int32_t* ring, int n,
+                                                                       const Epilogue& e) {
+  constexpr int kLanes = 16;
+  const int pairs = (span + 1) / 2;
+  for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
+    __m512i a0 = _mm512_setzero_si512(), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0, a8 = a0,
+            a9 = a0, a10 = a0, a11 = a0;
+    const std::int32_t* r = ring + c0;
+    for (int m = 0; m < pairs; ++m, r += 2) {
+      const __m512i l = _mm512_set1_epi32(line[m]);
+      // Named accumulators: with an indexed array GCC 12 copied every register twice per step.
+      a0 = _mm512_add_epi32(a0, _mm512_madd_epi16(l, _mm512_loadu_si512(r)));
+      a1 = _mm512_add_epi32(a1, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 16)));
+      a2 = _mm512_add_epi32(a2, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 32)));
+      a3 = _mm512_add_epi32(a3, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 48)));
+      a4 = _mm512_add_epi32(a4, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 64)));
+      a5 = _mm512_add_epi32(a5, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 80)));
+      a6 = _mm512_add_epi32(a6, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 96)));
+      a7 = _mm512_add_epi32(a7, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 112)));
+      a8 = _mm512_add_epi32(a8, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 128)));
+      a9 = _mm512_add_epi32(a9, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 144)));
+      a10 = _mm512_add_epi32(a10, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 160)));
+      a11 = _mm512_add_epi32(a11, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 176)));
+    }
+    const __m512i a[kRegs] = {a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11};
+    if (e.acc != nullptr) {
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) _mm512_storeu_si512(e.acc + c0 + t * kLanes, a[t]);
+    } else {
+      const __m512 k = _mm512_set1_ps(e.k), floor = _mm512_set1_ps(e.floor);
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) {
+        const int c = c0 + t * kLanes;
+        // The masked forms: GCC 12's unmasked _mm512_cvtepi32_ps / _mm512_max_ps trip -Wmaybe-uninitialized.
+        const __m512 sum = _mm512_mask_cvtepi32_ps(_mm512_setzero_ps(), 0xFFFF, a[t]);
+        const __m512 z = _mm512_mul_ps(_mm512_mul_ps(k, sum), _mm512_loadu_ps(e.inv + c));
+        const __m512 mx = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(floor, z, _CMP_LT_OQ), floor, z);
+        _mm512_storeu_ps(e.score + c, _mm512_add_ps(_mm512_loadu_ps(e.score + c), mx));
+      }
+    }
+  }
+}
+
+__attribute__((target("avx2"))) void fixedAvx2(const std::int32_t* line, int span, const std::int32_t* ring, int n,
+                                               const Epilogue& e) {
+  constexpr int kLanes = 8;
+  const int pairs = (span + 1) / 2;
+  for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
+    __m256i a[kRegs];
+#pragma GCC unroll 12
+    for (int t = 0; t < kRegs; ++t) a[t] = _mm256_setzero_si256();
+    for (int m = 0; m < pairs; ++m) {
+      const __m256i l = _mm256_set1_epi32(line[m]);
+      const std::int32_t* r = ring + c0 + 2 * m;
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t)
+        a[t] = _mm256_add_epi32(
+            a[t], _mm256_madd_epi16(l, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r + t * kLanes))));
+    }
+    if (e.acc != nullptr) {
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) _mm256_storeu_si256(reinterpret_cast<__m256i*>(e.acc + c0 + t * kLanes), a[t]);
+    } else {
+      const __m256 k = _mm256_set1_ps(e.k), floor = _mm256_set1_ps(e.floor);
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) {
+        const int c = c0 + t * kLanes;
+        const __m256 z = _mm256_mul_ps(_mm256_mul_ps(k, _mm256_cvtepi32_ps(a[t])), _mm256_loadu_ps(e.inv + c));
+        _mm256_storeu_ps(e.score + c, _mm256_add_ps(_mm256_loadu_ps(e.score + c), _mm256_max_ps(z, floor)));
+      }
+    }
+  }
+}
+#endif
+
+void run(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
+#if NATLM_FIXED_X86
+  if (isa == KernelIsa::kAvx512) return fixedAvx512(line, span, ring, n, e);
+  if (isa == KernelIsa::kAvx2) return fixedAvx2(line, span, ring, n, e);
+#endif
+  (void)isa;
+  fixedPortable(line, span, ring, n, e);
+}
+
+}  // namespace
+
+bool fixedKernelIsaSupported(KernelIsa isa) {
+#if NATLM_FIXED_X86
+  if (isa == KernelIsa::kAvx512)
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512vnni");
+  if (isa == KernelIsa::kAvx2) return __builtin_cpu_supports("avx2");
+#endif
+  return isa == KernelIsa::kPortable;
+}
+
+KernelIsa bestFixedKernelIsa() {
+  for (KernelIsa isa : {KernelIsa::kAvx512, KernelIsa::kAvx2})
+    if (fixedKernelIsaSupported(isa)) return isa;
+  return KernelIsa::kPortable;
+}
+
+void packRingPairs(const float* ring, int count, std::int32_t* pairs) {
+  auto q = [&](int i) { return i < count ? roundToInt((ring[i] - 128.0f) * static_cast<float>(kRingOne)) : 0; };
+  for (int i = 0; i < count; ++i) pairs[i] = pack(q(i), q(i + 1));
+}
+
+float packLinePairs(const float* line, int span, float max_abs, std::int32_t* pairs) {
+  if (!(max_abs > 0.0f) || span <= 0) {
+    std::fill(pairs, pairs + std::max(0, (span + 1) / 2), 0);
+    return 0.0f;
+  }
+  // int16 operands, and |sum| <= span * max|lineq| * 8192 < 2^31 for any ring (rounding included).
+  const float s = std::min(32767.0f, static_cast<float>((1 << 18) - span) / static_cast<float>(span)) / max_abs;
+  for (int j = 0; j < span; j += 2) {
+    const std::int32_t lo = static_cast<std::int32_t>(std::lrint(line[j] * s));
+    const std::int32_t hi = j + 1 < span ? static_cast<std::int32_t>(std::lrint(line[j + 1] * s)) : 0;
+    pairs[j / 2] = pack(lo, hi);
+  }
+  return s;
+}
+
+void correlateFixed(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring, int n,
+                    std::int32_t* acc) {
+  run(isa, line, span, ring, n, Epilogue{acc, nullptr, 0.0f, 0.0f, nullptr});
+}
+
+void correlateFixedAndAccumulate(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring,
+                                 int n, const float* inv, float k, float floor, float* score) {
+  run(isa, line, span, ring, n, Epilogue{nullptr, inv, k, floor, score});
+}
+
+}  // namespace natlm::heading
