@@ -4,6 +4,7 @@
 // the same in every order, so every version here gives the same bits.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "natlm/heading/correlation_kernel.hpp"
 
@@ -55,7 +56,7 @@ void fixedPortable(const std::int32_t* line, int span, const std::int32_t* ring,
 #if NATLM_FIXED_X86
 constexpr int kRegs = 12;
 
-__attribute__((target("avx512f,avx512bw,avx512vnni"))) void fixedAvx512(const std::int32_t* line, int span,
+__attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int32_t* line, int span,
                                                                        const std::int32_t* ring, int n,
                                                                        const Epilogue& e) {
   constexpr int kLanes = 16;
@@ -66,7 +67,8 @@ __attribute__((target("avx512f,avx512bw,avx512vnni"))) void fixedAvx512(const st
     const std::int32_t* r = ring + c0;
     for (int m = 0; m < pairs; ++m, r += 2) {
       const __m512i l = _mm512_set1_epi32(line[m]);
-      // Named accumulators: with an indexed array GCC 12 copied every register twice per step.
+      // Named accumulators, multiply-add then add: with an indexed array, or with vpdpwssd, GCC 12
+      // copied every accumulator twice per step.
       a0 = _mm512_add_epi32(a0, _mm512_madd_epi16(l, _mm512_loadu_si512(r)));
       a1 = _mm512_add_epi32(a1, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 16)));
       a2 = _mm512_add_epi32(a2, _mm512_madd_epi16(l, _mm512_loadu_si512(r + 32)));
@@ -145,8 +147,7 @@ void run(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* 
 bool fixedKernelIsaSupported(KernelIsa isa) {
 #if NATLM_FIXED_X86
   if (isa == KernelIsa::kAvx512)
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-           __builtin_cpu_supports("avx512vnni");
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
   if (isa == KernelIsa::kAvx2) return __builtin_cpu_supports("avx2");
 #endif
   return isa == KernelIsa::kPortable;
@@ -159,22 +160,37 @@ KernelIsa bestFixedKernelIsa() {
 }
 
 void packRingPairs(const float* ring, int count, std::int32_t* pairs) {
-  auto q = [&](int i) { return i < count ? roundToInt((ring[i] - 128.0f) * static_cast<float>(kRingOne)) : 0; };
+  auto q = [&](int i) {
+    return i < count ? std::clamp(roundToInt((ring[i] - 128.0f) * static_cast<float>(kRingOne)), -32768, 32767) : 0;
+  };
   for (int i = 0; i < count; ++i) pairs[i] = pack(q(i), q(i + 1));
 }
 
-float packLinePairs(const float* line, int span, float max_abs, std::int32_t* pairs) {
-  if (!(max_abs > 0.0f) || span <= 0) {
+float packLinePairs(const float* line, int span, float norm_bound, std::int32_t* pairs) {
+  if (!(norm_bound > 0.0f) || span <= 0) {
     std::fill(pairs, pairs + std::max(0, (span + 1) / 2), 0);
     return 0.0f;
   }
-  // int16 operands, and |sum| <= span * max|lineq| * 8192 < 2^31 for any ring (rounding included).
-  const float s = std::min(32767.0f, static_cast<float>((1 << 18) - span) / static_cast<float>(span)) / max_abs;
+  // |line_j| <= |line| <= norm_bound keeps every value in int16, and sum_j |line_j| <= sqrt(span)
+  // |line| (Cauchy-Schwarz) keeps |sum| <= (2^16 - span / 2) * 2^15 < 2^31 against any ring (the
+  // rounding adds at most span / 2).
+  const double l1 = std::sqrt(static_cast<double>(span)) * norm_bound;
+  const float s = static_cast<float>(std::min(32767.0 / norm_bound, (65536.0 - span) / l1));
+  std::int32_t total = 0, biggest = 0;
+  int at = 0;
   for (int j = 0; j < span; j += 2) {
     const std::int32_t lo = static_cast<std::int32_t>(std::lrint(line[j] * s));
     const std::int32_t hi = j + 1 < span ? static_cast<std::int32_t>(std::lrint(line[j + 1] * s)) : 0;
     pairs[j / 2] = pack(lo, hi);
+    total += lo + hi;
+    if (std::abs(lo) > biggest) biggest = std::abs(lo), at = j;
+    if (std::abs(hi) > biggest) biggest = std::abs(hi), at = j + 1;
   }
+  // The line sums to zero (within float rounding); its rounded values need not. Against a ring far
+  // from 128 over the line (a uniform stretch of wall) that rest would count times the ring's offset,
+  // so the largest value takes it and the fixed-point line sums to exactly zero.
+  const std::int32_t p = pairs[at / 2], fixedValue = std::clamp((at % 2 ? highHalf(p) : lowHalf(p)) - total, -32767, 32767);
+  pairs[at / 2] = at % 2 ? pack(lowHalf(p), fixedValue) : pack(fixedValue, highHalf(p));
   return s;
 }
 

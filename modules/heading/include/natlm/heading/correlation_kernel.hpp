@@ -32,13 +32,13 @@ void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const fl
                             float k, float floor, float* score);
 
 // Fixed point (`default.fixed_point`): the same correlation with int16 operands and exact int32
-// sums, two line samples per multiply-add (AVX-512 VNNI vpdpwssd, AVX2 vpmaddwd), so twice the
+// sums, two line samples per multiply-add (vpmaddwd, AVX-512 or AVX2), so twice the
 // work per instruction of the float kernel; the sum of a line with zero mean (the estimator's lines
 // are) against the ring centred on 128 is the float one to about 1e-4 of its norm (tested).
 
-/// Ring values are stored as round((r - 128) * kRingOne): |q| <= 8192 for r in [0, 255].
-constexpr int kRingOne = 64;
-/// Whether the fixed-point version for `isa` runs here (AVX-512 needs the VNNI and BW extensions).
+/// Ring values are stored as round((r - 128) * kRingOne): the whole int16 range for r in [0, 255].
+constexpr int kRingOne = 256;
+/// Whether the fixed-point version for `isa` runs here (AVX-512 needs the BW extension).
 bool fixedKernelIsaSupported(KernelIsa isa);
 KernelIsa bestFixedKernelIsa();
 
@@ -47,8 +47,10 @@ KernelIsa bestFixedKernelIsa();
 void packRingPairs(const float* ring, int count, std::int32_t* pairs);
 /// The line in fixed point, round(line[j] * s), as pairs (j = 2m, 2m + 1) in (span + 1) / 2 int32s
 /// (an odd span gets a zero partner); s is as large as int16 and an int32 sum against any ring allow
-/// for a line with max |line[j]| = max_abs (the caller knows it). Returns s, or 0 for a line of zeros.
-float packLinePairs(const float* line, int span, float max_abs, std::int32_t* pairs);
+/// for a line whose norm sqrt(sum_j line[j]^2) is at most norm_bound (the caller knows a bound).
+/// The line is meant to sum to zero (the estimator's do): the largest value absorbs the rounding so
+/// that the packed values sum to exactly zero. Returns s, or 0 for a line of zeros.
+float packLinePairs(const float* line, int span, float norm_bound, std::int32_t* pairs);
 
 /// acc[c] = sum_{j < span} lineq[j] * ringq[c + j], exact, for c in [0, n) (whole blocks may be
 /// written, as correlateShifts). `ring` points at the pair of the ring entry line sample 0 meets at c = 0.

@@ -1,0 +1,195 @@
+// The default estimator's correlation kernels: every version this CPU runs against a direct sum, the
+// fixed-point one against the float one, and the run-time choice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "natlm/heading/correlation_kernel.hpp"
+#include "natlm/heading/horizon_matcher.hpp"
+#include "synthetic.hpp"
+
+using namespace natlm;
+using heading::KernelIsa;
+
+namespace {
+
+const KernelIsa kAll[] = {KernelIsa::kPortable, KernelIsa::kAvx2, KernelIsa::kAvx512};
+
+// A ring of `total` values in [0, 255] and a line with zero mean, as the estimator makes them.
+struct Inputs {
+  std::vector<float> ring, line;
+};
+Inputs randomInputs(unsigned seed, int total, int span) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> pix(0.0f, 255.0f), w(0.0f, 1.0f);
+  Inputs in;
+  for (int i = 0; i < total; ++i) in.ring.push_back(pix(rng));
+  double mean = 0.0;
+  for (int j = 0; j < span; ++j) in.line.push_back(pix(rng));
+  for (float x : in.line) mean += x;
+  mean /= span;
+  for (float& x : in.line) x = w(rng) * static_cast<float>(x - mean);
+  double s = 0.0;  // exactly zero mean is not needed; near it, as the estimator's weighted lines
+  for (float x : in.line) s += x;
+  for (float& x : in.line) x -= static_cast<float>(s / span);
+  return in;
+}
+
+double directSum(const Inputs& in, int span, int c) {
+  double s = 0.0;
+  for (int j = 0; j < span; ++j) s += static_cast<double>(in.line[static_cast<std::size_t>(j)]) * in.ring[static_cast<std::size_t>(c + j)];
+  return s;
+}
+
+}  // namespace
+
+TEST(CorrelationKernel, TheRunTimeChoiceRunsHere) {
+  EXPECT_TRUE(heading::kernelIsaSupported(KernelIsa::kPortable));
+  EXPECT_TRUE(heading::kernelIsaSupported(heading::bestKernelIsa()));
+  EXPECT_TRUE(heading::fixedKernelIsaSupported(heading::bestFixedKernelIsa()));
+#if defined(__x86_64__) && defined(__GNUC__)
+  // Where the vector extensions are there, they are used.
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    EXPECT_NE(heading::bestKernelIsa(), KernelIsa::kPortable);
+    EXPECT_NE(heading::bestFixedKernelIsa(), KernelIsa::kPortable);
+  }
+#endif
+}
+
+TEST(CorrelationKernel, AHandComputedExample) {
+  // line (1, 2) on ring 0, 1, 2, ...: acc[c] = c + 2 (c + 1) = 3c + 2.
+  std::vector<float> ring(600);
+  for (std::size_t i = 0; i < ring.size(); ++i) ring[i] = static_cast<float>(i);
+  const float line[2] = {1.0f, 2.0f};
+  for (KernelIsa isa : kAll) {
+    if (!heading::kernelIsaSupported(isa)) continue;
+    std::vector<float> acc(heading::roundUpToShiftBlock(180), -1.0f);
+    heading::correlateShifts(isa, line, 2, ring.data(), 180, acc.data());
+    for (int c = 0; c < 180; ++c) ASSERT_EQ(acc[static_cast<std::size_t>(c)], static_cast<float>(3 * c + 2)) << heading::kernelIsaName(isa);
+  }
+}
+
+TEST(CorrelationKernel, EveryVersionEqualsTheDirectSum) {
+  for (int n : {36, 180, 200}) {
+    for (int span : {1, 5, 28, 91}) {
+      const auto in = randomInputs(static_cast<unsigned>(n * 131 + span), 3 * n + heading::kKernelShiftBlock + span, span);
+      std::vector<float> fma;
+      for (KernelIsa isa : kAll) {
+        if (!heading::kernelIsaSupported(isa)) continue;
+        std::vector<float> acc(heading::roundUpToShiftBlock(n));
+        heading::correlateShifts(isa, in.line.data(), span, in.ring.data(), n, acc.data());
+        for (int c = 0; c < n; ++c) {
+          const double ref = directSum(in, span, c);
+          ASSERT_NEAR(acc[static_cast<std::size_t>(c)], ref, 1e-5 * (1.0 + std::fabs(ref)) * span)
+              << heading::kernelIsaName(isa) << " n " << n << " span " << span << " c " << c;
+        }
+        // The two FMA versions add in the same order: the same bits.
+        if (isa != KernelIsa::kPortable) {
+          acc.resize(static_cast<std::size_t>(n));
+          if (fma.empty()) fma = acc;
+          else EXPECT_EQ(acc, fma) << "avx2 and avx512 differ";
+        }
+      }
+    }
+  }
+}
+
+TEST(CorrelationKernel, RingAndLinePacking) {
+  // (r - 128) * 256: 128 -> 0, 129 -> 256, 127.5 -> -128, 255 -> 32512; the last entry's partner is 0.
+  const float ring[4] = {128.0f, 129.0f, 127.5f, 255.0f};
+  std::int32_t pairs[4];
+  heading::packRingPairs(ring, 4, pairs);
+  auto lo = [](std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) & 0xFFFFu); };
+  auto hi = [](std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) >> 16); };
+  EXPECT_EQ(lo(pairs[0]), 0);
+  EXPECT_EQ(hi(pairs[0]), 256);
+  EXPECT_EQ(lo(pairs[1]), 256);
+  EXPECT_EQ(hi(pairs[1]), -128);
+  EXPECT_EQ(lo(pairs[3]), 32512);
+  EXPECT_EQ(hi(pairs[3]), 0);
+  // A line of three with norm bound 4: s = min(32767 / 4, (65536 - 3) / (sqrt(3) * 4)) = 8191.75;
+  // 2 s = 16383.5 rounds to even, 16384; the odd sample's partner is 0.
+  const float line[3] = {2.0f, -1.0f, 0.5f};
+  std::int32_t lp[2];
+  const float s = heading::packLinePairs(line, 3, 4.0f, lp);
+  EXPECT_FLOAT_EQ(s, 8191.75f);
+  // Rounded: 16384, -8192, 4096, summing to 12288, which the largest takes: 16384 - 12288 = 4096.
+  EXPECT_EQ(lo(lp[0]), 4096);
+  EXPECT_EQ(hi(lp[0]), -8192);
+  EXPECT_EQ(lo(lp[1]), 4096);
+  EXPECT_EQ(hi(lp[1]), 0);
+  EXPECT_EQ(heading::packLinePairs(line, 3, 0.0f, lp), 0.0f);  // a line of zeros
+}
+
+TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
+  // Every fixed-point version gives the exact integer sum of the packed values; scaled back, that
+  // sum is the float correlation of the zero-mean line against the ring, within the bound of the two
+  // roundings: ring values to half a step of 1/256, line values to 1/(2 s), ring centred |r - 128| <= 128:
+  // |error| <= sum |line| / 512 + span * 64 / s, and as much again for the rest of the rounding that
+  // the largest value takes (at most span / 2 steps), + float rounding.
+  for (int span : {2, 6, 27, 91}) {
+    const int n = 180, total = 3 * n + heading::kKernelShiftBlock + span + 2;
+    const auto in = randomInputs(static_cast<unsigned>(7 + span), total, span);
+    std::vector<std::int32_t> ringPairs(static_cast<std::size_t>(total)), linePairs(static_cast<std::size_t>(span / 2 + 1));
+    heading::packRingPairs(in.ring.data(), total, ringPairs.data());
+    double l2 = 0.0, l1 = 0.0, l0 = 0.0;
+    for (float x : in.line) {
+      l2 += static_cast<double>(x) * x;
+      l1 += std::fabs(x);
+      l0 += x;
+    }
+    const float s = heading::packLinePairs(in.line.data(), span, static_cast<float>(std::sqrt(l2)) * 1.0001f,
+                                           linePairs.data());
+    ASSERT_GT(s, 0.0f);
+    std::vector<std::int32_t> first;
+    for (KernelIsa isa : kAll) {
+      if (!heading::fixedKernelIsaSupported(isa)) continue;
+      std::vector<std::int32_t> acc(heading::roundUpToShiftBlock(n));
+      heading::correlateFixed(isa, linePairs.data(), span, ringPairs.data(), n, acc.data());
+      acc.resize(static_cast<std::size_t>(n));
+      if (first.empty()) first = acc;
+      else EXPECT_EQ(acc, first) << heading::kernelIsaName(isa) << " differs from another version";
+    }
+    const double bound = l1 / 512.0 + 2.0 * span * 64.0 / s + 1e-3;
+    for (int c = 0; c < n; ++c) {
+      // The fixed-point sum sees the ring centred on 128: the float one minus 128 * sum(line).
+      const double ref = directSum(in, span, c) - 128.0 * l0;
+      const double got = first[static_cast<std::size_t>(c)] / (static_cast<double>(s) * heading::kRingOne);
+      ASSERT_NEAR(got, ref, bound) << "span " << span << " c " << c;
+    }
+  }
+}
+
+TEST(CorrelationKernel, FixedPointAndFloatMatchersAgree) {
+  // The whole estimator both ways on a synthetic view: the same peak, every score within 2.5e-3 and
+  // on average within 5e-4 (of at most 15: 5 rows x 3 channels of correlations in [-1, 1]; one
+  // correlation moves by about 1e-4, the rounding of the ring to 1/256 and of the line to ~1/2000
+  // of its spread).
+  const auto world = test::SegmentWorld::random(3, 30);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher::Params pf, pq;
+  pf.fixed_point = false;
+  pq.fixed_point = true;
+  heading::HorizonMatcher mf(pf), mq(pq);
+  mf.prepare(ring);
+  mq.prepare(ring);
+  for (double h : {10.0, 200.0}) {
+    const auto scan = test::scanOf(world, h);
+    ASSERT_TRUE(mf.score(scan));
+    ASSERT_TRUE(mq.score(scan));
+    const auto& a = mf.workScores();
+    const auto& b = mq.workScores();
+    ASSERT_EQ(a.size(), b.size());
+    double mean = 0.0;
+    for (std::size_t c = 0; c < a.size(); ++c) {
+      EXPECT_NEAR(a[c], b[c], 2.5e-3) << "shift " << c;
+      mean += std::fabs(a[c] - b[c]) / static_cast<double>(a.size());
+    }
+    EXPECT_LT(mean, 5e-4);
+    EXPECT_EQ(std::max_element(a.begin(), a.end()) - a.begin(), std::max_element(b.begin(), b.end()) - b.begin());
+  }
+}
