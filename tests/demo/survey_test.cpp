@@ -176,6 +176,50 @@ TEST(SurveyCodec, MutationsNeverCrashAndWhatDecodesReencodesIdentically) {
   EXPECT_GT(decoded, 100);  // the checks pass real chunks, not only reject
 }
 
+TEST(SurveyCodec, DigestRoundTripAndHostileDigests) {
+  dds::SurveyDigest d;
+  d.team = 3;
+  d.player = 1;
+  d.n = 2;
+  d.players = {1, 3};
+  d.views = {0xFFFFFFull, (1ull << 63) | 5ull};
+  dds::SurveyPayload p{};
+  const std::size_t n = dds::encodeSurveyDigest(d, p);
+  ASSERT_EQ(n, 6u + 9u * 2u);
+  std::vector<std::uint8_t> b(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(n));
+  EXPECT_TRUE(dds::isSurveyDigest(b));
+  EXPECT_FALSE(dds::isSurveyDigest(encoded(sampleChunk(2))));
+  dds::SurveyDigest out;
+  ASSERT_EQ(dds::decodeSurveyDigest(b, out), nullptr);
+  EXPECT_EQ(out.n, 2);
+  EXPECT_EQ(out.players[1], 3);
+  EXPECT_EQ(out.views[0], 0xFFFFFFull);
+  EXPECT_EQ(out.views[1], (1ull << 63) | 5ull);
+  dds::SurveyDigest bad = d;
+  bad.players = {3, 1};  // not increasing
+  EXPECT_EQ(dds::encodeSurveyDigest(bad, p), 0u);
+  std::vector<std::uint8_t> m = b;
+  m[4 + 9] = 1;  // the second entry's player repeats the first's
+  fixCrc(m);
+  EXPECT_STREQ(dds::decodeSurveyDigest(m, out), "digest players");
+  m = b;
+  m[3] = 8;
+  fixCrc(m);
+  EXPECT_STREQ(dds::decodeSurveyDigest(m, out), "digest entries");
+  m = b;
+  m[5] ^= 1u;
+  EXPECT_STREQ(dds::decodeSurveyDigest(m, out), "checksum");
+  // Mutations never crash.
+  std::mt19937 rng(3);
+  for (int t = 0; t < 5000; ++t) {
+    m = b;
+    m[rng() % m.size()] = static_cast<std::uint8_t>(rng());
+    if (rng() % 3 == 0) m.resize(rng() % (m.size() + 1));
+    if (rng() % 2 == 0) fixCrc(m);
+    (void)dds::decodeSurveyDigest(m, out);
+  }
+}
+
 TEST(SurveyCollector, TakesTeammatesChunksAndCountsRejections) {
   SurveyCollector col(3, 3);
   dds::SurveyChunk c = sampleChunk(2);  // player 2, view 4 of 12, chunk 1 of 2
@@ -271,6 +315,33 @@ TEST(SurveyMap, TwoRobotsBandMessagesGiveTheWallsEdgesWithinTenCentimetres) {
   ASSERT_EQ(map.distance_m.size(), 1440u);
   EXPECT_NEAR(map.distance_m[0], 5.0, 0.10);
   EXPECT_NEAR(map.distance_m[20], 5.0 / std::cos(5.0 * M_PI / 180.0), 0.12);  // 5 deg left
+}
+
+TEST(SurveyCollector, DigestsLeaveOutAViewATeammateLost) {
+  // Robot 1 holds robot 2's view complete; robot 3 lost a chunk of it (its digest lists no view
+  // of robot 2): robot 1 maps without that view, as robot 3 does, so both build the same map.
+  const TwoRobots t = surveyTheWall();
+  SurveyCollector col(0, 3);
+  for (const auto& c : t.chunks_a) col.acceptOwn(c);
+  for (const auto& c : t.chunks_b) col.accept(2, c);
+  const dds::SurveyDigest own = col.digest(1);
+  ASSERT_EQ(own.n, 2);  // players 1 and 2, view 0 each
+  EXPECT_EQ(own.views[0], 1u);
+  EXPECT_EQ(col.views(&own).size(), 2u);  // no teammate digest yet: all complete views
+  dds::SurveyDigest from3;
+  from3.player = 3;
+  from3.n = 1;
+  from3.players = {1};
+  from3.views = {1u};
+  dds::SurveyPayload p{};
+  const std::size_t n = dds::encodeSurveyDigest(from3, p);
+  ASSERT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), nullptr);
+  EXPECT_TRUE(col.hasDigest(3));
+  EXPECT_STREQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), "duplicate digest");
+  const auto views = col.views(&own);
+  ASSERT_EQ(views.size(), 1u);
+  EXPECT_EQ(views[0].player, 1);
+  EXPECT_EQ(col.views().size(), 2u);  // without digests: every complete view
 }
 
 TEST(SurveyMap, TheSameViewsInAnyOrderGiveTheSameMap) {

@@ -121,4 +121,51 @@ const char* decodeSurveyChunk(std::span<const std::uint8_t> in, SurveyChunk& out
   return nullptr;
 }
 
+std::size_t encodeSurveyDigest(const SurveyDigest& d, std::span<std::uint8_t, kSurveyMaxBytes> out) {
+  if (d.n < 0 || d.n > kSurveyMaxPlayers) return 0;
+  for (int i = 0; i < d.n; ++i) {
+    const int pl = d.players[static_cast<std::size_t>(i)];
+    if (pl < 1 || pl > kSurveyMaxPlayers || (i > 0 && pl <= d.players[static_cast<std::size_t>(i - 1)])) return 0;
+  }
+  std::fill(out.begin(), out.end(), std::uint8_t{0});
+  std::uint8_t* p = out.data();
+  p[0] = kSurveyDigestKind;
+  p[1] = d.team;
+  p[2] = d.player;
+  p[3] = static_cast<std::uint8_t>(d.n);
+  for (int i = 0; i < d.n; ++i) {
+    std::uint8_t* q = p + 4 + 9 * static_cast<std::size_t>(i);
+    q[0] = d.players[static_cast<std::size_t>(i)];
+    for (int b = 0; b < 8; ++b) q[1 + b] = static_cast<std::uint8_t>((d.views[static_cast<std::size_t>(i)] >> (8 * b)) & 0xFFu);
+  }
+  const std::size_t body = 4 + 9 * static_cast<std::size_t>(d.n);
+  put16(p + body, crc16(std::span<const std::uint8_t>(p, body)));
+  return body + 2;
+}
+
+const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& out) {
+  if (in.size() < 6 || in.size() > kSurveyMaxBytes) return "payload size";
+  const std::uint8_t* p = in.data();
+  const int n = p[3];
+  if (n > kSurveyMaxPlayers) return "digest entries";
+  if (in.size() != 6 + 9 * static_cast<std::size_t>(n)) return "payload size";
+  const std::size_t body = in.size() - 2;
+  if (get16(p + body) != crc16(in.first(body))) return "checksum";
+  if (p[0] != kSurveyDigestKind) return "version";
+  out.team = p[1];
+  out.player = p[2];
+  out.n = n;
+  int prev = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::uint8_t* q = p + 4 + 9 * static_cast<std::size_t>(i);
+    if (q[0] < 1 || q[0] > kSurveyMaxPlayers || q[0] <= prev) return "digest players";
+    prev = q[0];
+    out.players[static_cast<std::size_t>(i)] = q[0];
+    std::uint64_t v = 0;
+    for (int b = 0; b < 8; ++b) v |= static_cast<std::uint64_t>(q[1 + b]) << (8 * b);
+    out.views[static_cast<std::size_t>(i)] = v;
+  }
+  return nullptr;
+}
+
 }  // namespace natlm::dds

@@ -73,7 +73,8 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
     const SurveyReport& q = rr.survey;
     j << (first ? "" : ", ") << "{\"robot\": " << rr.robot << ", \"sent\": " << q.sent << ", \"bytes\": " << q.bytes
       << ", \"received\": " << q.received << ", \"rejected\": " << q.rejected
-      << ", \"teammates_complete\": " << q.teammates_complete << ", \"landmarks\": " << q.landmarks
+      << ", \"teammates_complete\": " << q.teammates_complete << ", \"digests\": " << q.digests
+      << ", \"landmarks\": " << q.landmarks
       << ", \"map_crc\": " << q.map_crc << ", \"wall_s\": " << num(q.wall_s) << "}";
     first = false;
   }

@@ -82,7 +82,7 @@ void printLive(std::ostream* out, std::map<int, std::vector<std::optional<std::s
 bool parseSurveyFields(std::istream& in, SurveyReport& s) {
   if (!(in >> s.sent >> s.bytes >> s.max_payload >> s.received >> s.rejected >> s.views_sent >> s.teammates_complete >>
         s.views_used >> s.pairs >> s.sightings >> s.landmarks >> s.landmark_median_error_m >> s.landmark_errors >>
-        s.ring_coverage >> s.ring_median_error_m >> s.map_crc >> s.wall_s >> s.reject_reasons))
+        s.ring_coverage >> s.ring_median_error_m >> s.map_crc >> s.digests >> s.wall_s >> s.reject_reasons))
     return false;
   s.present = true;
   return true;

@@ -178,8 +178,8 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
       const int view = static_cast<int>(p) * sp.views + k;
       const int sent_bands = chunkView(ctx.team, player, view, total_views, {bx, by, wrap360(cam.heading_deg + bh)}, bands, chunks);
       out.bands_dropped += static_cast<int>(bands.size()) - sent_bands;
-      // The budget: a view goes out whole or not at all.
-      if (out.sent + chunks.size() > static_cast<std::size_t>(sp.max_messages)) {
+      // The budget: a view goes out whole or not at all, and one message stays for the digest.
+      if (out.sent + chunks.size() + 1 > static_cast<std::size_t>(sp.max_messages)) {
         budget_left = false;
         break;
       }
@@ -208,13 +208,35 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     link.waitForData(std::chrono::milliseconds(20));
     link.poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); });
   }
-  link.poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); });
+  auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); };
+  link.poll(take);
+  // The digest: which views this robot holds complete. Every robot maps from the views all the
+  // digests it got list, so one lost chunk costs the team that view, not its agreement.
+  const dds::SurveyDigest own = collector.digest(player);
+  if (const std::size_t n = dds::encodeSurveyDigest(own, payload);
+      n > 0 && link.send(ctx.team, player, std::span<const std::uint8_t>(payload.data(), n))) {
+    ++out.sent;
+    out.bytes += n;
+    out.max_payload = std::max<std::uint64_t>(out.max_payload, n);
+  }
+  // Digests from every teammate heard from, until survey.digest_timeout_s after the chunks.
+  const auto digest_end = Clock::now() + std::chrono::milliseconds(static_cast<long>(sp.digest_timeout_s * 1000.0));
+  auto digestsIn = [&] {
+    for (int r = 1; r <= ctx.robots; ++r)
+      if (r != ctx.robot && collector.playersHeardFrom(r) && !collector.hasDigest(r)) return false;
+    return true;
+  };
+  while (!digestsIn() && Clock::now() < digest_end && !stop.load()) {
+    link.waitForData(std::chrono::milliseconds(20));
+    link.poll(take);
+  }
+  out.digests = static_cast<int>(collector.digestsTaken());
   out.received = collector.taken() - own_taken;
   out.rejected = collector.rejected();
   out.reject_reasons = reasons(collector);
   for (int r = 1; r <= ctx.robots; ++r)
     if (r != ctx.robot && collector.complete(r)) ++out.teammates_complete;
-  const std::vector<landmarks::SurveyView> views = collector.views();
+  const std::vector<landmarks::SurveyView> views = collector.views(&own);
   out.views_used = static_cast<int>(views.size());
   // The field (its carpet) is the keep-out area: nothing on it is surroundings.
   const landmarks::SurveyPairing pairing{sp.max_view_offset, sp.views, sp.min_baseline_m, sp.max_baseline_m,
@@ -248,12 +270,12 @@ void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double r
 void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "survey %d %llu %llu %llu %llu %llu %d %d %d %d %d %d %.4f %d %.4f %.4f %u %.3f %s", robot,
+                "survey %d %llu %llu %llu %llu %llu %d %d %d %d %d %d %.4f %d %.4f %.4f %u %d %.3f %s", robot,
                 static_cast<unsigned long long>(s.sent), static_cast<unsigned long long>(s.bytes),
                 static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
                 static_cast<unsigned long long>(s.rejected), s.views_sent, s.teammates_complete, s.views_used, s.pairs,
                 s.sightings, s.landmarks, s.landmark_median_error_m, s.landmark_errors, s.ring_coverage,
-                s.ring_median_error_m, static_cast<unsigned>(s.map_crc), s.wall_s, s.reject_reasons.c_str());
+                s.ring_median_error_m, static_cast<unsigned>(s.map_crc), s.digests, s.wall_s, s.reject_reasons.c_str());
   out << buf << std::endl;
 }
 

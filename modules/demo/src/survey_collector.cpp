@@ -60,7 +60,43 @@ const char* SurveyCollector::reject(const char* reason) {
   return reason;
 }
 
+const char* SurveyCollector::acceptDigest(std::uint8_t key_player, std::span<const std::uint8_t> bytes) {
+  dds::SurveyDigest d;
+  if (const char* why = dds::decodeSurveyDigest(bytes, d)) return reject(why);
+  if (d.team != team_) return reject("other team");
+  if (d.player < 1 || d.player > max_player_) return reject("unknown sender");
+  if (key_player != 0 && key_player != d.player) return reject("sender differs from key");
+  if (digests_.count(d.player) != 0) return reject("duplicate digest");
+  digests_[d.player] = d;
+  return nullptr;
+}
+
+bool SurveyCollector::viewComplete(const PlayerSlot& p, int view) const {
+  const auto it = p.view.find(view);
+  if (it == p.view.end()) return false;
+  for (int c = 0; c < it->second.chunks; ++c)
+    if (!it->second.have[static_cast<std::size_t>(c)]) return false;
+  return true;
+}
+
+dds::SurveyDigest SurveyCollector::digest(std::uint8_t player) const {
+  dds::SurveyDigest d;
+  d.team = team_;
+  d.player = player;
+  for (const auto& [pl, p] : players_) {
+    std::uint64_t mask = 0;
+    for (const auto& [n, v] : p.view)
+      if (viewComplete(p, n)) mask |= std::uint64_t{1} << n;
+    if (mask == 0 || d.n >= dds::kSurveyMaxPlayers) continue;
+    d.players[static_cast<std::size_t>(d.n)] = static_cast<std::uint8_t>(pl);
+    d.views[static_cast<std::size_t>(d.n)] = mask;
+    ++d.n;
+  }
+  return d;
+}
+
 const char* SurveyCollector::accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes) {
+  if (dds::isSurveyDigest(bytes)) return acceptDigest(key_player, bytes);
   dds::SurveyChunk c;
   if (const char* why = dds::decodeSurveyChunk(bytes, c)) return reject(why);
   if (c.team != team_) return reject("other team");
@@ -93,13 +129,22 @@ bool SurveyCollector::complete(int player) const {
 
 int SurveyCollector::playersHeard() const { return static_cast<int>(players_.size()); }
 
-std::vector<landmarks::SurveyView> SurveyCollector::views() const {
+std::vector<landmarks::SurveyView> SurveyCollector::views(const dds::SurveyDigest* own) const {
+  // A view every digest lists (the own one included): the same set on every robot that has the
+  // same digests.
+  auto listed = [](const dds::SurveyDigest& d, int player, int view) {
+    for (int i = 0; i < d.n; ++i)
+      if (d.players[static_cast<std::size_t>(i)] == player) return ((d.views[static_cast<std::size_t>(i)] >> view) & 1u) != 0;
+    return false;
+  };
   std::vector<landmarks::SurveyView> out;
   for (const auto& [player, p] : players_) {
     for (const auto& [n, v] : p.view) {
-      bool whole = true;
-      for (int c = 0; c < v.chunks; ++c) whole = whole && v.have[static_cast<std::size_t>(c)];
-      if (!whole) continue;
+      if (!viewComplete(p, n)) continue;
+      bool agreed = own == nullptr || listed(*own, player, n);
+      if (own != nullptr)
+        for (const auto& [from, d] : digests_) agreed = agreed && listed(d, player, n);
+      if (!agreed) continue;
       landmarks::SurveyView& sv = out.emplace_back();
       sv.player = player;
       sv.view = n;

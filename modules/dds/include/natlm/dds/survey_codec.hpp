@@ -14,6 +14,12 @@
 //           y, u, v uint8, flags uint8 (bit 0 open left, bit 1 open right, others 0)
 //  16 + 8n: CRC-16/CCITT-FALSE of every byte before it (team_summary_codec.hpp's crc16)
 // A chunk of n bands is 18 + 8 n bytes: 122 bytes at most.
+//
+// Survey digest (which views a robot holds complete, so the team can map from the same views):
+//   0 kind (=0x81: digest, version 1)   1 team   2 player   3 entries (0..kSurveyMaxPlayers)
+//   4 + 9i: entry i: player (1..kSurveyMaxPlayers, increasing), complete views bitmask uint64
+//           (bit v = view v, little-endian)
+//   4 + 9n: CRC-16/CCITT-FALSE of every byte before it.  6 + 9 n bytes: 69 at most.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +35,8 @@ inline constexpr std::size_t kSurveyHeaderBytes = 16;
 inline constexpr std::size_t kSurveyBandBytes = 8;
 inline constexpr std::size_t kSurveyMaxBytes = kSurveyHeaderBytes + kSurveyBandBytes * kSurveyBandsPerChunk + 2;
 using SurveyPayload = std::array<std::uint8_t, kSurveyMaxBytes>;
+inline constexpr std::uint8_t kSurveyDigestKind = 0x81;
+inline constexpr int kSurveyMaxPlayers = 7;
 
 /// One colour band as the survey sends it: bearings relative to the view's heading (deg, CCW
 /// positive, so left >= right), the mean colour, and whether a side is the image border or
@@ -64,5 +72,20 @@ std::size_t encodeSurveyChunk(const SurveyChunk& c, std::span<std::uint8_t, kSur
 /// field outside its range, bands out of order, reserved bits set). `out` is unspecified after a
 /// failure. Any byte string is safe to pass (tests/demo fuzzes it).
 const char* decodeSurveyChunk(std::span<const std::uint8_t> in, SurveyChunk& out);
+
+/// Which views of which players a robot holds complete.
+struct SurveyDigest {
+  std::uint8_t team = 0, player = 0;
+  int n = 0;                                                ///< entries used, 0..kSurveyMaxPlayers
+  std::array<std::uint8_t, kSurveyMaxPlayers> players{};    ///< increasing
+  std::array<std::uint64_t, kSurveyMaxPlayers> views{};     ///< bit v: view v complete
+};
+
+/// Packs `d` (6 + 9 n bytes); 0 when n or the players are out of range or not increasing.
+std::size_t encodeSurveyDigest(const SurveyDigest& d, std::span<std::uint8_t, kSurveyMaxBytes> out);
+/// nullptr on success, else the reason (size, checksum, kind, entries, player order).
+const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& out);
+/// True when `in` claims to be a digest (its first byte), so a receiver knows which decoder to ask.
+inline bool isSurveyDigest(std::span<const std::uint8_t> in) { return !in.empty() && in[0] == kSurveyDigestKind; }
 
 }  // namespace natlm::dds

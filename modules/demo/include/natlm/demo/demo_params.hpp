@@ -23,6 +23,7 @@ struct SurveyParams {
   double pose_sigma_m = 0.03;      ///< error of the start pose a robot believes, metres (1 sigma)
   double pose_sigma_deg = 0.5;     ///< ... and of its heading, degrees (1 sigma)
   double timeout_s = 3.0;          ///< wall seconds to wait for the teammates' views
+  double digest_timeout_s = 1.0;   ///< ... and then for their digests
   int max_messages = 40;           ///< survey messages per robot per game (counted against the team budget)
   std::string landmarks_config;    ///< absolute path (config/landmarks.yml)
   std::string profile_file;        ///< absolute path (config/demo/survey_dds.xml: the survey topic's QoS)

@@ -36,6 +36,7 @@ struct SurveyReport {
   int landmark_errors = 0;
   double ring_coverage = 0.0, ring_median_error_m = -1.0;
   unsigned map_crc = 0;
+  int digests = 0;
   double wall_s = 0.0;
   std::string reject_reasons;
 };

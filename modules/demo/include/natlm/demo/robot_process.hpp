@@ -14,7 +14,8 @@
 // Standard output, one line each (parsed by the parent, match_runner.hpp):
 //   survey <robot> <sent> <bytes> <max_payload> <received> <rejected> <views_sent> <teammates_complete>
 //          <views_used> <pairs> <sightings> <landmarks> <landmark_median_error_m> <landmark_errors>
-//          <ring_coverage> <ring_median_error_m> <map_crc> <wall_s> <reject reasons>   (survey.hpp; before ready)
+//          <ring_coverage> <ring_median_error_m> <map_crc> <digests> <wall_s> <reject reasons>
+//          (survey.hpp; printed before the match starts)
 //   ready <robot> <pose readers matched> <team endpoints matched>
 //   sec <s> <robot> <pos_err_m> <heading_err_deg> <hypotheses> <confidence> <team_sent>
 //   end <robot> <frames> <heading_updates> <team_sent> <team_bytes> <team_max_payload> <team_received> <poses>

@@ -4,9 +4,10 @@
 // point every teammate aims at too, extracts the colour bands of each view and sends them with
 // the pose it believes in survey chunks (<= 128 bytes) on natlm/team/survey. It collects its
 // teammates' chunks until every teammate's views are complete or the timeout passes (a teammate
-// that vanished leaves what it sent), then builds the landmark map from all complete views, its
-// own included after the same encode/decode (landmarks::buildSurveyMap: order-independent, so
-// every robot that received the same views has the same map; SurveyOutcome::map_crc shows it).
+// that vanished leaves what it sent), sends a digest of the views it holds complete, collects the
+// teammates' digests, then builds the landmark map from the views every digest lists, its own
+// after the same encode/decode (landmarks::buildSurveyMap: order-independent, so every robot with
+// the same digests has the same map, even if one lost a chunk; SurveyOutcome::map_crc shows it).
 //
 //   inputs:  the robot's true start camera pose and its teammates' (occluders), the world
 //   outputs: SurveyOutcome (counts, the map's ring distances, errors against the sim's truth)
@@ -51,6 +52,7 @@ struct SurveyOutcome {
   std::string reject_reasons;                          ///< "reason=count,..." ("-" when none)
   int views_sent = 0, bands_dropped = 0;               ///< own views sent; bands beyond the chunk limit
   int teammates_complete = 0;                          ///< teammates whose every view arrived
+  int digests = 0;                                     ///< teammates' digests received
   int views_used = 0, pairs = 0, sightings = 0, landmarks = 0;
   double landmark_median_error_m = -1.0;  ///< sightings within 6 m of both robots, radial error (-1: none)
   int landmark_errors = 0;

@@ -26,8 +26,8 @@ class SurveyCollector {
   /// `team`: only this team's chunks count; players 1..max_player may send.
   SurveyCollector(std::uint8_t team, int max_player);
 
-  /// Takes one received payload; `key_player` is the sender the transport names (DDS key).
-  /// Returns nullptr when it was taken, else the reason it was rejected (also counted).
+  /// Takes one received payload (a chunk or a digest); `key_player` is the sender the transport
+  /// names (DDS key). Returns nullptr when it was taken, else the reason it was rejected (also counted).
   const char* accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
   /// Takes a chunk this robot sent (its own views go through the same quantisation).
   const char* acceptOwn(std::span<const std::uint8_t> bytes) { return accept(0, bytes); }
@@ -36,9 +36,17 @@ class SurveyCollector {
   [[nodiscard]] bool complete(int player) const;
   /// Players with at least one chunk taken.
   [[nodiscard]] int playersHeard() const;
+  [[nodiscard]] bool playersHeardFrom(int player) const { return players_.count(player) != 0; }
   /// The complete views (bands as the landmarks module takes them: relative bearings, open sides,
-  /// touching bands numbered as adjacent columns).
-  [[nodiscard]] std::vector<landmarks::SurveyView> views() const;
+  /// touching bands numbered as adjacent columns). With `agreed`, only views that every digest
+  /// received so far (and this robot's own, `own`) lists as complete: teammates that exchanged
+  /// digests then map from the same views even when one of them lost a chunk.
+  [[nodiscard]] std::vector<landmarks::SurveyView> views(const dds::SurveyDigest* own = nullptr) const;
+  /// What this robot holds complete, as the digest it sends.
+  [[nodiscard]] dds::SurveyDigest digest(std::uint8_t player) const;
+  /// Players whose digest arrived.
+  [[nodiscard]] bool hasDigest(int player) const { return digests_.count(player) != 0; }
+  [[nodiscard]] std::uint64_t digestsTaken() const { return digests_.size(); }
   [[nodiscard]] std::uint64_t taken() const { return taken_; }
   [[nodiscard]] std::uint64_t rejected() const { return rejected_total_; }
   [[nodiscard]] const std::map<std::string, std::uint64_t>& rejectedByReason() const { return rejected_; }
@@ -54,6 +62,9 @@ class SurveyCollector {
     std::map<int, ViewSlot> view;
   };
   const char* reject(const char* reason);
+  const char* acceptDigest(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
+  [[nodiscard]] bool viewComplete(const PlayerSlot& p, int view) const;
+  std::map<int, dds::SurveyDigest> digests_;
   std::uint8_t team_;
   int max_player_;
   std::map<int, PlayerSlot> players_;
