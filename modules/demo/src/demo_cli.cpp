@@ -204,7 +204,11 @@ int demoMain(const std::vector<std::string>& args) {
       }
       printRunTable(std::cout, rep);
       std::cout << "plots: " << (fs::path(ro.run_dir) / "paths.png").string() << ", "
-                << (fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string() << "\n";
+                << (fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string()
+                << (fs::exists(fs::path(ro.run_dir) / "survey_map.png")
+                        ? ", " + (fs::path(ro.run_dir) / "survey_map.png").string()
+                        : std::string())
+                << "\n";
       reports.push_back(std::move(rep));
       if (g_stop.load()) break;
     }

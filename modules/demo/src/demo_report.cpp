@@ -172,8 +172,8 @@ void printSurvey(std::ostream& out, const MatchRun& run) {
   if (s.robots == 0) return;
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "survey before kick-off (natlm/team/survey): %llu chunks sent, %llu B (max %llu B), %llu received "
-                "by teammates, %llu rejected\n",
+                "survey before kick-off (natlm/team/survey): %llu messages sent (view chunks and digests), %llu B "
+                "(max %llu B), %llu chunks received by teammates, %llu rejected\n",
                 static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.bytes),
                 static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
                 static_cast<unsigned long long>(s.rejected));
