@@ -96,16 +96,22 @@ Config teamConfig(const std::string& path, int robot, const SurveyParams& survey
                       ") leaves no budget.team_messages_per_game for team summaries");
   std::istringstream in(original);
   std::string line, text;
-  bool replaced = false;
+  bool replaced = false, budget_replaced = false;
   while (std::getline(in, line)) {
     if (line.rfind("player:", 0) == 0) {
       line = "player: " + std::to_string(robot);
       replaced = true;
     }
-    if (line.rfind("  team_messages_per_game:", 0) == 0) line = "  team_messages_per_game: " + std::to_string(total - share);
+    if (line.rfind("  team_messages_per_game:", 0) == 0) {
+      line = "  team_messages_per_game: " + std::to_string(total - share);
+      budget_replaced = true;
+    }
     text += line + "\n";
   }
   if (!replaced) throw ConfigError(path + ": key 'player' is missing");
+  // The survey's share must come off the summaries' budget, or the team would overspend.
+  if (share > 0 && !budget_replaced)
+    throw ConfigError(path + ": 'budget.team_messages_per_game' must be a line of its own, indented two spaces");
   return Config::fromString(text, path);
 }
 
