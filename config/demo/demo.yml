@@ -7,13 +7,15 @@ perception:
   band_margin_px: 3             # rows rendered beyond the horizon sampler's band, pixels, [0, 100]
   occluders: 1                  # 1 = teammates are drawn into the frame at their true poses, 0 = not
 ring:
-  distances: "truth"            # where the ring's distances come from - none | truth | map:
+  distances: "truth"            # where the ring's distances come from - none | truth | map | floor:
                                 #  none: the ring has none; the filter uses config/mhkf.yml's constant room
                                 #  truth: ring build --distances <dataset>/surroundings.csv (the simulator's truth):
                                 #    the heading plugin predicts views from positions (~5 ms per frame instead of
                                 #    ~0.3) and the filter's centre-heading model uses them
                                 #  map: the team's survey map (survey below) gives the filter its distances; the
                                 #    heading plugin runs on the plain ring
+                                #  floor: natlm ring distances on the calibration frames (ground contact), then
+                                #    as truth (heading plugin and filter)
                                 # shipped truth (docs/demo.md, "The survey": map measured against it)
 survey:
   enabled: 1                    # 1 = before kick-off every robot surveys from its start pose and the team builds a

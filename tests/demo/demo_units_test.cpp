@@ -190,11 +190,12 @@ TEST(DemoParams, RingDistancesSwitchIsReadAndRequired) {
   EXPECT_EQ(DemoParams::load(variant("\"none\"")).ring_source, RingSource::kNone);
   EXPECT_EQ(DemoParams::load(variant("\"truth\"")).ring_source, RingSource::kTruth);
   EXPECT_EQ(DemoParams::load(variant("\"map\"")).ring_source, RingSource::kMap);
+  EXPECT_EQ(DemoParams::load(variant("\"floor\"")).ring_source, RingSource::kFloor);
   try {
     DemoParams::load(variant("\"survey\""));
     ADD_FAILURE() << "no error for an unknown ring.distances";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("none, truth or map"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("none, truth, map or floor"), std::string::npos) << e.what();
   }
   try {
     DemoParams::load(variant(""));

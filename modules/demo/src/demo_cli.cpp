@@ -67,27 +67,38 @@ int demoRobot(const std::vector<std::string>& args) {
   return guarded([&] { return runRobot(o, g_stop, std::cout); });
 }
 
-/// Builds the ring with `natlm ring build` on the dataset's calibration frames.
-/// With `distances` (ring.distances: truth) the ring also gets the simulator's true distances
-/// (dataset/surroundings.csv).
-void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
-               bool distances, const std::string& log) {
-  std::vector<std::string> args{"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir};
-  if (distances) {
-    const std::string csv = (fs::path(dataset) / "surroundings.csv").string();
-    if (!fs::exists(csv)) throw InputError(csv, 0, "", "ring.distances is 1 but the dataset has no surroundings.csv");
-    args.insert(args.end(), {"--distances", csv});
-  }
+/// Runs `natlm <args>` as a child (its log in `log`); throws naming the step when it fails.
+void runStep(const std::string& exe, const std::vector<std::string>& args, const std::string& what,
+             const std::string& log) {
   ChildProcess p(exe, args, log);
   std::vector<std::string> lines;  // its stdout (a summary line) is not needed
   for (;;) {
     lines.clear();
     const bool open = p.readLines(lines);
     if (p.poll() && !open) break;
-    if (g_stop.load()) throw InputError("interrupted while building the ring");
+    if (g_stop.load()) throw InputError("interrupted during " + what);
     ::usleep(10000);
   }
-  if (p.exitCode() != 0) throw InputError("natlm ring build failed (exit " + std::to_string(p.exitCode()) + "), see " + log);
+  if (p.exitCode() != 0) throw InputError(what + " failed (exit " + std::to_string(p.exitCode()) + "), see " + log);
+}
+
+/// Builds the ring with `natlm ring build` on the dataset's calibration frames. ring.distances:
+/// truth gives it the simulator's true distances (dataset/surroundings.csv); floor the distances
+/// `natlm ring distances` finds in the calibration frames themselves (ground contact).
+void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
+               RingSource source, const std::string& log) {
+  std::vector<std::string> args{"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir};
+  if (source == RingSource::kTruth) {
+    const std::string csv = (fs::path(dataset) / "surroundings.csv").string();
+    if (!fs::exists(csv)) throw InputError(csv, 0, "", "ring.distances is truth but the dataset has no surroundings.csv");
+    args.insert(args.end(), {"--distances", csv});
+  } else if (source == RingSource::kFloor) {
+    const std::string csv = (fs::path(ring).parent_path() / "floor_distances.csv").string();
+    runStep(exe, {"ring", "distances", "--dataset", dataset, "--out", csv, "--config-dir", config_dir},
+            "natlm ring distances", (fs::path(log).parent_path() / "ring_distances.log").string());
+    args.insert(args.end(), {"--distances", csv});
+  }
+  runStep(exe, args, "natlm ring build", log);
 }
 
 int demoMain(const std::vector<std::string>& args) {
@@ -144,7 +155,7 @@ int demoMain(const std::vector<std::string>& args) {
     const std::string dataset_dir = (root / "dataset").string();
     const sim::MatchSummary ms = sim::writeMatchDataset(world, sp, mo, dataset_dir);
     const std::string ring = (root / "ring.yml").string();
-    buildRing(exe, dataset_dir, ring, config_dir, params.ring_source == RingSource::kTruth,
+    buildRing(exe, dataset_dir, ring, config_dir, params.ring_source,
               (root / "ring_build.log").string());
     std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds << " s, seed " << seed
               << ", " << ms.kidnaps << " kidnaps; ring " << ring << "; ring distances: " << ringSourceName(params.ring_source)

@@ -20,7 +20,8 @@ RingSource parseRingSource(const std::string& name, const std::string& where) {
   if (name == "none") return RingSource::kNone;
   if (name == "truth") return RingSource::kTruth;
   if (name == "map") return RingSource::kMap;
-  throw ConfigError(where + ": ring.distances must be none, truth or map, not '" + name + "'");
+  if (name == "floor") return RingSource::kFloor;
+  throw ConfigError(where + ": ring.distances must be none, truth, map or floor, not '" + name + "'");
 }
 
 const char* ringSourceName(RingSource s) {
@@ -28,6 +29,7 @@ const char* ringSourceName(RingSource s) {
     case RingSource::kNone: return "none";
     case RingSource::kTruth: return "truth";
     case RingSource::kMap: return "map";
+    case RingSource::kFloor: return "floor";
   }
   return "?";
 }

@@ -7,7 +7,7 @@ namespace natlm::demo {
 
 /// Where the ring's distances (the filter's centre-heading model) come from: none (the configured
 /// constant room), the simulator's truth (dataset/surroundings.csv), or the team's survey map.
-enum class RingSource { kNone, kTruth, kMap };
+enum class RingSource { kNone, kTruth, kMap, kFloor };
 RingSource parseRingSource(const std::string& name, const std::string& where);
 const char* ringSourceName(RingSource s);
 
@@ -34,7 +34,7 @@ struct DemoParams {
   int perception_every_n = 1;   ///< heading on every N-th camera frame
   int band_margin_px = 3;       ///< rows rendered beyond the sampler's band, pixels
   bool occluders = true;        ///< teammates drawn into each other's frames
-  RingSource ring_source = RingSource::kTruth;  ///< ring.distances: none | truth | map
+  RingSource ring_source = RingSource::kTruth;  ///< ring.distances: none | truth | map | floor
   SurveyParams survey;
   std::string heading_method = "default";
   std::string horizon_config, heading_config;  ///< absolute paths
