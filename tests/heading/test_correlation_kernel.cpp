@@ -112,17 +112,26 @@ TEST(CorrelationKernel, RingAndLinePacking) {
   EXPECT_EQ(lo(pairs[3]), 32512);
   EXPECT_EQ(hi(pairs[3]), 0);
   // A line of three with norm bound 4: s = min(32767 / 4, (65536 - 3) / (sqrt(3) * 4)) = 8191.75;
-  // 2 s = 16383.5 rounds to even, 16384; the odd sample's partner is 0.
+  // 2 s = 16383.5 rounds to even, 16384; the odd span gets a 0 after it.
   const float line[3] = {2.0f, -1.0f, 0.5f};
-  std::int32_t lp[2];
-  const float s = heading::packLinePairs(line, 3, 4.0f, lp);
+  std::int16_t lq[4] = {9, 9, 9, 9};
+  const float s = heading::packLine(line, 3, 4.0f, lq);
   EXPECT_FLOAT_EQ(s, 8191.75f);
-  // Rounded: 16384, -8192, 4096, summing to 12288, which the largest takes: 16384 - 12288 = 4096.
-  EXPECT_EQ(lo(lp[0]), 4096);
-  EXPECT_EQ(hi(lp[0]), -8192);
-  EXPECT_EQ(lo(lp[1]), 4096);
-  EXPECT_EQ(hi(lp[1]), 0);
-  EXPECT_EQ(heading::packLinePairs(line, 3, 0.0f, lp), 0.0f);  // a line of zeros
+  // Rounded: 16384, -8192, 4096, summing to 12288, which is taken back evenly: 4096 from each.
+  EXPECT_EQ(lq[0], 12288);
+  EXPECT_EQ(lq[1], -12288);
+  EXPECT_EQ(lq[2], 0);
+  EXPECT_EQ(lq[3], 0);
+  // A rest that does not divide: 1.3, 1.3, -1.3, 0 at s = (65536 - 4) / (2 * 32767) (norm bound
+  // 32767) round to 1, 1, -1, 0: sum 1, one step from the first value.
+  const float line4[4] = {1.3f, 1.3f, -1.3f, 0.0f};
+  std::int16_t q4[4];
+  EXPECT_NEAR(heading::packLine(line4, 4, 32767.0f, q4), 65532.0 / 65534.0, 1e-6);
+  EXPECT_EQ(q4[0], 0);
+  EXPECT_EQ(q4[1], 1);
+  EXPECT_EQ(q4[2], -1);
+  EXPECT_EQ(q4[3], 0);
+  EXPECT_EQ(heading::packLine(line, 3, 0.0f, lq), 0.0f);  // a line of zeros
 }
 
 TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
@@ -130,11 +139,12 @@ TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
   // sum is the float correlation of the zero-mean line against the ring, within the bound of the two
   // roundings: ring values to half a step of 1/256, line values to 1/(2 s), ring centred |r - 128| <= 128:
   // |error| <= sum |line| / 512 + span * 64 / s, and as much again for the rest of the rounding that
-  // the largest value takes (at most span / 2 steps), + float rounding.
+  // is taken back (at most one step per value), + float rounding.
   for (int span : {2, 6, 27, 91}) {
     const int n = 180, total = 3 * n + heading::kKernelShiftBlock + span + 2;
     const auto in = randomInputs(static_cast<unsigned>(7 + span), total, span);
-    std::vector<std::int32_t> ringPairs(static_cast<std::size_t>(total)), linePairs(static_cast<std::size_t>(span / 2 + 1));
+    std::vector<std::int32_t> ringPairs(static_cast<std::size_t>(total));
+    std::vector<std::int16_t> lineQ(static_cast<std::size_t>(span + 1));
     heading::packRingPairs(in.ring.data(), total, ringPairs.data());
     double l2 = 0.0, l1 = 0.0, l0 = 0.0;
     for (float x : in.line) {
@@ -142,14 +152,13 @@ TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
       l1 += std::fabs(x);
       l0 += x;
     }
-    const float s = heading::packLinePairs(in.line.data(), span, static_cast<float>(std::sqrt(l2)) * 1.0001f,
-                                           linePairs.data());
+    const float s = heading::packLine(in.line.data(), span, static_cast<float>(std::sqrt(l2)) * 1.0001f, lineQ.data());
     ASSERT_GT(s, 0.0f);
     std::vector<std::int32_t> first;
     for (KernelIsa isa : kAll) {
       if (!heading::fixedKernelIsaSupported(isa)) continue;
       std::vector<std::int32_t> acc(heading::roundUpToShiftBlock(n));
-      heading::correlateFixed(isa, linePairs.data(), span, ringPairs.data(), n, acc.data());
+      heading::correlateFixed(isa, lineQ.data(), span, ringPairs.data(), n, acc.data());
       acc.resize(static_cast<std::size_t>(n));
       if (first.empty()) first = acc;
       else EXPECT_EQ(acc, first) << heading::kernelIsaName(isa) << " differs from another version";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "natlm/heading/correlation_kernel.hpp"
 
@@ -26,6 +27,12 @@ std::int32_t pack(std::int32_t lo, std::int32_t hi) {
 std::int32_t lowHalf(std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) & 0xFFFFu); }
 std::int32_t highHalf(std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) >> 16); }
 std::int32_t roundToInt(float x) { return static_cast<std::int32_t>(x >= 0.0f ? x + 0.5f : x - 0.5f); }
+// Line samples 2m and 2m + 1 as one int32 (sample 2m in the low half), as vpmaddwd pairs them.
+std::int32_t pairAt(const std::int16_t* line, int m) {
+  std::int32_t p;
+  std::memcpy(&p, line + 2 * m, sizeof p);
+  return p;
+}
 
 struct Epilogue {  // as in correlation_kernel.cpp, for integer sums
   std::int32_t* acc;
@@ -34,13 +41,13 @@ struct Epilogue {  // as in correlation_kernel.cpp, for integer sums
   float* score;
 };
 
-void fixedPortable(const std::int32_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
+void fixedPortable(const std::int16_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
   constexpr int kBlock = 32;
   const int pairs = (span + 1) / 2;
   for (int c0 = 0; c0 < n; c0 += kBlock) {
     std::int32_t a[kBlock] = {};
     for (int m = 0; m < pairs; ++m) {
-      const std::int32_t l0 = lowHalf(line[m]), l1 = highHalf(line[m]);
+      const std::int32_t l0 = line[2 * m], l1 = line[2 * m + 1];
       const std::int32_t* r = ring + c0 + 2 * m;
       for (int t = 0; t < kBlock; ++t) a[t] += l0 * lowHalf(r[t]) + l1 * highHalf(r[t]);
     }
@@ -56,7 +63,7 @@ void fixedPortable(const std::int32_t* line, int span, const std::int32_t* ring,
 #if NATLM_FIXED_X86
 constexpr int kRegs = 12;
 
-__attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int32_t* line, int span,
+__attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int16_t* line, int span,
                                                                        const std::int32_t* ring, int n,
                                                                        const Epilogue& e) {
   constexpr int kLanes = 16;
@@ -66,7 +73,7 @@ __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int32_t*
             a9 = a0, a10 = a0, a11 = a0;
     const std::int32_t* r = ring + c0;
     for (int m = 0; m < pairs; ++m, r += 2) {
-      const __m512i l = _mm512_set1_epi32(line[m]);
+      const __m512i l = _mm512_set1_epi32(pairAt(line, m));
       // Named accumulators, multiply-add then add: with an indexed array, or with vpdpwssd, GCC 12
       // copied every accumulator twice per step.
       a0 = _mm512_add_epi32(a0, _mm512_madd_epi16(l, _mm512_loadu_si512(r)));
@@ -101,7 +108,7 @@ __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int32_t*
   }
 }
 
-__attribute__((target("avx2"))) void fixedAvx2(const std::int32_t* line, int span, const std::int32_t* ring, int n,
+__attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int span, const std::int32_t* ring, int n,
                                                const Epilogue& e) {
   constexpr int kLanes = 8;
   const int pairs = (span + 1) / 2;
@@ -110,7 +117,7 @@ __attribute__((target("avx2"))) void fixedAvx2(const std::int32_t* line, int spa
 #pragma GCC unroll 12
     for (int t = 0; t < kRegs; ++t) a[t] = _mm256_setzero_si256();
     for (int m = 0; m < pairs; ++m) {
-      const __m256i l = _mm256_set1_epi32(line[m]);
+      const __m256i l = _mm256_set1_epi32(pairAt(line, m));
       const std::int32_t* r = ring + c0 + 2 * m;
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t)
@@ -133,7 +140,7 @@ __attribute__((target("avx2"))) void fixedAvx2(const std::int32_t* line, int spa
 }
 #endif
 
-void run(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
+void run(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
 #if NATLM_FIXED_X86
   if (isa == KernelIsa::kAvx512) return fixedAvx512(line, span, ring, n, e);
   if (isa == KernelIsa::kAvx2) return fixedAvx2(line, span, ring, n, e);
@@ -166,9 +173,10 @@ void packRingPairs(const float* ring, int count, std::int32_t* pairs) {
   for (int i = 0; i < count; ++i) pairs[i] = pack(q(i), q(i + 1));
 }
 
-float packLinePairs(const float* line, int span, float norm_bound, std::int32_t* pairs) {
+float packLine(const float* line, int span, float norm_bound, std::int16_t* q) {
+  const int padded = (span + 1) / 2 * 2;
   if (!(norm_bound > 0.0f) || span <= 0) {
-    std::fill(pairs, pairs + std::max(0, (span + 1) / 2), 0);
+    std::fill(q, q + std::max(0, padded), std::int16_t{0});
     return 0.0f;
   }
   // |line_j| <= |line| <= norm_bound keeps every value in int16, and sum_j |line_j| <= sqrt(span)
@@ -176,30 +184,35 @@ float packLinePairs(const float* line, int span, float norm_bound, std::int32_t*
   // rounding adds at most span / 2).
   const double l1 = std::sqrt(static_cast<double>(span)) * norm_bound;
   const float s = static_cast<float>(std::min(32767.0 / norm_bound, (65536.0 - span) / l1));
-  std::int32_t total = 0, biggest = 0;
-  int at = 0;
-  for (int j = 0; j < span; j += 2) {
-    const std::int32_t lo = static_cast<std::int32_t>(std::lrint(line[j] * s));
-    const std::int32_t hi = j + 1 < span ? static_cast<std::int32_t>(std::lrint(line[j + 1] * s)) : 0;
-    pairs[j / 2] = pack(lo, hi);
-    total += lo + hi;
-    if (std::abs(lo) > biggest) biggest = std::abs(lo), at = j;
-    if (std::abs(hi) > biggest) biggest = std::abs(hi), at = j + 1;
+  // Round to nearest (ties to even) by adding and removing 1.5 * 2^23: unlike lrint, it vectorises.
+  constexpr float kMagic = 12582912.0f;
+  std::int32_t total = 0;
+  for (int j = 0; j < span; ++j) {
+    const auto v = static_cast<std::int32_t>((line[j] * s + kMagic) - kMagic);
+    q[j] = static_cast<std::int16_t>(v);
+    total += v;
   }
+  if (padded > span) q[span] = 0;
   // The line sums to zero (within float rounding); its rounded values need not. Against a ring far
-  // from 128 over the line (a uniform stretch of wall) that rest would count times the ring's offset,
-  // so the largest value takes it and the fixed-point line sums to exactly zero.
-  const std::int32_t p = pairs[at / 2], fixedValue = std::clamp((at % 2 ? highHalf(p) : lowHalf(p)) - total, -32767, 32767);
-  pairs[at / 2] = at % 2 ? pack(lowHalf(p), fixedValue) : pack(fixedValue, highHalf(p));
+  // from 128 over the line (a uniform stretch of wall) that rest would count times the ring's
+  // offset, so it is taken back evenly (for the estimator's lines, one step from a few values) and
+  // the fixed-point line sums to exactly zero.
+  if (total != 0) {
+    const std::int32_t each = total / span, rest = total - each * span, step = rest > 0 ? 1 : -1;
+    for (int j = 0; j < span; ++j) {
+      const std::int32_t take = each + (j < std::abs(rest) ? step : 0);
+      q[j] = static_cast<std::int16_t>(std::clamp(q[j] - take, -32767, 32767));
+    }
+  }
   return s;
 }
 
-void correlateFixed(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring, int n,
+void correlateFixed(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n,
                     std::int32_t* acc) {
   run(isa, line, span, ring, n, Epilogue{acc, nullptr, 0.0f, 0.0f, nullptr});
 }
 
-void correlateFixedAndAccumulate(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring,
+void correlateFixedAndAccumulate(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring,
                                  int n, const float* inv, float k, float floor, float* score) {
   run(isa, line, span, ring, n, Epilogue{nullptr, inv, k, floor, score});
 }

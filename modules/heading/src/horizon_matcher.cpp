@@ -96,7 +96,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     g.w.assign(maxLen_, 0.0f);
     g.r0.assign(maxLen_ * p_.ring_rows_px.size(), 0);
     g.r1.assign(maxLen_ * p_.ring_rows_px.size(), 0);
-    g.box.assign(maxLen_ * p_.ring_rows_px.size(), Geometry::Box{0, 0, 0});
+    g.box.assign(maxLen_ * p_.ring_rows_px.size(), Geometry::Box{0, 0});
     g.cnt.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
     g.inv.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
   }
@@ -108,11 +108,14 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
     if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
   if (shared_ == nullptr) integral_.reserve(4 * 64 * kMaxCols);
-  colSum_.reserve(4 * kMaxCols);
+  boxes_.assign(hyps_.size() / p_.offsets_px.size(), {});
+  for (auto& b : boxes_) b.reserve(4 * maxLen_ * 65);  // a band of up to 64 rows
+  colSum_.reserve(4 * (kMaxCols + 4));
+  rowSums_.reserve(4 * kMaxCols);
   score_.assign(sz(n_), 0.0);
   acc_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
   isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
-  lzPairs_.assign(sz(maxLen / 2 + 2), 0);
+  lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
 }
 
@@ -194,10 +197,10 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(weight * p_.segment_floor);
   if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
     // |lz|^2 = sum a^2 (l - mu)^2 <= sum a (l - mu)^2 = var, as the weights a are at most 1.
-    const float s = packLinePairs(lz_.data() + b0, span, static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f,
-                                  lzPairs_.data());
+    const float s = packLine(lz_.data() + b0, span, static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f,
+                             lzFixed_.data());
     const float kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
-    correlateFixedAndAccumulate(isa_, lzPairs_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(), kq,
+    correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(), kq,
                                 fl, scoreF_.data());
   } else {
     correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
@@ -223,7 +226,7 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
 void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
 
 double HorizonMatcher::screen(const HorizonScan& scan) {
-  if (shared_ == nullptr) integrate(scan);
+  buildColumnBoxes(scan);  // sums the band's rows too, unless another matcher's band is read
   double best = -1e30;
   for (const auto& h : hyps_) {
     scoreHypothesis(scan, h, centreRow_, centreRow_ + 1);
@@ -233,7 +236,9 @@ double HorizonMatcher::screen(const HorizonScan& scan) {
 }
 
 bool HorizonMatcher::score(const HorizonScan& scan) {
-  if (shared_ == nullptr) integrate(scan);  // else the owner of the band has integrated this scan
+  // The band's rows are summed on the way, or read from the owner of the band, who has
+  // integrated this scan.
+  buildColumnBoxes(scan);
   // Pass 1 (pre-screen): every hypothesis on the horizon row alone; keep the best few.
   const std::size_t rows = p_.ring_rows_px.size();
   const bool screen = p_.prescreen_keep > 0 && sz(p_.prescreen_keep) < hyps_.size();

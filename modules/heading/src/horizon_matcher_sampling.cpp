@@ -1,5 +1,6 @@
-// The default estimator's sampling of the band: the integral image of a frame, each hypothesis's
-// geometry (which columns and rows every line sample covers) and the line samples themselves.
+// The default estimator's sampling of the band: the running sums along the band's rows, each
+// hypothesis's geometry (which columns and rows every line sample covers), the column boxes of each
+// geometry and the line samples themselves.
 // See horizon_matcher.hpp and docs/heading.md.
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,17 @@ namespace natlm::heading {
 namespace {
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 constexpr int kY = 0, kG = 3;
+
+// q[c] = round(x[c] * one) - 128 * one for x in [0, 255]: truncating x * one + 0.5 rounds, and the
+// product by a power of two is exact, so every clone gives the same integers.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void toFixed(const float* x, int cols, int one, std::int32_t* q) {
+  const float f = static_cast<float>(one);
+  const std::int32_t centre = 128 * one;
+  for (int c = 0; c < cols; ++c) q[c] = static_cast<std::int32_t>(x[c] * f + 0.5f) - centre;
+}
 
 // row[4 (c + 1) + k] = row[4 c + k] + plane_k[c] for c in [0, cols): the running sums along one row
 // of the integral image, from the four planes of column sums. Four columns at a time with SSE2 (a
@@ -49,45 +61,95 @@ void prefixRow(const std::int32_t* sy, const std::int32_t* su, const std::int32_
     q[3] = left[3] + so[c];
   }
 }
+
+// cur[4 j + q] = prev[4 j + q] + row[4 (k1_j + 1) + q] - row[4 k0_j + q] for j < len: one band row
+// added to the column boxes of one geometry.
+void addBoxRow(const std::int32_t* row, const int* k0, const int* k1, int len, const std::int32_t* prev,
+               std::int32_t* cur) {
+  for (int j = 0; j < len; ++j) {
+    const std::int32_t* right = row + 4 * (k1[j] + 1);
+    const std::int32_t* left = row + 4 * k0[j];
+#if defined(__SSE2__)
+    const __m128i p = _mm_loadu_si128(reinterpret_cast<const __m128i*>(prev + 4 * j));
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(right));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(left));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cur + 4 * j), _mm_add_epi32(p, _mm_sub_epi32(a, b)));
+#else
+    for (int q = 0; q < 4; ++q) cur[4 * j + q] = prev[4 * j + q] + right[q] - left[q];
+#endif
+  }
+}
 }  // namespace
 
-void HorizonMatcher::integrate(const HorizonScan& scan) {
-  // One integral image of (Y, U, V, invalid count), interleaved so that a box of the band is four
-  // 4-value lookups: entry (row r, column c) at [(r * (cols + 1) + c) * 4]. In fixed point (Y, U, V
-  // times kIntegralOne, centred on 128), because integer sums are exact: the image is the same
-  // whatever the order of the additions, so it is built in the fastest order (one row at a time:
-  // column sums, then the running sum along the row, whose additions take one cycle each) and every
-  // instruction set gives the same bits. The centred sums of a 64 x 1024 band stay below 2^30.
-  const int rows = scan.rows, cols = scan.cols;  // locals: the stores below cannot alias them
-  const auto w = sz(cols + 1), h = sz(rows + 1), plane = sz(cols + 4);
-  integral_.resize(4 * w * h);
-  colSum_.assign(4 * plane, 0);  // four planes (Y, U, V, invalid) of the column sums
-  std::int32_t* I = integral_.data();
-  std::int32_t* sy = colSum_.data();
+void HorizonMatcher::sumRow(const HorizonScan& scan, int r, std::int32_t* row) {
+  // The running sums of (Y, U, V, invalid) along row r of the band, interleaved: row[4 c + q] sums
+  // columns [0, c). In fixed point (Y, U, V times kIntegralOne, centred on 128): integer sums are
+  // exact, so every box sum built from them is the same whatever the order of the additions and on
+  // every instruction set. A box of a 64 x 1024 band stays below 2^30.
+  const int cols = scan.cols;  // a local: the stores below cannot alias it
+  const auto plane = sz(cols + 4);
+  std::int32_t* sy = colSum_.data();  // four planes (Y, U, V, invalid) of the row, in fixed point
   std::int32_t* su = sy + plane;
   std::int32_t* sv = su + plane;
   std::int32_t* so = sv + plane;
-  std::fill(I, I + 4 * w, 0);
-  constexpr float one = static_cast<float>(kIntegralOne);
-  constexpr std::int32_t centre = 128 * kIntegralOne;
-  for (int r = 0; r < rows; ++r) {
-    const std::size_t base = scan.at(r, 0);
-    const float* y = scan.y.data() + base;
-    const float* u = scan.u.data() + base;
-    const float* v = scan.v.data() + base;
-    const std::uint8_t* ok = scan.valid.data() + base;
-    // Rounded to the nearest step (values are 0..255, so truncating x + 0.5 rounds).
-    for (int c = 0; c < cols; ++c) {
-      sy[c] += static_cast<std::int32_t>(y[c] * one + 0.5f) - centre;
-      su[c] += static_cast<std::int32_t>(u[c] * one + 0.5f) - centre;
-      sv[c] += static_cast<std::int32_t>(v[c] * one + 0.5f) - centre;
-      so[c] += ok[c] ? 0 : 1;
-    }
-    std::int32_t* row = I + 4 * sz(r + 1) * w;
-    for (int k = 0; k < 4; ++k) row[k] = 0;
-    prefixRow(sy, su, sv, so, cols, row);
-  }
+  const std::size_t base = scan.at(r, 0);
+  toFixed(scan.y.data() + base, cols, kIntegralOne, sy);
+  toFixed(scan.u.data() + base, cols, kIntegralOne, su);
+  toFixed(scan.v.data() + base, cols, kIntegralOne, sv);
+  const std::uint8_t* ok = scan.valid.data() + base;
+  for (int c = 0; c < cols; ++c) so[c] = ok[c] ? 0 : 1;
+  for (int k = 0; k < 4; ++k) row[k] = 0;
+  prefixRow(sy, su, sv, so, cols, row);
+}
+
+void HorizonMatcher::integrate(const HorizonScan& scan) {
+  // Every row's running sums (sumRow), kept for the matchers that read this band (useBandOf).
+  const auto w = sz(scan.cols + 1);
+  integral_.resize(4 * w * sz(scan.rows));
+  colSum_.resize(4 * sz(scan.cols + 4));
+  for (int r = 0; r < scan.rows; ++r) sumRow(scan, r, integral_.data() + 4 * sz(r) * w);
   stride_ = w;
+}
+
+void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
+  // For every geometry (scale, skew, oblique; the offsets share one) and line sample j of it (its
+  // columns [k0_j, k1_j]), the sums over those columns of band rows [0, r), r = 0..rows:
+  // boxes_[group][(r * maxLen_ + j) * 4 + q]. A sample's box on rows [r0, r1] is then the
+  // difference of two entries, and the samples of one row lie side by side: sampling a line reads
+  // two short runs of memory instead of four scattered corners of a whole-band integral image.
+  // Row by row: each row's running sums are made (or read from the band's owner) once, while they
+  // are in the cache, for all geometries.
+  const std::size_t groups = boxes_.size(), offsets = p_.offsets_px.size(), line = 4 * maxLen_;
+  for (std::size_t gi = 0; gi < groups; ++gi) {
+    Geometry& g = geom_[gi * offsets];
+    if (!geometryCurrent(scan, g)) buildGeometry(scan, hyps_[gi * offsets], g);
+    boxes_[gi].resize(line * sz(scan.rows + 1));  // grows only for a band taller than any before
+    std::fill(boxes_[gi].begin(), boxes_[gi].begin() + static_cast<std::ptrdiff_t>(line), 0);
+  }
+  if (shared_ == nullptr) {
+    rowSums_.resize(4 * sz(scan.cols + 1));
+    colSum_.resize(4 * sz(scan.cols + 4));
+  }
+  for (int r = 0; r < scan.rows; ++r) {
+    const std::int32_t* pr;
+    if (shared_ != nullptr) {
+      pr = shared_->integral_.data() + 4 * sz(r) * shared_->stride_;
+    } else {
+      sumRow(scan, r, rowSums_.data());
+      pr = rowSums_.data();
+    }
+    for (std::size_t gi = 0; gi < groups; ++gi) {
+      const Geometry& g = geom_[gi * offsets];
+      addBoxRow(pr, g.k0.data(), g.k1.data(), g.jmax - g.jmin + 1, boxes_[gi].data() + sz(r) * line,
+                boxes_[gi].data() + sz(r + 1) * line);
+    }
+  }
+}
+
+bool HorizonMatcher::geometryCurrent(const HorizonScan& scan, const Geometry& g) {
+  const std::vector<float>& bearing = scan.bearing_deg;
+  return g.cols == static_cast<int>(bearing.size()) && g.front == bearing.front() && g.back == bearing.back() &&
+         g.rows == scan.rows && g.row0 == scan.row_offset_px.front() && g.row1 == scan.row_offset_px.back();
 }
 
 namespace {
@@ -170,10 +232,10 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
       const std::size_t i = k * maxLen_ + sj;
       rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
                 std::max(vs * p_.band_half_px, 1.0), g.r0[i], g.r1[i]);
-      // The box's corners in the integral image (see integrate), its pixel count and the factor
-      // that turns its fixed-point sum into a mean.
-      const int width = g.cols + 1, top = g.r0[i], bottom = g.r1[i] + 1;
-      g.box[i] = {4 * (bottom * width + g.k0[sj]), 4 * (bottom * width + g.k1[sj] + 1), 4 * (bottom - top) * width};
+      // The box's two entries in the column-box table (see buildColumnBoxes), its pixel count and
+      // the factor that turns its fixed-point sum into a mean.
+      const int line = 4 * static_cast<int>(maxLen_), top = std::max(0, g.r0[i]), bottom = g.r1[i] + 1;
+      g.box[i] = {std::max(0, bottom) * line + 4 * static_cast<int>(sj), top * line + 4 * static_cast<int>(sj)};
       const int cnt = (g.k1[sj] + 1 - g.k0[sj]) * (bottom - top);
       g.cnt[i] = static_cast<float>(cnt);
       g.inv[i] = static_cast<float>(1.0 / (static_cast<double>(cnt) * kIntegralOne));
@@ -183,10 +245,9 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
 
 bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row) {
   Geometry& g = geom_[h.index];
-  const std::vector<float>& bearing = scan.bearing_deg;
-  if (g.cols != static_cast<int>(bearing.size()) || g.front != bearing.front() || g.back != bearing.back() ||
-      g.rows != scan.rows || g.row0 != scan.row_offset_px.front() || g.row1 != scan.row_offset_px.back())
-    buildGeometry(scan, h, g);  // the camera's bearings changed (first frame, other horizon slope)
+  // The camera's bearings changed (first frame, other horizon slope): buildColumnBoxes has rebuilt
+  // the horizontal part of this geometry (shared by the offsets); the rows differ per offset.
+  if (!geometryCurrent(scan, g)) buildGeometry(scan, h, g);
   jmin_ = g.jmin;
   jmax_ = g.jmax;
   const int len = jmax_ - jmin_ + 1;
@@ -197,8 +258,7 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
   const Geometry::Box* box = g.box.data() + row * maxLen_;
   const float* cnt = g.cnt.data() + row * maxLen_;
   const float* inv = g.inv.data() + row * maxLen_;
-  const HorizonMatcher& owner = shared_ ? *shared_ : *this;
-  const std::int32_t* band = owner.integral_.data();
+  const std::int32_t* band = boxes_[h.index / p_.offsets_px.size()].data();  // built for this frame
   float* ly = line_[0].data();
   float* lu = line_[1].data();
   float* lv = line_[2].data();
@@ -209,12 +269,10 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
       lineW_[sj] = 0.0f;
       continue;
     }
-    const std::int32_t* c0 = band + box[sj].left_bottom;
-    const std::int32_t* a = band + box[sj].right_bottom;
-    const std::int32_t* b = a - box[sj].height;
-    const std::int32_t* d = c0 - box[sj].height;
+    const std::int32_t* bottom = band + box[sj].bottom;
+    const std::int32_t* top = band + box[sj].top;
     std::int32_t sum[4];
-    for (int q = 0; q < 4; ++q) sum[q] = a[q] - b[q] - c0[q] + d[q];
+    for (int q = 0; q < 4; ++q) sum[q] = bottom[q] - top[q];
     ly[sj] = 128.0f + static_cast<float>(sum[0]) * inv[sj];
     lu[sj] = 128.0f + static_cast<float>(sum[1]) * inv[sj];
     lv[sj] = 128.0f + static_cast<float>(sum[2]) * inv[sj];

@@ -45,19 +45,20 @@ KernelIsa bestFixedKernelIsa();
 /// pairs[i] = (q[i], q[i + 1]) as two int16 in one int32 (q[i] in the low half), q the ring in fixed
 /// point, for i in [0, count); q[count] counts as 0.
 void packRingPairs(const float* ring, int count, std::int32_t* pairs);
-/// The line in fixed point, round(line[j] * s), as pairs (j = 2m, 2m + 1) in (span + 1) / 2 int32s
-/// (an odd span gets a zero partner); s is as large as int16 and an int32 sum against any ring allow
-/// for a line whose norm sqrt(sum_j line[j]^2) is at most norm_bound (the caller knows a bound).
-/// The line is meant to sum to zero (the estimator's do): the largest value absorbs the rounding so
-/// that the packed values sum to exactly zero. Returns s, or 0 for a line of zeros.
-float packLinePairs(const float* line, int span, float norm_bound, std::int32_t* pairs);
+/// The line in fixed point, q[j] = round(line[j] * s) for j < span, and q[span] = 0 when span is odd
+/// (the kernel reads samples in pairs); s is as large as int16 and an int32 sum against any ring
+/// allow for a line whose norm sqrt(sum_j line[j]^2) is at most norm_bound (the caller knows a bound).
+/// The line is meant to sum to zero (the estimator's do): what the rounding leaves is taken back
+/// evenly (a step from as many values as needed), so that q sums to exactly zero. Returns s, or 0
+/// for a line of zeros.
+float packLine(const float* line, int span, float norm_bound, std::int16_t* q);
 
 /// acc[c] = sum_{j < span} lineq[j] * ringq[c + j], exact, for c in [0, n) (whole blocks may be
 /// written, as correlateShifts). `ring` points at the pair of the ring entry line sample 0 meets at c = 0.
-void correlateFixed(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring, int n,
+void correlateFixed(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n,
                     std::int32_t* acc);
 /// score[c] += max(floor, k * acc[c] * inv[c]) as correlateAndAccumulate, acc from correlateFixed.
-void correlateFixedAndAccumulate(KernelIsa isa, const std::int32_t* line, int span, const std::int32_t* ring,
+void correlateFixedAndAccumulate(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring,
                                  int n, const float* inv, float k, float floor, float* score);
 
 }  // namespace natlm::heading

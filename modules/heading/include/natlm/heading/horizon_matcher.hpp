@@ -57,7 +57,7 @@ class HorizonMatcher final : public Estimator {
   /// Several matchers on the same frames (PositionMatcher): this one reads the band `other` has
   /// integrated (other->integrateBand(scan) first, then score(scan) here) instead of its own.
   void useBandOf(const HorizonMatcher* other);
-  void integrateBand(const HorizonScan& scan) { integrate(scan); }
+  void integrateBand(const HorizonScan& scan) { integrate(scan); }  // (score() alone never stores the band)
   /// A cheap look: the best score of any hypothesis and heading on the horizon's template row alone.
   double screen(const HorizonScan& scan);
   [[nodiscard]] const Params& params() const { return p_; }
@@ -73,6 +73,7 @@ class HorizonMatcher final : public Estimator {
     std::size_t index;
   };
   void integrate(const HorizonScan& scan);
+  void sumRow(const HorizonScan& scan, int row, std::int32_t* sums);
   void scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
                        std::size_t rowEnd);
   struct Geometry {  // where each line sample of a hypothesis falls, for the current camera
@@ -80,14 +81,16 @@ class HorizonMatcher final : public Estimator {
     float front = 0, back = 0, row0 = 0, row1 = 0;
     std::vector<int> k0, k1;  // column footprint of sample j
     std::vector<int> r0, r1;  // row window of template row k, sample j: [k * maxLen + j]
-    struct Box {              // offsets into the integral image of sample j's box on template row k
-      int left_bottom, right_bottom, height;
+    struct Box {              // entries of the column-box table of sample j's box on template row k
+      int bottom, top;
     };
     std::vector<Box> box;        // [k * maxLen + j], as r0 / r1
     std::vector<float> cnt, inv;  // pixels in that box and 1 / pixels
     std::vector<float> w;
   };
   void buildGeometry(const HorizonScan& scan, const Hypothesis& h, Geometry& g) const;
+  void buildColumnBoxes(const HorizonScan& scan);
+  static bool geometryCurrent(const HorizonScan& scan, const Geometry& g);
   bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
   void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
@@ -108,7 +111,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<Geometry> geom_;
   std::array<std::vector<float>, kChannels> line_;
   std::vector<float> lineW_, lz_, acc_;
-  std::vector<std::int32_t> lzPairs_;  // lz_ in fixed point (fixed_point)
+  std::vector<std::int16_t> lzFixed_;  // lz_ in fixed point (fixed_point)
   std::vector<double> score_, best_;
   std::vector<Hypothesis> hyps_, kept_;
   struct InvStd {
@@ -123,7 +126,9 @@ class HorizonMatcher final : public Estimator {
   /// Fixed-point step of the integral image: 1 / kIntegralOne of a 0..255 unit.
   static constexpr int kIntegralOne = 128;
   std::vector<std::int32_t> integral_;  // [(row * stride_ + col) * 4 + {Y, U, V, invalid}], see integrate()
-  std::vector<std::int32_t> colSum_;    // column sums of the rows integrated so far, same layout
+  std::vector<std::int32_t> colSum_;    // one row in fixed point, four planes
+  std::vector<std::int32_t> rowSums_;   // one row's running sums, when no other matcher reads the band
+  std::vector<std::vector<std::int32_t>> boxes_;  // per geometry (scale, skew, oblique): buildColumnBoxes
   const HorizonMatcher* shared_ = nullptr;  // whose integral image to read (null: our own)
   std::size_t stride_ = 0, maxLen_ = 0;
 };
