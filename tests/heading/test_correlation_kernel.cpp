@@ -132,6 +132,13 @@ TEST(CorrelationKernel, RingAndLinePacking) {
   EXPECT_EQ(q4[2], -1);
   EXPECT_EQ(q4[3], 0);
   EXPECT_EQ(heading::packLine(line, 3, 0.0f, lq), 0.0f);  // a line of zeros
+  // The weighted form packs weight * (x - mean) exactly as packLine packs those values.
+  const float wt[5] = {1.0f, 0.5f, 0.25f, 0.9f, 0.7f}, x[5] = {10.0f, 200.0f, 128.0f, 3.0f, 77.0f};
+  float lz[5];
+  for (int j = 0; j < 5; ++j) lz[j] = wt[j] * (x[j] - 81.5f);
+  std::int16_t qa[6], qb[6];
+  EXPECT_EQ(heading::packLine(lz, 5, 200.0f, qa), heading::packWeightedLine(wt, x, 81.5f, 5, 200.0f, qb));
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(qa[j], qb[j]) << j;
 }
 
 TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {

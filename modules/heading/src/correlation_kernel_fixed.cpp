@@ -173,7 +173,10 @@ void packRingPairs(const float* ring, int count, std::int32_t* pairs) {
   for (int i = 0; i < count; ++i) pairs[i] = pack(q(i), q(i + 1));
 }
 
-float packLine(const float* line, int span, float norm_bound, std::int16_t* q) {
+namespace {
+// packLine's work, with line[j] = value(j).
+template <class Value>
+float packImpl(Value value, int span, float norm_bound, std::int16_t* q) {
   const int padded = (span + 1) / 2 * 2;
   if (!(norm_bound > 0.0f) || span <= 0) {
     std::fill(q, q + std::max(0, padded), std::int16_t{0});
@@ -188,7 +191,7 @@ float packLine(const float* line, int span, float norm_bound, std::int16_t* q) {
   constexpr float kMagic = 12582912.0f;
   std::int32_t total = 0;
   for (int j = 0; j < span; ++j) {
-    const auto v = static_cast<std::int32_t>((line[j] * s + kMagic) - kMagic);
+    const auto v = static_cast<std::int32_t>((value(j) * s + kMagic) - kMagic);
     q[j] = static_cast<std::int16_t>(v);
     total += v;
   }
@@ -205,6 +208,15 @@ float packLine(const float* line, int span, float norm_bound, std::int16_t* q) {
     }
   }
   return s;
+}
+}  // namespace
+
+float packLine(const float* line, int span, float norm_bound, std::int16_t* q) {
+  return packImpl([line](int j) { return line[j]; }, span, norm_bound, q);
+}
+
+float packWeightedLine(const float* weight, const float* x, float mean, int span, float norm_bound, std::int16_t* q) {
+  return packImpl([=](int j) { return weight[j] * (x[j] - mean); }, span, norm_bound, q);
 }
 
 void correlateFixed(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n,

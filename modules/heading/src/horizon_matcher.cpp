@@ -174,7 +174,8 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
   const double var = std::max(0.0, static_cast<double>(mo.m2) - static_cast<double>(mo.m1) * mo.m1 / w);
   if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
   const float muF = static_cast<float>(mu);
-  for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
+  if (!p_.fixed_point)  // (the fixed-point path weights and centres the line as it packs it)
+    for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
   const double k = 1.0 / std::sqrt(var * w);
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
@@ -197,8 +198,8 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(weight * p_.segment_floor);
   if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
     // |lz|^2 = sum a^2 (l - mu)^2 <= sum a (l - mu)^2 = var, as the weights a are at most 1.
-    const float s = packLine(lz_.data() + b0, span, static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f,
-                             lzFixed_.data());
+    const float s = packWeightedLine(lineW_.data() + b0, l.data() + b0, muF, span,
+                                     static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f, lzFixed_.data());
     const float kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
     correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(), kq,
                                 fl, scoreF_.data());

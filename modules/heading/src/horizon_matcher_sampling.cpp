@@ -290,8 +290,10 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
   a1_ = len - 1;
   while (a0_ <= a1_ && lineW_[sz(a0_)] <= 0.0f) ++a0_;
   while (a1_ >= a0_ && lineW_[sz(a1_)] <= 0.0f) --a1_;
-  wsum_ = 0.0;
-  for (int j = a0_; j <= a1_; ++j) wsum_ += lineW_[sz(j)];  // weights outside [a0, a1] are 0
+  // Four partial sums: one chain of dependent additions per line would cost more than the sampling.
+  double part[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int j = a0_; j <= a1_; ++j) part[(j - a0_) & 3] += lineW_[sz(j)];  // weights outside [a0, a1] are 0
+  wsum_ = (part[0] + part[1]) + (part[2] + part[3]);
   return a1_ - a0_ >= 4 && wsum_ >= 3.0;
 }
 

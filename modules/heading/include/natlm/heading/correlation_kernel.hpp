@@ -52,6 +52,8 @@ void packRingPairs(const float* ring, int count, std::int32_t* pairs);
 /// evenly (a step from as many values as needed), so that q sums to exactly zero. Returns s, or 0
 /// for a line of zeros.
 float packLine(const float* line, int span, float norm_bound, std::int16_t* q);
+/// packLine of line[j] = weight[j] * (x[j] - mean), computed on the way (the estimator's lines).
+float packWeightedLine(const float* weight, const float* x, float mean, int span, float norm_bound, std::int16_t* q);
 
 /// acc[c] = sum_{j < span} lineq[j] * ringq[c + j], exact, for c in [0, n) (whole blocks may be
 /// written, as correlateShifts). `ring` points at the pair of the ring entry line sample 0 meets at c = 0.
