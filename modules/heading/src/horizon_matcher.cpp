@@ -181,7 +181,25 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
   // 1 / std of every ring window: the same for every frame while the visible span does not change,
   // so it is cached per (hypothesis, template row, channel, part) and recomputed only when it does.
-  InvStd& cache = invStd_[cacheIndex_++];
+  const std::size_t slot = cacheIndex_++;
+  InvStd& cache = invStd_[slot];
+  if (cache.first != first || cache.span != span || cache.ring != &ring) {
+    // The hypotheses that differ only in their offset usually see the same ring windows: take
+    // theirs when they have them (on real frames, where the samples move with every pitch, this
+    // is a third of the work), else compute.
+    const std::size_t perHyp = p_.ring_rows_px.size() * kChannels * sz(p_.segments);
+    const std::size_t before = (slot / perHyp) % p_.offsets_px.size();
+    for (std::size_t b = 1; b <= before; ++b) {
+      const InvStd& other = invStd_[slot - b * perHyp];
+      if (other.first == first && other.span == span && other.ring == &ring) {
+        std::copy(other.inv.begin(), other.inv.end(), cache.inv.begin());
+        cache.first = first;
+        cache.span = span;
+        cache.ring = &ring;
+        break;
+      }
+    }
+  }
   if (cache.first != first || cache.span != span || cache.ring != &ring) {
     const double minVar = minStd * minStd;
     const double* s1 = ring.sum.data() + first;
