@@ -9,6 +9,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/core/median.hpp"
 #include "natlm/dds/team_summary_codec.hpp"
 #include "natlm/demo/survey_collector.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
@@ -23,11 +24,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return -1.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
+double median(const std::vector<double>& v) { return upperMedian(v, -1.0); }
 
 /// The scan a standing robot sees at `camera` (the band around the kinematic horizon, as the
 /// demo's perception renders it; effects drawn with the calibration rules: standing, no blur).

@@ -15,6 +15,7 @@
 #include "eval_scene.hpp"
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/median.hpp"
 #include "natlm/landmarks/params.hpp"
 #include "natlm/landmarks/ring_distance.hpp"
 #include "natlm/landmarks/ring_distance_io.hpp"
@@ -22,11 +23,7 @@
 namespace natlm::landmarks::eval {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
+double median(const std::vector<double>& v) { return upperMedian(v, 0.0); }
 
 int distancesCommand(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;

@@ -13,17 +13,14 @@
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/median.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/landmarks/params.hpp"
 
 namespace natlm::landmarks::eval {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
+double median(const std::vector<double>& v) { return upperMedian(v, 0.0); }
 double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;

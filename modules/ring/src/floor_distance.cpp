@@ -8,6 +8,7 @@
 #include <opencv2/core/matx.hpp>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/median.hpp"
 
 namespace natlm::ring {
 namespace {
@@ -23,12 +24,7 @@ Yuv pixel(const ImageView& im, int r, int c) {
   return {y, 128.0 + 0.564 * (b - y), 128.0 + 0.713 * (rr - y)};
 }
 
-double median(std::vector<double>& v) {
-  if (v.empty()) return std::nan("");
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
+double median(std::vector<double>& v) { return upperMedianInPlace(v, std::nan("")); }
 
 bool near(const Yuv& q, const Yuv& ref, double chroma, double luma) {
   return std::fabs(q.u - ref.u) <= chroma && std::fabs(q.v - ref.v) <= chroma && std::fabs(q.y - ref.y) <= luma;
