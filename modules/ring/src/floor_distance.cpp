@@ -96,6 +96,7 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
   // Pass 1: per view the carpet colour (median of its bottom rows); over all views the colour of
   // the floor just above the carpet's edge (median of the probes).
   std::vector<Yuv> carpet(views.size());
+  std::vector<std::vector<int>> carpet_top(views.size());  // per view and column, -1: no carpet
   std::vector<double> fy, fu, fv;
   std::vector<ViewGeometry> geo;
   geo.reserve(views.size());
@@ -111,11 +112,13 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
         cv.push_back(q.v);
       }
     carpet[i] = {median(cy), median(cu), median(cv)};
+    carpet_top[i].resize(static_cast<std::size_t>(im.width));
     for (int c = 0; c < im.width; ++c) {
       const double hr = geo[i].horizonRow(c);
       const int top = floorTop(im, c, im.height - 1, hr, p.carpet_gap_px, [&](const Yuv& q) {
         return near(q, carpet[i], p.carpet_chroma_tol, p.carpet_luma_tol);
       });
+      carpet_top[i][static_cast<std::size_t>(c)] = top;
       const int probe = top - p.floor_probe_px;
       if (top < 0 || probe <= hr) continue;
       const Yuv q = pixel(im, probe, c);
@@ -134,9 +137,7 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
     const ViewGeometry& g = geo[i];
     for (int c = 0; c < im.width; ++c) {
       const double hr = g.horizonRow(c);
-      int top = floorTop(im, c, im.height - 1, hr, p.carpet_gap_px, [&](const Yuv& q) {
-        return near(q, carpet[i], p.carpet_chroma_tol, p.carpet_luma_tol);
-      });
+      int top = carpet_top[i][static_cast<std::size_t>(c)];
       if (top < 0) continue;
       if (std::isfinite(floor.y)) {
         const int beyond = floorTop(im, c, top - 1, hr, p.floor_gap_px, [&](const Yuv& q) {
