@@ -17,7 +17,9 @@ Eigen::Matrix3d diagCov(double sxy_m, double sth_deg) {
   return Eigen::Vector3d(sxy_m * sxy_m, sxy_m * sxy_m, t * t).asDiagonal();
 }
 
-double distanceTo(const Hypothesis& h, double x, double y) { return std::hypot(h.mean.x() - x, h.mean.y() - y); }
+double distanceTo(const Hypothesis& h, double x, double y) {
+  return std::hypot(h.mean.x() - x, h.mean.y() - y);
+}
 
 TEST(PoseCandidates, SeedTheFilterAfterAKidnap) {
   Mhkf f(MhkfParams{});

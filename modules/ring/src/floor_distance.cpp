@@ -18,7 +18,8 @@ struct Yuv {
 };
 
 Yuv pixel(const ImageView& im, int r, int c) {
-  const std::uint8_t* p = im.data + static_cast<std::size_t>(r) * im.stride + 3u * static_cast<std::size_t>(c);
+  const std::uint8_t* p =
+      im.data + static_cast<std::size_t>(r) * im.stride + 3u * static_cast<std::size_t>(c);
   const double b = p[0], g = p[1], rr = p[2];
   const double y = 0.299 * rr + 0.587 * g + 0.114 * b;
   return {y, 128.0 + 0.564 * (b - y), 128.0 + 0.713 * (rr - y)};
@@ -27,7 +28,8 @@ Yuv pixel(const ImageView& im, int r, int c) {
 double median(std::vector<double>& v) { return upperMedianInPlace(v, std::nan("")); }
 
 bool near(const Yuv& q, const Yuv& ref, double chroma, double luma) {
-  return std::fabs(q.u - ref.u) <= chroma && std::fabs(q.v - ref.v) <= chroma && std::fabs(q.y - ref.y) <= luma;
+  return std::fabs(q.u - ref.u) <= chroma && std::fabs(q.v - ref.v) <= chroma &&
+         std::fabs(q.y - ref.y) <= luma;
 }
 
 /// The geometry of one view: the ground plane's normal ("up") in camera coordinates from the
@@ -91,7 +93,8 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
   for (const FloorView& v : views)
     if (v.image.format != PixelFormat::kBgr8 || !v.image.data || v.image.width < 2 ||
         v.image.height <= p.bottom_rows || v.image.stride < 3u * static_cast<std::size_t>(v.image.width))
-      throw std::invalid_argument("floorDistances: calibration images must be BGR8 and larger than bottom_rows");
+      throw std::invalid_argument(
+          "floorDistances: calibration images must be BGR8 and larger than bottom_rows");
 
   // Pass 1: per view the carpet colour (median of its bottom rows); over all views the colour of
   // the floor just above the carpet's edge (median of the probes).
@@ -157,11 +160,13 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
       const cv::Vec3d flat = hit + cam.height_m * g.up;  // the horizontal part of the ray to the base
       const double d = cv::norm(flat);
       if (!(d > 0.0) || d > p.max_distance_m) continue;
-      const double bearing = views[i].heading_deg + std::atan2(flat.dot(g.left), flat.dot(g.forward)) * kDegPerRad;
+      const double bearing =
+          views[i].heading_deg + std::atan2(flat.dot(g.left), flat.dot(g.forward)) * kDegPerRad;
       const double x = views[i].x_m + d * std::cos(bearing * kRadPerDeg);
       const double y = views[i].y_m + d * std::sin(bearing * kRadPerDeg);
       const double from_centre = wrap360(std::atan2(y, x) * kDegPerRad);
-      per_bin[static_cast<std::size_t>(wrapIndex(static_cast<int>(std::lround(from_centre / resolution_deg)), bins))]
+      per_bin[static_cast<std::size_t>(
+                  wrapIndex(static_cast<int>(std::lround(from_centre / resolution_deg)), bins))]
           .push_back(std::hypot(x, y));
       ++columns;
     }

@@ -1,7 +1,7 @@
 // config/ring.yml, section floor: the parameters of floorDistances.
+#include "natlm/ring/floor_params.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/ring/floor_distance.hpp"
-#include "natlm/ring/floor_params.hpp"
 
 namespace natlm::ring {
 

@@ -35,19 +35,23 @@ int ringDistances(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;
   po::options_description desc("natlm ring distances");
   std::string dataset_dir, out, truth, config_dir = natlm::cli::defaultConfigDir();
-  desc.add_options()("dataset", po::value(&dataset_dir)->required(), "dataset folder (dataset.yml, ring_frames.csv)")(
+  desc.add_options()("dataset", po::value(&dataset_dir)->required(),
+                     "dataset folder (dataset.yml, ring_frames.csv)")(
       "out", po::value(&out)->required(), "CSV to write: bearing_deg,distance_m (empty = unknown)")(
-      "truth", po::value(&truth), "a CSV of true distances (the simulator's surroundings.csv): print the error")(
+      "truth", po::value(&truth),
+      "a CSV of true distances (the simulator's surroundings.csv): print the error")(
       "config-dir", po::value(&config_dir), "folder with ring.yml (resolution_deg, floor)");
   po::variables_map vm;
-  if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring distances --dataset DIR --out CSV")) return *rc;
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring distances --dataset DIR --out CSV"))
+    return *rc;
 
   const Config cfg = Config::load(config_dir + "/ring.yml");
   const double res = cfg.number("resolution_deg", 0.01, 10.0);
   const FloorParams params = loadFloorParams(cfg);
   const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
   for (const auto& e : ds.row_errors) std::cerr << "warning: " << e << "\n";
-  if (ds.ring_frames.empty()) throw InputError(dataset_dir + "/dataset.yml", 0, "ring_frames", "no calibration frames");
+  if (ds.ring_frames.empty())
+    throw InputError(dataset_dir + "/dataset.yml", 0, "ring_frames", "no calibration frames");
   const std::string csv = ds.pathOf("ring_frames.csv");
   std::vector<cv::Mat> images;
   std::vector<FloorView> views;
@@ -57,7 +61,11 @@ int ringDistances(const std::vector<std::string>& args) {
     try {
       images.push_back(dataset::loadImage(ds, rf.image, rf.line, csv));
       const cv::Mat& m = images.back();
-      views.push_back({{m.data, m.cols, m.rows, m.step[0], PixelFormat::kBgr8}, rf.horizon, rf.heading_deg, rf.x_m, rf.y_m});
+      views.push_back({{m.data, m.cols, m.rows, m.step[0], PixelFormat::kBgr8},
+                       rf.horizon,
+                       rf.heading_deg,
+                       rf.x_m,
+                       rf.y_m});
     } catch (const InputError& e) {
       std::cerr << "warning: skipped calibration frame: " << e.what() << "\n";
     }
@@ -78,15 +86,17 @@ int ringDistances(const std::vector<std::string>& args) {
   char line[64];
   for (std::size_t k = 0; k < d.size(); ++k) {
     if (d[k] > 0.0f)
-      std::snprintf(line, sizeof line, "%.3f,%.3f\n", static_cast<double>(k) * res, static_cast<double>(d[k]));
+      std::snprintf(line, sizeof line, "%.3f,%.3f\n", static_cast<double>(k) * res,
+                    static_cast<double>(d[k]));
     else
       std::snprintf(line, sizeof line, "%.3f,\n", static_cast<double>(k) * res);
     o << line;
   }
-  std::printf("distances by ground contact: %d of %zu bins known (%.1f%%) from %zu frames, %d columns; "
-              "floor beyond the carpet YUV %.0f %.0f %.0f\nwrote %s\n",
-              rep.known_bins, d.size(), 100.0 * rep.known_bins / static_cast<double>(d.size()), views.size(),
-              rep.columns, rep.floor_y, rep.floor_u, rep.floor_v, out.c_str());
+  std::printf(
+      "distances by ground contact: %d of %zu bins known (%.1f%%) from %zu frames, %d columns; "
+      "floor beyond the carpet YUV %.0f %.0f %.0f\nwrote %s\n",
+      rep.known_bins, d.size(), 100.0 * rep.known_bins / static_cast<double>(d.size()), views.size(),
+      rep.columns, rep.floor_y, rep.floor_u, rep.floor_v, out.c_str());
   if (!truth.empty()) {
     const std::vector<double> t = readTruth(truth, static_cast<int>(d.size()), res);
     std::vector<double> err;
@@ -101,8 +111,9 @@ int ringDistances(const std::vector<std::string>& args) {
       std::printf("against %s: no bin to compare\n", truth.c_str());
     } else {
       std::sort(err.begin(), err.end());
-      std::printf("against %s: %zu bins, median error %.2f m, p90 %.2f m, within 10%%: %.1f%%\n", truth.c_str(),
-                  err.size(), err[err.size() / 2], err[err.size() * 9 / 10], 100.0 * within / static_cast<double>(err.size()));
+      std::printf("against %s: %zu bins, median error %.2f m, p90 %.2f m, within 10%%: %.1f%%\n",
+                  truth.c_str(), err.size(), err[err.size() / 2], err[err.size() * 9 / 10],
+                  100.0 * within / static_cast<double>(err.size()));
     }
   }
   return 0;

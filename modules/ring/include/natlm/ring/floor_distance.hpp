@@ -20,15 +20,15 @@
 namespace natlm::ring {
 
 struct FloorParams {
-  int bottom_rows = 8;             ///< rows at the image's bottom that give the carpet colour, pixels
-  double carpet_chroma_tol = 12.0; ///< U, V within this of the carpet colour, 0..255
-  double carpet_luma_tol = 40.0;   ///< Y within this of it, 0..255
-  int carpet_gap_px = 6;           ///< non-carpet runs (field lines) stepped over, pixels
-  double floor_chroma_tol = 10.0;  ///< U, V within this of the surrounding floor's colour, 0..255
-  double floor_luma_tol = 25.0;    ///< Y within this of it, 0..255
-  int floor_gap_px = 2;            ///< non-floor runs stepped over beyond the carpet, pixels
-  int floor_probe_px = 2;          ///< the surrounding floor's colour is sampled this far above the carpet's edge
-  double max_distance_m = 50.0;    ///< contacts farther than this (near the horizon) are dropped, metres
+  int bottom_rows = 8;              ///< rows at the image's bottom that give the carpet colour, pixels
+  double carpet_chroma_tol = 12.0;  ///< U, V within this of the carpet colour, 0..255
+  double carpet_luma_tol = 40.0;    ///< Y within this of it, 0..255
+  int carpet_gap_px = 6;            ///< non-carpet runs (field lines) stepped over, pixels
+  double floor_chroma_tol = 10.0;   ///< U, V within this of the surrounding floor's colour, 0..255
+  double floor_luma_tol = 25.0;     ///< Y within this of it, 0..255
+  int floor_gap_px = 2;             ///< non-floor runs stepped over beyond the carpet, pixels
+  int floor_probe_px = 2;  ///< the surrounding floor's colour is sampled this far above the carpet's edge
+  double max_distance_m = 50.0;  ///< contacts farther than this (near the horizon) are dropped, metres
 };
 
 /// One calibration frame: a BGR8 image, its horizon line, the heading of its optical axis and where
@@ -41,8 +41,8 @@ struct FloorView {
 };
 
 struct FloorReport {
-  int columns = 0;       ///< columns that gave a contact
-  int known_bins = 0;    ///< ring bins with a distance
+  int columns = 0;                                     ///< columns that gave a contact
+  int known_bins = 0;                                  ///< ring bins with a distance
   double floor_y = 0.0, floor_u = 0.0, floor_v = 0.0;  ///< the surrounding floor's colour found
 };
 
@@ -51,6 +51,7 @@ struct FloorReport {
 /// Throws std::invalid_argument for non-BGR8 images, a camera without focal length or height, or a
 /// degenerate horizon line.
 std::vector<float> floorDistances(const std::vector<FloorView>& views, const CameraIntrinsics& camera,
-                                  double resolution_deg, const FloorParams& params, FloorReport* report = nullptr);
+                                  double resolution_deg, const FloorParams& params,
+                                  FloorReport* report = nullptr);
 
 }  // namespace natlm::ring
