@@ -12,9 +12,9 @@ default:                  # the project's estimator (docs/heading.md)
   centre_sigma_deg: 100.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
   skews: [0.0]            # oblique-view skews searched: view bearing = s*d*(1 + skew*s*d/30deg), unitless
   obliques_deg: []        # circle warp (docs/heading.md) when not empty: view obliquities searched, degrees, (-80, 80)
-  ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, pixels from the horizon in the ring frames (+ is down)
-  offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, pixels
-  band_half_px: 3.0       # vertical averaging around each template row, pixels (ring space), [0, 100]
+  ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, reference pixels (horizon.yml) from the horizon in the ring frames (+ is down)
+  offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, reference pixels
+  band_half_px: 3.0       # vertical averaging around each template row, reference pixels (ring space), [0, 100]
   segments: 1             # parts of the view correlated separately (occlusion, local parallax), [1, 16]
   segment_floor: -1.0     # lowest correlation one part contributes (clips occluded parts), [-1, 1]
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]

@@ -108,3 +108,52 @@ TEST(HorizonSampler, RejectsBadLines) {
   EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, -500, 319, -500}, cam()), scan),
                std::invalid_argument);
 }
+
+namespace {
+// A scene that depends only on the viewing direction: the same picture at any resolution.
+cv::Mat angularScene(int w, int h, double f) {
+  cv::Mat m(h, w, CV_8UC3);
+  const double cx = 0.5 * (w - 1), cy = 0.5 * (h - 1);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const double az = std::atan2(cx - u, f) * kDegPerRad, el = std::atan2(cy - v, f) * kDegPerRad;
+      m.at<cv::Vec3b>(v, u) =
+          cv::Vec3b(static_cast<uchar>(128 + 100 * std::sin(az / 7.0)), static_cast<uchar>(128 + 6 * el), 90);
+    }
+  return m;
+}
+}  // namespace
+
+TEST(HorizonSampler, ReferencePixelsMakeTheBandIndependentOfTheResolution) {
+  // With reference_focal_px the band covers the same angles, with the same samples, at 320x240 and at
+  // 640x480: row offsets are written in reference pixels, columns are stepped in them.
+  horizon::SamplerParams p{9, 2.0, 1.0, 1024, {}};
+  p.reference_focal_px = 300.0;
+  const horizon::HorizonSampler s(p);
+  HorizonScan small, large;
+  s.sample(horizon::frameFromMat(angularScene(320, 240, 300.0), {0, 119.5, 319, 119.5},
+                                 {320, 240, 300.0, 300.0, 159.5, 119.5, 0.5}),
+           small);
+  s.sample(horizon::frameFromMat(angularScene(640, 480, 600.0), {0, 239.5, 639, 239.5},
+                                 {640, 480, 600.0, 600.0, 319.5, 239.5, 0.5}),
+           large);
+  ASSERT_EQ(small.rows, large.rows);
+  EXPECT_NEAR(small.cols, large.cols, 1);
+  EXPECT_FLOAT_EQ(large.row_offset_px.front(), -8.0f);  // reference pixels, not image pixels (-16)
+  // The same bearings and the same colours at every sample (the scene depends on angles only).
+  for (int c = 0; c < std::min(small.cols, large.cols); c += 17) {
+    EXPECT_NEAR(small.bearing_deg[static_cast<std::size_t>(c)],
+                large.bearing_deg[static_cast<std::size_t>(c)], 0.1);
+    for (int r = 0; r < small.rows; r += 4) {
+      EXPECT_NEAR(small.y[small.at(r, c)], large.y[large.at(r, c)], 2.0) << "row " << r << " col " << c;
+      EXPECT_NEAR(small.u[small.at(r, c)], large.u[large.at(r, c)], 2.0) << "row " << r << " col " << c;
+    }
+  }
+  // Without it (0), the band is in image pixels: at 640x480 it covers half the angle.
+  const horizon::HorizonSampler plain({9, 2.0, 1.0, 1024, {}});
+  plain.sample(horizon::frameFromMat(angularScene(640, 480, 600.0), {0, 239.5, 639, 239.5},
+                                     {640, 480, 600.0, 600.0, 319.5, 239.5, 0.5}),
+               large);
+  EXPECT_EQ(large.cols, 640);
+  EXPECT_FLOAT_EQ(large.row_offset_px.front(), -8.0f);
+}

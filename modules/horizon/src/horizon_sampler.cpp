@@ -61,7 +61,7 @@ inline bool sampleYuv(const ImageView& im, double u, double v, Yuv& out) {
 // Every band sample: row r at offset o along the normal from the line point of column c.
 template <PixelFormat F>
 int sampleBand(const ImageView& im, double pu, double pv, double du, double dv, double nu, double nv,
-               double sMin, double step, double f_px, double dist, HorizonScan& out) {
+               double sMin, double step, double f_px, double dist, double rowScale, HorizonScan& out) {
   int validCount = 0;
   for (int c = 0; c < out.cols; ++c) {
     const double s = sMin + c * step;
@@ -69,7 +69,7 @@ int sampleBand(const ImageView& im, double pu, double pv, double du, double dv, 
     out.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(bearingAlongHorizon(-s, dist, f_px));
     const double lu = pu + s * du, lv = pv + s * dv;
     for (int r = 0; r < out.rows; ++r) {
-      const double o = out.row_offset_px[static_cast<std::size_t>(r)];
+      const double o = rowScale * out.row_offset_px[static_cast<std::size_t>(r)];  // image pixels
       Yuv yuv{0, 0, 0};
       const bool ok = sampleYuv<F>(im, lu + o * nu, lv + o * nv, yuv);
       const std::size_t i = out.at(r, c);
@@ -114,10 +114,13 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const double t0 = (k.cx - h.u0) * du + (k.cy - h.v0) * dv;
   const double pu = h.u0 + t0 * du, pv = h.v0 + t0 * dv;
   const double dist = std::hypot(k.cx - pu, k.cy - pv);
+  // Reference pixels (see SamplerParams) to image pixels.
+  const double pxScale = params_.reference_focal_px > 0.0 ? k.fx / params_.reference_focal_px : 1.0;
+  const double colStep = params_.column_step_px * pxScale;
   // Columns: the part of the line with u in [0, w-1], at column_step_px along the line.
   const double sMin = (0.0 - pu) / du, sMax = (im.width - 1 - pu) / du;
-  const int cols = std::clamp(static_cast<int>(std::floor((sMax - sMin) / params_.column_step_px)) + 1, 1,
-                              params_.max_cols);
+  const int cols =
+      std::clamp(static_cast<int>(std::floor((sMax - sMin) / colStep + 1e-9)) + 1, 1, params_.max_cols);
   const int rows = params_.band_rows;
   if (out.rows * out.cols < rows * cols) out.reserve(rows, std::max(cols, params_.max_cols));
   out.resize(rows, cols);
@@ -126,12 +129,12 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   for (int r = 0; r < rows; ++r)
     out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);
   const int validCount = im.format == PixelFormat::kBgr8
-                             ? sampleBand<PixelFormat::kBgr8>(im, pu, pv, du, dv, nu, nv, sMin,
-                                                              params_.column_step_px, k.fx, dist, out)
-                             : sampleBand<PixelFormat::kYuyv>(im, pu, pv, du, dv, nu, nv, sMin,
-                                                              params_.column_step_px, k.fx, dist, out);
+                             ? sampleBand<PixelFormat::kBgr8>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
+                                                              dist, pxScale, out)
+                             : sampleBand<PixelFormat::kYuyv>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
+                                                              dist, pxScale, out);
   if (validCount == 0) throw std::invalid_argument("horizon line lies outside the image");
-  masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, params_.column_step_px}, out);
+  masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
 }
 
 }  // namespace natlm::horizon

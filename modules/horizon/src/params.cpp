@@ -8,6 +8,8 @@ SamplerParams loadSamplerParams(const Config& c) {
   p.row_spacing_px = c.number("row_spacing_px", 0.1, 20.0);
   p.column_step_px = c.number("column_step_px", 0.25, 8.0);
   p.max_cols = c.integer("max_cols", 16, 8192);
+  // Optional (older configs have none): 0 keeps pixel lengths in image pixels.
+  p.reference_focal_px = c.numberOr("reference_focal_px", 0.0, 0.0, 1.0e5);
   if (c.has("occluders")) {  // optional section: a config without it masks nothing
     const Config o = c.section("occluders");
     OccluderParams& q = p.occluders;

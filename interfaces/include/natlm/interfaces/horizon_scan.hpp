@@ -14,7 +14,9 @@ struct HorizonScan {
   std::int64_t stamp_us = 0;
   int rows = 0;
   int cols = 0;
-  std::vector<float> row_offset_px;  ///< [rows], pixels perpendicular to the line, + is down
+  /// [rows], pixels perpendicular to the line, + is down: image pixels, or reference pixels when
+  /// the sampler has a reference focal length (horizon::SamplerParams::reference_focal_px)
+  std::vector<float> row_offset_px;
   std::vector<float> bearing_deg;    ///< [cols], bearing relative to the optical axis, CCW (left) +
   std::vector<float> y, u, v;        ///< [rows*cols], 0..255
   std::vector<std::uint8_t> valid;   ///< [rows*cols], 1 = inside the image and usable

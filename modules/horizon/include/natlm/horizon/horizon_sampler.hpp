@@ -14,6 +14,12 @@ struct SamplerParams {
   double column_step_px = 1.0;  ///< step along the line between samples, pixels
   int max_cols = 1024;          ///< capacity reserved for columns
   OccluderParams occluders;     ///< masking of occluders standing on the field (off by default)
+  /// > 0: row_spacing_px and column_step_px are pixels of a camera with this focal length (the
+  /// reference camera, 300 px: a 320x240 Nao image); for a camera with focal length fx the band is
+  /// sampled at fx / reference_focal_px times those steps, so it covers the same angles with the
+  /// same number of samples at any resolution, and the scan's row offsets are written in reference
+  /// pixels (image pixels * reference_focal_px / fx). 0: image pixels throughout.
+  double reference_focal_px = 0.0;
 };
 
 /// Bearing (degrees, CCW/left positive) relative to the optical axis of the point at signed
