@@ -13,3 +13,11 @@ target_compile_definitions(test_mhkf PRIVATE NATLM_MHKF_TEST_DATA="${CMAKE_CURRE
 
 # Its own binary: it replaces the global operator new to count allocations.
 natlm_add_test(NAME test_mhkf_no_alloc SOURCES test_no_alloc.cpp DEPS natlm::mhkf LABELS mhkf)
+
+# natlm track with a ring, end to end (the vision chain reads the config beside mhkf.yml).
+if(TARGET natlm AND TARGET natlm_sim AND TARGET natlm_heading)
+  add_test(NAME cli.track_with_ring
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/track_with_ring_test.sh $<TARGET_FILE:natlm>
+                   ${PROJECT_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/test-tmp/track-with-ring)
+  set_tests_properties(cli.track_with_ring PROPERTIES LABELS "mhkf;integration" TIMEOUT 300)
+endif()

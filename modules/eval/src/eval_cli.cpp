@@ -67,6 +67,12 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
   if (methods.empty()) methods = present;
   if (methods.empty()) {
     std::cerr << "natlm evaluate: no usable line in " << resultsPath << "\n";
+    // A common slip: a pose file from natlm track given as --results.
+    std::ifstream in(resultsPath);
+    std::string first;
+    if (std::getline(in, first) && first.find("\"t_s\"") != std::string::npos &&
+        first.find("\"robot\"") != std::string::npos)
+      std::cerr << "natlm evaluate: " << resultsPath << " holds pose estimates (t_s, robot): use --poses\n";
     return 1;
   }
   std::vector<HeadingScores> scores;

@@ -1,6 +1,7 @@
 // natlm track: the multi-hypothesis filter over a dataset's sequence, pose estimates as JSON Lines.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -34,7 +35,8 @@ int track(const std::vector<std::string>& args) {
   std::string dataset, ring, out_path, config, method;
   double sim_sigma = 0.0;
   std::uint64_t seed = 1;
-  desc.add_options()("dataset", po::value(&dataset)->required(), "dataset folder with a sequence (sequence.csv)")(
+  desc.add_options()("dataset", po::value(&dataset)->required(),
+                     "dataset folder with a sequence (sequence.csv)")(
       "ring", po::value(&ring), "ring file (natlm ring build) for rows with images")(
       "out", po::value(&out_path)->required(), "pose estimates, JSON Lines (one per sequence row)")(
       "no-heading", "ignore heading likelihoods (the symmetric baseline)")(
@@ -42,11 +44,12 @@ int track(const std::vector<std::string>& args) {
       "method", po::value(&method)->default_value("default"), "heading estimator for rows with images")(
       "simulated-heading", po::value(&sim_sigma),
       "SIMULATION AID (off by default): synthesise likelihoods from the truth centre_heading_deg with this "
-      "noise, degrees, plus wrong modes and flat frames")(
-      "seed", po::value(&seed)->default_value(1), "random seed of --simulated-heading");
-  if (auto rc = natlm::cli::parseOptions(args, desc, vm,
-                                         "natlm track --dataset DIR --ring RING --out POSES.jsonl [--no-heading] "
-                                         "[--simulated-heading SIGMA_DEG] [--config FILE]"))
+      "noise, degrees, plus wrong modes and flat frames")("seed", po::value(&seed)->default_value(1),
+                                                          "random seed of --simulated-heading");
+  if (auto rc =
+          natlm::cli::parseOptions(args, desc, vm,
+                                   "natlm track --dataset DIR --ring RING --out POSES.jsonl [--no-heading] "
+                                   "[--simulated-heading SIGMA_DEG] [--config FILE]"))
     return *rc;
   try {
     natlm::mhkf::MhkfParams params = natlm::mhkf::loadParams(natlm::Config::load(config));
@@ -60,11 +63,12 @@ int track(const std::vector<std::string>& args) {
     if (!ring.empty()) {
 #ifdef NATLM_MHKF_HAVE_VISION
       // The ring's distances (if it knows them) drive the centre-heading model (docs/mhkf.md).
-      std::cerr << "natlm track: " << natlm::mhkf::applyRingDistances(params, natlm::mhkf::ringDistances(ring)) << "\n";
+      std::cerr << "natlm track: "
+                << natlm::mhkf::applyRingDistances(params, natlm::mhkf::ringDistances(ring)) << "\n";
 #endif
     } else {
-      std::cerr << "natlm track: centre-heading model: configured, " << natlm::mhkf::describeSurround(params.surround)
-                << " (no --ring)\n";
+      std::cerr << "natlm track: centre-heading model: configured, "
+                << natlm::mhkf::describeSurround(params.surround) << " (no --ring)\n";
     }
     std::unique_ptr<natlm::mhkf::HeadingSource> source;
     if (vm.count("simulated-heading")) {
@@ -78,7 +82,10 @@ int track(const std::vector<std::string>& args) {
       source = std::make_unique<natlm::mhkf::SimulatedHeadingSource>(sp);
     } else if (!ring.empty()) {
 #ifdef NATLM_MHKF_HAVE_VISION
-      source = natlm::mhkf::makeVisionHeading(ds, ring, method);
+      // horizon.yml and heading.yml from the folder of mhkf.yml, as natlm locate reads them.
+      std::string dir = std::filesystem::path(config).parent_path().string();
+      if (dir.empty()) dir = ".";
+      source = natlm::mhkf::makeVisionHeading(ds, ring, method, dir);
 #else
       std::cerr << "natlm track: this build has no horizon/ring/heading modules; use --simulated-heading\n";
       return 1;
@@ -98,16 +105,18 @@ int track(const std::vector<std::string>& args) {
       return 1;
     }
     std::cout << "natlm track: " << sum.rows << " rows, " << sum.feature_updates << " feature updates, "
-              << sum.heading_updates << " heading updates, " << sum.reseeds << " re-seeds, " << sum.rejected_inputs
-              << " rejected inputs -> " << out_path << "\n";
-    if (sum.unknown_feature_kinds) std::cerr << "natlm track: " << sum.unknown_feature_kinds << " observations of unknown kind ignored\n";
+              << sum.heading_updates << " heading updates, " << sum.reseeds << " re-seeds, "
+              << sum.rejected_inputs << " rejected inputs -> " << out_path << "\n";
+    if (sum.unknown_feature_kinds)
+      std::cerr << "natlm track: " << sum.unknown_feature_kinds << " observations of unknown kind ignored\n";
     if (sum.with_truth > 0) {
       using natlm::mhkf::quantile;
-      std::printf("truth on %zu rows: position error median %.3f m, p95 %.3f m; heading error median %.2f deg, "
-                  "p95 %.2f deg; correct half %.2f %%\n",
-                  sum.with_truth, quantile(sum.position_error_m, 0.5), quantile(sum.position_error_m, 0.95),
-                  quantile(sum.heading_error_deg, 0.5), quantile(sum.heading_error_deg, 0.95),
-                  100.0 * static_cast<double>(sum.correct_half) / static_cast<double>(sum.with_truth));
+      std::printf(
+          "truth on %zu rows: position error median %.3f m, p95 %.3f m; heading error median %.2f deg, "
+          "p95 %.2f deg; correct half %.2f %%\n",
+          sum.with_truth, quantile(sum.position_error_m, 0.5), quantile(sum.position_error_m, 0.95),
+          quantile(sum.heading_error_deg, 0.5), quantile(sum.heading_error_deg, 0.95),
+          100.0 * static_cast<double>(sum.correct_half) / static_cast<double>(sum.with_truth));
     }
     return 0;
   } catch (const std::exception& e) {
@@ -118,4 +127,6 @@ int track(const std::vector<std::string>& args) {
 
 }  // namespace
 
-NATLM_REGISTER_COMMAND("track", "Run the multi-hypothesis filter over a sequence; pose estimates as JSON Lines", track);
+NATLM_REGISTER_COMMAND("track",
+                       "Run the multi-hypothesis filter over a sequence; pose estimates as JSON Lines",
+                       track);

@@ -4,9 +4,11 @@
 
 #include <opencv2/core.hpp>
 
+#include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
+#include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
 
 namespace natlm::mhkf {
@@ -15,9 +17,13 @@ namespace {
 
 class VisionHeading final : public HeadingSource {
  public:
-  VisionHeading(const dataset::Dataset& ds, const std::string& ring_path, const std::string& method)
-      : ds_(ds), ring_(ring::loadRing(ring_path)), sampler_(horizon::SamplerParams{}),
-        estimator_(heading::makeEstimator(method)) {
+  VisionHeading(const dataset::Dataset& ds, const std::string& ring_path, const std::string& method,
+                const std::string& config_dir)
+      : ds_(ds),
+        ring_(ring::loadRing(ring_path)),
+        sampler_(horizon::loadSamplerParams(Config::load(config_dir + "/horizon.yml"))),
+        heading_(Config::load(config_dir + "/heading.yml")),
+        estimator_(heading::makeEstimator(method, &heading_)) {
     estimator_->prepare(ring_);
     scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
   }
@@ -51,6 +57,7 @@ class VisionHeading final : public HeadingSource {
   const dataset::Dataset& ds_;
   ring::Ring ring_;
   horizon::HorizonSampler sampler_;
+  Config heading_;
   std::unique_ptr<heading::Estimator> estimator_;
   HorizonScan scan_;
 };
@@ -58,10 +65,12 @@ class VisionHeading final : public HeadingSource {
 }  // namespace
 
 std::unique_ptr<HeadingSource> makeVisionHeading(const dataset::Dataset& ds, const std::string& ring_path,
-                                                 const std::string& method) {
-  return std::make_unique<VisionHeading>(ds, ring_path, method);
+                                                 const std::string& method, const std::string& config_dir) {
+  return std::make_unique<VisionHeading>(ds, ring_path, method, config_dir);
 }
 
-std::vector<float> ringDistances(const std::string& ring_path) { return ring::loadRing(ring_path).distance_m; }
+std::vector<float> ringDistances(const std::string& ring_path) {
+  return ring::loadRing(ring_path).distance_m;
+}
 
 }  // namespace natlm::mhkf
