@@ -1,4 +1,4 @@
 natlm_add_module(NAME ring
-  SOURCES src/ring_builder.cpp src/ring_io.cpp src/floor_distance.cpp src/floor_params.cpp
+  SOURCES src/ring_builder.cpp src/ring_io.cpp src/floor_distance.cpp src/floor_params.cpp src/view_alignment.cpp
   DEPS natlm::interfaces natlm::core opencv_core)
 natlm_add_cli(NAME ring SOURCES src/ring_distances_cli.cpp DEPS natlm::ring natlm::dataset)

@@ -9,6 +9,7 @@
 #include "natlm/cli/registry.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
+#include "natlm/ring/view_alignment.hpp"
 #include "pipeline.hpp"
 #include "surroundings.hpp"
 
@@ -58,6 +59,13 @@ int ringBuild(const std::vector<std::string>& args) {
   progress.finish();
   if (views.empty()) throw InputError(csv, 0, "", "no usable calibration frame");
   for (std::size_t i = 0; i < views.size(); ++i) views[i].scan = &scans[i];
+  // Register the views by their overlaps (ring.yml align:): recorded headings are off by degrees.
+  const ring::AlignParams align = ring::loadAlignParams(cfg.ring);
+  if (align.enabled && views.size() > 1) {
+    const ring::AlignReport ar = ring::alignViews(views, align);
+    for (std::size_t i = 0; i < views.size(); ++i) views[i].heading_deg += ar.correction_deg[i];
+    std::fputs(ring::describe(ar).c_str(), stdout);
+  }
   ring::RingBuildReport report;
   ring::Ring ring = ring::buildRing(views, resolution, &report);
   if (!distances.empty()) {

@@ -1,0 +1,57 @@
+#pragma once
+// Calibration views registered against each other before stitching. The report's calibration turns
+// the robot on the centre spot by hand (4.1); the recorded headings are then off by a few degrees,
+// and the stitched ring doubles or drops what lies at the seams. Neighbouring views overlap (a Nao
+// sees about 56 degrees, the views are 40 degrees apart), so the overlaps say how far each pair was
+// really turned: each pair's relative turn is measured by zero-mean normalised correlation of the
+// overlapping columns, and the corrections of all views are the least-squares solution of these
+// measurements with a prior pulling every correction towards zero (the recorded headings fix the
+// ring's absolute orientation; nothing in the views can).
+#include <string>
+#include <vector>
+
+#include "natlm/ring/ring.hpp"
+
+namespace natlm {
+class Config;
+}
+
+namespace natlm::ring {
+
+struct AlignParams {
+  bool enabled = true;
+  double max_correction_deg = 8.0;  ///< largest relative turn error searched per pair, degrees
+  double step_deg = 0.05;           ///< search step of the relative turn, degrees
+  double min_overlap_deg = 4.0;     ///< pairs overlapping less are not measured, degrees
+  double min_score = 0.45;          ///< mean normalised correlation a pair's best turn needs, [0, 1]
+  double measure_sigma_deg = 0.3;   ///< uncertainty of one confident pair measurement, degrees
+  double prior_sigma_deg = 4.0;     ///< how far a recorded heading is expected off, degrees
+  double min_contrast = 4.0;        ///< overlap std (0..255) below which a channel says nothing
+};
+
+/// Reads ring.yml's `align:` section; a config without one gives the defaults (enabled).
+AlignParams loadAlignParams(const Config& ring_config);
+
+struct PairMeasurement {
+  int a = 0, b = 0;  ///< view indices
+  double turn_error_deg =
+      0;                   ///< measured (heading_b + c_b) - (heading_a + c_a) minus the recorded difference
+  double score = 0;        ///< normalised correlation at the best turn, [-1, 1]
+  double overlap_deg = 0;  ///< overlap at the recorded headings
+  bool used = false;       ///< passed min_score and was not at the edge of the search
+};
+
+struct AlignReport {
+  std::vector<double> correction_deg;  ///< per view, added to its recorded heading
+  std::vector<PairMeasurement> pairs;
+  double rms_residual_deg = 0;  ///< of the used pair measurements after the corrections
+};
+
+/// Corrections for the views' headings (views keep their order). Views with fewer than two columns
+/// or without overlaps keep correction 0. Throws std::invalid_argument for bad parameters.
+AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignParams& params);
+
+/// A one-line-per-view summary for the CLI.
+std::string describe(const AlignReport& report);
+
+}  // namespace natlm::ring

@@ -1,0 +1,227 @@
+// Registration of the calibration views by their overlaps (view_alignment.hpp).
+#include "natlm/ring/view_alignment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <opencv2/core.hpp>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/core/config.hpp"
+
+namespace natlm::ring {
+namespace {
+
+inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+// One view resampled onto an even grid of bearings (its own frame, degrees from the optical axis):
+// sample m of row r at bearing b0 + m * step, channels Y, U, V; valid where both neighbouring
+// columns were.
+struct Profile {
+  double b0 = 0.0;
+  int count = 0, rows = 0;
+  std::vector<float> ch[3];
+  std::vector<std::uint8_t> valid;
+  [[nodiscard]] std::size_t at(int r, int m) const { return sz(r) * sz(count) + sz(m); }
+};
+
+Profile resample(const HorizonScan& s, double step) {
+  Profile p;
+  if (s.cols < 2) return p;
+  const double lo = std::min(s.bearing_deg.front(), s.bearing_deg.back());
+  const double hi = std::max(s.bearing_deg.front(), s.bearing_deg.back());
+  p.b0 = lo;
+  p.count = static_cast<int>(std::floor((hi - lo) / step)) + 1;
+  p.rows = s.rows;
+  for (auto& c : p.ch) c.assign(sz(p.rows) * sz(p.count), 0.0f);
+  p.valid.assign(sz(p.rows) * sz(p.count), 0);
+  // Bearings decrease with the column: walk the columns from the right (lowest bearing).
+  int c = s.cols - 1;
+  for (int m = 0; m < p.count; ++m) {
+    const double b = lo + m * step;
+    while (c > 1 && s.bearing_deg[sz(c - 1)] <= b) --c;
+    const double b1 = s.bearing_deg[sz(c)], b0 = s.bearing_deg[sz(c - 1)];  // b1 <= b <= b0
+    const double f = b0 > b1 ? std::clamp((b - b1) / (b0 - b1), 0.0, 1.0) : 0.0;
+    for (int r = 0; r < s.rows; ++r) {
+      const std::size_t i1 = s.at(r, c), i0 = s.at(r, c - 1), j = p.at(r, m);
+      if (!s.valid[i1] || !s.valid[i0]) continue;
+      p.ch[0][j] = static_cast<float>((1 - f) * s.y[i1] + f * s.y[i0]);
+      p.ch[1][j] = static_cast<float>((1 - f) * s.u[i1] + f * s.u[i0]);
+      p.ch[2][j] = static_cast<float>((1 - f) * s.v[i1] + f * s.v[i0]);
+      p.valid[j] = 1;
+    }
+  }
+  return p;
+}
+
+// Mean normalised correlation over the channels with contrast, of view a's samples against view b's
+// at b-bearing = a-bearing - shift (linear interpolation in b). Every row is centred on its own mean
+// over the overlap, so only what changes along the horizon counts: a blank wall above a floor has
+// strong vertical structure but says nothing about the turn. -2 when nothing overlaps or nothing has
+// contrast.
+double overlapScore(const Profile& a, const Profile& b, double shift, double step, double minStd, int minCount) {
+  const double off = (a.b0 - shift - b.b0) / step;  // b index of a's sample 0
+  const int base = static_cast<int>(std::floor(off));
+  const double f = off - base;
+  double total = 0.0;
+  int used = 0;
+  for (int ch = 0; ch < 3; ++ch) {
+    double n = 0, cab = 0, caa = 0, cbb = 0;
+    for (int r = 0; r < a.rows; ++r) {
+      double nr = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+      for (int m = std::max(0, -base); m < a.count; ++m) {
+        const int k = base + m;
+        if (k + 1 >= b.count) break;
+        const std::size_t ia = a.at(r, m), ib0 = b.at(r, k), ib1 = b.at(r, k + 1);
+        if (!a.valid[ia] || !b.valid[ib0] || !b.valid[ib1]) continue;
+        const double x = a.ch[ch][ia], y = (1 - f) * b.ch[ch][ib0] + f * b.ch[ch][ib1];
+        nr += 1;
+        sa += x;
+        sb += y;
+        saa += x * x;
+        sbb += y * y;
+        sab += x * y;
+      }
+      if (nr < 2) continue;
+      n += nr;
+      cab += sab - sa * sb / nr;
+      caa += saa - sa * sa / nr;
+      cbb += sbb - sb * sb / nr;
+    }
+    if (n < minCount * a.rows) return -2.0;
+    if (caa < n * minStd * minStd || cbb < n * minStd * minStd) continue;
+    total += cab / std::sqrt(caa * cbb);
+    ++used;
+  }
+  return used > 0 ? total / used : -2.0;
+}
+
+}  // namespace
+
+AlignParams loadAlignParams(const Config& c) {
+  AlignParams p;
+  if (!c.has("align")) return p;
+  const Config a = c.section("align");
+  p.enabled = a.boolean("enabled");
+  p.max_correction_deg = a.number("max_correction_deg", 0.1, 30.0);
+  p.step_deg = a.number("step_deg", 0.01, 1.0);
+  p.min_overlap_deg = a.number("min_overlap_deg", 0.5, 90.0);
+  p.min_score = a.number("min_score", 0.0, 1.0);
+  p.measure_sigma_deg = a.number("measure_sigma_deg", 0.01, 10.0);
+  p.prior_sigma_deg = a.number("prior_sigma_deg", 0.01, 90.0);
+  p.min_contrast = a.number("min_contrast", 0.0, 255.0);
+  return p;
+}
+
+AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignParams& p) {
+  if (!(p.step_deg > 0.0) || !(p.max_correction_deg > 0.0) || !(p.measure_sigma_deg > 0.0) ||
+      !(p.prior_sigma_deg > 0.0))
+    throw std::invalid_argument("align: step, max_correction, measure_sigma and prior_sigma must be > 0");
+  const int n = static_cast<int>(views.size());
+  AlignReport rep;
+  rep.correction_deg.assign(sz(n), 0.0);
+  if (!p.enabled || n < 2) return rep;
+  std::vector<Profile> prof;
+  prof.reserve(sz(n));
+  for (const auto& v : views) prof.push_back(resample(*v.scan, p.step_deg));
+  const int minCount = std::max(3, static_cast<int>(p.min_overlap_deg / p.step_deg));
+  const int reach = static_cast<int>(std::lround(p.max_correction_deg / p.step_deg));
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const Profile &pa = prof[sz(a)], &pb = prof[sz(b)];
+      if (pa.count < 2 || pb.count < 2) continue;
+      const double delta = wrap180(views[sz(b)].heading_deg - views[sz(a)].heading_deg);
+      // Overlap at the recorded headings: a's span against b's span moved by delta.
+      const double aLo = pa.b0, aHi = pa.b0 + (pa.count - 1) * p.step_deg;
+      const double bLo = pb.b0 + delta, bHi = pb.b0 + (pb.count - 1) * p.step_deg + delta;
+      const double overlap = std::min(aHi, bHi) - std::max(aLo, bLo);
+      if (overlap < p.min_overlap_deg) continue;
+      double best = -3.0;
+      int bestI = 0;
+      std::vector<double> sc(sz(2 * reach + 1), -2.0);
+      for (int i = -reach; i <= reach; ++i) {
+        const double s = overlapScore(pa, pb, delta + i * p.step_deg, p.step_deg, p.min_contrast, minCount);
+        sc[sz(i + reach)] = s;
+        if (s > best) {
+          best = s;
+          bestI = i;
+        }
+      }
+      if (best < -1.0) continue;  // no channel with contrast in the overlap
+      PairMeasurement m;
+      m.a = a;
+      m.b = b;
+      m.score = best;
+      m.overlap_deg = overlap;
+      double t = bestI;
+      if (bestI > -reach && bestI < reach) {  // parabola through the peak and its neighbours
+        const double l = sc[sz(bestI + reach - 1)], c = sc[sz(bestI + reach)], r = sc[sz(bestI + reach + 1)];
+        const double den = l - 2 * c + r;
+        if (den < 0 && l > -1.5 && r > -1.5) t += std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
+      }
+      m.turn_error_deg = t * p.step_deg;
+      m.used = best >= p.min_score && bestI > -reach && bestI < reach;
+      rep.pairs.push_back(m);
+    }
+  }
+  // Least squares with a prior, reweighted twice so one wrong pair cannot drag the ring (Huber, 1 deg).
+  std::vector<double> w(rep.pairs.size());
+  for (std::size_t k = 0; k < w.size(); ++k)
+    w[k] = rep.pairs[k].used ? 1.0 / (p.measure_sigma_deg * p.measure_sigma_deg) : 0.0;
+  cv::Mat c(n, 1, CV_64F, cv::Scalar(0));
+  for (int it = 0; it < 3; ++it) {
+    cv::Mat A = cv::Mat::eye(n, n, CV_64F) / (p.prior_sigma_deg * p.prior_sigma_deg);
+    cv::Mat rhs(n, 1, CV_64F, cv::Scalar(0));
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (w[k] <= 0) continue;
+      const PairMeasurement& m = rep.pairs[k];
+      double wk = w[k];
+      if (it > 0) {
+        const double res = std::fabs(c.at<double>(m.b) - c.at<double>(m.a) - m.turn_error_deg);
+        wk *= std::min(1.0, 1.0 / std::max(res, 1e-9));
+      }
+      A.at<double>(m.a, m.a) += wk;
+      A.at<double>(m.b, m.b) += wk;
+      A.at<double>(m.a, m.b) -= wk;
+      A.at<double>(m.b, m.a) -= wk;
+      rhs.at<double>(m.b) += wk * m.turn_error_deg;
+      rhs.at<double>(m.a) -= wk * m.turn_error_deg;
+    }
+    cv::solve(A, rhs, c, cv::DECOMP_CHOLESKY);
+  }
+  double ss = 0;
+  int used = 0;
+  for (const auto& m : rep.pairs) {
+    if (!m.used) continue;
+    const double r = c.at<double>(m.b) - c.at<double>(m.a) - m.turn_error_deg;
+    ss += r * r;
+    ++used;
+  }
+  rep.rms_residual_deg = used ? std::sqrt(ss / used) : 0.0;
+  for (int i = 0; i < n; ++i) rep.correction_deg[sz(i)] = c.at<double>(i);
+  return rep;
+}
+
+std::string describe(const AlignReport& r) {
+  std::string out;
+  char buf[160];
+  int used = 0;
+  for (const auto& m : r.pairs) used += m.used;
+  std::snprintf(buf, sizeof buf, "align: %d of %zu overlapping pairs measured, rms residual %.2f deg\n", used,
+                r.pairs.size(), r.rms_residual_deg);
+  out += buf;
+  for (const auto& m : r.pairs) {
+    std::snprintf(buf, sizeof buf, "  views %d-%d: turn error %+.2f deg, score %.2f, overlap %.1f deg%s\n",
+                  m.a, m.b, m.turn_error_deg, m.score, m.overlap_deg, m.used ? "" : " (not used)");
+    out += buf;
+  }
+  for (std::size_t i = 0; i < r.correction_deg.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "  view %zu: heading %+.2f deg\n", i, r.correction_deg[i]);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace natlm::ring

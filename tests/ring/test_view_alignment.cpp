@@ -1,0 +1,80 @@
+// Calibration views registered by their overlaps: recorded heading errors are found and taken out.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "natlm/core/angles.hpp"
+#include "natlm/ring/view_alignment.hpp"
+#include "synthetic.hpp"
+
+using namespace natlm;
+
+namespace {
+constexpr double kHalf = 28.07;  // atan2(159.5, 299) in degrees: half the view
+
+struct Views {
+  std::vector<HorizonScan> scans;
+  std::vector<ring::CalibrationView> views;
+};
+
+// Nine views taken at 40 * i + error[i] degrees but recorded at 40 * i.
+Views record(const test::SegmentWorld& w, const std::vector<double>& error) {
+  Views v;
+  for (int i = 0; i < 9; ++i)
+    v.scans.push_back(test::scanOf(w, 40.0 * i - kHalf + error[static_cast<std::size_t>(i)], 320, 299.0, 5));
+  for (int i = 0; i < 9; ++i) v.views.push_back({&v.scans[static_cast<std::size_t>(i)], 40.0 * i - kHalf});
+  return v;
+}
+}  // namespace
+
+TEST(ViewAlignment, FindsTheHeadingErrorsOfTheCalibrationViews) {
+  const auto world = test::SegmentWorld::random(21, 40);
+  const std::vector<double> error{0.0, 3.2, -2.5, 1.0, 4.1, -3.6, 0.7, -1.9, 2.4};
+  const double mean = std::accumulate(error.begin(), error.end(), 0.0) / 9.0;
+  const Views v = record(world, error);
+  const ring::AlignReport r = ring::alignViews(v.views, ring::AlignParams{});
+  ASSERT_EQ(r.correction_deg.size(), 9u);
+  int used = 0;
+  for (const auto& m : r.pairs) used += m.used;
+  EXPECT_EQ(used, 9);  // the nine neighbouring pairs, across the seam too
+  // The overlaps fix the relative turns; the ring's orientation stays that of the recorded headings,
+  // so the corrections are the errors less their mean.
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR(r.correction_deg[i], error[i] - mean, 0.15) << "view " << i;
+  EXPECT_LT(r.rms_residual_deg, 0.1);
+
+  // Stitched with the corrections, overlapping views agree again.
+  std::vector<ring::CalibrationView> fixed = v.views;
+  for (std::size_t i = 0; i < 9; ++i) fixed[i].heading_deg += r.correction_deg[i];
+  ring::RingBuildReport before, after;
+  (void)ring::buildRing(v.views, 0.25, &before);
+  (void)ring::buildRing(fixed, 0.25, &after);
+  EXPECT_LT(after.mean_overlap_disagreement, 0.5 * before.mean_overlap_disagreement);
+}
+
+TEST(ViewAlignment, ExactHeadingsNeedNoCorrection) {
+  const auto world = test::SegmentWorld::random(22, 30);
+  const Views v = record(world, std::vector<double>(9, 0.0));
+  const ring::AlignReport r = ring::alignViews(v.views, ring::AlignParams{});
+  for (double c : r.correction_deg) EXPECT_NEAR(c, 0.0, 0.15);  // below the ring's 0.25 deg bins
+}
+
+TEST(ViewAlignment, OverlapsWithoutContrastLeaveTheHeadingsAlone) {
+  // A world of one colour: nothing to measure, so nothing moves (and nothing is invented).
+  auto world = test::SegmentWorld::random(23, 1);
+  const Views v = record(world, {0.0, 3.0, -3.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0});
+  const ring::AlignReport r = ring::alignViews(v.views, ring::AlignParams{});
+  for (const auto& m : r.pairs) EXPECT_FALSE(m.used);
+  for (double c : r.correction_deg) EXPECT_EQ(c, 0.0);
+}
+
+TEST(ViewAlignment, DisabledOrBadParameters) {
+  const auto world = test::SegmentWorld::random(24, 30);
+  const Views v = record(world, {0.0, 3.0, -3.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0});
+  ring::AlignParams off;
+  off.enabled = false;
+  for (double c : ring::alignViews(v.views, off).correction_deg) EXPECT_EQ(c, 0.0);
+  ring::AlignParams bad;
+  bad.step_deg = 0.0;
+  EXPECT_THROW((void)ring::alignViews(v.views, bad), std::invalid_argument);
+}
