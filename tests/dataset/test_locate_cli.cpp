@@ -2,6 +2,7 @@
 // each by file and line and goes on, keeping every line it wrote.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -46,14 +47,33 @@ TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
                                  .c_str());
   EXPECT_EQ(rc, 0);
   const std::string log = slurp(d / "loc.log");
-  EXPECT_NE(log.find("frames.csv:3"), std::string::npos) << log;  // missing image
-  EXPECT_NE(log.find("frames.csv:4"), std::string::npos) << log;  // wrong size
-  EXPECT_NE(log.find("frames.csv:5"), std::string::npos) << log;  // NaN
-  EXPECT_NE(log.find("frames.csv:6"), std::string::npos) << log;  // horizon outside the image
+  EXPECT_NE(log.find("frames.csv:3"), std::string::npos) << log;     // missing image
+  EXPECT_NE(log.find("frames.csv:4"), std::string::npos) << log;     // wrong size
+  EXPECT_NE(log.find("frames.csv:5"), std::string::npos) << log;     // NaN
+  EXPECT_NE(log.find("frames.csv:6"), std::string::npos) << log;     // horizon outside the image: noted,
+  EXPECT_NE(log.find("flat likelihood"), std::string::npos) << log;  // and answered with a flat line
   const std::string res = slurp(out);
   int lines = 0;
   for (char c : res) lines += c == '\n';
-  EXPECT_EQ(lines, 4);  // two good frames x two methods
+  EXPECT_EQ(lines, 6);  // two good frames and the one without a horizon, x two methods
+  // The frame without a horizon: every bin 1/360 for both methods.
+  std::istringstream in(res);
+  std::string line;
+  int flat = 0;
+  while (std::getline(in, line)) {
+    if (line.find("\"elapsed_us\": 0") == std::string::npos) continue;
+    const auto a = line.find('['), b = line.find(']');
+    std::istringstream ps(line.substr(a + 1, b - a - 1));
+    std::string v;
+    int n = 0;
+    bool same = true;
+    while (std::getline(ps, v, ',')) {
+      ++n;
+      same = same && std::fabs(std::stod(v) - 1.0 / 360.0) < 1e-6;
+    }
+    flat += (n == 360 && same);
+  }
+  EXPECT_EQ(flat, 2) << res;
   EXPECT_NE(res.find("\"image\": \"images/f1.png\", \"method\": \"default\""), std::string::npos);
   EXPECT_NE(res.find("\"elapsed_us\": "), std::string::npos);
   std::filesystem::remove_all(d);

@@ -108,7 +108,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
     du = -du;
     dv = -dv;
   }
-  if (du < 0.2) throw std::invalid_argument("horizon line is nearly vertical (|roll| > 78 deg)");
+  if (du < 0.2) throw NoHorizonInView("horizon line is nearly vertical (|roll| > 78 deg)");
   const double nu = -dv, nv = du;  // normal, pointing down in the image
   // Foot of the perpendicular from the principal point, and the distance to it.
   const double t0 = (k.cx - h.u0) * du + (k.cy - h.v0) * dv;
@@ -133,7 +133,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
                                                               dist, pxScale, out)
                              : sampleBand<PixelFormat::kYuyv>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
                                                               dist, pxScale, out);
-  if (validCount == 0) throw std::invalid_argument("horizon line lies outside the image");
+  if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
 }
 

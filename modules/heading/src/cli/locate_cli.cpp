@@ -69,12 +69,22 @@ int locate(const std::vector<std::string>& args) {
   HeadingLikelihood h;
   h.p.assign(static_cast<std::size_t>(bins), 0.0f);
   std::vector<double> total(est.size(), 0.0);
-  std::size_t done = 0;
+  std::size_t done = 0, blind = 0;
   natlm::cli::Progress progress("locate", ds.frames.size());
   for (const auto& fr : ds.frames) {
     progress.step();
     try {
       scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan);
+    } catch (const horizon::NoHorizonInView& e) {
+      // The view says nothing about the heading: every method's answer is a flat distribution.
+      if (blind++ < 3)
+        std::cerr << "\nnote: " << csv << ":" << fr.line << ": " << e.what() << ": flat likelihood written\n";
+      h.p.assign(static_cast<std::size_t>(bins), 1.0f / static_cast<float>(bins));
+      h.n_modes = 0;
+      for (std::size_t m = 0; m < est.size(); ++m) dataset::writeResultLine(os, fr.image, methods[m], h, 0.0);
+      os.flush();
+      ++done;
+      continue;
     } catch (const InputError& e) {
       std::cerr << "\nerror: " << e.what() << " (frame skipped)\n";
       ++errors;
@@ -94,6 +104,10 @@ int locate(const std::vector<std::string>& args) {
   }
   progress.finish();
   std::printf("located %zu of %zu frames (%d errors) -> %s\n", done, ds.frames.size(), errors, out.c_str());
+  if (blind > 0)
+    std::printf(
+        "  %zu frame(s) show no horizon (outside the image, or rolled past 78 deg): flat likelihood\n",
+        blind);
   for (std::size_t m = 0; m < est.size(); ++m)
     std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(),
                 done ? total[m] / static_cast<double>(done) : 0.0);

@@ -20,6 +20,8 @@ void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler,
   const cv::Mat bgr = dataset::loadImage(ds, image, csvLine, csv);
   try {
     sampler.sample(horizon::frameFromMat(bgr, line, ds.camera), out);
+  } catch (const horizon::NoHorizonInView&) {
+    throw;  // not an input error: the caller writes a flat likelihood
   } catch (const std::invalid_argument& e) {
     throw InputError(csv, csvLine, "u0,v0,u1,v1", std::string("cannot sample the horizon: ") + e.what());
   }

@@ -2,6 +2,8 @@
 // HorizonSampler: samples a camera image along the kinematic horizon line.
 // A band of rows parallel to the line (not one row), bilinear interpolation, YUV output, the bearing
 // of every column relative to the optical axis, and a validity mask (outside the image, ...).
+#include <stdexcept>
+
 #include "natlm/horizon/occluder_mask.hpp"
 #include "natlm/interfaces/camera.hpp"
 #include "natlm/interfaces/horizon_scan.hpp"
@@ -22,6 +24,13 @@ struct SamplerParams {
   double reference_focal_px = 0.0;
 };
 
+/// The frame shows no horizon: the line lies wholly outside the image (a robot looking down at the
+/// ball) or the camera is rolled past 78 degrees (a fallen robot). Not an input error: the view says
+/// nothing about the heading.
+struct NoHorizonInView : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 /// Bearing (degrees, CCW/left positive) relative to the optical axis of the point at signed
 /// distance `s_px` along the horizon line from the foot of the perpendicular from the principal
 /// point, for a pinhole camera with focal length `f_px` and principal-point-to-line distance `d_px`:
@@ -34,8 +43,9 @@ class HorizonSampler {
   /// Fills `out` (reusing its buffers). Samples outside the image, and columns an occluder standing
   /// on the field hides (when params.occluders.enabled), are marked invalid. Not thread-safe: the
   /// occluder mask keeps scratch buffers (one sampler per thread).
-  /// Throws std::invalid_argument for an empty image, non-finite or degenerate horizon, or a
-  /// horizon line that does not cross the image at all.
+  /// Throws std::invalid_argument for an empty image or a non-finite or degenerate horizon, and
+  /// NoHorizonInView (derived from it) for a horizon line that does not cross the image at all or a
+  /// nearly vertical one.
   void sample(const CameraFrame& frame, HorizonScan& out) const;
   [[nodiscard]] const SamplerParams& params() const { return params_; }
 
