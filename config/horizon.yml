@@ -5,6 +5,7 @@ band_rows: 45         # rows in the band around the horizon, odd, [1, 63]
 row_spacing_px: 2.0   # perpendicular distance between band rows, pixels, [0.1, 20]
 column_step_px: 1.0   # step along the line between samples, pixels, [0.25, 8]
 max_cols: 1024        # samples reserved per row at start-up, [16, 8192]
+constant_elevation: 0  # 1: each band row keeps one elevation across the image (offsets grow by 1/cos(bearing) to the sides); measured neutral, docs/heading.md
 reference_focal_px: 300.0  # the pixel lengths above (and the heading module's) are pixels of a camera with this focal length (a 320x240 Nao image); other cameras scale them by fx / this, pixels; 0: image pixels, [0, 1e5]
 occluders:            # masking of robots and people standing on the field (docs/parameters.md)
   enabled: 0          # 1: columns whose field ends below the field boundary are left out of the band

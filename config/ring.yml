@@ -11,6 +11,9 @@ align:                # the calibration views registered by their overlaps befor
   measure_sigma_deg: 0.3    # uncertainty of one pair measurement, degrees, [0.01, 10]
   prior_sigma_deg: 4.0      # how far a recorded heading is expected off, degrees, [0.01, 90]
   min_contrast: 4.0   # overlap standard deviation (0..255) below which a channel is ignored, [0, 255]
+  photometric: 1      # 1: also a Y gain (exposure) and U, V offsets (white balance) per frame from the overlaps' mean colours
+  gain_prior: 0.3     # expected spread of the log Y gain between frames, [0.001, 5]
+  offset_prior: 15.0  # expected spread of the U, V offsets between frames, 0..255 units, [0.01, 255]
 floor:                # natlm ring distances: distances of the surroundings by ground contact (docs/heading.md)
   bottom_rows: 8      # rows at the image's bottom giving the carpet colour, pixels, [1, 100]
   carpet_chroma_tol: 12.0  # carpet: U, V within this of that colour, 0..255

@@ -1,6 +1,7 @@
 // Horizon sampling: bearings, sloped lines, bilinear values, masks, YUYV input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/core.hpp>
@@ -156,4 +157,26 @@ TEST(HorizonSampler, ReferencePixelsMakeTheBandIndependentOfTheResolution) {
                large);
   EXPECT_EQ(large.cols, 640);
   EXPECT_FLOAT_EQ(large.row_offset_px.front(), -8.0f);
+}
+
+TEST(HorizonSampler, ConstantElevationRowsKeepOneHeightAcrossTheImage) {
+  // A scene whose colour depends on the elevation only: with constant_elevation every band row has
+  // one colour from the image's centre to its edge; with fixed pixel offsets the outer rows do not.
+  const double f = 300.0;
+  cv::Mat m(240, 320, CV_8UC3);
+  for (int v = 0; v < 240; ++v)
+    for (int u = 0; u < 320; ++u) {
+      const double el = std::atan2(119.5 - v, std::hypot(f, u - 159.5)) * kDegPerRad;
+      m.at<cv::Vec3b>(v, u) = cv::Vec3b(90, static_cast<uchar>(std::clamp(128 + 12 * el, 0.0, 255.0)), 90);
+    }
+  const CameraIntrinsics k{320, 240, f, f, 159.5, 119.5, 0.5};
+  horizon::SamplerParams p{9, 4.0, 1.0, 1024, {}};
+  HorizonScan flat, elev;
+  horizon::HorizonSampler(p).sample(horizon::frameFromMat(m, {0, 119.5, 319, 119.5}, k), flat);
+  p.constant_elevation = true;
+  horizon::HorizonSampler(p).sample(horizon::frameFromMat(m, {0, 119.5, 319, 119.5}, k), elev);
+  const int top = 0, mid = 160, edge = 2;
+  EXPECT_NEAR(elev.y[elev.at(top, edge)], elev.y[elev.at(top, mid)], 0.6);
+  EXPECT_GT(std::fabs(flat.y[flat.at(top, edge)] - flat.y[flat.at(top, mid)]), 2.0);
+  EXPECT_FLOAT_EQ(elev.row_offset_px[0], flat.row_offset_px[0]);  // offsets as at the foot
 }

@@ -78,3 +78,33 @@ TEST(ViewAlignment, DisabledOrBadParameters) {
   bad.step_deg = 0.0;
   EXPECT_THROW((void)ring::alignViews(v.views, bad), std::invalid_argument);
 }
+
+TEST(ViewAlignment, FindsAViewTakenAtAnotherExposureAndWhiteBalance) {
+  const auto world = test::SegmentWorld::random(25, 40);
+  Views v = record(world, std::vector<double>(9, 0.0));
+  HorizonScan& odd = v.scans[4];  // brighter by a quarter, bluer by 6
+  for (auto& y : odd.y) y = std::min(255.0f, 1.25f * y);
+  for (auto& u : odd.u) u += 6.0f;
+  const ring::AlignReport r = ring::alignViews(v.views, ring::AlignParams{});
+  // Relative to its neighbours (the prior keeps the mean gain 1 and the mean offset 0).
+  EXPECT_NEAR(r.y_gain[4] / r.y_gain[0], 1.25, 0.04);
+  EXPECT_NEAR(r.u_offset[4] - r.u_offset[0], 6.0, 0.8);
+  EXPECT_NEAR(r.v_offset[4] - r.v_offset[0], 0.0, 0.8);
+  EXPECT_NEAR(r.y_gain[2] / r.y_gain[7], 1.0, 0.02);
+  // Stitched with the correction, the seams of view 4 agree again.
+  std::vector<ring::CalibrationView> fixed = v.views;
+  for (std::size_t i = 0; i < 9; ++i) {
+    fixed[i].y_gain = r.y_gain[i];
+    fixed[i].u_offset = r.u_offset[i];
+    fixed[i].v_offset = r.v_offset[i];
+  }
+  ring::RingBuildReport before, after;
+  (void)ring::buildRing(v.views, 0.25, &before);
+  (void)ring::buildRing(fixed, 0.25, &after);
+  EXPECT_LT(after.mean_overlap_disagreement, 0.5 * before.mean_overlap_disagreement);
+  // Off: nothing changes.
+  ring::AlignParams off;
+  off.photometric = false;
+  const ring::AlignReport r0 = ring::alignViews(v.views, off);
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(r0.y_gain[i], 1.0);
+}

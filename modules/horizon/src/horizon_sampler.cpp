@@ -61,15 +61,19 @@ inline bool sampleYuv(const ImageView& im, double u, double v, Yuv& out) {
 // Every band sample: row r at offset o along the normal from the line point of column c.
 template <PixelFormat F>
 int sampleBand(const ImageView& im, double pu, double pv, double du, double dv, double nu, double nv,
-               double sMin, double step, double f_px, double dist, double rowScale, HorizonScan& out) {
+               double sMin, double step, double f_px, double dist, double rowScale, bool elevation,
+               HorizonScan& out) {
   int validCount = 0;
   for (int c = 0; c < out.cols; ++c) {
     const double s = sMin + c * step;
     // s grows to the right; bearings grow to the left (CCW).
     out.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(bearingAlongHorizon(-s, dist, f_px));
     const double lu = pu + s * du, lv = pv + s * dv;
+    // Constant elevation: a ray s pixels along the line is sqrt(f^2 + d^2 + s^2) long, so the same
+    // angle above the horizon lies that much farther from the line than at the foot (s = 0).
+    const double k = elevation ? std::sqrt(1.0 + s * s / (f_px * f_px + dist * dist)) : 1.0;
     for (int r = 0; r < out.rows; ++r) {
-      const double o = rowScale * out.row_offset_px[static_cast<std::size_t>(r)];  // image pixels
+      const double o = k * rowScale * out.row_offset_px[static_cast<std::size_t>(r)];  // image pixels
       Yuv yuv{0, 0, 0};
       const bool ok = sampleYuv<F>(im, lu + o * nu, lv + o * nv, yuv);
       const std::size_t i = out.at(r, c);
@@ -130,9 +134,9 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
     out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);
   const int validCount = im.format == PixelFormat::kBgr8
                              ? sampleBand<PixelFormat::kBgr8>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
-                                                              dist, pxScale, out)
+                                                              dist, pxScale, params_.constant_elevation, out)
                              : sampleBand<PixelFormat::kYuyv>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
-                                                              dist, pxScale, out);
+                                                              dist, pxScale, params_.constant_elevation, out);
   if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
 }

@@ -10,6 +10,7 @@ SamplerParams loadSamplerParams(const Config& c) {
   p.max_cols = c.integer("max_cols", 16, 8192);
   // Optional (older configs have none): 0 keeps pixel lengths in image pixels.
   p.reference_focal_px = c.numberOr("reference_focal_px", 0.0, 0.0, 1.0e5);
+  p.constant_elevation = c.has("constant_elevation") && c.boolean("constant_elevation");
   if (c.has("occluders")) {  // optional section: a config without it masks nothing
     const Config o = c.section("occluders");
     OccluderParams& q = p.occluders;

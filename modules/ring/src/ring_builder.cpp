@@ -20,6 +20,9 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
   for (const auto& v : views) {
     if (!v.scan || v.scan->rows != rows) throw std::invalid_argument("calibration views differ in band rows");
     if (!std::isfinite(v.heading_deg)) throw std::invalid_argument("calibration heading is not finite");
+    if (!(v.y_gain > 0.0) || !std::isfinite(v.y_gain) || !std::isfinite(v.u_offset) ||
+        !std::isfinite(v.v_offset))
+      throw std::invalid_argument("calibration view: y_gain must be > 0 and the offsets finite");
   }
   Ring ring;
   ring.resolution_deg = resolution_deg;
@@ -52,17 +55,20 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
       for (int r = 0; r < rows; ++r) {
         const std::size_t i = s.at(r, c);
         if (!s.valid[i]) continue;
+        const double y = std::clamp(s.y[i] / view.y_gain, 0.0, 255.0);
+        const double u = std::clamp(s.u[i] - view.u_offset, 0.0, 255.0);
+        const double v = std::clamp(s.v[i] - view.v_offset, 0.0, 255.0);
         for (int t = 0; t < 2; ++t) {
           const std::size_t j = ring.at(r, ks[t]);
-          sy[j] += ws[t] * s.y[i];
-          su[j] += ws[t] * s.u[i];
-          sv[j] += ws[t] * s.v[i];
+          sy[j] += ws[t] * y;
+          su[j] += ws[t] * u;
+          sv[j] += ws[t] * v;
           sw[j] += ws[t];
           if (r == cr) {
             const auto kk = static_cast<std::size_t>(ks[t]);
-            vy[kk] += ws[t] * s.y[i];
-            vu[kk] += ws[t] * s.u[i];
-            vv[kk] += ws[t] * s.v[i];
+            vy[kk] += ws[t] * y;
+            vu[kk] += ws[t] * u;
+            vv[kk] += ws[t] * v;
             vw[kk] += ws[t];
           }
         }

@@ -56,17 +56,19 @@ Profile resample(const HorizonScan& s, double step) {
   return p;
 }
 
-// Mean normalised correlation over the channels with contrast, of view a's samples against view b's
+// Normalised correlation, pooled over the channels with contrast, of view a's samples against view b's
 // at b-bearing = a-bearing - shift (linear interpolation in b). Every row is centred on its own mean
 // over the overlap, so only what changes along the horizon counts: a blank wall above a floor has
 // strong vertical structure but says nothing about the turn. -2 when nothing overlaps or nothing has
 // contrast.
-double overlapScore(const Profile& a, const Profile& b, double shift, double step, double minStd, int minCount) {
+double overlapScore(const Profile& a, const Profile& b, double shift, double step, double minStd,
+                    int minCount) {
   const double off = (a.b0 - shift - b.b0) / step;  // b index of a's sample 0
   const int base = static_cast<int>(std::floor(off));
   const double f = off - base;
-  double total = 0.0;
-  int used = 0;
+  // Pooled over the channels with contrast: a channel counts by its variance along the horizon, so
+  // a nearly flat chroma channel's noise cannot outvote the luma's edges.
+  double tab = 0.0, taa = 0.0, tbb = 0.0;
   for (int ch = 0; ch < 3; ++ch) {
     double n = 0, cab = 0, caa = 0, cbb = 0;
     for (int r = 0; r < a.rows; ++r) {
@@ -92,10 +94,61 @@ double overlapScore(const Profile& a, const Profile& b, double shift, double ste
     }
     if (n < minCount * a.rows) return -2.0;
     if (caa < n * minStd * minStd || cbb < n * minStd * minStd) continue;
-    total += cab / std::sqrt(caa * cbb);
-    ++used;
+    tab += cab;
+    taa += caa;
+    tbb += cbb;
   }
-  return used > 0 ? total / used : -2.0;
+  return taa > 0.0 && tbb > 0.0 ? tab / std::sqrt(taa * tbb) : -2.0;
+}
+
+// Mean Y, U, V of the overlap of views a and b at b-bearing = a-bearing - shift, every row; n = 0
+// when they do not overlap.
+struct OverlapMeans {
+  double n = 0, a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
+};
+OverlapMeans overlapMeans(const Profile& a, const Profile& b, double shift, double step) {
+  OverlapMeans o;
+  const double off = (a.b0 - shift - b.b0) / step;
+  const int base = static_cast<int>(std::floor(off));
+  const double f = off - base;
+  for (int r = 0; r < a.rows; ++r)
+    for (int m = std::max(0, -base); m < a.count; ++m) {
+      const int k = base + m;
+      if (k + 1 >= b.count) break;
+      const std::size_t ia = a.at(r, m), ib0 = b.at(r, k), ib1 = b.at(r, k + 1);
+      if (!a.valid[ia] || !b.valid[ib0] || !b.valid[ib1]) continue;
+      o.n += 1;
+      for (int ch = 0; ch < 3; ++ch) {
+        o.a[ch] += a.ch[ch][ia];
+        o.b[ch] += (1 - f) * b.ch[ch][ib0] + f * b.ch[ch][ib1];
+      }
+    }
+  if (o.n > 0)
+    for (int ch = 0; ch < 3; ++ch) {
+      o.a[ch] /= o.n;
+      o.b[ch] /= o.n;
+    }
+  return o;
+}
+
+// Least squares x_a - x_b = d over the pairs, with a prior pulling every x towards 0.
+std::vector<double> solvePairs(int n, const std::vector<int>& pa, const std::vector<int>& pb,
+                               const std::vector<double>& d, double measureSigma, double priorSigma) {
+  cv::Mat A = cv::Mat::eye(n, n, CV_64F) / (priorSigma * priorSigma);
+  cv::Mat rhs(n, 1, CV_64F, cv::Scalar(0)), x;
+  const double w = 1.0 / (measureSigma * measureSigma);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    A.at<double>(pa[k], pa[k]) += w;
+    A.at<double>(pb[k], pb[k]) += w;
+    A.at<double>(pa[k], pb[k]) -= w;
+    A.at<double>(pb[k], pa[k]) -= w;
+    rhs.at<double>(pa[k]) += w * d[k];
+    rhs.at<double>(pb[k]) -= w * d[k];
+  }
+  cv::solve(A, rhs, x, cv::DECOMP_CHOLESKY);
+  std::vector<double> out(sz(n));
+  for (int i = 0; i < n; ++i) out[sz(i)] = x.at<double>(i);
+  return out;
 }
 
 }  // namespace
@@ -112,6 +165,11 @@ AlignParams loadAlignParams(const Config& c) {
   p.measure_sigma_deg = a.number("measure_sigma_deg", 0.01, 10.0);
   p.prior_sigma_deg = a.number("prior_sigma_deg", 0.01, 90.0);
   p.min_contrast = a.number("min_contrast", 0.0, 255.0);
+  if (a.has("photometric")) {  // optional (configs before it have none): on
+    p.photometric = a.boolean("photometric");
+    p.gain_prior = a.number("gain_prior", 0.001, 5.0);
+    p.offset_prior = a.number("offset_prior", 0.01, 255.0);
+  }
   return p;
 }
 
@@ -122,6 +180,9 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
   const int n = static_cast<int>(views.size());
   AlignReport rep;
   rep.correction_deg.assign(sz(n), 0.0);
+  rep.y_gain.assign(sz(n), 1.0);
+  rep.u_offset.assign(sz(n), 0.0);
+  rep.v_offset.assign(sz(n), 0.0);
   if (!p.enabled || n < 2) return rep;
   std::vector<Profile> prof;
   prof.reserve(sz(n));
@@ -201,6 +262,34 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
   }
   rep.rms_residual_deg = used ? std::sqrt(ss / used) : 0.0;
   for (int i = 0; i < n; ++i) rep.correction_deg[sz(i)] = c.at<double>(i);
+  if (p.photometric) {
+    // Mean colours of every overlap at the corrected turn: log Y ratios give the exposure, U and V
+    // differences the white balance, each view relative to the others.
+    std::vector<int> ia, ib;
+    std::vector<double> dy, du, dv;
+    for (const auto& m : rep.pairs) {
+      const double delta = wrap180(views[sz(m.b)].heading_deg - views[sz(m.a)].heading_deg);
+      const OverlapMeans o =
+          overlapMeans(prof[sz(m.a)], prof[sz(m.b)],
+                       delta + rep.correction_deg[sz(m.b)] - rep.correction_deg[sz(m.a)], p.step_deg);
+      if (o.n < minCount * prof[sz(m.a)].rows || o.a[0] < 8.0 || o.b[0] < 8.0) continue;
+      ia.push_back(m.a);
+      ib.push_back(m.b);
+      dy.push_back(std::log(o.a[0] / o.b[0]));
+      du.push_back(o.a[1] - o.b[1]);
+      dv.push_back(o.a[2] - o.b[2]);
+    }
+    if (!dy.empty()) {
+      const auto ly = solvePairs(n, ia, ib, dy, 0.02, p.gain_prior);
+      const auto ou = solvePairs(n, ia, ib, du, 1.0, p.offset_prior);
+      const auto ov = solvePairs(n, ia, ib, dv, 1.0, p.offset_prior);
+      for (int i = 0; i < n; ++i) {
+        rep.y_gain[sz(i)] = std::exp(ly[sz(i)]);
+        rep.u_offset[sz(i)] = ou[sz(i)];
+        rep.v_offset[sz(i)] = ov[sz(i)];
+      }
+    }
+  }
   return rep;
 }
 
@@ -218,7 +307,8 @@ std::string describe(const AlignReport& r) {
     out += buf;
   }
   for (std::size_t i = 0; i < r.correction_deg.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "  view %zu: heading %+.2f deg\n", i, r.correction_deg[i]);
+    std::snprintf(buf, sizeof buf, "  view %zu: heading %+.2f deg, Y gain %.3f, U %+.1f, V %+.1f\n", i,
+                  r.correction_deg[i], r.y_gain[i], r.u_offset[i], r.v_offset[i]);
     out += buf;
   }
   return out;

@@ -22,6 +22,11 @@ struct SamplerParams {
   /// same number of samples at any resolution, and the scan's row offsets are written in reference
   /// pixels (image pixels * reference_focal_px / fx). 0: image pixels throughout.
   double reference_focal_px = 0.0;
+  /// true: every band row keeps one elevation across the image (its offset from the line grows
+  /// towards the image's sides as the rays get longer, by 1 / cos(bearing) for a level camera), so
+  /// a row means the same height in the surroundings at the image's edge as at its centre; the
+  /// row offsets are those at the foot of the perpendicular from the principal point.
+  bool constant_elevation = false;
 };
 
 /// The frame shows no horizon: the line lies wholly outside the image (a robot looking down at the

@@ -30,6 +30,9 @@ struct Ring {
 struct CalibrationView {
   const HorizonScan* scan = nullptr;
   double heading_deg = 0.0;
+  /// Photometric correction applied while stitching (view_alignment.hpp): Y / y_gain, U - u_offset,
+  /// V - v_offset, so that frames taken at another exposure or white balance agree at the seams.
+  double y_gain = 1.0, u_offset = 0.0, v_offset = 0.0;
 };
 
 struct RingBuildReport {

@@ -27,6 +27,11 @@ struct AlignParams {
   double measure_sigma_deg = 0.3;   ///< uncertainty of one confident pair measurement, degrees
   double prior_sigma_deg = 4.0;     ///< how far a recorded heading is expected off, degrees
   double min_contrast = 4.0;        ///< overlap std (0..255) below which a channel says nothing
+  /// Photometric part: per view a gain of Y (exposure) and offsets of U and V (white balance) from
+  /// the mean colours of the overlaps, least squares with priors, so the stitched ring has no steps.
+  bool photometric = true;
+  double gain_prior = 0.3;     ///< expected spread of the log Y gain between views
+  double offset_prior = 15.0;  ///< expected spread of the U, V offsets, 0..255 units
 };
 
 /// Reads ring.yml's `align:` section; a config without one gives the defaults (enabled).
@@ -42,7 +47,8 @@ struct PairMeasurement {
 };
 
 struct AlignReport {
-  std::vector<double> correction_deg;  ///< per view, added to its recorded heading
+  std::vector<double> correction_deg;              ///< per view, added to its recorded heading
+  std::vector<double> y_gain, u_offset, v_offset;  ///< per view (CalibrationView's fields); 1, 0, 0 = none
   std::vector<PairMeasurement> pairs;
   double rms_residual_deg = 0;  ///< of the used pair measurements after the corrections
 };
