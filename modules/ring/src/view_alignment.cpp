@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include <opencv2/core.hpp>
 
@@ -199,17 +201,29 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
       const double bLo = pb.b0 + delta, bHi = pb.b0 + (pb.count - 1) * p.step_deg + delta;
       const double overlap = std::min(aHi, bHi) - std::max(aLo, bLo);
       if (overlap < p.min_overlap_deg) continue;
+      // Coarse to fine: every `stride`-th turn first, then every turn around the three best.
+      const int stride = std::max(1, static_cast<int>(std::lround(0.25 / p.step_deg)));
+      std::vector<double> sc(sz(2 * reach + 1), -3.0);  // -3: not evaluated
+      auto eval = [&](int i) {
+        double& v = sc[sz(i + reach)];
+        if (v < -2.5) v = overlapScore(pa, pb, delta + i * p.step_deg, p.step_deg, p.min_contrast, minCount);
+        return v;
+      };
+      std::vector<std::pair<double, int>> coarse;
+      for (int i = -reach; i <= reach; i += stride) coarse.emplace_back(eval(i), i);
+      std::partial_sort(coarse.begin(), coarse.begin() + std::min<std::ptrdiff_t>(3, std::ssize(coarse)),
+                        coarse.end(), std::greater<>());
+      for (std::size_t q = 0; q < std::min<std::size_t>(3, coarse.size()); ++q)
+        for (int i = std::max(-reach, coarse[q].second - stride);
+             i <= std::min(reach, coarse[q].second + stride); ++i)
+          (void)eval(i);
       double best = -3.0;
       int bestI = 0;
-      std::vector<double> sc(sz(2 * reach + 1), -2.0);
-      for (int i = -reach; i <= reach; ++i) {
-        const double s = overlapScore(pa, pb, delta + i * p.step_deg, p.step_deg, p.min_contrast, minCount);
-        sc[sz(i + reach)] = s;
-        if (s > best) {
-          best = s;
+      for (int i = -reach; i <= reach; ++i)
+        if (sc[sz(i + reach)] > best) {
+          best = sc[sz(i + reach)];
           bestI = i;
         }
-      }
       if (best < -1.0) continue;  // no channel with contrast in the overlap
       PairMeasurement m;
       m.a = a;
