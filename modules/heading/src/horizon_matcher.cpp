@@ -51,7 +51,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
       }
     }
     // Beyond three turns: zeros the kernel may read (it computes whole blocks of shifts).
-    for (int c = 0; c < kChannels; ++c) ring_[k * kChannels + sz(c)].r.assign(sz(total + kKernelShiftBlock), 0.0f);
+    for (int c = 0; c < kChannels; ++c)
+      ring_[k * kChannels + sz(c)].r.assign(sz(total + kKernelShiftBlock), 0.0f);
     for (int i = 0; i < total; ++i) {
       const auto b = sz(wrapIndex(i - pad_, n_));
       for (int c = 0; c < 3; ++c)
@@ -219,8 +220,8 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     const float s = packWeightedLine(lineW_.data() + b0, l.data() + b0, muF, span,
                                      static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f, lzFixed_.data());
     const float kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
-    correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(), kq,
-                                fl, scoreF_.data());
+    correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(),
+                                kq, fl, scoreF_.data());
   } else {
     correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
                            scoreF_.data());
@@ -303,14 +304,20 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
                           double uniform_floor, HeadingLikelihood& out) {
   const int n = static_cast<int>(best.size()), bins = out.bins();
   const double mx = informative ? *std::max_element(best.begin(), best.end()) : 0.0;
-  // Scores live on n work bins; output bin k (centre k * 360 / bins) interpolates them linearly.
+  // Scores live on n work bins; output bin k (centre k * 360 / bins) interpolates them with a
+  // Catmull-Rom cubic, so a peak between two work bins stays between them (linear interpolation
+  // would put every peak on a work bin: up to half a work bin of error).
   double sum = 0.0;
   const double ratio = static_cast<double>(n) / bins;
   for (int k = 0; k < bins; ++k) {
     const double pos = k * ratio;
     const int a = static_cast<int>(std::floor(pos));
     const double f = pos - a;
-    const double sc = (1.0 - f) * best[sz(wrapIndex(a, n))] + f * best[sz(wrapIndex(a + 1, n))];
+    const double p0 = best[sz(wrapIndex(a - 1, n))], p1 = best[sz(wrapIndex(a, n))],
+                 p2 = best[sz(wrapIndex(a + 1, n))], p3 = best[sz(wrapIndex(a + 2, n))];
+    const double sc =
+        p1 +
+        0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
     const double e = informative ? std::exp((sc - mx) / temperature) : 1.0;
     out.p[sz(k)] = static_cast<float>(e);
     sum += e;
