@@ -315,7 +315,10 @@ std::string describe(const AlignReport& r) {
   std::snprintf(buf, sizeof buf, "align: %d of %zu overlapping pairs measured, rms residual %.2f deg\n", used,
                 r.pairs.size(), r.rms_residual_deg);
   out += buf;
+  // Every pair for the report's nine frames; with many frames only the pairs left out.
+  const bool all = r.pairs.size() <= 16;
   for (const auto& m : r.pairs) {
+    if (!all && m.used) continue;
     std::snprintf(buf, sizeof buf, "  views %d-%d: turn error %+.2f deg, score %.2f, overlap %.1f deg%s\n",
                   m.a, m.b, m.turn_error_deg, m.score, m.overlap_deg, m.used ? "" : " (not used)");
     out += buf;
