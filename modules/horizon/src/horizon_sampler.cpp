@@ -129,6 +129,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   if (out.rows * out.cols < rows * cols) out.reserve(rows, std::max(cols, params_.max_cols));
   out.resize(rows, cols);
   out.stamp_us = frame.stamp_us;
+  out.constant_elevation = params_.constant_elevation;
   const double mid = 0.5 * (rows - 1);
   for (int r = 0; r < rows; ++r)
     out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);

@@ -39,6 +39,11 @@ Profile resample(const HorizonScan& s, double step) {
   p.rows = s.rows;
   for (auto& c : p.ch) c.assign(sz(p.rows) * sz(p.count), 0.0f);
   p.valid.assign(sz(p.rows) * sz(p.count), 0);
+  // Profile rows keep one elevation: a row at offset o from the horizon at the optical axis lies at
+  // o / cos(bearing) towards the image's sides (unless the sampler already kept the elevation), and
+  // the two frames of a pair see their overlap at different bearings from their axes.
+  const double row0 = s.row_offset_px.front();
+  const double sp = s.rows > 1 ? (s.row_offset_px.back() - row0) / (s.rows - 1) : 1.0;
   // Bearings decrease with the column: walk the columns from the right (lowest bearing).
   int c = s.cols - 1;
   for (int m = 0; m < p.count; ++m) {
@@ -46,12 +51,23 @@ Profile resample(const HorizonScan& s, double step) {
     while (c > 1 && s.bearing_deg[sz(c - 1)] <= b) --c;
     const double b1 = s.bearing_deg[sz(c)], b0 = s.bearing_deg[sz(c - 1)];  // b1 <= b <= b0
     const double f = b0 > b1 ? std::clamp((b - b1) / (b0 - b1), 0.0, 1.0) : 0.0;
+    const double k = s.constant_elevation ? 1.0 : 1.0 / std::cos(b * kRadPerDeg);
     for (int r = 0; r < s.rows; ++r) {
-      const std::size_t i1 = s.at(r, c), i0 = s.at(r, c - 1), j = p.at(r, m);
-      if (!s.valid[i1] || !s.valid[i0]) continue;
-      p.ch[0][j] = static_cast<float>((1 - f) * s.y[i1] + f * s.y[i0]);
-      p.ch[1][j] = static_cast<float>((1 - f) * s.u[i1] + f * s.u[i0]);
-      p.ch[2][j] = static_cast<float>((1 - f) * s.v[i1] + f * s.v[i0]);
+      const double q = s.rows > 1 ? (k * s.row_offset_px[sz(r)] - row0) / sp : 0.0;
+      if (q < -1e-9 || q > s.rows - 1 + 1e-9) continue;  // this elevation leaves the band here
+      const int ra = std::min(static_cast<int>(std::floor(q + 1e-9)), s.rows - 1),
+                rb = std::min(ra + 1, s.rows - 1);
+      const double g = std::clamp(q - ra, 0.0, 1.0);
+      const std::size_t a1 = s.at(ra, c), a0 = s.at(ra, c - 1), c1 = s.at(rb, c), c0 = s.at(rb, c - 1);
+      if (!s.valid[a1] || !s.valid[a0] || !s.valid[c1] || !s.valid[c0]) continue;
+      const std::size_t j = p.at(r, m);
+      auto at = [&](const std::vector<float>& ch) {
+        const double top = (1 - f) * ch[a1] + f * ch[a0], bottom = (1 - f) * ch[c1] + f * ch[c0];
+        return static_cast<float>((1 - g) * top + g * bottom);
+      };
+      p.ch[0][j] = at(s.y);
+      p.ch[1][j] = at(s.u);
+      p.ch[2][j] = at(s.v);
       p.valid[j] = 1;
     }
   }

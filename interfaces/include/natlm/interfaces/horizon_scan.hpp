@@ -17,9 +17,12 @@ struct HorizonScan {
   /// [rows], pixels perpendicular to the line, + is down: image pixels, or reference pixels when
   /// the sampler has a reference focal length (horizon::SamplerParams::reference_focal_px)
   std::vector<float> row_offset_px;
-  std::vector<float> bearing_deg;    ///< [cols], bearing relative to the optical axis, CCW (left) +
-  std::vector<float> y, u, v;        ///< [rows*cols], 0..255
-  std::vector<std::uint8_t> valid;   ///< [rows*cols], 1 = inside the image and usable
+  /// true: each row keeps one elevation across the band (the offsets are those at the foot of the
+  /// perpendicular from the principal point); false: each row is a line parallel to the horizon.
+  bool constant_elevation = false;
+  std::vector<float> bearing_deg;   ///< [cols], bearing relative to the optical axis, CCW (left) +
+  std::vector<float> y, u, v;       ///< [rows*cols], 0..255
+  std::vector<std::uint8_t> valid;  ///< [rows*cols], 1 = inside the image and usable
 
   void reserve(int max_rows, int max_cols) {
     const auto n = static_cast<std::size_t>(max_rows) * static_cast<std::size_t>(max_cols);
