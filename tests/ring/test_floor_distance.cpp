@@ -104,6 +104,22 @@ TEST(FloorDistance, AWallStandingOnTheCarpetIsNotClimbed) {
   check(d, 0.5, 0.0, 5.0, 0.02);
 }
 
+TEST(FloorDistance, ContactsInsideTheFieldLinesAreNotSurroundings) {
+  // A wall 2.5 m ahead along +y: with a 6 m wide field (lines at y = +-3 m) it stands on the field,
+  // so it is something on the field (a robot, a marking), not part of the surroundings.
+  const auto px = drawScene(2.5, 2.5, false);
+  FloorParams p;
+  FloorReport rep;
+  const auto open = floorDistances({view(px, 90.0)}, camera(), 0.5, p, &rep);
+  check(open, 0.5, 90.0, 2.5, 0.02);
+  EXPECT_EQ(rep.inside_field, 0);
+  p.field_half_length_m = 4.5;
+  p.field_half_width_m = 3.0;
+  const auto fenced = floorDistances({view(px, 90.0)}, camera(), 0.5, p, &rep);
+  EXPECT_EQ(fenced[static_cast<std::size_t>(90.0 / 0.5)], 0.0f);
+  EXPECT_GT(rep.inside_field, 100);
+}
+
 TEST(FloorDistance, ViewsAtDifferentHeadingsFillTheirOwnBins) {
   const auto a = drawScene(4.0, 6.0, false), b = drawScene(4.0, 6.0, false);
   const auto d = floorDistances({view(a, 30.0), view(b, 200.0)}, camera(), 0.25, FloorParams{}, nullptr);

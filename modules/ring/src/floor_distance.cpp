@@ -134,7 +134,7 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
 
   // Pass 2: the contact per column, its ray onto the ground, the distance from the centre per bin.
   std::vector<std::vector<double>> per_bin(static_cast<std::size_t>(bins));
-  int columns = 0;
+  int columns = 0, inside = 0;
   for (std::size_t i = 0; i < views.size(); ++i) {
     const ImageView& im = views[i].image;
     const ViewGeometry& g = geo[i];
@@ -164,6 +164,10 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
           views[i].heading_deg + std::atan2(flat.dot(g.left), flat.dot(g.forward)) * kDegPerRad;
       const double x = views[i].x_m + d * std::cos(bearing * kRadPerDeg);
       const double y = views[i].y_m + d * std::sin(bearing * kRadPerDeg);
+      if (std::fabs(x) < p.field_half_length_m && std::fabs(y) < p.field_half_width_m) {
+        ++inside;
+        continue;
+      }
       const double from_centre = wrap360(std::atan2(y, x) * kDegPerRad);
       per_bin[static_cast<std::size_t>(
                   wrapIndex(static_cast<int>(std::lround(from_centre / resolution_deg)), bins))]
@@ -180,6 +184,7 @@ std::vector<float> floorDistances(const std::vector<FloorView>& views, const Cam
   }
   if (report) {
     report->columns = columns;
+    report->inside_field = inside;
     report->known_bins = known;
     report->floor_y = floor.y;
     report->floor_u = floor.u;

@@ -47,7 +47,7 @@ int ringDistances(const std::vector<std::string>& args) {
 
   const Config cfg = Config::load(config_dir + "/ring.yml");
   const double res = cfg.number("resolution_deg", 0.01, 10.0);
-  const FloorParams params = loadFloorParams(cfg);
+  FloorParams params = loadFloorParams(cfg);
   const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
   for (const auto& e : ds.row_errors) std::cerr << "warning: " << e << "\n";
   if (ds.ring_frames.empty())
@@ -76,6 +76,9 @@ int ringDistances(const std::vector<std::string>& args) {
   FloorReport rep;
   std::vector<float> d;
   try {
+    // Static surroundings stand outside the field's lines (dataset.yml field:).
+    params.field_half_length_m = 0.5 * ds.field_length_m;
+    params.field_half_width_m = 0.5 * ds.field_width_m;
     d = floorDistances(views, ds.camera, res, params, &rep);
   } catch (const std::invalid_argument& e) {
     throw InputError(dataset_dir + "/dataset.yml", 0, "camera", e.what());
@@ -93,10 +96,10 @@ int ringDistances(const std::vector<std::string>& args) {
     o << line;
   }
   std::printf(
-      "distances by ground contact: %d of %zu bins known (%.1f%%) from %zu frames, %d columns; "
-      "floor beyond the carpet YUV %.0f %.0f %.0f\nwrote %s\n",
+      "distances by ground contact: %d of %zu bins known (%.1f%%) from %zu frames, %d columns "
+      "(%d more inside the field's lines, dropped); floor beyond the carpet YUV %.0f %.0f %.0f\nwrote %s\n",
       rep.known_bins, d.size(), 100.0 * rep.known_bins / static_cast<double>(d.size()), views.size(),
-      rep.columns, rep.floor_y, rep.floor_u, rep.floor_v, out.c_str());
+      rep.columns, rep.inside_field, rep.floor_y, rep.floor_u, rep.floor_v, out.c_str());
   if (!truth.empty()) {
     const std::vector<double> t = readTruth(truth, static_cast<int>(d.size()), res);
     std::vector<double> err;

@@ -29,6 +29,9 @@ struct FloorParams {
   int floor_gap_px = 2;             ///< non-floor runs stepped over beyond the carpet, pixels
   int floor_probe_px = 2;  ///< the surrounding floor's colour is sampled this far above the carpet's edge
   double max_distance_m = 50.0;  ///< contacts farther than this (near the horizon) are dropped, metres
+  /// Contacts inside the field's lines (half length along x, half width along y, from the centre)
+  /// are markings or things on the field, not the surroundings: dropped. 0 = no check. metres.
+  double field_half_length_m = 0.0, field_half_width_m = 0.0;
 };
 
 /// One calibration frame: a BGR8 image, its horizon line, the heading of its optical axis and where
@@ -41,8 +44,9 @@ struct FloorView {
 };
 
 struct FloorReport {
-  int columns = 0;                                     ///< columns that gave a contact
-  int known_bins = 0;                                  ///< ring bins with a distance
+  int columns = 0;       ///< columns that gave a contact
+  int inside_field = 0;  ///< contacts dropped because they lay inside the field's lines
+  int known_bins = 0;    ///< ring bins with a distance
   double floor_y = 0.0, floor_u = 0.0, floor_v = 0.0;  ///< the surrounding floor's colour found
 };
 
