@@ -35,6 +35,20 @@ TEST(HorizonMatcher, AShiftedViewGivesTheShift) {
   }
 }
 
+TEST(HorizonMatcher, PeaksBetweenWorkBinsStayBetweenThem) {
+  // Work bins are 2 degrees apart; views at odd headings peak between two of them. The cubic that
+  // carries the scores to the 1-degree output keeps the peak there (linear interpolation would put
+  // it on a work bin, 1 degree off, for every odd heading).
+  const auto world = test::SegmentWorld::random(12, 40);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher m({});
+  m.prepare(ring);
+  int exact = 0;
+  const double headings[] = {17.0, 41.0, 95.0, 163.0, 229.0, 301.0, 333.0};
+  for (double h : headings) exact += angularDistance(test::argmax(run(m, test::scanOf(world, h)).p), h) < 0.5;
+  EXPECT_GE(exact, 5) << "of 7 odd headings found to the degree";
+}
+
 TEST(HorizonMatcher, UniformSurroundingsGiveAFlatDistribution) {
   const auto world = test::SegmentWorld::uniform(150, 120, 135);
   const auto ring = test::ringOf(world);
