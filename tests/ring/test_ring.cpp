@@ -104,3 +104,14 @@ TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST(Ring, BandMismatchIsNamed) {
+  ring::Ring r;
+  for (int i = 0; i < 45; ++i) r.row_offset_px.push_back(static_cast<float>(2 * i - 44));
+  r.rows = 45;
+  EXPECT_TRUE(ring::bandMismatch(r, 45, 2.0).empty());
+  EXPECT_TRUE(ring::bandMismatch(r, 63, 2.0).empty());  // a taller band still covers it
+  const std::string m = ring::bandMismatch(r, 9, 2.0);
+  EXPECT_NE(m.find("-44.0 to 44.0"), std::string::npos) << m;
+  EXPECT_NE(m.find("rebuild the ring"), std::string::npos) << m;
+}

@@ -24,6 +24,10 @@ class VisionHeading final : public HeadingSource {
         sampler_(horizon::loadSamplerParams(Config::load(config_dir + "/horizon.yml"))),
         heading_(Config::load(config_dir + "/heading.yml")),
         estimator_(heading::makeEstimator(method, &heading_)) {
+    if (const std::string m =
+            ring::bandMismatch(ring_, sampler_.params().band_rows, sampler_.params().row_spacing_px);
+        !m.empty())
+      throw InputError(ring_path, 0, "row_offset_px", m);
     estimator_->prepare(ring_);
     scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
   }

@@ -2,6 +2,7 @@
 // bearing of each column and averaged where they overlap.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "natlm/core/angles.hpp"
@@ -160,6 +161,20 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
     report->mean_overlap_disagreement = overlapCount ? overlapSum / static_cast<double>(overlapCount) : 0.0;
   }
   return ring;
+}
+
+std::string bandMismatch(const Ring& ring, int band_rows, double row_spacing_px) {
+  if (ring.row_offset_px.empty()) return {};
+  const double half = 0.5 * (band_rows - 1) * row_spacing_px;
+  const double lo = ring.row_offset_px.front(), hi = ring.row_offset_px.back();
+  if (lo >= -half - 0.5 && hi <= half + 0.5) return {};
+  char buf[256];
+  std::snprintf(
+      buf, sizeof buf,
+      "the ring was recorded with band rows from %.1f to %.1f px, the horizon sampler's band reaches "
+      "only +-%.1f px (band_rows %d, row_spacing_px %.2f): rebuild the ring with this horizon.yml",
+      lo, hi, half, band_rows, row_spacing_px);
+  return buf;
 }
 
 }  // namespace natlm::ring

@@ -17,7 +17,8 @@ namespace {
 
 std::string besides(const Config& c, const std::string& key) {
   const std::filesystem::path p(c.string(key));
-  return p.is_absolute() ? p.string() : (std::filesystem::path(c.origin()).parent_path() / p).lexically_normal().string();
+  return p.is_absolute() ? p.string()
+                         : (std::filesystem::path(c.origin()).parent_path() / p).lexically_normal().string();
 }
 
 }  // namespace
@@ -28,20 +29,26 @@ class HeadingModule final : public Module {
       : player_(static_cast<std::uint8_t>(c.integer("player", 1, 7))),
         sampler_(horizon::loadSamplerParams(Config::load(besides(c, "horizon_config")))),
         ring_(ring::loadRing(besides(c, "ring"))) {
+    if (const std::string m =
+            ring::bandMismatch(ring_, sampler_.params().band_rows, sampler_.params().row_spacing_px);
+        !m.empty())
+      throw ConfigError(besides(c, "ring") + ": " + m);
     const Config heading_cfg = Config::load(besides(c, "heading_config"));
     estimator_ = heading::makeEstimator(c.string("method"), &heading_cfg);
     estimator_->prepare(ring_);
     const int bins = heading_cfg.integer("bins", 8, 3600);
     out_.p.resize(static_cast<std::size_t>(bins));
     scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
-    info_ = ModuleInfo{"heading", "0.1.0",
-                       {port<CameraFrame>("natlm/camera", "camera frame with the kinematic horizon (in-process)")},
-                       {port<HeadingLikelihood>("natlm/heading", "distribution over the centre-heading")},
-                       {{"player", "", 1, 7, "player number written into the output"},
-                        {"method", "", 0, 0, "estimator: binning | xcorr | default"},
-                        {"ring", "path", 0, 0, "ring file recorded on the centre spot"},
-                        {"horizon_config", "path", 0, 0, "horizon sampler parameters (config/horizon.yml)"},
-                        {"heading_config", "path", 0, 0, "estimator parameters (config/heading.yml)"}}};
+    info_ = ModuleInfo{
+        "heading",
+        "0.1.0",
+        {port<CameraFrame>("natlm/camera", "camera frame with the kinematic horizon (in-process)")},
+        {port<HeadingLikelihood>("natlm/heading", "distribution over the centre-heading")},
+        {{"player", "", 1, 7, "player number written into the output"},
+         {"method", "", 0, 0, "estimator: binning | xcorr | default"},
+         {"ring", "path", 0, 0, "ring file recorded on the centre spot"},
+         {"horizon_config", "path", 0, 0, "horizon sampler parameters (config/horizon.yml)"},
+         {"heading_config", "path", 0, 0, "estimator parameters (config/heading.yml)"}}};
   }
   [[nodiscard]] const ModuleInfo& info() const override { return info_; }
   void connect(Bus& bus) override {

@@ -45,6 +45,11 @@ struct RingBuildReport {
 Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
                RingBuildReport* report = nullptr);
 
+/// Empty when a band of `band_rows` rows `row_spacing_px` apart (the horizon sampler's) covers the
+/// rows the ring was recorded with; else a message saying what differs. A ring recorded with a
+/// taller band than the one sampled now cannot be matched (its outer template rows fall outside).
+std::string bandMismatch(const Ring& ring, int band_rows, double row_spacing_px);
+
 /// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension).
 void saveRing(const Ring& ring, const std::string& path);
 /// Loads a ring; throws InputError naming the file and the field for a corrupt, truncated or
