@@ -24,8 +24,12 @@ std::int32_t pack(std::int32_t lo, std::int32_t hi) {
   const auto l = static_cast<std::uint32_t>(lo) & 0xFFFFu, h = static_cast<std::uint32_t>(hi) & 0xFFFFu;
   return static_cast<std::int32_t>(l | (h << 16));
 }
-std::int32_t lowHalf(std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) & 0xFFFFu); }
-std::int32_t highHalf(std::int32_t p) { return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) >> 16); }
+std::int32_t lowHalf(std::int32_t p) {
+  return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) & 0xFFFFu);
+}
+std::int32_t highHalf(std::int32_t p) {
+  return static_cast<std::int16_t>(static_cast<std::uint32_t>(p) >> 16);
+}
 std::int32_t roundToInt(float x) { return static_cast<std::int32_t>(x >= 0.0f ? x + 0.5f : x - 0.5f); }
 // Line samples 2m and 2m + 1 as one int32 (sample 2m in the low half), as vpmaddwd pairs them.
 std::int32_t pairAt(const std::int16_t* line, int m) {
@@ -64,13 +68,13 @@ void fixedPortable(const std::int16_t* line, int span, const std::int32_t* ring,
 constexpr int kRegs = 12;
 
 __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int16_t* line, int span,
-                                                                       const std::int32_t* ring, int n,
-                                                                       const Epilogue& e) {
+                                                             const std::int32_t* ring, int n,
+                                                             const Epilogue& e) {
   constexpr int kLanes = 16;
   const int pairs = (span + 1) / 2;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
-    __m512i a0 = _mm512_setzero_si512(), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0, a8 = a0,
-            a9 = a0, a10 = a0, a11 = a0;
+    __m512i a0 = _mm512_setzero_si512(), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0,
+            a8 = a0, a9 = a0, a10 = a0, a11 = a0;
     const std::int32_t* r = ring + c0;
     for (int m = 0; m < pairs; ++m, r += 2) {
       const __m512i l = _mm512_set1_epi32(pairAt(line, m));
@@ -108,8 +112,8 @@ __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int16_t*
   }
 }
 
-__attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int span, const std::int32_t* ring, int n,
-                                               const Epilogue& e) {
+__attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int span, const std::int32_t* ring,
+                                               int n, const Epilogue& e) {
   constexpr int kLanes = 8;
   const int pairs = (span + 1) / 2;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
@@ -126,13 +130,15 @@ __attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int spa
     }
     if (e.acc != nullptr) {
 #pragma GCC unroll 12
-      for (int t = 0; t < kRegs; ++t) _mm256_storeu_si256(reinterpret_cast<__m256i*>(e.acc + c0 + t * kLanes), a[t]);
+      for (int t = 0; t < kRegs; ++t)
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(e.acc + c0 + t * kLanes), a[t]);
     } else {
       const __m256 k = _mm256_set1_ps(e.k), floor = _mm256_set1_ps(e.floor);
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) {
         const int c = c0 + t * kLanes;
-        const __m256 z = _mm256_mul_ps(_mm256_mul_ps(k, _mm256_cvtepi32_ps(a[t])), _mm256_loadu_ps(e.inv + c));
+        const __m256 z =
+            _mm256_mul_ps(_mm256_mul_ps(k, _mm256_cvtepi32_ps(a[t])), _mm256_loadu_ps(e.inv + c));
         _mm256_storeu_ps(e.score + c, _mm256_add_ps(_mm256_loadu_ps(e.score + c), _mm256_max_ps(z, floor)));
       }
     }
@@ -140,7 +146,8 @@ __attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int spa
 }
 #endif
 
-void run(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
+void run(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n,
+         const Epilogue& e) {
 #if NATLM_FIXED_X86
   if (isa == KernelIsa::kAvx512) return fixedAvx512(line, span, ring, n, e);
   if (isa == KernelIsa::kAvx2) return fixedAvx2(line, span, ring, n, e);
@@ -168,7 +175,9 @@ KernelIsa bestFixedKernelIsa() {
 
 void packRingPairs(const float* ring, int count, std::int32_t* pairs) {
   auto q = [&](int i) {
-    return i < count ? std::clamp(roundToInt((ring[i] - 128.0f) * static_cast<float>(kRingOne)), -32768, 32767) : 0;
+    return i < count
+               ? std::clamp(roundToInt((ring[i] - 128.0f) * static_cast<float>(kRingOne)), -32768, 32767)
+               : 0;
   };
   for (int i = 0; i < count; ++i) pairs[i] = pack(q(i), q(i + 1));
 }
@@ -201,11 +210,14 @@ float packImpl(Value value, int span, float norm_bound, std::int16_t* q) {
   // offset, so it is taken back evenly (for the estimator's lines, one step from a few values) and
   // the fixed-point line sums to exactly zero.
   if (total != 0) {
+    // take_j = each + step for the first |rest| values, each for the others (usually each = 0).
     const std::int32_t each = total / span, rest = total - each * span, step = rest > 0 ? 1 : -1;
-    for (int j = 0; j < span; ++j) {
-      const std::int32_t take = each + (j < std::abs(rest) ? step : 0);
-      q[j] = static_cast<std::int16_t>(std::clamp(q[j] - take, -32767, 32767));
-    }
+    const int first = std::abs(rest);
+    for (int j = 0; j < first; ++j)
+      q[j] = static_cast<std::int16_t>(std::clamp(q[j] - (each + step), -32767, 32767));
+    if (each != 0)
+      for (int j = first; j < span; ++j)
+        q[j] = static_cast<std::int16_t>(std::clamp(q[j] - each, -32767, 32767));
   }
   return s;
 }
@@ -215,7 +227,8 @@ float packLine(const float* line, int span, float norm_bound, std::int16_t* q) {
   return packImpl([line](int j) { return line[j]; }, span, norm_bound, q);
 }
 
-float packWeightedLine(const float* weight, const float* x, float mean, int span, float norm_bound, std::int16_t* q) {
+float packWeightedLine(const float* weight, const float* x, float mean, int span, float norm_bound,
+                       std::int16_t* q) {
   return packImpl([=](int j) { return weight[j] * (x[j] - mean); }, span, norm_bound, q);
 }
 

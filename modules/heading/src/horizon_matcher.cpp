@@ -318,7 +318,8 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
     const double sc =
         p1 +
         0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
-    const double e = informative ? std::exp((sc - mx) / temperature) : 1.0;
+    const double e =
+        informative ? static_cast<double>(std::exp(static_cast<float>((sc - mx) / temperature))) : 1.0;
     out.p[sz(k)] = static_cast<float>(e);
     sum += e;
   }

@@ -13,9 +13,13 @@ void summarise(HeadingLikelihood& h) {
   h.confidence = 0.0f;
   if (n < 3) return;
   // Confidence: 1 - normalised entropy (0 for uniform, 1 for a single bin).
-  double ent = 0.0;
-  for (float x : h.p)
-    if (x > 0.0f) ent -= static_cast<double>(x) * std::log(static_cast<double>(x));
+  // (single-precision logs: the per-frame path; four partial sums keep it vectorisable)
+  float part[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < n; ++k) {
+    const float x = h.p[static_cast<std::size_t>(k)];
+    part[k & 3] -= x > 0.0f ? x * std::log(x) : 0.0f;
+  }
+  const double ent = static_cast<double>((part[0] + part[1]) + (part[2] + part[3]));
   h.confidence = static_cast<float>(std::clamp(1.0 - ent / std::log(static_cast<double>(n)), 0.0, 1.0));
   const double w = h.binWidthDeg();
   const int win = std::max(1, static_cast<int>(std::lround(10.0 / w)));  // +-10 deg: a mode's extent
