@@ -77,6 +77,17 @@ TEST(ViewAlignment, DisabledOrBadParameters) {
   ring::AlignParams bad;
   bad.step_deg = 0.0;
   EXPECT_THROW((void)ring::alignViews(v.views, bad), std::invalid_argument);
+  // Views of different bands, a missing scan, a non-finite heading.
+  const HorizonScan other = test::scanOf(world, 10.0, 320, 299.0, 9);
+  std::vector<ring::CalibrationView> mixed = v.views;
+  mixed[3].scan = &other;
+  EXPECT_THROW((void)ring::alignViews(mixed, ring::AlignParams{}), std::invalid_argument);
+  mixed = v.views;
+  mixed[2].scan = nullptr;
+  EXPECT_THROW((void)ring::alignViews(mixed, ring::AlignParams{}), std::invalid_argument);
+  mixed = v.views;
+  mixed[1].heading_deg = std::nan("");
+  EXPECT_THROW((void)ring::alignViews(mixed, ring::AlignParams{}), std::invalid_argument);
 }
 
 TEST(ViewAlignment, FindsAViewTakenAtAnotherExposureAndWhiteBalance) {

@@ -196,6 +196,10 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
       !(p.prior_sigma_deg > 0.0))
     throw std::invalid_argument("align: step, max_correction, measure_sigma and prior_sigma must be > 0");
   const int n = static_cast<int>(views.size());
+  for (const auto& v : views)
+    if (!v.scan || v.scan->rows != views.front().scan->rows || !std::isfinite(v.heading_deg))
+      throw std::invalid_argument(
+          "align: every view needs a scan with the same band rows and a finite heading");
   AlignReport rep;
   rep.correction_deg.assign(sz(n), 0.0);
   rep.y_gain.assign(sz(n), 1.0);
