@@ -95,6 +95,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     g.k0.assign(maxLen_, 0);
     g.k1.assign(maxLen_, 0);
     g.w.assign(maxLen_, 0.0f);
+    g.vs.assign(maxLen_, 1.0f);
     g.r0.assign(maxLen_ * p_.ring_rows_px.size(), 0);
     g.r1.assign(maxLen_ * p_.ring_rows_px.size(), 0);
     g.box.assign(maxLen_ * p_.ring_rows_px.size(), Geometry::Box{0, 0});

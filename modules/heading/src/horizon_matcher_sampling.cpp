@@ -148,8 +148,9 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
 
 bool HorizonMatcher::geometryCurrent(const HorizonScan& scan, const Geometry& g) {
   const std::vector<float>& bearing = scan.bearing_deg;
-  return g.cols == static_cast<int>(bearing.size()) && g.front == bearing.front() && g.back == bearing.back() &&
-         g.rows == scan.rows && g.row0 == scan.row_offset_px.front() && g.row1 == scan.row_offset_px.back();
+  return g.cols == static_cast<int>(bearing.size()) && g.front == bearing.front() &&
+         g.back == bearing.back() && g.rows == scan.rows && g.row0 == scan.row_offset_px.front() &&
+         g.row1 == scan.row_offset_px.back();
 }
 
 namespace {
@@ -227,15 +228,42 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
     g.k1[sj] = std::max(k0, col);
     const double b = 0.5 * (lo + hi);
     g.w[sj] = static_cast<float>(std::exp(-b * b / s2));
-    const double vs = vscale(j * step_);
+    g.vs[sj] = static_cast<float>(vscale(j * step_));
+  }
+  buildRows(h, g);
+}
+
+void HorizonMatcher::buildGeometryLike(const Geometry& like, const Hypothesis& h, Geometry& g) const {
+  g.cols = like.cols;
+  g.rows = like.rows;
+  g.jmin = like.jmin;
+  g.jmax = like.jmax;
+  g.front = like.front;
+  g.back = like.back;
+  g.row0 = like.row0;
+  g.row1 = like.row1;
+  const auto len = sz(like.jmax - like.jmin + 1);
+  std::copy_n(like.k0.begin(), len, g.k0.begin());
+  std::copy_n(like.k1.begin(), len, g.k1.begin());
+  std::copy_n(like.w.begin(), len, g.w.begin());
+  std::copy_n(like.vs.begin(), len, g.vs.begin());
+  buildRows(h, g);
+}
+
+void HorizonMatcher::buildRows(const Hypothesis& h, Geometry& g) const {
+  const int line = 4 * static_cast<int>(maxLen_);
+  for (int j = g.jmin; j <= g.jmax; ++j) {
+    const auto sj = sz(j - g.jmin);
+    const double vs = g.vs[sj];
     for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
       const std::size_t i = k * maxLen_ + sj;
       rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
                 std::max(vs * p_.band_half_px, 1.0), g.r0[i], g.r1[i]);
       // The box's two entries in the column-box table (see buildColumnBoxes), its pixel count and
       // the factor that turns its fixed-point sum into a mean.
-      const int line = 4 * static_cast<int>(maxLen_), top = std::max(0, g.r0[i]), bottom = g.r1[i] + 1;
-      g.box[i] = {std::max(0, bottom) * line + 4 * static_cast<int>(sj), top * line + 4 * static_cast<int>(sj)};
+      const int top = std::max(0, g.r0[i]), bottom = g.r1[i] + 1;
+      g.box[i] = {std::max(0, bottom) * line + 4 * static_cast<int>(sj),
+                  top * line + 4 * static_cast<int>(sj)};
       const int cnt = (g.k1[sj] + 1 - g.k0[sj]) * (bottom - top);
       g.cnt[i] = static_cast<float>(cnt);
       g.inv[i] = static_cast<float>(1.0 / (static_cast<double>(cnt) * kIntegralOne));
@@ -245,9 +273,16 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
 
 bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row) {
   Geometry& g = geom_[h.index];
-  // The camera's bearings changed (first frame, other horizon slope): buildColumnBoxes has rebuilt
-  // the horizontal part of this geometry (shared by the offsets); the rows differ per offset.
-  if (!geometryCurrent(scan, g)) buildGeometry(scan, h, g);
+  // The camera's bearings changed (first frame, other pitch or horizon slope): buildColumnBoxes has
+  // rebuilt the geometry of the first hypothesis of h's group (same warp, other offsets); h takes its
+  // horizontal part and builds only its rows.
+  if (!geometryCurrent(scan, g)) {
+    const Geometry& lead = geom_[h.index - h.index % p_.offsets_px.size()];
+    if (&lead != &g && geometryCurrent(scan, lead))
+      buildGeometryLike(lead, h, g);
+    else
+      buildGeometry(scan, h, g);
+  }
   jmin_ = g.jmin;
   jmax_ = g.jmax;
   const int len = jmax_ - jmin_ + 1;

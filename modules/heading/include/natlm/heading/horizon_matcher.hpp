@@ -66,7 +66,7 @@ class HorizonMatcher final : public Estimator {
   struct Channel {  // one template row and colour channel of the ring, padded circularly
     std::vector<float> r;
     std::vector<std::int32_t> pairs;  // r in fixed point, as the fixed-point kernel reads it
-    std::vector<double> sum, sum2;  // prefix sums of r and r^2
+    std::vector<double> sum, sum2;    // prefix sums of r and r^2
   };
   struct Hypothesis {
     double scale, skew, oblique_deg, offset_px, screen;
@@ -84,11 +84,16 @@ class HorizonMatcher final : public Estimator {
     struct Box {              // entries of the column-box table of sample j's box on template row k
       int bottom, top;
     };
-    std::vector<Box> box;        // [k * maxLen + j], as r0 / r1
+    std::vector<Box> box;         // [k * maxLen + j], as r0 / r1
     std::vector<float> cnt, inv;  // pixels in that box and 1 / pixels
     std::vector<float> w;
+    std::vector<float> vs;  // vertical magnification at sample j
   };
   void buildGeometry(const HorizonScan& scan, const Hypothesis& h, Geometry& g) const;
+  /// The rows part of h's geometry, its horizontal part taken from `like` (a hypothesis that differs
+  /// from h only in its vertical offset, whose geometry is current).
+  void buildGeometryLike(const Geometry& like, const Hypothesis& h, Geometry& g) const;
+  void buildRows(const Hypothesis& h, Geometry& g) const;
   void buildColumnBoxes(const HorizonScan& scan);
   static bool geometryCurrent(const HorizonScan& scan, const Geometry& g);
   bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
@@ -129,7 +134,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<std::int32_t> colSum_;    // one row in fixed point, four planes
   std::vector<std::int32_t> rowSums_;   // one row's running sums, when no other matcher reads the band
   std::vector<std::vector<std::int32_t>> boxes_;  // per geometry (scale, skew, oblique): buildColumnBoxes
-  const HorizonMatcher* shared_ = nullptr;  // whose integral image to read (null: our own)
+  const HorizonMatcher* shared_ = nullptr;        // whose integral image to read (null: our own)
   std::size_t stride_ = 0, maxLen_ = 0;
 };
 
