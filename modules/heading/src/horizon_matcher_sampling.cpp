@@ -147,10 +147,15 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
 }
 
 bool HorizonMatcher::geometryCurrent(const HorizonScan& scan, const Geometry& g) {
+  // A small change of pitch or roll moves every column's bearing a little (the outermost by about 0.03
+  // degrees per degree of pitch): up to kGeometryToleranceDeg the samples stay where they were (half
+  // a pixel at the image's edge, a twentieth of a work bin), so the geometry is kept.
+  constexpr float kGeometryToleranceDeg = 0.1f;
   const std::vector<float>& bearing = scan.bearing_deg;
-  return g.cols == static_cast<int>(bearing.size()) && g.front == bearing.front() &&
-         g.back == bearing.back() && g.rows == scan.rows && g.row0 == scan.row_offset_px.front() &&
-         g.row1 == scan.row_offset_px.back();
+  return g.cols == static_cast<int>(bearing.size()) &&
+         std::fabs(g.front - bearing.front()) <= kGeometryToleranceDeg &&
+         std::fabs(g.back - bearing.back()) <= kGeometryToleranceDeg && g.rows == scan.rows &&
+         g.row0 == scan.row_offset_px.front() && g.row1 == scan.row_offset_px.back();
 }
 
 namespace {
