@@ -19,7 +19,7 @@ default:                  # the project's estimator (docs/heading.md)
   segment_floor: -1.0     # lowest correlation one part contributes (clips occluded parts), [-1, 1]
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
-  temperature: 1.0        # correlation-score units per e-fold of probability, [1e-4, 100]
+  temperature: 0.85        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
