@@ -37,7 +37,7 @@ class HorizonMatcher final : public Estimator {
     double segment_floor = -1.0;      ///< lowest correlation a part contributes (clips occluded parts)
     int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
-    double temperature = 1.0;     ///< score units per e-fold of probability
+    double temperature = 0.85;    ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     double min_contrast = 4.0;    ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
