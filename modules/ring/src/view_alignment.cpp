@@ -149,19 +149,20 @@ OverlapMeans overlapMeans(const Profile& a, const Profile& b, double shift, doub
   return o;
 }
 
-// Least squares x_a - x_b = d over the pairs, with a prior pulling every x towards 0.
+// Weighted least squares x_a - x_b = d over the pairs (weight w = 1 / sd^2 each), with a prior
+// pulling every x towards 0.
 std::vector<double> solvePairs(int n, const std::vector<int>& pa, const std::vector<int>& pb,
-                               const std::vector<double>& d, double measureSigma, double priorSigma) {
+                               const std::vector<double>& d, const std::vector<double>& w,
+                               double priorSigma) {
   cv::Mat A = cv::Mat::eye(n, n, CV_64F) / (priorSigma * priorSigma);
   cv::Mat rhs(n, 1, CV_64F, cv::Scalar(0)), x;
-  const double w = 1.0 / (measureSigma * measureSigma);
   for (std::size_t k = 0; k < d.size(); ++k) {
-    A.at<double>(pa[k], pa[k]) += w;
-    A.at<double>(pb[k], pb[k]) += w;
-    A.at<double>(pa[k], pb[k]) -= w;
-    A.at<double>(pb[k], pa[k]) -= w;
-    rhs.at<double>(pa[k]) += w * d[k];
-    rhs.at<double>(pb[k]) -= w * d[k];
+    A.at<double>(pa[k], pa[k]) += w[k];
+    A.at<double>(pb[k], pb[k]) += w[k];
+    A.at<double>(pa[k], pb[k]) -= w[k];
+    A.at<double>(pb[k], pa[k]) -= w[k];
+    rhs.at<double>(pa[k]) += w[k] * d[k];
+    rhs.at<double>(pb[k]) -= w[k] * d[k];
   }
   cv::solve(A, rhs, x, cv::DECOMP_CHOLESKY);
   std::vector<double> out(sz(n));
@@ -261,41 +262,31 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
       rep.pairs.push_back(m);
     }
   }
-  // Least squares with a prior, reweighted twice so one wrong pair cannot drag the ring (Huber, 1 deg).
-  std::vector<double> w(rep.pairs.size());
-  for (std::size_t k = 0; k < w.size(); ++k)
-    w[k] = rep.pairs[k].used ? 1.0 / (p.measure_sigma_deg * p.measure_sigma_deg) : 0.0;
-  cv::Mat c(n, 1, CV_64F, cv::Scalar(0));
-  for (int it = 0; it < 3; ++it) {
-    cv::Mat A = cv::Mat::eye(n, n, CV_64F) / (p.prior_sigma_deg * p.prior_sigma_deg);
-    cv::Mat rhs(n, 1, CV_64F, cv::Scalar(0));
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      if (w[k] <= 0) continue;
-      const PairMeasurement& m = rep.pairs[k];
-      double wk = w[k];
-      if (it > 0) {
-        const double res = std::fabs(c.at<double>(m.b) - c.at<double>(m.a) - m.turn_error_deg);
-        wk *= std::min(1.0, 1.0 / std::max(res, 1e-9));
-      }
-      A.at<double>(m.a, m.a) += wk;
-      A.at<double>(m.b, m.b) += wk;
-      A.at<double>(m.a, m.b) -= wk;
-      A.at<double>(m.b, m.a) -= wk;
-      rhs.at<double>(m.b) += wk * m.turn_error_deg;
-      rhs.at<double>(m.a) -= wk * m.turn_error_deg;
+  // Least squares with a prior, reweighted twice so one wrong pair cannot drag the ring (Huber, 1 deg):
+  // c_b - c_a = measured turn error for every used pair.
+  std::vector<int> tb, ta;
+  std::vector<double> turn;
+  for (const auto& m : rep.pairs)
+    if (m.used) {
+      tb.push_back(m.b);
+      ta.push_back(m.a);
+      turn.push_back(m.turn_error_deg);
     }
-    cv::solve(A, rhs, c, cv::DECOMP_CHOLESKY);
+  const double w0 = 1.0 / (p.measure_sigma_deg * p.measure_sigma_deg);
+  std::vector<double> w(turn.size(), w0), c(sz(n), 0.0);
+  for (int it = 0; it < 3; ++it) {
+    if (it > 0)
+      for (std::size_t k = 0; k < turn.size(); ++k)
+        w[k] = w0 * std::min(1.0, 1.0 / std::max(std::fabs(c[sz(tb[k])] - c[sz(ta[k])] - turn[k]), 1e-9));
+    c = solvePairs(n, tb, ta, turn, w, p.prior_sigma_deg);
   }
   double ss = 0;
-  int used = 0;
-  for (const auto& m : rep.pairs) {
-    if (!m.used) continue;
-    const double r = c.at<double>(m.b) - c.at<double>(m.a) - m.turn_error_deg;
+  for (std::size_t k = 0; k < turn.size(); ++k) {
+    const double r = c[sz(tb[k])] - c[sz(ta[k])] - turn[k];
     ss += r * r;
-    ++used;
   }
-  rep.rms_residual_deg = used ? std::sqrt(ss / used) : 0.0;
-  for (int i = 0; i < n; ++i) rep.correction_deg[sz(i)] = c.at<double>(i);
+  rep.rms_residual_deg = turn.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(turn.size()));
+  rep.correction_deg = c;
   if (p.photometric) {
     // Mean colours of every overlap at the corrected turn: log Y ratios give the exposure, U and V
     // differences the white balance, each view relative to the others.
@@ -314,9 +305,11 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
       dv.push_back(o.a[2] - o.b[2]);
     }
     if (!dy.empty()) {
-      const auto ly = solvePairs(n, ia, ib, dy, 0.02, p.gain_prior);
-      const auto ou = solvePairs(n, ia, ib, du, 1.0, p.offset_prior);
-      const auto ov = solvePairs(n, ia, ib, dv, 1.0, p.offset_prior);
+      // sd 0.02 of a log ratio, 1 grey level of an offset per overlap
+      const auto ly =
+          solvePairs(n, ia, ib, dy, std::vector<double>(dy.size(), 1.0 / (0.02 * 0.02)), p.gain_prior);
+      const auto ou = solvePairs(n, ia, ib, du, std::vector<double>(du.size(), 1.0), p.offset_prior);
+      const auto ov = solvePairs(n, ia, ib, dv, std::vector<double>(dv.size(), 1.0), p.offset_prior);
       for (int i = 0; i < n; ++i) {
         rep.y_gain[sz(i)] = std::exp(ly[sz(i)]);
         rep.u_offset[sz(i)] = ou[sz(i)];
