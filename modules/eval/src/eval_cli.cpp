@@ -98,6 +98,12 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
   if (!plotsDir.empty()) writePlots(ds, results, scores, plotsDir, plotFrames);
   std::size_t scored = 0;
   for (const auto& s : scores) scored += s.frames_scored;
+  if (scored == 0)
+    std::cerr << "natlm evaluate: nothing scored: "
+              << (scores.front().frames_with_truth == 0
+                      ? "no frame of " + ds.pathOf("frames.csv") + " has a centre_heading_deg (ground truth)"
+                      : std::string("no result matches a frame with ground truth"))
+              << "\n";
   return scored ? 0 : 1;
 }
 
