@@ -88,6 +88,10 @@ TEST(ViewAlignment, DisabledOrBadParameters) {
   mixed = v.views;
   mixed[1].heading_deg = std::nan("");
   EXPECT_THROW((void)ring::alignViews(mixed, ring::AlignParams{}), std::invalid_argument);
+  // A report for other views is refused.
+  std::vector<ring::CalibrationView> fewer(v.views.begin(), v.views.begin() + 4);
+  EXPECT_THROW(ring::applyAlignment(ring::alignViews(v.views, ring::AlignParams{}), fewer),
+               std::invalid_argument);
 }
 
 TEST(ViewAlignment, FindsAViewTakenAtAnotherExposureAndWhiteBalance) {

@@ -74,6 +74,28 @@ Profile resample(const HorizonScan& s, double step) {
   return p;
 }
 
+// Where view b's samples fall under view a's at b-bearing = a-bearing - shift: a's sample m of a row
+// sits between b's samples base + m and base + m + 1, at fraction f.
+struct OverlapGrid {
+  int base;
+  double f;
+  OverlapGrid(const Profile& a, const Profile& b, double shift, double step) {
+    const double off = (a.b0 - shift - b.b0) / step;  // b index of a's sample 0
+    base = static_cast<int>(std::floor(off));
+    f = off - base;
+  }
+  // fn(ia, ib0, ib1) for every sample of row r valid in both views, in order along the row.
+  template <class Fn>
+  void row(const Profile& a, const Profile& b, int r, Fn&& fn) const {
+    for (int m = std::max(0, -base); m < a.count; ++m) {
+      const int k = base + m;
+      if (k + 1 >= b.count) break;
+      const std::size_t ia = a.at(r, m), ib0 = b.at(r, k), ib1 = b.at(r, k + 1);
+      if (a.valid[ia] && b.valid[ib0] && b.valid[ib1]) fn(ia, ib0, ib1);
+    }
+  }
+};
+
 // Normalised correlation, pooled over the channels with contrast, of view a's samples against view b's
 // at b-bearing = a-bearing - shift (linear interpolation in b). Every row is centred on its own mean
 // over the overlap, so only what changes along the horizon counts: a blank wall above a floor has
@@ -81,29 +103,25 @@ Profile resample(const HorizonScan& s, double step) {
 // contrast.
 double overlapScore(const Profile& a, const Profile& b, double shift, double step, double minStd,
                     int minCount) {
-  const double off = (a.b0 - shift - b.b0) / step;  // b index of a's sample 0
-  const int base = static_cast<int>(std::floor(off));
-  const double f = off - base;
+  const OverlapGrid g(a, b, shift, step);
   // Pooled over the channels with contrast: a channel counts by its variance along the horizon, so
   // a nearly flat chroma channel's noise cannot outvote the luma's edges.
   double tab = 0.0, taa = 0.0, tbb = 0.0;
   for (int ch = 0; ch < 3; ++ch) {
+    const std::vector<float>& ca = a.ch[ch];
+    const std::vector<float>& cb = b.ch[ch];
     double n = 0, cab = 0, caa = 0, cbb = 0;
     for (int r = 0; r < a.rows; ++r) {
       double nr = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-      for (int m = std::max(0, -base); m < a.count; ++m) {
-        const int k = base + m;
-        if (k + 1 >= b.count) break;
-        const std::size_t ia = a.at(r, m), ib0 = b.at(r, k), ib1 = b.at(r, k + 1);
-        if (!a.valid[ia] || !b.valid[ib0] || !b.valid[ib1]) continue;
-        const double x = a.ch[ch][ia], y = (1 - f) * b.ch[ch][ib0] + f * b.ch[ch][ib1];
+      g.row(a, b, r, [&](std::size_t ia, std::size_t ib0, std::size_t ib1) {
+        const double x = ca[ia], y = (1 - g.f) * cb[ib0] + g.f * cb[ib1];
         nr += 1;
         sa += x;
         sb += y;
         saa += x * x;
         sbb += y * y;
         sab += x * y;
-      }
+      });
       if (nr < 2) continue;
       n += nr;
       cab += sab - sa * sb / nr;
@@ -126,21 +144,15 @@ struct OverlapMeans {
 };
 OverlapMeans overlapMeans(const Profile& a, const Profile& b, double shift, double step) {
   OverlapMeans o;
-  const double off = (a.b0 - shift - b.b0) / step;
-  const int base = static_cast<int>(std::floor(off));
-  const double f = off - base;
+  const OverlapGrid g(a, b, shift, step);
   for (int r = 0; r < a.rows; ++r)
-    for (int m = std::max(0, -base); m < a.count; ++m) {
-      const int k = base + m;
-      if (k + 1 >= b.count) break;
-      const std::size_t ia = a.at(r, m), ib0 = b.at(r, k), ib1 = b.at(r, k + 1);
-      if (!a.valid[ia] || !b.valid[ib0] || !b.valid[ib1]) continue;
+    g.row(a, b, r, [&](std::size_t ia, std::size_t ib0, std::size_t ib1) {
       o.n += 1;
       for (int ch = 0; ch < 3; ++ch) {
         o.a[ch] += a.ch[ch][ia];
-        o.b[ch] += (1 - f) * b.ch[ch][ib0] + f * b.ch[ch][ib1];
+        o.b[ch] += (1 - g.f) * b.ch[ch][ib0] + g.f * b.ch[ch][ib1];
       }
-    }
+    });
   if (o.n > 0)
     for (int ch = 0; ch < 3; ++ch) {
       o.a[ch] /= o.n;
@@ -318,6 +330,18 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
     }
   }
   return rep;
+}
+
+void applyAlignment(const AlignReport& r, std::vector<CalibrationView>& views) {
+  if (r.correction_deg.size() != views.size() || r.y_gain.size() != views.size() ||
+      r.u_offset.size() != views.size() || r.v_offset.size() != views.size())
+    throw std::invalid_argument("applyAlignment: the report is for another number of views");
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    views[i].heading_deg += r.correction_deg[i];
+    views[i].y_gain = r.y_gain[i];
+    views[i].u_offset = r.u_offset[i];
+    views[i].v_offset = r.v_offset[i];
+  }
 }
 
 std::string describe(const AlignReport& r) {

@@ -35,9 +35,10 @@ int main() {
     }
   }
   std::vector<natlm::ring::CalibrationView> views{{&a, 0.0}, {&b, 40.0}};
-  const auto align = natlm::ring::alignViews(
-      views, natlm::ring::loadAlignParams(natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/ring.yml")));
-  for (std::size_t i = 0; i < views.size(); ++i) views[i].heading_deg += align.correction_deg[i];
+  natlm::ring::applyAlignment(
+      natlm::ring::alignViews(views, natlm::ring::loadAlignParams(
+                                         natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/ring.yml"))),
+      views);
   const natlm::ring::Ring stitched = natlm::ring::buildRing(views, 0.25);
   std::printf("consumer: calibration ring of %d bins from %zu views\n", stitched.bins, views.size());
   auto est = natlm::heading::makeEstimator("default", &cfg);

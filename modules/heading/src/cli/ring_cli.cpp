@@ -63,12 +63,7 @@ int ringBuild(const std::vector<std::string>& args) {
   const ring::AlignParams align = ring::loadAlignParams(cfg.ring);
   if (align.enabled && views.size() > 1) {
     const ring::AlignReport ar = ring::alignViews(views, align);
-    for (std::size_t i = 0; i < views.size(); ++i) {
-      views[i].heading_deg += ar.correction_deg[i];
-      views[i].y_gain = ar.y_gain[i];
-      views[i].u_offset = ar.u_offset[i];
-      views[i].v_offset = ar.v_offset[i];
-    }
+    ring::applyAlignment(ar, views);
     std::fputs(ring::describe(ar).c_str(), stdout);
   }
   ring::RingBuildReport report;

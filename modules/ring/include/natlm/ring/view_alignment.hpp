@@ -57,6 +57,10 @@ struct AlignReport {
 /// or without overlaps keep correction 0. Throws std::invalid_argument for bad parameters.
 AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignParams& params);
 
+/// Puts the report's corrections into the views (heading, Y gain, U and V offsets), ready for buildRing.
+/// Throws std::invalid_argument when the report is for another number of views.
+void applyAlignment(const AlignReport& report, std::vector<CalibrationView>& views);
+
 /// A one-line-per-view summary for the CLI.
 std::string describe(const AlignReport& report);
 
