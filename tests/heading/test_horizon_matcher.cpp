@@ -49,6 +49,54 @@ TEST(HorizonMatcher, PeaksBetweenWorkBinsStayBetweenThem) {
   EXPECT_GE(exact, 5) << "of 7 odd headings found to the degree";
 }
 
+TEST(HorizonMatcher, LikelihoodBlurWidensThePeakAndKeepsItsPlace) {
+  // One sharp peak of scores at work bin 50 (100 degrees): blurred by 3 degrees sd the distribution
+  // still sums to one and peaks there, and the mass within 2 degrees of the peak falls.
+  std::vector<double> scores(180, 0.0);
+  scores[50] = 1.0;
+  scores[49] = scores[51] = 0.6;
+  HeadingLikelihood sharp, blurred;
+  sharp.p.assign(360, 0.0f);
+  blurred.p.assign(360, 0.0f);
+  std::vector<float> scratch(360 + 2 * 120 + 1);
+  heading::likelihoodFromScores(scores, true, 0.1, 0.02, sharp);
+  heading::likelihoodFromScores(scores, true, 0.1, 0.02, blurred, 3.0, &scratch);
+  EXPECT_NEAR(std::accumulate(blurred.p.begin(), blurred.p.end(), 0.0), 1.0, 1e-4);
+  EXPECT_NEAR(test::argmax(blurred.p), 100.0, 1.0);
+  auto near = [](const HeadingLikelihood& h) {
+    double m = 0.0;
+    for (int d = -2; d <= 2; ++d) m += h.p[static_cast<std::size_t>(100 + d)];
+    return m;
+  };
+  EXPECT_LT(near(blurred), 0.8 * near(sharp));
+  EXPECT_GT(blurred.modes[0].spread_deg, sharp.modes[0].spread_deg + 1.0f);
+  // The blur wraps around 0 / 360 degrees: a peak at 0 spreads to both sides alike.
+  std::vector<double> atZero(180, 0.0);
+  atZero[0] = 1.0;
+  heading::likelihoodFromScores(atZero, true, 0.1, 0.0, blurred, 3.0, &scratch);
+  EXPECT_NEAR(blurred.p[3], blurred.p[357], 1e-6f);
+  EXPECT_GT(blurred.p[3], 1e-3f);
+}
+
+TEST(HorizonMatcher, ParallaxBlurGrowsWithTheWinningMagnification) {
+  // One view matched by a single hypothesis of magnification 2 (as from near the wall) or 1 (the
+  // ring's own scale): parallax_blur_deg widens the peak of the first by about its amount (log2 2 = 1)
+  // and leaves the second as it is.
+  const auto world = test::SegmentWorld::random(13, 30);
+  const auto ring = test::ringOf(world);
+  auto spread = [&](double blur, double magnification) {
+    heading::HorizonMatcher::Params p;
+    p.scales = {magnification};
+    p.peak_blur_deg = 0.0;
+    p.parallax_blur_deg = blur;
+    heading::HorizonMatcher m(p);
+    m.prepare(ring);
+    return run(m, test::scanOf(world, 140.0)).modes[0].spread_deg;
+  };
+  EXPECT_GT(spread(3.0, 2.0), spread(0.0, 2.0) + 1.0f);
+  EXPECT_NEAR(spread(3.0, 1.0), spread(0.0, 1.0), 1e-3f);  // log2(1) = 0: no blur at the ring's scale
+}
+
 TEST(HorizonMatcher, UniformSurroundingsGiveAFlatDistribution) {
   const auto world = test::SegmentWorld::uniform(150, 120, 135);
   const auto ring = test::ringOf(world);

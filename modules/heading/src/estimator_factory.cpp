@@ -42,6 +42,8 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
       p.marginalise = c.boolean("marginalise");
       p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
       p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
+      p.peak_blur_deg = c.number("peak_blur_deg", 0.0, 30.0);
+      p.parallax_blur_deg = c.number("parallax_blur_deg", 0.0, 30.0);
       p.min_contrast = c.number("min_contrast", 0.0, 255.0);
       p.fixed_point = c.boolean("fixed_point");
       const auto w = c.numbers("channel_weight");

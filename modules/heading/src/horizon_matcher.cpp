@@ -11,7 +11,8 @@
 namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
-constexpr std::size_t kMaxCols = 1025;  // band columns reserved for (the sampler's max_cols + 1)
+constexpr std::size_t kMaxCols = 1025;
+constexpr int kMaxBlurTaps = 120;  // the widest blur kernel, output bins either side  // band columns reserved for (the sampler's max_cols + 1)
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 }  // namespace
@@ -27,6 +28,9 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   for (double o : p_.obliques_deg)
     if (!(std::fabs(o) < 80.0)) throw std::invalid_argument("obliques_deg must be in (-80, 80)");
   if (!(p_.temperature > 0.0)) throw std::invalid_argument("temperature must be > 0");
+  if (!(p_.parallax_blur_deg >= 0.0 && p_.parallax_blur_deg <= 30.0) ||
+      !(p_.peak_blur_deg >= 0.0 && p_.peak_blur_deg <= 30.0))
+    throw std::invalid_argument("peak_blur_deg and parallax_blur_deg must be in [0, 30]");
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
@@ -119,6 +123,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
+  winner_.assign(sz(n_), 0);
+  blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
 }
 
 void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l, double weight,
@@ -278,6 +284,11 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   for (const auto& h : chosen) {
     scoreHypothesis(scan, h, 0, rows);
     std::copy(scoreF_.begin(), scoreF_.begin() + n_, score_.begin());
+    if (p_.parallax_blur_deg > 0.0) {  // who wins where (before best_ takes the new scores)
+      const auto id = static_cast<std::uint16_t>(&h - chosen.data());
+      for (int c = 0; c < n_; ++c)
+        if (!any || score_[sz(c)] > best_[sz(c)]) winner_[sz(c)] = id;
+    }
     if (!any) {
       std::copy(score_.begin(), score_.end(), best_.begin());
       any = true;
@@ -298,11 +309,21 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   out.p.resize(sz(p_.bins));
   out.stamp_us = scan.stamp_us;
   const bool informative = score(scan);
-  likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out);
+  double blur = 0.0;
+  if (informative && p_.parallax_blur_deg > 0.0) {
+    const auto top = static_cast<std::size_t>(std::max_element(best_.begin(), best_.end()) - best_.begin());
+    const bool screened = p_.prescreen_keep > 0 && sz(p_.prescreen_keep) < hyps_.size();
+    const double scale = (screened ? kept_ : hyps_)[winner_[top]].scale;
+    blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(scale)));
+  } else if (informative) {
+    blur = p_.peak_blur_deg;
+  }
+  likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out, blur, &blur_);
 }
 
 void likelihoodFromScores(const std::vector<double>& best, bool informative, double temperature,
-                          double uniform_floor, HeadingLikelihood& out) {
+                          double uniform_floor, HeadingLikelihood& out, double blur_sd_deg,
+                          std::vector<float>* scratch) {
   const int n = static_cast<int>(best.size()), bins = out.bins();
   const double mx = informative ? *std::max_element(best.begin(), best.end()) : 0.0;
   // Scores live on n work bins; output bin k (centre k * 360 / bins) interpolates them with a
@@ -323,6 +344,27 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
         informative ? static_cast<double>(std::exp(static_cast<float>((sc - mx) / temperature))) : 1.0;
     out.p[sz(k)] = static_cast<float>(e);
     sum += e;
+  }
+  const double binDeg = 360.0 / bins;
+  if (blur_sd_deg > 0.2 * binDeg && scratch != nullptr) {
+    // Circular Gaussian smoothing; the kernel's weights sum to one, so `sum` stays the total.
+    const double sd = blur_sd_deg / binDeg;
+    const int taps = std::min({kMaxBlurTaps, bins / 2 - 1, static_cast<int>(std::ceil(3.0 * sd))});
+    if (scratch->size() < sz(bins + 2 * taps)) throw std::logic_error("likelihoodFromScores: scratch too small");
+    std::array<float, 2 * kMaxBlurTaps + 1> kern{};
+    double ksum = 0.0;
+    for (int d = -taps; d <= taps; ++d) ksum += std::exp(-0.5 * d * d / (sd * sd));
+    for (int d = -taps; d <= taps; ++d)
+      kern[sz(d + taps)] = static_cast<float>(std::exp(-0.5 * d * d / (sd * sd)) / ksum);
+    float* pad = scratch->data();  // out.p with `taps` bins of the other end on either side
+    std::copy_n(out.p.end() - taps, taps, pad);
+    std::copy(out.p.begin(), out.p.end(), pad + taps);
+    std::copy_n(out.p.begin(), taps, pad + taps + bins);
+    for (int k = 0; k < bins; ++k) {
+      float acc = 0.0f;
+      for (int d = 0; d <= 2 * taps; ++d) acc += kern[sz(d)] * pad[k + d];
+      out.p[sz(k)] = acc;
+    }
   }
   const double floor = uniform_floor / bins;
   for (auto& x : out.p) x = static_cast<float>((1.0 - uniform_floor) * x / sum + floor);

@@ -39,6 +39,12 @@ class HorizonMatcher final : public Estimator {
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
     double temperature = 0.85;    ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
+    /// The distribution is smoothed by a Gaussian of sd hypot(peak_blur_deg, parallax_blur_deg *
+    /// |log2(scale)|) degrees, scale the winning hypothesis's magnification: a peak is only as sharp as
+    /// the template's resolution allows, and a view from far off the centre (a magnification far from
+    /// 1) matches the ring less exactly where it peaks. Both 0: no blur.
+    double peak_blur_deg = 1.0;
+    double parallax_blur_deg = 1.5;
     double min_contrast = 4.0;    ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
     /// Correlate in int16 fixed point (twice the samples per instruction) instead of float; the
@@ -118,6 +124,8 @@ class HorizonMatcher final : public Estimator {
   std::vector<float> lineW_, lz_, acc_;
   std::vector<std::int16_t> lzFixed_;  // lz_ in fixed point (fixed_point)
   std::vector<double> score_, best_;
+  std::vector<std::uint16_t> winner_;  // per work bin: the hypothesis with the best score (parallax_blur_deg)
+  std::vector<float> blur_;            // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
   struct InvStd {
     int first = -1, span = -1;
@@ -138,9 +146,12 @@ class HorizonMatcher final : public Estimator {
   std::size_t stride_ = 0, maxLen_ = 0;
 };
 
-/// exp((score - max) / temperature) over work bins, interpolated into out.p's bins, mixed with a
+/// exp((score - max) / temperature) over work bins, interpolated into out.p's bins, smoothed by a
+/// circular Gaussian of blur_sd_deg when that is > 0 (`scratch` holds out.p's bins plus 2 * 3 sd then),
+/// mixed with a
 /// uniform share, then summarised; a flat distribution when `informative` is false.
 void likelihoodFromScores(const std::vector<double>& scores, bool informative, double temperature,
-                          double uniform_floor, HeadingLikelihood& out);
+                          double uniform_floor, HeadingLikelihood& out, double blur_sd_deg = 0.0,
+                          std::vector<float>* scratch = nullptr);
 
 }  // namespace natlm::heading
