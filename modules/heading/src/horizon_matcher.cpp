@@ -15,6 +15,21 @@ constexpr std::size_t kMaxCols = 1025;
 constexpr int kMaxBlurTaps = 120;  // the widest blur kernel, output bins either side  // band columns reserved for (the sampler's max_cols + 1)
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
+// inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
+// sums s1 (of r) and s2 (of r^2). Real frames recompute it whenever a hypothesis's visible span
+// changes, so it has an AVX2 clone (four doubles per instruction; the same operations, so the same
+// values).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void windowInverseStds(const double* s1, const double* s2, int span, int n, double min_var, float* inv) {
+  for (int c = 0; c < n; ++c) {
+    const double m = (s1[c + span] - s1[c]) / span;
+    const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
+    inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
+  }
+}
+
 }  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
@@ -209,14 +224,8 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     }
   }
   if (cache.first != first || cache.span != span || cache.ring != &ring) {
-    const double minVar = minStd * minStd;
-    const double* s1 = ring.sum.data() + first;
-    const double* s2 = ring.sum2.data() + first;
-    for (int c = 0; c < n_; ++c) {
-      const double m = (s1[c + span] - s1[c]) / span;
-      const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, minVar);
-      cache.inv[sz(c)] = static_cast<float>(1.0 / std::sqrt(rv));
-    }
+    windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
+                      cache.inv.data());
     cache.first = first;
     cache.span = span;
     cache.ring = &ring;

@@ -257,13 +257,24 @@ void HorizonMatcher::buildGeometryLike(const Geometry& like, const Hypothesis& h
 
 void HorizonMatcher::buildRows(const Hypothesis& h, Geometry& g) const {
   const int line = 4 * static_cast<int>(maxLen_);
+  // The scale warp magnifies every sample alike: each template row's window is then the same for
+  // all samples, found once (rowWindow is most of this function's cost on real frames).
+  const bool uniform = p_.obliques_deg.empty();
+  float lastVs = -1.0f;
   for (int j = g.jmin; j <= g.jmax; ++j) {
     const auto sj = sz(j - g.jmin);
     const double vs = g.vs[sj];
+    const bool same = uniform && j > g.jmin && g.vs[sj] == lastVs;
+    lastVs = g.vs[sj];
     for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
       const std::size_t i = k * maxLen_ + sj;
-      rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
-                std::max(vs * p_.band_half_px, 1.0), g.r0[i], g.r1[i]);
+      if (same) {
+        g.r0[i] = g.r0[i - 1];
+        g.r1[i] = g.r1[i - 1];
+      } else {
+        rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
+                  std::max(vs * p_.band_half_px, 1.0), g.r0[i], g.r1[i]);
+      }
       // The box's two entries in the column-box table (see buildColumnBoxes), its pixel count and
       // the factor that turns its fixed-point sum into a mean.
       const int top = std::max(0, g.r0[i]), bottom = g.r1[i] + 1;
