@@ -180,3 +180,44 @@ TEST(HorizonSampler, ConstantElevationRowsKeepOneHeightAcrossTheImage) {
   EXPECT_GT(std::fabs(flat.y[flat.at(top, edge)] - flat.y[flat.at(top, mid)]), 2.0);
   EXPECT_FLOAT_EQ(elev.row_offset_px[0], flat.row_offset_px[0]);  // offsets as at the foot
 }
+
+TEST(HorizonSampler, SimdRowsGiveThePortableValues) {
+  // Random BGR and YUYV images, a steep line that leaves the image (blocks at the borders take the
+  // portable path), odd sizes and a padded stride: the SIMD rows (where the CPU has them) and the
+  // portable loop give the same samples and the same validity.
+  cv::Mat bgr(157, 203, CV_8UC3);
+  cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(255));
+  std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(160 * 2 + 8) * 121);
+  cv::Mat yuyvMat(121, 160 * 2 + 8, CV_8UC1, yuyv.data());
+  cv::randu(yuyvMat, cv::Scalar::all(0), cv::Scalar::all(255));
+  for (const auto& line : {HorizonLine{0, 60.3, 202, 71.9}, HorizonLine{0, 10.0, 202, 150.0},
+                           HorizonLine{0, -30.0, 202, 40.0}}) {
+    for (int format = 0; format < 2; ++format) {
+      CameraFrame f;
+      if (format == 0) {
+        f = horizon::frameFromMat(bgr, line, {203, 157, 190.0, 190.0, 101.0, 78.0, 0.5});
+      } else {
+        f.image = {yuyv.data(), 160, 121, 160 * 2 + 8, PixelFormat::kYuyv};
+        f.horizon = line;
+        f.intrinsics = {160, 121, 150.0, 150.0, 79.5, 60.0, 0.5};
+      }
+      horizon::SamplerParams p{31, 1.7, 1.0, 1024, {}};
+      horizon::SamplerParams q = p;
+      q.simd = false;
+      HorizonScan a, b;
+      horizon::HorizonSampler(p).sample(f, a);
+      horizon::HorizonSampler(q).sample(f, b);
+      ASSERT_EQ(a.y.size(), b.y.size());
+      int valid = 0;
+      for (std::size_t i = 0; i < a.y.size(); ++i) {
+        ASSERT_EQ(a.valid[i], b.valid[i]) << "sample " << i << " format " << format;
+        valid += a.valid[i];
+        if (!a.valid[i]) continue;
+        ASSERT_NEAR(a.y[i], b.y[i], 1e-3f) << "sample " << i << " format " << format;
+        ASSERT_NEAR(a.u[i], b.u[i], 1e-3f) << "sample " << i << " format " << format;
+        ASSERT_NEAR(a.v[i], b.v[i], 1e-3f) << "sample " << i << " format " << format;
+      }
+      EXPECT_GT(valid, static_cast<int>(a.y.size()) / 4);
+    }
+  }
+}

@@ -12,7 +12,8 @@ namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 constexpr std::size_t kMaxCols = 1025;
-constexpr int kMaxBlurTaps = 120;  // the widest blur kernel, output bins either side  // band columns reserved for (the sampler's max_cols + 1)
+constexpr int kMaxBlurTaps = 120;  // the widest blur kernel, output bins either side  // band columns
+                                   // reserved for (the sampler's max_cols + 1)
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
@@ -359,7 +360,8 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
     // Circular Gaussian smoothing; the kernel's weights sum to one, so `sum` stays the total.
     const double sd = blur_sd_deg / binDeg;
     const int taps = std::min({kMaxBlurTaps, bins / 2 - 1, static_cast<int>(std::ceil(3.0 * sd))});
-    if (scratch->size() < sz(bins + 2 * taps)) throw std::logic_error("likelihoodFromScores: scratch too small");
+    if (scratch->size() < sz(bins + 2 * taps))
+      throw std::logic_error("likelihoodFromScores: scratch too small");
     std::array<float, 2 * kMaxBlurTaps + 1> kern{};
     double ksum = 0.0;
     for (int d = -taps; d <= taps; ++d) ksum += std::exp(-0.5 * d * d / (sd * sd));

@@ -280,10 +280,16 @@ void HorizonMatcher::buildRows(const Hypothesis& h, Geometry& g) const {
       const int top = std::max(0, g.r0[i]), bottom = g.r1[i] + 1;
       g.box[i] = {std::max(0, bottom) * line + 4 * static_cast<int>(sj),
                   top * line + 4 * static_cast<int>(sj)};
-      const int cnt = (g.k1[sj] + 1 - g.k0[sj]) * (bottom - top);
-      g.cnt[i] = static_cast<float>(cnt);
-      g.inv[i] = static_cast<float>(1.0 / (static_cast<double>(cnt) * kIntegralOne));
+      g.cnt[i] = static_cast<float>((g.k1[sj] + 1 - g.k0[sj]) * (bottom - top));
     }
+  }
+  // 1 / (count * kIntegralOne) in one vectorisable pass: both factors are exact in float, so the
+  // quotient is the correctly rounded one a double division would round to.
+  const auto len = sz(g.jmax - g.jmin + 1);
+  for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
+    const float* cnt = g.cnt.data() + k * maxLen_;
+    float* inv = g.inv.data() + k * maxLen_;
+    for (std::size_t j = 0; j < len; ++j) inv[j] = 1.0f / (cnt[j] * static_cast<float>(kIntegralOne));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "band_rows.hpp"
 #include "natlm/core/angles.hpp"
 #include "natlm/horizon/yuv.hpp"
 
@@ -21,68 +22,41 @@ HorizonSampler::HorizonSampler(const SamplerParams& params)
     : params_(params), mask_(params.occluders, params.max_cols) {
   if (params_.band_rows < 1 || params_.band_rows > 63)
     throw std::invalid_argument("band_rows must be in [1, 63]");
+  if (params_.max_cols < 1) throw std::invalid_argument("max_cols must be >= 1");
+  for (auto* v : {&lineU_, &lineV_, &rowStretch_})
+    v->assign(static_cast<std::size_t>(params_.max_cols), 0.0f);
+  avx2_ = params_.simd && detail::avx2RowsAvailable();
   if (!(params_.row_spacing_px > 0.0) || !(params_.column_step_px >= 0.25))
     throw std::invalid_argument("row_spacing_px must be > 0 and column_step_px >= 0.25");
 }
 
 namespace {
 
-// Bilinear sample of a BGR8 or YUYV image at (u, v); false outside [0, w-1] x [0, h-1]. The format
-// is a template parameter so that the per-sample path has no format branch.
-template <PixelFormat F>
-inline bool sampleYuv(const ImageView& im, double u, double v, Yuv& out) {
-  if (!(u >= 0.0) || !(v >= 0.0) || u > im.width - 1 || v > im.height - 1) return false;
-  const int u0 = std::min(static_cast<int>(u), im.width - 2 < 0 ? 0 : im.width - 2);
-  const int v0 = std::min(static_cast<int>(v), im.height - 2 < 0 ? 0 : im.height - 2);
-  const float fu = static_cast<float>(u - u0), fv = static_cast<float>(v - v0);
-  const int u1 = std::min(u0 + 1, im.width - 1), v1 = std::min(v0 + 1, im.height - 1);
-  const float w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
-  const std::uint8_t* r0 = im.data + static_cast<std::size_t>(v0) * im.stride;
-  const std::uint8_t* r1 = im.data + static_cast<std::size_t>(v1) * im.stride;
-  if constexpr (F == PixelFormat::kBgr8) {
-    float c[3];
-    for (int k = 0; k < 3; ++k) {
-      c[k] = w00 * r0[u0 * 3 + k] + w10 * r0[u1 * 3 + k] + w01 * r1[u0 * 3 + k] + w11 * r1[u1 * 3 + k];
-    }
-    out = bgrToYuv(c[0], c[1], c[2]);
-    return true;
-  } else {
-    // YUYV: Y at every pixel (byte 2u), U at byte 4*(u/2)+1 and V at 4*(u/2)+3 shared by a pixel pair.
-    auto yAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[2 * x]); };
-    auto uAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[4 * (x / 2) + 1]); };
-    auto vAt = [](const std::uint8_t* row, int x) { return static_cast<float>(row[4 * (x / 2) + 3]); };
-    out.y = w00 * yAt(r0, u0) + w10 * yAt(r0, u1) + w01 * yAt(r1, u0) + w11 * yAt(r1, u1);
-    out.u = w00 * uAt(r0, u0) + w10 * uAt(r0, u1) + w01 * uAt(r1, u0) + w11 * uAt(r1, u1);
-    out.v = w00 * vAt(r0, u0) + w10 * vAt(r0, u1) + w01 * vAt(r1, u0) + w11 * vAt(r1, u1);
-    return true;
-  }
-}
-
-// Every band sample: row r at offset o along the normal from the line point of column c.
-template <PixelFormat F>
-int sampleBand(const ImageView& im, double pu, double pv, double du, double dv, double nu, double nv,
-               double sMin, double step, double f_px, double dist, double rowScale, bool elevation,
-               HorizonScan& out) {
+// Every band sample, one band row at a time (the scan's rows lie contiguous in memory): row r at
+// offset o_r * k_c along the normal (nu, nv) from the line point (lu_c, lv_c) of column c. Single
+// precision is ample: image coordinates below 4096 carry about 2e-4 px of rounding.
+int sampleBand(const ImageView& im, const float* lu, const float* lv, const float* kc, float nu, float nv,
+               float rowScale, bool avx2, HorizonScan& out) {
   int validCount = 0;
-  for (int c = 0; c < out.cols; ++c) {
-    const double s = sMin + c * step;
-    // s grows to the right; bearings grow to the left (CCW).
-    out.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(bearingAlongHorizon(-s, dist, f_px));
-    const double lu = pu + s * du, lv = pv + s * dv;
-    // Constant elevation: a ray s pixels along the line is sqrt(f^2 + d^2 + s^2) long, so the same
-    // angle above the horizon lies that much farther from the line than at the foot (s = 0).
-    const double k = elevation ? std::sqrt(1.0 + s * s / (f_px * f_px + dist * dist)) : 1.0;
-    for (int r = 0; r < out.rows; ++r) {
-      const double o = k * rowScale * out.row_offset_px[static_cast<std::size_t>(r)];  // image pixels
-      Yuv yuv{0, 0, 0};
-      const bool ok = sampleYuv<F>(im, lu + o * nu, lv + o * nv, yuv);
-      const std::size_t i = out.at(r, c);
-      out.y[i] = yuv.y;
-      out.u[i] = yuv.u;
-      out.v[i] = yuv.v;
-      out.valid[i] = ok ? 1 : 0;
-      validCount += ok;
-    }
+  for (int r = 0; r < out.rows; ++r) {
+    const float o = rowScale * out.row_offset_px[static_cast<std::size_t>(r)];  // image pixels
+    const std::size_t base = out.at(r, 0);
+    const detail::BandRow row{lu,
+                              lv,
+                              kc,
+                              o * nu,
+                              o * nv,
+                              out.cols,
+                              out.y.data() + base,
+                              out.u.data() + base,
+                              out.v.data() + base,
+                              out.valid.data() + base};
+    if (avx2)
+      validCount += detail::sampleRowAvx2(im, row);
+    else if (im.format == PixelFormat::kBgr8)
+      validCount += detail::sampleRowPortable<PixelFormat::kBgr8>(im, row, 0, row.cols);
+    else
+      validCount += detail::sampleRowPortable<PixelFormat::kYuyv>(im, row, 0, row.cols);
   }
   return validCount;
 }
@@ -133,11 +107,24 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const double mid = 0.5 * (rows - 1);
   for (int r = 0; r < rows; ++r)
     out.row_offset_px[static_cast<std::size_t>(r)] = static_cast<float>((r - mid) * params_.row_spacing_px);
-  const int validCount = im.format == PixelFormat::kBgr8
-                             ? sampleBand<PixelFormat::kBgr8>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
-                                                              dist, pxScale, params_.constant_elevation, out)
-                             : sampleBand<PixelFormat::kYuyv>(im, pu, pv, du, dv, nu, nv, sMin, colStep, k.fx,
-                                                              dist, pxScale, params_.constant_elevation, out);
+  // Per column: its bearing, its point on the line and (constant elevation) how much farther from
+  // the line a row's elevation lies there: a ray s pixels along the line is sqrt(f^2 + d^2 + s^2)
+  // long, so the same angle above the horizon lies that much farther out than at the foot (s = 0).
+  float* lu = lineU_.data();
+  float* lv = lineV_.data();
+  float* kc = rowStretch_.data();
+  for (int c = 0; c < cols; ++c) {
+    const double s = sMin + c * colStep;
+    // s grows to the right; bearings grow to the left (CCW).
+    out.bearing_deg[static_cast<std::size_t>(c)] = static_cast<float>(bearingAlongHorizon(-s, dist, k.fx));
+    lu[c] = static_cast<float>(pu + s * du);
+    lv[c] = static_cast<float>(pv + s * dv);
+    kc[c] = params_.constant_elevation
+                ? static_cast<float>(std::sqrt(1.0 + s * s / (k.fx * k.fx + dist * dist)))
+                : 1.0f;
+  }
+  const auto fnu = static_cast<float>(nu), fnv = static_cast<float>(nv), fs = static_cast<float>(pxScale);
+  const int validCount = sampleBand(im, lu, lv, kc, fnu, fnv, fs, avx2_, out);
   if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
 }

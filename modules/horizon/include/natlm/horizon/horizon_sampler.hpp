@@ -3,6 +3,7 @@
 // A band of rows parallel to the line (not one row), bilinear interpolation, YUV output, the bearing
 // of every column relative to the optical axis, and a validity mask (outside the image, ...).
 #include <stdexcept>
+#include <vector>
 
 #include "natlm/horizon/occluder_mask.hpp"
 #include "natlm/interfaces/camera.hpp"
@@ -27,6 +28,9 @@ struct SamplerParams {
   /// a row means the same height in the surroundings at the image's edge as at its centre; the
   /// row offsets are those at the foot of the perpendicular from the principal point.
   bool constant_elevation = false;
+  /// Sample eight columns at a time with AVX2 where the CPU has it (the same values as the
+  /// portable loop); false: the portable loop always (tests compare the two).
+  bool simd = true;
 };
 
 /// The frame shows no horizon: the line lies wholly outside the image (a robot looking down at the
@@ -58,6 +62,10 @@ class HorizonSampler {
   SamplerParams params_;
   mutable OccluderMask mask_;
   mutable int masked_ = 0;
+  // per-column scratch of sample(), sized max_cols at construction: the line point, and how much a
+  // row's offset stretches there (constant elevation)
+  mutable std::vector<float> lineU_, lineV_, rowStretch_;
+  bool avx2_ = false;  // the AVX2 rows (params.simd and the CPU has AVX2)
 
  public:
   /// Columns the occluder mask removed from the last frame.
