@@ -55,6 +55,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
     pm.plain = p;
     pm.warped = p;
     pm.warped.obliques_deg.clear();
+    pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
     pm.warped.scales = {0.85, 1.0, 1.18};
     if (params && params->has("default")) {
       const Config c = params->section("default").section("positions");

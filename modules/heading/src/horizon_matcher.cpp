@@ -139,7 +139,6 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
-  winner_.assign(sz(n_), 0);
   blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
 }
 
@@ -294,10 +293,11 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   for (const auto& h : chosen) {
     scoreHypothesis(scan, h, 0, rows);
     std::copy(scoreF_.begin(), scoreF_.begin() + n_, score_.begin());
-    if (p_.parallax_blur_deg > 0.0) {  // who wins where (before best_ takes the new scores)
-      const auto id = static_cast<std::uint16_t>(&h - chosen.data());
-      for (int c = 0; c < n_; ++c)
-        if (!any || score_[sz(c)] > best_[sz(c)]) winner_[sz(c)] = id;
+    // The hypothesis with the highest score anywhere is the one that wins at best_'s maximum.
+    const double top = *std::max_element(score_.begin(), score_.end());
+    if (!any || top > winnerScore_) {
+      winnerScore_ = top;
+      winnerScale_ = h.scale;
     }
     if (!any) {
       std::copy(score_.begin(), score_.end(), best_.begin());
@@ -320,14 +320,8 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   out.stamp_us = scan.stamp_us;
   const bool informative = score(scan);
   double blur = 0.0;
-  if (informative && p_.parallax_blur_deg > 0.0) {
-    const auto top = static_cast<std::size_t>(std::max_element(best_.begin(), best_.end()) - best_.begin());
-    const bool screened = p_.prescreen_keep > 0 && sz(p_.prescreen_keep) < hyps_.size();
-    const double scale = (screened ? kept_ : hyps_)[winner_[top]].scale;
-    blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(scale)));
-  } else if (informative) {
-    blur = p_.peak_blur_deg;
-  }
+  if (informative)
+    blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(winnerScale_)));
   likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out, blur, &blur_);
 }
 

@@ -45,7 +45,7 @@ class HorizonMatcher final : public Estimator {
     /// 1) matches the ring less exactly where it peaks. Both 0: no blur.
     double peak_blur_deg = 1.0;
     double parallax_blur_deg = 1.5;
-    double min_contrast = 4.0;    ///< line std (0..255 units) below which a channel carries no information
+    double min_contrast = 4.0;  ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
     /// Correlate in int16 fixed point (twice the samples per instruction) instead of float; the
     /// scores agree to about 1e-4 (correlation_kernel.hpp).
@@ -124,8 +124,8 @@ class HorizonMatcher final : public Estimator {
   std::vector<float> lineW_, lz_, acc_;
   std::vector<std::int16_t> lzFixed_;  // lz_ in fixed point (fixed_point)
   std::vector<double> score_, best_;
-  std::vector<std::uint16_t> winner_;  // per work bin: the hypothesis with the best score (parallax_blur_deg)
-  std::vector<float> blur_;            // scratch of the blur: bins plus the kernel's reach on both sides
+  double winnerScore_ = 0.0, winnerScale_ = 1.0;  // the last score()'s best hypothesis: its top score, scale
+  std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
   struct InvStd {
     int first = -1, span = -1;
