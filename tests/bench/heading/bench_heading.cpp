@@ -46,6 +46,23 @@ void BM_HorizonSampler(benchmark::State& state) {
   }
 }
 
+// The same band from a YUYV (YUV422) frame, the format the Nao's camera delivers to a firmware.
+void BM_HorizonSamplerYuyv(benchmark::State& state) {
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/horizon.yml");
+  const natlm::horizon::HorizonSampler sampler(natlm::horizon::loadSamplerParams(cfg));
+  cv::Mat img(240, 640, CV_8UC1);  // 320 pixels of 2 bytes per row
+  cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
+  natlm::CameraFrame frame;
+  frame.image = natlm::ImageView{img.data, 320, 240, img.step[0], natlm::PixelFormat::kYuyv};
+  frame.horizon = {0, 100, 319, 112};
+  frame.intrinsics = {320, 240, 299.0, 299.0, 159.5, 119.5, 0.5};
+  natlm::HorizonScan scan;
+  for (auto _ : state) {
+    sampler.sample(frame, scan);
+    benchmark::DoNotOptimize(scan.y.data());
+  }
+}
+
 void BM_Binning(benchmark::State& s) { runMethod(s, "binning"); }
 void BM_CrossCorrelation(benchmark::State& s) { runMethod(s, "xcorr"); }
 void BM_Default(benchmark::State& s) { runMethod(s, "default"); }
@@ -54,6 +71,7 @@ void BM_DefaultRingWithDistances(benchmark::State& s) { runMethod(s, "default", 
 }  // namespace
 
 BENCHMARK(BM_HorizonSampler)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HorizonSamplerYuyv)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
