@@ -43,7 +43,7 @@ class HorizonMatcher final : public Estimator {
     /// |log2(scale)|) degrees, scale the winning hypothesis's magnification: a peak is only as sharp as
     /// the template's resolution allows, and a view from far off the centre (a magnification far from
     /// 1) matches the ring less exactly where it peaks. Both 0: no blur.
-    double peak_blur_deg = 1.0;
+    double peak_blur_deg = 0.0;
     double parallax_blur_deg = 1.5;
     double min_contrast = 4.0;  ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
