@@ -16,6 +16,9 @@ dds:
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]    # players whose samples are accepted, each [0, 31]
   check_stamp_age: 0                        # 1 = reject stale / future stamps (same-host clocks only)
   allow_builtin_transports: 0               # 1 would let Fast DDS multicast on every interface
+# modules: each { name, plugin (libnatlm_plugin_<plugin>.so), config (its own file), rate_hz (ticks per
+# second), budget_ms (optional: time a tick may take, default 1000 / rate_hz; longer ticks are counted
+# in the status line), remap (optional: module topic -> system topic) }
 modules:
   - { name: source, plugin: synthetic_heading, config: synthetic_heading.yml, rate_hz: 30.0 }
   - { name: echo, plugin: echo, config: echo.yml, rate_hz: 30.0,

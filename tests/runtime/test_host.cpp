@@ -2,8 +2,8 @@
 // --seconds, clean stop on SIGTERM).
 #include <gtest/gtest.h>
 
-#include <signal.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -31,22 +32,28 @@ class HostFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("natlm_rt_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() /
+           ("natlm_rt_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    domain_ = static_cast<int>((std::hash<std::string>{}(info->name()) ^ static_cast<std::size_t>(::getpid())) % 233);
+    domain_ = static_cast<int>(
+        (std::hash<std::string>{}(info->name()) ^ static_cast<std::size_t>(::getpid())) % 233);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  std::string writeConfig(const std::string& bus, const std::string& participant = "natlm_local_shm", bool team = false) {
+  std::string writeConfig(const std::string& bus, const std::string& participant = "natlm_local_shm",
+                          bool team = false) {
     const std::string src = NATLM_SOURCE_DIR;
     std::ostringstream y;
-    y << "%YAML:1.0\n---\nstatus_period_s: 0.2\nplugin_dirs: [ \"" << NATLM_PLUGIN_DIR << "\" ]\nbus: " << bus << "\n"
-      << "dds:\n  profile_files: [ \"" << src << "/config/dds/local.xml\" ]\n  participant_profile: " << participant
-      << "\n  domain_id: " << domain_ << "\n  team: 0\n  writer_profile: natlm_sensor_writer\n"
+    y << "%YAML:1.0\n---\nstatus_period_s: 0.2\nplugin_dirs: [ \"" << NATLM_PLUGIN_DIR << "\" ]\nbus: " << bus
+      << "\n"
+      << "dds:\n  profile_files: [ \"" << src
+      << "/config/dds/local.xml\" ]\n  participant_profile: " << participant << "\n  domain_id: " << domain_
+      << "\n  team: 0\n  writer_profile: natlm_sensor_writer\n"
       << "  reader_profile: natlm_sensor_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
       << "  allow_builtin_transports: false\n";
     if (team)
-      y << "team_dds:\n  profile_files: [ \"" << src << "/config/dds/team.xml\" ]\n  participant_profile: natlm_team\n"
+      y << "team_dds:\n  profile_files: [ \"" << src
+        << "/config/dds/team.xml\" ]\n  participant_profile: natlm_team\n"
         << "  domain_id: " << (domain_ + 1) % 233 << "\n  team: 0\n  writer_profile: natlm_team_writer\n"
         << "  reader_profile: natlm_team_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
         << "  allow_builtin_transports: false\n";
@@ -54,7 +61,9 @@ class HostFixture : public ::testing::Test {
       << "/config/runtime/synthetic_heading.yml\", rate_hz: 50.0 }\n"
       << "  - { name: echo, plugin: echo, config: \"" << src << "/config/runtime/echo.yml\", rate_hz: 50.0,\n"
       << "      remap: [ { from: in, to: natlm/heading }, { from: out, to: natlm/heading_echo } ] }\n";
-    if (team) y << "  - { name: team, plugin: team_summary, config: \"" << src << "/config/runtime/team_summary.yml\", rate_hz: 10.0 }\n";
+    if (team)
+      y << "  - { name: team, plugin: team_summary, config: \"" << src
+        << "/config/runtime/team_summary.yml\", rate_hz: 10.0 }\n";
     const auto path = (dir_ / "host.yml").string();
     std::ofstream(path) << y.str();
     return path;
@@ -78,7 +87,8 @@ TEST_F(HostFixture, ConfigNamesModulesRatesAndWiring) {
 
 TEST_F(HostFixture, BadConfigFailsNamingTheKey) {
   const auto path = (dir_ / "bad.yml").string();
-  std::ofstream(path) << "%YAML:1.0\n---\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: carrier_pigeon\nmodules: []\n";
+  std::ofstream(path)
+      << "%YAML:1.0\n---\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: carrier_pigeon\nmodules: []\n";
   try {
     (void)HostConfig::load(path);
     FAIL();
@@ -107,6 +117,43 @@ TEST_F(HostFixture, InProcessChainDeliversAtTheConfiguredRate) {
   EXPECT_NE(line.find("natlm/heading_echo"), std::string::npos) << line;
 }
 
+TEST_F(HostFixture, TickCostsAreMeasuredAgainstEachModulesBudget) {
+  // The echo module gets a budget no tick can keep (1 ns), the source the default (its period).
+  HostConfig c = HostConfig::load(writeConfig("inprocess"));
+  c.modules[1].budget_ms = 1e-6;
+  Host host(c);
+  std::atomic<bool> stop{false};
+  host.run(0.3, stop, nullptr);
+  const ModuleTiming source = host.timing(0), echo = host.timing(1);
+  ASSERT_GE(source.ticks, 1u);
+  EXPECT_EQ(echo.over_budget, echo.ticks);
+  EXPECT_LE(source.mean_us, source.max_us);
+  EXPECT_NEAR(source.budget_us, 1e6 / 50.0, 1.0);  // 50 Hz: 20 ms
+  EXPECT_LT(source.over_budget, source.ticks);     // a synthetic peak takes microseconds, not 20 ms
+  const std::string line = host.statusLine(1.0, 1.0);
+  EXPECT_NE(line.find("echo tick"), std::string::npos) << line;
+  EXPECT_NE(line.find("source tick"), std::string::npos) << line;
+}
+
+TEST_F(HostFixture, BadBudgetIsNamed) {
+  std::string text;
+  {
+    std::ifstream in(writeConfig("inprocess"));
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto at = text.find("rate_hz: 50.0 }");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 15, "rate_hz: 50.0, budget_ms: -2 }");
+  const auto path = (dir_ / "budget.yml").string();
+  std::ofstream(path) << text;
+  try {
+    (void)HostConfig::load(path);
+    FAIL() << "a negative budget was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("modules[0].budget_ms"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(HostFixture, DdsHostReachesAnotherParticipant) {
   Host host(HostConfig::load(writeConfig("dds")));
   dds::DdsBusOptions o = *HostConfig::load(writeConfig("dds")).dds;
@@ -131,7 +178,8 @@ TEST_F(HostFixture, TeamSummaryTravelsOnTheTeamParticipant) {
   std::vector<TeamSummary> got;
   teammate.subscribe<TeamSummary>("natlm/team/summary", [&](const TeamSummary& s) { got.push_back(s); });
   std::atomic<bool> stop{false};
-  for (int i = 0; i < 30 && got.empty(); ++i) {  // the first summary goes out at once; discovery bounds the wait
+  for (int i = 0; i < 30 && got.empty();
+       ++i) {  // the first summary goes out at once; discovery bounds the wait
     host.run(0.1, stop, nullptr);
     teammate.poll();
   }
@@ -156,8 +204,8 @@ struct RunResult {
 };
 
 /// Runs `natlm run --config CONFIG extra...`; sends SIGTERM after `term_after` if positive.
-RunResult runNatlm(const std::string& config, std::vector<std::string> extra, std::chrono::milliseconds term_after,
-             const fs::path& out_file) {
+RunResult runNatlm(const std::string& config, std::vector<std::string> extra,
+                   std::chrono::milliseconds term_after, const fs::path& out_file) {
   std::vector<std::string> args{NATLM_EXE, "run", "--config", config};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
@@ -202,17 +250,21 @@ RunResult runNatlm(const std::string& config, std::vector<std::string> extra, st
 }  // namespace
 
 TEST_F(HostFixture, NatlmRunPrintsStatusLinesAndStopsAfterSeconds) {
-  const RunResult r = runNatlm(writeConfig("dds"), {"--seconds", "1.0"}, std::chrono::milliseconds(0), dir_ / "out.txt");
+  const RunResult r =
+      runNatlm(writeConfig("dds"), {"--seconds", "1.0"}, std::chrono::milliseconds(0), dir_ / "out.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("2 module(s): synthetic_heading 0.1.0 echo 0.1.0"), std::string::npos) << r.output;
   // A status line per period with the topics and their rates (the numbers depend on the machine's load).
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("t=[0-9]+s \\| natlm/heading pub [0-9]+/s rx [0-9]+/s drop 0 deadline [0-9]+ lat")))
+  EXPECT_TRUE(std::regex_search(
+      r.output,
+      std::regex("t=[0-9]+s \\| natlm/heading pub [0-9]+/s rx [0-9]+/s drop 0 deadline [0-9]+ lat")))
       << r.output;
   EXPECT_NE(r.output.find("natlm run: stopped\n"), std::string::npos) << r.output;
 }
 
 TEST_F(HostFixture, NatlmRunStopsCleanlyOnSigterm) {
-  const RunResult r = runNatlm(writeConfig("dds", "natlm_local_udp"), {}, std::chrono::milliseconds(300), dir_ / "out.txt");
+  const RunResult r =
+      runNatlm(writeConfig("dds", "natlm_local_udp"), {}, std::chrono::milliseconds(300), dir_ / "out.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("stopped (signal)"), std::string::npos) << r.output;
 }

@@ -17,6 +17,10 @@ struct Host::Instance {
   std::unique_ptr<RemappingBus> bus;
   std::chrono::steady_clock::duration period{};
   std::chrono::steady_clock::time_point next{};
+  std::chrono::steady_clock::duration budget{};
+  // tick costs: since the start, and since the last status line
+  std::uint64_t ticks = 0, over = 0, line_ticks = 0, line_over = 0;
+  std::chrono::steady_clock::duration total{}, longest{}, line_total{}, line_longest{};
 };
 
 Host::Host(const HostConfig& config) : config_(config) {
@@ -35,7 +39,11 @@ Host::Host(const HostConfig& config) : config_(config) {
       throw std::runtime_error("module '" + spec.name + "': " + e.what());
     }
     inst->bus = std::make_unique<RemappingBus>(*bus_, spec.remap);
-    inst->period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / spec.rate_hz));
+    inst->period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / spec.rate_hz));
+    inst->budget = spec.budget_ms > 0.0 ? std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                              std::chrono::duration<double, std::milli>(spec.budget_ms))
+                                        : inst->period;
     instances_.push_back(std::move(inst));
   }
   // Connect after every module exists, so a module's first publish finds its subscribers.
@@ -48,6 +56,18 @@ Bus& Host::bus() { return *bus_; }
 std::size_t Host::moduleCount() const { return instances_.size(); }
 const ModuleInfo& Host::moduleInfo(std::size_t i) const { return instances_.at(i)->loaded.module->info(); }
 
+ModuleTiming Host::timing(std::size_t i) const {
+  const Instance& inst = *instances_.at(i);
+  using us = std::chrono::duration<double, std::micro>;
+  ModuleTiming t;
+  t.ticks = inst.ticks;
+  t.mean_us = inst.ticks > 0 ? us(inst.total).count() / static_cast<double>(inst.ticks) : 0.0;
+  t.max_us = us(inst.longest).count();
+  t.over_budget = inst.over;
+  t.budget_us = us(inst.budget).count();
+  return t;
+}
+
 std::string Host::statusLine(double elapsed_s, double period_s) {
   std::string line;
   char buf[256];
@@ -58,12 +78,26 @@ std::string Host::statusLine(double elapsed_s, double period_s) {
     TopicStats& last = last_stats_[topic];
     const double pub = static_cast<double>(s.published - last.published) / period_s;
     const double rx = static_cast<double>(s.received - last.received) / period_s;
-    const auto drops = (s.dropped_invalid + s.dropped_injected) - (last.dropped_invalid + last.dropped_injected);
-    std::snprintf(buf, sizeof buf, " | %s pub %.0f/s rx %.0f/s drop %llu deadline %llu lat %.2f/%.2f ms", topic.c_str(), pub, rx,
-                  static_cast<unsigned long long>(drops), static_cast<unsigned long long>(s.deadline_missed - last.deadline_missed),
-                  static_cast<double>(s.latency_last_us) / 1000.0, static_cast<double>(s.latency_max_us) / 1000.0);
+    const auto drops =
+        (s.dropped_invalid + s.dropped_injected) - (last.dropped_invalid + last.dropped_injected);
+    std::snprintf(buf, sizeof buf, " | %s pub %.0f/s rx %.0f/s drop %llu deadline %llu lat %.2f/%.2f ms",
+                  topic.c_str(), pub, rx, static_cast<unsigned long long>(drops),
+                  static_cast<unsigned long long>(s.deadline_missed - last.deadline_missed),
+                  static_cast<double>(s.latency_last_us) / 1000.0,
+                  static_cast<double>(s.latency_max_us) / 1000.0);
     line += buf;
     last = s;
+  }
+  for (auto& inst : instances_) {
+    using ms = std::chrono::duration<double, std::milli>;
+    const double mean =
+        inst->line_ticks > 0 ? ms(inst->line_total).count() / static_cast<double>(inst->line_ticks) : 0.0;
+    std::snprintf(buf, sizeof buf, " | %s tick %.3f/%.3f ms over %.1f ms: %llu", inst->spec.name.c_str(),
+                  mean, ms(inst->line_longest).count(), ms(inst->budget).count(),
+                  static_cast<unsigned long long>(inst->line_over));
+    line += buf;
+    inst->line_ticks = inst->line_over = 0;
+    inst->line_total = inst->line_longest = {};
   }
   if (remote_) remote_->resetLatency();
   if (team_) team_->resetLatency();
@@ -73,23 +107,40 @@ std::string Host::statusLine(double elapsed_s, double period_s) {
 void Host::run(double seconds, const std::atomic<bool>& stop, std::ostream* status) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-  const auto end = seconds > 0.0 ? start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds))
-                                 : clock::time_point::max();
-  const auto status_period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(config_.status_period_s));
+  const auto end =
+      seconds > 0.0
+          ? start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds))
+          : clock::time_point::max();
+  const auto status_period =
+      std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(config_.status_period_s));
   auto next_status = start + status_period;
   for (auto& inst : instances_) inst->next = start;
   while (!stop.load() && clock::now() < end) {
     const auto now = clock::now();
-    const auto now_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const auto now_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                            std::chrono::system_clock::now().time_since_epoch())
+                            .count();
     for (auto& inst : instances_) {
       if (now < inst->next) continue;
+      const auto t0 = clock::now();
       inst->loaded.module->tick(*inst->bus, now_us);
+      const auto took = clock::now() - t0;
+      const bool over = took > inst->budget;
+      ++inst->ticks;
+      ++inst->line_ticks;
+      inst->over += over;
+      inst->line_over += over;
+      inst->total += took;
+      inst->line_total += took;
+      inst->longest = std::max(inst->longest, took);
+      inst->line_longest = std::max(inst->line_longest, took);
       inst->next += inst->period;
       if (inst->next < now) inst->next = now + inst->period;  // fell behind: skip, do not burst
     }
     bus_->poll();
     if (status != nullptr && now >= next_status) {
-      *status << statusLine(std::chrono::duration<double>(now - start).count(), config_.status_period_s) << std::endl;
+      *status << statusLine(std::chrono::duration<double>(now - start).count(), config_.status_period_s)
+              << std::endl;
       next_status += status_period;
     }
     // Sleep until the next tick, waking early for DDS data.

@@ -26,7 +26,8 @@ HostConfig HostConfig::load(const std::string& path) {
   HostConfig h;
   h.status_period_s = c.number("status_period_s", 0.05, 3600.0);
   const cv::FileNode dirs = c.node()["plugin_dirs"];
-  if (dirs.empty() || !dirs.isSeq()) throw ConfigError(path + ": key 'plugin_dirs' missing or not a list (may be [])");
+  if (dirs.empty() || !dirs.isSeq())
+    throw ConfigError(path + ": key 'plugin_dirs' missing or not a list (may be [])");
   for (const auto& d : dirs) {
     if (!d.isString()) throw ConfigError(path + ": plugin_dirs entries must be strings");
     h.plugin_dirs.push_back(relativeTo(base, static_cast<std::string>(d)));
@@ -51,11 +52,19 @@ HostConfig HostConfig::load(const std::string& path) {
     const cv::FileNode rate = item["rate_hz"];
     if (!rate.isReal() && !rate.isInt()) throw ConfigError(where + ".rate_hz missing or not a number");
     m.rate_hz = static_cast<double>(rate);
-    if (!(m.rate_hz > 0.0 && m.rate_hz <= 10000.0)) throw ConfigError(where + ".rate_hz outside (0, 10000] Hz");
+    if (!(m.rate_hz > 0.0 && m.rate_hz <= 10000.0))
+      throw ConfigError(where + ".rate_hz outside (0, 10000] Hz");
+    if (const cv::FileNode budget = item["budget_ms"]; !budget.empty()) {
+      if (!budget.isReal() && !budget.isInt()) throw ConfigError(where + ".budget_ms not a number");
+      m.budget_ms = static_cast<double>(budget);
+      if (!(m.budget_ms > 0.0 && m.budget_ms <= 1e6))
+        throw ConfigError(where + ".budget_ms outside (0, 1e6] ms");
+    }
     const cv::FileNode remap = item["remap"];
     if (!remap.empty()) {
       if (!remap.isSeq()) throw ConfigError(where + ".remap must be a list of {from, to}");
-      for (const auto& r : remap) m.remap[fieldOf(r, where + ".remap", "from")] = fieldOf(r, where + ".remap", "to");
+      for (const auto& r : remap)
+        m.remap[fieldOf(r, where + ".remap", "from")] = fieldOf(r, where + ".remap", "to");
     }
     h.modules.push_back(std::move(m));
   }

@@ -4,6 +4,7 @@
 // line per period. `natlm run --config FILE` is this class; docs/embedding.md shows how a
 // firmware does the same with its own loop.
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -18,24 +19,36 @@
 namespace natlm::runtime {
 
 struct ModuleSpec {
-  std::string name;                 ///< instance name (status lines, errors)
-  std::string plugin;               ///< plugin name (libnatlm_plugin_<name>.so) or a path
-  std::filesystem::path config;     ///< the module's own config file
-  double rate_hz = 30.0;            ///< tick rate, Hz
+  std::string name;              ///< instance name (status lines, errors)
+  std::string plugin;            ///< plugin name (libnatlm_plugin_<name>.so) or a path
+  std::filesystem::path config;  ///< the module's own config file
+  double rate_hz = 30.0;         ///< tick rate, Hz
+  /// Time one tick may take, ms (`budget_ms`, optional; default the tick period 1 / rate_hz): longer
+  /// ticks are counted as over budget in the status line and in Host::timing.
+  double budget_ms = 0.0;
   std::map<std::string, std::string, std::less<>> remap;  ///< module topic -> system topic
 };
 
 struct HostConfig {
   std::vector<std::filesystem::path> plugin_dirs;  ///< searched before defaultPluginDirs()
   double status_period_s = 1.0;
-  std::optional<dds::DdsBusOptions> dds;           ///< none: in-process only
-  std::optional<dds::DdsBusOptions> team_dds;      ///< participant for natlm/team/* topics (optional)
-  VerifyContext verify;                            ///< in-process checks (known players, ...)
+  std::optional<dds::DdsBusOptions> dds;       ///< none: in-process only
+  std::optional<dds::DdsBusOptions> team_dds;  ///< participant for natlm/team/* topics (optional)
+  VerifyContext verify;                        ///< in-process checks (known players, ...)
   std::vector<ModuleSpec> modules;
 
   /// Reads config/runtime/*.yml (keys documented in config/runtime/demo_local.yml); relative
   /// paths are relative to the file. Throws ConfigError naming the file and key.
   static HostConfig load(const std::string& path);
+};
+
+/// What one module's ticks cost, wall time on the host's thread (Host::timing).
+struct ModuleTiming {
+  std::uint64_t ticks = 0;        ///< ticks so far
+  double mean_us = 0.0;           ///< mean duration of a tick
+  double max_us = 0.0;            ///< longest tick
+  std::uint64_t over_budget = 0;  ///< ticks longer than the module's budget_ms
+  double budget_us = 0.0;         ///< that budget
 };
 
 class Host {
@@ -52,7 +65,10 @@ class Host {
   [[nodiscard]] Bus& bus();
   [[nodiscard]] std::size_t moduleCount() const;
   [[nodiscard]] const ModuleInfo& moduleInfo(std::size_t i) const;
-  /// One status line: per topic, samples/s published and received, drops, deadline misses, latency.
+  /// Module i's tick costs since the host started.
+  [[nodiscard]] ModuleTiming timing(std::size_t i) const;
+  /// One status line: per topic, samples/s published and received, drops, deadline misses, latency;
+  /// per module, the mean and longest tick since the last line and the ticks over its budget.
   [[nodiscard]] std::string statusLine(double elapsed_s, double period_s);
 
  private:
