@@ -6,6 +6,7 @@ natlm_add_module(NAME heading
   DEPS natlm::interfaces natlm::core natlm::ring opencv_core)
 natlm_add_cli(NAME heading
   SOURCES src/cli/pipeline.cpp src/cli/ring_cli.cpp src/cli/surroundings.cpp src/cli/locate_cli.cpp
+          src/cli/temperature_cli.cpp
   DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset)
 # The estimator's inner loops: -O3 for vectorisation in every build type.
 set_source_files_properties(src/horizon_matcher.cpp src/horizon_matcher_sampling.cpp src/correlation_kernel.cpp src/correlation_kernel_fixed.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

@@ -12,3 +12,10 @@ target_include_directories(test_heading_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_
 # The CLI's surroundings reader (ring build --distances): linked from the CLI part's objects.
 natlm_add_test(NAME test_heading_surroundings SOURCES test_surroundings.cpp DEPS natlm_heading_cli natlm::dataset natlm::core)
 target_include_directories(test_heading_surroundings PRIVATE ${PROJECT_SOURCE_DIR}/modules/heading/src/cli)
+# natlm heading temperature, end to end (its NLL is natlm evaluate's).
+if(TARGET natlm AND TARGET natlm_sim)
+  add_test(NAME cli.heading_temperature
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/temperature_cli_test.sh $<TARGET_FILE:natlm>
+                   ${CMAKE_BINARY_DIR}/test-tmp/heading-temperature)
+  set_tests_properties(cli.heading_temperature PROPERTIES LABELS "heading;integration" TIMEOUT 300)
+endif()

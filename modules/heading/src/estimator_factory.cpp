@@ -9,6 +9,54 @@
 
 namespace natlm::heading {
 
+PositionMatcher::Params loadDefaultParams(const Config* params) {
+  HorizonMatcher::Params p;
+  if (params) p.bins = params->integer("bins", 8, 3600);
+  if (params && params->has("default")) {
+    const Config c = params->section("default");
+    p.work_bins = c.integer("work_bins", 36, 3600);
+    p.scales = c.numbers("scales");
+    p.skews = c.numbers("skews");
+    p.obliques_deg = c.numbers("obliques_deg");
+    p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
+    p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
+    p.ring_rows_px = c.numbers("ring_rows_px");
+    p.offsets_px = c.numbers("offsets_px");
+    p.band_half_px = c.number("band_half_px", 0.0, 100.0);
+    p.segments = c.integer("segments", 1, 16);
+    p.segment_floor = c.number("segment_floor", -1.0, 1.0);
+    p.temperature = c.number("temperature", 1e-4, 100.0);
+    p.marginalise = c.boolean("marginalise");
+    p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
+    p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
+    p.peak_blur_deg = c.number("peak_blur_deg", 0.0, 30.0);
+    p.parallax_blur_deg = c.number("parallax_blur_deg", 0.0, 30.0);
+    p.min_contrast = c.number("min_contrast", 0.0, 255.0);
+    p.fixed_point = c.boolean("fixed_point");
+    const auto w = c.numbers("channel_weight");
+    if (w.size() != p.channel_weight.size())
+      throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");
+    std::copy(w.begin(), w.end(), p.channel_weight.begin());
+  }
+  PositionMatcher::Params pm;
+  pm.plain = p;
+  pm.warped = p;
+  pm.warped.obliques_deg.clear();
+  pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
+  pm.warped.scales = {0.85, 1.0, 1.18};
+  if (params && params->has("default")) {
+    const Config c = params->section("default").section("positions");
+    pm.spacing_m = c.number("spacing_m", 0.0, 100.0);
+    pm.half_length_m = c.number("half_length_m", 0.0, 100.0);
+    pm.half_width_m = c.number("half_width_m", 0.0, 100.0);
+    pm.min_clearance_m = c.number("min_clearance_m", 0.0, 100.0);
+    pm.min_coverage = c.number("min_coverage", 0.0, 1.0);
+    pm.keep_positions = c.integer("keep_positions", 0, 10000);
+    pm.warped.scales = c.numbers("scales");
+  }
+  return pm;
+}
+
 std::vector<std::string> methodNames() { return {"binning", "xcorr", "default"}; }
 
 std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params) {
@@ -22,53 +70,7 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
     return std::make_unique<RegionBinning>(p);
   }
   if (method == "xcorr") return std::make_unique<CrossCorrelation>(CrossCorrelation::Params{});
-  if (method == "default") {
-    HorizonMatcher::Params p;
-    if (params) p.bins = params->integer("bins", 8, 3600);
-    if (params && params->has("default")) {
-      const Config c = params->section("default");
-      p.work_bins = c.integer("work_bins", 36, 3600);
-      p.scales = c.numbers("scales");
-      p.skews = c.numbers("skews");
-      p.obliques_deg = c.numbers("obliques_deg");
-      p.view_half_deg = c.number("view_half_deg", 5.0, 89.0);
-      p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
-      p.ring_rows_px = c.numbers("ring_rows_px");
-      p.offsets_px = c.numbers("offsets_px");
-      p.band_half_px = c.number("band_half_px", 0.0, 100.0);
-      p.segments = c.integer("segments", 1, 16);
-      p.segment_floor = c.number("segment_floor", -1.0, 1.0);
-      p.temperature = c.number("temperature", 1e-4, 100.0);
-      p.marginalise = c.boolean("marginalise");
-      p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
-      p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
-      p.peak_blur_deg = c.number("peak_blur_deg", 0.0, 30.0);
-      p.parallax_blur_deg = c.number("parallax_blur_deg", 0.0, 30.0);
-      p.min_contrast = c.number("min_contrast", 0.0, 255.0);
-      p.fixed_point = c.boolean("fixed_point");
-      const auto w = c.numbers("channel_weight");
-      if (w.size() != p.channel_weight.size())
-        throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");
-      std::copy(w.begin(), w.end(), p.channel_weight.begin());
-    }
-    PositionMatcher::Params pm;
-    pm.plain = p;
-    pm.warped = p;
-    pm.warped.obliques_deg.clear();
-    pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
-    pm.warped.scales = {0.85, 1.0, 1.18};
-    if (params && params->has("default")) {
-      const Config c = params->section("default").section("positions");
-      pm.spacing_m = c.number("spacing_m", 0.0, 100.0);
-      pm.half_length_m = c.number("half_length_m", 0.0, 100.0);
-      pm.half_width_m = c.number("half_width_m", 0.0, 100.0);
-      pm.min_clearance_m = c.number("min_clearance_m", 0.0, 100.0);
-      pm.min_coverage = c.number("min_coverage", 0.0, 1.0);
-      pm.keep_positions = c.integer("keep_positions", 0, 10000);
-      pm.warped.scales = c.numbers("scales");
-    }
-    return std::make_unique<PositionMatcher>(pm);
-  }
+  if (method == "default") return std::make_unique<PositionMatcher>(loadDefaultParams(params));
   throw std::invalid_argument("unknown heading method '" + std::string(method) +
                               "' (known: binning, xcorr, default)");
 }

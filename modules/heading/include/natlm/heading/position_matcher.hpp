@@ -54,4 +54,8 @@ class PositionMatcher final : public Estimator {
 ring::Ring warpRing(const ring::Ring& ring, double x_m, double y_m, double fallback_m,
                     std::vector<float>& centre_deg);
 
+/// The "default" method's parameters from a heading config (config/heading.yml; null: built-in
+/// defaults), as makeEstimator("default", params) uses them. Throws ConfigError naming a bad key.
+PositionMatcher::Params loadDefaultParams(const Config* params);
+
 }  // namespace natlm::heading
