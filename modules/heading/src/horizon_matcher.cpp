@@ -31,6 +31,27 @@ void windowInverseStds(const double* s1, const double* s2, int span, int n, doub
   }
 }
 
+// The largest of x[0..n), n >= 1, in four independent chains (std::max_element is one dependent
+// chain with a branch per element: most of score()'s own time).
+double maxOf(const double* x, int n) {
+  double m[4] = {x[0], x[0], x[0], x[0]};
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k) m[k] = std::max(m[k], x[i + k]);
+  for (; i < n; ++i) m[0] = std::max(m[0], x[i]);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
+// The largest of -x[0..n): minus the smallest.
+double maxOfNegated(const double* x, int n) {
+  double m[4] = {-x[0], -x[0], -x[0], -x[0]};
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k) m[k] = std::max(m[k], -x[i + k]);
+  for (; i < n; ++i) m[0] = std::max(m[0], -x[i]);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 }  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
@@ -294,7 +315,7 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     scoreHypothesis(scan, h, 0, rows);
     std::copy(scoreF_.begin(), scoreF_.begin() + n_, score_.begin());
     // The hypothesis with the highest score anywhere is the one that wins at best_'s maximum.
-    const double top = *std::max_element(score_.begin(), score_.end());
+    const double top = maxOf(score_.data(), n_);
     if (!any || top > winnerScore_) {
       winnerScore_ = top;
       winnerScale_ = h.scale;
@@ -312,7 +333,7 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
       for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
     }
   }
-  return any && *std::max_element(best_.begin(), best_.end()) > *std::min_element(best_.begin(), best_.end());
+  return any && maxOf(best_.data(), n_) > -maxOfNegated(best_.data(), n_);
 }
 
 void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
@@ -329,7 +350,7 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
                           double uniform_floor, HeadingLikelihood& out, double blur_sd_deg,
                           std::vector<float>* scratch) {
   const int n = static_cast<int>(best.size()), bins = out.bins();
-  const double mx = informative ? *std::max_element(best.begin(), best.end()) : 0.0;
+  const double mx = informative ? maxOf(best.data(), n) : 0.0;
   // Scores live on n work bins; output bin k (centre k * 360 / bins) interpolates them with a
   // Catmull-Rom cubic, so a peak between two work bins stays between them (linear interpolation
   // would put every peak on a work bin: up to half a work bin of error).

@@ -328,12 +328,27 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
     }
     const std::int32_t* bottom = band + box[sj].bottom;
     const std::int32_t* top = band + box[sj].top;
+#if defined(__SSE2__)
+    // The four sums (Y, U, V, invalid) in one register: the same integer differences and float
+    // products as the scalar lines below, so the same values.
+    const __m128i d = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bottom)),
+                                    _mm_loadu_si128(reinterpret_cast<const __m128i*>(top)));
+    const __m128 f = _mm_cvtepi32_ps(d);
+    alignas(16) float mean[4];
+    _mm_store_ps(mean, _mm_add_ps(_mm_set1_ps(128.0f), _mm_mul_ps(f, _mm_set1_ps(inv[sj]))));
+    ly[sj] = mean[0];
+    lu[sj] = mean[1];
+    lv[sj] = mean[2];
+    const float invalid = _mm_cvtss_f32(_mm_shuffle_ps(f, f, _MM_SHUFFLE(3, 3, 3, 3)));
+#else
     std::int32_t sum[4];
     for (int q = 0; q < 4; ++q) sum[q] = bottom[q] - top[q];
     ly[sj] = 128.0f + static_cast<float>(sum[0]) * inv[sj];
     lu[sj] = 128.0f + static_cast<float>(sum[1]) * inv[sj];
     lv[sj] = 128.0f + static_cast<float>(sum[2]) * inv[sj];
-    lineW_[sj] = 2.0f * static_cast<float>(sum[3]) <= cnt[sj] + 0.5f ? g.w[sj] : 0.0f;
+    const float invalid = static_cast<float>(sum[3]);
+#endif
+    lineW_[sj] = 2.0f * invalid <= cnt[sj] + 0.5f ? g.w[sj] : 0.0f;
   }
   if (p_.channel_weight[kG] > 0.0) {  // the gradient channel, only when it is used
     for (int j = 0; j < len; ++j) {
@@ -347,10 +362,21 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
   a1_ = len - 1;
   while (a0_ <= a1_ && lineW_[sz(a0_)] <= 0.0f) ++a0_;
   while (a1_ >= a0_ && lineW_[sz(a1_)] <= 0.0f) --a1_;
-  // Four partial sums: one chain of dependent additions per line would cost more than the sampling.
-  double part[4] = {0.0, 0.0, 0.0, 0.0};
-  for (int j = a0_; j <= a1_; ++j) part[(j - a0_) & 3] += lineW_[sz(j)];  // weights outside [a0, a1] are 0
-  wsum_ = (part[0] + part[1]) + (part[2] + part[3]);
+  // Four partial sums in registers (an indexed array of them went through memory: a chain of
+  // stores and loads): one chain of dependent additions per line would cost more than the sampling.
+  double p0 = 0.0, p1 = 0.0, p2 = 0.0, p3 = 0.0;
+  const float* w = lineW_.data();
+  int j = a0_;
+  for (; j + 3 <= a1_; j += 4) {
+    p0 += w[j];
+    p1 += w[j + 1];
+    p2 += w[j + 2];
+    p3 += w[j + 3];
+  }
+  if (j <= a1_) p0 += w[j];
+  if (j + 1 <= a1_) p1 += w[j + 1];
+  if (j + 2 <= a1_) p2 += w[j + 2];
+  wsum_ = (p0 + p1) + (p2 + p3);
   return a1_ - a0_ >= 4 && wsum_ >= 3.0;
 }
 
