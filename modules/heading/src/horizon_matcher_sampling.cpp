@@ -257,39 +257,36 @@ void HorizonMatcher::buildGeometryLike(const Geometry& like, const Hypothesis& h
 
 void HorizonMatcher::buildRows(const Hypothesis& h, Geometry& g) const {
   const int line = 4 * static_cast<int>(maxLen_);
-  // The scale warp magnifies every sample alike: each template row's window is then the same for
-  // all samples, found once (rowWindow is most of this function's cost on real frames).
-  const bool uniform = p_.obliques_deg.empty();
-  float lastVs = -1.0f;
-  for (int j = g.jmin; j <= g.jmax; ++j) {
-    const auto sj = sz(j - g.jmin);
-    const double vs = g.vs[sj];
-    const bool same = uniform && j > g.jmin && g.vs[sj] == lastVs;
-    lastVs = g.vs[sj];
-    for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
-      const std::size_t i = k * maxLen_ + sj;
-      if (same) {
-        g.r0[i] = g.r0[i - 1];
-        g.r1[i] = g.r1[i - 1];
-      } else {
-        rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
-                  std::max(vs * p_.band_half_px, 1.0), g.r0[i], g.r1[i]);
-      }
-      // The box's two entries in the column-box table (see buildColumnBoxes), its pixel count and
-      // the factor that turns its fixed-point sum into a mean.
-      const int top = std::max(0, g.r0[i]), bottom = g.r1[i] + 1;
-      g.box[i] = {std::max(0, bottom) * line + 4 * static_cast<int>(sj),
-                  top * line + 4 * static_cast<int>(sj)};
-      g.cnt[i] = static_cast<float>((g.k1[sj] + 1 - g.k0[sj]) * (bottom - top));
-    }
-  }
-  // 1 / (count * kIntegralOne) in one vectorisable pass: both factors are exact in float, so the
-  // quotient is the correctly rounded one a double division would round to.
-  const auto len = sz(g.jmax - g.jmin + 1);
+  const int len = g.jmax - g.jmin + 1;
+  // The scale warp magnifies every sample alike, so each template row's window is the same for all
+  // samples: found once per row, and the per-sample loops below then have no branch.
+  bool uniform = true;
+  for (int j = 1; j < len && uniform; ++j) uniform = g.vs[sz(j)] == g.vs[0];
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k) {
-    const float* cnt = g.cnt.data() + k * maxLen_;
+    int* r0 = g.r0.data() + k * maxLen_;
+    int* r1 = g.r1.data() + k * maxLen_;
+    for (int j = 0; j < len; ++j) {
+      const double vs = g.vs[sz(j)];
+      if (j == 0 || !uniform)
+        rowWindow(g.row0, g.row1, g.rows, vs * p_.ring_rows_px[k] + h.offset_px,
+                  std::max(vs * p_.band_half_px, 1.0), r0[j], r1[j]);
+      else {
+        r0[j] = r0[0];
+        r1[j] = r1[0];
+      }
+    }
+    // The box's two entries in the column-box table (see buildColumnBoxes), its pixel count and
+    // the factor that turns its fixed-point sum into a mean: 1 / (count * kIntegralOne), both
+    // factors exact in float, so the quotient is the correctly rounded one.
+    Geometry::Box* box = g.box.data() + k * maxLen_;
+    float* cnt = g.cnt.data() + k * maxLen_;
     float* inv = g.inv.data() + k * maxLen_;
-    for (std::size_t j = 0; j < len; ++j) inv[j] = 1.0f / (cnt[j] * static_cast<float>(kIntegralOne));
+    for (int j = 0; j < len; ++j) {
+      const int top = std::max(0, r0[j]), bottom = r1[j] + 1;
+      box[j] = {std::max(0, bottom) * line + 4 * j, top * line + 4 * j};
+      cnt[j] = static_cast<float>((g.k1[sz(j)] + 1 - g.k0[sz(j)]) * (bottom - top));
+      inv[j] = 1.0f / (cnt[j] * static_cast<float>(kIntegralOne));
+    }
   }
 }
 
