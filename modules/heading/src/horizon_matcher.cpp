@@ -11,9 +11,8 @@
 namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
-constexpr std::size_t kMaxCols = 1025;
-constexpr int kMaxBlurTaps = 120;  // the widest blur kernel, output bins either side  // band columns
-                                   // reserved for (the sampler's max_cols + 1)
+constexpr std::size_t kMaxCols = 1025;  // band columns reserved for (the sampler's max_cols + 1)
+constexpr int kMaxBlurTaps = 120;       // the widest blur kernel, output bins either side
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
