@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <numbers>
 #include <numeric>
 
 #include "natlm/heading/horizon_matcher.hpp"
@@ -95,6 +97,64 @@ TEST(HorizonMatcher, ParallaxBlurGrowsWithTheWinningMagnification) {
   };
   EXPECT_GT(spread(3.0, 2.0), spread(0.0, 2.0) + 1.0f);
   EXPECT_NEAR(spread(3.0, 1.0), spread(0.0, 1.0), 1e-3f);  // log2(1) = 0: no blur at the ring's scale
+}
+
+namespace {
+// A scan of `world` whose colours also change with the height: every segment is striped in its
+// own phase, 40 px per period (so the vertical offset matters as much as the heading), seen with the
+// kinematic horizon `error_px` above the true one: what lies at true offset t shows at scan offset
+// t + error_px.
+HorizonScan stripedScan(const test::SegmentWorld& world, double heading, double error_px) {
+  HorizonScan s = test::scanOf(world, heading);
+  for (int r = 0; r < s.rows; ++r) {
+    const double t = s.row_offset_px[static_cast<std::size_t>(r)] - error_px;
+    for (int c = 0; c < s.cols; ++c) {
+      const int k = world.at(heading + s.bearing_deg[static_cast<std::size_t>(c)]);
+      const auto g = static_cast<float>(0.6 + 0.4 * std::sin(2.0 * std::numbers::pi * t / 40.0 + k));
+      const std::size_t i = s.at(r, c);
+      s.y[i] *= g;
+      s.u[i] = 128.0f + (s.u[i] - 128.0f) * g;
+      s.v[i] = 128.0f + (s.v[i] - 128.0f) * (1.6f - g);
+    }
+  }
+  return s;
+}
+}  // namespace
+
+TEST(HorizonMatcher, AdaptiveOffsetsReachAFartherHorizonLikeTheFullSearch) {
+  const auto world = test::SegmentWorld::random(21, 30);
+  std::vector<HorizonScan> scans;
+  std::vector<ring::CalibrationView> views;
+  const double half = std::atan2(159.5, 299.0) * kDegPerRad;
+  for (int i = 0; i < 9; ++i) scans.push_back(stripedScan(world, 40.0 * i - half, 0.0));
+  for (int i = 0; i < 9; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
+  const ring::Ring ring = ring::buildRing(views, 0.25);
+  auto matcher = [&](std::vector<double> offsets, bool adaptive) {
+    heading::HorizonMatcher::Params p;
+    p.offsets_px = std::move(offsets);
+    p.adaptive_offsets = adaptive;
+    auto m = std::make_unique<heading::HorizonMatcher>(p);
+    m->prepare(ring);
+    return m;
+  };
+  auto full = matcher({-10, -5, 0, 5, 10}, false), adaptive = matcher({-10, -5, 0, 5, 10}, true),
+       narrow = matcher({-5, 0, 5}, false);
+  auto top = [](heading::HorizonMatcher& m, const HorizonScan& s) {
+    EXPECT_TRUE(m.score(s));
+    const auto& w = m.workScores();
+    return *std::max_element(w.begin(), w.end());
+  };
+  // Horizon 10 px off: the adaptive search goes out to +10 px and gets most of what the full search
+  // gains over the narrow one (the full one also tries +10 px with warps the adaptive one skips).
+  const HorizonScan off = stripedScan(world, 123.0, 10.0);
+  const double a = top(*adaptive, off), f = top(*full, off), n = top(*narrow, off);
+  EXPECT_GT(f, n + 0.2) << "a horizon 10 px off should cost the narrow search";
+  EXPECT_GT(a, n + 0.5 * (f - n)) << "adaptive " << a << ", full " << f << ", narrow " << n;
+  EXPECT_LE(a, f + 1e-9);
+  EXPECT_LE(angularDistance(test::argmax(run(*adaptive, off).p), 123.0), 2.0);
+  // Horizon right: the three middle offsets decide, as the narrow search does.
+  const HorizonScan right = stripedScan(world, 123.0, 0.0);
+  EXPECT_NEAR(top(*adaptive, right), top(*narrow, right), 1e-9);
 }
 
 TEST(HorizonMatcher, UniformSurroundingsGiveAFlatDistribution) {

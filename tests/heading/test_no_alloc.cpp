@@ -30,14 +30,20 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
   auto names = heading::methodNames();
   names.emplace_back("circle warp");
   names.emplace_back("ring with distances");
+  names.emplace_back("adaptive offsets");
   auto withDistances = ring;
   withDistances.distance_m.assign(static_cast<std::size_t>(ring.bins), 5.0f);
   for (const auto& method : names) {
     heading::HorizonMatcher::Params circle;
     circle.obliques_deg = {-30.0, 0.0, 30.0};
     std::unique_ptr<heading::Estimator> est;
+    heading::HorizonMatcher::Params adaptive;
+    adaptive.offsets_px = {-10.0, -5.0, 0.0, 5.0, 10.0};
+    adaptive.adaptive_offsets = true;
     if (method == "circle warp")
       est = std::make_unique<heading::HorizonMatcher>(circle);
+    else if (method == "adaptive offsets")
+      est = std::make_unique<heading::HorizonMatcher>(adaptive);
     else if (method == "ring with distances")
       est = heading::makeEstimator("default");  // warps: the ring knows distances
     else

@@ -22,6 +22,7 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.centre_sigma_deg = c.number("centre_sigma_deg", 1.0, 180.0);
     p.ring_rows_px = c.numbers("ring_rows_px");
     p.offsets_px = c.numbers("offsets_px");
+    p.adaptive_offsets = c.boolean("adaptive_offsets");
     p.band_half_px = c.number("band_half_px", 0.0, 100.0);
     p.segments = c.integer("segments", 1, 16);
     p.segment_floor = c.number("segment_floor", -1.0, 1.0);

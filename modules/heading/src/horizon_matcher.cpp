@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "natlm/core/angles.hpp"
@@ -159,6 +160,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
+  hypTop_.assign(hyps_.size(), 0.0);
   blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
 }
 
@@ -309,15 +311,19 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   const auto& chosen = screen ? kept_ : hyps_;
   // Pass 2: the whole template for the chosen hypotheses, combined per heading.
   std::fill(best_.begin(), best_.end(), 0.0);
+  std::fill(hypTop_.begin(), hypTop_.end(), -std::numeric_limits<double>::infinity());  // not evaluated
   bool any = false;
-  for (const auto& h : chosen) {
+  std::size_t winner = 0;
+  auto merge = [&](const Hypothesis& h) {
     scoreHypothesis(scan, h, 0, rows);
     std::copy(scoreF_.begin(), scoreF_.begin() + n_, score_.begin());
     // The hypothesis with the highest score anywhere is the one that wins at best_'s maximum.
     const double top = maxOf(score_.data(), n_);
+    hypTop_[h.index] = top;
     if (!any || top > winnerScore_) {
       winnerScore_ = top;
       winnerScale_ = h.scale;
+      winner = h.index;
     }
     if (!any) {
       std::copy(score_.begin(), score_.end(), best_.begin());
@@ -331,6 +337,35 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     } else {
       for (int c = 0; c < n_; ++c) best_[sz(c)] = std::max(best_[sz(c)], score_[sz(c)]);
     }
+  };
+  const std::size_t nOff = p_.offsets_px.size();
+  if (p_.adaptive_offsets && !screen && nOff > 3) {
+    // The three offsets around 0 for every warp; then, while the best fit sits at the outermost
+    // offset evaluated, the next one out for that warp and its two neighbours (a horizon further
+    // off than usual costs a few hypotheses, not a wider search on every frame).
+    std::size_t mid = 0;
+    for (std::size_t i = 1; i < nOff; ++i)
+      if (std::fabs(p_.offsets_px[i]) < std::fabs(p_.offsets_px[mid])) mid = i;
+    std::size_t lo = mid > 0 ? mid - 1 : 0, hi = std::min(mid + 1, nOff - 1);
+    for (const auto& h : hyps_)
+      if (h.index % nOff >= lo && h.index % nOff <= hi) merge(h);
+    const std::size_t groups = hyps_.size() / nOff;
+    for (;;) {
+      // (Only when the edge is strictly better than its inner neighbour: a view without vertical
+      // structure fits every offset alike and goes no further.)
+      const std::size_t wo = winner % nOff, wg = winner / nOff;
+      std::size_t next = 0;
+      if (wo == lo && lo > 0 && hypTop_[winner] > hypTop_[winner + 1])
+        next = --lo;
+      else if (wo == hi && hi + 1 < nOff && hypTop_[winner] > hypTop_[winner - 1])
+        next = ++hi;
+      else
+        break;
+      for (std::size_t g = wg > 0 ? wg - 1 : 0; g <= std::min(wg + 1, groups - 1); ++g)
+        merge(hyps_[g * nOff + next]);
+    }
+  } else {
+    for (const auto& h : chosen) merge(h);
   }
   return any && maxOf(best_.data(), n_) > -maxOfNegated(best_.data(), n_);
 }

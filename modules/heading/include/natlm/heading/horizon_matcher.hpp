@@ -30,6 +30,9 @@ class HorizonMatcher final : public Estimator {
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0,
                                      16.0};          ///< template rows, px from the horizon (ring frames)
     std::vector<double> offsets_px{-5.0, 0.0, 5.0};  ///< horizon errors searched, px
+    /// With more than three offsets: the three nearest 0 always, the outer ones only while the best
+    /// fit sits at the outermost offset evaluated (for that warp and its neighbours).
+    bool adaptive_offsets = false;
     double band_half_px = 3.0;        ///< vertical averaging around each template row, px (ring space)
     double centre_sigma_deg = 100.0;  ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;      ///< widest half view angle handled, degrees
@@ -124,6 +127,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<float> lineW_, lz_, acc_;
   std::vector<std::int16_t> lzFixed_;  // lz_ in fixed point (fixed_point)
   std::vector<double> score_, best_;
+  std::vector<double> hypTop_;  // each hypothesis's best score in the last score() (adaptive offsets)
   double winnerScore_ = 0.0, winnerScale_ = 1.0;  // the last score()'s best hypothesis: its top score, scale
   std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
