@@ -13,8 +13,8 @@ default:                  # the project's estimator (docs/heading.md)
   skews: [0.0]            # oblique-view skews searched: view bearing = s*d*(1 + skew*s*d/30deg), unitless
   obliques_deg: []        # circle warp (docs/heading.md) when not empty: view obliquities searched, degrees, (-80, 80)
   ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, reference pixels (horizon.yml) from the horizon in the ring frames (+ is down)
-  offsets_px: [-5.0, 0.0, 5.0]                  # horizon errors searched, reference pixels ([-10, -5, 0, 5, 10] with adaptive_offsets for a horizon off by more than a degree, docs/heading.md)
-  adaptive_offsets: 0     # 1: with more than 3 offsets, the three nearest 0 always, the outer ones only while the best fit sits at the outermost one tried; 0: all
+  offsets_px: [-10.0, -5.0, 0.0, 5.0, 10.0]     # horizon errors searched, reference pixels
+  adaptive_offsets: 1     # 1: the three offsets nearest 0 always, the outer ones only while the best fit sits at the outermost one tried (docs/heading.md, "Horizon error"); 0: all
   band_half_px: 3.0       # vertical averaging around each template row, reference pixels (ring space), [0, 100]
   segments: 1             # parts of the view correlated separately (occlusion, local parallax), [1, 16]
   segment_floor: -1.0     # lowest correlation one part contributes (clips occluded parts), [-1, 1]
