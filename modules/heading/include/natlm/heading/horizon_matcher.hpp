@@ -28,11 +28,11 @@ class HorizonMatcher final : public Estimator {
     /// looks at, its view this many degrees off the radial direction (see buildGeometry).
     std::vector<double> obliques_deg{};
     std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0,
-                                     16.0};          ///< template rows, px from the horizon (ring frames)
-    std::vector<double> offsets_px{-5.0, 0.0, 5.0};  ///< horizon errors searched, px
+                                     16.0};  ///< template rows, px from the horizon (ring frames)
+    std::vector<double> offsets_px{-10.0, -5.0, 0.0, 5.0, 10.0};  ///< horizon errors searched, px
     /// With more than three offsets: the three nearest 0 always, the outer ones only while the best
     /// fit sits at the outermost offset evaluated (for that warp and its neighbours).
-    bool adaptive_offsets = false;
+    bool adaptive_offsets = true;
     double band_half_px = 3.0;        ///< vertical averaging around each template row, px (ring space)
     double centre_sigma_deg = 100.0;  ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;      ///< widest half view angle handled, degrees
