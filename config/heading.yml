@@ -22,6 +22,8 @@ default:                  # the project's estimator (docs/heading.md)
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
   temperature: 0.85        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
+  gap_quantile: 0.9       # headings the ring has no data for (a gap) score at least this quantile of the others' scores, [0, 1]
+  gap_reach_deg: 25.0     # ... a gap: more than half of +- this around the heading unseen, degrees, [1, 90]
   peak_blur_deg: 0.0      # Gaussian smoothing of the distribution, degrees sd (1.0: lower NLL, fewer local maxima), [0, 30]
   parallax_blur_deg: 1.5  # Gaussian smoothing per doubling (or halving) of the winning magnification, degrees sd, [0, 30]
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]

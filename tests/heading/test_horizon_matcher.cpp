@@ -157,6 +157,39 @@ TEST(HorizonMatcher, AdaptiveOffsetsReachAFartherHorizonLikeTheFullSearch) {
   EXPECT_NEAR(top(*adaptive, right), top(*narrow, right), 1e-9);
 }
 
+TEST(HorizonMatcher, AGapInTheRingIsNotRuledOut) {
+  // A ring from seven of the nine calibration frames (about 60 degrees unseen around 170): a view of
+  // the unseen part cannot be placed, so the gap must keep a fair share of the mass instead of the
+  // interpolated colours' low scores ruling it out; a view elsewhere keeps its peak.
+  const auto world = test::SegmentWorld::random(31, 36);
+  std::vector<HorizonScan> scans;
+  std::vector<ring::CalibrationView> views;
+  const double half = std::atan2(159.5, 299.0) * kDegPerRad;
+  for (int i = 0; i < 9; ++i) scans.push_back(test::scanOf(world, 40.0 * i - half));
+  for (int i = 0; i < 9; ++i)
+    if (i != 4 && i != 5) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
+  ring::RingBuildReport report;
+  const ring::Ring ring = ring::buildRing(views, 0.25, &report);
+  ASSERT_GT(report.largest_gap_deg, 40.0);
+  auto gapMass = [](const HeadingLikelihood& h) {
+    double m = 0.0;
+    for (int k = 150; k <= 190; ++k) m += h.p[static_cast<std::size_t>(k)];
+    return m;
+  };
+  heading::HorizonMatcher::Params fill, none;
+  none.gap_quantile = 0.0;  // the lowest score: the gap stays as the interpolated colours scored it
+  heading::HorizonMatcher mf(fill), mn(none);
+  mf.prepare(ring);
+  mn.prepare(ring);
+  const auto inGap = test::scanOf(world, 170.0);
+  const double filled = gapMass(run(mf, inGap)), plain = gapMass(run(mn, inGap));
+  EXPECT_GT(filled, 0.15) << "plain " << plain;
+  EXPECT_GT(filled, 2.0 * plain);
+  const auto l = run(mf, test::scanOf(world, 300.0));
+  EXPECT_LE(angularDistance(test::argmax(l.p), 300.0), 1.5);
+  EXPECT_LT(gapMass(l), 0.2);
+}
+
 TEST(HorizonMatcher, UniformSurroundingsGiveAFlatDistribution) {
   const auto world = test::SegmentWorld::uniform(150, 120, 135);
   const auto ring = test::ringOf(world);

@@ -30,6 +30,8 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.marginalise = c.boolean("marginalise");
     p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
     p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
+    p.gap_quantile = c.number("gap_quantile", 0.0, 1.0);
+    p.gap_reach_deg = c.number("gap_reach_deg", 1.0, 90.0);
     p.peak_blur_deg = c.number("peak_blur_deg", 0.0, 30.0);
     p.parallax_blur_deg = c.number("parallax_blur_deg", 0.0, 30.0);
     p.min_contrast = c.number("min_contrast", 0.0, 255.0);

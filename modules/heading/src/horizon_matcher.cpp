@@ -65,6 +65,9 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   for (double o : p_.obliques_deg)
     if (!(std::fabs(o) < 80.0)) throw std::invalid_argument("obliques_deg must be in (-80, 80)");
   if (!(p_.temperature > 0.0)) throw std::invalid_argument("temperature must be > 0");
+  if (!(p_.gap_quantile >= 0.0 && p_.gap_quantile <= 1.0) ||
+      !(p_.gap_reach_deg >= 1.0 && p_.gap_reach_deg <= 90.0))
+    throw std::invalid_argument("gap_quantile must be in [0, 1] and gap_reach_deg in [1, 90]");
   if (!(p_.parallax_blur_deg >= 0.0 && p_.parallax_blur_deg <= 30.0) ||
       !(p_.peak_blur_deg >= 0.0 && p_.peak_blur_deg <= 30.0))
     throw std::invalid_argument("peak_blur_deg and parallax_blur_deg must be in [0, 30]");
@@ -161,6 +164,21 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
   hypTop_.assign(hyps_.size(), 0.0);
+  // Gaps in the ring (no calibration frame saw them): the share of unseen ring around each work bin,
+  // over the view's half-width at the ring's own scale.
+  gapShare_.clear();
+  if (!ring.weight.empty() &&
+      std::any_of(ring.weight.begin(), ring.weight.end(), [](float w) { return !(w > 0.0f); })) {
+    gapShare_.assign(sz(n_), 0.0f);
+    const int reach = std::max(1, static_cast<int>(std::lround(p_.gap_reach_deg / ring.resolution_deg)));
+    for (int c = 0; c < n_; ++c) {
+      const int centre = static_cast<int>(std::lround(c * step_ / ring.resolution_deg));
+      int unseen = 0;
+      for (int d = -reach; d <= reach; ++d) unseen += !ring.valid(wrapIndex(centre + d, ring.bins));
+      gapShare_[sz(c)] = static_cast<float>(unseen) / static_cast<float>(2 * reach + 1);
+    }
+    gapScratch_.assign(sz(n_), 0.0);
+  }
   blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
 }
 
@@ -374,10 +392,28 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   out.p.resize(sz(p_.bins));
   out.stamp_us = scan.stamp_us;
   const bool informative = score(scan);
+  if (informative && !gapShare_.empty()) fillGaps();
   double blur = 0.0;
   if (informative)
     blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(winnerScale_)));
   likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out, blur, &blur_);
+}
+
+void HorizonMatcher::fillGaps() {
+  // Where the ring has no data, a low score means nothing: those headings get the q-th quantile of
+  // the scores where it has (a fit that good could be there), so a view that fits nowhere well
+  // spreads over the gap while a clear peak elsewhere keeps its mass.
+  std::size_t m = 0;
+  for (int c = 0; c < n_; ++c)
+    if (gapShare_[sz(c)] < 0.5f) gapScratch_[m++] = best_[sz(c)];
+  if (m == 0) return;
+  const auto k = static_cast<std::ptrdiff_t>(
+      std::min(m - 1, static_cast<std::size_t>(p_.gap_quantile * static_cast<double>(m))));
+  std::nth_element(gapScratch_.begin(), gapScratch_.begin() + k,
+                   gapScratch_.begin() + static_cast<std::ptrdiff_t>(m));
+  const double q = gapScratch_[sz(static_cast<int>(k))];
+  for (int c = 0; c < n_; ++c)
+    if (gapShare_[sz(c)] >= 0.5f) best_[sz(c)] = std::max(best_[sz(c)], q);
 }
 
 void likelihoodFromScores(const std::vector<double>& best, bool informative, double temperature,

@@ -42,6 +42,10 @@ class HorizonMatcher final : public Estimator {
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
     double temperature = 0.85;    ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
+    /// Headings where the ring has a gap (no calibration frame saw more than half of the
+    /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores.
+    double gap_quantile = 0.9;
+    double gap_reach_deg = 25.0;
     /// The distribution is smoothed by a Gaussian of sd hypot(peak_blur_deg, parallax_blur_deg *
     /// |log2(scale)|) degrees, scale the winning hypothesis's magnification: a peak is only as sharp as
     /// the template's resolution allows, and a view from far off the centre (a magnification far from
@@ -98,6 +102,7 @@ class HorizonMatcher final : public Estimator {
     std::vector<float> w;
     std::vector<float> vs;  // vertical magnification at sample j
   };
+  void fillGaps();
   void buildGeometry(const HorizonScan& scan, const Hypothesis& h, Geometry& g) const;
   /// The rows part of h's geometry, its horizontal part taken from `like` (a hypothesis that differs
   /// from h only in its vertical offset, whose geometry is current).
@@ -127,7 +132,9 @@ class HorizonMatcher final : public Estimator {
   std::vector<float> lineW_, lz_, acc_;
   std::vector<std::int16_t> lzFixed_;  // lz_ in fixed point (fixed_point)
   std::vector<double> score_, best_;
-  std::vector<double> hypTop_;  // each hypothesis's best score in the last score() (adaptive offsets)
+  std::vector<float> gapShare_;     // [work bin] share of unseen ring around it; empty: the ring has no gap
+  std::vector<double> gapScratch_;  // fillGaps()'s copy of the scores
+  std::vector<double> hypTop_;      // each hypothesis's best score in the last score() (adaptive offsets)
   double winnerScore_ = 0.0, winnerScale_ = 1.0;  // the last score()'s best hypothesis: its top score, scale
   std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
