@@ -188,6 +188,12 @@ TEST(HorizonMatcher, AGapInTheRingIsNotRuledOut) {
   const auto l = run(mf, test::scanOf(world, 300.0));
   EXPECT_LE(angularDistance(test::argmax(l.p), 300.0), 1.5);
   EXPECT_LT(gapMass(l), 0.2);
+  // A ring without gaps: the rule changes nothing.
+  const ring::Ring full = test::ringOf(world);
+  heading::HorizonMatcher ff(fill), fn(none);
+  ff.prepare(full);
+  fn.prepare(full);
+  EXPECT_EQ(run(ff, inGap).p, run(fn, inGap).p);
 }
 
 TEST(HorizonMatcher, UniformSurroundingsGiveAFlatDistribution) {
