@@ -167,7 +167,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   // Gaps in the ring (no calibration frame saw them): the share of unseen ring around each work bin,
   // over the view's half-width at the ring's own scale.
   gapShare_.clear();
-  if (!ring.weight.empty() &&
+  if (p_.gap_quantile > 0.0 && !ring.weight.empty() &&
       std::any_of(ring.weight.begin(), ring.weight.end(), [](float w) { return !(w > 0.0f); })) {
     gapShare_.assign(sz(n_), 0.0f);
     const int reach = std::max(1, static_cast<int>(std::lround(p_.gap_reach_deg / ring.resolution_deg)));

@@ -43,7 +43,8 @@ class HorizonMatcher final : public Estimator {
     double temperature = 0.85;    ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     /// Headings where the ring has a gap (no calibration frame saw more than half of the
-    /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores.
+    /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores
+    /// (0: no rule).
     double gap_quantile = 0.9;
     double gap_reach_deg = 25.0;
     /// The distribution is smoothed by a Gaussian of sd hypot(peak_blur_deg, parallax_blur_deg *
