@@ -177,7 +177,7 @@ TEST(HorizonMatcher, AGapInTheRingIsNotRuledOut) {
     return m;
   };
   heading::HorizonMatcher::Params fill, none;
-  none.gap_quantile = 0.0;  // the lowest score: the gap stays as the interpolated colours scored it
+  none.gap_quantile = 0.0;  // no rule: the gap keeps what the interpolated colours scored
   heading::HorizonMatcher mf(fill), mn(none);
   mf.prepare(ring);
   mn.prepare(ring);
