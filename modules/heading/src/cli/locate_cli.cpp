@@ -73,12 +73,17 @@ int locate(const std::vector<std::string>& args) {
   HeadingLikelihood h;
   h.p.assign(static_cast<std::size_t>(bins), 0.0f);
   std::vector<double> total(est.size(), 0.0);
+  double sampling = 0.0;  // the horizon sampler's time, which a firmware pays once per frame
+  std::size_t sampled = 0;
   std::size_t done = 0, blind = 0;
   natlm::cli::Progress progress("locate", ds.frames.size());
   for (const auto& fr : ds.frames) {
     progress.step();
     try {
-      scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan);
+      double sampleUs = 0.0;
+      scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan, &sampleUs);
+      sampling += sampleUs;
+      ++sampled;
     } catch (const horizon::NoHorizonInView& e) {
       // The view says nothing about the heading: every method's answer is a flat distribution.
       if (blind++ < 3)
@@ -112,6 +117,9 @@ int locate(const std::vector<std::string>& args) {
     std::printf(
         "  %zu frame(s) show no horizon (outside the image, or rolled past 78 deg): flat likelihood\n",
         blind);
+  if (sampled > 0)
+    std::printf("  sampling the band (before any method) mean %.1f us per frame\n",
+                sampling / static_cast<double>(sampled));
   for (std::size_t m = 0; m < est.size(); ++m)
     std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(),
                 done ? total[m] / static_cast<double>(done) : 0.0);

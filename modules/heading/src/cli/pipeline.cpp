@@ -1,5 +1,6 @@
 #include "pipeline.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -16,10 +17,14 @@ Configs loadConfigs(const std::string& dir) {
 }
 
 void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
-             const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out) {
+             const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out,
+             double* sample_us) {
   const cv::Mat bgr = dataset::loadImage(ds, image, csvLine, csv);
   try {
+    const auto t0 = std::chrono::steady_clock::now();
     sampler.sample(horizon::frameFromMat(bgr, line, ds.camera), out);
+    if (sample_us != nullptr)
+      *sample_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   } catch (const horizon::NoHorizonInView&) {
     throw;  // not an input error: the caller writes a flat likelihood
   } catch (const std::invalid_argument& e) {

@@ -15,7 +15,9 @@ struct Configs {
 Configs loadConfigs(const std::string& dir);
 
 /// Loads the image named on a CSV row and samples it; throws InputError naming the CSV and line.
+/// `sample_us` (optional) gets the time the sampling alone took (not the image's decoding).
 void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
-             const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out);
+             const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out,
+             double* sample_us = nullptr);
 
 }  // namespace natlm::heading::cli
