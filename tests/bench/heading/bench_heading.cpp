@@ -18,7 +18,8 @@ void runMethod(benchmark::State& state, const char* method, double distance_m = 
   auto ring = natlm::test::ringOf(world, 0.25, 45);
   // A ring that knows distances (a round room of this radius): "default" then warps it to every
   // position of its grid (docs/heading.md).
-  if (distance_m > 0.0) ring.distance_m.assign(static_cast<std::size_t>(ring.bins), static_cast<float>(distance_m));
+  if (distance_m > 0.0)
+    ring.distance_m.assign(static_cast<std::size_t>(ring.bins), static_cast<float>(distance_m));
   const auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
   // The shipped parameters (config/heading.yml), as natlm locate and the plugins use them.
   const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
