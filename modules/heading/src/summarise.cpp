@@ -1,5 +1,6 @@
 // Confidence and top modes of a heading likelihood, shared by every method.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "natlm/core/angles.hpp"
@@ -24,11 +25,29 @@ void summarise(HeadingLikelihood& h) {
   const double w = h.binWidthDeg();
   const int win = std::max(1, static_cast<int>(std::lround(10.0 / w)));  // +-10 deg: a mode's extent
   const int sup = std::max(1, static_cast<int>(std::lround(15.0 / w)));  // modes at least 15 deg apart
-  // Greedy: take the largest remaining bin that is at least `sup` from the modes taken.
+  // Greedy: take the largest remaining local maximum that is at least `sup` from the modes taken.
+  // The local maxima are listed once (in bin order, so ties go to the lower bin as a full scan
+  // would); a distribution with more of them than the list holds is scanned bin by bin.
+  constexpr int kMaxPeaks = 512;
+  std::array<int, kMaxPeaks> peaks{};
+  int nPeaks = 0;
+  bool listed = true;
+  for (int k = 0; k < n && listed; ++k) {
+    const float x = h.p[static_cast<std::size_t>(k)];
+    if (x <= 0.0f || x < h.p[static_cast<std::size_t>(wrapIndex(k - 1, n))] ||
+        x < h.p[static_cast<std::size_t>(wrapIndex(k + 1, n))])
+      continue;
+    if (nPeaks == kMaxPeaks)
+      listed = false;
+    else
+      peaks[static_cast<std::size_t>(nPeaks++)] = k;
+  }
+  const int candidates = listed ? nPeaks : n;
   for (int m = 0; m < HeadingLikelihood::kMaxModes; ++m) {
     int best = -1;
     float bestP = 0.0f;
-    for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < candidates; ++i) {
+      const int k = listed ? peaks[static_cast<std::size_t>(i)] : i;
       const float x = h.p[static_cast<std::size_t>(k)];
       if (x <= bestP) continue;
       bool far = true;
