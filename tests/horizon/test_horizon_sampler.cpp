@@ -187,8 +187,8 @@ TEST(HorizonSampler, SimdRowsGiveThePortableValues) {
   // portable loop give the same samples and the same validity.
   cv::Mat bgr(157, 203, CV_8UC3);
   cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(255));
-  std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(160 * 2 + 8) * 121);
-  cv::Mat yuyvMat(121, 160 * 2 + 8, CV_8UC1, yuyv.data());
+  std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(158 * 2 + 6) * 121);
+  cv::Mat yuyvMat(121, 158 * 2 + 6, CV_8UC1, yuyv.data());
   cv::randu(yuyvMat, cv::Scalar::all(0), cv::Scalar::all(255));
   for (const auto& line : {HorizonLine{0, 60.3, 202, 71.9}, HorizonLine{0, 10.0, 202, 150.0},
                            HorizonLine{0, -30.0, 202, 40.0}}) {
@@ -197,9 +197,9 @@ TEST(HorizonSampler, SimdRowsGiveThePortableValues) {
       if (format == 0) {
         f = horizon::frameFromMat(bgr, line, {203, 157, 190.0, 190.0, 101.0, 78.0, 0.5});
       } else {
-        f.image = {yuyv.data(), 160, 121, 160 * 2 + 8, PixelFormat::kYuyv};
+        f.image = {yuyv.data(), 158, 121, 158 * 2 + 6, PixelFormat::kYuyv};
         f.horizon = line;
-        f.intrinsics = {160, 121, 150.0, 150.0, 79.5, 60.0, 0.5};
+        f.intrinsics = {158, 121, 150.0, 150.0, 78.5, 60.0, 0.5};
       }
       horizon::SamplerParams p{31, 1.7, 1.0, 1024, {}};
       horizon::SamplerParams q = p;
