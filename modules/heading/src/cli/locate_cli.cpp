@@ -53,11 +53,7 @@ int locate(const std::vector<std::string>& args) {
   const Configs cfg = loadConfigs(configDir);
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(cfg.horizon));
   const int bins = cfg.heading.integer("bins", 8, 3600);
-  const ring::Ring ring = ring::loadRing(ringPath);
-  if (const std::string m =
-          ring::bandMismatch(ring, sampler.params().band_rows, sampler.params().row_spacing_px);
-      !m.empty())
-    throw InputError(ringPath, 0, "row_offset_px", m);
+  const ring::Ring ring = loadRingFor(sampler, ringPath);
   const dataset::Dataset ds = dataset::loadDataset(datasetDir);
   std::vector<std::unique_ptr<Estimator>> est;
   for (const auto& m : methods) {

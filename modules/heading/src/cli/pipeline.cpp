@@ -16,6 +16,15 @@ Configs loadConfigs(const std::string& dir) {
           Config::load((fs::path(dir) / "heading.yml").string())};
 }
 
+ring::Ring loadRingFor(const horizon::HorizonSampler& sampler, const std::string& path) {
+  ring::Ring ring = ring::loadRing(path);
+  if (const std::string m =
+          ring::bandMismatch(ring, sampler.params().band_rows, sampler.params().row_spacing_px);
+      !m.empty())
+    throw InputError(path, 0, "row_offset_px", m);
+  return ring;
+}
+
 void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
              const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out,
              double* sample_us) {

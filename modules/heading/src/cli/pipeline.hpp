@@ -6,6 +6,7 @@
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "natlm/interfaces/horizon_scan.hpp"
+#include "natlm/ring/ring.hpp"
 
 namespace natlm::heading::cli {
 
@@ -13,6 +14,10 @@ struct Configs {
   Config horizon, ring, heading;
 };
 Configs loadConfigs(const std::string& dir);
+
+/// Loads a ring and refuses one recorded with a taller band than `sampler` samples (InputError
+/// naming the file).
+ring::Ring loadRingFor(const horizon::HorizonSampler& sampler, const std::string& path);
 
 /// Loads the image named on a CSV row and samples it; throws InputError naming the CSV and line.
 /// `sample_us` (optional) gets the time the sampling alone took (not the image's decoding).

@@ -82,11 +82,7 @@ int temperature(const std::vector<std::string>& args) {
   temps.erase(std::unique(temps.begin(), temps.end()), temps.end());
 
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(cfg.horizon));
-  const ring::Ring ring = ring::loadRing(ringPath);
-  if (const std::string m =
-          ring::bandMismatch(ring, sampler.params().band_rows, sampler.params().row_spacing_px);
-      !m.empty())
-    throw InputError(ringPath, 0, "row_offset_px", m);
+  const ring::Ring ring = loadRingFor(sampler, ringPath);
   const dataset::Dataset ds = dataset::loadDataset(datasetDir);
   const std::string csv = ds.pathOf("frames.csv");
   // Every frame with a truth is sampled once and kept (a few hundred kB per frame).
