@@ -42,16 +42,6 @@ double maxOf(const double* x, int n) {
   return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
-// The largest of -x[0..n): minus the smallest.
-double maxOfNegated(const double* x, int n) {
-  double m[4] = {-x[0], -x[0], -x[0], -x[0]};
-  int i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int k = 0; k < 4; ++k) m[k] = std::max(m[k], -x[i + k]);
-  for (; i < n; ++i) m[0] = std::max(m[0], -x[i]);
-  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-}
-
 }  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
@@ -331,18 +321,14 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   std::fill(best_.begin(), best_.end(), 0.0);
   std::fill(hypTop_.begin(), hypTop_.end(), -std::numeric_limits<double>::infinity());  // not evaluated
   bool any = false;
-  std::size_t winner = 0;
+  winner_ = 0;
   auto merge = [&](const Hypothesis& h) {
     scoreHypothesis(scan, h, 0, rows);
     std::copy(scoreF_.begin(), scoreF_.begin() + n_, score_.begin());
     // The hypothesis with the highest score anywhere is the one that wins at best_'s maximum.
     const double top = maxOf(score_.data(), n_);
     hypTop_[h.index] = top;
-    if (!any || top > winnerScore_) {
-      winnerScore_ = top;
-      winnerScale_ = h.scale;
-      winner = h.index;
-    }
+    if (!any || top > hypTop_[winner_]) winner_ = h.index;
     if (!any) {
       std::copy(score_.begin(), score_.end(), best_.begin());
       any = true;
@@ -371,11 +357,11 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     for (;;) {
       // (Only when the edge is strictly better than its inner neighbour: a view without vertical
       // structure fits every offset alike and goes no further.)
-      const std::size_t wo = winner % nOff, wg = winner / nOff;
+      const std::size_t wo = winner_ % nOff, wg = winner_ / nOff;
       std::size_t next = 0;
-      if (wo == lo && lo > 0 && hypTop_[winner] > hypTop_[winner + 1])
+      if (wo == lo && lo > 0 && hypTop_[winner_] > hypTop_[winner_ + 1])
         next = --lo;
-      else if (wo == hi && hi + 1 < nOff && hypTop_[winner] > hypTop_[winner - 1])
+      else if (wo == hi && hi + 1 < nOff && hypTop_[winner_] > hypTop_[winner_ - 1])
         next = ++hi;
       else
         break;
@@ -385,7 +371,8 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   } else {
     for (const auto& h : chosen) merge(h);
   }
-  return any && maxOf(best_.data(), n_) > -maxOfNegated(best_.data(), n_);
+  const auto [lo, hi] = std::minmax_element(best_.begin(), best_.end());  // once per frame
+  return any && *hi > *lo;
 }
 
 void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
@@ -395,7 +382,7 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   if (informative && !gapShare_.empty()) fillGaps();
   double blur = 0.0;
   if (informative)
-    blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(winnerScale_)));
+    blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(hyps_[winner_].scale)));
   likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out, blur, &blur_);
 }
 

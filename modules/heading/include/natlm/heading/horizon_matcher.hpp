@@ -136,7 +136,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<float> gapShare_;     // [work bin] share of unseen ring around it; empty: the ring has no gap
   std::vector<double> gapScratch_;  // fillGaps()'s copy of the scores
   std::vector<double> hypTop_;      // each hypothesis's best score in the last score() (adaptive offsets)
-  double winnerScore_ = 0.0, winnerScale_ = 1.0;  // the last score()'s best hypothesis: its top score, scale
+  std::size_t winner_ = 0;  // the last score()'s best hypothesis (index into hyps_; its top score in hypTop_)
   std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
   struct InvStd {
