@@ -2,8 +2,8 @@
 // fixed-point one against the float one, and the run-time choice.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -41,7 +41,8 @@ Inputs randomInputs(unsigned seed, int total, int span) {
 
 double directSum(const Inputs& in, int span, int c) {
   double s = 0.0;
-  for (int j = 0; j < span; ++j) s += static_cast<double>(in.line[static_cast<std::size_t>(j)]) * in.ring[static_cast<std::size_t>(c + j)];
+  for (int j = 0; j < span; ++j)
+    s += static_cast<double>(in.line[static_cast<std::size_t>(j)]) * in.ring[static_cast<std::size_t>(c + j)];
   return s;
 }
 
@@ -69,14 +70,17 @@ TEST(CorrelationKernel, AHandComputedExample) {
     if (!heading::kernelIsaSupported(isa)) continue;
     std::vector<float> acc(heading::roundUpToShiftBlock(180), -1.0f);
     heading::correlateShifts(isa, line, 2, ring.data(), 180, acc.data());
-    for (int c = 0; c < 180; ++c) ASSERT_EQ(acc[static_cast<std::size_t>(c)], static_cast<float>(3 * c + 2)) << heading::kernelIsaName(isa);
+    for (int c = 0; c < 180; ++c)
+      ASSERT_EQ(acc[static_cast<std::size_t>(c)], static_cast<float>(3 * c + 2))
+          << heading::kernelIsaName(isa);
   }
 }
 
 TEST(CorrelationKernel, EveryVersionEqualsTheDirectSum) {
   for (int n : {36, 180, 200}) {
     for (int span : {1, 5, 28, 91}) {
-      const auto in = randomInputs(static_cast<unsigned>(n * 131 + span), 3 * n + heading::kKernelShiftBlock + span, span);
+      const auto in = randomInputs(static_cast<unsigned>(n * 131 + span),
+                                   3 * n + heading::kKernelShiftBlock + span, span);
       std::vector<float> fma;
       for (KernelIsa isa : kAll) {
         if (!heading::kernelIsaSupported(isa)) continue;
@@ -90,8 +94,10 @@ TEST(CorrelationKernel, EveryVersionEqualsTheDirectSum) {
         // The two FMA versions add in the same order: the same bits.
         if (isa != KernelIsa::kPortable) {
           acc.resize(static_cast<std::size_t>(n));
-          if (fma.empty()) fma = acc;
-          else EXPECT_EQ(acc, fma) << "avx2 and avx512 differ";
+          if (fma.empty())
+            fma = acc;
+          else
+            EXPECT_EQ(acc, fma) << "avx2 and avx512 differ";
         }
       }
     }
@@ -159,7 +165,8 @@ TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
       l1 += std::fabs(x);
       l0 += x;
     }
-    const float s = heading::packLine(in.line.data(), span, static_cast<float>(std::sqrt(l2)) * 1.0001f, lineQ.data());
+    const float s =
+        heading::packLine(in.line.data(), span, static_cast<float>(std::sqrt(l2)) * 1.0001f, lineQ.data());
     ASSERT_GT(s, 0.0f);
     std::vector<std::int32_t> first;
     for (KernelIsa isa : kAll) {
@@ -167,8 +174,10 @@ TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
       std::vector<std::int32_t> acc(heading::roundUpToShiftBlock(n));
       heading::correlateFixed(isa, lineQ.data(), span, ringPairs.data(), n, acc.data());
       acc.resize(static_cast<std::size_t>(n));
-      if (first.empty()) first = acc;
-      else EXPECT_EQ(acc, first) << heading::kernelIsaName(isa) << " differs from another version";
+      if (first.empty())
+        first = acc;
+      else
+        EXPECT_EQ(acc, first) << heading::kernelIsaName(isa) << " differs from another version";
     }
     const double bound = l1 / 512.0 + 2.0 * span * 64.0 / s + 1e-3;
     for (int c = 0; c < n; ++c) {
@@ -180,9 +189,61 @@ TEST(CorrelationKernel, FixedPointIsExactAndNearTheFloatSum) {
   }
 }
 
+TEST(CorrelationKernel, PartKernelsTakeTheMeanTermOffWithoutAFloor) {
+  // The parts' versions: score[c] += k * sum[c] * inv[c] - kl * mi[c], added to what score holds, no
+  // floor (a part's share may be below -1). Float: every version near the direct formula; fixed
+  // point: every version the same bits.
+  const int n = 180, span = 13, total = 3 * n + heading::kKernelShiftBlock + span + 2;
+  const int blocks = heading::roundUpToShiftBlock(n);
+  const auto in = randomInputs(99, total, span);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  std::vector<float> inv(static_cast<std::size_t>(blocks)), mi(inv.size()), start(inv.size());
+  for (std::size_t c = 0; c < inv.size(); ++c) {
+    inv[c] = 0.01f + 0.05f * std::fabs(u(rng));
+    mi[c] = 30.0f * u(rng);
+    start[c] = u(rng);
+  }
+  const float k = 0.01f, kl = 0.5f;
+  for (KernelIsa isa : kAll) {
+    if (!heading::kernelIsaSupported(isa)) continue;
+    std::vector<float> score = start;
+    heading::correlateAndAccumulateLess(isa, in.line.data(), span, in.ring.data(), n, inv.data(), k,
+                                        mi.data(), kl, score.data());
+    for (int c = 0; c < n; ++c) {
+      const auto i = static_cast<std::size_t>(c);
+      const double ref = start[i] + k * directSum(in, span, c) * inv[i] - kl * mi[i];
+      ASSERT_NEAR(score[i], ref, 1e-4 * (1.0 + std::fabs(ref))) << heading::kernelIsaName(isa) << " c " << c;
+    }
+  }
+  std::vector<std::int32_t> ringPairs(static_cast<std::size_t>(total));
+  std::vector<std::int16_t> lineQ(static_cast<std::size_t>(span + 1));
+  heading::packRingPairs(in.ring.data(), total, ringPairs.data());
+  ASSERT_GT(heading::packLine(in.line.data(), span, 1e4f, lineQ.data()), 0.0f);
+  std::vector<std::int32_t> acc(static_cast<std::size_t>(blocks));
+  heading::correlateFixed(KernelIsa::kPortable, lineQ.data(), span, ringPairs.data(), n, acc.data());
+  std::vector<float> first;
+  for (KernelIsa isa : kAll) {
+    if (!heading::fixedKernelIsaSupported(isa)) continue;
+    std::vector<float> score = start;
+    heading::correlateFixedAndAccumulateLess(isa, lineQ.data(), span, ringPairs.data(), n, inv.data(), 1e-6f,
+                                             mi.data(), kl, score.data());
+    score.resize(static_cast<std::size_t>(n));
+    for (int c = 0; c < n; ++c) {
+      const auto i = static_cast<std::size_t>(c);
+      const double ref = start[i] + 1e-6 * acc[i] * inv[i] - kl * mi[i];
+      ASSERT_NEAR(score[i], ref, 1e-4 * (1.0 + std::fabs(ref))) << heading::kernelIsaName(isa) << " c " << c;
+    }
+    if (first.empty())
+      first = score;
+    else
+      EXPECT_EQ(score, first) << heading::kernelIsaName(isa) << " differs from another version";
+  }
+}
+
 TEST(CorrelationKernel, FixedPointAndFloatMatchersAgree) {
   // The whole estimator both ways on a synthetic view: the same peak, every score within 2.5e-3 and
-  // on average within 5e-4 (of at most 15: 5 rows x 3 channels of correlations in [-1, 1]; one
+  // on average within 5e-4 (of at most 12: 4 rows x 3 channels of correlations in [-1, 1]; one
   // correlation moves by about 1e-4, the rounding of the ring to 1/256 and of the line to ~1/2000
   // of its spread).
   const auto world = test::SegmentWorld::random(3, 30);
@@ -206,6 +267,7 @@ TEST(CorrelationKernel, FixedPointAndFloatMatchersAgree) {
       mean += std::fabs(a[c] - b[c]) / static_cast<double>(a.size());
     }
     EXPECT_LT(mean, 5e-4);
-    EXPECT_EQ(std::max_element(a.begin(), a.end()) - a.begin(), std::max_element(b.begin(), b.end()) - b.begin());
+    EXPECT_EQ(std::max_element(a.begin(), a.end()) - a.begin(),
+              std::max_element(b.begin(), b.end()) - b.begin());
   }
 }

@@ -5,6 +5,7 @@
 #include "natlm/heading/correlation_kernel.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define NATLM_KERNEL_X86 1
@@ -21,11 +22,15 @@ struct Epilogue {
   float* acc;  // non-null: acc[c] = sum
   const float* inv;
   float k, floor;
-  float* score;  // otherwise score[c] += max(floor, k * sum * inv[c])
+  // otherwise score[c] += max(floor, k * sum * inv[c]), or with mi: k * sum * inv[c] - kl * mi[c]
+  float* score;
+  const float* mi = nullptr;
+  float kl = 0.0f;
 };
 
 // The portable version: blocks of 32 shifts, shifts innermost so it vectorises for the baseline ISA.
-void correlatePortable(const float* line, int span, const float* ring, int n, const Epilogue& e) {
+void correlatePortable(const float* line, int span, const float* ring, int n, const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
   constexpr int kBlock = 32;
   for (int c0 = 0; c0 < n; c0 += kBlock) {
     float a[kBlock] = {};
@@ -37,7 +42,9 @@ void correlatePortable(const float* line, int span, const float* ring, int n, co
     if (e.acc != nullptr)
       for (int t = 0; t < kBlock; ++t) e.acc[c0 + t] = a[t];
     else
-      for (int t = 0; t < kBlock; ++t) e.score[c0 + t] += std::max(e.floor, e.k * a[t] * e.inv[c0 + t]);
+      for (int t = 0; t < kBlock; ++t)
+        e.score[c0 + t] += e.mi != nullptr ? e.k * a[t] * e.inv[c0 + t] - e.kl * e.mi[c0 + t]
+                                           : std::max(e.floor, e.k * a[t] * e.inv[c0 + t]);
   }
 }
 
@@ -45,7 +52,8 @@ void correlatePortable(const float* line, int span, const float* ring, int n, co
 constexpr int kRegs = 12;  // accumulators: 12 of the 32 AVX-512 (or 16 AVX2) registers
 
 __attribute__((target("avx512f"))) void correlateAvx512(const float* line, int span, const float* ring, int n,
-                                                        const Epilogue& e) {
+                                                        const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
   constexpr int kLanes = 16;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
     __m512 a[kRegs];
@@ -65,7 +73,12 @@ __attribute__((target("avx512f"))) void correlateAvx512(const float* line, int s
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) {
         const int c = c0 + t * kLanes;
-        const __m512 z = _mm512_mul_ps(_mm512_mul_ps(k, a[t]), _mm512_loadu_ps(e.inv + c));
+        __m512 z = _mm512_mul_ps(_mm512_mul_ps(k, a[t]), _mm512_loadu_ps(e.inv + c));
+        if (e.mi != nullptr) {  // a part of a line: no floor, the mean term off
+          z = _mm512_fnmadd_ps(_mm512_set1_ps(e.kl), _mm512_loadu_ps(e.mi + c), z);
+          _mm512_storeu_ps(e.score + c, _mm512_add_ps(_mm512_loadu_ps(e.score + c), z));
+          continue;
+        }
         // max(floor, z) as std::max has it (GCC 12's _mm512_max_ps trips -Wmaybe-uninitialized).
         const __m512 m = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(floor, z, _CMP_LT_OQ), floor, z);
         _mm512_storeu_ps(e.score + c, _mm512_add_ps(_mm512_loadu_ps(e.score + c), m));
@@ -75,7 +88,8 @@ __attribute__((target("avx512f"))) void correlateAvx512(const float* line, int s
 }
 
 __attribute__((target("avx2,fma"))) void correlateAvx2(const float* line, int span, const float* ring, int n,
-                                                       const Epilogue& e) {
+                                                       const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
   constexpr int kLanes = 8;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
     __m256 a[kRegs];
@@ -95,7 +109,12 @@ __attribute__((target("avx2,fma"))) void correlateAvx2(const float* line, int sp
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) {
         const int c = c0 + t * kLanes;
-        const __m256 z = _mm256_mul_ps(_mm256_mul_ps(k, a[t]), _mm256_loadu_ps(e.inv + c));
+        __m256 z = _mm256_mul_ps(_mm256_mul_ps(k, a[t]), _mm256_loadu_ps(e.inv + c));
+        if (e.mi != nullptr) {  // a part of a line: no floor, the mean term off
+          z = _mm256_fnmadd_ps(_mm256_set1_ps(e.kl), _mm256_loadu_ps(e.mi + c), z);
+          _mm256_storeu_ps(e.score + c, _mm256_add_ps(_mm256_loadu_ps(e.score + c), z));
+          continue;
+        }
         _mm256_storeu_ps(e.score + c, _mm256_add_ps(_mm256_loadu_ps(e.score + c), _mm256_max_ps(z, floor)));
       }
     }
@@ -154,9 +173,15 @@ void correlateShifts(KernelIsa isa, const float* line, int span, const float* ri
   run(isa, line, span, ring, n, Epilogue{acc, nullptr, 0.0f, 0.0f, nullptr});
 }
 
-void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const float* ring, int n, const float* inv,
-                            float k, float floor, float* score) {
+void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const float* ring, int n,
+                            const float* inv, float k, float floor, float* score) {
   run(isa, line, span, ring, n, Epilogue{nullptr, inv, k, floor, score});
+}
+
+void correlateAndAccumulateLess(KernelIsa isa, const float* line, int span, const float* ring, int n,
+                                const float* inv, float k, const float* mi, float kl, float* score) {
+  run(isa, line, span, ring, n,
+      Epilogue{nullptr, inv, k, std::numeric_limits<float>::lowest(), score, mi, kl});
 }
 
 }  // namespace natlm::heading

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #include "natlm/heading/correlation_kernel.hpp"
 
@@ -43,9 +44,12 @@ struct Epilogue {  // as in correlation_kernel.cpp, for integer sums
   const float* inv;
   float k, floor;
   float* score;
+  const float* mi = nullptr;
+  float kl = 0.0f;
 };
 
-void fixedPortable(const std::int16_t* line, int span, const std::int32_t* ring, int n, const Epilogue& e) {
+void fixedPortable(const std::int16_t* line, int span, const std::int32_t* ring, int n, const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
   constexpr int kBlock = 32;
   const int pairs = (span + 1) / 2;
   for (int c0 = 0; c0 < n; c0 += kBlock) {
@@ -59,7 +63,9 @@ void fixedPortable(const std::int16_t* line, int span, const std::int32_t* ring,
       if (e.acc != nullptr)
         e.acc[c0 + t] = a[t];
       else
-        e.score[c0 + t] += std::max(e.floor, e.k * static_cast<float>(a[t]) * e.inv[c0 + t]);
+        e.score[c0 + t] += e.mi != nullptr
+                               ? e.k * static_cast<float>(a[t]) * e.inv[c0 + t] - e.kl * e.mi[c0 + t]
+                               : std::max(e.floor, e.k * static_cast<float>(a[t]) * e.inv[c0 + t]);
     }
   }
 }
@@ -69,7 +75,8 @@ constexpr int kRegs = 12;
 
 __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int16_t* line, int span,
                                                              const std::int32_t* ring, int n,
-                                                             const Epilogue& e) {
+                                                             const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
   constexpr int kLanes = 16;
   const int pairs = (span + 1) / 2;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
@@ -98,7 +105,18 @@ __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int16_t*
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) _mm512_storeu_si512(e.acc + c0 + t * kLanes, a[t]);
     } else {
-      const __m512 k = _mm512_set1_ps(e.k), floor = _mm512_set1_ps(e.floor);
+      const __m512 k = _mm512_set1_ps(e.k), floor = _mm512_set1_ps(e.floor), kl = _mm512_set1_ps(e.kl);
+      if (e.mi != nullptr) {  // a part of a line: no floor, the mean term off
+#pragma GCC unroll 12
+        for (int t = 0; t < kRegs; ++t) {
+          const int c = c0 + t * kLanes;
+          const __m512 sum = _mm512_mask_cvtepi32_ps(_mm512_setzero_ps(), 0xFFFF, a[t]);
+          const __m512 z = _mm512_mul_ps(_mm512_mul_ps(k, sum), _mm512_loadu_ps(e.inv + c));
+          const __m512 m = _mm512_mul_ps(kl, _mm512_loadu_ps(e.mi + c));
+          _mm512_storeu_ps(e.score + c, _mm512_add_ps(_mm512_loadu_ps(e.score + c), _mm512_sub_ps(z, m)));
+        }
+        continue;
+      }
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) {
         const int c = c0 + t * kLanes;
@@ -113,7 +131,8 @@ __attribute__((target("avx512f,avx512bw"))) void fixedAvx512(const std::int16_t*
 }
 
 __attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int span, const std::int32_t* ring,
-                                               int n, const Epilogue& e) {
+                                               int n, const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
   constexpr int kLanes = 8;
   const int pairs = (span + 1) / 2;
   for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
@@ -133,7 +152,18 @@ __attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int spa
       for (int t = 0; t < kRegs; ++t)
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(e.acc + c0 + t * kLanes), a[t]);
     } else {
-      const __m256 k = _mm256_set1_ps(e.k), floor = _mm256_set1_ps(e.floor);
+      const __m256 k = _mm256_set1_ps(e.k), floor = _mm256_set1_ps(e.floor), kl = _mm256_set1_ps(e.kl);
+      if (e.mi != nullptr) {  // a part of a line: no floor, the mean term off
+#pragma GCC unroll 12
+        for (int t = 0; t < kRegs; ++t) {
+          const int c = c0 + t * kLanes;
+          const __m256 z =
+              _mm256_mul_ps(_mm256_mul_ps(k, _mm256_cvtepi32_ps(a[t])), _mm256_loadu_ps(e.inv + c));
+          const __m256 m = _mm256_mul_ps(kl, _mm256_loadu_ps(e.mi + c));
+          _mm256_storeu_ps(e.score + c, _mm256_add_ps(_mm256_loadu_ps(e.score + c), _mm256_sub_ps(z, m)));
+        }
+        continue;
+      }
 #pragma GCC unroll 12
       for (int t = 0; t < kRegs; ++t) {
         const int c = c0 + t * kLanes;
@@ -240,6 +270,13 @@ void correlateFixed(KernelIsa isa, const std::int16_t* line, int span, const std
 void correlateFixedAndAccumulate(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring,
                                  int n, const float* inv, float k, float floor, float* score) {
   run(isa, line, span, ring, n, Epilogue{nullptr, inv, k, floor, score});
+}
+
+void correlateFixedAndAccumulateLess(KernelIsa isa, const std::int16_t* line, int span,
+                                     const std::int32_t* ring, int n, const float* inv, float k,
+                                     const float* mi, float kl, float* score) {
+  run(isa, line, span, ring, n,
+      Epilogue{nullptr, inv, k, std::numeric_limits<float>::lowest(), score, mi, kl});
 }
 
 }  // namespace natlm::heading

@@ -13,7 +13,9 @@ enum class KernelIsa { kPortable, kAvx2, kAvx512 };
 /// Shifts computed per pass (12 AVX-512 registers of 16 floats): `acc` must hold n rounded up to a
 /// multiple of this, and `ring` must be readable up to that many entries plus `span` past its start.
 constexpr int kKernelShiftBlock = 192;
-constexpr int roundUpToShiftBlock(int n) { return (n + kKernelShiftBlock - 1) / kKernelShiftBlock * kKernelShiftBlock; }
+constexpr int roundUpToShiftBlock(int n) {
+  return (n + kKernelShiftBlock - 1) / kKernelShiftBlock * kKernelShiftBlock;
+}
 
 /// Whether this CPU (and this build) can run the version.
 bool kernelIsaSupported(KernelIsa isa);
@@ -28,8 +30,12 @@ void correlateShifts(KernelIsa isa, const float* line, int span, const float* ri
 /// The same correlation, normalised and summed up in one go (no pass over a stored `acc`):
 /// score[c] += max(floor, k * acc[c] * inv[c]) for c in [0, roundUpToShiftBlock(n)), so `inv` and
 /// `score` must hold that many entries (those past n get values nobody should read).
-void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const float* ring, int n, const float* inv,
-                            float k, float floor, float* score);
+void correlateAndAccumulate(KernelIsa isa, const float* line, int span, const float* ring, int n,
+                            const float* inv, float k, float floor, float* score);
+/// score[c] += k * acc[c] * inv[c] - kl * mi[c], no floor (a part of a line: the estimator's
+/// `parts`, whose own sum is not zero, centred on the ring window's mean through mi).
+void correlateAndAccumulateLess(KernelIsa isa, const float* line, int span, const float* ring, int n,
+                                const float* inv, float k, const float* mi, float kl, float* score);
 
 // Fixed point (`default.fixed_point`): the same correlation with int16 operands and exact int32
 // sums, two line samples per multiply-add (vpmaddwd, AVX-512 or AVX2), so twice the
@@ -53,7 +59,8 @@ void packRingPairs(const float* ring, int count, std::int32_t* pairs);
 /// for a line of zeros.
 float packLine(const float* line, int span, float norm_bound, std::int16_t* q);
 /// packLine of line[j] = weight[j] * (x[j] - mean), computed on the way (the estimator's lines).
-float packWeightedLine(const float* weight, const float* x, float mean, int span, float norm_bound, std::int16_t* q);
+float packWeightedLine(const float* weight, const float* x, float mean, int span, float norm_bound,
+                       std::int16_t* q);
 
 /// acc[c] = sum_{j < span} lineq[j] * ringq[c + j], exact, for c in [0, n) (whole blocks may be
 /// written, as correlateShifts). `ring` points at the pair of the ring entry line sample 0 meets at c = 0.
@@ -62,5 +69,9 @@ void correlateFixed(KernelIsa isa, const std::int16_t* line, int span, const std
 /// score[c] += max(floor, k * acc[c] * inv[c]) as correlateAndAccumulate, acc from correlateFixed.
 void correlateFixedAndAccumulate(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring,
                                  int n, const float* inv, float k, float floor, float* score);
+/// correlateAndAccumulateLess with acc from correlateFixed.
+void correlateFixedAndAccumulateLess(KernelIsa isa, const std::int16_t* line, int span,
+                                     const std::int32_t* ring, int n, const float* inv, float k,
+                                     const float* mi, float kl, float* score);
 
 }  // namespace natlm::heading
