@@ -12,15 +12,15 @@ default:                  # the project's estimator (docs/heading.md)
   centre_sigma_deg: 100.0  # Gaussian weight of columns around the optical axis, view degrees, [1, 180]
   skews: [0.0]            # oblique-view skews searched: view bearing = s*d*(1 + skew*s*d/30deg), unitless
   obliques_deg: []        # circle warp (docs/heading.md) when not empty: view obliquities searched, degrees, (-80, 80)
-  ring_rows_px: [-16.0, -8.0, 0.0, 8.0, 16.0]  # template rows, reference pixels (horizon.yml) from the horizon in the ring frames (+ is down)
+  ring_rows_px: [-15.0, -5.0, 5.0, 15.0]  # template rows, reference pixels (horizon.yml) from the horizon in the ring frames (+ is down)
   offsets_px: [-10.0, -5.0, 0.0, 5.0, 10.0]     # horizon errors searched, reference pixels
   adaptive_offsets: 1     # 1: the three offsets nearest 0 always, the outer ones only while the best fit sits at the outermost one tried (docs/heading.md, "Horizon error"); 0: all
   band_half_px: 3.0       # vertical averaging around each template row, reference pixels (ring space), [0, 100]
-  segments: 1             # parts of the view correlated separately (occlusion, local parallax), [1, 16]
-  segment_floor: -1.0     # lowest correlation one part contributes (clips occluded parts), [-1, 1]
+  parts: 3                # the view's line cut into this many parts; all but the middle one may slide (parallax), [1, 16]
+  part_slack_deg: 2.0     # how far an outer part may slide against the middle one, ring degrees (rounded to work bins), [0, 30]
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
-  temperature: 0.85        # correlation-score units per e-fold of probability, [1e-4, 100]
+  temperature: 0.65        # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   gap_quantile: 0.9       # headings the ring has no data for (a gap) score at least this quantile of the others' scores, [0, 1]
   gap_reach_deg: 25.0     # ... a gap: more than half of +- this around the heading unseen, degrees, [1, 90]

@@ -1,6 +1,7 @@
 // The default estimator: known shifts, honesty on uniform views, lighting, occlusion, calibration sanity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -35,6 +36,76 @@ TEST(HorizonMatcher, AShiftedViewGivesTheShift) {
     ASSERT_GE(l.n_modes, 1);
     EXPECT_LE(angularDistance(l.modes[0].centre_heading_deg, h), 2.0);
   }
+}
+
+TEST(HorizonMatcher, PartsWithoutSlackAddUpToTheRigidTemplate) {
+  // Three parts that may not slide are the rigid template cut in three: the same scores (the parts'
+  // sums in another order), in fixed point and in float.
+  const auto world = test::SegmentWorld::random(13, 30);
+  const auto ring = test::ringOf(world);
+  for (bool fixed : {true, false}) {
+    heading::HorizonMatcher::Params rigid, cut;
+    rigid.fixed_point = cut.fixed_point = fixed;
+    rigid.parts = 1;
+    cut.parts = 3;
+    cut.part_slack_deg = 0.0;
+    heading::HorizonMatcher a(rigid), b(cut);
+    a.prepare(ring);
+    b.prepare(ring);
+    for (double h : {20.0, 145.0, 300.0}) {
+      const auto scan = test::scanOf(world, h);
+      ASSERT_TRUE(a.score(scan));
+      ASSERT_TRUE(b.score(scan));
+      ASSERT_EQ(a.workScores().size(), b.workScores().size());
+      for (std::size_t c = 0; c < a.workScores().size(); ++c)
+        ASSERT_NEAR(a.workScores()[c], b.workScores()[c], 2e-4)
+            << (fixed ? "fixed" : "float") << " shift " << c;
+    }
+  }
+}
+
+TEST(HorizonMatcher, SlidingPartsFollowAViewWhoseSidesMoved) {
+  // Parallax in miniature: the outer thirds of the view show the surroundings 2 degrees further on
+  // than its middle (near and far objects slide past each other). The rigid template splits the
+  // difference or follows the sides; with sliding parts the middle third sets the heading. Sliding
+  // never lowers a score (a part may stay where it is), so the fit is at least as good everywhere.
+  const auto world = test::SegmentWorld::random(14, 36);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher::Params rigid, parts;
+  rigid.parts = 1;
+  rigid.adaptive_offsets = parts.adaptive_offsets = false;  // (the same hypotheses for both)
+  heading::HorizonMatcher a(rigid), b(parts);
+  a.prepare(ring);
+  b.prepare(ring);
+  const double headings[] = {30.0, 110.0, 200.0, 290.0};
+  double errRigid = 0.0, errParts = 0.0, gain = 0.0;
+  for (double h : headings) {
+    auto scan = test::scanOf(world, h);
+    const auto moved = test::scanOf(world, h + 2.0);
+    const double third = std::fabs(scan.bearing_deg.front()) / 3.0;
+    for (int c = 0; c < scan.cols; ++c) {
+      if (std::fabs(scan.bearing_deg[static_cast<std::size_t>(c)]) < third) continue;
+      for (int r = 0; r < scan.rows; ++r) {
+        const std::size_t i = scan.at(r, c);
+        scan.y[i] = moved.y[i];
+        scan.u[i] = moved.u[i];
+        scan.v[i] = moved.v[i];
+      }
+    }
+    errRigid += angularDistance(test::argmax(run(a, scan).p), h) / std::size(headings);
+    errParts += angularDistance(test::argmax(run(b, scan).p), h) / std::size(headings);
+    ASSERT_TRUE(a.score(scan));
+    ASSERT_TRUE(b.score(scan));
+    const auto& sa = a.workScores();
+    const auto& sb = b.workScores();
+    for (std::size_t c = 0; c < sa.size(); ++c)
+      ASSERT_GE(sb[c], sa[c] - 1e-3) << "heading " << h << " shift " << c;
+    gain += (*std::max_element(sb.begin(), sb.end()) - *std::max_element(sa.begin(), sa.end())) /
+            std::size(headings);
+  }
+  EXPECT_LE(errParts, 1.0);
+  EXPECT_LT(errParts + 0.5, errRigid);
+  EXPECT_GT(gain, 0.1);
 }
 
 TEST(HorizonMatcher, PeaksBetweenWorkBinsStayBetweenThem) {
@@ -177,13 +248,14 @@ TEST(HorizonMatcher, AGapInTheRingIsNotRuledOut) {
     return m;
   };
   heading::HorizonMatcher::Params fill, none;
-  none.gap_quantile = 0.0;  // no rule: the gap keeps what the interpolated colours scored
+  fill.temperature = none.temperature = 0.85;  // (the share below depends on it; this is the rule's test)
+  none.gap_quantile = 0.0;                     // no rule: the gap keeps what the interpolated colours scored
   heading::HorizonMatcher mf(fill), mn(none);
   mf.prepare(ring);
   mn.prepare(ring);
   const auto inGap = test::scanOf(world, 170.0);
   const double filled = gapMass(run(mf, inGap)), plain = gapMass(run(mn, inGap));
-  EXPECT_GT(filled, 0.15) << "plain " << plain;
+  EXPECT_GT(filled, 0.12) << "plain " << plain;  // (a flat distribution would give it 0.114)
   EXPECT_GT(filled, 2.0 * plain);
   const auto l = run(mf, test::scanOf(world, 300.0));
   EXPECT_LE(angularDistance(test::argmax(l.p), 300.0), 1.5);

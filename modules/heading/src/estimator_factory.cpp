@@ -24,8 +24,8 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.offsets_px = c.numbers("offsets_px");
     p.adaptive_offsets = c.boolean("adaptive_offsets");
     p.band_half_px = c.number("band_half_px", 0.0, 100.0);
-    p.segments = c.integer("segments", 1, 16);
-    p.segment_floor = c.number("segment_floor", -1.0, 1.0);
+    p.parts = c.integer("parts", 1, 16);
+    p.part_slack_deg = c.number("part_slack_deg", 0.0, 30.0);
     p.temperature = c.number("temperature", 1e-4, 100.0);
     p.marginalise = c.boolean("marginalise");
     p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
@@ -47,6 +47,7 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
   pm.warped.obliques_deg.clear();
   pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
   pm.warped.gap_quantile = 0.0;  // (a warped panorama's holes are filled from their neighbours)
+  pm.warped.parts = 1;           // (the same: one rigid template per position; docs/heading.md, "Parts")
   pm.warped.scales = {0.85, 1.0, 1.18};
   if (params && params->has("default")) {
     const Config c = params->section("default").section("positions");

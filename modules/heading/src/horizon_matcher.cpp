@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "natlm/core/angles.hpp"
 #include "natlm/heading/correlation_kernel.hpp"
@@ -42,6 +45,23 @@ double maxOf(const double* x, int n) {
   return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
+// q[0] + ... + q[n - 1], eight at a time with SSE2.
+std::int32_t sumOf(const std::int16_t* q, int n) {
+  int i = 0;
+  std::int32_t sum = 0;
+#if defined(__SSE2__)
+  __m128i acc = _mm_setzero_si128();
+  const __m128i ones = _mm_set1_epi16(1);
+  for (; i + 8 <= n; i += 8)
+    acc = _mm_add_epi32(acc, _mm_madd_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q + i)), ones));
+  alignas(16) std::int32_t lanes[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(lanes), acc);
+  sum = lanes[0] + lanes[1] + lanes[2] + lanes[3];
+#endif
+  for (; i < n; ++i) sum += q[i];
+  return sum;
+}
+
 }  // namespace
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
@@ -58,6 +78,8 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (!(p_.gap_quantile >= 0.0 && p_.gap_quantile <= 1.0) ||
       !(p_.gap_reach_deg >= 1.0 && p_.gap_reach_deg <= 90.0))
     throw std::invalid_argument("gap_quantile must be in [0, 1] and gap_reach_deg in [1, 90]");
+  if (p_.parts < 1 || p_.parts > 16 || !(p_.part_slack_deg >= 0.0 && p_.part_slack_deg <= 30.0))
+    throw std::invalid_argument("parts must be in [1, 16] and part_slack_deg in [0, 30]");
   if (!(p_.parallax_blur_deg >= 0.0 && p_.parallax_blur_deg <= 30.0) ||
       !(p_.peak_blur_deg >= 0.0 && p_.peak_blur_deg <= 30.0))
     throw std::invalid_argument("peak_blur_deg and parallax_blur_deg must be in [0, 30]");
@@ -136,9 +158,16 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     g.cnt.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
     g.inv.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
   }
-  invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels * sz(p_.segments), InvStd{});
-  for (auto& e : invStd_) e.inv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
+  invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels, InvStd{});
+  for (auto& e : invStd_) {
+    e.inv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
+    if (p_.parts > 1) e.mi.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
+  }
   scoreF_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);  // the kernel writes whole blocks
+  slackBins_ = std::min(n_ / 4, static_cast<int>(std::lround(p_.part_slack_deg / step_)));
+  partPad_ = sz((slackBins_ + 7) / 8 * 8);  // each part's row has room for its circular wrap both sides
+  partStride_ = sz(roundUpToShiftBlock(n_)) + 2 * partPad_;
+  partScore_.assign(p_.parts > 1 ? partStride_ * sz(p_.parts) : 0, 0.0f);
   kept_.assign(std::min(hyps_.size(), sz(std::max(1, p_.prescreen_keep))), Hypothesis{});
   centreRow_ = 0;
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
@@ -170,18 +199,6 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     gapScratch_.assign(sz(n_), 0.0);
   }
   blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
-}
-
-void HorizonMatcher::correlate(const Channel& ring, const std::vector<float>& l, double weight,
-                               double minStd) {
-  // The visible span is split into `segments` parts, each correlated on its own, so an occluder or a
-  // local parallax error spoils one part only; each part's score is clipped below at segment_floor.
-  const int span = a1_ - a0_ + 1;
-  const int parts = std::max(1, std::min(p_.segments, span / 5));
-  for (int s = 0; s < parts; ++s) {
-    const int b0 = a0_ + s * span / parts, b1 = a0_ + (s + 1) * span / parts - 1;
-    correlatePart(ring, l, b0, b1, weight / parts, minStd);
-  }
 }
 
 void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1,
@@ -240,12 +257,13 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     // The hypotheses that differ only in their offset usually see the same ring windows: take
     // theirs when they have them (on real frames, where the samples move with every pitch, this
     // is a third of the work), else compute.
-    const std::size_t perHyp = p_.ring_rows_px.size() * kChannels * sz(p_.segments);
+    const std::size_t perHyp = p_.ring_rows_px.size() * kChannels;
     const std::size_t before = (slot / perHyp) % p_.offsets_px.size();
     for (std::size_t b = 1; b <= before; ++b) {
       const InvStd& other = invStd_[slot - b * perHyp];
       if (other.first == first && other.span == span && other.ring == &ring) {
         std::copy(other.inv.begin(), other.inv.end(), cache.inv.begin());
+        std::copy(other.mi.begin(), other.mi.end(), cache.mi.begin());
         cache.first = first;
         cache.span = span;
         cache.ring = &ring;
@@ -256,37 +274,111 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
   if (cache.first != first || cache.span != span || cache.ring != &ring) {
     windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
                       cache.inv.data());
+    if (!cache.mi.empty()) {  // the window means, in the units of the kernel's ring (r - 128 or r)
+      const double* s1 = ring.sum.data() + first;
+      const double zero = p_.fixed_point ? 128.0 : 0.0;
+      for (int c = 0; c < n_; ++c)
+        cache.mi[sz(c)] = cache.inv[sz(c)] * static_cast<float>((s1[c + span] - s1[c]) / span - zero);
+    }
     cache.first = first;
     cache.span = span;
     cache.ring = &ring;
   }
-  const float kw = static_cast<float>(weight * k), fl = static_cast<float>(weight * p_.segment_floor);
+  const float kw = static_cast<float>(weight * k), fl = static_cast<float>(-weight);  // (zncc >= -1)
+  float kq = 0.0f;
   if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
     // |lz|^2 = sum a^2 (l - mu)^2 <= sum a (l - mu)^2 = var, as the weights a are at most 1.
     const float s = packWeightedLine(lineW_.data() + b0, l.data() + b0, muF, span,
                                      static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f, lzFixed_.data());
-    const float kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
-    correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_, cache.inv.data(),
-                                kq, fl, scoreF_.data());
-  } else {
-    correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
-                           scoreF_.data());
+    kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
+  }
+  if (partScore_.empty() || span < 5 * p_.parts) {  // one rigid template
+    if (p_.fixed_point)
+      correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_,
+                                  cache.inv.data(), kq, fl, scoreF_.data());
+    else
+      correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
+                             scoreF_.data());
+    return;
+  }
+  // Parts: part q's share of the correlation, lz over its samples against the ring window centred on
+  // the whole window's mean (the whole line's lz sums to 0, so the parts' shares add up to the rigid
+  // score; a part's own lz does not, hence the mean term taken off). Part edges fall on even samples:
+  // the fixed-point kernel reads samples in pairs.
+  // The middle part (which never slides) goes straight into scoreF_.
+  partsUsed_ = true;
+  const int anchor = p_.parts / 2;
+  std::int32_t others = 0;  // the fixed-point line sums to exactly 0: the middle part's sum is -others
+  for (int pass = 0; pass < p_.parts; ++pass) {
+    const int q = pass + 1 == p_.parts ? anchor : pass < anchor ? pass : pass + 1;  // the middle one last
+    const int o0 = (q * span / p_.parts) & ~1,
+              o1 = q + 1 == p_.parts ? span : ((q + 1) * span / p_.parts) & ~1;
+    float* out = q == anchor ? scoreF_.data() : partScore_.data() + sz(q) * partStride_ + partPad_;
+    if (p_.fixed_point) {
+      std::int32_t sum = -others;
+      if (q != anchor) {
+        sum = sumOf(lzFixed_.data() + o0, o1 - o0);
+        others += sum;
+      }
+      correlateFixedAndAccumulateLess(isa_, lzFixed_.data() + o0, o1 - o0, ring.pairs.data() + first + o0, n_,
+                                      cache.inv.data(), kq, cache.mi.data(),
+                                      kq * static_cast<float>(sum) * static_cast<float>(kRingOne), out);
+    } else {
+      float sum = 0.0f;
+      for (int j = b0 + o0; j < b0 + o1; ++j) sum += lz_[sz(j)];
+      correlateAndAccumulateLess(isa_, lz_.data() + b0 + o0, o1 - o0, ring.r.data() + first + o0, n_,
+                                 cache.inv.data(), kw, cache.mi.data(), kw * sum, out);
+    }
+  }
+}
+
+void HorizonMatcher::combineParts() {
+  // The middle part stays where the hypothesis puts it (correlateMoments added it to scoreF_); each
+  // other part takes its best score within +-slackBins_ work bins (circularly).
+  const int d = slackBins_, anchor = p_.parts / 2;
+  constexpr int kStep = 8;  // fixed-length inner loops: the compiler vectorises them
+  const int blocks = (n_ + kStep - 1) / kStep;
+  float* score = scoreF_.data();
+  for (int q = 0; q < p_.parts; ++q) {
+    if (q == anchor) continue;  // (already in scoreF_)
+    float* ps = partScore_.data() + sz(q) * partStride_ + partPad_;
+    if (d == 0) {
+      for (int b = 0; b < blocks; ++b)
+        for (int t = 0; t < kStep; ++t) score[b * kStep + t] += ps[b * kStep + t];
+      continue;
+    }
+    for (int i = 1; i <= d; ++i) {  // the circular wrap
+      ps[-i] = ps[n_ - i];
+      ps[n_ - 1 + i] = ps[i - 1];
+    }
+    if (d == 1) {  // (the shipped slack: one pass)
+      for (int c = 0; c < blocks * kStep; ++c) score[c] += std::max(std::max(ps[c - 1], ps[c]), ps[c + 1]);
+      continue;
+    }
+    for (int b = 0; b < blocks; ++b) {
+      float m[kStep];
+      for (int t = 0; t < kStep; ++t) m[t] = ps[b * kStep + t - d];
+      for (int e = 1 - d; e <= d; ++e)
+        for (int t = 0; t < kStep; ++t) m[t] = std::max(m[t], ps[b * kStep + t + e]);
+      for (int t = 0; t < kStep; ++t) score[b * kStep + t] += m[t];
+    }
   }
 }
 
 void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
                                      std::size_t rowEnd) {
   std::fill(scoreF_.begin(), scoreF_.begin() + n_, 0.0f);
+  if (partsUsed_) std::fill(partScore_.begin(), partScore_.end(), 0.0f);
+  partsUsed_ = false;
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
-    cacheIndex_ = ((h.index * p_.ring_rows_px.size() + k) * kChannels) * sz(p_.segments);
+    cacheIndex_ = (h.index * p_.ring_rows_px.size() + k) * kChannels;
     if (!sampleLine(scan, h, k)) continue;
-    const bool joint = p_.segments == 1;  // the colours in one pass (the usual case)
-    if (joint) correlateColours(k);
-    for (int ch = joint ? kG : 0; ch < kChannels; ++ch)
-      if (p_.channel_weight[sz(ch)] > 0.0)  // a channel switched off costs nothing
-        correlate(ring_[k * kChannels + sz(ch)], line_[sz(ch)], p_.channel_weight[sz(ch)],
-                  ch == kG ? 0.25 * p_.min_contrast : p_.min_contrast);
+    correlateColours(k);              // Y, U and V in one pass
+    if (p_.channel_weight[kG] > 0.0)  // a channel switched off costs nothing
+      correlatePart(ring_[k * kChannels + kG], line_[kG], a0_, a1_, p_.channel_weight[kG],
+                    0.25 * p_.min_contrast);
   }
+  if (partsUsed_) combineParts();
 }
 
 void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }

@@ -4,6 +4,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/heading/estimator.hpp"
+#include "natlm/heading/position_matcher.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "natlm/horizon/params.hpp"
@@ -13,7 +14,7 @@
 
 namespace {
 
-void runMethod(benchmark::State& state, const char* method, double distance_m = 0.0) {
+void runEstimator(benchmark::State& state, natlm::heading::Estimator& est, double distance_m) {
   const auto world = natlm::test::SegmentWorld::random(1, 40);
   auto ring = natlm::test::ringOf(world, 0.25, 45);
   // A ring that knows distances (a round room of this radius): "default" then warps it to every
@@ -21,16 +22,20 @@ void runMethod(benchmark::State& state, const char* method, double distance_m = 
   if (distance_m > 0.0)
     ring.distance_m.assign(static_cast<std::size_t>(ring.bins), static_cast<float>(distance_m));
   const auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
-  // The shipped parameters (config/heading.yml), as natlm locate and the plugins use them.
-  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
-  auto est = natlm::heading::makeEstimator(method, &cfg);
-  est->prepare(ring);
+  est.prepare(ring);
   natlm::HeadingLikelihood h;
   h.p.assign(360, 0.0f);
   for (auto _ : state) {
-    est->estimate(scan, h);
+    est.estimate(scan, h);
     benchmark::DoNotOptimize(h.p.data());
   }
+}
+
+void runMethod(benchmark::State& state, const char* method, double distance_m = 0.0) {
+  // The shipped parameters (config/heading.yml), as natlm locate and the plugins use them.
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto est = natlm::heading::makeEstimator(method, &cfg);
+  runEstimator(state, *est, distance_m);
 }
 
 // The sampling that comes before any method: a 320x240 BGR frame, the shipped config/horizon.yml band.
@@ -68,6 +73,14 @@ void BM_Binning(benchmark::State& s) { runMethod(s, "binning"); }
 void BM_CrossCorrelation(benchmark::State& s) { runMethod(s, "xcorr"); }
 void BM_Default(benchmark::State& s) { runMethod(s, "default"); }
 void BM_DefaultRingWithDistances(benchmark::State& s) { runMethod(s, "default", 6.0); }
+// The shipped default with one rigid template (parts: 1): what the sliding parts cost.
+void BM_DefaultRigid(benchmark::State& s) {
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto params = natlm::heading::loadDefaultParams(&cfg);
+  params.plain.parts = params.warped.parts = 1;
+  natlm::heading::PositionMatcher est(params);
+  runEstimator(s, est, 0.0);
+}
 
 }  // namespace
 
@@ -76,5 +89,6 @@ BENCHMARK(BM_HorizonSamplerYuyv)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultRigid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRingWithDistances)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -27,8 +27,8 @@ class HorizonMatcher final : public Estimator {
     /// surroundings on a circle about the centre, the robot at 1/scale of its radius from the point it
     /// looks at, its view this many degrees off the radial direction (see buildGeometry).
     std::vector<double> obliques_deg{};
-    std::vector<double> ring_rows_px{-16.0, -8.0, 0.0, 8.0,
-                                     16.0};  ///< template rows, px from the horizon (ring frames)
+    std::vector<double> ring_rows_px{-15.0, -5.0, 5.0,
+                                     15.0};  ///< template rows, px from the horizon (ring frames)
     std::vector<double> offsets_px{-10.0, -5.0, 0.0, 5.0, 10.0};  ///< horizon errors searched, px
     /// With more than three offsets: the three nearest 0 always, the outer ones only while the best
     /// fit sits at the outermost offset evaluated (for that warp and its neighbours).
@@ -36,11 +36,15 @@ class HorizonMatcher final : public Estimator {
     double band_half_px = 3.0;        ///< vertical averaging around each template row, px (ring space)
     double centre_sigma_deg = 100.0;  ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;      ///< widest half view angle handled, degrees
-    int segments = 1;                 ///< parts of the view correlated separately (occlusion, local parallax)
-    double segment_floor = -1.0;      ///< lowest correlation a part contributes (clips occluded parts)
+    /// The view's line is cut into this many equal parts (1: one rigid template). Each part but the
+    /// middle one may slide by up to part_slack_deg against it, its best position taken: parallax
+    /// moves objects at different depths by different angles, which no magnification reproduces.
+    /// With a slack of 0 the parts add up to the rigid correlation exactly.
+    int parts = 3;
+    double part_slack_deg = 2.0;  ///< ring degrees an outer part may slide (rounded to work bins)
     int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
-    double temperature = 0.85;    ///< score units per e-fold of probability
+    double temperature = 0.65;    ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     /// Headings where the ring has a gap (no calibration frame saw more than half of the
     /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores
@@ -112,7 +116,6 @@ class HorizonMatcher final : public Estimator {
   void buildColumnBoxes(const HorizonScan& scan);
   static bool geometryCurrent(const HorizonScan& scan, const Geometry& g);
   bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
-  void correlate(const Channel& ring, const std::vector<float>& line, double weight, double min_std);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                      double min_std);
   struct Moments {  // of a weighted line part: sum of weights, of weight * (x - 128), of weight * (x - 128)^2
@@ -121,6 +124,8 @@ class HorizonMatcher final : public Estimator {
   void correlateColours(std::size_t row);
   void correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                         double min_std, const Moments& m);
+  /// scoreF_ += the parts' scores, each outer part at its best slide (parts > 1).
+  void combineParts();
 
   Params p_;
   KernelIsa isa_ = KernelIsa::kPortable;  // chosen at prepare(): the fastest this CPU runs (float or fixed)
@@ -143,10 +148,15 @@ class HorizonMatcher final : public Estimator {
     int first = -1, span = -1;
     const Channel* ring = nullptr;
     std::vector<float> inv;
+    std::vector<float> mi;  // inv * the window mean (less 128 in fixed point), for the parts (parts > 1)
   };
   std::vector<InvStd> invStd_;
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
+  std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
+  std::size_t partStride_ = 0, partPad_ = 0;
+  int slackBins_ = 0;       // part_slack_deg in work bins
+  bool partsUsed_ = false;  // the last hypothesis scored put something into partScore_
   std::size_t centreRow_ = 0;
   /// Fixed-point step of the integral image: 1 / kIntegralOne of a 0..255 unit.
   static constexpr int kIntegralOne = 128;
