@@ -47,7 +47,7 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
   pm.warped.obliques_deg.clear();
   pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
   pm.warped.gap_quantile = 0.0;  // (a warped panorama's holes are filled from their neighbours)
-  pm.warped.parts = 1;           // (the same: one rigid template per position; docs/heading.md, "Parts")
+  pm.warped.parts = 1;           // (one rigid template per position: docs/heading.md, "Sliding parts")
   pm.warped.scales = {0.85, 1.0, 1.18};
   if (params && params->has("default")) {
     const Config c = params->section("default").section("positions");

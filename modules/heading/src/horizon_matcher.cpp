@@ -5,9 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "natlm/core/angles.hpp"
 #include "natlm/heading/correlation_kernel.hpp"
@@ -19,21 +16,6 @@ constexpr std::size_t kMaxCols = 1025;  // band columns reserved for (the sample
 constexpr int kMaxBlurTaps = 120;       // the widest blur kernel, output bins either side
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
-// inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
-// sums s1 (of r) and s2 (of r^2). Real frames recompute it whenever a hypothesis's visible span
-// changes, so it has an AVX2 clone (four doubles per instruction; the same operations, so the same
-// values).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void windowInverseStds(const double* s1, const double* s2, int span, int n, double min_var, float* inv) {
-  for (int c = 0; c < n; ++c) {
-    const double m = (s1[c + span] - s1[c]) / span;
-    const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
-    inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
-  }
-}
-
 // The largest of x[0..n), n >= 1, in four independent chains (std::max_element is one dependent
 // chain with a branch per element: most of score()'s own time).
 double maxOf(const double* x, int n) {
@@ -43,23 +25,6 @@ double maxOf(const double* x, int n) {
     for (int k = 0; k < 4; ++k) m[k] = std::max(m[k], x[i + k]);
   for (; i < n; ++i) m[0] = std::max(m[0], x[i]);
   return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-}
-
-// q[0] + ... + q[n - 1], eight at a time with SSE2.
-std::int32_t sumOf(const std::int16_t* q, int n) {
-  int i = 0;
-  std::int32_t sum = 0;
-#if defined(__SSE2__)
-  __m128i acc = _mm_setzero_si128();
-  const __m128i ones = _mm_set1_epi16(1);
-  for (; i + 8 <= n; i += 8)
-    acc = _mm_add_epi32(acc, _mm_madd_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q + i)), ones));
-  alignas(16) std::int32_t lanes[4];
-  _mm_store_si128(reinterpret_cast<__m128i*>(lanes), acc);
-  sum = lanes[0] + lanes[1] + lanes[2] + lanes[3];
-#endif
-  for (; i < n; ++i) sum += q[i];
-  return sum;
 }
 
 }  // namespace
@@ -199,186 +164,6 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     gapScratch_.assign(sz(n_), 0.0);
   }
   blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
-}
-
-void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1,
-                                   double weight, double minStd) {
-  // One pass for the weighted moments (centred on 128: float keeps them exact enough).
-  float sw = 0.0f, m1 = 0.0f, m2 = 0.0f;
-  for (int j = b0; j <= b1; ++j) {
-    const float a = lineW_[sz(j)], x = l[sz(j)] - 128.0f;
-    sw += a;
-    m1 += a * x;
-    m2 += a * x * x;
-  }
-  correlateMoments(ring, l, b0, b1, weight, minStd, {sw, m1, m2});
-}
-
-void HorizonMatcher::correlateColours(std::size_t k) {
-  // correlatePart for Y, U and V over the whole visible span, their moments in one pass: the same
-  // sums in the same order as three passes, but the three chains of additions overlap.
-  constexpr int kColours = 3;
-  float sw = 0.0f, m1[kColours] = {}, m2[kColours] = {};
-  for (int j = a0_; j <= a1_; ++j) {
-    const float a = lineW_[sz(j)];
-    sw += a;
-    for (int c = 0; c < kColours; ++c) {
-      const float x = line_[sz(c)][sz(j)] - 128.0f;
-      m1[c] += a * x;
-      m2[c] += a * x * x;
-    }
-  }
-  for (int c = 0; c < kColours; ++c)
-    if (p_.channel_weight[sz(c)] > 0.0)
-      correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
-                       p_.min_contrast, {sw, m1[c], m2[c]});
-}
-
-void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l, int b0, int b1,
-                                      double weight, double minStd, const Moments& mo) {
-  // Zero-mean normalised correlation of the weighted line part with every ring window:
-  // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
-  const double w = mo.sw;
-  if (w < 1.0) return;
-  const double mu = 128.0 + mo.m1 / w;
-  const double var = std::max(0.0, static_cast<double>(mo.m2) - static_cast<double>(mo.m1) * mo.m1 / w);
-  if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
-  const float muF = static_cast<float>(mu);
-  if (!p_.fixed_point)  // (the fixed-point path weights and centres the line as it packs it)
-    for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
-  const double k = 1.0 / std::sqrt(var * w);
-  const int span = b1 - b0 + 1;
-  const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
-  // 1 / std of every ring window: the same for every frame while the visible span does not change,
-  // so it is cached per (hypothesis, template row, channel, part) and recomputed only when it does.
-  const std::size_t slot = cacheIndex_++;
-  InvStd& cache = invStd_[slot];
-  if (cache.first != first || cache.span != span || cache.ring != &ring) {
-    // The hypotheses that differ only in their offset usually see the same ring windows: take
-    // theirs when they have them (on real frames, where the samples move with every pitch, this
-    // is a third of the work), else compute.
-    const std::size_t perHyp = p_.ring_rows_px.size() * kChannels;
-    const std::size_t before = (slot / perHyp) % p_.offsets_px.size();
-    for (std::size_t b = 1; b <= before; ++b) {
-      const InvStd& other = invStd_[slot - b * perHyp];
-      if (other.first == first && other.span == span && other.ring == &ring) {
-        std::copy(other.inv.begin(), other.inv.end(), cache.inv.begin());
-        std::copy(other.mi.begin(), other.mi.end(), cache.mi.begin());
-        cache.first = first;
-        cache.span = span;
-        cache.ring = &ring;
-        break;
-      }
-    }
-  }
-  if (cache.first != first || cache.span != span || cache.ring != &ring) {
-    windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
-                      cache.inv.data());
-    if (!cache.mi.empty()) {  // the window means, in the units of the kernel's ring (r - 128 or r)
-      const double* s1 = ring.sum.data() + first;
-      const double zero = p_.fixed_point ? 128.0 : 0.0;
-      for (int c = 0; c < n_; ++c)
-        cache.mi[sz(c)] = cache.inv[sz(c)] * static_cast<float>((s1[c + span] - s1[c]) / span - zero);
-    }
-    cache.first = first;
-    cache.span = span;
-    cache.ring = &ring;
-  }
-  const float kw = static_cast<float>(weight * k), fl = static_cast<float>(-weight);  // (zncc >= -1)
-  float kq = 0.0f;
-  if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
-    // |lz|^2 = sum a^2 (l - mu)^2 <= sum a (l - mu)^2 = var, as the weights a are at most 1.
-    const float s = packWeightedLine(lineW_.data() + b0, l.data() + b0, muF, span,
-                                     static_cast<float>(1.001 * std::sqrt(var)) + 1e-6f, lzFixed_.data());
-    kq = s > 0.0f ? static_cast<float>(weight * k / (static_cast<double>(s) * kRingOne)) : 0.0f;
-  }
-  if (partScore_.empty() || span < 5 * p_.parts) {  // one rigid template
-    if (p_.fixed_point)
-      correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_,
-                                  cache.inv.data(), kq, fl, scoreF_.data());
-    else
-      correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
-                             scoreF_.data());
-    return;
-  }
-  // Parts: part q's share of the correlation, lz over its samples against the ring window centred on
-  // the whole window's mean (the whole line's lz sums to 0, so the parts' shares add up to the rigid
-  // score; a part's own lz does not, hence the mean term taken off). Part edges fall on even samples:
-  // the fixed-point kernel reads samples in pairs.
-  // The middle part (which never slides) goes straight into scoreF_.
-  partsUsed_ = true;
-  const int anchor = p_.parts / 2;
-  std::int32_t others = 0;  // the fixed-point line sums to exactly 0: the middle part's sum is -others
-  for (int pass = 0; pass < p_.parts; ++pass) {
-    const int q = pass + 1 == p_.parts ? anchor : pass < anchor ? pass : pass + 1;  // the middle one last
-    const int o0 = (q * span / p_.parts) & ~1,
-              o1 = q + 1 == p_.parts ? span : ((q + 1) * span / p_.parts) & ~1;
-    float* out = q == anchor ? scoreF_.data() : partScore_.data() + sz(q) * partStride_ + partPad_;
-    if (p_.fixed_point) {
-      std::int32_t sum = -others;
-      if (q != anchor) {
-        sum = sumOf(lzFixed_.data() + o0, o1 - o0);
-        others += sum;
-      }
-      correlateFixedAndAccumulateLess(isa_, lzFixed_.data() + o0, o1 - o0, ring.pairs.data() + first + o0, n_,
-                                      cache.inv.data(), kq, cache.mi.data(),
-                                      kq * static_cast<float>(sum) * static_cast<float>(kRingOne), out);
-    } else {
-      float sum = 0.0f;
-      for (int j = b0 + o0; j < b0 + o1; ++j) sum += lz_[sz(j)];
-      correlateAndAccumulateLess(isa_, lz_.data() + b0 + o0, o1 - o0, ring.r.data() + first + o0, n_,
-                                 cache.inv.data(), kw, cache.mi.data(), kw * sum, out);
-    }
-  }
-}
-
-void HorizonMatcher::combineParts() {
-  // The middle part stays where the hypothesis puts it (correlateMoments added it to scoreF_); each
-  // other part takes its best score within +-slackBins_ work bins (circularly).
-  const int d = slackBins_, anchor = p_.parts / 2;
-  constexpr int kStep = 8;  // fixed-length inner loops: the compiler vectorises them
-  const int blocks = (n_ + kStep - 1) / kStep;
-  float* score = scoreF_.data();
-  for (int q = 0; q < p_.parts; ++q) {
-    if (q == anchor) continue;  // (already in scoreF_)
-    float* ps = partScore_.data() + sz(q) * partStride_ + partPad_;
-    if (d == 0) {
-      for (int b = 0; b < blocks; ++b)
-        for (int t = 0; t < kStep; ++t) score[b * kStep + t] += ps[b * kStep + t];
-      continue;
-    }
-    for (int i = 1; i <= d; ++i) {  // the circular wrap
-      ps[-i] = ps[n_ - i];
-      ps[n_ - 1 + i] = ps[i - 1];
-    }
-    if (d == 1) {  // (the shipped slack: one pass)
-      for (int c = 0; c < blocks * kStep; ++c) score[c] += std::max(std::max(ps[c - 1], ps[c]), ps[c + 1]);
-      continue;
-    }
-    for (int b = 0; b < blocks; ++b) {
-      float m[kStep];
-      for (int t = 0; t < kStep; ++t) m[t] = ps[b * kStep + t - d];
-      for (int e = 1 - d; e <= d; ++e)
-        for (int t = 0; t < kStep; ++t) m[t] = std::max(m[t], ps[b * kStep + t + e]);
-      for (int t = 0; t < kStep; ++t) score[b * kStep + t] += m[t];
-    }
-  }
-}
-
-void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
-                                     std::size_t rowEnd) {
-  std::fill(scoreF_.begin(), scoreF_.begin() + n_, 0.0f);
-  if (partsUsed_) std::fill(partScore_.begin(), partScore_.end(), 0.0f);
-  partsUsed_ = false;
-  for (std::size_t k = rowBegin; k < rowEnd; ++k) {
-    cacheIndex_ = (h.index * p_.ring_rows_px.size() + k) * kChannels;
-    if (!sampleLine(scan, h, k)) continue;
-    correlateColours(k);              // Y, U and V in one pass
-    if (p_.channel_weight[kG] > 0.0)  // a channel switched off costs nothing
-      correlatePart(ring_[k * kChannels + kG], line_[kG], a0_, a1_, p_.channel_weight[kG],
-                    0.25 * p_.min_contrast);
-  }
-  if (partsUsed_) combineParts();
 }
 
 void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
