@@ -18,17 +18,27 @@ constexpr int kG = 3;
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
-// sums s1 (of r) and s2 (of r^2). Real frames recompute it whenever a hypothesis's visible span
-// changes, so it has an AVX2 clone (four doubles per instruction; the same operations, so the same
-// values).
+// sums s1 (of r) and s2 (of r^2), and, when mi is not null, mi[c] = inv[c] * (window mean - zero)
+// (the parts' mean term). Real frames recompute them whenever a hypothesis's visible span changes,
+// so they have an AVX2 clone (four doubles per instruction; the same operations, so the same values).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void windowInverseStds(const double* s1, const double* s2, int span, int n, double min_var, float* inv) {
+void windowInverseStds(const double* s1, const double* s2, int span, int n, double min_var, float* inv, float* mi,
+                       double zero) {
+  if (mi == nullptr) {
+    for (int c = 0; c < n; ++c) {
+      const double m = (s1[c + span] - s1[c]) / span;
+      const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
+      inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
+    }
+    return;
+  }
   for (int c = 0; c < n; ++c) {
     const double m = (s1[c + span] - s1[c]) / span;
     const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
     inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
+    mi[c] = inv[c] * static_cast<float>(m - zero);
   }
 }
 
@@ -122,14 +132,10 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     }
   }
   if (cache.first != first || cache.span != span || cache.ring != &ring) {
+    // (mi: the window means in the units of the kernel's ring, r - 128 in fixed point, r in float)
     windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
-                      cache.inv.data());
-    if (!cache.mi.empty()) {  // the window means, in the units of the kernel's ring (r - 128 or r)
-      const double* s1 = ring.sum.data() + first;
-      const double zero = p_.fixed_point ? 128.0 : 0.0;
-      for (int c = 0; c < n_; ++c)
-        cache.mi[sz(c)] = cache.inv[sz(c)] * static_cast<float>((s1[c + span] - s1[c]) / span - zero);
-    }
+                      cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
+                      p_.fixed_point ? 128.0 : 0.0);
     cache.first = first;
     cache.span = span;
     cache.ring = &ring;
