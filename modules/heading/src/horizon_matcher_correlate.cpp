@@ -26,19 +26,11 @@ __attribute__((target_clones("avx2", "default")))
 #endif
 void windowInverseStds(const double* s1, const double* s2, int span, int n, double min_var, float* inv, float* mi,
                        double zero) {
-  if (mi == nullptr) {
-    for (int c = 0; c < n; ++c) {
-      const double m = (s1[c + span] - s1[c]) / span;
-      const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
-      inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
-    }
-    return;
-  }
   for (int c = 0; c < n; ++c) {
     const double m = (s1[c + span] - s1[c]) / span;
     const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
     inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
-    mi[c] = inv[c] * static_cast<float>(m - zero);
+    if (mi != nullptr) mi[c] = inv[c] * static_cast<float>(m - zero);
   }
 }
 
@@ -162,7 +154,6 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
   // score; a part's own lz does not, hence the mean term taken off). Part edges fall on even samples:
   // the fixed-point kernel reads samples in pairs. The middle part, which never slides, goes straight
   // into scoreF_; combineParts() adds the others at their best slides.
-  partsUsed_ = true;
   const int anchor = p_.parts / 2;
   std::int32_t others = 0;  // the fixed-point line sums to exactly 0: the middle part's sum is -others
   for (int pass = 0; pass < p_.parts; ++pass) {
@@ -198,11 +189,6 @@ void HorizonMatcher::combineParts() {
   for (int q = 0; q < p_.parts; ++q) {
     if (q == anchor) continue;  // (already in scoreF_)
     float* ps = partScore_.data() + sz(q) * partStride_ + partPad_;
-    if (d == 0) {
-      for (int b = 0; b < blocks; ++b)
-        for (int t = 0; t < kStep; ++t) score[b * kStep + t] += ps[b * kStep + t];
-      continue;
-    }
     for (int i = 1; i <= d; ++i) {  // the circular wrap
       ps[-i] = ps[n_ - i];
       ps[n_ - 1 + i] = ps[i - 1];
@@ -224,8 +210,7 @@ void HorizonMatcher::combineParts() {
 void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& h, std::size_t rowBegin,
                                      std::size_t rowEnd) {
   std::fill(scoreF_.begin(), scoreF_.begin() + n_, 0.0f);
-  if (partsUsed_) std::fill(partScore_.begin(), partScore_.end(), 0.0f);
-  partsUsed_ = false;
+  std::fill(partScore_.begin(), partScore_.end(), 0.0f);  // (empty with one rigid template)
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
     cacheIndex_ = (h.index * p_.ring_rows_px.size() + k) * kChannels;
     if (!sampleLine(scan, h, k)) continue;
@@ -234,7 +219,7 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
       correlatePart(ring_[k * kChannels + kG], line_[kG], a0_, a1_, p_.channel_weight[kG],
                     0.25 * p_.min_contrast);
   }
-  if (partsUsed_) combineParts();
+  if (!partScore_.empty()) combineParts();
 }
 
 }  // namespace natlm::heading

@@ -155,8 +155,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<float> scoreF_;
   std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
   std::size_t partStride_ = 0, partPad_ = 0;
-  int slackBins_ = 0;       // part_slack_deg in work bins
-  bool partsUsed_ = false;  // the last hypothesis scored put something into partScore_
+  int slackBins_ = 0;  // part_slack_deg in work bins
   std::size_t centreRow_ = 0;
   /// Fixed-point step of the integral image: 1 / kIntegralOne of a 0..255 unit.
   static constexpr int kIntegralOne = 128;
