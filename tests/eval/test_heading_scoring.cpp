@@ -138,6 +138,32 @@ TEST(HeadingFigures, RatioAsTheReportPrintsIt) {
   EXPECT_TRUE(std::isnan(summariseFrames({}).ratio_pct));
 }
 
+TEST(HeadingPrimitives, SignedErrorIsCounterClockwisePositiveAndWraps) {
+  EXPECT_DOUBLE_EQ(scoreFrame(peaks({{90, 10.0}}), 92.0, std::nullopt).signed_error_deg, -2.0);
+  EXPECT_DOUBLE_EQ(scoreFrame(peaks({{1, 10.0}}), 358.0, std::nullopt).signed_error_deg, 3.0);
+  EXPECT_DOUBLE_EQ(scoreFrame(peaks({{359, 10.0}}), 2.0, std::nullopt).signed_error_deg, -3.0);
+}
+
+// A ring turned by b moves every peak by b: the bias is the median signed error of the frames within
+// 10 degrees, so a few far misses do not drag it.
+TEST(HeadingFigures, BiasIsTheMedianSignedErrorOfTheNearFrames) {
+  std::vector<FrameScore> frames(6);
+  const double e[] = {1.0, 2.5, 3.0, -170.0, 9.0, 60.0};
+  for (std::size_t i = 0; i < 6; ++i) {
+    frames[i].signed_error_deg = e[i];
+    frames[i].error_deg = std::fabs(e[i]);
+  }
+  const HeadingFigures g = summariseFrames(frames);
+  EXPECT_EQ(g.bias_frames, 4u);  // 1, 2.5, 3, 9
+  EXPECT_DOUBLE_EQ(g.bias_deg, 2.75);
+  frames.resize(4);
+  frames[0].signed_error_deg = frames[1].signed_error_deg = frames[2].signed_error_deg = 45.0;
+  frames[0].error_deg = frames[1].error_deg = frames[2].error_deg = 45.0;
+  const HeadingFigures none = summariseFrames(frames);
+  EXPECT_EQ(none.bias_frames, 0u);
+  EXPECT_TRUE(std::isnan(none.bias_deg));
+}
+
 TEST(HeadingFigures, MostConfidentHalf) {
   std::vector<FrameScore> frames(5);
   const double conf[] = {0.9, 0.1, 0.8, 0.7, 0.2};

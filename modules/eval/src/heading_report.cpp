@@ -32,7 +32,8 @@ void figuresJson(std::ostream& out, const HeadingFigures& g) {
       << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth) << ", \"mean_nll_per_deg\": "
       << jnum(g.mean_nll) << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
       << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us) << ", \"sd_elapsed_us\": " << jnum(g.sd_elapsed_us)
-      << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us)
+      << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us) << ", \"bias_deg\": " << jnum(g.bias_deg)
+      << ", \"bias_frames\": " << g.bias_frames
       << "}";
 }
 
@@ -78,6 +79,13 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
     }
     out << pad(s.method, mw) << "expected calibration error " << fmt(s.calibration_error, 3) << "\n";
   }
+  // 5. Orientation: a ring whose zero is turned against the field's moves every peak by the same angle.
+  out << "\norientation (median signed error argmax - truth, + counter-clockwise, over the frames\n"
+      << "within 10 deg; a ring turned by b degrees moves every peak by about b)\n"
+      << pad("method", mw) << pad("frames", 7) << pad("bias deg", 9) << "\n";
+  for (const auto& s : scores)
+    out << pad(s.method, mw) << pad(std::to_string(s.all.bias_frames), 7)
+        << pad((s.all.bias_deg > 0 ? "+" : "") + fmt(s.all.bias_deg, 2), 9) << "\n";
 }
 
 void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores, const std::string& dataset) {

@@ -69,6 +69,7 @@ FrameScore scoreFrame(const std::vector<double>& p, double truth_deg, std::optio
   const std::size_t k = argmaxBin(p);
   f.argmax_deg = binCentreDeg(k, p.size());
   f.error_deg = angularDistance(f.argmax_deg, f.truth_deg);
+  f.signed_error_deg = wrap180(f.argmax_deg - f.truth_deg);
   f.global_hit = f.error_deg <= kHitToleranceDeg + kAngleSlackDeg;
   // The global maximum is also a local one (report 4.3: local % >= global %), even on a plateau.
   f.local_hit = f.global_hit;
@@ -86,11 +87,14 @@ HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
   HeadingFigures g;
   g.frames = frames.size();
   std::size_t local = 0, global = 0, within = 0;
-  std::vector<double> err, mass, nll, elapsed;
+  std::vector<double> err, mass, nll, elapsed, near;
   for (const auto& f : frames) {
     local += f.local_hit;
     global += f.global_hit;
-    within += f.error_deg <= kWithinDeg + kAngleSlackDeg;
+    if (f.error_deg <= kWithinDeg + kAngleSlackDeg) {
+      ++within;
+      near.push_back(f.signed_error_deg);
+    }
     err.push_back(f.error_deg);
     mass.push_back(f.mass_near_truth);
     nll.push_back(f.nll);
@@ -101,6 +105,8 @@ HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
   g.ratio_pct = local ? 100.0 * static_cast<double>(global) / static_cast<double>(local) : kNaN;
   g.median_error_deg = median(err);
   g.within10_pct = pct(within, frames.size());
+  g.bias_deg = near.empty() ? kNaN : median(near);
+  g.bias_frames = near.size();
   g.mean_mass_near_truth = mean(mass);
   g.mean_nll = mean(nll);
   g.mean_elapsed_us = mean(elapsed);

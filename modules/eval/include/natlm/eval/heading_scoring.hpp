@@ -46,6 +46,7 @@ struct FrameScore {
   std::optional<double> radius_m;  ///< distance of the true position from the centre spot
   double argmax_deg = 0.0;
   double error_deg = 0.0;          ///< circular |argmax - truth|, [0, 180]
+  double signed_error_deg = 0.0;   ///< argmax - truth in [-180, 180), + counter-clockwise
   bool global_hit = false;
   bool local_hit = false;          ///< any local maximum (or the global one) within 5 deg
   double mass_near_truth = 0.0;    ///< probability within 5 deg of the truth
@@ -69,6 +70,10 @@ struct HeadingFigures {
   double mean_mass_near_truth = 0.0;
   double mean_nll = 0.0;           ///< nats; uniform = ln 360 = 5.886
   double confident_half_pct = 0.0; ///< global-max accuracy on the ceil(n/2) most confident frames
+  /// Median of signed_error_deg over the frames with error_deg <= kWithinDeg (NaN when none): a
+  /// ring turned by b degrees (its zero not where the field's is) moves every peak by about b.
+  double bias_deg = 0.0;
+  std::size_t bias_frames = 0;     ///< the frames bias_deg is the median of
   double mean_elapsed_us = 0.0, p95_elapsed_us = 0.0;
   double sd_elapsed_us = 0.0;      ///< sample standard deviation (n-1), as the report's speed table
 };
