@@ -30,7 +30,9 @@ TEST(HorizonMatcher, AShiftedViewGivesTheShift) {
   m.prepare(ring);
   for (double h : {0.0, 37.0, 123.0, 250.0, 359.0}) {
     const auto l = run(m, test::scanOf(world, h));
-    EXPECT_LE(angularDistance(test::argmax(l.p), h), 1.5) << "true heading " << h;
+    // Within one 2-degree work bin (359: the right magnification peaks a bin off; a wrong one used to
+    // fit better there, until the mean colour term took it down).
+    EXPECT_LE(angularDistance(test::argmax(l.p), h), 2.0) << "true heading " << h;
     EXPECT_NEAR(std::accumulate(l.p.begin(), l.p.end(), 0.0), 1.0, 1e-4);
     EXPECT_GT(l.confidence, 0.2f);
     ASSERT_GE(l.n_modes, 1);
@@ -305,6 +307,55 @@ TEST(HorizonMatcher, SymmetricSurroundingsSpreadOverBothCandidates) {
   EXPECT_GT(a, 0.2);
   EXPECT_GT(b, 0.2);
   EXPECT_NEAR(a / (a + b), 0.5, 0.15);
+}
+
+// Two stretches of the world with the same pattern, the second bluer: zero-mean correlation cannot
+// tell them apart, the mean colour term can.
+TEST(HorizonMatcher, MeanColourSeparatesWhatTheCorrelationCannot) {
+  auto half = test::SegmentWorld::random(21, 10);
+  test::SegmentWorld w;
+  for (int rep = 0; rep < 2; ++rep)
+    for (std::size_t k = 0; k < half.start_deg.size(); ++k) {
+      w.start_deg.push_back(half.start_deg[k] / 2.0 + 180.0 * rep);
+      w.y.push_back(half.y[k]);
+      w.u.push_back(rep ? std::min(half.u[k] + 35.0f, 250.0f) : half.u[k]);
+      w.v.push_back(half.v[k]);
+    }
+  const auto ring = test::ringOf(w);
+  auto massNear = [](const HeadingLikelihood& l, double c) {
+    double s = 0;
+    for (int k = 0; k < 360; ++k)
+      if (angularDistance(k, c) <= 5.0) s += l.p[static_cast<std::size_t>(k)];
+    return s;
+  };
+  heading::HorizonMatcher::Params off;
+  off.mean_weight = 0.0;
+  heading::HorizonMatcher zncc(off), shipped({});
+  zncc.prepare(ring);
+  shipped.prepare(ring);
+  for (double h : {60.0, 240.0}) {
+    const auto scan = test::scanOf(w, h);
+    const auto a = run(zncc, scan), b = run(shipped, scan);
+    const double other = wrap360(h + 180.0);
+    // Without the term the twin keeps a comparable share (the U offset cancels) ...
+    EXPECT_GT(massNear(a, other), 0.3 * massNear(a, h)) << h;
+    // ... with it, the truth takes nearly all of it.
+    EXPECT_LT(massNear(b, other), 0.1 * massNear(b, h)) << h;
+    EXPECT_LE(angularDistance(test::argmax(b.p), h), 2.0) << h;
+  }
+}
+
+// A view without contrast says nothing, whatever its colour: the mean colour term stays out of it.
+TEST(HorizonMatcher, ABlankViewStaysFlatWhateverItsColour) {
+  const auto world = test::SegmentWorld::random(5, 24);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher m({});
+  m.prepare(ring);
+  const auto blank = test::SegmentWorld::uniform(world.y[3], world.u[3], world.v[3]);
+  const auto l = run(m, test::scanOf(blank, 100.0));
+  const auto [mn, mx] = std::minmax_element(l.p.begin(), l.p.end());
+  EXPECT_NEAR(*mn, 1.0f / 360.0f, 1e-5f);
+  EXPECT_NEAR(*mx, 1.0f / 360.0f, 1e-5f);
 }
 
 TEST(HorizonMatcher, LightingAndWhiteBalanceChangeDoNotMoveThePeak) {

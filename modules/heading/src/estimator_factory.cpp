@@ -36,6 +36,10 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.parallax_blur_deg = c.number("parallax_blur_deg", 0.0, 30.0);
     p.min_contrast = c.number("min_contrast", 0.0, 255.0);
     p.fixed_point = c.boolean("fixed_point");
+    p.mean_weight = c.number("mean_weight", 0.0, 100.0);
+    p.mean_chroma_tol = c.number("mean_chroma_tol", 0.1, 255.0);
+    p.mean_luma_ratio = c.number("mean_luma_ratio", 1.01, 100.0);
+    p.mean_cap = c.number("mean_cap", 0.01, 1e6);
     const auto w = c.numbers("channel_weight");
     if (w.size() != p.channel_weight.size())
       throw ConfigError(c.origin() + ": key 'default.channel_weight' needs 4 numbers (Y, U, V, gradient)");

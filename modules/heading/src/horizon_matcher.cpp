@@ -48,6 +48,10 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (!(p_.parallax_blur_deg >= 0.0 && p_.parallax_blur_deg <= 30.0) ||
       !(p_.peak_blur_deg >= 0.0 && p_.peak_blur_deg <= 30.0))
     throw std::invalid_argument("peak_blur_deg and parallax_blur_deg must be in [0, 30]");
+  if (!(p_.mean_weight >= 0.0 && p_.mean_weight <= 100.0) || !(p_.mean_chroma_tol > 0.0) ||
+      !(p_.mean_luma_ratio > 1.0) || !(p_.mean_cap > 0.0))
+    throw std::invalid_argument(
+        "mean_weight must be in [0, 100], mean_chroma_tol and mean_cap > 0, mean_luma_ratio > 1");
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
@@ -128,6 +132,9 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     e.inv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
     if (p_.parts > 1) e.mi.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
   }
+  means_.assign(p_.mean_weight > 0.0 ? hyps_.size() * p_.ring_rows_px.size() : 0, WindowMeans{});
+  for (auto& m : means_)
+    for (auto* v : {&m.lnY, &m.u, &m.v}) v->assign(sz(n_), 0.0f);
   scoreF_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);  // the kernel writes whole blocks
   slackBins_ = std::min(n_ / 4, static_cast<int>(std::lround(p_.part_slack_deg / step_)));
   partPad_ = sz((slackBins_ + 7) / 8 * 8);  // each part's row has room for its circular wrap both sides

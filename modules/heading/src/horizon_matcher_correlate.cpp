@@ -2,6 +2,7 @@
 // ring window, rigid or in sliding parts. See horizon_matcher.hpp and docs/heading.md ("Speed",
 // "Sliding parts").
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,7 +15,7 @@
 
 namespace natlm::heading {
 namespace {
-constexpr int kG = 3;
+constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
@@ -51,6 +52,33 @@ std::int32_t sumOf(const std::int16_t* q, int n) {
   return sum;
 }
 
+// ln(max(x, 1)) for a brightness in 0..255 units, from a table at steps of 1/8 with linear
+// interpolation (error below 0.002; the tolerance it is compared with is ln 1.6 = 0.47).
+float lnLevel(float x) {
+  constexpr int kSteps = 8, kSize = 256 * kSteps + 2;
+  static const std::array<float, kSize> table = [] {
+    std::array<float, kSize> t{};
+    for (int i = 0; i < kSize; ++i) t[sz(i)] = static_cast<float>(std::log(std::max(1.0, double(i) / kSteps)));
+    return t;
+  }();
+  const float f = std::clamp(x, 1.0f, 255.0f) * kSteps;
+  const int i = static_cast<int>(f);
+  return table[sz(i)] + (f - static_cast<float>(i)) * (table[sz(i + 1)] - table[sz(i)]);
+}
+
+// score[c] -= w * min((muU - u[c])^2 * ic2 + (muV - v[c])^2 * ic2 + (lnY - lnYs[c])^2 * il2, cap)
+// for c < n: the mean colour penalty of one template row (HorizonMatcher::Params::mean_weight).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void addMeanPenalty(const float* lnYs, const float* u, const float* v, int n, float lnY, float muU, float muV,
+                    float ic2, float il2, float w, float cap, float* score) {
+  for (int c = 0; c < n; ++c) {
+    const float du = muU - u[c], dv = muV - v[c], dl = lnY - lnYs[c];
+    score[c] -= w * std::min((du * du + dv * dv) * ic2 + dl * dl * il2, cap);
+  }
+}
+
 }  // namespace
 
 void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1,
@@ -80,21 +108,50 @@ void HorizonMatcher::correlateColours(std::size_t k) {
       m2[c] += a * x * x;
     }
   }
+  const std::size_t slot = cacheIndex_ / kChannels;  // (hypothesis, template row)
+  bool any = false;
   for (int c = 0; c < kColours; ++c)
     if (p_.channel_weight[sz(c)] > 0.0)
-      correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
-                       p_.min_contrast, {sw, m1[c], m2[c]});
+      any |= correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
+                              p_.min_contrast, {sw, m1[c], m2[c]});
+  if (any && !means_.empty())  // (a line without contrast says nothing, its mean colour neither)
+    meanPenalty(k, slot, 128.0f + m1[0] / sw, 128.0f + m1[1] / sw, 128.0f + m1[2] / sw);
 }
 
-void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l, int b0, int b1,
+void HorizonMatcher::meanPenalty(std::size_t k, std::size_t slot, float muY, float muU, float muV) {
+  // The ring windows' means are the same for every frame while the visible span does not change:
+  // kept per (hypothesis, template row), like the windows' 1 / std; brightness as its logarithm.
+  WindowMeans& m = means_[slot];
+  const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
+  if (m.first != first || m.span != span) {
+    const double inv = 1.0 / span;
+    const double* sy = ring_[k * kChannels + kY].sum.data() + first;
+    const double* su = ring_[k * kChannels + kU].sum.data() + first;
+    const double* sv = ring_[k * kChannels + kV].sum.data() + first;
+    for (int c = 0; c < n_; ++c) {
+      m.lnY[sz(c)] = lnLevel(static_cast<float>((sy[c + span] - sy[c]) * inv));
+      m.u[sz(c)] = static_cast<float>((su[c + span] - su[c]) * inv);
+      m.v[sz(c)] = static_cast<float>((sv[c + span] - sv[c]) * inv);
+    }
+    m.first = first;
+    m.span = span;
+  }
+  const double ll = std::log(p_.mean_luma_ratio);
+  addMeanPenalty(m.lnY.data(), m.u.data(), m.v.data(), n_, lnLevel(muY), muU, muV,
+                 static_cast<float>(1.0 / (p_.mean_chroma_tol * p_.mean_chroma_tol)),
+                 static_cast<float>(1.0 / (ll * ll)), static_cast<float>(p_.mean_weight),
+                 static_cast<float>(p_.mean_cap), scoreF_.data());
+}
+
+bool HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l, int b0, int b1,
                                       double weight, double minStd, const Moments& mo) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
   const double w = mo.sw;
-  if (w < 1.0) return;
+  if (w < 1.0) return false;
   const double mu = 128.0 + mo.m1 / w;
   const double var = std::max(0.0, static_cast<double>(mo.m2) - static_cast<double>(mo.m1) * mo.m1 / w);
-  if (std::sqrt(var / w) < minStd) return;  // a flat channel says nothing
+  if (std::sqrt(var / w) < minStd) return false;  // a flat channel says nothing
   const float muF = static_cast<float>(mu);
   if (!p_.fixed_point)  // (the fixed-point path weights and centres the line as it packs it)
     for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
@@ -147,7 +204,7 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     else
       correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
                              scoreF_.data());
-    return;
+    return true;
   }
   // Parts: part q's share of the correlation, lz over its samples against the ring window centred on
   // the whole window's mean (the whole line's lz sums to 0, so the parts' shares add up to the rigid
@@ -177,6 +234,7 @@ void HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
                                  cache.inv.data(), kw, cache.mi.data(), kw * sum, out);
     }
   }
+  return true;
 }
 
 void HorizonMatcher::combineParts() {

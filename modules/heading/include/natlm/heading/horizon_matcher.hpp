@@ -59,6 +59,15 @@ class HorizonMatcher final : public Estimator {
     double parallax_blur_deg = 1.5;
     double min_contrast = 4.0;  ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
+    /// Zero-mean normalised correlation drops each line's mean colour and brightness; this brings
+    /// them back as a capped penalty per template row, on the lines where some channel correlated:
+    /// mean_weight * min((dU^2 + dV^2) / tol^2 + (ln(Y / Y_ring) / ln(mean_luma_ratio))^2, mean_cap),
+    /// d the difference between the line's mean and the ring window's, tol = mean_chroma_tol.
+    /// mean_weight 0 switches it off (docs/heading.md, "Mean colour").
+    double mean_weight = 0.25;      ///< score units per template row at one tolerance
+    double mean_chroma_tol = 20.0;  ///< U or V difference (0..255 units) that costs mean_weight
+    double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) that costs mean_weight
+    double mean_cap = 2.0;          ///< the penalty stops growing here (tolerances squared)
     /// Correlate in int16 fixed point (twice the samples per instruction) instead of float; the
     /// scores agree to about 1e-4 (correlation_kernel.hpp).
     bool fixed_point = true;
@@ -122,8 +131,12 @@ class HorizonMatcher final : public Estimator {
     float sw, m1, m2;
   };
   void correlateColours(std::size_t row);
-  void correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
+  /// False when the line part carries nothing (no weight, or less contrast than min_std).
+  bool correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                         double min_std, const Moments& m);
+  /// scoreF_ -= the mean colour penalty (Params::mean_weight) of template row `row`, whose line has
+  /// the weighted means muY, muU, muV, against every ring window.
+  void meanPenalty(std::size_t row, std::size_t slot, float muY, float muU, float muV);
   /// scoreF_ += the parts' scores, each outer part at its best slide (parts > 1).
   void combineParts();
 
@@ -151,6 +164,11 @@ class HorizonMatcher final : public Estimator {
     std::vector<float> mi;  // inv * the window mean (less 128 in fixed point), for the parts (parts > 1)
   };
   std::vector<InvStd> invStd_;
+  struct WindowMeans {  // ln Y, U, V means of the ring windows of one (hypothesis, template row)
+    int first = -1, span = -1;
+    std::vector<float> lnY, u, v;
+  };
+  std::vector<WindowMeans> means_;  // [hypothesis * rows + row] (mean_weight > 0)
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
