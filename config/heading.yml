@@ -20,7 +20,7 @@ default:                  # the project's estimator (docs/heading.md)
   part_slack_deg: 2.0     # how far an outer part may slide against the middle one, ring degrees (rounded to work bins), [0, 30]
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
-  temperature: 0.65        # correlation-score units per e-fold of probability, [1e-4, 100]
+  temperature: 0.7         # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   gap_quantile: 0.9       # headings the ring has no data for (a gap) score at least this quantile of the others' scores, [0, 1]
   gap_reach_deg: 25.0     # ... a gap: more than half of +- this around the heading unseen, degrees, [1, 90]
@@ -29,10 +29,13 @@ default:                  # the project's estimator (docs/heading.md)
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
-  mean_weight: 0.25       # ZNCC drops each line's mean colour and brightness: a penalty per template row for their disagreement with the ring window's, score units at one tolerance; 0: off (docs/heading.md, "Mean colour"), [0, 100]
+  mean_weight: 0.25       # ZNCC drops each line's mean colour and brightness: a penalty per template row for their disagreement with the ring window's, score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
   mean_chroma_tol: 20.0   # U or V difference costing mean_weight, 0..255 units, [0.1, 255]
   mean_luma_ratio: 1.6    # brightness ratio costing mean_weight (lighting changes more than colour), [1.01, 100]
   mean_cap: 2.0           # the penalty stops growing at mean_weight * this (tolerances squared), [0.01, 1e6]
+  contrast_weight: 0.15   # ... and each row's contrast: a penalty per row and channel for the line's std against the ring window's, score units at one tolerance; 0: off, [0, 100]
+  contrast_ratio: 1.6     # std ratio costing contrast_weight, [1.01, 100]
+  contrast_cap: 2.0       # the penalty stops growing at contrast_weight * this (tolerances squared), [0.01, 1e6]
   positions:              # with a ring that knows distances (ring build --distances): predict the view
     spacing_m: 1.5        # grid of hypothesised positions, metres apart; 0 never warps, [0, 100]
     half_length_m: 4.5    # grid extent along x from the centre, metres, [0, 100]

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "natlm/heading/correlation_kernel.hpp"
+#include "natlm/heading/fast_log.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
 #include "synthetic.hpp"
 
@@ -47,6 +48,17 @@ double directSum(const Inputs& in, int span, int c) {
 }
 
 }  // namespace
+
+TEST(FastLog, WithinTwoHundredThousandthsOfStdLog) {
+  double worst = 0.0;
+  for (double x = 1e-6; x < 1e6; x *= 1.0007) {
+    const auto f = static_cast<float>(x);
+    worst = std::max(worst, std::fabs(static_cast<double>(heading::fastLn(f)) - std::log(static_cast<double>(f))));
+  }
+  EXPECT_LT(worst, 2e-5);
+  EXPECT_EQ(heading::fastLn(1.0f), 0.0f);
+  EXPECT_NEAR(heading::fastLn(2.0f), std::log(2.0), 1e-6);
+}
 
 TEST(CorrelationKernel, TheRunTimeChoiceRunsHere) {
   EXPECT_TRUE(heading::kernelIsaSupported(KernelIsa::kPortable));

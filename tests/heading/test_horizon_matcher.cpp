@@ -345,6 +345,48 @@ TEST(HorizonMatcher, MeanColourSeparatesWhatTheCorrelationCannot) {
   }
 }
 
+// The same pattern twice, the second at a third of the contrast (every channel pulled towards its
+// mean): the correlation normalises contrast away, the contrast term does not.
+TEST(HorizonMatcher, ContrastSeparatesWhatTheCorrelationCannot) {
+  auto half = test::SegmentWorld::random(23, 10);
+  float mean[3] = {0, 0, 0};
+  for (std::size_t k = 0; k < half.y.size(); ++k) {
+    mean[0] += half.y[k] / 10.0f;
+    mean[1] += half.u[k] / 10.0f;
+    mean[2] += half.v[k] / 10.0f;
+  }
+  test::SegmentWorld w;
+  for (int rep = 0; rep < 2; ++rep)
+    for (std::size_t k = 0; k < half.start_deg.size(); ++k) {
+      const float f = rep ? 1.0f / 3.0f : 1.0f;
+      w.start_deg.push_back(half.start_deg[k] / 2.0 + 180.0 * rep);
+      w.y.push_back(mean[0] + f * (half.y[k] - mean[0]));
+      w.u.push_back(mean[1] + f * (half.u[k] - mean[1]));
+      w.v.push_back(mean[2] + f * (half.v[k] - mean[2]));
+    }
+  const auto ring = test::ringOf(w);
+  auto massNear = [](const HeadingLikelihood& l, double c) {
+    double s = 0;
+    for (int k = 0; k < 360; ++k)
+      if (angularDistance(k, c) <= 5.0) s += l.p[static_cast<std::size_t>(k)];
+    return s;
+  };
+  heading::HorizonMatcher::Params noContrast, onlyContrast;
+  noContrast.contrast_weight = 0.0;
+  noContrast.mean_weight = onlyContrast.mean_weight = 0.0;
+  heading::HorizonMatcher zncc(noContrast), withContrast(onlyContrast);
+  zncc.prepare(ring);
+  withContrast.prepare(ring);
+  for (double h : {60.0, 240.0}) {
+    const auto scan = test::scanOf(w, h);
+    const auto a = run(zncc, scan), b = run(withContrast, scan);
+    const double other = wrap360(h + 180.0);
+    EXPECT_GT(massNear(a, other), 0.3 * massNear(a, h)) << h;
+    EXPECT_LT(massNear(b, other), 0.1 * massNear(b, h)) << h;
+    EXPECT_LE(angularDistance(test::argmax(b.p), h), 2.0) << h;
+  }
+}
+
 // A view without contrast says nothing, whatever its colour: the mean colour term stays out of it.
 TEST(HorizonMatcher, ABlankViewStaysFlatWhateverItsColour) {
   const auto world = test::SegmentWorld::random(5, 24);

@@ -52,6 +52,9 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
       !(p_.mean_luma_ratio > 1.0) || !(p_.mean_cap > 0.0))
     throw std::invalid_argument(
         "mean_weight must be in [0, 100], mean_chroma_tol and mean_cap > 0, mean_luma_ratio > 1");
+  if (!(p_.contrast_weight >= 0.0 && p_.contrast_weight <= 100.0) || !(p_.contrast_ratio > 1.0) ||
+      !(p_.contrast_cap > 0.0))
+    throw std::invalid_argument("contrast_weight must be in [0, 100], contrast_ratio > 1, contrast_cap > 0");
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
@@ -131,8 +134,21 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   for (auto& e : invStd_) {
     e.inv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
     if (p_.parts > 1) e.mi.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
+    if (p_.contrast_weight > 0.0) e.lnInv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
   }
   means_.assign(p_.mean_weight > 0.0 ? hyps_.size() * p_.ring_rows_px.size() : 0, WindowMeans{});
+  zeros_.assign(sz(n_), 0.0f);
+  {
+    const double ll = std::log(p_.mean_luma_ratio), lc = std::log(p_.contrast_ratio);
+    penalty_ = PenaltyTerms{};
+    penalty_.mean_w = static_cast<float>(p_.mean_weight);
+    penalty_.chroma_il2 = static_cast<float>(1.0 / (p_.mean_chroma_tol * p_.mean_chroma_tol));
+    penalty_.luma_il2 = static_cast<float>(1.0 / (ll * ll));
+    penalty_.mean_cap = static_cast<float>(p_.mean_cap);
+    penalty_.contrast_w = static_cast<float>(p_.contrast_weight);
+    penalty_.contrast_il2 = static_cast<float>(1.0 / (lc * lc));
+    penalty_.contrast_cap = static_cast<float>(p_.contrast_cap);
+  }
   for (auto& m : means_)
     for (auto* v : {&m.lnY, &m.u, &m.v}) v->assign(sz(n_), 0.0f);
   scoreF_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);  // the kernel writes whole blocks

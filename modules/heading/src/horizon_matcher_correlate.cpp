@@ -2,7 +2,6 @@
 // ring window, rigid or in sliding parts. See horizon_matcher.hpp and docs/heading.md ("Speed",
 // "Sliding parts").
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -11,6 +10,7 @@
 #endif
 
 #include "natlm/heading/correlation_kernel.hpp"
+#include "natlm/heading/fast_log.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
 
 namespace natlm::heading {
@@ -52,31 +52,46 @@ std::int32_t sumOf(const std::int16_t* q, int n) {
   return sum;
 }
 
-// ln(max(x, 1)) for a brightness in 0..255 units, from a table at steps of 1/8 with linear
-// interpolation (error below 0.002; the tolerance it is compared with is ln 1.6 = 0.47).
-float lnLevel(float x) {
-  constexpr int kSteps = 8, kSize = 256 * kSteps + 2;
-  static const std::array<float, kSize> table = [] {
-    std::array<float, kSize> t{};
-    for (int i = 0; i < kSize; ++i) t[sz(i)] = static_cast<float>(std::log(std::max(1.0, double(i) / kSteps)));
-    return t;
-  }();
-  const float f = std::clamp(x, 1.0f, 255.0f) * kSteps;
-  const int i = static_cast<int>(f);
-  return table[sz(i)] + (f - static_cast<float>(i)) * (table[sz(i + 1)] - table[sz(i)]);
-}
-
-// score[c] -= w * min((muU - u[c])^2 * ic2 + (muV - v[c])^2 * ic2 + (lnY - lnYs[c])^2 * il2, cap)
-// for c < n: the mean colour penalty of one template row (HorizonMatcher::Params::mean_weight).
+// score[c] -= the mean colour and contrast penalties of one template row at shift c, for c < n
+// (Params::mean_weight, Params::contrast_weight): one pass for all terms. A channel without a
+// contrast term passes zeros for lnInv and 0 for lnStd.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void addMeanPenalty(const float* lnYs, const float* u, const float* v, int n, float lnY, float muU, float muV,
-                    float ic2, float il2, float w, float cap, float* score) {
+void addRowPenalty(const PenaltyTerms& t, const float* lnYm, const float* um, const float* vm, const float* lnInvY,
+                   const float* lnInvU, const float* lnInvV, int n, float* score) {
+  const PenaltyTerms e = t;  // (a local: the stores below cannot alias it)
   for (int c = 0; c < n; ++c) {
-    const float du = muU - u[c], dv = muV - v[c], dl = lnY - lnYs[c];
-    score[c] -= w * std::min((du * du + dv * dv) * ic2 + dl * dl * il2, cap);
+    const float du = e.u - um[c], dv = e.v - vm[c], dl = e.lnY - lnYm[c];
+    const float dy = e.lnStd[0] + lnInvY[c], dcu = e.lnStd[1] + lnInvU[c], dcv = e.lnStd[2] + lnInvV[c];
+    score[c] -= e.mean_w * std::min((du * du + dv * dv) * e.chroma_il2 + dl * dl * e.luma_il2, e.mean_cap) +
+                e.contrast_w * (std::min(dy * dy * e.contrast_il2, e.contrast_cap) +
+                                std::min(dcu * dcu * e.contrast_il2, e.contrast_cap) +
+                                std::min(dcv * dcv * e.contrast_il2, e.contrast_cap));
   }
+}
+
+// The means of the ring windows [c, c + span) for c < n from the prefix sums sy, su, sv: ln Y (Y at
+// least 1), U, V. Real frames recompute them whenever a hypothesis's visible span changes.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void windowMeans(const double* sy, const double* su, const double* sv, int span, int n, float* lnY, float* u,
+                 float* v) {
+  const double inv = 1.0 / span;
+  for (int c = 0; c < n; ++c) {
+    lnY[c] = fastLn(std::max(static_cast<float>((sy[c + span] - sy[c]) * inv), 1.0f));
+    u[c] = static_cast<float>((su[c + span] - su[c]) * inv);
+    v[c] = static_cast<float>((sv[c + span] - sv[c]) * inv);
+  }
+}
+
+// out[c] = ln(inv[c]) for c < n.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void lnOf(const float* inv, int n, float* out) {
+  for (int c = 0; c < n; ++c) out[c] = fastLn(inv[c]);
 }
 
 }  // namespace
@@ -109,49 +124,79 @@ void HorizonMatcher::correlateColours(std::size_t k) {
     }
   }
   const std::size_t slot = cacheIndex_ / kChannels;  // (hypothesis, template row)
+  RowStats st;
   bool any = false;
-  for (int c = 0; c < kColours; ++c)
+  for (int c = 0; c < kColours; ++c) {
+    const InvStd* used = nullptr;
     if (p_.channel_weight[sz(c)] > 0.0)
-      any |= correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
+      used = correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
                               p_.min_contrast, {sw, m1[c], m2[c]});
-  if (any && !means_.empty())  // (a line without contrast says nothing, its mean colour neither)
-    meanPenalty(k, slot, 128.0f + m1[0] / sw, 128.0f + m1[1] / sw, 128.0f + m1[2] / sw);
+    any |= used != nullptr;
+    st.mean[c] = 128.0f + m1[c] / sw;
+    // A channel that did not correlate (flat) has no contrast to compare: zeros, no penalty.
+    if (used != nullptr && !used->lnInv.empty()) {
+      st.lnInv[c] = used->lnInv.data();
+      st.lnStd[c] = 0.5f * fastLn(std::max(m2[c] - m1[c] * m1[c] / sw, 1e-6f) / sw);
+    }
+  }
+  // (a line without contrast says nothing, its mean colour neither)
+  if (any && (!means_.empty() || p_.contrast_weight > 0.0)) rowPenalty(k, slot, st);
 }
 
-void HorizonMatcher::meanPenalty(std::size_t k, std::size_t slot, float muY, float muU, float muV) {
+void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats& st) {
   // The ring windows' means are the same for every frame while the visible span does not change:
   // kept per (hypothesis, template row), like the windows' 1 / std; brightness as its logarithm.
-  WindowMeans& m = means_[slot];
-  const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
-  if (m.first != first || m.span != span) {
-    const double inv = 1.0 / span;
-    const double* sy = ring_[k * kChannels + kY].sum.data() + first;
-    const double* su = ring_[k * kChannels + kU].sum.data() + first;
-    const double* sv = ring_[k * kChannels + kV].sum.data() + first;
-    for (int c = 0; c < n_; ++c) {
-      m.lnY[sz(c)] = lnLevel(static_cast<float>((sy[c + span] - sy[c]) * inv));
-      m.u[sz(c)] = static_cast<float>((su[c + span] - su[c]) * inv);
-      m.v[sz(c)] = static_cast<float>((sv[c + span] - sv[c]) * inv);
+  const float* lnYm = zeros_.data();
+  const float* um = zeros_.data();
+  const float* vm = zeros_.data();
+  if (!means_.empty()) {
+    const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
+    const WindowMeans* use = &means_[slot];
+    if (use->first != first || use->span != span) {
+      // The hypotheses that differ only in their offset usually see the same ring windows: read
+      // theirs when they have them, else compute.
+      const std::size_t rows = p_.ring_rows_px.size();
+      const std::size_t before = (slot / rows) % p_.offsets_px.size();
+      for (std::size_t b = 1; b <= before; ++b) {
+        const WindowMeans& other = means_[slot - b * rows];
+        if (other.first == first && other.span == span) {
+          use = &other;
+          break;
+        }
+      }
     }
-    m.first = first;
-    m.span = span;
+    if (use->first != first || use->span != span) {
+      WindowMeans& m = means_[slot];
+      windowMeans(ring_[k * kChannels + kY].sum.data() + first, ring_[k * kChannels + kU].sum.data() + first,
+                  ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(), m.v.data());
+      m.first = first;
+      m.span = span;
+      use = &m;
+    }
+    lnYm = use->lnY.data();
+    um = use->u.data();
+    vm = use->v.data();
   }
-  const double ll = std::log(p_.mean_luma_ratio);
-  addMeanPenalty(m.lnY.data(), m.u.data(), m.v.data(), n_, lnLevel(muY), muU, muV,
-                 static_cast<float>(1.0 / (p_.mean_chroma_tol * p_.mean_chroma_tol)),
-                 static_cast<float>(1.0 / (ll * ll)), static_cast<float>(p_.mean_weight),
-                 static_cast<float>(p_.mean_cap), scoreF_.data());
+  PenaltyTerms t = penalty_;
+  t.lnY = fastLn(std::max(st.mean[0], 1.0f));
+  t.u = st.mean[1];
+  t.v = st.mean[2];
+  for (int c = 0; c < 3; ++c) t.lnStd[c] = st.lnStd[c];
+  addRowPenalty(t, lnYm, um, vm, st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
+                st.lnInv[1] ? st.lnInv[1] : zeros_.data(), st.lnInv[2] ? st.lnInv[2] : zeros_.data(), n_,
+                scoreF_.data());
 }
 
-bool HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l, int b0, int b1,
+const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l,
+                                                              int b0, int b1,
                                       double weight, double minStd, const Moments& mo) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
   const double w = mo.sw;
-  if (w < 1.0) return false;
+  if (w < 1.0) return nullptr;
   const double mu = 128.0 + mo.m1 / w;
   const double var = std::max(0.0, static_cast<double>(mo.m2) - static_cast<double>(mo.m1) * mo.m1 / w);
-  if (std::sqrt(var / w) < minStd) return false;  // a flat channel says nothing
+  if (std::sqrt(var / w) < minStd) return nullptr;  // a flat channel says nothing
   const float muF = static_cast<float>(mu);
   if (!p_.fixed_point)  // (the fixed-point path weights and centres the line as it packs it)
     for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
@@ -173,6 +218,7 @@ bool HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
       if (other.first == first && other.span == span && other.ring == &ring) {
         std::copy(other.inv.begin(), other.inv.end(), cache.inv.begin());
         std::copy(other.mi.begin(), other.mi.end(), cache.mi.begin());
+        std::copy(other.lnInv.begin(), other.lnInv.end(), cache.lnInv.begin());
         cache.first = first;
         cache.span = span;
         cache.ring = &ring;
@@ -185,6 +231,7 @@ bool HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
                       cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
                       p_.fixed_point ? 128.0 : 0.0);
+    if (!cache.lnInv.empty()) lnOf(cache.inv.data(), n_, cache.lnInv.data());
     cache.first = first;
     cache.span = span;
     cache.ring = &ring;
@@ -204,7 +251,7 @@ bool HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
     else
       correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
                              scoreF_.data());
-    return true;
+    return &cache;
   }
   // Parts: part q's share of the correlation, lz over its samples against the ring window centred on
   // the whole window's mean (the whole line's lz sums to 0, so the parts' shares add up to the rigid
@@ -234,7 +281,7 @@ bool HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<flo
                                  cache.inv.data(), kw, cache.mi.data(), kw * sum, out);
     }
   }
-  return true;
+  return &cache;
 }
 
 void HorizonMatcher::combineParts() {

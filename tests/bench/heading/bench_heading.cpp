@@ -82,6 +82,16 @@ void BM_DefaultRigid(benchmark::State& s) {
   runEstimator(s, est, 0.0);
 }
 
+// The shipped default without the mean colour and contrast terms: what those cost.
+void BM_DefaultCorrelationOnly(benchmark::State& s) {
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto params = natlm::heading::loadDefaultParams(&cfg);
+  params.plain.mean_weight = params.warped.mean_weight = 0.0;
+  params.plain.contrast_weight = params.warped.contrast_weight = 0.0;
+  natlm::heading::PositionMatcher est(params);
+  runEstimator(s, est, 0.0);
+}
+
 }  // namespace
 
 BENCHMARK(BM_HorizonSampler)->Unit(benchmark::kMicrosecond);
@@ -90,5 +100,6 @@ BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRigid)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultCorrelationOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRingWithDistances)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

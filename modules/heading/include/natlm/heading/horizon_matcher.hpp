@@ -15,6 +15,16 @@
 
 namespace natlm::heading {
 
+/// The mean colour and contrast terms of one template row as the per-row kernel reads them
+/// (HorizonMatcher::Params::mean_weight, contrast_weight): weights, 1 / tolerance^2, caps, and the
+/// line's ln Y mean, U and V means and ln stds.
+struct PenaltyTerms {
+  float mean_w = 0, chroma_il2 = 0, luma_il2 = 0, mean_cap = 0;
+  float contrast_w = 0, contrast_il2 = 0, contrast_cap = 0;
+  float lnY = 0, u = 0, v = 0;
+  std::array<float, 3> lnStd{0, 0, 0};
+};
+
 class HorizonMatcher final : public Estimator {
  public:
   static constexpr int kChannels = 4;  // Y, U, V, dY/dbearing
@@ -44,7 +54,7 @@ class HorizonMatcher final : public Estimator {
     double part_slack_deg = 2.0;  ///< ring degrees an outer part may slide (rounded to work bins)
     int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
-    double temperature = 0.65;    ///< score units per e-fold of probability
+    double temperature = 0.7;     ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     /// Headings where the ring has a gap (no calibration frame saw more than half of the
     /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores
@@ -63,11 +73,17 @@ class HorizonMatcher final : public Estimator {
     /// them back as a capped penalty per template row, on the lines where some channel correlated:
     /// mean_weight * min((dU^2 + dV^2) / tol^2 + (ln(Y / Y_ring) / ln(mean_luma_ratio))^2, mean_cap),
     /// d the difference between the line's mean and the ring window's, tol = mean_chroma_tol.
-    /// mean_weight 0 switches it off (docs/heading.md, "Mean colour").
+    /// mean_weight 0 switches it off (docs/heading.md, "Mean colour and contrast").
     double mean_weight = 0.25;      ///< score units per template row at one tolerance
     double mean_chroma_tol = 20.0;  ///< U or V difference (0..255 units) that costs mean_weight
     double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) that costs mean_weight
     double mean_cap = 2.0;          ///< the penalty stops growing here (tolerances squared)
+    /// Likewise the contrast: per template row and channel that correlates,
+    /// contrast_weight * min((ln(std / std_ring) / ln(contrast_ratio))^2, contrast_cap), the stds of
+    /// the line and of the ring window (at least min_contrast). contrast_weight 0 switches it off.
+    double contrast_weight = 0.15;  ///< score units per row and channel at one tolerance
+    double contrast_ratio = 1.6;    ///< std ratio (> 1) that costs contrast_weight
+    double contrast_cap = 2.0;      ///< the penalty stops growing here (tolerances squared)
     /// Correlate in int16 fixed point (twice the samples per instruction) instead of float; the
     /// scores agree to about 1e-4 (correlation_kernel.hpp).
     bool fixed_point = true;
@@ -131,12 +147,18 @@ class HorizonMatcher final : public Estimator {
     float sw, m1, m2;
   };
   void correlateColours(std::size_t row);
-  /// False when the line part carries nothing (no weight, or less contrast than min_std).
-  bool correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
-                        double min_std, const Moments& m);
-  /// scoreF_ -= the mean colour penalty (Params::mean_weight) of template row `row`, whose line has
-  /// the weighted means muY, muU, muV, against every ring window.
-  void meanPenalty(std::size_t row, std::size_t slot, float muY, float muU, float muV);
+  struct InvStd;
+  /// The ring windows' 1 / std it used; null when the line part carries nothing (no weight, or less
+  /// contrast than min_std).
+  const InvStd* correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1,
+                                 double weight, double min_std, const Moments& m);
+  struct RowStats {  // of one template row's line: Y, U, V means; per channel that correlated its ln std
+    std::array<float, 3> mean{0, 0, 0}, lnStd{0, 0, 0};
+    std::array<const float*, 3> lnInv{nullptr, nullptr, nullptr};  // the ring windows' ln (1 / std)
+  };
+  /// scoreF_ -= the mean colour and contrast penalties (Params::mean_weight, contrast_weight) of
+  /// template row `row` against every ring window; slot = hypothesis * rows + row.
+  void rowPenalty(std::size_t row, std::size_t slot, const RowStats& st);
   /// scoreF_ += the parts' scores, each outer part at its best slide (parts > 1).
   void combineParts();
 
@@ -162,6 +184,7 @@ class HorizonMatcher final : public Estimator {
     const Channel* ring = nullptr;
     std::vector<float> inv;
     std::vector<float> mi;  // inv * the window mean (less 128 in fixed point), for the parts (parts > 1)
+    std::vector<float> lnInv;  // ln inv, for the contrast term (contrast_weight > 0)
   };
   std::vector<InvStd> invStd_;
   struct WindowMeans {  // ln Y, U, V means of the ring windows of one (hypothesis, template row)
@@ -169,6 +192,8 @@ class HorizonMatcher final : public Estimator {
     std::vector<float> lnY, u, v;
   };
   std::vector<WindowMeans> means_;  // [hypothesis * rows + row] (mean_weight > 0)
+  PenaltyTerms penalty_;            // the terms' constants, set at prepare()
+  std::vector<float> zeros_;        // [work bin] for a term that is off or a channel without contrast
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
