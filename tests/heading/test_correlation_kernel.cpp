@@ -53,7 +53,8 @@ TEST(FastLog, WithinTwoHundredThousandthsOfStdLog) {
   double worst = 0.0;
   for (double x = 1e-6; x < 1e6; x *= 1.0007) {
     const auto f = static_cast<float>(x);
-    worst = std::max(worst, std::fabs(static_cast<double>(heading::fastLn(f)) - std::log(static_cast<double>(f))));
+    worst = std::max(worst,
+                     std::fabs(static_cast<double>(heading::fastLn(f)) - std::log(static_cast<double>(f))));
   }
   EXPECT_LT(worst, 2e-5);
   EXPECT_EQ(heading::fastLn(1.0f), 0.0f);

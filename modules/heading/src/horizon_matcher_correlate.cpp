@@ -168,7 +168,8 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
     if (use->first != first || use->span != span) {
       WindowMeans& m = means_[slot];
       windowMeans(ring_[k * kChannels + kY].sum.data() + first, ring_[k * kChannels + kU].sum.data() + first,
-                  ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(), m.v.data());
+                  ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(),
+                  m.v.data());
       m.first = first;
       m.span = span;
       use = &m;
@@ -187,9 +188,10 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
                 scoreF_.data());
 }
 
-const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l,
-                                                              int b0, int b1,
-                                      double weight, double minStd, const Moments& mo) {
+const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ring,
+                                                               const std::vector<float>& l, int b0, int b1,
+                                                               double weight, double minStd,
+                                                               const Moments& mo) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
   const double w = mo.sw;
