@@ -56,7 +56,7 @@ std::int32_t sumOf(const std::int16_t* q, int n) {
 // (Params::mean_weight, Params::contrast_weight): one pass for all terms. A channel without a
 // contrast term passes zeros for lnInv and 0 for lnStd.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void addRowPenalty(const PenaltyTerms& t, const float* lnYm, const float* um, const float* vm, const float* lnInvY,
                    const float* lnInvU, const float* lnInvV, int n, float* score) {
