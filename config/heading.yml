@@ -31,7 +31,8 @@ default:                  # the project's estimator (docs/heading.md)
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
   mean_weight: 0.25       # ZNCC drops each line's mean colour and brightness: a penalty per template row for their disagreement with the ring window's, score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
   mean_chroma_tol: 20.0   # U or V difference costing mean_weight, 0..255 units, [0.1, 255]
-  mean_luma_ratio: 1.6    # brightness ratio costing mean_weight (lighting changes more than colour), [1.01, 100]
+  mean_luma_ratio: 1.6    # brightness ratio costing mean_weight where the rows disagree (the vertical profile of brightness), [1.01, 100]
+  mean_gain_ratio: 3.0    # a brightness ratio common to all rows (an exposure change) costs mean_weight only at this ratio, [1.01, 1e6]
   mean_cap: 2.0           # the penalty stops growing at mean_weight * this (tolerances squared), [0.01, 1e6]
   contrast_weight: 0.15   # ... and each row's contrast: a penalty per row and channel for the line's std against the ring window's, score units at one tolerance; 0: off, [0, 100]
   contrast_ratio: 1.6     # std ratio costing contrast_weight, [1.01, 100]

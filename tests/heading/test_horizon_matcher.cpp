@@ -387,6 +387,45 @@ TEST(HorizonMatcher, ContrastSeparatesWhatTheCorrelationCannot) {
   }
 }
 
+// Brightness is compared by its vertical profile; a change of exposure common to every row costs
+// little (mean_gain_ratio), while rows that brighten and darken against each other cost much more.
+TEST(HorizonMatcher, BrightnessComparesTheProfileMoreThanTheExposure) {
+  const auto world = test::SegmentWorld::random(7, 24);
+  const auto ring = test::ringOf(world);
+  heading::HorizonMatcher::Params p;
+  p.contrast_weight = 0.0;  // (the mean term alone)
+  auto strict = p;          // an exposure change costs as much as a profile change
+  strict.mean_gain_ratio = strict.mean_luma_ratio;
+  heading::HorizonMatcher m(p), ms(strict);
+  m.prepare(ring);
+  ms.prepare(ring);
+  const double h = 100.0;
+  const auto c = static_cast<long>(std::lround(h / 360.0 * p.work_bins));
+  auto scoreAtTruth = [&](heading::HorizonMatcher& mm, const HorizonScan& scan) {
+    EXPECT_TRUE(mm.score(scan));
+    return *std::max_element(mm.workScores().begin() + c - 1, mm.workScores().begin() + c + 2);
+  };
+  const auto scan = test::scanOf(world, h);
+  const double base = scoreAtTruth(m, scan);
+  auto dim = scan, profile = scan;
+  for (int r = 0; r < scan.rows; ++r)
+    for (int col = 0; col < scan.cols; ++col) {
+      // An exposure gain g scales Y and the chroma's distance from grey alike.
+      const auto i = scan.at(r, col);
+      auto expose = [&](HorizonScan& out, float g) {
+        out.y[i] = std::min(g * scan.y[i], 255.0f);
+        out.u[i] = 128.0f + g * (scan.u[i] - 128.0f);
+        out.v[i] = 128.0f + g * (scan.v[i] - 128.0f);
+      };
+      expose(dim, 0.6f);
+      expose(profile, scan.row_offset_px[static_cast<std::size_t>(r)] < 0.0f ? 1.6f : 1.0f / 1.6f);
+    }
+  const double dropDim = base - scoreAtTruth(m, dim), dropProfile = base - scoreAtTruth(m, profile);
+  EXPECT_LT(dropDim, 0.5);
+  EXPECT_GT(dropProfile, 2.0 * dropDim);
+  EXPECT_GT(scoreAtTruth(ms, scan) - scoreAtTruth(ms, dim), 3.0 * dropDim);
+}
+
 // A view without contrast says nothing, whatever its colour: the mean colour term stays out of it.
 TEST(HorizonMatcher, ABlankViewStaysFlatWhateverItsColour) {
   const auto world = test::SegmentWorld::random(5, 24);

@@ -39,6 +39,7 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.mean_weight = c.number("mean_weight", 0.0, 100.0);
     p.mean_chroma_tol = c.number("mean_chroma_tol", 0.1, 255.0);
     p.mean_luma_ratio = c.number("mean_luma_ratio", 1.01, 100.0);
+    p.mean_gain_ratio = c.number("mean_gain_ratio", 1.01, 1e6);
     p.mean_cap = c.number("mean_cap", 0.01, 1e6);
     p.contrast_weight = c.number("contrast_weight", 0.0, 100.0);
     p.contrast_ratio = c.number("contrast_ratio", 1.01, 100.0);

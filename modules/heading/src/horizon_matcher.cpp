@@ -49,9 +49,9 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
       !(p_.peak_blur_deg >= 0.0 && p_.peak_blur_deg <= 30.0))
     throw std::invalid_argument("peak_blur_deg and parallax_blur_deg must be in [0, 30]");
   if (!(p_.mean_weight >= 0.0 && p_.mean_weight <= 100.0) || !(p_.mean_chroma_tol > 0.0) ||
-      !(p_.mean_luma_ratio > 1.0) || !(p_.mean_cap > 0.0))
+      !(p_.mean_luma_ratio > 1.0) || !(p_.mean_gain_ratio > 1.0) || !(p_.mean_cap > 0.0))
     throw std::invalid_argument(
-        "mean_weight must be in [0, 100], mean_chroma_tol and mean_cap > 0, mean_luma_ratio > 1");
+        "mean_weight must be in [0, 100], mean_chroma_tol and mean_cap > 0, mean_luma_ratio and mean_gain_ratio > 1");
   if (!(p_.contrast_weight >= 0.0 && p_.contrast_weight <= 100.0) || !(p_.contrast_ratio > 1.0) ||
       !(p_.contrast_cap > 0.0))
     throw std::invalid_argument("contrast_weight must be in [0, 100], contrast_ratio > 1, contrast_cap > 0");
@@ -136,14 +136,20 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     if (p_.parts > 1) e.mi.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
     if (p_.contrast_weight > 0.0) e.lnInv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
   }
-  means_.assign(p_.mean_weight > 0.0 ? hyps_.size() * p_.ring_rows_px.size() : 0, WindowMeans{});
+  // (the contrast term compares against the row's brightness ratio, so it needs the means too)
+  means_.assign(p_.mean_weight > 0.0 || p_.contrast_weight > 0.0 ? hyps_.size() * p_.ring_rows_px.size() : 0,
+                WindowMeans{});
   zeros_.assign(sz(n_), 0.0f);
+  lumaSum_.assign(sz(n_), 0.0f);
+  lumaSum2_.assign(sz(n_), 0.0f);
   {
     const double ll = std::log(p_.mean_luma_ratio), lc = std::log(p_.contrast_ratio);
     penalty_ = PenaltyTerms{};
     penalty_.mean_w = static_cast<float>(p_.mean_weight);
     penalty_.chroma_il2 = static_cast<float>(1.0 / (p_.mean_chroma_tol * p_.mean_chroma_tol));
     penalty_.luma_il2 = static_cast<float>(1.0 / (ll * ll));
+    const double lg = std::log(p_.mean_gain_ratio);
+    penalty_.gain_il2 = static_cast<float>(1.0 / (lg * lg));
     penalty_.mean_cap = static_cast<float>(p_.mean_cap);
     penalty_.contrast_w = static_cast<float>(p_.contrast_weight);
     penalty_.contrast_il2 = static_cast<float>(1.0 / (lc * lc));

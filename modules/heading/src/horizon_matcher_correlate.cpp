@@ -16,6 +16,7 @@
 namespace natlm::heading {
 namespace {
 constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
+constexpr float kChromaFloorY = 16.0f;  // the brightness below which chroma is not scaled up further
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
@@ -59,20 +60,42 @@ std::int32_t sumOf(const std::int16_t* q, int n) {
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void addRowPenalty(const PenaltyTerms& t, const float* lnYm, const float* um, const float* vm, const float* lnInvY,
-                   const float* lnInvU, const float* lnInvV, int n, float* score) {
+                   const float* lnInvU, const float* lnInvV, int n, float* score, float* s1, float* s2) {
   const PenaltyTerms e = t;  // (a local: the stores below cannot alias it)
   for (int c = 0; c < n; ++c) {
+    // An exposure gain g multiplies Y, U - 128, V - 128 and every std by g: the chroma is compared
+    // relative to the brightness, each contrast against the row's brightness ratio dl.
     const float du = e.u - um[c], dv = e.v - vm[c], dl = e.lnY - lnYm[c];
-    const float dy = e.lnStd[0] + lnInvY[c], dcu = e.lnStd[1] + lnInvU[c], dcv = e.lnStd[2] + lnInvV[c];
-    score[c] -= e.mean_w * std::min((du * du + dv * dv) * e.chroma_il2 + dl * dl * e.luma_il2, e.mean_cap) +
+    const float dy = (e.lnStd[0] + lnInvY[c] - dl) * e.active[0], dcu = (e.lnStd[1] + lnInvU[c] - dl) * e.active[1],
+                dcv = (e.lnStd[2] + lnInvV[c] - dl) * e.active[2];
+    score[c] -= e.mean_w * std::min((du * du + dv * dv) * e.chroma_il2, e.mean_cap) +
                 e.contrast_w * (std::min(dy * dy * e.contrast_il2, e.contrast_cap) +
                                 std::min(dcu * dcu * e.contrast_il2, e.contrast_cap) +
                                 std::min(dcv * dcv * e.contrast_il2, e.contrast_cap));
+    s1[c] += dl;  // (the brightness term waits for every row: addBrightnessPenalty)
+    s2[c] += dl * dl;
+  }
+}
+
+// score[c] -= w * min(sum_k (dl_k - m)^2 * il2 + rows * m^2 * gil2, rows * cap), m = s1[c] / rows, from
+// the rows' brightness log-ratios dl_k (s1 their sum, s2 the sum of their squares): the vertical
+// profile of brightness must agree, a common exposure gain costs only by the looser gain tolerance.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void addBrightnessPenalty(const float* s1, const float* s2, int n, float rows, float w, float il2, float gil2,
+                          float cap, float* score) {
+  const float inv = 1.0f / rows, top = rows * cap;
+  for (int c = 0; c < n; ++c) {
+    const float m = s1[c] * inv, resid = std::max(s2[c] - s1[c] * m, 0.0f);
+    score[c] -= w * std::min(resid * il2 + rows * m * m * gil2, top);
   }
 }
 
 // The means of the ring windows [c, c + span) for c < n from the prefix sums sy, su, sv: ln Y (Y at
-// least 1), U, V. Real frames recompute them whenever a hypothesis's visible span changes.
+// least 1) and the chroma relative to the brightness, 128 (U - 128) / Y and 128 (V - 128) / Y (Y at
+// least kChromaFloorY), which an exposure change leaves alone. Real frames recompute them whenever a
+// hypothesis's visible span changes.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
@@ -80,9 +103,11 @@ void windowMeans(const double* sy, const double* su, const double* sv, int span,
                  float* v) {
   const double inv = 1.0 / span;
   for (int c = 0; c < n; ++c) {
-    lnY[c] = fastLn(std::max(static_cast<float>((sy[c + span] - sy[c]) * inv), 1.0f));
-    u[c] = static_cast<float>((su[c + span] - su[c]) * inv);
-    v[c] = static_cast<float>((sv[c + span] - sv[c]) * inv);
+    const float y = static_cast<float>((sy[c + span] - sy[c]) * inv);
+    const float k = 128.0f / std::max(y, kChromaFloorY);
+    lnY[c] = fastLn(std::max(y, 1.0f));
+    u[c] = (static_cast<float>((su[c + span] - su[c]) * inv) - 128.0f) * k;
+    v[c] = (static_cast<float>((sv[c + span] - sv[c]) * inv) - 128.0f) * k;
   }
 }
 
@@ -179,13 +204,18 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
     vm = use->v.data();
   }
   PenaltyTerms t = penalty_;
+  const float rel = 128.0f / std::max(st.mean[0], kChromaFloorY);
   t.lnY = fastLn(std::max(st.mean[0], 1.0f));
-  t.u = st.mean[1];
-  t.v = st.mean[2];
-  for (int c = 0; c < 3; ++c) t.lnStd[c] = st.lnStd[c];
+  t.u = (st.mean[1] - 128.0f) * rel;
+  t.v = (st.mean[2] - 128.0f) * rel;
+  for (int c = 0; c < 3; ++c) {
+    t.lnStd[c] = st.lnStd[c];
+    t.active[c] = st.lnInv[sz(c)] != nullptr ? 1.0f : 0.0f;
+  }
   addRowPenalty(t, lnYm, um, vm, st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
                 st.lnInv[1] ? st.lnInv[1] : zeros_.data(), st.lnInv[2] ? st.lnInv[2] : zeros_.data(), n_,
-                scoreF_.data());
+                scoreF_.data(), lumaSum_.data(), lumaSum2_.data());
+  ++lumaRows_;
 }
 
 const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ring,
@@ -318,6 +348,9 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
                                      std::size_t rowEnd) {
   std::fill(scoreF_.begin(), scoreF_.begin() + n_, 0.0f);
   std::fill(partScore_.begin(), partScore_.end(), 0.0f);  // (empty with one rigid template)
+  std::fill(lumaSum_.begin(), lumaSum_.end(), 0.0f);
+  std::fill(lumaSum2_.begin(), lumaSum2_.end(), 0.0f);
+  lumaRows_ = 0;
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
     cacheIndex_ = (h.index * p_.ring_rows_px.size() + k) * kChannels;
     if (!sampleLine(scan, h, k)) continue;
@@ -326,6 +359,9 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
       correlatePart(ring_[k * kChannels + kG], line_[kG], a0_, a1_, p_.channel_weight[kG],
                     0.25 * p_.min_contrast);
   }
+  if (lumaRows_ > 0 && penalty_.mean_w > 0.0f)
+    addBrightnessPenalty(lumaSum_.data(), lumaSum2_.data(), n_, static_cast<float>(lumaRows_), penalty_.mean_w,
+                         penalty_.luma_il2, penalty_.gain_il2, penalty_.mean_cap, scoreF_.data());
   if (!partScore_.empty()) combineParts();
 }
 

@@ -19,10 +19,11 @@ namespace natlm::heading {
 /// (HorizonMatcher::Params::mean_weight, contrast_weight): weights, 1 / tolerance^2, caps, and the
 /// line's ln Y mean, U and V means and ln stds.
 struct PenaltyTerms {
-  float mean_w = 0, chroma_il2 = 0, luma_il2 = 0, mean_cap = 0;
+  float mean_w = 0, chroma_il2 = 0, luma_il2 = 0, gain_il2 = 0, mean_cap = 0;
   float contrast_w = 0, contrast_il2 = 0, contrast_cap = 0;
   float lnY = 0, u = 0, v = 0;
   std::array<float, 3> lnStd{0, 0, 0};
+  std::array<float, 3> active{0, 0, 0};  ///< 1 for a channel whose contrast is compared
 };
 
 class HorizonMatcher final : public Estimator {
@@ -70,13 +71,17 @@ class HorizonMatcher final : public Estimator {
     double min_contrast = 4.0;  ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
     /// Zero-mean normalised correlation drops each line's mean colour and brightness; this brings
-    /// them back as a capped penalty per template row, on the lines where some channel correlated:
-    /// mean_weight * min((dU^2 + dV^2) / tol^2 + (ln(Y / Y_ring) / ln(mean_luma_ratio))^2, mean_cap),
-    /// d the difference between the line's mean and the ring window's, tol = mean_chroma_tol.
-    /// mean_weight 0 switches it off (docs/heading.md, "Mean colour and contrast").
+    /// them back as capped penalties, on the lines where some channel correlated: per template row
+    /// mean_weight * min((dU^2 + dV^2) / tol^2, mean_cap), d the difference between the line's mean
+    /// and the ring window's, tol = mean_chroma_tol; per hypothesis, with l_k = ln(Y / Y_ring) of row
+    /// k and m their mean over the R rows, mean_weight * min(sum_k (l_k - m)^2 / ln(mean_luma_ratio)^2
+    /// + R m^2 / ln(mean_gain_ratio)^2, R mean_cap): the brightness profile must agree, an exposure
+    /// change common to the rows costs little. mean_weight 0 switches it off (docs/heading.md,
+    /// "Mean colour and contrast").
     double mean_weight = 0.25;      ///< score units per template row at one tolerance
     double mean_chroma_tol = 20.0;  ///< U or V difference (0..255 units) that costs mean_weight
-    double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) that costs mean_weight
+    double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) between rows that costs mean_weight
+    double mean_gain_ratio = 3.0;   ///< brightness ratio (> 1) common to the rows that costs mean_weight
     double mean_cap = 2.0;          ///< the penalty stops growing here (tolerances squared)
     /// Likewise the contrast: per template row and channel that correlates,
     /// contrast_weight * min((ln(std / std_ring) / ln(contrast_ratio))^2, contrast_cap), the stds of
@@ -193,6 +198,8 @@ class HorizonMatcher final : public Estimator {
   };
   std::vector<WindowMeans> means_;  // [hypothesis * rows + row] (mean_weight > 0)
   PenaltyTerms penalty_;            // the terms' constants, set at prepare()
+  std::vector<float> lumaSum_, lumaSum2_;  // [work bin] the rows' brightness log-ratios summed, and squared
+  int lumaRows_ = 0;                       // rows summed there (the hypothesis being scored)
   std::vector<float> zeros_;        // [work bin] for a term that is off or a channel without contrast
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
