@@ -59,8 +59,11 @@ std::int32_t sumOf(const std::int16_t* q, int n) {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void addRowPenalty(const PenaltyTerms& t, const float* lnYm, const float* um, const float* vm, const float* lnInvY,
-                   const float* lnInvU, const float* lnInvV, int n, float* score, float* s1, float* s2) {
+// (__restrict: with three outputs the compiler would need more run-time alias checks than it makes.)
+void addRowPenalty(const PenaltyTerms& t, const float* __restrict lnYm, const float* __restrict um,
+                   const float* __restrict vm, const float* __restrict lnInvY, const float* __restrict lnInvU,
+                   const float* __restrict lnInvV, int n, float* __restrict score, float* __restrict s1,
+                   float* __restrict s2) {
   const PenaltyTerms e = t;  // (a local: the stores below cannot alias it)
   for (int c = 0; c < n; ++c) {
     // An exposure gain g multiplies Y, U - 128, V - 128 and every std by g: the chroma is compared
