@@ -21,6 +21,49 @@ HeadingLikelihood run(heading::HorizonMatcher& m, const HorizonScan& scan) {
   return h;
 }
 
+// Probability within 5 degrees of c (360 bins).
+double massNear(const HeadingLikelihood& l, double c) {
+  double s = 0;
+  for (int k = 0; k < 360; ++k)
+    if (angularDistance(k, c) <= 5.0) s += l.p[static_cast<std::size_t>(k)];
+  return s;
+}
+
+// The world `half` squeezed into 0-180 degrees and again into 180-360, the second copy's colours
+// passed through `second` (y, u, v in place).
+template <class F>
+test::SegmentWorld twins(const test::SegmentWorld& half, F second) {
+  test::SegmentWorld w;
+  for (int rep = 0; rep < 2; ++rep)
+    for (std::size_t k = 0; k < half.start_deg.size(); ++k) {
+      float y = half.y[k], u = half.u[k], v = half.v[k];
+      if (rep) second(y, u, v);
+      w.start_deg.push_back(half.start_deg[k] / 2.0 + 180.0 * rep);
+      w.y.push_back(y);
+      w.u.push_back(u);
+      w.v.push_back(v);
+    }
+  return w;
+}
+
+// Views of each twin: `without` leaves the other twin a comparable share, `with` gives the truth
+// nearly all of it and its peak.
+void expectTheTermSeparatesTwins(const test::SegmentWorld& w, const heading::HorizonMatcher::Params& without,
+                                 const heading::HorizonMatcher::Params& with) {
+  const auto ring = test::ringOf(w);
+  heading::HorizonMatcher a(without), b(with);
+  a.prepare(ring);
+  b.prepare(ring);
+  for (double h : {60.0, 240.0}) {
+    const auto scan = test::scanOf(w, h);
+    const auto la = run(a, scan), lb = run(b, scan);
+    const double other = wrap360(h + 180.0);
+    EXPECT_GT(massNear(la, other), 0.3 * massNear(la, h)) << h;
+    EXPECT_LT(massNear(lb, other), 0.1 * massNear(lb, h)) << h;
+    EXPECT_LE(angularDistance(test::argmax(lb.p), h), 2.0) << h;
+  }
+}
+
 }  // namespace
 
 TEST(HorizonMatcher, AShiftedViewGivesTheShift) {
@@ -284,26 +327,12 @@ TEST(HorizonMatcher, UniformSurroundingsGiveAFlatDistribution) {
 
 TEST(HorizonMatcher, SymmetricSurroundingsSpreadOverBothCandidates) {
   // The world repeats every 180 degrees: both candidates must keep comparable mass.
-  auto half = test::SegmentWorld::random(21, 10);
-  test::SegmentWorld w;
-  for (int rep = 0; rep < 2; ++rep)
-    for (std::size_t k = 0; k < half.start_deg.size(); ++k) {
-      w.start_deg.push_back(half.start_deg[k] / 2.0 + 180.0 * rep);
-      w.y.push_back(half.y[k]);
-      w.u.push_back(half.u[k]);
-      w.v.push_back(half.v[k]);
-    }
+  const auto w = twins(test::SegmentWorld::random(21, 10), [](float&, float&, float&) {});
   const auto ring = test::ringOf(w);
   heading::HorizonMatcher m({});
   m.prepare(ring);
   const auto l = run(m, test::scanOf(w, 60.0));
-  auto massNear = [&](double c) {
-    double s = 0;
-    for (int k = 0; k < 360; ++k)
-      if (angularDistance(k, c) <= 5.0) s += l.p[static_cast<std::size_t>(k)];
-    return s;
-  };
-  const double a = massNear(60.0), b = massNear(240.0);
+  const double a = massNear(l, 60.0), b = massNear(l, 240.0);
   EXPECT_GT(a, 0.2);
   EXPECT_GT(b, 0.2);
   EXPECT_NEAR(a / (a + b), 0.5, 0.15);
@@ -312,79 +341,32 @@ TEST(HorizonMatcher, SymmetricSurroundingsSpreadOverBothCandidates) {
 // Two stretches of the world with the same pattern, the second bluer: zero-mean correlation cannot
 // tell them apart, the mean colour term can.
 TEST(HorizonMatcher, MeanColourSeparatesWhatTheCorrelationCannot) {
-  auto half = test::SegmentWorld::random(21, 10);
-  test::SegmentWorld w;
-  for (int rep = 0; rep < 2; ++rep)
-    for (std::size_t k = 0; k < half.start_deg.size(); ++k) {
-      w.start_deg.push_back(half.start_deg[k] / 2.0 + 180.0 * rep);
-      w.y.push_back(half.y[k]);
-      w.u.push_back(rep ? std::min(half.u[k] + 35.0f, 250.0f) : half.u[k]);
-      w.v.push_back(half.v[k]);
-    }
-  const auto ring = test::ringOf(w);
-  auto massNear = [](const HeadingLikelihood& l, double c) {
-    double s = 0;
-    for (int k = 0; k < 360; ++k)
-      if (angularDistance(k, c) <= 5.0) s += l.p[static_cast<std::size_t>(k)];
-    return s;
-  };
+  const auto w = twins(test::SegmentWorld::random(21, 10),
+                       [](float&, float& u, float&) { u = std::min(u + 35.0f, 250.0f); });
   heading::HorizonMatcher::Params off;
   off.mean_weight = 0.0;
-  heading::HorizonMatcher zncc(off), shipped({});
-  zncc.prepare(ring);
-  shipped.prepare(ring);
-  for (double h : {60.0, 240.0}) {
-    const auto scan = test::scanOf(w, h);
-    const auto a = run(zncc, scan), b = run(shipped, scan);
-    const double other = wrap360(h + 180.0);
-    // Without the term the twin keeps a comparable share (the U offset cancels) ...
-    EXPECT_GT(massNear(a, other), 0.3 * massNear(a, h)) << h;
-    // ... with it, the truth takes nearly all of it.
-    EXPECT_LT(massNear(b, other), 0.1 * massNear(b, h)) << h;
-    EXPECT_LE(angularDistance(test::argmax(b.p), h), 2.0) << h;
-  }
+  expectTheTermSeparatesTwins(w, off, {});
 }
 
 // The same pattern twice, the second at a third of the contrast (every channel pulled towards its
 // mean): the correlation normalises contrast away, the contrast term does not.
 TEST(HorizonMatcher, ContrastSeparatesWhatTheCorrelationCannot) {
-  auto half = test::SegmentWorld::random(23, 10);
+  const auto half = test::SegmentWorld::random(23, 10);
   float mean[3] = {0, 0, 0};
   for (std::size_t k = 0; k < half.y.size(); ++k) {
     mean[0] += half.y[k] / 10.0f;
     mean[1] += half.u[k] / 10.0f;
     mean[2] += half.v[k] / 10.0f;
   }
-  test::SegmentWorld w;
-  for (int rep = 0; rep < 2; ++rep)
-    for (std::size_t k = 0; k < half.start_deg.size(); ++k) {
-      const float f = rep ? 1.0f / 3.0f : 1.0f;
-      w.start_deg.push_back(half.start_deg[k] / 2.0 + 180.0 * rep);
-      w.y.push_back(mean[0] + f * (half.y[k] - mean[0]));
-      w.u.push_back(mean[1] + f * (half.u[k] - mean[1]));
-      w.v.push_back(mean[2] + f * (half.v[k] - mean[2]));
-    }
-  const auto ring = test::ringOf(w);
-  auto massNear = [](const HeadingLikelihood& l, double c) {
-    double s = 0;
-    for (int k = 0; k < 360; ++k)
-      if (angularDistance(k, c) <= 5.0) s += l.p[static_cast<std::size_t>(k)];
-    return s;
-  };
+  const auto w = twins(half, [&](float& y, float& u, float& v) {
+    y = mean[0] + (y - mean[0]) / 3.0f;
+    u = mean[1] + (u - mean[1]) / 3.0f;
+    v = mean[2] + (v - mean[2]) / 3.0f;
+  });
   heading::HorizonMatcher::Params noContrast, onlyContrast;
   noContrast.contrast_weight = 0.0;
   noContrast.mean_weight = onlyContrast.mean_weight = 0.0;
-  heading::HorizonMatcher zncc(noContrast), withContrast(onlyContrast);
-  zncc.prepare(ring);
-  withContrast.prepare(ring);
-  for (double h : {60.0, 240.0}) {
-    const auto scan = test::scanOf(w, h);
-    const auto a = run(zncc, scan), b = run(withContrast, scan);
-    const double other = wrap360(h + 180.0);
-    EXPECT_GT(massNear(a, other), 0.3 * massNear(a, h)) << h;
-    EXPECT_LT(massNear(b, other), 0.1 * massNear(b, h)) << h;
-    EXPECT_LE(angularDistance(test::argmax(b.p), h), 2.0) << h;
-  }
+  expectTheTermSeparatesTwins(w, noContrast, onlyContrast);
 }
 
 // Brightness is compared by its vertical profile; a change of exposure common to every row costs

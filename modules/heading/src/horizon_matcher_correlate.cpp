@@ -168,43 +168,34 @@ void HorizonMatcher::correlateColours(std::size_t k) {
     }
   }
   // (a line without contrast says nothing, its mean colour neither)
-  if (any && (!means_.empty() || p_.contrast_weight > 0.0)) rowPenalty(k, slot, st);
+  if (any && !means_.empty()) rowPenalty(k, slot, st);  // (means_ is sized when either term is on)
 }
 
 void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats& st) {
   // The ring windows' means are the same for every frame while the visible span does not change:
   // kept per (hypothesis, template row), like the windows' 1 / std; brightness as its logarithm.
-  const float* lnYm = zeros_.data();
-  const float* um = zeros_.data();
-  const float* vm = zeros_.data();
-  if (!means_.empty()) {
-    const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
-    const WindowMeans* use = &means_[slot];
-    if (use->first != first || use->span != span) {
-      // The hypotheses that differ only in their offset usually see the same ring windows: read
-      // theirs when they have them, else compute.
-      const std::size_t rows = p_.ring_rows_px.size();
-      const std::size_t before = (slot / rows) % p_.offsets_px.size();
-      for (std::size_t b = 1; b <= before; ++b) {
-        const WindowMeans& other = means_[slot - b * rows];
-        if (other.first == first && other.span == span) {
-          use = &other;
-          break;
-        }
+  const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
+  const WindowMeans* use = &means_[slot];
+  if (use->first != first || use->span != span) {
+    // The hypotheses that differ only in their offset usually see the same ring windows: read
+    // theirs when they have them, else compute.
+    const std::size_t rows = p_.ring_rows_px.size();
+    const std::size_t before = (slot / rows) % p_.offsets_px.size();
+    for (std::size_t b = 1; b <= before; ++b) {
+      const WindowMeans& other = means_[slot - b * rows];
+      if (other.first == first && other.span == span) {
+        use = &other;
+        break;
       }
     }
-    if (use->first != first || use->span != span) {
-      WindowMeans& m = means_[slot];
-      windowMeans(ring_[k * kChannels + kY].sum.data() + first, ring_[k * kChannels + kU].sum.data() + first,
-                  ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(),
-                  m.v.data());
-      m.first = first;
-      m.span = span;
-      use = &m;
-    }
-    lnYm = use->lnY.data();
-    um = use->u.data();
-    vm = use->v.data();
+  }
+  if (use->first != first || use->span != span) {
+    WindowMeans& m = means_[slot];
+    windowMeans(ring_[k * kChannels + kY].sum.data() + first, ring_[k * kChannels + kU].sum.data() + first,
+                ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(), m.v.data());
+    m.first = first;
+    m.span = span;
+    use = &m;
   }
   PenaltyTerms t = penalty_;
   const float rel = 128.0f / std::max(st.mean[0], kChromaFloorY);
@@ -213,9 +204,9 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
   t.v = (st.mean[2] - 128.0f) * rel;
   for (int c = 0; c < 3; ++c) {
     t.lnStd[c] = st.lnStd[c];
-    t.active[c] = st.lnInv[sz(c)] != nullptr ? 1.0f : 0.0f;
+    t.active[c] = st.lnInv[sz(c)] != nullptr ? 1.0f : 0.0f;  // (an inactive channel reads zeros)
   }
-  addRowPenalty(t, lnYm, um, vm, st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
+  addRowPenalty(t, use->lnY.data(), use->u.data(), use->v.data(), st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
                 st.lnInv[1] ? st.lnInv[1] : zeros_.data(), st.lnInv[2] ? st.lnInv[2] : zeros_.data(), n_,
                 scoreF_.data(), lumaSum_.data(), lumaSum2_.data());
   ++lumaRows_;

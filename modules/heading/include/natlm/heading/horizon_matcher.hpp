@@ -196,11 +196,11 @@ class HorizonMatcher final : public Estimator {
     int first = -1, span = -1;
     std::vector<float> lnY, u, v;
   };
-  std::vector<WindowMeans> means_;  // [hypothesis * rows + row] (mean_weight > 0)
+  std::vector<WindowMeans> means_;  // [hypothesis * rows + row] (mean_weight or contrast_weight > 0)
   PenaltyTerms penalty_;            // the terms' constants, set at prepare()
   std::vector<float> lumaSum_, lumaSum2_;  // [work bin] the rows' brightness log-ratios summed, and squared
   int lumaRows_ = 0;                       // rows summed there (the hypothesis being scored)
-  std::vector<float> zeros_;        // [work bin] for a term that is off or a channel without contrast
+  std::vector<float> zeros_;        // [work bin] the ring's ln (1 / std) for a channel without contrast
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
