@@ -29,12 +29,12 @@ default:                  # the project's estimator (docs/heading.md)
   min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
-  mean_weight: 0.25       # ZNCC drops each line's mean colour and brightness: a penalty per template row for their disagreement with the ring window's, score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
-  mean_chroma_tol: 20.0   # U or V difference costing mean_weight, 0..255 units, [0.1, 255]
+  mean_weight: 0.25       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
+  mean_chroma_tol: 20.0   # difference of 128 (U - 128) / Y (and of V) costing mean_weight, 0..255 units at Y 128, [0.1, 255]
   mean_luma_ratio: 1.6    # brightness ratio costing mean_weight where the rows disagree (the vertical profile of brightness), [1.01, 100]
   mean_gain_ratio: 3.0    # a brightness ratio common to all rows (an exposure change) costs mean_weight only at this ratio, [1.01, 1e6]
   mean_cap: 2.0           # the penalty stops growing at mean_weight * this (tolerances squared), [0.01, 1e6]
-  contrast_weight: 0.15   # ... and each row's contrast: a penalty per row and channel for the line's std against the ring window's, score units at one tolerance; 0: off, [0, 100]
+  contrast_weight: 0.15   # ... the contrast: per row and channel, the line's std against the ring window's, less the row's brightness ratio, score units at one tolerance; 0: off, [0, 100]
   contrast_ratio: 1.6     # std ratio costing contrast_weight, [1.01, 100]
   contrast_cap: 2.0       # the penalty stops growing at contrast_weight * this (tolerances squared), [0.01, 1e6]
   positions:              # with a ring that knows distances (ring build --distances): predict the view

@@ -70,22 +70,24 @@ class HorizonMatcher final : public Estimator {
     double parallax_blur_deg = 1.5;
     double min_contrast = 4.0;  ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
-    /// Zero-mean normalised correlation drops each line's mean colour and brightness; this brings
-    /// them back as capped penalties, on the lines where some channel correlated: per template row
-    /// mean_weight * min((dU^2 + dV^2) / tol^2, mean_cap), d the difference between the line's mean
-    /// and the ring window's, tol = mean_chroma_tol; per hypothesis, with l_k = ln(Y / Y_ring) of row
-    /// k and m their mean over the R rows, mean_weight * min(sum_k (l_k - m)^2 / ln(mean_luma_ratio)^2
-    /// + R m^2 / ln(mean_gain_ratio)^2, R mean_cap): the brightness profile must agree, an exposure
-    /// change common to the rows costs little. mean_weight 0 switches it off (docs/heading.md,
-    /// "Mean colour and contrast").
+    /// Zero-mean normalised correlation drops each line's mean colour, brightness and contrast; these
+    /// terms bring them back as capped penalties, on the lines where some channel correlated, in a
+    /// form an exposure change (Y, U - 128, V - 128 and every std times one gain) leaves alone. Per
+    /// template row mean_weight * min((du^2 + dv^2) / tol^2, mean_cap), du the difference of
+    /// 128 (U - 128) / Y between the line's means and the ring window's, tol = mean_chroma_tol; per
+    /// hypothesis, with l_k = ln(Y / Y_ring) of row k and m their mean over the R rows,
+    /// mean_weight * min(sum_k (l_k - m)^2 / ln(mean_luma_ratio)^2 + R m^2 / ln(mean_gain_ratio)^2,
+    /// R mean_cap): the brightness profile must agree, a gain common to the rows costs little.
+    /// mean_weight 0 switches it off (docs/heading.md, "Mean colour and contrast").
     double mean_weight = 0.25;      ///< score units per template row at one tolerance
-    double mean_chroma_tol = 20.0;  ///< U or V difference (0..255 units) that costs mean_weight
+    double mean_chroma_tol = 20.0;  ///< chroma difference (0..255 units at Y 128) that costs mean_weight
     double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) between rows that costs mean_weight
     double mean_gain_ratio = 3.0;   ///< brightness ratio (> 1) common to the rows that costs mean_weight
     double mean_cap = 2.0;          ///< the penalty stops growing here (tolerances squared)
-    /// Likewise the contrast: per template row and channel that correlates,
-    /// contrast_weight * min((ln(std / std_ring) / ln(contrast_ratio))^2, contrast_cap), the stds of
-    /// the line and of the ring window (at least min_contrast). contrast_weight 0 switches it off.
+    /// The contrast: per template row and channel that correlates,
+    /// contrast_weight * min(((ln(std / std_ring) - l_k) / ln(contrast_ratio))^2, contrast_cap), the
+    /// stds of the line and of the ring window (at least min_contrast), less the row's brightness
+    /// ratio. contrast_weight 0 switches it off.
     double contrast_weight = 0.15;  ///< score units per row and channel at one tolerance
     double contrast_ratio = 1.6;    ///< std ratio (> 1) that costs contrast_weight
     double contrast_cap = 2.0;      ///< the penalty stops growing here (tolerances squared)
