@@ -162,11 +162,16 @@ void HorizonMatcher::correlateColours(std::size_t k) {
     any |= used != nullptr;
     st.mean[c] = 128.0f + m1[c] / sw;
     // A channel that did not correlate (flat) has no contrast to compare: zeros, no penalty.
-    if (used != nullptr && !used->lnInv.empty()) {
-      st.lnInv[c] = used->lnInv.data();
-      st.lnStd[c] = 0.5f * fastLn(std::max(m2[c] - m1[c] * m1[c] / sw, 1e-6f) / sw);
-    }
+    if (used != nullptr && !used->lnInv.empty()) st.lnInv[c] = used->lnInv.data();
   }
+  // The four logarithms the row's terms need (each channel's variance, the brightness), side by side
+  // so that the compiler takes them in one vector.
+  float in[4], out[4];
+  for (int c = 0; c < kColours; ++c) in[c] = std::max(m2[c] - m1[c] * m1[c] / sw, 1e-6f) / sw;
+  in[3] = std::max(st.mean[0], 1.0f);
+  for (int i = 0; i < 4; ++i) out[i] = fastLn(in[i]);
+  for (int c = 0; c < kColours; ++c) st.lnStd[c] = st.lnInv[c] != nullptr ? 0.5f * out[c] : 0.0f;
+  st.lnY = out[3];
   // (a line without contrast says nothing, its mean colour neither)
   if (any && !means_.empty()) rowPenalty(k, slot, st);  // (means_ is sized when either term is on)
 }
@@ -199,7 +204,7 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
   }
   PenaltyTerms t = penalty_;
   const float rel = 128.0f / std::max(st.mean[0], kChromaFloorY);
-  t.lnY = fastLn(std::max(st.mean[0], 1.0f));
+  t.lnY = st.lnY;
   t.u = (st.mean[1] - 128.0f) * rel;
   t.v = (st.mean[2] - 128.0f) * rel;
   for (int c = 0; c < 3; ++c) {

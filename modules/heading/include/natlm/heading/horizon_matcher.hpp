@@ -159,8 +159,9 @@ class HorizonMatcher final : public Estimator {
   /// contrast than min_std).
   const InvStd* correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1,
                                  double weight, double min_std, const Moments& m);
-  struct RowStats {  // of one template row's line: Y, U, V means; per channel that correlated its ln std
+  struct RowStats {  // of one template row's line: Y, U, V means, ln Y; per channel that correlated its ln std
     std::array<float, 3> mean{0, 0, 0}, lnStd{0, 0, 0};
+    float lnY = 0;
     std::array<const float*, 3> lnInv{nullptr, nullptr, nullptr};  // the ring windows' ln (1 / std)
   };
   /// scoreF_ -= the mean colour and contrast penalties (Params::mean_weight, contrast_weight) of
