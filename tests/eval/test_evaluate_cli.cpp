@@ -71,7 +71,8 @@ TEST(EvaluateCli, TableJsonAndPlots) {
   EXPECT_DOUBLE_EQ(all.find("local_max_pct")->number(), 50.0);
   EXPECT_DOUBLE_EQ(all.find("ratio_pct")->number(), 100.0);
   EXPECT_DOUBLE_EQ(all.find("mean_elapsed_us")->number(), 20.0);
-  EXPECT_DOUBLE_EQ(all.find("bias_deg")->number(), 1.0);  // a's peak 1 deg counter-clockwise; b too far to count
+  EXPECT_DOUBLE_EQ(all.find("bias_deg")->number(),
+                   1.0);  // a's peak 1 deg counter-clockwise; b too far to count
   EXPECT_EQ(all.find("bias_frames")->number(), 1.0);
   EXPECT_NE(out.find("orientation (median signed error"), std::string::npos) << out;
   EXPECT_EQ(m.find("near")->find("frames")->number(), 1.0);

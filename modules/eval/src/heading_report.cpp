@@ -28,13 +28,15 @@ void figuresRow(std::ostream& out, const HeadingFigures& g) {
 void figuresJson(std::ostream& out, const HeadingFigures& g) {
   out << "{\"frames\": " << g.frames << ", \"local_max_pct\": " << jnum(g.local_pct)
       << ", \"global_max_pct\": " << jnum(g.global_pct) << ", \"ratio_pct\": " << jnum(g.ratio_pct)
-      << ", \"median_error_deg\": " << jnum(g.median_error_deg) << ", \"within_10deg_pct\": " << jnum(g.within10_pct)
-      << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth) << ", \"mean_nll_per_deg\": "
-      << jnum(g.mean_nll) << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
-      << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us) << ", \"sd_elapsed_us\": " << jnum(g.sd_elapsed_us)
+      << ", \"median_error_deg\": " << jnum(g.median_error_deg)
+      << ", \"within_10deg_pct\": " << jnum(g.within10_pct)
+      << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth)
+      << ", \"mean_nll_per_deg\": " << jnum(g.mean_nll)
+      << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
+      << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us)
+      << ", \"sd_elapsed_us\": " << jnum(g.sd_elapsed_us)
       << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us) << ", \"bias_deg\": " << jnum(g.bias_deg)
-      << ", \"bias_frames\": " << g.bias_frames
-      << "}";
+      << ", \"bias_frames\": " << g.bias_frames << "}";
 }
 
 }  // namespace

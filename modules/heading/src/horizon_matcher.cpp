@@ -51,7 +51,8 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (!(p_.mean_weight >= 0.0 && p_.mean_weight <= 100.0) || !(p_.mean_chroma_tol > 0.0) ||
       !(p_.mean_luma_ratio > 1.0) || !(p_.mean_gain_ratio > 1.0) || !(p_.mean_cap > 0.0))
     throw std::invalid_argument(
-        "mean_weight must be in [0, 100], mean_chroma_tol and mean_cap > 0, mean_luma_ratio and mean_gain_ratio > 1");
+        "mean_weight must be in [0, 100], mean_chroma_tol and mean_cap > 0, mean_luma_ratio and "
+        "mean_gain_ratio > 1");
   if (!(p_.contrast_weight >= 0.0 && p_.contrast_weight <= 100.0) || !(p_.contrast_ratio > 1.0) ||
       !(p_.contrast_cap > 0.0))
     throw std::invalid_argument("contrast_weight must be in [0, 100], contrast_ratio > 1, contrast_cap > 0");

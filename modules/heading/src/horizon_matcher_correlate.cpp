@@ -53,13 +53,14 @@ std::int32_t sumOf(const std::int16_t* q, int n) {
   return sum;
 }
 
-// score[c] -= the mean colour and contrast penalties of one template row at shift c, for c < n
-// (Params::mean_weight, Params::contrast_weight): one pass for all terms. A channel without a
-// contrast term passes zeros for lnInv and 0 for lnStd.
+// score[c] -= the chroma and contrast penalties of one template row at shift c, for c < n
+// (Params::mean_weight, Params::contrast_weight), and s1[c], s2[c] += the row's brightness log-ratio
+// and its square for addBrightnessPenalty: one pass for all terms. A channel whose contrast is not
+// compared has t.active 0 (its lnInv may be any readable array). __restrict: with three outputs the
+// compiler would need more run-time alias checks than it makes, and would not vectorise.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-// (__restrict: with three outputs the compiler would need more run-time alias checks than it makes.)
 void addRowPenalty(const PenaltyTerms& t, const float* __restrict lnYm, const float* __restrict um,
                    const float* __restrict vm, const float* __restrict lnInvY, const float* __restrict lnInvU,
                    const float* __restrict lnInvV, int n, float* __restrict score, float* __restrict s1,
@@ -69,13 +70,14 @@ void addRowPenalty(const PenaltyTerms& t, const float* __restrict lnYm, const fl
     // An exposure gain g multiplies Y, U - 128, V - 128 and every std by g: the chroma is compared
     // relative to the brightness, each contrast against the row's brightness ratio dl.
     const float du = e.u - um[c], dv = e.v - vm[c], dl = e.lnY - lnYm[c];
-    const float dy = (e.lnStd[0] + lnInvY[c] - dl) * e.active[0], dcu = (e.lnStd[1] + lnInvU[c] - dl) * e.active[1],
+    const float dy = (e.lnStd[0] + lnInvY[c] - dl) * e.active[0],
+                dcu = (e.lnStd[1] + lnInvU[c] - dl) * e.active[1],
                 dcv = (e.lnStd[2] + lnInvV[c] - dl) * e.active[2];
     score[c] -= e.mean_w * std::min((du * du + dv * dv) * e.chroma_il2, e.mean_cap) +
                 e.contrast_w * (std::min(dy * dy * e.contrast_il2, e.contrast_cap) +
                                 std::min(dcu * dcu * e.contrast_il2, e.contrast_cap) +
                                 std::min(dcv * dcv * e.contrast_il2, e.contrast_cap));
-    s1[c] += dl;  // (the brightness term waits for every row: addBrightnessPenalty)
+    s1[c] += dl;
     s2[c] += dl * dl;
   }
 }
@@ -359,8 +361,9 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
                     0.25 * p_.min_contrast);
   }
   if (lumaRows_ > 0 && penalty_.mean_w > 0.0f)
-    addBrightnessPenalty(lumaSum_.data(), lumaSum2_.data(), n_, static_cast<float>(lumaRows_), penalty_.mean_w,
-                         penalty_.luma_il2, penalty_.gain_il2, penalty_.mean_cap, scoreF_.data());
+    addBrightnessPenalty(lumaSum_.data(), lumaSum2_.data(), n_, static_cast<float>(lumaRows_),
+                         penalty_.mean_w, penalty_.luma_il2, penalty_.gain_il2, penalty_.mean_cap,
+                         scoreF_.data());
   if (!partScore_.empty()) combineParts();
 }
 

@@ -73,7 +73,7 @@ struct HeadingFigures {
   /// Median of signed_error_deg over the frames with error_deg <= kWithinDeg (NaN when none): a
   /// ring turned by b degrees (its zero not where the field's is) moves every peak by about b.
   double bias_deg = 0.0;
-  std::size_t bias_frames = 0;     ///< the frames bias_deg is the median of
+  std::size_t bias_frames = 0;  ///< the frames bias_deg is the median of
   double mean_elapsed_us = 0.0, p95_elapsed_us = 0.0;
   double sd_elapsed_us = 0.0;      ///< sample standard deviation (n-1), as the report's speed table
 };

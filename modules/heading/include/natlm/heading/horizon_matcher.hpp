@@ -159,7 +159,7 @@ class HorizonMatcher final : public Estimator {
   /// contrast than min_std).
   const InvStd* correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1,
                                  double weight, double min_std, const Moments& m);
-  struct RowStats {  // of one template row's line: Y, U, V means, ln Y; per channel that correlated its ln std
+  struct RowStats {  // one template row's line: Y, U, V means, ln Y; ln stds of the channels correlated
     std::array<float, 3> mean{0, 0, 0}, lnStd{0, 0, 0};
     float lnY = 0;
     std::array<const float*, 3> lnInv{nullptr, nullptr, nullptr};  // the ring windows' ln (1 / std)
@@ -191,7 +191,7 @@ class HorizonMatcher final : public Estimator {
     int first = -1, span = -1;
     const Channel* ring = nullptr;
     std::vector<float> inv;
-    std::vector<float> mi;  // inv * the window mean (less 128 in fixed point), for the parts (parts > 1)
+    std::vector<float> mi;     // inv * the window mean (less 128 in fixed point), for the parts (parts > 1)
     std::vector<float> lnInv;  // ln inv, for the contrast term (contrast_weight > 0)
   };
   std::vector<InvStd> invStd_;
@@ -199,11 +199,11 @@ class HorizonMatcher final : public Estimator {
     int first = -1, span = -1;
     std::vector<float> lnY, u, v;
   };
-  std::vector<WindowMeans> means_;  // [hypothesis * rows + row] (mean_weight or contrast_weight > 0)
-  PenaltyTerms penalty_;            // the terms' constants, set at prepare()
+  std::vector<WindowMeans> means_;         // [hypothesis * rows + row] (mean_weight or contrast_weight > 0)
+  PenaltyTerms penalty_;                   // the terms' constants, set at prepare()
   std::vector<float> lumaSum_, lumaSum2_;  // [work bin] the rows' brightness log-ratios summed, and squared
   int lumaRows_ = 0;                       // rows summed there (the hypothesis being scored)
-  std::vector<float> zeros_;        // [work bin] the ring's ln (1 / std) for a channel without contrast
+  std::vector<float> zeros_;  // [work bin] the ring's ln (1 / std) for a channel without contrast
   std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
