@@ -1,5 +1,5 @@
 natlm_add_test(NAME test_heading SOURCES test_baselines.cpp test_horizon_matcher.cpp test_position_matcher.cpp
-               test_correlation_kernel.cpp DEPS natlm::heading natlm::ring natlm::core)
+               test_correlation_kernel.cpp test_band_row_sums.cpp DEPS natlm::heading natlm::ring natlm::core)
 target_include_directories(test_heading PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(TARGET natlm_sim)
   natlm_add_test(NAME test_heading_regression SOURCES test_regression.cpp

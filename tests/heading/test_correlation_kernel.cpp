@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "natlm/heading/correlation_kernel.hpp"
-#include "natlm/heading/fast_log.hpp"
+#include "natlm/heading/fast_math.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
 #include "synthetic.hpp"
 
@@ -59,6 +59,21 @@ TEST(FastLog, WithinTwoHundredThousandthsOfStdLog) {
   EXPECT_LT(worst, 2e-5);
   EXPECT_EQ(heading::fastLn(1.0f), 0.0f);
   EXPECT_NEAR(heading::fastLn(2.0f), std::log(2.0), 1e-6);
+}
+
+TEST(FastExp, WithinHalfAMillionthOfStdExpRelatively) {
+  double worst = 0.0;
+  for (double x = -87.0; x <= 88.0; x += 0.000913) {
+    const auto f = static_cast<float>(x);
+    const double e = std::exp(static_cast<double>(f));
+    worst = std::max(worst, std::fabs(static_cast<double>(heading::fastExp(f)) - e) / e);
+  }
+  EXPECT_LT(worst, 5e-7);
+  EXPECT_EQ(heading::fastExp(0.0f), 1.0f);
+  // Beyond the range it clamps: a normal float, never zero or infinite.
+  EXPECT_GT(heading::fastExp(-1000.0f), 0.0f);
+  EXPECT_LT(heading::fastExp(-1000.0f), 1e-37f);
+  EXPECT_TRUE(std::isfinite(heading::fastExp(1000.0f)));
 }
 
 TEST(CorrelationKernel, TheRunTimeChoiceRunsHere) {

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/heading/band_row_sums.hpp"
 #include "natlm/heading/correlation_kernel.hpp"
+#include "natlm/heading/fast_math.hpp"
 
 namespace natlm::heading {
 namespace {
@@ -25,6 +27,14 @@ double maxOf(const double* x, int n) {
     for (int k = 0; k < 4; ++k) m[k] = std::max(m[k], x[i + k]);
   for (; i < n; ++i) m[0] = std::max(m[0], x[i]);
   return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
+// x[k] = fastExp(x[k]) for k < n, eight or sixteen at a time where the CPU can.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void expInPlace(float* x, int n) {
+  for (int k = 0; k < n; ++k) x[k] = fastExp(x[k]);
 }
 
 }  // namespace
@@ -175,6 +185,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   score_.assign(sz(n_), 0.0);
   acc_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
   isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
+  sumsIsa_ = bandRowSumsSupported(KernelIsa::kAvx2) ? KernelIsa::kAvx2 : KernelIsa::kPortable;
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
   hypTop_.assign(hyps_.size(), 0.0);
@@ -320,19 +331,23 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
   // would put every peak on a work bin: up to half a work bin of error).
   double sum = 0.0;
   const double ratio = static_cast<double>(n) / bins;
+  // (a is in [0, n): its neighbours wrap at most once, without the division a modulo costs)
+  auto at = [&](int i) { return best[sz(i < 0 ? i + n : i >= n ? i - n : i)]; };
   for (int k = 0; k < bins; ++k) {
     const double pos = k * ratio;
     const int a = static_cast<int>(std::floor(pos));
     const double f = pos - a;
-    const double p0 = best[sz(wrapIndex(a - 1, n))], p1 = best[sz(wrapIndex(a, n))],
-                 p2 = best[sz(wrapIndex(a + 1, n))], p3 = best[sz(wrapIndex(a + 2, n))];
+    const double p0 = at(a - 1), p1 = best[sz(a)], p2 = at(a + 1), p3 = at(a + 2);
     const double sc =
         p1 +
         0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
-    const double e =
-        informative ? static_cast<double>(std::exp(static_cast<float>((sc - mx) / temperature))) : 1.0;
-    out.p[sz(k)] = static_cast<float>(e);
-    sum += e;
+    out.p[sz(k)] = informative ? static_cast<float>((sc - mx) / temperature) : 0.0f;
+  }
+  expInPlace(out.p.data(), bins);  // (exp(0) = 1 exactly: a flat distribution stays flat)
+  {
+    double part[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < bins; ++k) part[k & 3] += out.p[sz(k)];
+    sum = (part[0] + part[1]) + (part[2] + part[3]);
   }
   const double binDeg = 360.0 / bins;
   if (blur_sd_deg > 0.2 * binDeg && scratch != nullptr) {
@@ -350,10 +365,14 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
     std::copy_n(out.p.end() - taps, taps, pad);
     std::copy(out.p.begin(), out.p.end(), pad + taps);
     std::copy_n(out.p.begin(), taps, pad + taps + bins);
-    for (int k = 0; k < bins; ++k) {
-      float acc = 0.0f;
-      for (int d = 0; d <= 2 * taps; ++d) acc += kern[sz(d)] * pad[k + d];
-      out.p[sz(k)] = acc;
+    // Tap by tap over all bins (the compiler vectorises this order); each bin still adds its taps
+    // in the order d = 0, 1, ..., as a loop over the taps per bin would.
+    float* o = out.p.data();
+    std::fill(o, o + bins, 0.0f);
+    for (int d = 0; d <= 2 * taps; ++d) {
+      const float kd = kern[sz(d)];
+      const float* src = pad + d;
+      for (int k = 0; k < bins; ++k) o[k] += kd * src[k];
     }
   }
   const double floor = uniform_floor / bins;

@@ -10,7 +10,7 @@
 #endif
 
 #include "natlm/heading/correlation_kernel.hpp"
-#include "natlm/heading/fast_log.hpp"
+#include "natlm/heading/fast_math.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
 
 namespace natlm::heading {
@@ -136,7 +136,18 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
     m1 += a * x;
     m2 += a * x * x;
   }
-  correlateMoments(ring, l, b0, b1, weight, minStd, {sw, m1, m2});
+  correlateMoments(ring, l, b0, b1, weight, minStd, momentsOf(sw, m1, m2, minStd));
+}
+
+HorizonMatcher::Moments HorizonMatcher::momentsOf(float sw, float m1, float m2, double minStd) {
+  Moments mo{sw, m1, m2};
+  const double w = sw;
+  if (w < 1.0) return mo;
+  mo.mu = 128.0 + m1 / w;
+  mo.var = std::max(0.0, static_cast<double>(m2) - static_cast<double>(m1) * m1 / w);
+  mo.informative = std::sqrt(mo.var / w) >= minStd;  // a flat channel says nothing
+  mo.k = 1.0 / std::sqrt(mo.var * w);
+  return mo;
 }
 
 void HorizonMatcher::correlateColours(std::size_t k) {
@@ -154,13 +165,17 @@ void HorizonMatcher::correlateColours(std::size_t k) {
     }
   }
   const std::size_t slot = cacheIndex_ / kChannels;  // (hypothesis, template row)
+  // The three channels' statistics first: their chains of divisions and square roots overlap
+  // instead of each waiting behind the previous channel's correlation.
+  Moments mo[kColours];
+  for (int c = 0; c < kColours; ++c) mo[c] = momentsOf(sw, m1[c], m2[c], p_.min_contrast);
   RowStats st;
   bool any = false;
   for (int c = 0; c < kColours; ++c) {
     const InvStd* used = nullptr;
     if (p_.channel_weight[sz(c)] > 0.0)
       used = correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
-                              p_.min_contrast, {sw, m1[c], m2[c]});
+                              p_.min_contrast, mo[c]);
     any |= used != nullptr;
     st.mean[c] = 128.0f + m1[c] / sw;
     // A channel that did not correlate (flat) has no contrast to compare: zeros, no penalty.
@@ -225,15 +240,11 @@ const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ri
                                                                const Moments& mo) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
-  const double w = mo.sw;
-  if (w < 1.0) return nullptr;
-  const double mu = 128.0 + mo.m1 / w;
-  const double var = std::max(0.0, static_cast<double>(mo.m2) - static_cast<double>(mo.m1) * mo.m1 / w);
-  if (std::sqrt(var / w) < minStd) return nullptr;  // a flat channel says nothing
-  const float muF = static_cast<float>(mu);
+  if (!mo.informative) return nullptr;  // (no weight, or a flat channel: it says nothing)
+  const double var = mo.var, k = mo.k;
+  const float muF = static_cast<float>(mo.mu);
   if (!p_.fixed_point)  // (the fixed-point path weights and centres the line as it packs it)
     for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
-  const double k = 1.0 / std::sqrt(var * w);
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
   // 1 / std of every ring window: the same for every frame while the visible span does not change,

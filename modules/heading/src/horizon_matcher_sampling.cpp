@@ -10,57 +10,13 @@
 #endif
 
 #include "natlm/core/angles.hpp"
+#include "natlm/heading/band_row_sums.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
 
 namespace natlm::heading {
 namespace {
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 constexpr int kY = 0, kG = 3;
-
-// q[c] = round(x[c] * one) - 128 * one for x in [0, 255]: truncating x * one + 0.5 rounds, and the
-// product by a power of two is exact, so every clone gives the same integers.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void toFixed(const float* x, int cols, int one, std::int32_t* q) {
-  const float f = static_cast<float>(one);
-  const std::int32_t centre = 128 * one;
-  for (int c = 0; c < cols; ++c) q[c] = static_cast<std::int32_t>(x[c] * f + 0.5f) - centre;
-}
-
-// row[4 (c + 1) + k] = row[4 c + k] + plane_k[c] for c in [0, cols): the running sums along one row
-// of the integral image, from the four planes of column sums. Four columns at a time with SSE2 (a
-// transpose turns four planes into four (Y, U, V, invalid) columns); integers, so both versions
-// give the same values.
-void prefixRow(const std::int32_t* sy, const std::int32_t* su, const std::int32_t* sv, const std::int32_t* so,
-               int cols, std::int32_t* row) {
-  int c = 0;
-#if defined(__SSE2__)
-  __m128i run = _mm_setzero_si128();
-  for (; c + 4 <= cols; c += 4) {
-    const __m128i y = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sy + c));
-    const __m128i u = _mm_loadu_si128(reinterpret_cast<const __m128i*>(su + c));
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sv + c));
-    const __m128i o = _mm_loadu_si128(reinterpret_cast<const __m128i*>(so + c));
-    const __m128i yu0 = _mm_unpacklo_epi32(y, u), yu1 = _mm_unpackhi_epi32(y, u);
-    const __m128i vo0 = _mm_unpacklo_epi32(v, o), vo1 = _mm_unpackhi_epi32(v, o);
-    const __m128i col[4] = {_mm_unpacklo_epi64(yu0, vo0), _mm_unpackhi_epi64(yu0, vo0),
-                            _mm_unpacklo_epi64(yu1, vo1), _mm_unpackhi_epi64(yu1, vo1)};
-    for (int i = 0; i < 4; ++i) {
-      run = _mm_add_epi32(run, col[i]);
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(row + 4 * (c + i + 1)), run);
-    }
-  }
-#endif
-  for (; c < cols; ++c) {
-    const std::int32_t* left = row + 4 * c;
-    std::int32_t* q = row + 4 * (c + 1);
-    q[0] = left[0] + sy[c];
-    q[1] = left[1] + su[c];
-    q[2] = left[2] + sv[c];
-    q[3] = left[3] + so[c];
-  }
-}
 
 // cur[4 j + q] = prev[4 j + q] + row[4 (k1_j + 1) + q] - row[4 k0_j + q] for j < len: one band row
 // added to the column boxes of one geometry.
@@ -85,21 +41,10 @@ void HorizonMatcher::sumRow(const HorizonScan& scan, int r, std::int32_t* row) {
   // The running sums of (Y, U, V, invalid) along row r of the band, interleaved: row[4 c + q] sums
   // columns [0, c). In fixed point (Y, U, V times kIntegralOne, centred on 128): integer sums are
   // exact, so every box sum built from them is the same whatever the order of the additions and on
-  // every instruction set. A box of a 64 x 1024 band stays below 2^30.
-  const int cols = scan.cols;  // a local: the stores below cannot alias it
-  const auto plane = sz(cols + 4);
-  std::int32_t* sy = colSum_.data();  // four planes (Y, U, V, invalid) of the row, in fixed point
-  std::int32_t* su = sy + plane;
-  std::int32_t* sv = su + plane;
-  std::int32_t* so = sv + plane;
+  // every instruction set (band_row_sums.hpp). A box of a 64 x 1024 band stays below 2^30.
   const std::size_t base = scan.at(r, 0);
-  toFixed(scan.y.data() + base, cols, kIntegralOne, sy);
-  toFixed(scan.u.data() + base, cols, kIntegralOne, su);
-  toFixed(scan.v.data() + base, cols, kIntegralOne, sv);
-  const std::uint8_t* ok = scan.valid.data() + base;
-  for (int c = 0; c < cols; ++c) so[c] = ok[c] ? 0 : 1;
-  for (int k = 0; k < 4; ++k) row[k] = 0;
-  prefixRow(sy, su, sv, so, cols, row);
+  bandRowSums(sumsIsa_, scan.y.data() + base, scan.u.data() + base, scan.v.data() + base,
+              scan.valid.data() + base, scan.cols, kIntegralOne, colSum_.data(), row);
 }
 
 void HorizonMatcher::integrate(const HorizonScan& scan) {

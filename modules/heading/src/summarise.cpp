@@ -34,8 +34,9 @@ void summarise(HeadingLikelihood& h) {
   bool listed = true;
   for (int k = 0; k < n && listed; ++k) {
     const float x = h.p[static_cast<std::size_t>(k)];
-    if (x <= 0.0f || x < h.p[static_cast<std::size_t>(wrapIndex(k - 1, n))] ||
-        x < h.p[static_cast<std::size_t>(wrapIndex(k + 1, n))])
+    // (the neighbours without a modulo: this loop runs over every bin of every frame)
+    if (x <= 0.0f || x < h.p[static_cast<std::size_t>(k > 0 ? k - 1 : n - 1)] ||
+        x < h.p[static_cast<std::size_t>(k + 1 < n ? k + 1 : 0)])
       continue;
     if (nPeaks == kMaxPeaks)
       listed = false;

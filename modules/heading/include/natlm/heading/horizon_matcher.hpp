@@ -150,9 +150,15 @@ class HorizonMatcher final : public Estimator {
   bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                      double min_std);
-  struct Moments {  // of a weighted line part: sum of weights, of weight * (x - 128), of weight * (x - 128)^2
-    float sw, m1, m2;
+  /// A weighted line part's moments: sum of weights, of weight * (x - 128), of weight * (x - 128)^2;
+  /// and what the correlation needs of them (momentsOf): the mean, the weighted variance sum,
+  /// 1 / sqrt(var * sw), and whether the part has the contrast to correlate at all.
+  struct Moments {
+    float sw = 0, m1 = 0, m2 = 0;
+    double mu = 0, var = 0, k = 0;
+    bool informative = false;
   };
+  static Moments momentsOf(float sw, float m1, float m2, double min_std);
   void correlateColours(std::size_t row);
   struct InvStd;
   /// The ring windows' 1 / std it used; null when the line part carries nothing (no weight, or less
@@ -172,6 +178,7 @@ class HorizonMatcher final : public Estimator {
 
   Params p_;
   KernelIsa isa_ = KernelIsa::kPortable;  // chosen at prepare(): the fastest this CPU runs (float or fixed)
+  KernelIsa sumsIsa_ = KernelIsa::kPortable;  // the band's row sums (band_row_sums.hpp), at prepare()
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;
   double step_ = 1.0, wsum_ = 0.0;
   std::vector<Channel> ring_;  // [row * kChannels + channel]
