@@ -151,24 +151,17 @@ HorizonMatcher::Moments HorizonMatcher::momentsOf(float sw, float m1, float m2, 
 }
 
 void HorizonMatcher::correlateColours(std::size_t k) {
-  // correlatePart for Y, U and V over the whole visible span, their moments in one pass: the same
-  // sums in the same order as three passes, but the three chains of additions overlap.
+  // correlatePart for Y, U and V over the whole visible span, their moments summed by sampleLine:
+  // the same sums in the same order as three passes of correlatePart, in one.
   constexpr int kColours = 3;
-  float sw = 0.0f, m1[kColours] = {}, m2[kColours] = {};
-  for (int j = a0_; j <= a1_; ++j) {
-    const float a = lineW_[sz(j)];
-    sw += a;
-    for (int c = 0; c < kColours; ++c) {
-      const float x = line_[sz(c)][sz(j)] - 128.0f;
-      m1[c] += a * x;
-      m2[c] += a * x * x;
-    }
-  }
+  const float sw = lineSw_;
+  const auto& m1 = lineM1_;
+  const auto& m2 = lineM2_;
   const std::size_t slot = cacheIndex_ / kChannels;  // (hypothesis, template row)
   // The three channels' statistics first: their chains of divisions and square roots overlap
   // instead of each waiting behind the previous channel's correlation.
   Moments mo[kColours];
-  for (int c = 0; c < kColours; ++c) mo[c] = momentsOf(sw, m1[c], m2[c], p_.min_contrast);
+  for (int c = 0; c < kColours; ++c) mo[c] = momentsOf(sw, m1[sz(c)], m2[sz(c)], p_.min_contrast);
   RowStats st;
   bool any = false;
   for (int c = 0; c < kColours; ++c) {
@@ -177,14 +170,14 @@ void HorizonMatcher::correlateColours(std::size_t k) {
       used = correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
                               p_.min_contrast, mo[c]);
     any |= used != nullptr;
-    st.mean[c] = 128.0f + m1[c] / sw;
+    st.mean[c] = 128.0f + m1[sz(c)] / sw;
     // A channel that did not correlate (flat) has no contrast to compare: zeros, no penalty.
     if (used != nullptr && !used->lnInv.empty()) st.lnInv[c] = used->lnInv.data();
   }
   // The four logarithms the row's terms need (each channel's variance, the brightness), side by side
   // so that the compiler takes them in one vector.
   float in[4], out[4];
-  for (int c = 0; c < kColours; ++c) in[c] = std::max(m2[c] - m1[c] * m1[c] / sw, 1e-6f) / sw;
+  for (int c = 0; c < kColours; ++c) in[c] = std::max(m2[sz(c)] - m1[sz(c)] * m1[sz(c)] / sw, 1e-6f) / sw;
   in[3] = std::max(st.mean[0], 1.0f);
   for (int i = 0; i < 4; ++i) out[i] = fastLn(in[i]);
   for (int c = 0; c < kColours; ++c) st.lnStd[c] = st.lnInv[c] != nullptr ? 0.5f * out[c] : 0.0f;

@@ -261,6 +261,15 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
   float* ly = line_[0].data();
   float* lu = line_[1].data();
   float* lv = line_[2].data();
+  // The colours' weighted moments on the way (correlateColours reads them): sum a, sum a (x - 128),
+  // sum a (x - 128)^2 per channel, over the samples in order. A sample of weight 0 adds exactly 0,
+  // so they are the sums over the visible span [a0_, a1_] found below.
+  float sw = 0.0f;
+#if defined(__SSE2__)
+  __m128 m1 = _mm_setzero_ps(), m2 = _mm_setzero_ps();  // lanes Y, U, V (and the invalid count)
+#else
+  float m1[3] = {0.0f, 0.0f, 0.0f}, m2[3] = {0.0f, 0.0f, 0.0f};
+#endif
   for (int j = 0; j < len; ++j) {
     const auto sj = sz(j);
     if (r0[sj] < 0) {  // this template row falls outside the band at this sample's magnification
@@ -277,11 +286,18 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
                                     _mm_loadu_si128(reinterpret_cast<const __m128i*>(top)));
     const __m128 f = _mm_cvtepi32_ps(d);
     alignas(16) float mean[4];
-    _mm_store_ps(mean, _mm_add_ps(_mm_set1_ps(128.0f), _mm_mul_ps(f, _mm_set1_ps(inv[sj]))));
+    const __m128 mv = _mm_add_ps(_mm_set1_ps(128.0f), _mm_mul_ps(f, _mm_set1_ps(inv[sj])));
+    _mm_store_ps(mean, mv);
     ly[sj] = mean[0];
     lu[sj] = mean[1];
     lv[sj] = mean[2];
     const float invalid = _mm_cvtss_f32(_mm_shuffle_ps(f, f, _MM_SHUFFLE(3, 3, 3, 3)));
+    const float a = 2.0f * invalid <= cnt[sj] + 0.5f ? g.w[sj] : 0.0f;
+    lineW_[sj] = a;
+    sw += a;
+    const __m128 x = _mm_sub_ps(mv, _mm_set1_ps(128.0f)), ax = _mm_mul_ps(_mm_set1_ps(a), x);
+    m1 = _mm_add_ps(m1, ax);
+    m2 = _mm_add_ps(m2, _mm_mul_ps(ax, x));
 #else
     std::int32_t sum[4];
     for (int q = 0; q < 4; ++q) sum[q] = bottom[q] - top[q];
@@ -289,8 +305,28 @@ bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, st
     lu[sj] = 128.0f + static_cast<float>(sum[1]) * inv[sj];
     lv[sj] = 128.0f + static_cast<float>(sum[2]) * inv[sj];
     const float invalid = static_cast<float>(sum[3]);
+    const float a = 2.0f * invalid <= cnt[sj] + 0.5f ? g.w[sj] : 0.0f;
+    lineW_[sj] = a;
+    sw += a;
+    const float x[3] = {ly[sj] - 128.0f, lu[sj] - 128.0f, lv[sj] - 128.0f};
+    for (int c = 0; c < 3; ++c) {
+      m1[c] += a * x[c];
+      m2[c] += a * x[c] * x[c];
+    }
 #endif
-    lineW_[sj] = 2.0f * invalid <= cnt[sj] + 0.5f ? g.w[sj] : 0.0f;
+  }
+  lineSw_ = sw;
+#if defined(__SSE2__)
+  alignas(16) float s1[4], s2[4];
+  _mm_store_ps(s1, m1);
+  _mm_store_ps(s2, m2);
+#else
+  const float* s1 = m1;
+  const float* s2 = m2;
+#endif
+  for (int c = 0; c < 3; ++c) {
+    lineM1_[sz(c)] = s1[c];
+    lineM2_[sz(c)] = s2[c];
   }
   if (p_.channel_weight[kG] > 0.0) {  // the gradient channel, only when it is used
     for (int j = 0; j < len; ++j) {

@@ -181,6 +181,8 @@ class HorizonMatcher final : public Estimator {
   KernelIsa sumsIsa_ = KernelIsa::kPortable;  // the band's row sums (band_row_sums.hpp), at prepare()
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;
   double step_ = 1.0, wsum_ = 0.0;
+  float lineSw_ = 0.0f;  // the last sampled line's weights summed, and its colours' moments (sampleLine)
+  std::array<float, 3> lineM1_{0, 0, 0}, lineM2_{0, 0, 0};
   std::vector<Channel> ring_;  // [row * kChannels + channel]
   // per-frame buffers, sized at prepare()
   std::vector<Geometry> geom_;
