@@ -243,36 +243,32 @@ const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ri
   // 1 / std of every ring window: the same for every frame while the visible span does not change,
   // so it is cached per (hypothesis, template row, channel) and recomputed only when it does.
   const std::size_t slot = cacheIndex_++;
-  InvStd& cache = invStd_[slot];
-  if (cache.first != first || cache.span != span || cache.ring != &ring) {
-    // The hypotheses that differ only in their offset usually see the same ring windows: take
-    // theirs when they have them (on real frames, where the samples move with every pitch, this
-    // is a third of the work), else compute.
+  auto holds = [&](const InvStd& c) { return c.first == first && c.span == span && c.ring == &ring; };
+  // The hypotheses that differ only in their offset usually see the same ring windows: read the
+  // first of them that has them (on real frames, where the samples move with every pitch, this is
+  // a third of the work; and the caches read per frame take a third of the memory), else compute.
+  const InvStd* use = nullptr;
+  {
     const std::size_t perHyp = p_.ring_rows_px.size() * kChannels;
     const std::size_t before = (slot / perHyp) % p_.offsets_px.size();
-    for (std::size_t b = 1; b <= before; ++b) {
-      const InvStd& other = invStd_[slot - b * perHyp];
-      if (other.first == first && other.span == span && other.ring == &ring) {
-        std::copy(other.inv.begin(), other.inv.end(), cache.inv.begin());
-        std::copy(other.mi.begin(), other.mi.end(), cache.mi.begin());
-        std::copy(other.lnInv.begin(), other.lnInv.end(), cache.lnInv.begin());
-        cache.first = first;
-        cache.span = span;
-        cache.ring = &ring;
-        break;
-      }
+    for (std::size_t b = before; b >= 1 && use == nullptr; --b)
+      if (holds(invStd_[slot - b * perHyp])) use = &invStd_[slot - b * perHyp];
+  }
+  if (use == nullptr) {
+    InvStd& cache = invStd_[slot];
+    if (!holds(cache)) {
+      // (mi: the window means in the units of the kernel's ring, r - 128 in fixed point, r in float)
+      windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
+                        cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
+                        p_.fixed_point ? 128.0 : 0.0);
+      if (!cache.lnInv.empty()) lnOf(cache.inv.data(), n_, cache.lnInv.data());
+      cache.first = first;
+      cache.span = span;
+      cache.ring = &ring;
     }
+    use = &cache;
   }
-  if (cache.first != first || cache.span != span || cache.ring != &ring) {
-    // (mi: the window means in the units of the kernel's ring, r - 128 in fixed point, r in float)
-    windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
-                      cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
-                      p_.fixed_point ? 128.0 : 0.0);
-    if (!cache.lnInv.empty()) lnOf(cache.inv.data(), n_, cache.lnInv.data());
-    cache.first = first;
-    cache.span = span;
-    cache.ring = &ring;
-  }
+  const InvStd& cache = *use;
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(-weight);  // (zncc >= -1)
   float kq = 0.0f;
   if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
