@@ -273,6 +273,39 @@ TEST(HorizonMatcher, AdaptiveOffsetsReachAFartherHorizonLikeTheFullSearch) {
   EXPECT_NEAR(top(*adaptive, right), top(*narrow, right), 1e-9);
 }
 
+TEST(HorizonMatcher, AFrameIsScoredWithItsOwnGeometryWhateverFramesCameBefore) {
+  // The outer horizon offsets skip frames where the horizon is right; when they come back, their
+  // samples must be this frame's, as the column boxes are, not those of the last frame they were
+  // used in (the bearings may have moved by less than the geometry's tolerance since, while the
+  // lead of their group was rebuilt in between).
+  const auto world = test::SegmentWorld::random(21, 30);
+  std::vector<HorizonScan> scans;
+  std::vector<ring::CalibrationView> views;
+  const double half = std::atan2(159.5, 299.0) * kDegPerRad;
+  for (int i = 0; i < 9; ++i) scans.push_back(stripedScan(world, 40.0 * i - half, 0.0));
+  for (int i = 0; i < 9; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
+  const ring::Ring ring = ring::buildRing(views, 0.25);
+  auto shifted = [](HorizonScan s, float deg) {  // the camera's bearings moved (pitch, roll)
+    for (auto& b : s.bearing_deg) b += deg;
+    return s;
+  };
+  const HorizonScan first = shifted(stripedScan(world, 123.0, 10.0), 0.0f);   // outer offsets used
+  const HorizonScan between = shifted(stripedScan(world, 200.0, 0.0), 0.3f);  // not used
+  const HorizonScan last = shifted(stripedScan(world, 123.0, 10.0), 0.05f);   // used again
+  heading::HorizonMatcher::Params p;                                          // the shipped offsets, adaptive
+  heading::HorizonMatcher seq(p), fresh(p);
+  seq.prepare(ring);
+  fresh.prepare(ring);
+  ASSERT_TRUE(seq.score(first));
+  ASSERT_TRUE(seq.score(between));
+  ASSERT_TRUE(seq.score(last));
+  ASSERT_TRUE(fresh.score(last));
+  const auto& a = seq.workScores();
+  const auto& b = fresh.workScores();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t c = 0; c < a.size(); ++c) EXPECT_EQ(a[c], b[c]) << "work bin " << c;
+}
+
 TEST(HorizonMatcher, AGapInTheRingIsNotRuledOut) {
   // A ring from seven of the nine calibration frames (about 60 degrees unseen around 170): a view of
   // the unseen part cannot be placed, so the gap must keep a fair share of the mass instead of the

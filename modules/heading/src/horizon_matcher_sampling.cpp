@@ -64,10 +64,14 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
   // two short runs of memory instead of four scattered corners of a whole-band integral image.
   // Row by row: each row's running sums are made (or read from the band's owner) once, while they
   // are in the cache, for all geometries.
-  const std::size_t groups = boxes_.size(), offsets = p_.offsets_px.size(), line = 4 * maxLen_;
+  // (A geometry's table rows are as long as its line: 4 (jmax - jmin + 1) entries, packed, so that
+  // the tables of all geometries take as little of the cache as they can.)
+  const std::size_t groups = boxes_.size(), offsets = p_.offsets_px.size();
+  auto lineOf = [](const Geometry& g) { return 4 * sz(g.jmax - g.jmin + 1); };
   for (std::size_t gi = 0; gi < groups; ++gi) {
     Geometry& g = geom_[gi * offsets];
     if (!geometryCurrent(scan, g)) buildGeometry(scan, hyps_[gi * offsets], g);
+    const std::size_t line = lineOf(g);
     boxes_[gi].resize(line * sz(scan.rows + 1));  // grows only for a band taller than any before
     std::fill(boxes_[gi].begin(), boxes_[gi].begin() + static_cast<std::ptrdiff_t>(line), 0);
   }
@@ -85,6 +89,7 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
     }
     for (std::size_t gi = 0; gi < groups; ++gi) {
       const Geometry& g = geom_[gi * offsets];
+      const std::size_t line = lineOf(g);
       addBoxRow(pr, g.k0.data(), g.k1.data(), g.jmax - g.jmin + 1, boxes_[gi].data() + sz(r) * line,
                 boxes_[gi].data() + sz(r + 1) * line);
     }
@@ -201,8 +206,8 @@ void HorizonMatcher::buildGeometryLike(const Geometry& like, const Hypothesis& h
 }
 
 void HorizonMatcher::buildRows(const Hypothesis& h, Geometry& g) const {
-  const int line = 4 * static_cast<int>(maxLen_);
   const int len = g.jmax - g.jmin + 1;
+  const int line = 4 * len;  // (the column-box table's rows: buildColumnBoxes)
   // The scale warp magnifies every sample alike, so each template row's window is the same for all
   // samples: found once per row, and the per-sample loops below then have no branch.
   bool uniform = true;
@@ -237,15 +242,17 @@ void HorizonMatcher::buildRows(const Hypothesis& h, Geometry& g) const {
 
 bool HorizonMatcher::sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row) {
   Geometry& g = geom_[h.index];
-  // The camera's bearings changed (first frame, other pitch or horizon slope): buildColumnBoxes has
-  // rebuilt the geometry of the first hypothesis of h's group (same warp, other offsets); h takes its
-  // horizontal part and builds only its rows.
-  if (!geometryCurrent(scan, g)) {
-    const Geometry& lead = geom_[h.index - h.index % p_.offsets_px.size()];
-    if (&lead != &g && geometryCurrent(scan, lead))
-      buildGeometryLike(lead, h, g);
-    else
-      buildGeometry(scan, h, g);
+  // buildColumnBoxes has made the geometry of the first hypothesis of h's group (same warp, other
+  // offsets) current for this frame, and built the group's column-box table from it. Another
+  // hypothesis of the group takes the lead's horizontal part whenever the lead was rebuilt since
+  // (an outer offset skips frames: its own geometry may be from bearings the lead no longer has)
+  // and builds only its rows, so that its samples are the table's.
+  const Geometry& lead = geom_[h.index - h.index % p_.offsets_px.size()];
+  if (&lead == &g) {
+    if (!geometryCurrent(scan, g)) buildGeometry(scan, h, g);  // (only if buildColumnBoxes did not run)
+  } else if (g.cols != lead.cols || g.front != lead.front || g.back != lead.back || g.rows != lead.rows ||
+             g.row0 != lead.row0 || g.row1 != lead.row1) {
+    buildGeometryLike(lead, h, g);
   }
   jmin_ = g.jmin;
   jmax_ = g.jmax;
