@@ -333,15 +333,16 @@ void likelihoodFromScores(const std::vector<double>& best, bool informative, dou
   const double ratio = static_cast<double>(n) / bins;
   // (a is in [0, n): its neighbours wrap at most once, without the division a modulo costs)
   auto at = [&](int i) { return best[sz(i < 0 ? i + n : i >= n ? i - n : i)]; };
+  const double invT = 1.0 / temperature;  // (a product per bin, not a division)
   for (int k = 0; k < bins; ++k) {
     const double pos = k * ratio;
-    const int a = static_cast<int>(std::floor(pos));
+    const int a = static_cast<int>(pos);  // (pos >= 0: the floor)
     const double f = pos - a;
     const double p0 = at(a - 1), p1 = best[sz(a)], p2 = at(a + 1), p3 = at(a + 2);
     const double sc =
         p1 +
         0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
-    out.p[sz(k)] = informative ? static_cast<float>((sc - mx) / temperature) : 0.0f;
+    out.p[sz(k)] = informative ? static_cast<float>((sc - mx) * invT) : 0.0f;
   }
   expInPlace(out.p.data(), bins);  // (exp(0) = 1 exactly: a flat distribution stays flat)
   {
