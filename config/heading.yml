@@ -26,7 +26,7 @@ default:                  # the project's estimator (docs/heading.md)
   gap_reach_deg: 25.0     # ... a gap: more than half of +- this around the heading unseen, degrees, [1, 90]
   peak_blur_deg: 0.0      # Gaussian smoothing of the distribution, degrees sd (1.0: lower NLL, fewer local maxima), [0, 30]
   parallax_blur_deg: 1.5  # Gaussian smoothing per doubling (or halving) of the winning magnification, degrees sd, [0, 30]
-  min_contrast: 4.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
+  min_contrast: 2.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
   mean_weight: 0.25       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]

@@ -68,7 +68,7 @@ class HorizonMatcher final : public Estimator {
     /// 1) matches the ring less exactly where it peaks. Both 0: no blur.
     double peak_blur_deg = 0.0;
     double parallax_blur_deg = 1.5;
-    double min_contrast = 4.0;  ///< line std (0..255 units) below which a channel carries no information
+    double min_contrast = 2.0;  ///< line std (0..255 units) below which a channel carries no information
     std::array<double, kChannels> channel_weight{1.0, 1.0, 1.0, 0.0};  ///< 0 skips a channel
     /// Zero-mean normalised correlation drops each line's mean colour, brightness and contrast; these
     /// terms bring them back as capped penalties, on the lines where some channel correlated, in a
