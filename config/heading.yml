@@ -20,7 +20,7 @@ default:                  # the project's estimator (docs/heading.md)
   part_slack_deg: 2.0     # how far an outer part may slide against the middle one, ring degrees (rounded to work bins), [0, 30]
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
-  temperature: 0.7         # correlation-score units per e-fold of probability, [1e-4, 100]
+  temperature: 0.8         # correlation-score units per e-fold of probability, [1e-4, 100]
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   gap_quantile: 0.9       # headings the ring has no data for (a gap) score at least this quantile of the others' scores, [0, 1]
   gap_reach_deg: 25.0     # ... a gap: more than half of +- this around the heading unseen, degrees, [1, 90]
@@ -29,7 +29,7 @@ default:                  # the project's estimator (docs/heading.md)
   min_contrast: 2.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
-  mean_weight: 0.25       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
+  mean_weight: 0.45       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
   mean_chroma_tol: 20.0   # difference of 128 (U - 128) / Y (and of V) costing mean_weight, 0..255 units at Y 128, [0.1, 255]
   mean_luma_ratio: 1.6    # brightness ratio costing mean_weight where the rows disagree (the vertical profile of brightness), [1.01, 100]
   mean_gain_ratio: 3.0    # a brightness ratio common to all rows (an exposure change) costs mean_weight only at this ratio, [1.01, 1e6]

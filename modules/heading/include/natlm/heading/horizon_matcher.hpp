@@ -55,7 +55,7 @@ class HorizonMatcher final : public Estimator {
     double part_slack_deg = 2.0;  ///< ring degrees an outer part may slide (rounded to work bins)
     int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
-    double temperature = 0.7;     ///< score units per e-fold of probability
+    double temperature = 0.8;     ///< score units per e-fold of probability
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     /// Headings where the ring has a gap (no calibration frame saw more than half of the
     /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores
@@ -79,7 +79,7 @@ class HorizonMatcher final : public Estimator {
     /// mean_weight * min(sum_k (l_k - m)^2 / ln(mean_luma_ratio)^2 + R m^2 / ln(mean_gain_ratio)^2,
     /// R mean_cap): the brightness profile must agree, a gain common to the rows costs little.
     /// mean_weight 0 switches it off (docs/heading.md, "Mean colour and contrast").
-    double mean_weight = 0.25;      ///< score units per template row at one tolerance
+    double mean_weight = 0.45;      ///< score units per template row at one tolerance
     double mean_chroma_tol = 20.0;  ///< chroma difference (0..255 units at Y 128) that costs mean_weight
     double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) between rows that costs mean_weight
     double mean_gain_ratio = 3.0;   ///< brightness ratio (> 1) common to the rows that costs mean_weight
