@@ -235,16 +235,21 @@ HorizonScan stripedScan(const test::SegmentWorld& world, double heading, double 
   }
   return s;
 }
-}  // namespace
 
-TEST(HorizonMatcher, AdaptiveOffsetsReachAFartherHorizonLikeTheFullSearch) {
-  const auto world = test::SegmentWorld::random(21, 30);
+// The ring nine striped calibration frames (horizon right) give.
+ring::Ring stripedRing(const test::SegmentWorld& world) {
   std::vector<HorizonScan> scans;
   std::vector<ring::CalibrationView> views;
   const double half = std::atan2(159.5, 299.0) * kDegPerRad;
   for (int i = 0; i < 9; ++i) scans.push_back(stripedScan(world, 40.0 * i - half, 0.0));
   for (int i = 0; i < 9; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
-  const ring::Ring ring = ring::buildRing(views, 0.25);
+  return ring::buildRing(views, 0.25);
+}
+}  // namespace
+
+TEST(HorizonMatcher, AdaptiveOffsetsReachAFartherHorizonLikeTheFullSearch) {
+  const auto world = test::SegmentWorld::random(21, 30);
+  const ring::Ring ring = stripedRing(world);
   auto matcher = [&](std::vector<double> offsets, bool adaptive) {
     heading::HorizonMatcher::Params p;
     p.offsets_px = std::move(offsets);
@@ -279,12 +284,7 @@ TEST(HorizonMatcher, AFrameIsScoredWithItsOwnGeometryWhateverFramesCameBefore) {
   // used in (the bearings may have moved by less than the geometry's tolerance since, while the
   // lead of their group was rebuilt in between).
   const auto world = test::SegmentWorld::random(21, 30);
-  std::vector<HorizonScan> scans;
-  std::vector<ring::CalibrationView> views;
-  const double half = std::atan2(159.5, 299.0) * kDegPerRad;
-  for (int i = 0; i < 9; ++i) scans.push_back(stripedScan(world, 40.0 * i - half, 0.0));
-  for (int i = 0; i < 9; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
-  const ring::Ring ring = ring::buildRing(views, 0.25);
+  const ring::Ring ring = stripedRing(world);
   auto shifted = [](HorizonScan s, float deg) {  // the camera's bearings moved (pitch, roll)
     for (auto& b : s.bearing_deg) b += deg;
     return s;
