@@ -116,6 +116,18 @@ void windowMeans(const double* sy, const double* su, const double* sv, int span,
   }
 }
 
+// The cache of one (hypothesis, template row[, channel]) slot of `caches` (perHyp slots per
+// hypothesis) or, when the hypotheses that differ only in their offset see the same ring windows, the
+// first of those siblings that holds them: one copy of the data in memory and one computation. The
+// caller computes into the slot returned when it does not hold them (then it is the slot's own).
+template <class Cache, class Holds>
+Cache& sharedCache(std::vector<Cache>& caches, std::size_t slot, std::size_t perHyp, std::size_t offsets,
+                   Holds holds) {
+  for (std::size_t b = (slot / perHyp) % offsets; b >= 1; --b)
+    if (holds(caches[slot - b * perHyp])) return caches[slot - b * perHyp];
+  return caches[slot];
+}
+
 // out[c] = ln(inv[c]) for c < n.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
@@ -140,7 +152,7 @@ void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>
 }
 
 HorizonMatcher::Moments HorizonMatcher::momentsOf(float sw, float m1, float m2, double minStd) {
-  Moments mo{sw, m1, m2};
+  Moments mo;
   const double w = sw;
   if (w < 1.0) return mo;
   mo.mu = 128.0 + m1 / w;
@@ -190,27 +202,13 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
   // The ring windows' means are the same for every frame while the visible span does not change:
   // kept per (hypothesis, template row), like the windows' 1 / std; brightness as its logarithm.
   const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
-  const WindowMeans* use = &means_[slot];
-  if (use->first != first || use->span != span) {
-    // The hypotheses that differ only in their offset usually see the same ring windows: read
-    // theirs when they have them, else compute.
-    const std::size_t rows = p_.ring_rows_px.size();
-    const std::size_t before = (slot / rows) % p_.offsets_px.size();
-    for (std::size_t b = 1; b <= before; ++b) {
-      const WindowMeans& other = means_[slot - b * rows];
-      if (other.first == first && other.span == span) {
-        use = &other;
-        break;
-      }
-    }
-  }
-  if (use->first != first || use->span != span) {
-    WindowMeans& m = means_[slot];
+  auto holds = [&](const WindowMeans& m) { return m.first == first && m.span == span; };
+  WindowMeans& m = sharedCache(means_, slot, p_.ring_rows_px.size(), p_.offsets_px.size(), holds);
+  if (!holds(m)) {
     windowMeans(ring_[k * kChannels + kY].sum.data() + first, ring_[k * kChannels + kU].sum.data() + first,
                 ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(), m.v.data());
     m.first = first;
     m.span = span;
-    use = &m;
   }
   PenaltyTerms t = penalty_;
   const float rel = 128.0f / std::max(st.mean[0], kChromaFloorY);
@@ -221,7 +219,7 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
     t.lnStd[c] = st.lnStd[c];
     t.active[c] = st.lnInv[sz(c)] != nullptr ? 1.0f : 0.0f;  // (an inactive channel reads zeros)
   }
-  addRowPenalty(t, use->lnY.data(), use->u.data(), use->v.data(), st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
+  addRowPenalty(t, m.lnY.data(), m.u.data(), m.v.data(), st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
                 st.lnInv[1] ? st.lnInv[1] : zeros_.data(), st.lnInv[2] ? st.lnInv[2] : zeros_.data(), n_,
                 scoreF_.data(), lumaSum_.data(), lumaSum2_.data());
   ++lumaRows_;
@@ -244,31 +242,19 @@ const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ri
   // so it is cached per (hypothesis, template row, channel) and recomputed only when it does.
   const std::size_t slot = cacheIndex_++;
   auto holds = [&](const InvStd& c) { return c.first == first && c.span == span && c.ring == &ring; };
-  // The hypotheses that differ only in their offset usually see the same ring windows: read the
-  // first of them that has them (on real frames, where the samples move with every pitch, this is
-  // a third of the work; and the caches read per frame take a third of the memory), else compute.
-  const InvStd* use = nullptr;
-  {
-    const std::size_t perHyp = p_.ring_rows_px.size() * kChannels;
-    const std::size_t before = (slot / perHyp) % p_.offsets_px.size();
-    for (std::size_t b = before; b >= 1 && use == nullptr; --b)
-      if (holds(invStd_[slot - b * perHyp])) use = &invStd_[slot - b * perHyp];
+  // (on real frames, where the samples move with every pitch, sharing is a third of the work; and
+  // the caches read per frame take a third of the memory)
+  InvStd& cache = sharedCache(invStd_, slot, p_.ring_rows_px.size() * kChannels, p_.offsets_px.size(), holds);
+  if (!holds(cache)) {
+    // (mi: the window means in the units of the kernel's ring, r - 128 in fixed point, r in float)
+    windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
+                      cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
+                      p_.fixed_point ? 128.0 : 0.0);
+    if (!cache.lnInv.empty()) lnOf(cache.inv.data(), n_, cache.lnInv.data());
+    cache.first = first;
+    cache.span = span;
+    cache.ring = &ring;
   }
-  if (use == nullptr) {
-    InvStd& cache = invStd_[slot];
-    if (!holds(cache)) {
-      // (mi: the window means in the units of the kernel's ring, r - 128 in fixed point, r in float)
-      windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
-                        cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
-                        p_.fixed_point ? 128.0 : 0.0);
-      if (!cache.lnInv.empty()) lnOf(cache.inv.data(), n_, cache.lnInv.data());
-      cache.first = first;
-      cache.span = span;
-      cache.ring = &ring;
-    }
-    use = &cache;
-  }
-  const InvStd& cache = *use;
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(-weight);  // (zncc >= -1)
   float kq = 0.0f;
   if (p_.fixed_point) {  // the sums come out in units of s * kRingOne

@@ -150,11 +150,10 @@ class HorizonMatcher final : public Estimator {
   bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
                      double min_std);
-  /// A weighted line part's moments: sum of weights, of weight * (x - 128), of weight * (x - 128)^2;
-  /// and what the correlation needs of them (momentsOf): the mean, the weighted variance sum,
-  /// 1 / sqrt(var * sw), and whether the part has the contrast to correlate at all.
+  /// What the correlation needs of a weighted line part's moments sw = sum a, m1 = sum a (x - 128),
+  /// m2 = sum a (x - 128)^2 (momentsOf): the mean, the weighted variance sum, 1 / sqrt(var * sw), and
+  /// whether the part has the contrast to correlate at all.
   struct Moments {
-    float sw = 0, m1 = 0, m2 = 0;
     double mu = 0, var = 0, k = 0;
     bool informative = false;
   };
