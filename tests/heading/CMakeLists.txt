@@ -18,4 +18,8 @@ if(TARGET natlm AND TARGET natlm_sim)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/temperature_cli_test.sh $<TARGET_FILE:natlm>
                    ${CMAKE_BINARY_DIR}/test-tmp/heading-temperature)
   set_tests_properties(cli.heading_temperature PROPERTIES LABELS "heading;integration" TIMEOUT 300)
+  add_test(NAME cli.ring_picture
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ring_picture_cli_test.sh $<TARGET_FILE:natlm>
+                   ${CMAKE_BINARY_DIR}/test-tmp/ring-picture)
+  set_tests_properties(cli.ring_picture PROPERTIES LABELS "heading;integration" TIMEOUT 120)
 endif()

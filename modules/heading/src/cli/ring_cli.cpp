@@ -9,6 +9,7 @@
 #include "natlm/cli/registry.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
+#include "natlm/ring/ring_picture.hpp"
 #include "natlm/ring/view_alignment.hpp"
 #include "pipeline.hpp"
 #include "surroundings.hpp"
@@ -18,14 +19,17 @@ namespace {
 
 int ringBuild(const std::vector<std::string>& args) {
   natlm::cli::po::options_description desc("natlm ring build");
-  std::string datasetDir, out, distances, configDir = natlm::cli::defaultConfigDir();
+  std::string datasetDir, out, distances, picture, configDir = natlm::cli::defaultConfigDir();
   desc.add_options()("dataset", natlm::cli::po::value(&datasetDir)->required(),
                      "dataset folder (dataset.yml)")("out", natlm::cli::po::value(&out)->required(),
                                                      "ring file to write (.yml, .yml.gz or .json)")(
       "config-dir", natlm::cli::po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml")(
       "distances", natlm::cli::po::value(&distances),
       "CSV bearing_deg,distance_m of the surroundings from the centre (e.g. the dataset's surroundings.csv): "
-      "a ring that knows distances");
+      "a ring that knows distances")(
+      "picture", natlm::cli::po::value(&picture),
+      "also write a PNG of the ring to check by eye: the panorama, its gaps, the frames' agreement "
+      "(natlm ring show draws one for a ring built before)");
   natlm::cli::po::variables_map vm;
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring build --dataset DIR --out RING"))
     return *rc;
@@ -81,8 +85,37 @@ int ringBuild(const std::vector<std::string>& args) {
       "mean overlap disagreement %.1f (|dY|+|dU|+|dV|)\nwrote %s\n",
       ring.bins, ring.resolution_deg, views.size(), report.gap_bins, report.gap_bins * ring.resolution_deg,
       report.largest_gap_deg, report.mean_overlap_disagreement, out.c_str());
+  if (!picture.empty()) {
+    ring::writeRingPicture(ring, picture);  // (after the ring is saved: a bad path loses nothing)
+    std::printf("wrote %s\n", picture.c_str());
+  }
   if (report.gap_bins > 0)
     std::cerr << "warning: the calibration frames leave gaps; record more headings to cover the circle\n";
+  return 0;
+}
+
+int ringShow(const std::vector<std::string>& args) {
+  natlm::cli::po::options_description desc("natlm ring show");
+  std::string ringPath, out;
+  ring::RingPictureStyle style;
+  desc.add_options()("ring", natlm::cli::po::value(&ringPath)->required(),
+                     "ring file from 'natlm ring build'")("out", natlm::cli::po::value(&out)->required(),
+                                                          "PNG to write")(
+      "px-per-deg", natlm::cli::po::value(&style.px_per_deg)->default_value(style.px_per_deg),
+      "picture columns per degree, [1, 40]")(
+      "height", natlm::cli::po::value(&style.band_height_px)->default_value(style.band_height_px),
+      "panorama height, pixels, [8, 2000]");
+  natlm::cli::po::variables_map vm;
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring show --ring RING --out PICTURE.png"))
+    return *rc;
+  if (style.px_per_deg < 1 || style.px_per_deg > 40)
+    throw InputError("--px-per-deg must be in [1, 40], got " + std::to_string(style.px_per_deg));
+  if (style.band_height_px < 8 || style.band_height_px > 2000)
+    throw InputError("--height must be in [8, 2000], got " + std::to_string(style.band_height_px));
+  const ring::Ring ring = ring::loadRing(ringPath);
+  ring::writeRingPicture(ring, out, style);
+  std::printf("wrote %s (%d bins at %.3f deg, %d rows)\n", out.c_str(), ring.bins, ring.resolution_deg,
+              ring.rows);
   return 0;
 }
 
@@ -91,3 +124,6 @@ int ringBuild(const std::vector<std::string>& args) {
 
 NATLM_REGISTER_COMMAND("ring build", "Calibrate a 360-degree ring from a dataset's centre-spot frames",
                        natlm::heading::cli::ringBuild);
+NATLM_REGISTER_COMMAND("ring show",
+                       "Draw a ring as a PNG: the panorama, its gaps, the frames' agreement, its distances",
+                       natlm::heading::cli::ringShow);

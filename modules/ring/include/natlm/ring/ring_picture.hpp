@@ -1,0 +1,31 @@
+#pragma once
+// A picture of a calibrated ring, to check a calibration by eye: the panorama as the centre spot sees
+// it, the gaps no frame covered, how well overlapping frames agreed, and the distances if the ring
+// knows them (natlm ring build --picture, natlm ring show; README "Calibrating a ring").
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+#include "natlm/ring/ring.hpp"
+
+namespace natlm::ring {
+
+struct RingPictureStyle {
+  int px_per_deg = 4;        ///< picture columns per degree of bearing, [1, 40]
+  int band_height_px = 120;  ///< height of the panorama (the ring's rows stretched to it), pixels, [8, 2000]
+};
+
+/// The panorama, bearing 360 at the left edge and 0 at the right (as a camera turning from left to
+/// right sees it: bearings grow counter-clockwise), ticks and labels every 30 degrees; gap bins
+/// hatched in red; under it the stability of every bin (0..1, bar height, green to red) and, for a
+/// ring that knows distances, the distance of the surroundings (0 m to the largest). BGR8.
+/// Throws std::invalid_argument for an empty ring or a style out of range.
+cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style = {});
+
+/// The column of the panorama (renderRingPicture) at which bearing `deg` is drawn.
+int ringPictureColumn(double deg, const RingPictureStyle& style);
+
+/// Renders and writes the picture as PNG; throws InputError naming `path` when it cannot be written.
+void writeRingPicture(const Ring& ring, const std::string& path, const RingPictureStyle& style = {});
+
+}  // namespace natlm::ring

@@ -1,0 +1,144 @@
+// The picture of a ring (ring_picture.hpp), drawn with OpenCV.
+#include "natlm/ring/ring_picture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "natlm/core/error.hpp"
+#include "natlm/horizon/yuv.hpp"
+
+namespace natlm::ring {
+namespace {
+
+constexpr int kTitleH = 20, kTickH = 18, kStabilityH = 30, kDistanceH = 40, kGapPx = 6;
+const cv::Scalar kText(30, 30, 30);
+const cv::Vec3b kGap(40, 40, 220);
+
+std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+cv::Vec3b bgrOf(float y, float u, float v) {
+  float b = 0, g = 0, r = 0;
+  horizon::yuvToBgr({y, u, v}, b, g, r);
+  auto c = [](float x) { return cv::saturate_cast<std::uint8_t>(std::lround(x)); };
+  return {c(b), c(g), c(r)};
+}
+
+void label(cv::Mat& img, const std::string& text, int x, int y) {
+  int base = 0;
+  const cv::Size t = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &base);
+  cv::rectangle(img, {x - 1, y - t.height - 1}, {x + t.width + 1, y + base}, cv::Scalar(245, 245, 245),
+                cv::FILLED);
+  cv::putText(img, text, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kText, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+int ringPictureColumn(double deg, const RingPictureStyle& style) {
+  const int w = 360 * style.px_per_deg;
+  double d = std::fmod(deg, 360.0);
+  if (d < 0) d += 360.0;
+  return std::clamp(static_cast<int>(std::floor((360.0 - d) * style.px_per_deg)), 0, w - 1);
+}
+
+cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
+  if (ring.bins <= 0 || ring.rows <= 0 || ring.y.size() != sz(ring.rows) * sz(ring.bins) ||
+      ring.u.size() != ring.y.size() || ring.v.size() != ring.y.size() || ring.weight.size() != sz(ring.bins))
+    throw std::invalid_argument(
+        "renderRingPicture: the ring is empty or its arrays do not match bins and rows");
+  if (style.px_per_deg < 1 || style.px_per_deg > 40 || style.band_height_px < 8 ||
+      style.band_height_px > 2000)
+    throw std::invalid_argument(
+        "renderRingPicture: px_per_deg must be in [1, 40], band_height_px in [8, 2000]");
+  const int w = 360 * style.px_per_deg, bandH = style.band_height_px;
+  const bool distances = ring.distance_m.size() == sz(ring.bins);
+  const bool stability = ring.stability.size() == sz(ring.bins);
+  const int y0 = kTitleH, yTicks = y0 + bandH, yStab = yTicks + kTickH, yDist = yStab + kStabilityH + 4;
+  const int h = yDist + (distances ? kDistanceH + kTickH : 0);
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(245, 245, 245));
+
+  // Bin shown at each column: the bearing at the column's centre.
+  std::vector<int> binOf(sz(w));
+  for (int x = 0; x < w; ++x) {
+    const double deg = 360.0 - (x + 0.5) / style.px_per_deg;
+    binOf[sz(x)] = std::clamp(static_cast<int>(std::floor(deg / ring.resolution_deg)), 0, ring.bins - 1);
+  }
+  for (int yy = 0; yy < bandH; ++yy) {
+    const int r = std::min(ring.rows - 1, yy * ring.rows / bandH);
+    auto* px = img.ptr<cv::Vec3b>(y0 + yy);
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = ring.at(r, binOf[sz(x)]);
+      px[x] = bgrOf(ring.y[i], ring.u[i], ring.v[i]);
+      // Gaps: interpolated, not recorded; hatched so that the fill is not mistaken for data.
+      if (!ring.valid(binOf[sz(x)]) && ((x + yy) / kGapPx) % 2 == 0) px[x] = kGap;
+    }
+  }
+  int gapBins = 0;
+  for (int k = 0; k < ring.bins; ++k) gapBins += ring.valid(k) ? 0 : 1;
+  double meanStability = 0.0;
+  if (stability)
+    for (float s : ring.stability) meanStability += static_cast<double>(s) / ring.bins;
+  char title[200];
+  std::snprintf(title, sizeof title,
+                "ring: %d bins at %.3f deg, %d rows; gaps %.1f deg (red); mean stability %.2f; bearing "
+                "CCW from +x, 360 at the left",
+                ring.bins, ring.resolution_deg, ring.rows, gapBins * ring.resolution_deg, meanStability);
+  label(img, title, 4, 14);
+
+  // Ticks every 30 degrees, under the panorama and the distance panel.
+  auto ticks = [&](int yTop, int yLine) {
+    for (int deg = 0; deg < 360; deg += 30) {
+      const int x = ringPictureColumn(deg, style);
+      cv::line(img, {x, yTop}, {x, yLine}, kText, 1);
+      char t[8];
+      std::snprintf(t, sizeof t, "%d", deg);
+      label(img, t, std::clamp(x - 10, 0, w - 24), yLine + 12);
+    }
+  };
+  ticks(yTicks, yTicks + 4);
+
+  if (stability) {
+    for (int x = 0; x < w; ++x) {
+      const float s = std::clamp(ring.stability[sz(binOf[sz(x)])], 0.0f, 1.0f);
+      const int bar = static_cast<int>(std::lround(s * (kStabilityH - 2)));
+      const cv::Scalar c(40, 200 * s + 20, 220 * (1.0f - s) + 20);
+      cv::line(img, {x, yStab + kStabilityH - 1}, {x, yStab + kStabilityH - 1 - bar}, c, 1);
+    }
+    label(img, "stability 0..1", 4, yStab + 11);
+  }
+  if (distances) {
+    float dmax = 0.0f;
+    for (float d : ring.distance_m) dmax = std::max(dmax, std::isfinite(d) ? d : 0.0f);
+    if (dmax > 0.0f) {
+      for (int x = 0; x < w; ++x) {
+        const float d = ring.distance_m[sz(binOf[sz(x)])];
+        if (!(d > 0.0f) || !std::isfinite(d)) continue;  // unknown distance: left blank
+        const int yy = yDist + kDistanceH - 1 - static_cast<int>(std::lround(d / dmax * (kDistanceH - 2)));
+        img.at<cv::Vec3b>(yy, x) = cv::Vec3b(160, 60, 20);
+      }
+      char t[64];
+      std::snprintf(t, sizeof t, "distance 0..%.1f m", static_cast<double>(dmax));
+      label(img, t, 4, yDist + 11);
+    }
+    ticks(yDist + kDistanceH, yDist + kDistanceH + 4);
+  }
+  return img;
+}
+
+void writeRingPicture(const Ring& ring, const std::string& path, const RingPictureStyle& style) {
+  const cv::Mat img = renderRingPicture(ring, style);
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, img);
+  } catch (const cv::Exception& e) {
+    throw InputError(path, 0, "", std::string("cannot write the ring picture: ") + e.what());
+  }
+  if (!ok)
+    throw InputError(path, 0, "", "cannot write the ring picture (a .png path in a folder that exists?)");
+}
+
+}  // namespace natlm::ring
