@@ -78,6 +78,38 @@ TEST(RingFile, RoundTripsAndRejectsCorruptFiles) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RingFile, SavingAnInconsistentRingNamesTheArrayAndWritesNothing) {
+  // A ring assembled by a firmware's own code: short arrays are refused (never read past), a ring
+  // without stability is saved as stable everywhere.
+  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ringsave_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "r.yml").string();
+  auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
+  ring.stability.clear();
+  ring::saveRing(ring, path);
+  const auto back = ring::loadRing(path);
+  EXPECT_EQ(back.stability, std::vector<float>(static_cast<std::size_t>(ring.bins), 1.0f));
+  std::filesystem::remove(path);
+  for (const char* field : {"y", "u", "v", "weight", "row_offset_px", "distance_m"}) {
+    auto bad = ring;
+    const std::string f = field;
+    if (f == "y") bad.y.pop_back();
+    if (f == "u") bad.u.resize(3);
+    if (f == "v") bad.v.clear();
+    if (f == "weight") bad.weight.push_back(1.0f);
+    if (f == "row_offset_px") bad.row_offset_px.pop_back();
+    if (f == "distance_m") bad.distance_m.assign(5, 4.0f);
+    try {
+      ring::saveRing(bad, path);
+      ADD_FAILURE() << "saved a ring with a bad " << f;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), f) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(path)) << f;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
   // A ring file with distances, mutated many ways: it loads into a consistent ring or fails with an
   // InputError naming the file, never with anything else.

@@ -50,7 +50,9 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
 /// taller band than the one sampled now cannot be matched (its outer template rows fall outside).
 std::string bandMismatch(const Ring& ring, int band_rows, double row_spacing_px);
 
-/// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension).
+/// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension). Throws InputError naming the
+/// array whose size does not match `bins` and `rows` (nothing is written then); an empty `stability`
+/// is saved as 1 (stable) in every bin.
 void saveRing(const Ring& ring, const std::string& path);
 /// Loads a ring; throws InputError naming the file and the field for a corrupt, truncated or
 /// inconsistent file (sizes that do not match `bins`, non-finite values, unknown version).
