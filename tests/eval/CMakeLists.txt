@@ -5,5 +5,5 @@ natlm_add_test(NAME test_eval
 # The CLI handler, linked from its object library (registration runs at start-up).
 natlm_add_test(NAME test_eval_cli
   SOURCES test_evaluate_cli.cpp
-  DEPS natlm_eval_cli natlm::eval
+  DEPS natlm_eval_cli natlm::eval natlm::ring opencv_imgcodecs
   LABELS eval)

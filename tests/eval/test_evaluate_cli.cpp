@@ -11,7 +11,11 @@
 
 #include "fixture.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/error.hpp"
 #include "natlm/eval/json.hpp"
+#include "natlm/ring/ring.hpp"
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace natlm::eval {
 namespace {
@@ -103,6 +107,38 @@ TEST(EvaluateCli, UsageErrorsAndUnknownMethod) {
   EXPECT_EQ(runEvaluate({"--results", f.d.file("r.jsonl")}), 2);  // no --dataset
   EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--method", "nope"}), 1);
   EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--bogus"}), 2);
+}
+
+TEST(EvaluateCli, PlotMissesWithTheRing) {
+  CliFixture f;
+  ring::Ring r;
+  r.resolution_deg = 1.0;
+  r.bins = 360;
+  r.row_offset_px = {0.0f};
+  r.y.assign(360, 128.0f);
+  r.u.assign(360, 128.0f);
+  r.v.assign(360, 128.0f);
+  r.weight.assign(360, 1.0f);
+  ring::saveRing(r, f.d.file("ring.yml"));
+  // Only b (truth 180, peak 0) is missed: it alone is plotted, with the two ring strips.
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--plots", f.d.file("p"),
+                         "--plot-misses", "--ring", f.d.file("ring.yml")}),
+            0);
+  EXPECT_FALSE(std::filesystem::exists(f.d.file("p/000_a.png")));
+  ASSERT_TRUE(std::filesystem::exists(f.d.file("p/000_b.png")));
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--plots", f.d.file("q"),
+                         "--plot-misses"}),
+            0);
+  EXPECT_GT(cv::imread(f.d.file("p/000_b.png")).rows, cv::imread(f.d.file("q/000_b.png")).rows);
+  // Plot options without --plots, and a ring file that is not there.
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--plot-misses"}), 2);
+  try {
+    runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl"), "--plots", f.d.file("x"), "--ring",
+                 f.d.file("none.yml")});
+    ADD_FAILURE() << "accepted a missing ring";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("none.yml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(EvaluateCli, PosesOfASequence) {

@@ -77,6 +77,52 @@ TEST(Plots, FramesToPlotAndNames) {
   EXPECT_EQ(framePlotName(3, "images/frame 0001.png"), "003_frame_0001.png");
 }
 
+// One row, one-degree bins: bearings [0, 180) red, [180, 360) blue.
+ring::Ring halfRedRing() {
+  ring::Ring r;
+  r.resolution_deg = 1.0;
+  r.bins = 360;
+  r.rows = 1;
+  r.row_offset_px = {0.0f};
+  for (int k = 0; k < 360; ++k) {
+    // YUV of BGR (0, 0, 255) and (255, 0, 0), full-range BT.601
+    r.y.push_back(k < 180 ? 76.245f : 29.07f);
+    r.u.push_back(k < 180 ? 84.97f : 255.5f);
+    r.v.push_back(k < 180 ? 255.5f : 107.27f);
+  }
+  r.weight.assign(360, 1.0f);
+  return r;
+}
+
+TEST(Plots, RingStripsShowTheRingAtTheTruthAndAtTheArgmax) {
+  PlotFixture f;
+  const PlotStyle st;
+  const ring::Ring ring = halfRedRing();
+  std::string warning;
+  const cv::Mat plain = renderFramePlot(f.ds, f.ds.frames[1], f.results, f.scores, warning, st);
+  const cv::Mat img = renderFramePlot(f.ds, f.ds.frames[1], f.results, f.scores, warning, st, &ring);
+  constexpr int kStrip = 16 + 36;  // caption + strip
+  ASSERT_EQ(img.rows, plain.rows + 2 * kStrip);
+  const int truthRow = 22 + 540 + 16 + 18, argmaxRow = 22 + 540 + kStrip + st.panel_height_px + 16 + 18;
+  // Frame 1: truth 270 (blue side), argmax 90 (red side); the camera spans about +-28 degrees.
+  for (int x : {5, 360, 715}) {
+    const cv::Vec3b t = img.at<cv::Vec3b>(truthRow, x), a = img.at<cv::Vec3b>(argmaxRow, x);
+    EXPECT_GT(t[0], 200) << x;
+    EXPECT_LT(t[2], 60) << x;
+    EXPECT_GT(a[2], 200) << x;
+    EXPECT_LT(a[0], 60) << x;
+  }
+}
+
+TEST(Plots, MissesToPlotTakesTheMissesOfTheFirstMethod) {
+  PlotFixture f;
+  const auto misses = missesToPlot(f.ds, f.scores, 12);
+  ASSERT_EQ(misses.size(), 1u);  // frame 0 (truth 90) is a hit, frame 1 (truth 270) a miss
+  EXPECT_EQ(misses[0]->image, "images/missing.png");
+  EXPECT_TRUE(missesToPlot(f.ds, f.scores, 0).empty());
+  EXPECT_TRUE(missesToPlot(f.ds, {}, 12).empty());
+}
+
 TEST(Plots, SummaryWritesAPng) {
   PlotFixture f;
   const cv::Mat img = renderSummaryPlot(f.scores);

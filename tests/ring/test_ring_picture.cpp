@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -78,6 +79,22 @@ TEST(RingPicture, TheDistancePanelIsDrawnOnlyForARingThatKnowsDistances) {
   r.distance_m.assign(360, 4.0f);
   r.distance_m[10] = 0.0f;  // unknown bins are left blank
   EXPECT_GT(renderRingPicture(r).rows, plain);
+}
+
+TEST(RingPicture, AViewShowsTheBinOfEachBearingInTheOrderGiven) {
+  const std::vector<double> bearings{45.0, 180.0, 405.0, -315.0, 205.0};  // 405 and -315 are 45
+  const cv::Mat img = renderRingView(testRing(), bearings, 10);
+  ASSERT_EQ(img.cols, 5);
+  ASSERT_EQ(img.rows, 10);
+  EXPECT_TRUE(near(img.at<cv::Vec3b>(5, 0), 0, 0, 255));
+  EXPECT_TRUE(near(img.at<cv::Vec3b>(5, 1), 128, 128, 128));
+  EXPECT_TRUE(near(img.at<cv::Vec3b>(5, 2), 0, 0, 255));
+  EXPECT_TRUE(near(img.at<cv::Vec3b>(5, 3), 0, 0, 255));
+  int hatched = 0;  // bin 205 is in the gap
+  for (int y = 0; y < 10; ++y) hatched += near(img.at<cv::Vec3b>(y, 4), 40, 40, 220) ? 1 : 0;
+  EXPECT_GT(hatched, 0);
+  EXPECT_THROW(renderRingView(testRing(), {}, 10), std::invalid_argument);
+  EXPECT_THROW(renderRingView(testRing(), bearings, 0), std::invalid_argument);
 }
 
 TEST(RingPicture, BadInputFailsWithAMessage) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
@@ -33,17 +34,28 @@ std::ofstream openOut(const std::string& path) {
   return os;
 }
 
+struct PlotOptions {
+  std::string dir;
+  int frames = 12;
+  bool misses = false;
+  std::string ringPath;
+};
+
 void writePlots(const dataset::Dataset& ds, const ResultsFile& results,
-                const std::vector<HeadingScores>& scores, const std::string& dir, int k) {
+                const std::vector<HeadingScores>& scores, const PlotOptions& po) {
+  const std::string& dir = po.dir;
+  std::optional<ring::Ring> ring;
+  if (!po.ringPath.empty()) ring = ring::loadRing(po.ringPath);  // (before any plot: a bad file fails first)
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, 0, "", "cannot create plot folder: " + ec.message());
-  const auto frames = framesToPlot(ds, scores, k);
+  const auto frames = po.misses ? missesToPlot(ds, scores, po.frames) : framesToPlot(ds, scores, po.frames);
   natlm::cli::Progress progress("plots", frames.size() + 1);
   std::size_t imageWarnings = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::string warning;
-    const cv::Mat img = renderFramePlot(ds, *frames[i], results, scores, warning);
+    const cv::Mat img =
+        renderFramePlot(ds, *frames[i], results, scores, warning, {}, ring ? &*ring : nullptr);
     if (!warning.empty() && imageWarnings++ < kMaxMessages)
       std::cerr << "\nwarning: " << warning << " (grey box)\n";
     writePng((std::filesystem::path(dir) / framePlotName(static_cast<int>(i), frames[i]->image)).string(),
@@ -53,13 +65,14 @@ void writePlots(const dataset::Dataset& ds, const ResultsFile& results,
   writePng((std::filesystem::path(dir) / "summary.png").string(), renderSummaryPlot(scores));
   progress.step();
   progress.finish();
-  std::cerr << "plots: " << frames.size() << " frame(s) and summary.png in " << dir << "\n";
+  std::cerr << "plots: " << frames.size() << (po.misses ? " missed" : "") << " frame(s) and summary.png in "
+            << dir << "\n";
 }
 
 bool g_filtered = false;  // --min-distance dropped frames: their results are unmatched on purpose
 
 int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::vector<std::string> methods,
-             const std::string& plotsDir, int plotFrames, const std::string& jsonPath) {
+             const PlotOptions& plots, const std::string& jsonPath) {
   const ResultsFile results = readResults(resultsPath);
   report(results.errors, "error", " (line skipped)");
   report(results.warnings, "warning", "");
@@ -95,7 +108,7 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
     auto os = openOut(jsonPath);
     writeHeadingJson(os, scores, ds.name);
   }
-  if (!plotsDir.empty()) writePlots(ds, results, scores, plotsDir, plotFrames);
+  if (!plots.dir.empty()) writePlots(ds, results, scores, plots);
   std::size_t scored = 0;
   for (const auto& s : scores) scored += s.frames_scored;
   if (scored == 0)
@@ -124,31 +137,35 @@ int sequence(const dataset::Dataset& ds, const std::string& posesPath, const std
 int evaluate(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;
   po::options_description desc("natlm evaluate");
-  std::string datasetDir, resultsPath, posesPath, plotsDir, jsonPath;
+  std::string datasetDir, resultsPath, posesPath, jsonPath;
   std::vector<std::string> methods;
-  int plotFrames = 12;
+  PlotOptions plots;
   double minDistance = -1.0;
   desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
       "results", po::value(&resultsPath), "heading results from 'natlm locate' (JSON Lines)")(
       "poses", po::value(&posesPath), "pose estimates of a sequence (JSON Lines)")(
       "method", po::value(&methods)->multitoken(),
       "methods to score (repeatable; default: all in the results)")(
-      "plots", po::value(&plotsDir), "folder for per-frame plots and summary.png")(
-      "plot-frames", po::value(&plotFrames), "how many frames to plot (default 12)")(
+      "plots", po::value(&plots.dir), "folder for per-frame plots and summary.png")(
+      "plot-frames", po::value(&plots.frames), "how many frames to plot (default 12)")(
+      "plot-misses", po::bool_switch(&plots.misses),
+      "plot the frames the first method misses at the global maximum, the most confident first")(
+      "ring", po::value(&plots.ringPath),
+      "the ring the results came from: the plots then show it at the truth and at each argmax")(
       "json", po::value(&jsonPath), "write every figure to this JSON file")(
       "min-distance", po::value(&minDistance),
       "score only frames whose true position is more than this many metres from the centre (parallax)");
   po::variables_map vm;
   const std::string usage =
-      "natlm evaluate --dataset DIR --results RESULTS.jsonl [--method NAME ...] [--plots DIR] [--plot-frames "
-      "K] "
-      "[--json FILE]\n       natlm evaluate --dataset DIR --poses POSES.jsonl [--json FILE]";
+      "natlm evaluate --dataset DIR --results RESULTS.jsonl [--method NAME ...] [--plots DIR [--plot-frames "
+      "K] [--plot-misses] [--ring RING]] [--json FILE]\n       natlm evaluate --dataset DIR --poses "
+      "POSES.jsonl [--json FILE]";
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
   if (resultsPath.empty() == posesPath.empty()) {
     std::cerr << "natlm evaluate: give exactly one of --results or --poses\nusage: " << usage << "\n";
     return 2;
   }
-  if (plotFrames < 0 || plotFrames > 10000) {
+  if (plots.frames < 0 || plots.frames > 10000) {
     std::cerr << "natlm evaluate: --plot-frames must be in 0..10000\n";
     return 2;
   }
@@ -167,7 +184,11 @@ int evaluate(const std::vector<std::string>& args) {
     std::cerr << "natlm evaluate: " << ds.frames.size() << " of " << before << " frames are more than "
               << minDistance << " m from the centre\n";
   }
-  if (!resultsPath.empty()) return headings(ds, resultsPath, methods, plotsDir, plotFrames, jsonPath);
+  if ((plots.misses || !plots.ringPath.empty()) && plots.dir.empty()) {
+    std::cerr << "natlm evaluate: --plot-misses and --ring draw plots: give --plots DIR too\n";
+    return 2;
+  }
+  if (!resultsPath.empty()) return headings(ds, resultsPath, methods, plots, jsonPath);
   return sequence(ds, posesPath, jsonPath);
 }
 

@@ -11,7 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/ring/ring_picture.hpp"
 
 namespace natlm::eval {
 namespace {
@@ -74,7 +76,43 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
   return img;
 }
 
+// The ring over the camera's columns at centre-heading `heading_deg` (plot column x is image column
+// (x + 0.5) / scale - 0.5), under a one-line caption.
+cv::Mat ringStrip(const ring::Ring& ring, const dataset::Dataset& ds, double scale, double heading_deg,
+                  const std::string& caption, const PlotStyle& st) {
+  constexpr int kCaptionH = 16, kStripH = 36;
+  std::vector<double> bearings(static_cast<std::size_t>(st.width_px));
+  const double fx = ds.camera.fx > 0 ? ds.camera.fx : 1.0;
+  for (int x = 0; x < st.width_px; ++x)
+    bearings[static_cast<std::size_t>(x)] =
+        heading_deg + std::atan2(ds.camera.cx - ((x + 0.5) / scale - 0.5), fx) * kDegPerRad;
+  cv::Mat out(kCaptionH + kStripH, st.width_px, CV_8UC3, kWhite);
+  ring::renderRingView(ring, bearings, kStripH).copyTo(out(cv::Rect(0, kCaptionH, st.width_px, kStripH)));
+  text(out, caption, 6, 12, 0.38, kBlack);
+  return out;
+}
+
 }  // namespace
+
+std::vector<const dataset::FrameRecord*> missesToPlot(const dataset::Dataset& ds,
+                                                      const std::vector<HeadingScores>& scores, int k) {
+  std::vector<const dataset::FrameRecord*> out;
+  if (scores.empty()) return out;
+  std::vector<const FrameScore*> misses;
+  for (const auto& f : scores.front().frames)
+    if (!f.global_hit) misses.push_back(&f);
+  std::stable_sort(misses.begin(), misses.end(),
+                   [](const FrameScore* a, const FrameScore* b) { return a->confidence > b->confidence; });
+  for (const FrameScore* m : misses) {
+    if (static_cast<int>(out.size()) >= k) break;
+    for (const auto& fr : ds.frames)
+      if (fr.image == m->image) {
+        out.push_back(&fr);
+        break;
+      }
+  }
+  return out;
+}
 
 std::string framePlotName(int index, const std::string& image) {
   std::string stem = std::filesystem::path(image).stem().string();
@@ -99,8 +137,9 @@ std::vector<const dataset::FrameRecord*> framesToPlot(const dataset::Dataset& ds
   return out;
 }
 
-cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& frame, const ResultsFile& results,
-                        const std::vector<HeadingScores>& scores, std::string& warning, const PlotStyle& st) {
+cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& frame,
+                        const ResultsFile& results, const std::vector<HeadingScores>& scores,
+                        std::string& warning, const PlotStyle& st, const ring::Ring* ring) {
   warning.clear();
   const int camW = std::max(ds.camera.width, 1), camH = std::max(ds.camera.height, 1);
   const double scale = static_cast<double>(st.width_px) / camW;
@@ -124,10 +163,23 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
   }
   text(top, frame.image + "  (yellow: kinematic horizon)", 6, 16, 0.45);
   std::vector<cv::Mat> parts{top};
+  char caption[160];
+  bool truthShown = false;
   for (const auto& s : scores) {
     const FrameScore* f = findFrame(s, frame.image);
     if (!f) continue;
+    if (ring && !truthShown) {
+      std::snprintf(caption, sizeof caption, "the ring at the truth, %.1f deg (as the centre spot sees it)",
+                    f->truth_deg);
+      parts.push_back(ringStrip(*ring, ds, scale, f->truth_deg, caption, st));
+      truthShown = true;
+    }
     parts.push_back(panel(results.records[f->record].likelihood, *f, s.method, st));
+    if (ring) {
+      std::snprintf(caption, sizeof caption, "the ring at %s's argmax, %.0f deg", s.method.c_str(),
+                    f->argmax_deg);
+      parts.push_back(ringStrip(*ring, ds, scale, f->argmax_deg, caption, st));
+    }
   }
   cv::Mat out;
   cv::vconcat(parts, out);

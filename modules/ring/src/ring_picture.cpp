@@ -36,7 +36,45 @@ void label(cv::Mat& img, const std::string& text, int x, int y) {
   cv::putText(img, text, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kText, 1, cv::LINE_AA);
 }
 
+bool usable(const Ring& ring) {
+  return ring.bins > 0 && ring.rows > 0 && ring.y.size() == sz(ring.rows) * sz(ring.bins) &&
+         ring.u.size() == ring.y.size() && ring.v.size() == ring.y.size() &&
+         ring.weight.size() == sz(ring.bins);
+}
+
+int binAt(const Ring& ring, double deg) {
+  double d = std::fmod(deg, 360.0);
+  if (d < 0) d += 360.0;
+  return std::clamp(static_cast<int>(std::floor(d / ring.resolution_deg)), 0, ring.bins - 1);
+}
+
+// Rows [y0, y0 + h) of img: column x shows bin binOf[x] of every ring row, gaps hatched.
+void drawBand(const Ring& ring, const std::vector<int>& binOf, cv::Mat& img, int y0, int h) {
+  for (int yy = 0; yy < h; ++yy) {
+    const int r = std::min(ring.rows - 1, yy * ring.rows / h);
+    auto* px = img.ptr<cv::Vec3b>(y0 + yy);
+    for (std::size_t x = 0; x < binOf.size(); ++x) {
+      const std::size_t i = ring.at(r, binOf[x]);
+      px[x] = bgrOf(ring.y[i], ring.u[i], ring.v[i]);
+      // Gaps: interpolated, not recorded; hatched so that the fill is not mistaken for data.
+      if (!ring.valid(binOf[x]) && ((static_cast<int>(x) + yy) / kGapPx) % 2 == 0) px[x] = kGap;
+    }
+  }
+}
+
 }  // namespace
+
+cv::Mat renderRingView(const Ring& ring, const std::vector<double>& bearing_deg, int height_px) {
+  if (!usable(ring))
+    throw std::invalid_argument("renderRingView: the ring is empty or its arrays do not match");
+  if (bearing_deg.empty() || height_px < 1 || height_px > 2000)
+    throw std::invalid_argument("renderRingView: no bearings, or a height outside [1, 2000]");
+  std::vector<int> binOf(bearing_deg.size());
+  for (std::size_t x = 0; x < bearing_deg.size(); ++x) binOf[x] = binAt(ring, bearing_deg[x]);
+  cv::Mat img(height_px, static_cast<int>(bearing_deg.size()), CV_8UC3);
+  drawBand(ring, binOf, img, 0, height_px);
+  return img;
+}
 
 int ringPictureColumn(double deg, const RingPictureStyle& style) {
   const int w = 360 * style.px_per_deg;
@@ -46,8 +84,7 @@ int ringPictureColumn(double deg, const RingPictureStyle& style) {
 }
 
 cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
-  if (ring.bins <= 0 || ring.rows <= 0 || ring.y.size() != sz(ring.rows) * sz(ring.bins) ||
-      ring.u.size() != ring.y.size() || ring.v.size() != ring.y.size() || ring.weight.size() != sz(ring.bins))
+  if (!usable(ring))
     throw std::invalid_argument(
         "renderRingPicture: the ring is empty or its arrays do not match bins and rows");
   if (style.px_per_deg < 1 || style.px_per_deg > 40 || style.band_height_px < 8 ||
@@ -63,20 +100,8 @@ cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
 
   // Bin shown at each column: the bearing at the column's centre.
   std::vector<int> binOf(sz(w));
-  for (int x = 0; x < w; ++x) {
-    const double deg = 360.0 - (x + 0.5) / style.px_per_deg;
-    binOf[sz(x)] = std::clamp(static_cast<int>(std::floor(deg / ring.resolution_deg)), 0, ring.bins - 1);
-  }
-  for (int yy = 0; yy < bandH; ++yy) {
-    const int r = std::min(ring.rows - 1, yy * ring.rows / bandH);
-    auto* px = img.ptr<cv::Vec3b>(y0 + yy);
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = ring.at(r, binOf[sz(x)]);
-      px[x] = bgrOf(ring.y[i], ring.u[i], ring.v[i]);
-      // Gaps: interpolated, not recorded; hatched so that the fill is not mistaken for data.
-      if (!ring.valid(binOf[sz(x)]) && ((x + yy) / kGapPx) % 2 == 0) px[x] = kGap;
-    }
-  }
+  for (int x = 0; x < w; ++x) binOf[sz(x)] = binAt(ring, 360.0 - (x + 0.5) / style.px_per_deg);
+  drawBand(ring, binOf, img, y0, bandH);
   int gapBins = 0;
   for (int k = 0; k < ring.bins; ++k) gapBins += ring.valid(k) ? 0 : 1;
   double meanStability = 0.0;

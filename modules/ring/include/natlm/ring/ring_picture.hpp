@@ -3,6 +3,7 @@
 // it, the gaps no frame covered, how well overlapping frames agreed, and the distances if the ring
 // knows them (natlm ring build --picture, natlm ring show; README "Calibrating a ring").
 #include <string>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
@@ -24,6 +25,12 @@ cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style = {});
 
 /// The column of the panorama (renderRingPicture) at which bearing `deg` is drawn.
 int ringPictureColumn(double deg, const RingPictureStyle& style);
+
+/// The ring as the centre spot sees it along `bearing_deg` (one picture column per entry, any
+/// order, e.g. a camera's columns at a hypothesised centre-heading): the nearest bin of every row,
+/// the rows stretched to `height_px`, gap bins hatched in red. BGR8. Throws std::invalid_argument for
+/// an empty ring, no bearings or a height outside [1, 2000].
+cv::Mat renderRingView(const Ring& ring, const std::vector<double>& bearing_deg, int height_px);
 
 /// Renders and writes the picture as PNG; throws InputError naming `path` when it cannot be written.
 void writeRingPicture(const Ring& ring, const std::string& path, const RingPictureStyle& style = {});
