@@ -24,9 +24,12 @@ int runEvaluate(const std::vector<std::string>& args, std::string* out = nullptr
   for (const auto& c : cli::commands())
     if (c.name == "evaluate") {
       std::ostringstream captured;
-      std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
+      // std::cout writes into `captured` until the handler returns or throws.
+      struct Restore {
+        std::streambuf* old;
+        ~Restore() { std::cout.rdbuf(old); }
+      } restore{std::cout.rdbuf(captured.rdbuf())};
       const int rc = c.handler(args);
-      std::cout.rdbuf(old);
       if (out) *out = captured.str();
       return rc;
     }
