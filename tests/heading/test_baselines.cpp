@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "natlm/heading/baselines.hpp"
 #include "natlm/heading/estimator.hpp"
@@ -79,4 +81,37 @@ TEST(RegionBinning, VotesForTheRegionWhoseColoursAreSeen) {
 TEST(Factory, KnowsTheMethodsAndRejectsOthers) {
   for (const auto& m : heading::methodNames()) EXPECT_EQ(heading::makeEstimator(m)->name(), m);
   EXPECT_THROW(heading::makeEstimator("nonsense"), std::invalid_argument);
+}
+
+TEST(EveryMethod, RefusesAnUnusableRingAndNamesTheField) {
+  // A ring assembled by a firmware's own code (not loadRing): every method's prepare() says what is
+  // wrong instead of reading past a short array or matching NaN.
+  const auto good = test::ringOf(test::SegmentWorld::random(3, 24));
+  struct Case {
+    const char* field;
+    void (*spoil)(ring::Ring&);
+  };
+  const Case cases[] = {
+      {"y", [](ring::Ring& r) { r.y.pop_back(); }},
+      {"v", [](ring::Ring& r) { r.v[7] = std::nanf(""); }},
+      {"weight", [](ring::Ring& r) { r.weight[3] = -1.0f; }},
+      {"resolution_deg", [](ring::Ring& r) { r.resolution_deg *= 2.0; }},
+      {"distance_m", [](ring::Ring& r) { r.distance_m.assign(5, 3.0f); }},
+  };
+  for (const auto& name : heading::methodNames()) {
+    auto est = heading::makeEstimator(name);
+    EXPECT_NO_THROW(est->prepare(good)) << name;
+    for (const auto& c : cases) {
+      auto bad = good;
+      c.spoil(bad);
+      try {
+        est->prepare(bad);
+        ADD_FAILURE() << name << " accepted a bad " << c.field;
+      } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(std::string("the ring's ") + c.field), std::string::npos) << what;
+        EXPECT_NE(what.find(name), std::string::npos) << what;
+      }
+    }
+  }
 }

@@ -8,6 +8,7 @@
 namespace natlm::heading {
 
 void CrossCorrelation::prepare(const ring::Ring& ring) {
+  requireUsableRing(ring, "xcorr");
   ring_ = &ring;
   cc_.assign(static_cast<std::size_t>(ring.bins), 0.0);
   line_.reserve(4096);

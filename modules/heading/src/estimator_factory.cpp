@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "natlm/core/config.hpp"
 #include "natlm/heading/baselines.hpp"
@@ -8,6 +9,11 @@
 #include "natlm/heading/position_matcher.hpp"
 
 namespace natlm::heading {
+
+void requireUsableRing(const ring::Ring& ring, std::string_view who) {
+  if (const auto problem = ring::findRingProblem(ring))
+    throw std::invalid_argument(std::string(who) + ": the ring's " + problem->field + " " + problem->message);
+}
 
 PositionMatcher::Params loadDefaultParams(const Config* params) {
   HorizonMatcher::Params p;

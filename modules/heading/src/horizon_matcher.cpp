@@ -69,6 +69,7 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
+  requireUsableRing(ring, "default");
   n_ = p_.work_bins;
   step_ = 360.0 / n_;
   pad_ = n_;  // three turns of the ring: windows never need a modulo

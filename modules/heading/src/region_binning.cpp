@@ -7,6 +7,7 @@
 namespace natlm::heading {
 
 void RegionBinning::prepare(const ring::Ring& ring) {
+  requireUsableRing(ring, "binning");
   ring_ = &ring;
   votes_.assign(static_cast<std::size_t>(p_.regions), 0.0);
 }

@@ -1,5 +1,4 @@
 // Ring files: OpenCV FileStorage (YAML, or JSON / gzip by extension), versioned and validated on load.
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -39,27 +38,13 @@ std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const
 }  // namespace
 
 void saveRing(const Ring& ring, const std::string& path) {
-  // A ring put together by a firmware's own code may be inconsistent: say which array, before
-  // anything is written (and never read past a short array).
-  const auto cells =
-      static_cast<std::size_t>(std::max(ring.rows, 0)) * static_cast<std::size_t>(std::max(ring.bins, 0));
-  auto check = [&](const std::vector<float>& v, std::size_t n, const char* name) {
-    if (v.size() != n)
-      throw InputError(
-          path, 0, name,
-          "cannot save: holds " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
-  };
-  if (ring.bins < 1 || ring.rows < 1) throw InputError(path, 0, "bins", "cannot save an empty ring");
-  check(ring.row_offset_px, static_cast<std::size_t>(ring.rows), "row_offset_px");
-  check(ring.y, cells, "y");
-  check(ring.u, cells, "u");
-  check(ring.v, cells, "v");
-  check(ring.weight, static_cast<std::size_t>(ring.bins), "weight");
-  // No stability measured (one frame per bin, or a ring made elsewhere): every bin counts as stable.
+  // A ring put together by a firmware's own code may be inconsistent: say what, before anything is
+  // written (and never read past a short array).
+  if (const auto problem = findRingProblem(ring))
+    throw InputError(path, 0, problem->field, "cannot save: " + problem->message);
+  // No stability measured (a ring made elsewhere): every bin counts as stable.
   const std::vector<float> stable(ring.stability.empty() ? static_cast<std::size_t>(ring.bins) : 0, 1.0f);
   const std::vector<float>& stability = ring.stability.empty() ? stable : ring.stability;
-  check(stability, static_cast<std::size_t>(ring.bins), "stability");
-  if (!ring.distance_m.empty()) check(ring.distance_m, static_cast<std::size_t>(ring.bins), "distance_m");
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw InputError(path, 0, "", "cannot write ring file");
   fs << "natlm_ring_version" << kFormatVersion;

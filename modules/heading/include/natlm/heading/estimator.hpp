@@ -21,6 +21,7 @@ class Estimator {
   virtual ~Estimator() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// Start-up work against a ring (precomputed features, FFTs, buffers). Called before estimate().
+  /// Throws std::invalid_argument naming the ring's field when it is unusable (ring::findRingProblem).
   virtual void prepare(const ring::Ring& ring) = 0;
   /// Per-frame: writes a distribution with out.p.size() bins (360 unless configured). Allocates
   /// nothing once `out` has its size.
@@ -31,6 +32,10 @@ class Estimator {
 std::vector<std::string> methodNames();
 /// Creates a method. `params` may be null (built-in defaults); unknown names throw.
 std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params = nullptr);
+
+/// Throws std::invalid_argument "<who>: the ring's <field> <problem>" unless ring::findRingProblem
+/// finds nothing (every method's prepare() calls it first).
+void requireUsableRing(const ring::Ring& ring, std::string_view who);
 
 /// Fills confidence and top modes of `h` from its bins (shared by every method).
 void summarise(HeadingLikelihood& h);

@@ -1,6 +1,7 @@
 #pragma once
 // Ring: the 360-degree ring of horizon pixels recorded on the centre spot (source report, 3.1 and 4.1).
 // Bin k holds the colour seen from the field centre at bearing k * resolution_deg (CCW from +x).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,16 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
 /// rows the ring was recorded with; else a message saying what differs. A ring recorded with a
 /// taller band than the one sampled now cannot be matched (its outer template rows fall outside).
 std::string bandMismatch(const Ring& ring, int band_rows, double row_spacing_px);
+
+/// What makes a ring unusable, with the field it is in.
+struct RingProblem {
+  std::string field, message;
+};
+/// The first problem of `ring`: no bins or rows, bins * resolution_deg not 360, an array whose size
+/// does not match bins and rows, a non-finite value, a negative weight or distance. Nothing when the
+/// ring can be matched and saved. `stability` and `distance_m` may be empty (unknown). Every
+/// estimator's prepare() and saveRing() check this; a ring from loadRing() always passes.
+std::optional<RingProblem> findRingProblem(const Ring& ring);
 
 /// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension). Throws InputError naming the
 /// array whose size does not match `bins` and `rows` (nothing is written then); an empty `stability`
