@@ -115,3 +115,33 @@ TEST(EveryMethod, RefusesAnUnusableRingAndNamesTheField) {
     }
   }
 }
+
+TEST(EveryMethod, AScanWithoutSamplesIsFlatAndAMalformedOneIsRefused) {
+  const auto world = test::SegmentWorld::random(3, 24);
+  const auto ring = test::ringOf(world);
+  for (const auto& name : heading::methodNames()) {
+    auto est = heading::makeEstimator(name);
+    est->prepare(ring);
+    HeadingLikelihood h;
+    h.p.assign(360, 0.0f);
+    HorizonScan empty = test::scanOf(world, 40.0);
+    empty.resize(empty.rows, 0);  // the horizon outside the image: no columns
+    est->estimate(empty, h);
+    for (float x : h.p) ASSERT_NEAR(x, 1.0f / 360.0f, 1e-6f) << name;
+    EXPECT_EQ(h.confidence, 0.0f) << name;
+    for (const char* field : {"y", "valid", "bearing_deg", "row_offset_px"}) {
+      HorizonScan bad = test::scanOf(world, 40.0);
+      const std::string f = field;
+      if (f == "y") bad.y.pop_back();
+      if (f == "valid") bad.valid.clear();
+      if (f == "bearing_deg") bad.bearing_deg.push_back(0.0f);
+      if (f == "row_offset_px") bad.row_offset_px.pop_back();
+      try {
+        est->estimate(bad, h);
+        ADD_FAILURE() << name << " estimated from a scan with a bad " << f;
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string("the scan's ") + f), std::string::npos) << e.what();
+      }
+    }
+  }
+}

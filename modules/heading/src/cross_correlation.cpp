@@ -15,6 +15,7 @@ void CrossCorrelation::prepare(const ring::Ring& ring) {
 }
 
 void CrossCorrelation::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
+  requireConsistentScan(scan, "xcorr");
   const ring::Ring& ring = *ring_;
   const int n = ring.bins;
   out.p.assign(static_cast<std::size_t>(p_.bins), 0.0f);

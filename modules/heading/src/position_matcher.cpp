@@ -146,6 +146,7 @@ void PositionMatcher::prepare(const ring::Ring& ring) {
 }
 
 void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
+  requireConsistentScan(scan, "default");
   if (at_.empty()) {
     plain_.estimate(scan, out);
     return;

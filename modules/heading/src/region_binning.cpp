@@ -13,6 +13,7 @@ void RegionBinning::prepare(const ring::Ring& ring) {
 }
 
 void RegionBinning::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
+  requireConsistentScan(scan, "binning");
   const ring::Ring& ring = *ring_;
   const int n = ring.bins, regions = p_.regions;
   out.p.resize(static_cast<std::size_t>(p_.bins));

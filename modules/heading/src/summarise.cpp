@@ -21,7 +21,9 @@ void summarise(HeadingLikelihood& h) {
     part[k & 3] -= x > 0.0f ? x * std::log(x) : 0.0f;
   }
   const double ent = static_cast<double>((part[0] + part[1]) + (part[2] + part[3]));
-  h.confidence = static_cast<float>(std::clamp(1.0 - ent / std::log(static_cast<double>(n)), 0.0, 1.0));
+  // (below 1e-5 it is the rounding of the single-precision sum: a flat distribution reads 0 exactly)
+  const double conf = 1.0 - ent / std::log(static_cast<double>(n));
+  h.confidence = conf < 1e-5 ? 0.0f : static_cast<float>(std::min(conf, 1.0));
   const double w = h.binWidthDeg();
   const int win = std::max(1, static_cast<int>(std::lround(10.0 / w)));  // +-10 deg: a mode's extent
   const int sup = std::max(1, static_cast<int>(std::lround(15.0 / w)));  // modes at least 15 deg apart

@@ -24,7 +24,9 @@ class Estimator {
   /// Throws std::invalid_argument naming the ring's field when it is unusable (ring::findRingProblem).
   virtual void prepare(const ring::Ring& ring) = 0;
   /// Per-frame: writes a distribution with out.p.size() bins (360 unless configured). Allocates
-  /// nothing once `out` has its size.
+  /// nothing once `out` has its size. A scan without samples (the horizon outside the image) gives a
+  /// flat distribution; a scan whose arrays do not match its rows and cols throws
+  /// std::invalid_argument (requireConsistentScan).
   virtual void estimate(const HorizonScan& scan, HeadingLikelihood& out) = 0;
 };
 
@@ -36,6 +38,10 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
 /// Throws std::invalid_argument "<who>: the ring's <field> <problem>" unless ring::findRingProblem
 /// finds nothing (every method's prepare() calls it first).
 void requireUsableRing(const ring::Ring& ring, std::string_view who);
+
+/// Throws std::invalid_argument "<who>: the scan's <array> ..." when an array of `scan` does not
+/// match its rows and cols (a scan filled by a firmware's own code); O(1), on the per-frame path.
+void requireConsistentScan(const HorizonScan& scan, std::string_view who);
 
 /// Fills confidence and top modes of `h` from its bins (shared by every method).
 void summarise(HeadingLikelihood& h);
