@@ -43,7 +43,9 @@ function(natlm_add_test)
   target_compile_definitions(${A_NAME} PRIVATE NATLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                NATLM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   natlm_target_settings(${A_NAME})
-  gtest_discover_tests(${A_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${A_LABELS}")
+  # (PRE_TEST: listed when ctest runs, not right after linking, where a just-written binary can
+  # still be "text file busy" for the discovery step and fail the build)
+  gtest_discover_tests(${A_NAME} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${A_LABELS}")
 endfunction()
 
 # natlm_add_bench(NAME <n> SOURCES ... DEPS ...): a Google Benchmark binary (not run by CTest).
