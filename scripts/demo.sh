@@ -10,9 +10,9 @@ natlm=build/bin/natlm
 out=${NATLM_DEMO_OUT:-build/demo}
 mkdir -p "$out"
 echo "== heading pipeline on data/sample"
-$natlm ring build --dataset data/sample --out "$out/ring.yml"
+$natlm ring build --dataset data/sample --out "$out/ring.yml" --picture "$out/ring.png"
 $natlm locate --dataset data/sample --ring "$out/ring.yml" --method all --out "$out/results.jsonl"
-$natlm evaluate --dataset data/sample --results "$out/results.jsonl" --plots "$out/plots"
+$natlm evaluate --dataset data/sample --results "$out/results.jsonl" --plots "$out/plots" --ring "$out/ring.yml"
 if $natlm demo --help >/dev/null 2>&1; then
   echo "== simulated match"
   $natlm demo --out "$out/match" "$@"
