@@ -118,10 +118,15 @@ TEST(EveryMethod, RefusesAnUnusableRingAndNamesTheField) {
 
 TEST(EveryMethod, AScanWithoutSamplesIsFlatAndAMalformedOneIsRefused) {
   const auto world = test::SegmentWorld::random(3, 24);
-  const auto ring = test::ringOf(world);
-  for (const auto& name : heading::methodNames()) {
-    auto est = heading::makeEstimator(name);
-    est->prepare(ring);
+  const auto plainRing = test::ringOf(world);
+  auto distanceRing = plainRing;  // "default" then matches a grid of positions
+  distanceRing.distance_m.assign(static_cast<std::size_t>(distanceRing.bins), 6.0f);
+  auto names = heading::methodNames();
+  names.emplace_back("default with distances");
+  for (const auto& name : names) {
+    const bool distances = name == "default with distances";
+    auto est = heading::makeEstimator(distances ? "default" : name);
+    est->prepare(distances ? distanceRing : plainRing);
     HeadingLikelihood h;
     h.p.assign(360, 0.0f);
     HorizonScan empty = test::scanOf(world, 40.0);
@@ -143,5 +148,8 @@ TEST(EveryMethod, AScanWithoutSamplesIsFlatAndAMalformedOneIsRefused) {
         EXPECT_NE(std::string(e.what()).find(std::string("the scan's ") + f), std::string::npos) << e.what();
       }
     }
+    // and a usable scan afterwards still gives an answer
+    est->estimate(test::scanOf(world, 40.0), h);
+    EXPECT_GT(h.confidence, 0.0f) << name;
   }
 }

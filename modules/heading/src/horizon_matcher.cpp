@@ -211,6 +211,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
 void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
 
 double HorizonMatcher::screen(const HorizonScan& scan) {
+  if (scan.cols < 2 || scan.rows < 1) return -1e30;  // (no band: see score())
   buildColumnBoxes(scan);  // sums the band's rows too, unless another matcher's band is read
   double best = -1e30;
   for (const auto& h : hyps_) {
@@ -221,6 +222,9 @@ double HorizonMatcher::screen(const HorizonScan& scan) {
 }
 
 bool HorizonMatcher::score(const HorizonScan& scan) {
+  // A band without two columns (the horizon outside the image) has no geometry to build: it says
+  // nothing.
+  if (scan.cols < 2 || scan.rows < 1) return false;
   // The band's rows are summed on the way, or read from the owner of the band, who has
   // integrated this scan.
   buildColumnBoxes(scan);
