@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -134,13 +135,19 @@ TEST(EveryMethod, AScanWithoutSamplesIsFlatAndAMalformedOneIsRefused) {
     est->estimate(empty, h);
     for (float x : h.p) ASSERT_NEAR(x, 1.0f / 360.0f, 1e-6f) << name;
     EXPECT_EQ(h.confidence, 0.0f) << name;
-    for (const char* field : {"y", "valid", "bearing_deg", "row_offset_px"}) {
+    for (const char* field : {"y", "valid", "bearing_deg", "row_offset_px", "u", "v", "bearing_deg "}) {
       HorizonScan bad = test::scanOf(world, 40.0);
-      const std::string f = field;
+      std::string f = field;
       if (f == "y") bad.y.pop_back();
       if (f == "valid") bad.valid.clear();
       if (f == "bearing_deg") bad.bearing_deg.push_back(0.0f);
       if (f == "row_offset_px") bad.row_offset_px.pop_back();
+      if (f == "u") bad.u[bad.u.size() / 2] = std::nanf("");  // non-finite values
+      if (f == "v") bad.v.back() = std::numeric_limits<float>::infinity();
+      if (f == "bearing_deg ") {
+        bad.bearing_deg.front() = std::nanf("");
+        f = "bearing_deg";
+      }
       try {
         est->estimate(bad, h);
         ADD_FAILURE() << name << " estimated from a scan with a bad " << f;
@@ -148,6 +155,10 @@ TEST(EveryMethod, AScanWithoutSamplesIsFlatAndAMalformedOneIsRefused) {
         EXPECT_NE(std::string(e.what()).find(std::string("the scan's ") + f), std::string::npos) << e.what();
       }
     }
+    // A scan marked finite (the horizon sampler's) is not searched for NaN: the flag is the promise.
+    HorizonScan marked = test::scanOf(world, 40.0);
+    marked.finite = true;
+    EXPECT_NO_THROW(est->estimate(marked, h)) << name;
     // and a usable scan afterwards still gives an answer
     est->estimate(test::scanOf(world, 40.0), h);
     EXPECT_GT(h.confidence, 0.0f) << name;

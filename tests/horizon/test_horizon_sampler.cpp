@@ -108,6 +108,11 @@ TEST(HorizonSampler, RejectsBadLines) {
                std::invalid_argument);
   EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, -500, 319, -500}, cam()), scan),
                std::invalid_argument);
+  EXPECT_FALSE(scan.finite);  // a frame that failed leaves no promise behind
+  auto infinite = cam();
+  infinite.fx = INFINITY;
+  EXPECT_THROW(s.sample(horizon::frameFromMat(img, {0, 100, 319, 100}, infinite), scan),
+               std::invalid_argument);
 }
 
 namespace {

@@ -10,23 +10,6 @@
 
 namespace natlm::heading {
 
-void requireConsistentScan(const HorizonScan& scan, std::string_view who) {
-  const auto cells =
-      static_cast<std::size_t>(std::max(scan.rows, 0)) * static_cast<std::size_t>(std::max(scan.cols, 0));
-  const char* bad = scan.rows < 0 || scan.cols < 0                                     ? "rows and cols"
-                    : scan.row_offset_px.size() != static_cast<std::size_t>(scan.rows) ? "row_offset_px"
-                    : scan.bearing_deg.size() != static_cast<std::size_t>(scan.cols)   ? "bearing_deg"
-                    : scan.y.size() != cells                                           ? "y"
-                    : scan.u.size() != cells                                           ? "u"
-                    : scan.v.size() != cells                                           ? "v"
-                    : scan.valid.size() != cells                                       ? "valid"
-                                                                                       : nullptr;
-  if (bad)  // (a message only on the way out: nothing is built on the per-frame path otherwise)
-    throw std::invalid_argument(std::string(who) + ": the scan's " + bad + " does not match its " +
-                                std::to_string(scan.rows) + " rows and " + std::to_string(scan.cols) +
-                                " cols");
-}
-
 void requireUsableRing(const ring::Ring& ring, std::string_view who) {
   if (const auto problem = ring::findRingProblem(ring))
     throw std::invalid_argument(std::string(who) + ": the ring's " + problem->field + " " + problem->message);

@@ -64,6 +64,7 @@ int sampleBand(const ImageView& im, const float* lu, const float* lv, const floa
 }  // namespace
 
 void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
+  out.finite = false;  // (until the band is written)
   const ImageView& im = frame.image;
   const CameraIntrinsics& k = frame.intrinsics;
   if (!im.data || im.width < 2 || im.height < 2) throw std::invalid_argument("empty image");
@@ -75,7 +76,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const HorizonLine& h = frame.horizon;
   if (!std::isfinite(h.u0) || !std::isfinite(h.v0) || !std::isfinite(h.u1) || !std::isfinite(h.v1))
     throw std::invalid_argument("horizon line is not finite");
-  if (!(k.fx > 0.0) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
+  if (!(k.fx > 0.0) || !std::isfinite(k.fx) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
     throw std::invalid_argument("bad intrinsics");
   double du = h.u1 - h.u0, dv = h.v1 - h.v0;
   const double len = std::hypot(du, dv);
@@ -127,6 +128,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const int validCount = sampleBand(im, lu, lv, kc, fnu, fnv, fs, avx2_, out);
   if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
+  out.finite = true;  // (interpolated 8-bit pixels and finite geometry: the estimators need not check)
 }
 
 }  // namespace natlm::horizon

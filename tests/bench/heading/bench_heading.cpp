@@ -21,7 +21,8 @@ void runEstimator(benchmark::State& state, natlm::heading::Estimator& est, doubl
   // position of its grid (docs/heading.md).
   if (distance_m > 0.0)
     ring.distance_m.assign(static_cast<std::size_t>(ring.bins), static_cast<float>(distance_m));
-  const auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
+  auto scan = natlm::test::scanOf(world, 123.0, 320, 299.0, 45);
+  scan.finite = true;  // as the horizon sampler delivers it (its values need no check for NaN)
   est.prepare(ring);
   natlm::HeadingLikelihood h;
   h.p.assign(360, 0.0f);

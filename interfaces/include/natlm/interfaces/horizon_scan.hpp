@@ -23,6 +23,10 @@ struct HorizonScan {
   std::vector<float> bearing_deg;   ///< [cols], bearing relative to the optical axis, CCW (left) +
   std::vector<float> y, u, v;       ///< [rows*cols], 0..255
   std::vector<std::uint8_t> valid;  ///< [rows*cols], 1 = inside the image and usable
+  /// true: every value is finite by construction (horizon::HorizonSampler sets it on each sample), so
+  /// the estimators skip their per-frame check for NaN and infinities. Leave it false in a scan filled
+  /// by other code: the check then runs (about a microsecond per frame).
+  bool finite = false;
 
   void reserve(int max_rows, int max_cols) {
     const auto n = static_cast<std::size_t>(max_rows) * static_cast<std::size_t>(max_cols);

@@ -40,7 +40,8 @@ std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* 
 void requireUsableRing(const ring::Ring& ring, std::string_view who);
 
 /// Throws std::invalid_argument "<who>: the scan's <array> ..." when an array of `scan` does not
-/// match its rows and cols (a scan filled by a firmware's own code); O(1), on the per-frame path.
+/// match its rows and cols, or, unless `scan.finite` is set (the horizon sampler's scans), holds a NaN
+/// or an infinity: a scan filled by a firmware's own code. O(1) for the sampler's scans.
 void requireConsistentScan(const HorizonScan& scan, std::string_view who);
 
 /// Fills confidence and top modes of `h` from its bins (shared by every method).
