@@ -70,3 +70,20 @@ TEST(Dataset, ImageErrorsNameTheImage) {
   EXPECT_THROW(dataset::loadDataset((d / "nowhere").string()), InputError);
   std::filesystem::remove_all(d);
 }
+
+TEST(Dataset, WritePngWritesWhatReadsBackAndNamesAPathItCannotWrite) {
+  const auto d = test::tempDir("png");
+  const cv::Mat img(12, 20, CV_8UC3, cv::Scalar(10, 200, 30));
+  const std::string path = (d / "x.png").string();
+  dataset::writePng(path, img);
+  const cv::Mat back = cv::imread(path);
+  ASSERT_EQ(back.size(), img.size());
+  EXPECT_EQ(back.at<cv::Vec3b>(5, 5), cv::Vec3b(10, 200, 30));
+  const std::string bad = (d / "no" / "such" / "folder.png").string();
+  try {
+    dataset::writePng(bad, img);
+    ADD_FAILURE() << "wrote into a folder that does not exist";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+}

@@ -1,16 +1,12 @@
-// renderRingPicture / writeRingPicture: the panorama shows each bin's colour at its bearing (360 at
-// the left), gaps are hatched, the distance panel appears only for a ring that knows distances, and bad
-// input fails with a message.
+// renderRingPicture / renderRingView: the panorama shows each bin's colour at its bearing (360 at the
+// left), gaps are hatched, the distance panel appears only for a ring that knows distances, and bad
+// input fails with a message. (Writing it: dataset::writePng, tests/dataset.)
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
-#include "natlm/core/error.hpp"
 #include "natlm/horizon/yuv.hpp"
 #include "natlm/ring/ring_picture.hpp"
 
@@ -104,22 +100,6 @@ TEST(RingPicture, BadInputFailsWithAMessage) {
   wrong.u.pop_back();
   EXPECT_THROW(renderRingPicture(wrong), std::invalid_argument);
   EXPECT_THROW(renderRingPicture(testRing(), RingPictureStyle{0, 60}), std::invalid_argument);
-  const std::string bad = "/nonexistent-natlm-dir/ring.png";
-  try {
-    writeRingPicture(testRing(), bad);
-    FAIL() << "wrote into a folder that does not exist";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
-  }
-}
-
-TEST(RingPicture, WritesAPngThatReadsBack) {
-  const auto path = std::filesystem::temp_directory_path() / "natlm_test_ring_picture.png";
-  writeRingPicture(testRing(), path.string());
-  const cv::Mat back = cv::imread(path.string());
-  std::filesystem::remove(path);
-  ASSERT_FALSE(back.empty());
-  EXPECT_EQ(back.cols, 360 * RingPictureStyle{}.px_per_deg);
 }
 
 }  // namespace

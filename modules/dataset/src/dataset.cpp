@@ -199,4 +199,15 @@ cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const 
   return m;
 }
 
+void writePng(const std::string& path, const cv::Mat& img) {
+  // (OpenCV's default PNG settings: a stronger deflate level gains nothing on noisy frames)
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, img);
+  } catch (const cv::Exception& e) {
+    throw InputError(path, 0, "", std::string("cannot write PNG: ") + e.what());
+  }
+  if (!ok) throw InputError(path, 0, "", "cannot write PNG (does the folder exist and is it writable?)");
+}
+
 }  // namespace natlm::dataset

@@ -251,14 +251,4 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
   return img;
 }
 
-void writePng(const std::string& path, const cv::Mat& img) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, img);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, 0, "", std::string("cannot write PNG: ") + e.what());
-  }
-  if (!ok) throw InputError(path, 0, "", "cannot write PNG");
-}
-
 }  // namespace natlm::eval

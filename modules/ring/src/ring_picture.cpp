@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "natlm/core/error.hpp"
+#include "natlm/core/angles.hpp"
 #include "natlm/horizon/yuv.hpp"
 
 namespace natlm::ring {
@@ -36,16 +36,14 @@ void label(cv::Mat& img, const std::string& text, int x, int y) {
   cv::putText(img, text, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kText, 1, cv::LINE_AA);
 }
 
-bool usable(const Ring& ring) {
-  return ring.bins > 0 && ring.rows > 0 && ring.y.size() == sz(ring.rows) * sz(ring.bins) &&
-         ring.u.size() == ring.y.size() && ring.v.size() == ring.y.size() &&
-         ring.weight.size() == sz(ring.bins);
+// (throws naming the ring's problem: ring::findRingProblem)
+void requireUsable(const Ring& ring, const char* who) {
+  if (const auto problem = findRingProblem(ring))
+    throw std::invalid_argument(std::string(who) + ": the ring's " + problem->field + " " + problem->message);
 }
 
 int binAt(const Ring& ring, double deg) {
-  double d = std::fmod(deg, 360.0);
-  if (d < 0) d += 360.0;
-  return std::clamp(static_cast<int>(std::floor(d / ring.resolution_deg)), 0, ring.bins - 1);
+  return std::clamp(static_cast<int>(std::floor(wrap360(deg) / ring.resolution_deg)), 0, ring.bins - 1);
 }
 
 // Rows [y0, y0 + h) of img: column x shows bin binOf[x] of every ring row, gaps hatched.
@@ -65,8 +63,7 @@ void drawBand(const Ring& ring, const std::vector<int>& binOf, cv::Mat& img, int
 }  // namespace
 
 cv::Mat renderRingView(const Ring& ring, const std::vector<double>& bearing_deg, int height_px) {
-  if (!usable(ring))
-    throw std::invalid_argument("renderRingView: the ring is empty or its arrays do not match");
+  requireUsable(ring, "renderRingView");
   if (bearing_deg.empty() || height_px < 1 || height_px > 2000)
     throw std::invalid_argument("renderRingView: no bearings, or a height outside [1, 2000]");
   std::vector<int> binOf(bearing_deg.size());
@@ -78,15 +75,11 @@ cv::Mat renderRingView(const Ring& ring, const std::vector<double>& bearing_deg,
 
 int ringPictureColumn(double deg, const RingPictureStyle& style) {
   const int w = 360 * style.px_per_deg;
-  double d = std::fmod(deg, 360.0);
-  if (d < 0) d += 360.0;
-  return std::clamp(static_cast<int>(std::floor((360.0 - d) * style.px_per_deg)), 0, w - 1);
+  return std::clamp(static_cast<int>(std::floor((360.0 - wrap360(deg)) * style.px_per_deg)), 0, w - 1);
 }
 
 cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
-  if (!usable(ring))
-    throw std::invalid_argument(
-        "renderRingPicture: the ring is empty or its arrays do not match bins and rows");
+  requireUsable(ring, "renderRingPicture");
   if (style.px_per_deg < 1 || style.px_per_deg > 40 || style.band_height_px < 8 ||
       style.band_height_px > 2000)
     throw std::invalid_argument(
@@ -152,18 +145,6 @@ cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
     ticks(yDist + kDistanceH, yDist + kDistanceH + 4);
   }
   return img;
-}
-
-void writeRingPicture(const Ring& ring, const std::string& path, const RingPictureStyle& style) {
-  const cv::Mat img = renderRingPicture(ring, style);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, img);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, 0, "", std::string("cannot write the ring picture: ") + e.what());
-  }
-  if (!ok)
-    throw InputError(path, 0, "", "cannot write the ring picture (a .png path in a folder that exists?)");
 }
 
 }  // namespace natlm::ring

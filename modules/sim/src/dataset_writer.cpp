@@ -45,11 +45,6 @@ std::ofstream openOut(const std::string& path) {
 
 }  // namespace
 
-void writePng(const std::string& path, const cv::Mat& img) {
-  // OpenCV's default PNG settings: a stronger deflate level gains nothing on noisy frames.
-  if (!cv::imwrite(path, img)) throw InputError(path, 0, "", "cannot write image");
-}
-
 namespace {
 
 std::string horizonCells(const HorizonLine& h) {

@@ -7,6 +7,7 @@
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/dataset/dataset.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/ring/ring_picture.hpp"
@@ -86,7 +87,8 @@ int ringBuild(const std::vector<std::string>& args) {
       ring.bins, ring.resolution_deg, views.size(), report.gap_bins, report.gap_bins * ring.resolution_deg,
       report.largest_gap_deg, report.mean_overlap_disagreement, out.c_str());
   if (!picture.empty()) {
-    ring::writeRingPicture(ring, picture);  // (after the ring is saved: a bad path loses nothing)
+    dataset::writePng(picture,
+                      ring::renderRingPicture(ring));  // (after the ring is saved: a bad path loses nothing)
     std::printf("wrote %s\n", picture.c_str());
   }
   if (report.gap_bins > 0)
@@ -113,7 +115,7 @@ int ringShow(const std::vector<std::string>& args) {
   if (style.band_height_px < 8 || style.band_height_px > 2000)
     throw InputError("--height must be in [8, 2000], got " + std::to_string(style.band_height_px));
   const ring::Ring ring = ring::loadRing(ringPath);
-  ring::writeRingPicture(ring, out, style);
+  dataset::writePng(out, ring::renderRingPicture(ring, style));
   std::printf("wrote %s (%d bins at %.3f deg, %d rows)\n", out.c_str(), ring.bins, ring.resolution_deg,
               ring.rows);
   return 0;

@@ -76,4 +76,8 @@ Dataset loadDataset(const std::string& dir);
 /// naming the image (and `line` of the CSV that named it) for a missing, corrupt or wrong-size file.
 cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const std::string& csv);
 
+/// Writes `img` as PNG (the image files, plots and pictures every tool writes). Throws InputError
+/// naming `path` when it cannot be written (a folder that does not exist, a full disk).
+void writePng(const std::string& path, const cv::Mat& img);
+
 }  // namespace natlm::dataset

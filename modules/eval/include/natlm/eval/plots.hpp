@@ -44,7 +44,7 @@ std::vector<const dataset::FrameRecord*> missesToPlot(const dataset::Dataset& ds
 /// A file name for a frame's plot: "<index>_<image stem, [A-Za-z0-9_-] only>.png".
 std::string framePlotName(int index, const std::string& image);
 
-/// Writes `img` as PNG; throws InputError naming the path on failure.
-void writePng(const std::string& path, const cv::Mat& img);
+/// Writes `img` as PNG (dataset::writePng); throws InputError naming the path on failure.
+using dataset::writePng;
 
 }  // namespace natlm::eval

@@ -32,7 +32,4 @@ int ringPictureColumn(double deg, const RingPictureStyle& style);
 /// an empty ring, no bearings or a height outside [1, 2000].
 cv::Mat renderRingView(const Ring& ring, const std::vector<double>& bearing_deg, int height_px);
 
-/// Renders and writes the picture as PNG; throws InputError naming `path` when it cannot be written.
-void writeRingPicture(const Ring& ring, const std::string& path, const RingPictureStyle& style = {});
-
 }  // namespace natlm::ring

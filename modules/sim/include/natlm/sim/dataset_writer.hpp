@@ -9,6 +9,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "natlm/dataset/dataset.hpp"
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
 
@@ -44,8 +45,8 @@ struct FramesOptions {
 void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,
                         const std::string& dir);
 
-/// Writes a PNG. Throws InputError naming the path.
-void writePng(const std::string& path, const cv::Mat& img);
+/// Writes a PNG (dataset::writePng). Throws InputError naming the path.
+using dataset::writePng;
 
 /// Formats `v` with 3 decimals ("-0.000" printed as "0.000").
 std::string fmt3(double v);
