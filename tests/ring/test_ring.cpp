@@ -110,6 +110,32 @@ TEST(RingFile, SavingAnInconsistentRingNamesTheArrayAndWritesNothing) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RingFile, AFileWithANegativeWeightNamesTheFileAndTheField) {
+  // What findRingProblem refuses loadRing refuses too, so a loaded ring passes every prepare().
+  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ringneg_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "neg.yml").string();
+  auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
+  ring::saveRing(ring, path);
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  const auto at = text.find("weight:");
+  ASSERT_NE(at, std::string::npos);
+  const auto data = text.find("data: [", at);
+  ASSERT_NE(data, std::string::npos);
+  text.insert(data + 7, "-");  // the first weight made negative
+  std::ofstream(path) << text;
+  try {
+    ring::loadRing(path);
+    ADD_FAILURE() << "loaded a negative weight";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("neg.yml"), std::string::npos) << e.what();
+    EXPECT_EQ(e.field(), "weight") << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
   // A ring file with distances, mutated many ways: it loads into a consistent ring or fails with an
   // InputError naming the file, never with anything else.

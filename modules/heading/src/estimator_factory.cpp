@@ -10,11 +10,6 @@
 
 namespace natlm::heading {
 
-void requireUsableRing(const ring::Ring& ring, std::string_view who) {
-  if (const auto problem = ring::findRingProblem(ring))
-    throw std::invalid_argument(std::string(who) + ": the ring's " + problem->field + " " + problem->message);
-}
-
 PositionMatcher::Params loadDefaultParams(const Config* params) {
   HorizonMatcher::Params p;
   if (params) p.bins = params->integer("bins", 8, 3600);

@@ -1,5 +1,6 @@
 // findRingProblem (ring.hpp): what a ring assembled outside loadRing() may get wrong.
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ std::optional<RingProblem> findRingProblem(const Ring& ring) {
   if (!ring.distance_m.empty())
     if (auto p = checkArray(ring.distance_m, bins, "distance_m", true)) return p;
   return std::nullopt;
+}
+
+void requireUsableRing(const Ring& ring, std::string_view who) {
+  if (const auto problem = findRingProblem(ring))
+    throw std::invalid_argument(std::string(who) + ": the ring's " + problem->field + " " + problem->message);
 }
 
 }  // namespace natlm::ring

@@ -29,10 +29,7 @@ std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const
     throw InputError(path, 0, key,
                      "has size " + std::to_string(m.rows) + "x" + std::to_string(m.cols) + ", expected " +
                          std::to_string(rows) + "x" + std::to_string(cols) + " floats");
-  std::vector<float> out(m.begin<float>(), m.end<float>());
-  for (float x : out)
-    if (!std::isfinite(x)) throw InputError(path, 0, key, "holds a non-finite value");
-  return out;
+  return {m.begin<float>(), m.end<float>()};  // (values: findRingProblem, once the ring is read)
 }
 
 }  // namespace
@@ -105,11 +102,10 @@ Ring readRing(const cv::FileNode& root, const std::string& path) {
   ring.v = readMat(root, path, "v", ring.rows, ring.bins);
   ring.weight = readMat(root, path, "weight", 1, ring.bins);
   ring.stability = readMat(root, path, "stability", 1, ring.bins);
-  if (!root["distance_m"].empty()) {
-    ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
-    for (float d : ring.distance_m)
-      if (d < 0.0f) throw InputError(path, 0, "distance_m", "holds a negative distance (0 means unknown)");
-  }
+  if (!root["distance_m"].empty()) ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
+  // Non-finite values, negative weights or distances (0 means unknown): the checks every user of a
+  // ring makes, so a loaded ring always passes them.
+  if (const auto problem = findRingProblem(ring)) throw InputError(path, 0, problem->field, problem->message);
   return ring;
 }
 }  // namespace

@@ -36,12 +36,6 @@ void label(cv::Mat& img, const std::string& text, int x, int y) {
   cv::putText(img, text, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kText, 1, cv::LINE_AA);
 }
 
-// (throws naming the ring's problem: ring::findRingProblem)
-void requireUsable(const Ring& ring, const char* who) {
-  if (const auto problem = findRingProblem(ring))
-    throw std::invalid_argument(std::string(who) + ": the ring's " + problem->field + " " + problem->message);
-}
-
 int binAt(const Ring& ring, double deg) {
   return std::clamp(static_cast<int>(std::floor(wrap360(deg) / ring.resolution_deg)), 0, ring.bins - 1);
 }
@@ -63,7 +57,7 @@ void drawBand(const Ring& ring, const std::vector<int>& binOf, cv::Mat& img, int
 }  // namespace
 
 cv::Mat renderRingView(const Ring& ring, const std::vector<double>& bearing_deg, int height_px) {
-  requireUsable(ring, "renderRingView");
+  requireUsableRing(ring, "renderRingView");
   if (bearing_deg.empty() || height_px < 1 || height_px > 2000)
     throw std::invalid_argument("renderRingView: no bearings, or a height outside [1, 2000]");
   std::vector<int> binOf(bearing_deg.size());
@@ -79,7 +73,7 @@ int ringPictureColumn(double deg, const RingPictureStyle& style) {
 }
 
 cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
-  requireUsable(ring, "renderRingPicture");
+  requireUsableRing(ring, "renderRingPicture");
   if (style.px_per_deg < 1 || style.px_per_deg > 40 || style.band_height_px < 8 ||
       style.band_height_px > 2000)
     throw std::invalid_argument(

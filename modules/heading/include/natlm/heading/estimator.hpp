@@ -35,9 +35,8 @@ std::vector<std::string> methodNames();
 /// Creates a method. `params` may be null (built-in defaults); unknown names throw.
 std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params = nullptr);
 
-/// Throws std::invalid_argument "<who>: the ring's <field> <problem>" unless ring::findRingProblem
-/// finds nothing (every method's prepare() calls it first).
-void requireUsableRing(const ring::Ring& ring, std::string_view who);
+/// Every method's prepare() calls it first (ring.hpp).
+using ring::requireUsableRing;
 
 /// Throws std::invalid_argument "<who>: the scan's <array> ..." when an array of `scan` does not
 /// match its rows and cols, or, unless `scan.finite` is set (the horizon sampler's scans), holds a NaN

@@ -3,6 +3,7 @@
 // Bin k holds the colour seen from the field centre at bearing k * resolution_deg (CCW from +x).
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "natlm/interfaces/horizon_scan.hpp"
@@ -60,6 +61,8 @@ struct RingProblem {
 /// ring can be matched and saved. `stability` and `distance_m` may be empty (unknown). Every
 /// estimator's prepare() and saveRing() check this; a ring from loadRing() always passes.
 std::optional<RingProblem> findRingProblem(const Ring& ring);
+/// Throws std::invalid_argument "<who>: the ring's <field> <problem>" when findRingProblem finds one.
+void requireUsableRing(const Ring& ring, std::string_view who);
 
 /// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension). Throws InputError naming the
 /// array whose size does not match `bins` and `rows` (nothing is written then); an empty `stability`
