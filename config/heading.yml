@@ -29,6 +29,7 @@ default:                  # the project's estimator (docs/heading.md)
   min_contrast: 2.0       # line standard deviation (0..255) below which a channel is ignored, [0, 255]
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
+  kernel_isa: "auto"      # vector code: auto (the fastest this CPU runs), avx512, avx2, sse2 (a Nao V6), portable; the same output, only the time differs
   mean_weight: 0.45       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
   mean_chroma_tol: 20.0   # difference of 128 (U - 128) / Y (and of V) costing mean_weight, 0..255 units at Y 128, [0.1, 255]
   mean_luma_ratio: 1.6    # brightness ratio costing mean_weight where the rows disagree (the vertical profile of brightness), [1.01, 100]

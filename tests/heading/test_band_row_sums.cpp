@@ -41,7 +41,7 @@ TEST(BandRowSums, EveryVersionEqualsTheDirectSum) {
     }
     const int one = 128;
     const auto want = direct(y, u, v, ok, one);
-    for (KernelIsa isa : {KernelIsa::kPortable, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
+    for (KernelIsa isa : {KernelIsa::kPortable, KernelIsa::kSse2, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
       if (!natlm::heading::bandRowSumsSupported(isa)) continue;
       std::vector<std::int32_t> planes(4 * static_cast<std::size_t>(cols + 4)), row(want.size(), -1);
       natlm::heading::bandRowSums(isa, y.data(), u.data(), v.data(), ok.data(), cols, one, planes.data(),

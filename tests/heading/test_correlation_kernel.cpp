@@ -1,12 +1,19 @@
 // The default estimator's correlation kernels: every version this CPU runs against a direct sum, the
-// fixed-point one against the float one, and the run-time choice.
+// fixed-point one against the float one, the run-time choice and the configured one (kernel_isa).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
+
+#include "natlm/core/config.hpp"
+#include "natlm/heading/estimator.hpp"
 
 #include "natlm/heading/correlation_kernel.hpp"
 #include "natlm/heading/fast_math.hpp"
@@ -18,7 +25,7 @@ using heading::KernelIsa;
 
 namespace {
 
-const KernelIsa kAll[] = {KernelIsa::kPortable, KernelIsa::kAvx2, KernelIsa::kAvx512};
+const KernelIsa kAll[] = {KernelIsa::kPortable, KernelIsa::kSse2, KernelIsa::kAvx2, KernelIsa::kAvx512};
 
 // A ring of `total` values in [0, 255] and a line with zero mean, as the estimator makes them.
 struct Inputs {
@@ -119,8 +126,8 @@ TEST(CorrelationKernel, EveryVersionEqualsTheDirectSum) {
           ASSERT_NEAR(acc[static_cast<std::size_t>(c)], ref, 1e-5 * (1.0 + std::fabs(ref)) * span)
               << heading::kernelIsaName(isa) << " n " << n << " span " << span << " c " << c;
         }
-        // The two FMA versions add in the same order: the same bits.
-        if (isa != KernelIsa::kPortable) {
+        // The two FMA versions add in the same order: the same bits (sse2 runs the portable code).
+        if (isa == KernelIsa::kAvx2 || isa == KernelIsa::kAvx512) {
           acc.resize(static_cast<std::size_t>(n));
           if (fma.empty())
             fma = acc;
@@ -297,5 +304,53 @@ TEST(CorrelationKernel, FixedPointAndFloatMatchersAgree) {
     EXPECT_LT(mean, 5e-4);
     EXPECT_EQ(std::max_element(a.begin(), a.end()) - a.begin(),
               std::max_element(b.begin(), b.end()) - b.begin());
+  }
+}
+
+TEST(CorrelationKernel, EveryKernelChoiceGivesTheSameDistribution) {
+  // default.kernel_isa picks the vector code only: integer sums and the same float epilogue, so the
+  // distribution is the same to the bit whichever version this CPU runs (here: all it can).
+  const auto world = test::SegmentWorld::random(4, 30);
+  const auto ring = test::ringOf(world);
+  const auto scan = test::scanOf(world, 77.0);
+  auto run = [&](const std::string& isa) {
+    heading::HorizonMatcher::Params p;
+    p.kernel_isa = isa;
+    heading::HorizonMatcher m(p);
+    m.prepare(ring);
+    HeadingLikelihood h;
+    h.p.assign(360, 0.0f);
+    m.estimate(scan, h);
+    return h.p;
+  };
+  const auto want = run("auto");
+  ASSERT_GT(*std::max_element(want.begin(), want.end()), 10.0f / 360.0f);  // (a peaked view)
+  int ran = 0;
+  for (KernelIsa isa : kAll) {
+    const std::string name(heading::kernelIsaName(isa));
+    if (!heading::fixedKernelIsaSupported(isa)) {
+      EXPECT_THROW(run(name), std::invalid_argument) << name << " does not run here";
+      continue;
+    }
+    EXPECT_EQ(run(name), want) << name;
+    ++ran;
+  }
+  EXPECT_GE(ran, 1);
+  // Unknown names are refused when the matcher is made, and in a config file with the key named.
+  heading::HorizonMatcher::Params bad;
+  bad.kernel_isa = "avx3";
+  EXPECT_THROW(heading::HorizonMatcher{bad}, std::invalid_argument);
+  const std::string path = std::string(NATLM_SOURCE_DIR) + "/config/heading.yml";
+  std::ifstream in(path);
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = yaml.find("kernel_isa: \"auto\"");
+  ASSERT_NE(at, std::string::npos) << path << " names kernel_isa";
+  yaml.replace(at, 18, "kernel_isa: \"avx3\"");
+  const Config edited = Config::fromString(yaml, "edited");
+  try {
+    (void)heading::makeEstimator("default", &edited);
+    ADD_FAILURE() << "an unknown kernel_isa was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("default.kernel_isa"), std::string::npos) << e.what();
   }
 }

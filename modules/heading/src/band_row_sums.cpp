@@ -131,6 +131,7 @@ __attribute__((target("avx2"))) void avx2(const float* y, const float* u, const 
 bool bandRowSumsSupported(KernelIsa isa) {
   if (isa == KernelIsa::kPortable) return true;
 #if NATLM_ROW_SUMS_X86
+  if (isa == KernelIsa::kSse2) return true;  // (the portable code, built for the x86-64 baseline)
   return __builtin_cpu_supports("avx2");
 #else
   return false;
@@ -140,7 +141,7 @@ bool bandRowSumsSupported(KernelIsa isa) {
 void bandRowSums(KernelIsa isa, const float* y, const float* u, const float* v, const std::uint8_t* ok,
                  int cols, int one, std::int32_t* planes, std::int32_t* row) {
 #if NATLM_ROW_SUMS_X86
-  if (isa != KernelIsa::kPortable) {
+  if (isa == KernelIsa::kAvx2 || isa == KernelIsa::kAvx512) {
     avx2(y, u, v, ok, cols, one, row);
     return;
   }

@@ -129,6 +129,8 @@ bool kernelIsaSupported(KernelIsa isa) {
     case KernelIsa::kPortable:
       return true;
 #if NATLM_KERNEL_X86
+    case KernelIsa::kSse2:
+      return true;  // (the portable code, built for the x86-64 baseline)
     case KernelIsa::kAvx2:
       return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case KernelIsa::kAvx512:
@@ -153,9 +155,20 @@ std::string_view kernelIsaName(KernelIsa isa) {
       return "avx512";
     case KernelIsa::kAvx2:
       return "avx2";
+    case KernelIsa::kSse2:
+      return "sse2";
     default:
       return "portable";
   }
+}
+
+bool kernelIsaFromName(std::string_view name, KernelIsa& isa) {
+  for (KernelIsa k : {KernelIsa::kPortable, KernelIsa::kSse2, KernelIsa::kAvx2, KernelIsa::kAvx512})
+    if (name == kernelIsaName(k)) {
+      isa = k;
+      return true;
+    }
+  return false;
 }
 
 namespace {

@@ -174,6 +174,50 @@ __attribute__((target("avx2"))) void fixedAvx2(const std::int16_t* line, int spa
     }
   }
 }
+
+// What a CPU without AVX runs (the Nao V6's Atom): pmaddwd on four lanes, the same 12 accumulators
+// (x86-64 has 16 SSE registers), 48 shifts per pass.
+void fixedSse2(const std::int16_t* line, int span, const std::int32_t* ring, int n, const Epilogue& ep) {
+  const Epilogue e = ep;  // a local copy: the stores to score cannot alias it
+  constexpr int kLanes = 4;
+  const int pairs = (span + 1) / 2;
+  for (int c0 = 0; c0 < n; c0 += kRegs * kLanes) {
+    __m128i a[kRegs];
+#pragma GCC unroll 12
+    for (int t = 0; t < kRegs; ++t) a[t] = _mm_setzero_si128();
+    for (int m = 0; m < pairs; ++m) {
+      const __m128i l = _mm_set1_epi32(pairAt(line, m));
+      const std::int32_t* r = ring + c0 + 2 * m;
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t)
+        a[t] = _mm_add_epi32(
+            a[t], _mm_madd_epi16(l, _mm_loadu_si128(reinterpret_cast<const __m128i*>(r + t * kLanes))));
+    }
+    if (e.acc != nullptr) {
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t)
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(e.acc + c0 + t * kLanes), a[t]);
+    } else {
+      const __m128 k = _mm_set1_ps(e.k), floor = _mm_set1_ps(e.floor), kl = _mm_set1_ps(e.kl);
+      if (e.mi != nullptr) {  // a part of a line: no floor, the mean term off
+#pragma GCC unroll 12
+        for (int t = 0; t < kRegs; ++t) {
+          const int c = c0 + t * kLanes;
+          const __m128 z = _mm_mul_ps(_mm_mul_ps(k, _mm_cvtepi32_ps(a[t])), _mm_loadu_ps(e.inv + c));
+          const __m128 m = _mm_mul_ps(kl, _mm_loadu_ps(e.mi + c));
+          _mm_storeu_ps(e.score + c, _mm_add_ps(_mm_loadu_ps(e.score + c), _mm_sub_ps(z, m)));
+        }
+        continue;
+      }
+#pragma GCC unroll 12
+      for (int t = 0; t < kRegs; ++t) {
+        const int c = c0 + t * kLanes;
+        const __m128 z = _mm_mul_ps(_mm_mul_ps(k, _mm_cvtepi32_ps(a[t])), _mm_loadu_ps(e.inv + c));
+        _mm_storeu_ps(e.score + c, _mm_add_ps(_mm_loadu_ps(e.score + c), _mm_max_ps(z, floor)));
+      }
+    }
+  }
+}
 #endif
 
 void run(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* ring, int n,
@@ -181,6 +225,7 @@ void run(KernelIsa isa, const std::int16_t* line, int span, const std::int32_t* 
 #if NATLM_FIXED_X86
   if (isa == KernelIsa::kAvx512) return fixedAvx512(line, span, ring, n, e);
   if (isa == KernelIsa::kAvx2) return fixedAvx2(line, span, ring, n, e);
+  if (isa == KernelIsa::kSse2) return fixedSse2(line, span, ring, n, e);
 #endif
   (void)isa;
   fixedPortable(line, span, ring, n, e);
@@ -193,12 +238,13 @@ bool fixedKernelIsaSupported(KernelIsa isa) {
   if (isa == KernelIsa::kAvx512)
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
   if (isa == KernelIsa::kAvx2) return __builtin_cpu_supports("avx2");
+  if (isa == KernelIsa::kSse2) return true;
 #endif
   return isa == KernelIsa::kPortable;
 }
 
 KernelIsa bestFixedKernelIsa() {
-  for (KernelIsa isa : {KernelIsa::kAvx512, KernelIsa::kAvx2})
+  for (KernelIsa isa : {KernelIsa::kAvx512, KernelIsa::kAvx2, KernelIsa::kSse2})
     if (fixedKernelIsaSupported(isa)) return isa;
   return KernelIsa::kPortable;
 }

@@ -4,6 +4,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/heading/baselines.hpp"
+#include "natlm/heading/correlation_kernel.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
 #include "natlm/heading/position_matcher.hpp"
@@ -37,6 +38,10 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.parallax_blur_deg = c.number("parallax_blur_deg", 0.0, 30.0);
     p.min_contrast = c.number("min_contrast", 0.0, 255.0);
     p.fixed_point = c.boolean("fixed_point");
+    p.kernel_isa = c.stringOr("kernel_isa", "auto");
+    if (KernelIsa isa{}; p.kernel_isa != "auto" && !kernelIsaFromName(p.kernel_isa, isa))
+      throw ConfigError(c.origin() + ": key 'default.kernel_isa' is '" + p.kernel_isa +
+                        "', not one of auto, avx512, avx2, sse2, portable");
     p.mean_weight = c.number("mean_weight", 0.0, 100.0);
     p.mean_chroma_tol = c.number("mean_chroma_tol", 0.1, 255.0);
     p.mean_luma_ratio = c.number("mean_luma_ratio", 1.01, 100.0);

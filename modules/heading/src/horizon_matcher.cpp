@@ -41,6 +41,9 @@ void expInPlace(float* x, int n) {
 
 HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (p_.bins < 8 || p_.bins > 3600) throw std::invalid_argument("bins must be in [8, 3600]");
+  if (KernelIsa isa{}; p_.kernel_isa != "auto" && !kernelIsaFromName(p_.kernel_isa, isa))
+    throw std::invalid_argument("kernel_isa '" + p_.kernel_isa +
+                                "' is not one of auto, avx512, avx2, sse2, portable");
   if (p_.work_bins < 36 || p_.work_bins > 3600)
     throw std::invalid_argument("work_bins must be in [36, 3600]");
   if (p_.scales.empty() || p_.ring_rows_px.empty() || p_.offsets_px.empty())
@@ -187,6 +190,14 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   acc_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
   isa_ = p_.fixed_point ? bestFixedKernelIsa() : bestKernelIsa();
   sumsIsa_ = bandRowSumsSupported(KernelIsa::kAvx2) ? KernelIsa::kAvx2 : KernelIsa::kPortable;
+  if (p_.kernel_isa != "auto") {  // a version asked for: the kernel's, and nothing wider for the row sums
+    KernelIsa want = KernelIsa::kPortable;
+    kernelIsaFromName(p_.kernel_isa, want);  // (the constructor checked the name)
+    if (!(p_.fixed_point ? fixedKernelIsaSupported(want) : kernelIsaSupported(want)))
+      throw std::invalid_argument("kernel_isa '" + p_.kernel_isa + "' does not run on this CPU");
+    isa_ = want;
+    if (want == KernelIsa::kPortable || want == KernelIsa::kSse2) sumsIsa_ = want;
+  }
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
   hypTop_.assign(hyps_.size(), 0.0);

@@ -15,7 +15,7 @@ namespace natlm::heading {
 void bandRowSums(KernelIsa isa, const float* y, const float* u, const float* v, const std::uint8_t* ok,
                  int cols, int one, std::int32_t* planes, std::int32_t* row);
 
-/// Whether `isa`'s version runs here (kAvx2 and kAvx512 both take the AVX2 one).
+/// Whether `isa`'s version runs here (kAvx2 and kAvx512 both take the AVX2 one, kSse2 the portable one).
 bool bandRowSumsSupported(KernelIsa isa);
 
 }  // namespace natlm::heading

@@ -1,6 +1,9 @@
 #pragma once
 // The default estimator's hot loop: acc[c] = sum_j line[j] * ring[c + j] for every shift c, in float,
 // with hand-vectorised versions for AVX-512 and AVX2+FMA chosen at run time (docs/heading.md, "Speed").
+// kSse2 names what every x86-64 CPU runs (the Nao V6's Atom E3845 has SSE4.2 but no AVX): the
+// fixed-point kernel has its own SSE2 version, the float kernel and the band's row sums run their
+// portable code there (compiled for the x86-64 baseline, SSE2).
 // All versions add the terms of one shift in the order j = 0, 1, ..., so the two FMA versions give
 // bit-identical results; the portable one (no FMA) differs in the last bits only.
 #include <cstdint>
@@ -8,7 +11,7 @@
 
 namespace natlm::heading {
 
-enum class KernelIsa { kPortable, kAvx2, kAvx512 };
+enum class KernelIsa { kPortable, kSse2, kAvx2, kAvx512 };
 
 /// Shifts computed per pass (12 AVX-512 registers of 16 floats): `acc` must hold n rounded up to a
 /// multiple of this, and `ring` must be readable up to that many entries plus `span` past its start.
@@ -22,6 +25,8 @@ bool kernelIsaSupported(KernelIsa isa);
 /// The fastest version this CPU runs.
 KernelIsa bestKernelIsa();
 std::string_view kernelIsaName(KernelIsa isa);
+/// The version named `name` ("portable", "sse2", "avx2", "avx512"); false for any other name.
+bool kernelIsaFromName(std::string_view name, KernelIsa& isa);
 
 /// acc[c] = sum_{j < span} line[j] * ring[c + j] for c in [0, n); entries up to
 /// roundUpToShiftBlock(n) may be written too. Precondition: kernelIsaSupported(isa).
@@ -44,7 +49,8 @@ void correlateAndAccumulateLess(KernelIsa isa, const float* line, int span, cons
 
 /// Ring values are stored as round((r - 128) * kRingOne): the whole int16 range for r in [0, 255].
 constexpr int kRingOne = 256;
-/// Whether the fixed-point version for `isa` runs here (AVX-512 needs the BW extension).
+/// Whether the fixed-point version for `isa` runs here (AVX-512 needs the BW extension; SSE2 is
+/// every x86-64 CPU's).
 bool fixedKernelIsaSupported(KernelIsa isa);
 KernelIsa bestFixedKernelIsa();
 

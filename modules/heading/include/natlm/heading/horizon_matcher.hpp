@@ -8,6 +8,7 @@
 // a uniform floor; a view without contrast gives a flat distribution.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "natlm/heading/correlation_kernel.hpp"
@@ -94,6 +95,10 @@ class HorizonMatcher final : public Estimator {
     /// Correlate in int16 fixed point (twice the samples per instruction) instead of float; the
     /// scores agree to about 1e-4 (correlation_kernel.hpp).
     bool fixed_point = true;
+    /// The hand-vectorised code used: "auto" (the fastest this CPU runs), or "avx512", "avx2", "sse2"
+    /// (what a Nao V6 runs), "portable" to measure or compare another CPU's path here; prepare()
+    /// throws if this CPU cannot run it. Every choice gives the same distribution (tested).
+    std::string kernel_isa = "auto";
   };
   explicit HorizonMatcher(const Params& p);
   [[nodiscard]] std::string_view name() const override { return "default"; }
@@ -176,7 +181,7 @@ class HorizonMatcher final : public Estimator {
   void combineParts();
 
   Params p_;
-  KernelIsa isa_ = KernelIsa::kPortable;  // chosen at prepare(): the fastest this CPU runs (float or fixed)
+  KernelIsa isa_ = KernelIsa::kPortable;      // chosen at prepare() (Params::kernel_isa; float or fixed)
   KernelIsa sumsIsa_ = KernelIsa::kPortable;  // the band's row sums (band_row_sums.hpp), at prepare()
   int n_ = 0, pad_ = 0, jmin_ = 0, jmax_ = 0, a0_ = 0, a1_ = 0;
   double step_ = 1.0, wsum_ = 0.0;
