@@ -188,8 +188,8 @@ TEST(HorizonSampler, ConstantElevationRowsKeepOneHeightAcrossTheImage) {
 
 TEST(HorizonSampler, SimdRowsGiveThePortableValues) {
   // Random BGR and YUYV images, a steep line that leaves the image (blocks at the borders take the
-  // portable path), odd sizes and a padded stride: the SIMD rows (where the CPU has them) and the
-  // portable loop give the same samples and the same validity.
+  // portable path), odd sizes and a padded stride: the AVX2 rows (where the CPU has them), the SSE2
+  // rows and the portable loop give the same samples, bit for bit, and the same validity.
   cv::Mat bgr(157, 203, CV_8UC3);
   cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(255));
   std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(158 * 2 + 6) * 121);
@@ -206,23 +206,27 @@ TEST(HorizonSampler, SimdRowsGiveThePortableValues) {
         f.horizon = line;
         f.intrinsics = {158, 121, 150.0, 150.0, 78.5, 60.0, 0.5};
       }
-      horizon::SamplerParams p{31, 1.7, 1.0, 1024, {}};
-      horizon::SamplerParams q = p;
+      horizon::SamplerParams q{31, 1.7, 1.0, 1024, {}};
       q.simd = false;
-      HorizonScan a, b;
-      horizon::HorizonSampler(p).sample(f, a);
+      HorizonScan b;
       horizon::HorizonSampler(q).sample(f, b);
-      ASSERT_EQ(a.y.size(), b.y.size());
-      int valid = 0;
-      for (std::size_t i = 0; i < a.y.size(); ++i) {
-        ASSERT_EQ(a.valid[i], b.valid[i]) << "sample " << i << " format " << format;
-        valid += a.valid[i];
-        if (!a.valid[i]) continue;
-        ASSERT_NEAR(a.y[i], b.y[i], 1e-3f) << "sample " << i << " format " << format;
-        ASSERT_NEAR(a.u[i], b.u[i], 1e-3f) << "sample " << i << " format " << format;
-        ASSERT_NEAR(a.v[i], b.v[i], 1e-3f) << "sample " << i << " format " << format;
+      for (bool avx2 : {true, false}) {  // the AVX2 rows where the CPU has them, then the SSE2 ones
+        horizon::SamplerParams p{31, 1.7, 1.0, 1024, {}};
+        p.avx2 = avx2;
+        HorizonScan a;
+        horizon::HorizonSampler(p).sample(f, a);
+        ASSERT_EQ(a.y.size(), b.y.size());
+        int valid = 0;
+        for (std::size_t i = 0; i < a.y.size(); ++i) {
+          ASSERT_EQ(a.valid[i], b.valid[i]) << "sample " << i << " format " << format << " avx2 " << avx2;
+          valid += a.valid[i];
+          if (!a.valid[i]) continue;
+          ASSERT_EQ(a.y[i], b.y[i]) << "sample " << i << " format " << format << " avx2 " << avx2;
+          ASSERT_EQ(a.u[i], b.u[i]) << "sample " << i << " format " << format << " avx2 " << avx2;
+          ASSERT_EQ(a.v[i], b.v[i]) << "sample " << i << " format " << format << " avx2 " << avx2;
+        }
+        EXPECT_GT(valid, static_cast<int>(a.y.size()) / 4);
       }
-      EXPECT_GT(valid, static_cast<int>(a.y.size()) / 4);
     }
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // One band row of the horizon sampler: the portable version (also the fallback at the image's
-// borders) and an AVX2 version for x86 that computes the very same values eight samples at a time
-// (same operations in the same order, no fused multiply-adds: bit-identical, tested).
+// borders), and AVX2 and SSE2 versions for x86 that compute the very same values eight or four
+// samples at a time (same operations in the same order, no fused multiply-adds: bit-identical, tested).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -81,5 +81,9 @@ bool avx2RowsAvailable();
 /// The whole row, eight samples at a time where all eight lie inside the image with a pixel to
 /// spare, the rest with sampleRowPortable. Precondition: avx2RowsAvailable().
 int sampleRowAvx2(const ImageView& im, const BandRow& r);
+/// Whether this build runs the SSE2 rows (every x86-64 CPU).
+bool sse2RowsAvailable();
+/// The whole row as sampleRowAvx2, four samples at a time with SSE2. Precondition: sse2RowsAvailable().
+int sampleRowSse2(const ImageView& im, const BandRow& r);
 
 }  // namespace natlm::horizon::detail

@@ -25,7 +25,8 @@ HorizonSampler::HorizonSampler(const SamplerParams& params)
   if (params_.max_cols < 1) throw std::invalid_argument("max_cols must be >= 1");
   for (auto* v : {&lineU_, &lineV_, &rowStretch_})
     v->assign(static_cast<std::size_t>(params_.max_cols), 0.0f);
-  avx2_ = params_.simd && detail::avx2RowsAvailable();
+  avx2_ = params_.simd && params_.avx2 && detail::avx2RowsAvailable();
+  sse2_ = params_.simd && !avx2_ && detail::sse2RowsAvailable();
   if (!(params_.row_spacing_px > 0.0) || !(params_.column_step_px >= 0.25))
     throw std::invalid_argument("row_spacing_px must be > 0 and column_step_px >= 0.25");
 }
@@ -36,7 +37,7 @@ namespace {
 // offset o_r * k_c along the normal (nu, nv) from the line point (lu_c, lv_c) of column c. Single
 // precision is ample: image coordinates below 4096 carry about 2e-4 px of rounding.
 int sampleBand(const ImageView& im, const float* lu, const float* lv, const float* kc, float nu, float nv,
-               float rowScale, bool avx2, HorizonScan& out) {
+               float rowScale, bool avx2, bool sse2, HorizonScan& out) {
   int validCount = 0;
   for (int r = 0; r < out.rows; ++r) {
     const float o = rowScale * out.row_offset_px[static_cast<std::size_t>(r)];  // image pixels
@@ -53,6 +54,8 @@ int sampleBand(const ImageView& im, const float* lu, const float* lv, const floa
                               out.valid.data() + base};
     if (avx2)
       validCount += detail::sampleRowAvx2(im, row);
+    else if (sse2)
+      validCount += detail::sampleRowSse2(im, row);
     else if (im.format == PixelFormat::kBgr8)
       validCount += detail::sampleRowPortable<PixelFormat::kBgr8>(im, row, 0, row.cols);
     else
@@ -125,7 +128,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
                 : 1.0f;
   }
   const auto fnu = static_cast<float>(nu), fnv = static_cast<float>(nv), fs = static_cast<float>(pxScale);
-  const int validCount = sampleBand(im, lu, lv, kc, fnu, fnv, fs, avx2_, out);
+  const int validCount = sampleBand(im, lu, lv, kc, fnu, fnv, fs, avx2_, sse2_, out);
   if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
   out.finite = true;  // (interpolated 8-bit pixels and finite geometry: the estimators need not check)

@@ -9,6 +9,8 @@
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "natlm/horizon/params.hpp"
 
+#include <stdexcept>
+
 #include <opencv2/core.hpp>
 #include "synthetic.hpp"
 
@@ -39,10 +41,14 @@ void runMethod(benchmark::State& state, const char* method, double distance_m = 
   runEstimator(state, *est, distance_m);
 }
 
-// The sampling that comes before any method: a 320x240 BGR frame, the shipped config/horizon.yml band.
-void BM_HorizonSampler(benchmark::State& state) {
+// The sampling that comes before any method: a 320x240 BGR frame, the shipped config/horizon.yml band;
+// with the SSE2 rows a CPU without AVX2 runs (a Nao V6's Atom), and the portable loop.
+void sampleBgr(benchmark::State& state, bool simd, bool avx2) {
   const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/horizon.yml");
-  const natlm::horizon::HorizonSampler sampler(natlm::horizon::loadSamplerParams(cfg));
+  auto params = natlm::horizon::loadSamplerParams(cfg);
+  params.simd = simd;
+  params.avx2 = avx2;
+  const natlm::horizon::HorizonSampler sampler(params);
   cv::Mat img(240, 320, CV_8UC3);
   cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
   const natlm::CameraIntrinsics cam{320, 240, 299.0, 299.0, 159.5, 119.5, 0.5};
@@ -52,6 +58,9 @@ void BM_HorizonSampler(benchmark::State& state) {
     benchmark::DoNotOptimize(scan.y.data());
   }
 }
+void BM_HorizonSampler(benchmark::State& state) { sampleBgr(state, true, true); }
+void BM_HorizonSamplerSse2(benchmark::State& state) { sampleBgr(state, true, false); }
+void BM_HorizonSamplerPortable(benchmark::State& state) { sampleBgr(state, false, false); }
 
 // The same band from a YUYV (YUV422) frame, the format the Nao's camera delivers to a firmware.
 void BM_HorizonSamplerYuyv(benchmark::State& state) {
@@ -93,9 +102,27 @@ void BM_DefaultCorrelationOnly(benchmark::State& s) {
   runEstimator(s, est, 0.0);
 }
 
+// The shipped default with one vector version of its kernel (default.kernel_isa): "sse2" is what a
+// CPU without AVX runs (a Nao V6's Atom E3845), "portable" the plain C++ loops. The few functions
+// GCC clones per CPU (target_clones) still take this CPU's widest version, so on an older CPU the
+// time is somewhat higher than "sse2" shows here.
+void BM_DefaultKernel(benchmark::State& s, const char* isa) {
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto params = natlm::heading::loadDefaultParams(&cfg);
+  params.plain.kernel_isa = params.warped.kernel_isa = isa;
+  natlm::heading::PositionMatcher est(params);
+  try {
+    runEstimator(s, est, 0.0);
+  } catch (const std::invalid_argument& e) {
+    s.SkipWithError(e.what());  // this CPU cannot run it
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_HorizonSampler)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HorizonSamplerSse2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HorizonSamplerPortable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HorizonSamplerYuyv)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
@@ -103,4 +130,8 @@ BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRigid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultCorrelationOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRingWithDistances)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DefaultKernel, avx512, "avx512")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DefaultKernel, avx2, "avx2")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DefaultKernel, sse2, "sse2")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DefaultKernel, portable, "portable")->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

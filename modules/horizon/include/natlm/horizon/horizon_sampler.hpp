@@ -28,9 +28,12 @@ struct SamplerParams {
   /// a row means the same height in the surroundings at the image's edge as at its centre; the
   /// row offsets are those at the foot of the perpendicular from the principal point.
   bool constant_elevation = false;
-  /// Sample eight columns at a time with AVX2 where the CPU has it (the same values as the
-  /// portable loop); false: the portable loop always (tests compare the two).
+  /// Sample eight columns at a time with AVX2 where the CPU has it, else four at a time with SSE2 on
+  /// any x86-64 CPU (the same values as the portable loop); false: the portable loop always (tests
+  /// compare them).
   bool simd = true;
+  /// With simd: false takes the SSE2 rows even where AVX2 runs (what a CPU without AVX2 gets).
+  bool avx2 = true;
 };
 
 /// The frame shows no horizon: the line lies wholly outside the image (a robot looking down at the
@@ -65,7 +68,8 @@ class HorizonSampler {
   // per-column scratch of sample(), sized max_cols at construction: the line point, and how much a
   // row's offset stretches there (constant elevation)
   mutable std::vector<float> lineU_, lineV_, rowStretch_;
-  bool avx2_ = false;  // the AVX2 rows (params.simd and the CPU has AVX2)
+  bool avx2_ = false;  // the AVX2 rows (params.simd, params.avx2 and the CPU has AVX2)
+  bool sse2_ = false;  // else the SSE2 rows (params.simd on x86-64)
 
  public:
   /// Columns the occluder mask removed from the last frame.
