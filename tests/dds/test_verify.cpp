@@ -112,3 +112,26 @@ TEST(Verify, TeamSummaryAndColourBandsChecks) {
   b.n = 33;
   EXPECT_STREQ(verify(b, ctx), "band count");
 }
+
+TEST(Verify, CameraFrameChecksItsOccluderBoxes) {
+  const VerifyContext ctx;
+  const std::uint8_t pixels[12] = {};
+  CameraFrame f;
+  f.stamp_us = 5;
+  f.image = ImageView{pixels, 2, 2, 6, PixelFormat::kBgr8};
+  EXPECT_EQ(verify(f, ctx), nullptr);
+  f.n_occluders = 1;
+  f.occluders[0] = ImageBox{10.0f, 20.0f, 30.0f, 40.0f};
+  EXPECT_EQ(verify(f, ctx), nullptr);
+  f.occluders[0].u1 = 5.0f;
+  EXPECT_STREQ(verify(f, ctx), "occluder box corners out of order");
+  f.occluders[0].u1 = NAN;
+  EXPECT_STREQ(verify(f, ctx), "occluder box not finite");
+  f.occluders[0].u1 = 30.0f;
+  f.n_occluders = CameraFrame::kMaxOccluders + 1;
+  EXPECT_STREQ(verify(f, ctx), "occluder count out of range");
+  f.n_occluders = -1;
+  EXPECT_STREQ(verify(f, ctx), "occluder count out of range");
+  f.image.data = nullptr;
+  EXPECT_STREQ(verify(f, ctx), "empty image");
+}

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -229,4 +231,47 @@ TEST(HorizonSampler, SimdRowsGiveThePortableValues) {
       }
     }
   }
+}
+
+TEST(HorizonSampler, OccluderBoxesRemoveTheSamplesInsideThemOnly) {
+  // A level line at v = 119.5, 9 rows 2 px apart (v 111.5 .. 127.5): a box over columns 100-140 and
+  // the rows at and above the line (v <= 120) removes exactly those samples; the rest, and every
+  // value, stay as without the box.
+  const cv::Mat img = rampImage();
+  horizon::HorizonSampler s({9, 2.0, 1.0, 1024, {}});
+  HorizonScan plain, boxed;
+  CameraFrame f = horizon::frameFromMat(img, {0, 119.5, 319, 119.5}, cam());
+  s.sample(f, plain);
+  f.n_occluders = 2;
+  f.occluders[0] = {100.0f, 0.0f, 140.0f, 120.0f};
+  f.occluders[1] = {400.0f, 0.0f, 500.0f, 239.0f};  // off the image: nothing
+  s.sample(f, boxed);
+  ASSERT_EQ(boxed.cols, plain.cols);
+  int removed = 0;
+  for (int r = 0; r < boxed.rows; ++r)
+    for (int c = 0; c < boxed.cols; ++c) {
+      const std::size_t i = boxed.at(r, c);
+      const bool inside =
+          c >= 100 && c <= 140 && 119.5 + boxed.row_offset_px[static_cast<std::size_t>(r)] <= 120.0;
+      EXPECT_EQ(boxed.valid[i], inside ? 0 : plain.valid[i]) << "row " << r << " column " << c;
+      EXPECT_EQ(boxed.y[i], plain.y[i]);
+      removed += inside;
+    }
+  EXPECT_EQ(removed, 41 * 5);
+  EXPECT_EQ(s.boxedSamples(), removed);
+  // Bad boxes are refused, naming the box; a count beyond the array too.
+  f.occluders[1] = {10.0f, 0.0f, 5.0f, 10.0f};
+  try {
+    s.sample(f, boxed);
+    ADD_FAILURE() << "a box with u1 < u0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("occluder box 1"), std::string::npos) << e.what();
+  }
+  f.occluders[1] = {NAN, 0.0f, 5.0f, 10.0f};
+  EXPECT_THROW(s.sample(f, boxed), std::invalid_argument);
+  f.n_occluders = CameraFrame::kMaxOccluders + 1;
+  EXPECT_THROW(s.sample(f, boxed), std::invalid_argument);
+  f.n_occluders = 0;  // the boxes past the count are not read
+  s.sample(f, boxed);
+  EXPECT_EQ(s.boxedSamples(), 0);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "band_rows.hpp"
 #include "natlm/core/angles.hpp"
@@ -64,6 +65,31 @@ int sampleBand(const ImageView& im, const float* lu, const float* lv, const floa
   return validCount;
 }
 
+// The band samples inside the framework's occluder boxes (CameraFrame::occluders) become invalid, at
+// the positions sampleBand read them from; returns how many valid samples that removed.
+int maskBoxes(const CameraFrame& frame, const float* lu, const float* lv, const float* kc, float nu, float nv,
+              float rowScale, HorizonScan& out) {
+  int removed = 0;
+  const float oFirst = rowScale * out.row_offset_px.front(), oLast = rowScale * out.row_offset_px.back();
+  for (int i = 0; i < frame.n_occluders; ++i) {
+    const ImageBox& b = frame.occluders[static_cast<std::size_t>(i)];
+    for (int c = 0; c < out.cols; ++c) {
+      // (the column's samples lie on a segment from its first row's point to its last row's)
+      const float ua = lu[c] + oFirst * nu * kc[c], ub = lu[c] + oLast * nu * kc[c];
+      if (std::max(ua, ub) < b.u0 || std::min(ua, ub) > b.u1) continue;
+      for (int r = 0; r < out.rows; ++r) {
+        const float o = rowScale * out.row_offset_px[static_cast<std::size_t>(r)];
+        const float u = lu[c] + (o * nu) * kc[c], v = lv[c] + (o * nv) * kc[c];
+        if (u < b.u0 || u > b.u1 || v < b.v0 || v > b.v1) continue;
+        std::uint8_t& ok = out.valid[out.at(r, c)];
+        removed += ok;
+        ok = 0;
+      }
+    }
+  }
+  return removed;
+}
+
 }  // namespace
 
 void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
@@ -81,6 +107,16 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
     throw std::invalid_argument("horizon line is not finite");
   if (!(k.fx > 0.0) || !std::isfinite(k.fx) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
     throw std::invalid_argument("bad intrinsics");
+  if (frame.n_occluders < 0 || frame.n_occluders > CameraFrame::kMaxOccluders)
+    throw std::invalid_argument("occluder count " + std::to_string(frame.n_occluders) + " not in [0, " +
+                                std::to_string(CameraFrame::kMaxOccluders) + "]");
+  for (int i = 0; i < frame.n_occluders; ++i) {
+    const ImageBox& b = frame.occluders[static_cast<std::size_t>(i)];
+    if (!std::isfinite(b.u0) || !std::isfinite(b.v0) || !std::isfinite(b.u1) || !std::isfinite(b.v1) ||
+        b.u1 < b.u0 || b.v1 < b.v0)
+      throw std::invalid_argument("occluder box " + std::to_string(i) +
+                                  " is not finite or its corners are out of order (u0 <= u1, v0 <= v1)");
+  }
   double du = h.u1 - h.u0, dv = h.v1 - h.v0;
   const double len = std::hypot(du, dv);
   if (len < 1.0) throw std::invalid_argument("horizon line points coincide");
@@ -130,6 +166,7 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   const auto fnu = static_cast<float>(nu), fnv = static_cast<float>(nv), fs = static_cast<float>(pxScale);
   const int validCount = sampleBand(im, lu, lv, kc, fnu, fnv, fs, avx2_, sse2_, out);
   if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
+  boxed_ = frame.n_occluders > 0 ? maskBoxes(frame, lu, lv, kc, fnu, fnv, fs, out) : 0;
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
   out.finite = true;  // (interpolated 8-bit pixels and finite geometry: the estimators need not check)
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Camera representations: intrinsics, the kinematic horizon line and a camera frame.
 // Framework-neutral: plain values and a non-owning image view, no OpenCV in this header.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -36,13 +37,25 @@ struct ImageView {
   PixelFormat format = PixelFormat::kBgr8;
 };
 
+/// An image region (pixels, both corners inclusive: u0 <= u1, v0 <= v1) where the framework's own
+/// detector found something that is not part of the static surroundings: a robot, a person.
+struct ImageBox {
+  float u0 = 0.0f, v0 = 0.0f, u1 = 0.0f, v1 = 0.0f;
+};
+
 /// One camera frame: what the horizon module consumes.
 struct CameraFrame {
+  static constexpr int kMaxOccluders = 16;
   std::int64_t stamp_us = 0;  ///< capture time, microseconds (host clock)
   std::uint8_t player = 0;    ///< player number 1..7 (0 = unknown)
   ImageView image;
   HorizonLine horizon;  ///< from kinematics: close to, not exactly, the true horizon
   CameraIntrinsics intrinsics;
+  /// Optional: what the framework's detectors found in this frame that the ring did not record
+  /// (robots, people), the first n_occluders boxes; the horizon sampler ignores the band's samples
+  /// inside them. None: the default.
+  int n_occluders = 0;
+  std::array<ImageBox, kMaxOccluders> occluders{};
 };
 
 }  // namespace natlm

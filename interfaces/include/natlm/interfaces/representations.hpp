@@ -191,6 +191,13 @@ inline VerifyResult verify(const ColourBands& b, const VerifyContext& c) {
 inline VerifyResult verify(const CameraFrame& f, const VerifyContext& c) {
   if (auto r = detail::checkStamp(f.stamp_us, c)) return r;
   if (f.image.data == nullptr || f.image.width <= 0 || f.image.height <= 0) return "empty image";
+  if (f.n_occluders < 0 || f.n_occluders > CameraFrame::kMaxOccluders) return "occluder count out of range";
+  for (int i = 0; i < f.n_occluders; ++i) {
+    const ImageBox& b = f.occluders[static_cast<std::size_t>(i)];
+    if (!std::isfinite(b.u0) || !std::isfinite(b.v0) || !std::isfinite(b.u1) || !std::isfinite(b.v1))
+      return "occluder box not finite";
+    if (b.u1 < b.u0 || b.v1 < b.v0) return "occluder box corners out of order";
+  }
   return nullptr;
 }
 

@@ -52,19 +52,20 @@ double bearingAlongHorizon(double s_px, double d_px, double f_px);
 class HorizonSampler {
  public:
   explicit HorizonSampler(const SamplerParams& params);
-  /// Fills `out` (reusing its buffers). Samples outside the image, and columns an occluder standing
-  /// on the field hides (when params.occluders.enabled), are marked invalid. Not thread-safe: the
-  /// occluder mask keeps scratch buffers (one sampler per thread).
-  /// Throws std::invalid_argument for an empty image or a non-finite or degenerate horizon, and
-  /// NoHorizonInView (derived from it) for a horizon line that does not cross the image at all or a
-  /// nearly vertical one.
+  /// Fills `out` (reusing its buffers). Samples outside the image, samples inside the frame's
+  /// occluder boxes (CameraFrame::occluders, from the framework's detectors), and columns an occluder
+  /// standing on the field hides (when params.occluders.enabled), are marked invalid. Not
+  /// thread-safe: the occluder mask keeps scratch buffers (one sampler per thread).
+  /// Throws std::invalid_argument for an empty image, a non-finite or degenerate horizon or a bad
+  /// occluder box, and NoHorizonInView (derived from it) for a horizon line that does not cross the
+  /// image at all or a nearly vertical one.
   void sample(const CameraFrame& frame, HorizonScan& out) const;
   [[nodiscard]] const SamplerParams& params() const { return params_; }
 
  private:
   SamplerParams params_;
   mutable OccluderMask mask_;
-  mutable int masked_ = 0;
+  mutable int masked_ = 0, boxed_ = 0;
   // per-column scratch of sample(), sized max_cols at construction: the line point, and how much a
   // row's offset stretches there (constant elevation)
   mutable std::vector<float> lineU_, lineV_, rowStretch_;
@@ -74,6 +75,8 @@ class HorizonSampler {
  public:
   /// Columns the occluder mask removed from the last frame.
   [[nodiscard]] int maskedColumns() const { return masked_; }
+  /// Band samples the last frame's occluder boxes removed.
+  [[nodiscard]] int boxedSamples() const { return boxed_; }
 };
 
 }  // namespace natlm::horizon
