@@ -2,6 +2,7 @@
 // each by file and line and goes on, keeping every line it wrote.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -76,5 +77,45 @@ TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
   EXPECT_EQ(flat, 2) << res;
   EXPECT_NE(res.find("\"image\": \"images/f1.png\", \"method\": \"default\""), std::string::npos);
   EXPECT_NE(res.find("\"elapsed_us\": "), std::string::npos);
+  std::filesystem::remove_all(d);
+}
+
+TEST(LocateCli, UsesTheOccludersColumnUnlessToldNot) {
+  // A box over the whole band leaves the default method nothing to compare: a flat likelihood; with
+  // --no-occluders the same frame finds its heading.
+  const auto d = natlm::test::tempDir("cli_occ");
+  natlm::test::writeYaml(d);
+  natlm::test::writeRingFrames(d);
+  cv::imwrite((d / "images/f0.png").string(), natlm::test::stripes(30.0));
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1,centre_heading_deg,occluders\n"
+                                     "images/f0.png,0,119.5,319,119.5,30,0 0 319 239\n";
+  const std::string natlm = std::string(NATLM_BINARY_DIR) + "/bin/natlm";
+  const std::string cfg = " --config-dir " + std::string(NATLM_SOURCE_DIR) + "/config";
+  const std::string ring = (d / "ring.yml").string();
+  ASSERT_EQ(std::system((natlm + " ring build --dataset " + d.string() + " --out " + ring + cfg + " > " +
+                         (d / "ring.log").string() + " 2>&1")
+                            .c_str()),
+            0)
+      << slurp(d / "ring.log");
+  auto peak = [&](const std::string& extra, std::string& log) {
+    const std::string out = (d / "res.jsonl").string();
+    EXPECT_EQ(std::system((natlm + " locate --dataset " + d.string() + " --ring " + ring + " --out " + out +
+                           extra + cfg + " > " + (d / "loc.log").string() + " 2>&1")
+                              .c_str()),
+              0);
+    log = slurp(d / "loc.log");
+    const std::string res = slurp(out);
+    const auto a = res.find('['), b = res.find(']');
+    std::istringstream ps(res.substr(a + 1, b - a - 1));
+    std::string v;
+    double top = 0.0;
+    while (std::getline(ps, v, ',')) top = std::max(top, std::stod(v));
+    return top;
+  };
+  std::string log;
+  EXPECT_NEAR(peak("", log), 1.0 / 360.0, 1e-6);
+  EXPECT_NE(log.find("1 frame(s) with occluder boxes: 100.0%"), std::string::npos) << log;
+  EXPECT_GT(peak(" --no-occluders", log), 10.0 / 360.0);
+  EXPECT_EQ(log.find("occluder boxes"), std::string::npos) << log;
   std::filesystem::remove_all(d);
 }

@@ -7,6 +7,7 @@
 
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
+#include "natlm/dataset/occluder_boxes.hpp"
 
 namespace natlm::dataset {
 namespace fs = std::filesystem;
@@ -64,6 +65,9 @@ void readFrames(Dataset& ds, const std::string& path) {
                              t.optionalNumber(r, "roll_deg").value_or(0.0)};
       }
       rec.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
+      if (t.hasColumn("occluders"))
+        if (std::string why; !parseOccluderBoxes(t.text(r, "occluders"), rec.occluders, why))
+          throw InputError(path, t.lineOf(r), "occluders", why);
       ds.frames.push_back(rec);
     } catch (const InputError& e) {
       ds.row_errors.emplace_back(e.what());

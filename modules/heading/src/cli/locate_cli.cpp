@@ -35,12 +35,15 @@ int locate(const std::vector<std::string>& args) {
   po::options_description desc("natlm locate");
   std::string datasetDir, ringPath, out, configDir = natlm::cli::defaultConfigDir();
   std::vector<std::string> methods;
+  bool noOccluders = false;
   desc.add_options()("dataset", po::value(&datasetDir)->required(), "dataset folder (dataset.yml)")(
       "ring", po::value(&ringPath)->required(), "ring file from 'natlm ring build'")(
       "method", po::value(&methods)->multitoken(),
       "binning, xcorr, default, all (repeatable; default: default)")("out", po::value(&out)->required(),
                                                                      "results file to write (JSON Lines)")(
-      "config-dir", po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml");
+      "config-dir", po::value(&configDir), "folder with horizon.yml, ring.yml, heading.yml")(
+      "no-occluders", po::bool_switch(&noOccluders),
+      "ignore frames.csv's occluders column (the detectors' boxes; used when present)");
   po::variables_map vm;
   if (auto rc =
           natlm::cli::parseOptions(args, desc, vm,
@@ -71,15 +74,22 @@ int locate(const std::vector<std::string>& args) {
   std::vector<double> total(est.size(), 0.0);
   double sampling = 0.0;  // the horizon sampler's time, which a firmware pays once per frame
   std::size_t sampled = 0;
-  std::size_t done = 0, blind = 0;
+  std::size_t done = 0, blind = 0, boxedFrames = 0;
+  long long boxedSamples = 0, boxedTotal = 0;  // band samples the occluder boxes removed, of all
   natlm::cli::Progress progress("locate", ds.frames.size());
   for (const auto& fr : ds.frames) {
     progress.step();
     try {
       double sampleUs = 0.0;
-      scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan, &sampleUs);
+      scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan, &sampleUs,
+              noOccluders ? nullptr : &fr.occluders);
       sampling += sampleUs;
       ++sampled;
+      if (!noOccluders && !fr.occluders.empty()) {
+        ++boxedFrames;
+        boxedSamples += sampler.boxedSamples();
+        boxedTotal += static_cast<long long>(scan.rows) * scan.cols;
+      }
     } catch (const horizon::NoHorizonInView& e) {
       // The view says nothing about the heading: every method's answer is a flat distribution.
       if (blind++ < 3)
@@ -113,6 +123,9 @@ int locate(const std::vector<std::string>& args) {
     std::printf(
         "  %zu frame(s) show no horizon (outside the image, or rolled past 78 deg): flat likelihood\n",
         blind);
+  if (boxedFrames > 0)
+    std::printf("  %zu frame(s) with occluder boxes: %.1f%% of their band samples ignored\n", boxedFrames,
+                100.0 * static_cast<double>(boxedSamples) / static_cast<double>(std::max(1LL, boxedTotal)));
   if (sampled > 0)
     std::printf("  sampling the band (before any method) mean %.1f us per frame\n",
                 sampling / static_cast<double>(sampled));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "natlm/core/error.hpp"
+#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
 
 namespace natlm::heading::cli {
@@ -27,11 +28,13 @@ ring::Ring loadRingFor(const horizon::HorizonSampler& sampler, const std::string
 
 void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
              const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out,
-             double* sample_us) {
+             double* sample_us, const std::vector<ImageBox>* occluders) {
   const cv::Mat bgr = dataset::loadImage(ds, image, csvLine, csv);
+  CameraFrame frame = horizon::frameFromMat(bgr, line, ds.camera);
+  if (occluders != nullptr) dataset::setOccluders(*occluders, frame);
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    sampler.sample(horizon::frameFromMat(bgr, line, ds.camera), out);
+    sampler.sample(frame, out);
     if (sample_us != nullptr)
       *sample_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   } catch (const horizon::NoHorizonInView&) {

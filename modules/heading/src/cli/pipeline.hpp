@@ -20,9 +20,10 @@ Configs loadConfigs(const std::string& dir);
 ring::Ring loadRingFor(const horizon::HorizonSampler& sampler, const std::string& path);
 
 /// Loads the image named on a CSV row and samples it; throws InputError naming the CSV and line.
-/// `sample_us` (optional) gets the time the sampling alone took (not the image's decoding).
+/// `sample_us` (optional) gets the time the sampling alone took (not the image's decoding);
+/// `occluders` (optional) are the frame's occluder boxes (frames.csv's `occluders` column).
 void scanRow(const dataset::Dataset& ds, const horizon::HorizonSampler& sampler, const std::string& image,
              const HorizonLine& line, long csvLine, const std::string& csv, HorizonScan& out,
-             double* sample_us = nullptr);
+             double* sample_us = nullptr, const std::vector<ImageBox>* occluders = nullptr);
 
 }  // namespace natlm::heading::cli

@@ -99,7 +99,7 @@ int temperature(const std::vector<std::string>& args) {
       }
       HorizonScan scan;
       try {
-        scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan);
+        scanRow(ds, sampler, fr.image, fr.horizon, fr.line, csv, scan, nullptr, &fr.occluders);
       } catch (const horizon::NoHorizonInView&) {
         ++skipped;  // a flat likelihood at every temperature: says nothing about it
         continue;

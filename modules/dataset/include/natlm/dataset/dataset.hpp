@@ -21,6 +21,9 @@ struct FrameRecord {
   HorizonLine horizon;
   std::optional<TruePose> truth;
   std::optional<double> centre_heading_deg;
+  /// The optional `occluders` column (occluder_boxes.hpp): what the framework's detectors found in
+  /// the frame, not ground truth; the estimators' input like the horizon line.
+  std::vector<ImageBox> occluders;
   long line = 0;  ///< line in frames.csv
 };
 
