@@ -1,6 +1,7 @@
 %YAML:1.0
 ---
-# natlm simulator parameters (modules/sim, docs/sim.md). Every key is required.
+# natlm simulator parameters (modules/sim, docs/sim.md). Every key is required (a file without the
+# detector section gets its defaults).
 camera:                      # the Nao's top camera
    width: 320                # pixels [32, 4096]; 640x480 for the full-size camera
    height: 240               # pixels [24, 4096]
@@ -29,6 +30,11 @@ effects:                     # photometric effects, drawn per frame
    chroma_422: 1             # pixel pairs share chroma like the Nao's YUV422 (1/0)
    ring_blur: 0              # blur on calibration frames too (they are taken standing still) (1/0)
    ring_occluders: 0         # robots/people on calibration frames (1/0)
+detector:                    # the framework's robot and person detector: boxes in frames.csv's occluders column
+   enabled: 1                # write the column (natlm locate then ignores the band inside the boxes) (1/0)
+   probability: 0.9          # chance a visible robot or person is reported, [0, 1]
+   box_sigma_px: 2.0         # noise of each box edge, image pixels [0, 100]
+   range_max_m: 6.0          # nothing farther is reported, metres [0, 100]
 ring:
    step_deg: 40.0            # calibration frames' left borders at 0, step, ...; degrees [1, 180]
 match:                       # natlm sim match

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
 #include "natlm/sim/camera_model.hpp"
+#include "natlm/sim/dataset_writer.hpp"
+#include "natlm/sim/detector.hpp"
 
 namespace natlm::demo {
 
@@ -12,9 +15,12 @@ PerceptionModule::PerceptionModule(const sim::World& world, const sim::SimParams
                                    double band_half_px, std::uint64_t seed, int max_occluders)
     : params_(params),
       renderer_(world, params.camera, max_occluders),
+      truth_(world),
       rng_(seed),
+      detectorRng_(sim::subSeed(seed, 7)),
       player_(player),
       band_half_px_(band_half_px) {
+  occluders_.reserve(static_cast<std::size_t>(std::max(0, max_occluders)));
   info_ = ModuleInfo{"perception", "0.1.0",
                      {},
                      {port<CameraFrame>("natlm/camera", "horizon band of the simulated camera (in-process)")},
@@ -24,6 +30,7 @@ PerceptionModule::PerceptionModule(const sim::World& world, const sim::SimParams
 void PerceptionModule::setPose(const sim::RobotPose& camera, const std::vector<sim::Occluder>& occluders) {
   pose_ = sim::withHeight(camera, params_.camera);
   renderer_.setOccluders(occluders);
+  occluders_.assign(occluders.begin(), occluders.end());
   have_pose_ = true;
 }
 
@@ -43,6 +50,10 @@ void PerceptionModule::tick(Bus& bus, std::int64_t now_us) {
   const cv::Mat& img = renderer_.renderRows(pose_, v_min, v_max, fx, rng_);
   CameraFrame frame = horizon::frameFromMat(img, line, params_.camera.intr, now_us);
   frame.player = player_;
+  if (params_.detector.enabled)
+    dataset::setOccluders(
+        sim::detectOccluders(params_.camera, pose_, occluders_, truth_, params_.detector, detectorRng_),
+        frame);
   bus.publish("natlm/camera", frame);
   ++frames_;
 }

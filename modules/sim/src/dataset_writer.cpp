@@ -9,6 +9,8 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/dataset/occluder_boxes.hpp"
+#include "natlm/sim/detector.hpp"
 #include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/renderer.hpp"
 
@@ -121,11 +123,14 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
   const StaticWorld truth(world);
   const std::string csv_path = (fs::path(dir) / "frames.csv").string();
   std::ofstream csv = openOut(csv_path);
-  csv << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n";
+  const bool boxes = params.detector.enabled;
+  csv << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg"
+      << (boxes ? ",occluders" : "") << "\n";
   for (int i = 0; i < opt.frames; ++i) {
     Rng rng(subSeed(opt.seed, static_cast<std::uint64_t>(i)));
     const RobotPose pose = drawPose(params, world.field, rng);
-    renderer.setOccluders(placeOccluders(world, rng, pose.x_m, pose.y_m));
+    const std::vector<Occluder> occluders = placeOccluders(world, rng, pose.x_m, pose.y_m);
+    renderer.setOccluders(occluders);
     const Effects fx = drawEffects(params.effects, rng);
     const HorizonLine kin = kinematicHorizon(params.camera, pose, params.horizon.pitch_sigma_deg,
                                              params.horizon.roll_sigma_deg, rng);
@@ -135,7 +140,14 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
     // Each row is flushed as soon as its image exists: an interrupted run keeps what it made.
     csv << name << "," << horizonCells(kin) << "," << fmt3(pose.x_m) << "," << fmt3(pose.y_m) << ","
         << fmtDeg(pose.heading_deg) << "," << fmt3(pose.pitch_deg) << "," << fmt3(pose.roll_deg) << ","
-        << fmtDeg(truth.centreHeading(pose)) << std::endl;
+        << fmtDeg(truth.centreHeading(pose));
+    if (boxes) {  // the detector's own draws: the frames are the same with or without it
+      Rng detectorRng(subSeed(opt.seed, 7000000ULL + static_cast<std::uint64_t>(i)));
+      csv << ","
+          << dataset::formatOccluderBoxes(
+                 detectOccluders(params.camera, pose, occluders, truth, params.detector, detectorRng));
+    }
+    csv << std::endl;
     if (!csv) throw InputError(csv_path, i + 2, "", "write failed");
     if (opt.on_frame) opt.on_frame();
   }

@@ -61,6 +61,13 @@ SimParams loadSimParams(const std::string& path) {
   mp.sway_roll_deg = m.number("sway_roll_deg", 0.0, 20.0);
   mp.head_pitch_deg = m.number("head_pitch_deg", -30.0, 45.0);
   p.ring_step_deg = cfg.section("ring").number("step_deg", 1.0, 180.0);
+  if (cfg.has("detector")) {  // (optional: sim.yml files written before it keep working)
+    const Config d = cfg.section("detector");
+    p.detector.enabled = d.boolean("enabled");
+    p.detector.probability = d.number("probability", 0.0, 1.0);
+    p.detector.box_sigma_px = d.number("box_sigma_px", 0.0, 100.0);
+    p.detector.range_max_m = d.number("range_max_m", 0.0, 100.0);
+  }
   return p;
 }
 

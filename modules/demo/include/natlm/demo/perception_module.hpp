@@ -5,12 +5,16 @@
 // joint-angle error (source report, section 5: horizon error) and publishes a CameraFrame on
 // natlm/camera (in-process: the image is the renderer's buffer, valid during the publish).
 //
+// With the simulator's detector on (sim.yml `detector`), the frame carries the boxes a framework's
+// robot and person detector would report (CameraFrame::occluders), which the horizon sampler ignores.
+//
 //   inputs:  the robot's camera pose and its teammates' positions (setPose, from the match)
 //   outputs: CameraFrame on natlm/camera
 #include <cstdint>
 #include <vector>
 
 #include "natlm/interfaces/module.hpp"
+#include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/renderer.hpp"
 #include "natlm/sim/sim_config.hpp"
 
@@ -35,7 +39,9 @@ class PerceptionModule final : public Module {
   ModuleInfo info_;
   sim::SimParams params_;
   sim::Renderer renderer_;
-  sim::Rng rng_;
+  sim::StaticWorld truth_;  // what hides a robot from the detector
+  sim::Rng rng_, detectorRng_;
+  std::vector<sim::Occluder> occluders_;
   std::uint8_t player_;
   double band_half_px_;
   sim::RobotPose pose_;

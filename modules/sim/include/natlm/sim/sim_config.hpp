@@ -5,6 +5,7 @@
 #include <string>
 
 #include "natlm/sim/camera_model.hpp"
+#include "natlm/sim/detector.hpp"
 #include "natlm/sim/renderer.hpp"
 #include "natlm/sim/rng.hpp"
 
@@ -62,6 +63,7 @@ struct SimParams {
   HorizonErrorParams horizon;
   EffectsParams effects;
   MatchParams match;
+  DetectorParams detector;      ///< the framework's robot and person detector (detector.hpp)
   double ring_step_deg = 40.0;  ///< calibration frames' left borders at 0, step, 2 step, ...
 };
 

@@ -1,0 +1,27 @@
+#pragma once
+// A framework's robot and person detector, simulated: the image boxes it would report for a frame
+// (CameraFrame::occluders, frames.csv's `occluders` column). It sees the robots and people in view
+// that no static object hides, within a range, each with a probability, its box edges noisy.
+#include <vector>
+
+#include "natlm/interfaces/camera.hpp"
+#include "natlm/sim/camera_model.hpp"
+#include "natlm/sim/ground_truth.hpp"
+#include "natlm/sim/world.hpp"
+
+namespace natlm::sim {
+
+struct DetectorParams {
+  bool enabled = true;        ///< write the occluders column at all
+  double probability = 0.9;   ///< chance a visible robot or person is reported, [0, 1]
+  double box_sigma_px = 2.0;  ///< noise of each box edge, image pixels
+  double range_max_m = 6.0;   ///< nothing farther is reported, metres
+};
+
+/// The detector's boxes for one frame (at most CameraFrame::kMaxOccluders, nearest first), clipped
+/// to the image. `rng` draws the misses and the noise.
+std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& pose,
+                                      const std::vector<Occluder>& occluders, const StaticWorld& truth,
+                                      const DetectorParams& p, Rng& rng);
+
+}  // namespace natlm::sim
