@@ -59,6 +59,25 @@ TEST(OccluderBoxes, TheDatasetReaderKeepsThemAndNamesABadCell) {
   std::filesystem::remove_all(d);
 }
 
+TEST(OccluderBoxes, RingFramesMayCarryThemToo) {
+  const auto d = test::tempDir("dsoccring");
+  test::writeYaml(d);
+  test::writeRingFrames(d);
+  std::ofstream(d / "ring_frames.csv") << "image,u0,v0,u1,v1,x,y,heading_deg,occluders\n"
+                                          "images/ring_00.png,0,119.5,319,119.5,0,0,0,1 2 3 4\n"
+                                          "images/ring_01.png,0,119.5,319,119.5,0,0,40,\n"
+                                          "images/ring_02.png,0,119.5,319,119.5,0,0,80,1 2 3\n";
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1\n";
+  const auto ds = dataset::loadDataset(d.string());
+  ASSERT_EQ(ds.ring_frames.size(), 2u);
+  ASSERT_EQ(ds.ring_frames[0].occluders.size(), 1u);
+  EXPECT_FLOAT_EQ(ds.ring_frames[0].occluders[0].v1, 4.0f);
+  EXPECT_TRUE(ds.ring_frames[1].occluders.empty());
+  ASSERT_EQ(ds.row_errors.size(), 1u);
+  EXPECT_NE(ds.row_errors[0].find("ring_frames.csv:4: field 'occluders'"), std::string::npos) << ds.row_errors[0];
+  std::filesystem::remove_all(d);
+}
+
 TEST(OccluderBoxes, MutatedCellsParseOrSayWhy) {
   std::mt19937 rng(1214);
   int parsed = 0, refused = 0;

@@ -89,4 +89,15 @@ TEST(SimDetector, FramesCsvCarriesTheBoxesAndTheImagesStayTheSame) {
     EXPECT_EQ(cv::norm(ia, ib, cv::NORM_INF), 0.0) << a.frames[i].image;
   }
   EXPECT_GT(boxes, 0);  // a random world has 2-5 robots on the field
+  // Calibration frames: empty cells without people on them, boxes with (effects.ring_occluders).
+  for (const auto& rf : a.ring_frames) EXPECT_TRUE(rf.occluders.empty()) << rf.image;
+  p.detector.enabled = true;
+  p.effects.ring_occluders = true;
+  const std::string crowded = test::tempDir("boxes_ring");
+  o.frames = 1;
+  writeFramesDataset(w, p, o, crowded);
+  const dataset::Dataset c = dataset::loadDataset(crowded);
+  int ringBoxes = 0;
+  for (const auto& rf : c.ring_frames) ringBoxes += static_cast<int>(rf.occluders.size());
+  EXPECT_GT(ringBoxes, 0);
 }

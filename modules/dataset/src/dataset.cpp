@@ -28,6 +28,13 @@ HorizonLine readHorizon(const CsvTable& t, std::size_t r) {
   return {t.number(r, "u0"), t.number(r, "v0"), t.number(r, "u1"), t.number(r, "v1")};
 }
 
+// The optional occluders column (occluder_boxes.hpp); throws InputError naming the cell.
+void readOccluders(const CsvTable& t, std::size_t r, const std::string& path, std::vector<ImageBox>& out) {
+  if (!t.hasColumn("occluders")) return;
+  if (std::string why; !parseOccluderBoxes(t.text(r, "occluders"), out, why))
+    throw InputError(path, t.lineOf(r), "occluders", why);
+}
+
 void readRingFrames(Dataset& ds, const std::string& path) {
   const CsvTable t = CsvTable::read(path);
   t.requireColumns({"image", "u0", "v0", "u1", "v1", "x", "y", "heading_deg"});
@@ -41,6 +48,7 @@ void readRingFrames(Dataset& ds, const std::string& path) {
       rec.y_m = t.number(r, "y");
       rec.heading_deg = t.number(r, "heading_deg");
       rec.line = t.lineOf(r);
+      readOccluders(t, r, path, rec.occluders);
       ds.ring_frames.push_back(rec);
     } catch (const InputError& e) {
       ds.row_errors.emplace_back(e.what());
@@ -65,9 +73,7 @@ void readFrames(Dataset& ds, const std::string& path) {
                              t.optionalNumber(r, "roll_deg").value_or(0.0)};
       }
       rec.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
-      if (t.hasColumn("occluders"))
-        if (std::string why; !parseOccluderBoxes(t.text(r, "occluders"), rec.occluders, why))
-          throw InputError(path, t.lineOf(r), "occluders", why);
+      readOccluders(t, r, path, rec.occluders);
       ds.frames.push_back(rec);
     } catch (const InputError& e) {
       ds.row_errors.emplace_back(e.what());

@@ -79,7 +79,9 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
   fs::create_directories(fs::path(dir) / "images");
   Renderer renderer(world, params.camera);
   std::ofstream csv = openOut((fs::path(dir) / "ring_frames.csv").string());
-  csv << "image,u0,v0,u1,v1,x,y,heading_deg\n";
+  const bool boxes = params.detector.enabled;
+  csv << "image,u0,v0,u1,v1,x,y,heading_deg" << (boxes ? ",occluders" : "") << "\n";
+  const StaticWorld truth(world);
   const int n = static_cast<int>(std::lround(360.0 / params.ring_step_deg));
   const double half_fov = params.camera.hfovDeg() / 2.0;
   for (int i = 0; i < n; ++i) {
@@ -87,13 +89,23 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
     RobotPose pose;
     pose.heading_deg = wrap360(i * params.ring_step_deg - half_fov);  // the left border faces i * step
     pose.height_m = params.camera.intr.height_m;
-    if (params.effects.ring_occluders) renderer.setOccluders(placeOccluders(world, rng, 0.0, 0.0));
+    std::vector<Occluder> occluders;
+    if (params.effects.ring_occluders) {
+      occluders = placeOccluders(world, rng, 0.0, 0.0);
+      renderer.setOccluders(occluders);
+    }
     const Effects fx = drawEffects(params.effects, rng, true);
     char name[64];
     std::snprintf(name, sizeof name, "images/ring_%02d.png", i);
     writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
     csv << name << "," << horizonCells(trueHorizon(params.camera, pose)) << ",0.000,0.000,"
-        << fmtDeg(pose.heading_deg) << "\n";
+        << fmtDeg(pose.heading_deg);
+    if (boxes) {  // (a stream of its own, as for the frames)
+      Rng detectorRng(subSeed(seed, 8000000ULL + static_cast<std::uint64_t>(i)));
+      csv << "," << dataset::formatOccluderBoxes(
+                        detectOccluders(params.camera, pose, occluders, truth, params.detector, detectorRng));
+    }
+    csv << "\n";
   }
   if (!csv) throw InputError(dir + "/ring_frames.csv", 0, "", "write failed");
   writeSurroundings(world, params.camera.intr.height_m, 0.25, (fs::path(dir) / "surroundings.csv").string());

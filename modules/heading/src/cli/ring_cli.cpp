@@ -21,6 +21,7 @@ namespace {
 int ringBuild(const std::vector<std::string>& args) {
   natlm::cli::po::options_description desc("natlm ring build");
   std::string datasetDir, out, distances, picture, configDir = natlm::cli::defaultConfigDir();
+  bool noOccluders = false;
   desc.add_options()("dataset", natlm::cli::po::value(&datasetDir)->required(),
                      "dataset folder (dataset.yml)")("out", natlm::cli::po::value(&out)->required(),
                                                      "ring file to write (.yml, .yml.gz or .json)")(
@@ -30,7 +31,10 @@ int ringBuild(const std::vector<std::string>& args) {
       "a ring that knows distances")(
       "picture", natlm::cli::po::value(&picture),
       "also write a PNG of the ring to check by eye: the panorama, its gaps, the frames' agreement "
-      "(natlm ring show draws one for a ring built before)");
+      "(natlm ring show draws one for a ring built before)")(
+      "no-occluders", natlm::cli::po::bool_switch(&noOccluders),
+      "ignore ring_frames.csv's occluders column (the detectors' boxes of people and robots in the "
+      "calibration frames; used when present)");
   natlm::cli::po::variables_map vm;
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm ring build --dataset DIR --out RING"))
     return *rc;
@@ -50,7 +54,7 @@ int ringBuild(const std::vector<std::string>& args) {
   for (const auto& rf : ds.ring_frames) {
     scans.emplace_back();
     try {
-      scanRow(ds, sampler, rf.image, rf.horizon, rf.line, csv, scans.back());
+      scanRow(ds, sampler, rf.image, rf.horizon, rf.line, csv, scans.back(), nullptr, noOccluders ? nullptr : &rf.occluders);
       views.push_back({nullptr, rf.heading_deg});
     } catch (const InputError& e) {
       std::cerr << "warning: skipped calibration frame: " << e.what() << "\n";

@@ -32,6 +32,7 @@ struct RingFrameRecord {
   std::string image;
   HorizonLine horizon;
   double x_m = 0.0, y_m = 0.0, heading_deg = 0.0;
+  std::vector<ImageBox> occluders;  ///< the optional `occluders` column, as in frames.csv
   long line = 0;
 };
 
