@@ -81,7 +81,10 @@ TEST(SimDataset, MatchDatasetReadsBack) {
     if (r.image) {
       ++with_image;
       EXPECT_EQ(dataset::loadImage(ds, *r.image, r.line, "sequence.csv").cols, 160);
+    } else {
+      EXPECT_TRUE(r.occluders.empty());  // the detector's boxes only on rows with a frame
     }
+    for (const ImageBox& b : r.occluders) EXPECT_LE(b.u1, 159.0f);
   }
   EXPECT_EQ(with_image, 8);
   EXPECT_EQ(ds.sequence[1].robot, 2);

@@ -100,6 +100,7 @@ void readSequence(Dataset& ds, const std::string& path) {
       row.y_m = t.optionalNumber(r, "y");
       row.heading_deg = t.optionalNumber(r, "heading_deg");
       row.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
+      readOccluders(t, r, path, row.occluders);
       row.line = t.lineOf(r);
       ds.sequence.push_back(row);
     } catch (const InputError& e) {

@@ -6,6 +6,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "natlm/horizon/params.hpp"
@@ -42,6 +43,7 @@ class VisionHeading final : public HeadingSource {
       frame.image = ImageView{img.data, img.cols, img.rows, img.step, PixelFormat::kBgr8};
       frame.horizon = row.horizon;
       frame.intrinsics = ds_.camera;
+      dataset::setOccluders(row.occluders, frame);  // (the sequence's occluders column, if any)
       sampler_.sample(frame, scan_);
       if (out.p.size() != static_cast<std::size_t>(HeadingLikelihood::kDefaultBins))
         out.p.assign(static_cast<std::size_t>(HeadingLikelihood::kDefaultBins), 0.0f);

@@ -4,7 +4,10 @@
 #include <fstream>
 
 #include "natlm/core/error.hpp"
+#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/sim/dataset_writer.hpp"
+#include "natlm/sim/detector.hpp"
+#include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/match.hpp"
 #include "natlm/sim/renderer.hpp"
 
@@ -26,8 +29,11 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
   const std::string seq_path = (fs::path(dir) / "sequence.csv").string();
   std::ofstream seq(seq_path);
   if (!seq) throw InputError(seq_path, 0, "", "cannot write");
+  const bool boxes = opt.images && params.detector.enabled;
   seq << "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg,"
-         "kidnapped\n";
+         "kidnapped"
+      << (boxes ? ",occluders" : "") << "\n";
+  const StaticWorld truth(world);
   // Rendering: the other match robots are the occluders, spectators stay put for the whole match.
   std::unique_ptr<Renderer> renderer;
   std::vector<Occluder> people, occ;
@@ -43,7 +49,7 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
   for (std::size_t r = 0; r < m.rows.size(); ++r) {
     const SequenceRecord& row = m.rows[r];
     const std::size_t step = r / robots;
-    std::string image_cells = ",,,,";
+    std::string image_cells = ",,,,", box_cell;
     if (opt.images && step % static_cast<std::size_t>(opt.image_stride) == 0) {
       occ = people;
       for (std::size_t j = step * robots; j < (step + 1) * robots; ++j) {
@@ -65,12 +71,17 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
       writePng(path, renderer->render(row.camera, fx, rng));
       image_cells = std::string(name) + "," + fmt3(kin.u0) + "," + fmt3(kin.v0) + "," + fmt3(kin.u1) + "," +
                     fmt3(kin.v1);
+      if (boxes) {  // the detector's own stream: the images are the same with or without it
+        Rng detectorRng(subSeed(opt.seed, 9000000ULL + r));
+        box_cell = dataset::formatOccluderBoxes(
+            detectOccluders(params.camera, row.camera, occ, truth, params.detector, detectorRng));
+      }
       ++sum.images;
     }
     seq << fmt3(row.t_s) << "," << row.robot << "," << image_cells << "," << fmt3(row.odom_dx_m) << ","
         << fmt3(row.odom_dy_m) << "," << fmt3(row.odom_dtheta_deg) << "," << fmt3(row.x_m) << ","
         << fmt3(row.y_m) << "," << fmtDeg(row.heading_deg) << "," << fmtDeg(row.centre_heading_deg) << ","
-        << (row.kidnapped ? 1 : 0) << "\n";
+        << (row.kidnapped ? 1 : 0) << (boxes ? "," + box_cell : std::string()) << "\n";
     ++sum.rows;
     if (opt.on_step && (r + 1) % robots == 0) opt.on_step();
   }

@@ -44,6 +44,7 @@ struct SequenceRow {
   HorizonLine horizon;
   double odom_dx_m = 0.0, odom_dy_m = 0.0, odom_dtheta_deg = 0.0;
   std::optional<double> x_m, y_m, heading_deg, centre_heading_deg;  ///< ground truth
+  std::vector<ImageBox> occluders;  ///< the optional `occluders` column, as in frames.csv
   long line = 0;
 };
 
