@@ -62,6 +62,23 @@ TEST(Plots, FramePlotLayoutAndTruthLine) {
   EXPECT_EQ(cam, cv::Vec3b(40, 160, 40));
 }
 
+TEST(Plots, TheDetectorsBoxesAreDrawnOnTheFrame) {
+  // A box over pixels 8..15 x 4..11 of the 32 x 24 image: its edge red at 22.5 px per pixel, its
+  // inside still the image's green.
+  PlotFixture f;
+  dataset::FrameRecord frame = f.ds.frames[0];
+  frame.occluders.push_back(ImageBox{8.0f, 4.0f, 15.0f, 11.0f});
+  std::string warning;
+  const PlotStyle st;
+  const cv::Mat img = renderFramePlot(f.ds, frame, f.results, f.scores, warning, st);
+  const double s = 22.5;
+  const cv::Vec3b edge =
+      img.at<cv::Vec3b>(22 + static_cast<int>(std::lround(4.0 * s)), static_cast<int>(std::lround(12.0 * s)));
+  EXPECT_GT(edge[2], 180) << "the box's top edge";
+  EXPECT_LT(edge[1], 60);
+  EXPECT_EQ(img.at<cv::Vec3b>(22 + static_cast<int>(8.0 * s), static_cast<int>(12.0 * s)), cv::Vec3b(40, 160, 40));
+}
+
 TEST(Plots, MissingImageGivesAWarningAndAGreyBox) {
   PlotFixture f;
   std::string warning;

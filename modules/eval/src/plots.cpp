@@ -161,7 +161,13 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
     const double vl = hl.v0 - slope * hl.u0, vr = hl.v0 + slope * (camW - 1 - hl.u0);
     cv::line(view, pt(0, vl * scale), pt(st.width_px - 1, vr * scale), kYellow, 1, cv::LINE_AA);
   }
-  text(top, frame.image + "  (yellow: kinematic horizon)", 6, 16, 0.45);
+  // The detector's occluder boxes (frames.csv occluders column): the band inside them was ignored.
+  for (const ImageBox& b : frame.occluders)
+    cv::rectangle(view, pt(b.u0 * scale, b.v0 * scale), pt((b.u1 + 1) * scale - 1, (b.v1 + 1) * scale - 1), kRed, 1);
+  text(top,
+       frame.image + (frame.occluders.empty() ? "  (yellow: kinematic horizon)"
+                                              : "  (yellow: kinematic horizon; red: occluder boxes, ignored)"),
+       6, 16, 0.45);
   std::vector<cv::Mat> parts{top};
   char caption[160];
   bool truthShown = false;
