@@ -5,6 +5,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/heading/estimator.hpp"
+#include "natlm/heading/fast_math.hpp"
 
 namespace natlm::heading {
 
@@ -14,11 +15,12 @@ void summarise(HeadingLikelihood& h) {
   h.confidence = 0.0f;
   if (n < 3) return;
   // Confidence: 1 - normalised entropy (0 for uniform, 1 for a single bin).
-  // (single-precision logs: the per-frame path; four partial sums keep it vectorisable)
+  // (single-precision fastLn, within 2e-5 of std::log: the per-frame path; four partial sums keep
+  // it vectorisable)
   float part[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   for (int k = 0; k < n; ++k) {
     const float x = h.p[static_cast<std::size_t>(k)];
-    part[k & 3] -= x > 0.0f ? x * std::log(x) : 0.0f;
+    part[k & 3] -= x > 0.0f ? x * fastLn(x) : 0.0f;
   }
   const double ent = static_cast<double>((part[0] + part[1]) + (part[2] + part[3]));
   // (below 1e-5 it is the rounding of the single-precision sum: a flat distribution reads 0 exactly)
