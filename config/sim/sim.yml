@@ -35,6 +35,7 @@ detector:                    # the framework's robot and person detector: boxes 
    probability: 0.9          # chance a visible robot or person is reported, [0, 1]
    box_sigma_px: 2.0         # noise of each box edge, image pixels [0, 100]
    range_max_m: 6.0          # nothing farther is reported, metres [0, 100]
+   false_rate: 0.0           # false boxes per frame on average (random size and place), [0, 10]
 ring:
    step_deg: 40.0            # calibration frames' left borders at 0, step, ...; degrees [1, 180]
 match:                       # natlm sim match

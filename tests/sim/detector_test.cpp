@@ -54,6 +54,17 @@ TEST(SimDetector, BoxesWhereTheRobotsStandAndNoneForWhatItCannotSee) {
   DetectorParams blind = exact;
   blind.probability = 0.0;
   EXPECT_TRUE(detectOccluders(p.camera, pose, {robotAt(2.0, 0.0)}, truth, blind, rng).empty());
+  // False boxes: none by default; with a rate of 2, two of them inside the image, with nothing there.
+  DetectorParams noisy = exact;
+  noisy.false_rate = 2.0;
+  boxes = detectOccluders(p.camera, pose, {}, truth, noisy, rng);
+  ASSERT_EQ(boxes.size(), 2u);
+  for (const ImageBox& b : boxes) {
+    EXPECT_GE(b.u0, 0.0f);
+    EXPECT_LE(b.u1, static_cast<float>(k.width - 1));
+    EXPECT_LE(b.v0, b.v1);
+  }
+  EXPECT_TRUE(detectOccluders(p.camera, pose, {}, truth, exact, rng).empty());
   // Hidden behind a static box between the camera and the robot.
   StaticObject wall;
   wall.shape = Shape::kBox, wall.x_m = 1.0, wall.y_m = 0.0, wall.size_x_m = 0.2, wall.size_y_m = 1.0;

@@ -78,6 +78,16 @@ std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& p
   std::vector<ImageBox> out;
   for (const Seen& s : seen)
     if (static_cast<int>(out.size()) < CameraFrame::kMaxOccluders) out.push_back(s.box);
+  // False boxes: as many as the whole part of the rate, one more with its fraction as probability.
+  const int falseBoxes =
+      static_cast<int>(p.false_rate) + (rng.chance(p.false_rate - std::floor(p.false_rate)) ? 1 : 0);
+  for (int i = 0; i < falseBoxes; ++i) {
+    const double w = rng.uniform(0.05, 0.25) * k.width, h = rng.uniform(0.2, 0.8) * k.height;
+    const double u0 = rng.uniform(0.0, k.width - w), v0 = rng.uniform(0.0, k.height - h);
+    if (static_cast<int>(out.size()) < CameraFrame::kMaxOccluders)
+      out.push_back(ImageBox{static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(u0 + w),
+                             static_cast<float>(v0 + h)});
+  }
   return out;
 }
 

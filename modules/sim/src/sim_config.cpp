@@ -67,6 +67,7 @@ SimParams loadSimParams(const std::string& path) {
     p.detector.probability = d.number("probability", 0.0, 1.0);
     p.detector.box_sigma_px = d.number("box_sigma_px", 0.0, 100.0);
     p.detector.range_max_m = d.number("range_max_m", 0.0, 100.0);
+    p.detector.false_rate = d.numberOr("false_rate", 0.0, 0.0, 10.0);
   }
   return p;
 }

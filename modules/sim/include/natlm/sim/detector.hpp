@@ -16,10 +16,13 @@ struct DetectorParams {
   double probability = 0.9;   ///< chance a visible robot or person is reported, [0, 1]
   double box_sigma_px = 2.0;  ///< noise of each box edge, image pixels
   double range_max_m = 6.0;   ///< nothing farther is reported, metres
+  /// False boxes per frame (on average; each a random box of 5-25% of the image's width and 20-80%
+  /// of its height anywhere in the image), [0, 10].
+  double false_rate = 0.0;
 };
 
-/// The detector's boxes for one frame (at most CameraFrame::kMaxOccluders, nearest first), clipped
-/// to the image. `rng` draws the misses and the noise.
+/// The detector's boxes for one frame (at most CameraFrame::kMaxOccluders, nearest first, then the
+/// false ones), clipped to the image. `rng` draws the misses, the noise and the false boxes.
 std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& pose,
                                       const std::vector<Occluder>& occluders, const StaticWorld& truth,
                                       const DetectorParams& p, Rng& rng);
