@@ -17,6 +17,16 @@ std::string slurp(const std::filesystem::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+std::string natlmBinary() { return std::string(NATLM_BINARY_DIR) + "/bin/natlm"; }
+std::string configDirOption() { return " --config-dir " + std::string(NATLM_SOURCE_DIR) + "/config"; }
+// natlm ring build on the fixture folder d, its output in d/ring.log (shown on failure).
+::testing::AssertionResult buildRing(const std::filesystem::path& d, const std::string& ring) {
+  const int rc = std::system((natlmBinary() + " ring build --dataset " + d.string() + " --out " + ring +
+                              configDirOption() + " > " + (d / "ring.log").string() + " 2>&1")
+                                 .c_str());
+  if (rc == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "natlm ring build failed: " << slurp(d / "ring.log");
+}
 }  // namespace
 
 TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
@@ -33,14 +43,9 @@ TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
                                      "images/f0.png,0,nan,319,119.5,0\n"
                                      "images/f0.png,0,-900,319,-900,0\n"
                                      "images/f1.png,0,119.5,319,119.5,200\n";
-  const std::string natlm = std::string(NATLM_BINARY_DIR) + "/bin/natlm";
-  const std::string cfg = " --config-dir " + std::string(NATLM_SOURCE_DIR) + "/config";
+  const std::string natlm = natlmBinary(), cfg = configDirOption();
   const std::string ring = (d / "ring.yml").string();
-  ASSERT_EQ(std::system((natlm + " ring build --dataset " + d.string() + " --out " + ring + cfg + " > " +
-                         (d / "ring.log").string() + " 2>&1")
-                            .c_str()),
-            0)
-      << slurp(d / "ring.log");
+  ASSERT_TRUE(buildRing(d, ring));
   const std::string out = (d / "res.jsonl").string();
   const int rc = std::system((natlm + " locate --dataset " + d.string() + " --ring " + ring +
                               " --method xcorr --method default --out " + out + cfg + " > " +
@@ -89,14 +94,9 @@ TEST(LocateCli, UsesTheOccludersColumnUnlessToldNot) {
   cv::imwrite((d / "images/f0.png").string(), natlm::test::stripes(30.0));
   std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1,centre_heading_deg,occluders\n"
                                      "images/f0.png,0,119.5,319,119.5,30,0 0 319 239\n";
-  const std::string natlm = std::string(NATLM_BINARY_DIR) + "/bin/natlm";
-  const std::string cfg = " --config-dir " + std::string(NATLM_SOURCE_DIR) + "/config";
+  const std::string natlm = natlmBinary(), cfg = configDirOption();
   const std::string ring = (d / "ring.yml").string();
-  ASSERT_EQ(std::system((natlm + " ring build --dataset " + d.string() + " --out " + ring + cfg + " > " +
-                         (d / "ring.log").string() + " 2>&1")
-                            .c_str()),
-            0)
-      << slurp(d / "ring.log");
+  ASSERT_TRUE(buildRing(d, ring));
   auto peak = [&](const std::string& extra, std::string& log) {
     const std::string out = (d / "res.jsonl").string();
     EXPECT_EQ(std::system((natlm + " locate --dataset " + d.string() + " --ring " + ring + " --out " + out +
