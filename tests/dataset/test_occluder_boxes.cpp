@@ -26,6 +26,10 @@ TEST(OccluderBoxes, ReadBackAsWritten) {
   EXPECT_TRUE(back.empty());
   EXPECT_TRUE(dataset::parseOccluderBoxes(" 1 2 3 4 ; 5 6 7 8 ", back, why)) << why;
   EXPECT_EQ(back.size(), 2u);
+  for (const char* trailing : {"1 2 3 4;", "1 2 3 4; "}) {
+    EXPECT_TRUE(dataset::parseOccluderBoxes(trailing, back, why)) << trailing << ": " << why;
+    EXPECT_EQ(back.size(), 1u);
+  }
   for (const char* bad : {"1 2 3", "1 2 3 4 5", "3 2 1 4", "1 4 3 2", "1 2 nan 4", "1 2 3 4;;5 6 7 8",
                           ";1 2 3 4", "a b c d", "1 2 3 1e999"}) {
     EXPECT_FALSE(dataset::parseOccluderBoxes(bad, back, why)) << "'" << bad << "' was accepted";

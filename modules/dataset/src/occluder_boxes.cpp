@@ -14,9 +14,9 @@ bool parseOccluderBoxes(const std::string& cell, std::vector<ImageBox>& boxes, s
     const std::size_t end = std::min(cell.find(';', pos), cell.size());
     const std::string part = cell.substr(pos, end - pos);
     pos = end + 1;
-    if (part.find_first_not_of(" \t") == std::string::npos) {
-      if (end < cell.size() || !boxes.empty()) {
-        error = "empty box (two ';' in a row, or one at an end)";
+    if (part.find_first_not_of(" \t") == std::string::npos) {  // (a trailing ';' is allowed)
+      if (end < cell.size()) {
+        error = "empty box (two ';' in a row, or one at the start)";
         boxes.clear();
         return false;
       }

@@ -1,7 +1,8 @@
 #pragma once
 // The optional `occluders` column of frames.csv: what the framework's detectors found in the frame
 // that the ring did not record (robots, people), as image boxes "u0 v0 u1 v1" (pixels, corners
-// inclusive) separated by ';', at most CameraFrame::kMaxOccluders of them; empty: none.
+// inclusive) separated by ';' (one may end the cell), at most CameraFrame::kMaxOccluders of them;
+// empty: none.
 #include <string>
 #include <vector>
 
