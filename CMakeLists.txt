@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(natlm VERSION 0.1.0 LANGUAGES CXX
+project(natlm VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Heading from natural landmarks on the horizon, for RoboCup SPL firmware")
 
 set(CMAKE_CXX_STANDARD 20)
