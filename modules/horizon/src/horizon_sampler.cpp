@@ -8,6 +8,7 @@
 #include "band_rows.hpp"
 #include "natlm/core/angles.hpp"
 #include "natlm/horizon/yuv.hpp"
+#include "natlm/interfaces/representations.hpp"
 
 namespace natlm::horizon {
 
@@ -107,16 +108,11 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
     throw std::invalid_argument("horizon line is not finite");
   if (!(k.fx > 0.0) || !std::isfinite(k.fx) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
     throw std::invalid_argument("bad intrinsics");
-  if (frame.n_occluders < 0 || frame.n_occluders > CameraFrame::kMaxOccluders)
-    throw std::invalid_argument("occluder count " + std::to_string(frame.n_occluders) + " not in [0, " +
-                                std::to_string(CameraFrame::kMaxOccluders) + "]");
-  for (int i = 0; i < frame.n_occluders; ++i) {
-    const ImageBox& b = frame.occluders[static_cast<std::size_t>(i)];
-    if (!std::isfinite(b.u0) || !std::isfinite(b.v0) || !std::isfinite(b.u1) || !std::isfinite(b.v1) ||
-        b.u1 < b.u0 || b.v1 < b.v0)
-      throw std::invalid_argument("occluder box " + std::to_string(i) +
-                                  " is not finite or its corners are out of order (u0 <= u1, v0 <= v1)");
-  }
+  if (int box = -1; const char* why = occluderProblem(frame, box))
+    throw std::invalid_argument(box < 0 ? std::string(why) + " (" + std::to_string(frame.n_occluders) +
+                                              ", at most " + std::to_string(CameraFrame::kMaxOccluders) + ")"
+                                        : "occluder box " + std::to_string(box) + ": " + why +
+                                              " (u0 <= u1, v0 <= v1, finite)");
   double du = h.u1 - h.u0, dv = h.v1 - h.v0;
   const double len = std::hypot(du, dv);
   if (len < 1.0) throw std::invalid_argument("horizon line points coincide");

@@ -9,7 +9,6 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
-#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/sim/detector.hpp"
 #include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/renderer.hpp"
@@ -100,11 +99,10 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
     writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
     csv << name << "," << horizonCells(trueHorizon(params.camera, pose)) << ",0.000,0.000,"
         << fmtDeg(pose.heading_deg);
-    if (boxes) {  // (a stream of its own, as for the frames)
-      Rng detectorRng(subSeed(seed, 8000000ULL + static_cast<std::uint64_t>(i)));
-      csv << "," << dataset::formatOccluderBoxes(
-                        detectOccluders(params.camera, pose, occluders, truth, params.detector, detectorRng));
-    }
+    if (boxes)
+      csv << ","
+          << detectorCell(params.camera, pose, occluders, truth, params.detector,
+                          subSeed(seed, 8000000ULL + static_cast<std::uint64_t>(i)));
     csv << "\n";
   }
   if (!csv) throw InputError(dir + "/ring_frames.csv", 0, "", "write failed");
@@ -153,12 +151,10 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
     csv << name << "," << horizonCells(kin) << "," << fmt3(pose.x_m) << "," << fmt3(pose.y_m) << ","
         << fmtDeg(pose.heading_deg) << "," << fmt3(pose.pitch_deg) << "," << fmt3(pose.roll_deg) << ","
         << fmtDeg(truth.centreHeading(pose));
-    if (boxes) {  // the detector's own draws: the frames are the same with or without it
-      Rng detectorRng(subSeed(opt.seed, 7000000ULL + static_cast<std::uint64_t>(i)));
+    if (boxes)  // (the detector's own draws: the frames are the same with or without it)
       csv << ","
-          << dataset::formatOccluderBoxes(
-                 detectOccluders(params.camera, pose, occluders, truth, params.detector, detectorRng));
-    }
+          << detectorCell(params.camera, pose, occluders, truth, params.detector,
+                          subSeed(opt.seed, 7000000ULL + static_cast<std::uint64_t>(i)));
     csv << std::endl;
     if (!csv) throw InputError(csv_path, i + 2, "", "write failed");
     if (opt.on_frame) opt.on_frame();

@@ -4,21 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "natlm/core/angles.hpp"
+#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/sim/rng.hpp"
+#include "natlm/sim/scene.hpp"
 
 namespace natlm::sim {
-namespace {
-
-// The prisms appendOccluderPrims draws (scene.cpp): a bounding cylinder per kind.
-struct Extent {
-  double radius_m, height_m;
-};
-Extent extentOf(const Occluder& o) {
-  return o.kind == Occluder::Kind::kRobot ? Extent{0.13, 0.58} : Extent{0.20, 1.72};
-}
-
-}  // namespace
-
 std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& pose,
                                       const std::vector<Occluder>& occluders, const StaticWorld& truth,
                                       const DetectorParams& p, Rng& rng) {
@@ -37,13 +28,13 @@ std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& p
     const double n0 = rng.normal(), n1 = rng.normal(), n2 = rng.normal(), n3 = rng.normal();
     if (!reported || range > p.range_max_m || range < 1e-3) continue;
     // Hidden behind a static object at camera height: not seen.
-    const double bearing = std::atan2(dy, dx) * 180.0 / std::numbers::pi;
+    const double bearing = std::atan2(dy, dx) * kDegPerRad;
     double hx = 0.0, hy = 0.0;
     if (truth.hitPoint(at.x_m, at.y_m, bearing, at.height_m, hx, hy) &&
-        std::hypot(hx - at.x_m, hy - at.y_m) < range - extentOf(o).radius_m)
+        std::hypot(hx - at.x_m, hy - at.y_m) < range - occluderExtent(o).radius_m)
       continue;
     // The bounding cylinder's rim at its foot and top, projected; points behind the camera dropped.
-    const Extent e = extentOf(o);
+    const OccluderExtent e = occluderExtent(o);
     double u0 = 1e30, v0 = 1e30, u1 = -1e30, v1 = -1e30;
     int front = 0;
     for (int i = 0; i < 16; ++i) {
@@ -89,6 +80,13 @@ std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& p
                              static_cast<float>(v0 + h)});
   }
   return out;
+}
+
+std::string detectorCell(const CameraModel& cam, const RobotPose& pose,
+                         const std::vector<Occluder>& occluders, const StaticWorld& truth,
+                         const DetectorParams& p, std::uint64_t seed) {
+  Rng rng(seed);
+  return dataset::formatOccluderBoxes(detectOccluders(cam, pose, occluders, truth, p, rng));
 }
 
 }  // namespace natlm::sim

@@ -4,7 +4,6 @@
 #include <fstream>
 
 #include "natlm/core/error.hpp"
-#include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/sim/dataset_writer.hpp"
 #include "natlm/sim/detector.hpp"
 #include "natlm/sim/ground_truth.hpp"
@@ -71,11 +70,9 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
       writePng(path, renderer->render(row.camera, fx, rng));
       image_cells = std::string(name) + "," + fmt3(kin.u0) + "," + fmt3(kin.v0) + "," + fmt3(kin.u1) + "," +
                     fmt3(kin.v1);
-      if (boxes) {  // the detector's own stream: the images are the same with or without it
-        Rng detectorRng(subSeed(opt.seed, 9000000ULL + r));
-        box_cell = dataset::formatOccluderBoxes(
-            detectOccluders(params.camera, row.camera, occ, truth, params.detector, detectorRng));
-      }
+      if (boxes)
+        box_cell = detectorCell(params.camera, row.camera, occ, truth, params.detector,
+                                subSeed(opt.seed, 9000000ULL + r));
       ++sum.images;
     }
     seq << fmt3(row.t_s) << "," << row.robot << "," << image_cells << "," << fmt3(row.odom_dx_m) << ","

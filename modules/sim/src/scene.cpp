@@ -203,19 +203,29 @@ std::vector<Prim> buildStaticPrims(const World& world) {
   return out;
 }
 
+namespace {
+// The widest part and the top of each occluder kind (appendOccluderPrims, occluderExtent).
+constexpr OccluderExtent kRobotExtent{0.13, 0.58}, kPersonExtent{0.20, 1.72};
+}  // namespace
+
 void appendOccluderPrims(const std::vector<Occluder>& occluders, std::vector<Prim>& prims) {
   for (const Occluder& o : occluders) {
     if (o.kind == Occluder::Kind::kRobot) {
       // A Nao, 0.58 m: legs and head in the shell colour, the jersey band in between.
       prims.push_back(circle(o.x_m, o.y_m, 0.11, 0.0, 0.30, o.body, false));
-      prims.push_back(circle(o.x_m, o.y_m, 0.13, 0.30, 0.45, o.accent, false));
-      prims.push_back(circle(o.x_m, o.y_m, 0.09, 0.45, 0.58, o.body, false));
+      prims.push_back(circle(o.x_m, o.y_m, kRobotExtent.radius_m, 0.30, 0.45, o.accent, false));
+      prims.push_back(circle(o.x_m, o.y_m, 0.09, 0.45, kRobotExtent.height_m, o.body, false));
     } else {
       prims.push_back(circle(o.x_m, o.y_m, 0.15, 0.0, 0.85, o.accent, false));
-      prims.push_back(circle(o.x_m, o.y_m, 0.20, 0.85, 1.50, o.body, false));
-      prims.push_back(circle(o.x_m, o.y_m, 0.10, 1.50, 1.72, Colour::rgb(205, 160, 130), false));
+      prims.push_back(circle(o.x_m, o.y_m, kPersonExtent.radius_m, 0.85, 1.50, o.body, false));
+      prims.push_back(
+          circle(o.x_m, o.y_m, 0.10, 1.50, kPersonExtent.height_m, Colour::rgb(205, 160, 130), false));
     }
   }
+}
+
+OccluderExtent occluderExtent(const Occluder& o) {
+  return o.kind == Occluder::Kind::kRobot ? kRobotExtent : kPersonExtent;
 }
 
 double castStatic(const std::vector<Prim>& prims, double x_m, double y_m, double bearing_deg, double z_m) {

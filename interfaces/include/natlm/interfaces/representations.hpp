@@ -187,18 +187,27 @@ inline VerifyResult verify(const ColourBands& b, const VerifyContext& c) {
   return nullptr;
 }
 
-/// A CameraFrame only travels in-process (the host hands it over); check what a module relies on.
-inline VerifyResult verify(const CameraFrame& f, const VerifyContext& c) {
-  if (auto r = detail::checkStamp(f.stamp_us, c)) return r;
-  if (f.image.data == nullptr || f.image.width <= 0 || f.image.height <= 0) return "empty image";
+/// What is wrong with a frame's occluder boxes (nullptr: nothing); `box` is set to the bad box's
+/// index, or -1 when the count itself is out of range. verify() and the horizon sampler both use it.
+inline VerifyResult occluderProblem(const CameraFrame& f, int& box) {
+  box = -1;
   if (f.n_occluders < 0 || f.n_occluders > CameraFrame::kMaxOccluders) return "occluder count out of range";
-  for (int i = 0; i < f.n_occluders; ++i) {
-    const ImageBox& b = f.occluders[static_cast<std::size_t>(i)];
+  for (box = 0; box < f.n_occluders; ++box) {
+    const ImageBox& b = f.occluders[static_cast<std::size_t>(box)];
     if (!std::isfinite(b.u0) || !std::isfinite(b.v0) || !std::isfinite(b.u1) || !std::isfinite(b.v1))
       return "occluder box not finite";
     if (b.u1 < b.u0 || b.v1 < b.v0) return "occluder box corners out of order";
   }
+  box = -1;
   return nullptr;
+}
+
+/// A CameraFrame only travels in-process (the host hands it over); check what a module relies on.
+inline VerifyResult verify(const CameraFrame& f, const VerifyContext& c) {
+  if (auto r = detail::checkStamp(f.stamp_us, c)) return r;
+  if (f.image.data == nullptr || f.image.width <= 0 || f.image.height <= 0) return "empty image";
+  int box = -1;
+  return occluderProblem(f, box);
 }
 
 /// The name of each representation on the bus (a topic carries exactly one of them).

@@ -2,6 +2,8 @@
 // A framework's robot and person detector, simulated: the image boxes it would report for a frame
 // (CameraFrame::occluders, frames.csv's `occluders` column). It sees the robots and people in view
 // that no static object hides, within a range, each with a probability, its box edges noisy.
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "natlm/interfaces/camera.hpp"
@@ -26,5 +28,10 @@ struct DetectorParams {
 std::vector<ImageBox> detectOccluders(const CameraModel& cam, const RobotPose& pose,
                                       const std::vector<Occluder>& occluders, const StaticWorld& truth,
                                       const DetectorParams& p, Rng& rng);
+/// The occluders cell (dataset/occluder_boxes.hpp) of those boxes, drawn from a random stream of their
+/// own seeded with `seed`, so that the frame's other draws (and its image) do not depend on it.
+std::string detectorCell(const CameraModel& cam, const RobotPose& pose,
+                         const std::vector<Occluder>& occluders, const StaticWorld& truth,
+                         const DetectorParams& p, std::uint64_t seed);
 
 }  // namespace natlm::sim

@@ -37,6 +37,11 @@ bool intersect(const Prim& p, double px, double py, double dx, double dy, Hit& h
 std::vector<Prim> buildStaticPrims(const World& world);
 /// Appends the prisms of dynamic occluders (not static: the centre-heading ignores them).
 void appendOccluderPrims(const std::vector<Occluder>& occluders, std::vector<Prim>& prims);
+/// The cylinder that bounds an occluder's prisms (what a detector's box outlines), metres.
+struct OccluderExtent {
+  double radius_m, height_m;
+};
+OccluderExtent occluderExtent(const Occluder& o);
 
 /// Horizontal distance (m) from (x_m, y_m) along `bearing_deg` to the first static primitive that
 /// spans height `z_m`; +inf if none. Dataset-format.md: the static world is walls + static objects.
