@@ -1,5 +1,6 @@
-// The per-frame path allocates nothing: global operator new is counted around horizon sampling and
-// every heading method's estimate() after the first frame (which sizes the buffers).
+// The per-frame path allocates nothing: global operator new is counted around horizon sampling (with
+// the detector's boxes) and every heading method's estimate() after the first frame (which sizes the
+// buffers).
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -27,6 +28,14 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
   horizon::HorizonSampler sampler(sp);
   HorizonScan frameScan;
   const auto scan = test::scanOf(world, 77.0);
+  // The frames carry the detector's boxes (CameraFrame::occluders): masking them allocates nothing.
+  auto boxed = [&](int i) {
+    CameraFrame f = horizon::frameFromMat(img, {0, 110.0 + i, 319, 118.0 - i}, cam);
+    f.n_occluders = 2;
+    f.occluders[0] = {20.0f, 40.0f, 60.0f + static_cast<float>(i), 230.0f};
+    f.occluders[1] = {250.0f, 0.0f, 300.0f, 239.0f};
+    return f;
+  };
   auto names = heading::methodNames();
   names.emplace_back("circle warp");
   names.emplace_back("ring with distances");
@@ -52,14 +61,15 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
     HeadingLikelihood h;
     h.p.assign(360, 0.0f);
     est->estimate(scan, h);  // first frame: buffers take their size
-    sampler.sample(horizon::frameFromMat(img, {0, 110, 319, 118}, cam), frameScan);
+    sampler.sample(boxed(0), frameScan);
     const long before = natlm::testsupport::allocations();
     ASSERT_GT(before, 0) << "the counting operator new is not in use";
     for (int i = 0; i < 5; ++i) {
-      sampler.sample(horizon::frameFromMat(img, {0, 110.0 + i, 319, 118.0 - i}, cam), frameScan);
+      sampler.sample(boxed(i), frameScan);
       est->estimate(scan, h);
     }
     EXPECT_EQ(natlm::testsupport::allocations() - before, 0) << method << " allocated on the per-frame path";
     EXPECT_GT(sampler.maskedColumns(), 0);
+    EXPECT_GT(sampler.boxedSamples(), 0);
   }
 }
