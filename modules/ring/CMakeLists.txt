@@ -1,6 +1,6 @@
 natlm_add_module(NAME ring
   SOURCES src/ring_builder.cpp src/ring_io.cpp src/floor_distance.cpp src/floor_params.cpp src/view_alignment.cpp
-          src/ring_picture.cpp src/ring_check.cpp
+          src/ring_picture.cpp src/ring_check.cpp src/ring_recorder.cpp
   DEPS natlm::interfaces natlm::core opencv_core
   PRIVATE_DEPS natlm::horizon opencv_imgproc)
 natlm_add_cli(NAME ring SOURCES src/ring_distances_cli.cpp DEPS natlm::ring natlm::dataset)

@@ -11,7 +11,7 @@
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/ring/ring_picture.hpp"
-#include "natlm/ring/view_alignment.hpp"
+#include "natlm/ring/ring_recorder.hpp"
 #include "pipeline.hpp"
 #include "surroundings.hpp"
 
@@ -41,24 +41,24 @@ int ringBuild(const std::vector<std::string>& args) {
 
   const Configs cfg = loadConfigs(configDir);
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(cfg.horizon));
-  const double resolution = cfg.ring.number("resolution_deg", 0.01, 10.0);
   const dataset::Dataset ds = dataset::loadDataset(datasetDir);
+  ring::RecorderParams rp = ring::loadRecorderParams(cfg.ring);
+  rp.max_frames = std::max<int>(1, static_cast<int>(ds.ring_frames.size()));  // every row of the file
+  ring::RingRecorder recorder(rp);
   for (const auto& e : ds.row_errors) std::cerr << "warning: " << e << "\n";
   if (ds.ring_frames.empty())
     throw InputError(datasetDir + "/dataset.yml", 0, "ring_frames", "no calibration frames");
   const std::string csv = ds.pathOf("ring_frames.csv");
-  std::vector<HorizonScan> scans;
-  std::vector<ring::CalibrationView> views;
-  scans.reserve(ds.ring_frames.size());
+  HorizonScan scan;
   natlm::cli::Progress progress("ring", ds.ring_frames.size());
   for (const auto& rf : ds.ring_frames) {
-    scans.emplace_back();
     try {
-      scanRow(ds, sampler, rf.image, rf.horizon, rf.line, csv, scans.back(), nullptr, noOccluders ? nullptr : &rf.occluders);
-      views.push_back({nullptr, rf.heading_deg});
+      scanRow(ds, sampler, rf.image, rf.horizon, rf.line, csv, scan, nullptr,
+              noOccluders ? nullptr : &rf.occluders);
+      if (const std::string why = recorder.add(scan, rf.heading_deg); !why.empty())
+        throw InputError(csv, rf.line, "image", why);
     } catch (const InputError& e) {
       std::cerr << "warning: skipped calibration frame: " << e.what() << "\n";
-      scans.pop_back();
     }
     if (std::hypot(rf.x_m, rf.y_m) > 0.05)
       std::cerr << "warning: " << csv << ":" << rf.line << ": calibration frame taken "
@@ -66,17 +66,12 @@ int ringBuild(const std::vector<std::string>& args) {
     progress.step();
   }
   progress.finish();
-  if (views.empty()) throw InputError(csv, 0, "", "no usable calibration frame");
-  for (std::size_t i = 0; i < views.size(); ++i) views[i].scan = &scans[i];
-  // Register the views by their overlaps (ring.yml align:): recorded headings are off by degrees.
-  const ring::AlignParams align = ring::loadAlignParams(cfg.ring);
-  if (align.enabled && views.size() > 1) {
-    const ring::AlignReport ar = ring::alignViews(views, align);
-    ring::applyAlignment(ar, views);
-    std::fputs(ring::describe(ar).c_str(), stdout);
-  }
+  if (recorder.frames() == 0) throw InputError(csv, 0, "", "no usable calibration frame");
+  // Registered by their overlaps (ring.yml align:; recorded headings are off by degrees), then stitched.
   ring::RingBuildReport report;
-  ring::Ring ring = ring::buildRing(views, resolution, &report);
+  ring::AlignReport aligned;
+  ring::Ring ring = recorder.build(&report, &aligned);
+  if (!aligned.correction_deg.empty()) std::fputs(ring::describe(aligned).c_str(), stdout);
   if (!distances.empty()) {
     ring.distance_m = loadSurroundings(distances, ring.bins, ring.resolution_deg);
     const auto known =
@@ -86,17 +81,25 @@ int ringBuild(const std::vector<std::string>& args) {
   }
   ring::saveRing(ring, out);
   std::printf(
-      "ring: %d bins at %.3f deg from %zu frames; %d gap bins (%.2f deg of 360, largest %.2f deg); "
+      "ring: %d bins at %.3f deg from %d frames; %d gap bins (%.2f deg of 360, largest %.2f deg); "
       "mean overlap disagreement %.1f (|dY|+|dU|+|dV|)\nwrote %s\n",
-      ring.bins, ring.resolution_deg, views.size(), report.gap_bins, report.gap_bins * ring.resolution_deg,
-      report.largest_gap_deg, report.mean_overlap_disagreement, out.c_str());
+      ring.bins, ring.resolution_deg, recorder.frames(), report.gap_bins,
+      report.gap_bins * ring.resolution_deg, report.largest_gap_deg, report.mean_overlap_disagreement,
+      out.c_str());
   if (!picture.empty()) {
     dataset::writePng(picture,
                       ring::renderRingPicture(ring));  // (after the ring is saved: a bad path loses nothing)
     std::printf("wrote %s\n", picture.c_str());
   }
-  if (report.gap_bins > 0)
-    std::cerr << "warning: the calibration frames leave gaps; record more headings to cover the circle\n";
+  if (report.gap_bins > 0) {
+    const ring::Coverage cov = recorder.coverage();
+    std::fprintf(stderr,
+                 "warning: the calibration frames leave gaps (%.1f of 360 deg seen); record more headings to "
+                 "cover the circle: the widest gap starts at %.1f deg and is %.1f deg wide (a frame with its "
+                 "optical axis at %.1f deg covers its middle)\n",
+                 cov.covered_deg, cov.missing.empty() ? 0.0 : cov.missing.front().from_deg,
+                 cov.missing.empty() ? 0.0 : cov.missing.front().width_deg, recorder.nextHeadingDeg());
+  }
   return 0;
 }
 
