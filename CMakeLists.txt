@@ -39,7 +39,7 @@ find_package(fastrtps 2.9 QUIET)
 
 add_subdirectory(interfaces)
 # Modules in dependency order; each folder holds one module (a pure core + a thin module class).
-set(NATLM_MODULES clicore core dataset horizon ring heading eval sim landmarks mhkf dds runtime demo cli
+set(NATLM_MODULES clicore core horizon dataset ring heading eval sim landmarks mhkf dds runtime demo cli
     CACHE STRING "Modules to build, in dependency order (a subset builds a smaller natlm)")
 foreach(m ${NATLM_MODULES})
   if(EXISTS ${PROJECT_SOURCE_DIR}/modules/${m}/CMakeLists.txt)

@@ -9,6 +9,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/dataset/dataset_writer.hpp"
 #include "natlm/sim/detector.hpp"
 #include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/renderer.hpp"
@@ -53,25 +54,6 @@ std::string horizonCells(const HorizonLine& h) {
 }
 
 }  // namespace
-
-void writeDatasetYml(const std::string& path, const std::string& name, const CameraModel& cam,
-                     const FieldSpec& field, const std::string& extra, bool with_frames) {
-  std::ofstream out = openOut(path);
-  char buf[512];
-  std::snprintf(
-      buf, sizeof buf,
-      "%%YAML:1.0\n---\nname: \"%s\"\ncamera:\n   width: %d\n   height: %d\n   fx: %.4f\n   fy: %.4f\n"
-      "   cx: %.4f\n   cy: %.4f\n   height_m: %.3f\n",
-      name.c_str(), cam.intr.width, cam.intr.height, cam.intr.fx, cam.intr.fy, cam.intr.cx, cam.intr.cy,
-      cam.intr.height_m);
-  out << buf << "ring_frames: \"ring_frames.csv\"\n";
-  if (with_frames) out << "frames: \"frames.csv\"\n";
-  out << extra;
-  std::snprintf(buf, sizeof buf, "field:\n   length_m: %.2f\n   width_m: %.2f\n", field.length_m,
-                field.width_m);
-  out << buf;
-  if (!out) throw InputError(path, 0, "", "write failed");
-}
 
 void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed,
                      const std::string& dir) {
@@ -127,7 +109,8 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "images", ec);
   if (ec) throw InputError(dir, 0, "", "cannot create the output folder: " + ec.message());
-  writeDatasetYml((fs::path(dir) / "dataset.yml").string(), opt.name, params.camera, world.field);
+  dataset::writeDatasetYml((fs::path(dir) / "dataset.yml").string(), opt.name, params.camera.intr,
+                           world.field.length_m, world.field.width_m);
   writeRingFrames(world, params, opt.seed, dir);
   Renderer renderer(world, params.camera);
   const StaticWorld truth(world);

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "natlm/core/error.hpp"
+#include "natlm/dataset/dataset_writer.hpp"
 #include "natlm/sim/dataset_writer.hpp"
 #include "natlm/sim/detector.hpp"
 #include "natlm/sim/ground_truth.hpp"
@@ -18,8 +19,9 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "images", ec);
   if (ec) throw InputError(dir, 0, "", "cannot create the output folder: " + ec.message());
-  writeDatasetYml((fs::path(dir) / "dataset.yml").string(), opt.name, params.camera, world.field,
-                  "sequence: \"sequence.csv\"\nobservations: \"observations.csv\"\n", false);
+  dataset::writeDatasetYml((fs::path(dir) / "dataset.yml").string(), opt.name, params.camera.intr,
+                           world.field.length_m, world.field.width_m,
+                           "sequence: \"sequence.csv\"\nobservations: \"observations.csv\"\n", false);
   writeRingFrames(world, params, opt.seed, dir);
   const MatchResult m = simulateMatch(world, params, opt.robots, opt.seconds, opt.seed);
 

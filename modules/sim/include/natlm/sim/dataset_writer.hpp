@@ -19,11 +19,6 @@ namespace natlm::sim {
 /// depend on how many frames come before it or on the frame count.
 std::uint64_t subSeed(std::uint64_t seed, std::uint64_t index);
 
-/// dataset.yml in the layout of dataset-format.md. `extra` lines (already formatted, e.g.
-/// `sequence: "sequence.csv"`) follow the table names.
-void writeDatasetYml(const std::string& path, const std::string& name, const CameraModel& cam,
-                     const FieldSpec& field, const std::string& extra = "", bool with_frames = true);
-
 /// Renders and writes the nine (360 / ring_step_deg) calibration frames into `dir`: images/ring_NN.png
 /// and ring_frames.csv. Level camera at the centre spot, heading = k * step - hfov/2.
 void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed, const std::string& dir);
