@@ -104,6 +104,22 @@ TEST(EvaluateCli, MinDistanceScoresOnlyFarFrames) {
             2);
 }
 
+TEST(EvaluateCli, FramesWithoutGroundTruthAreDescribed) {
+  // Frames recorded at a venue (no centre_heading_deg): nothing to score, but the table says what the
+  // method found, and the run succeeds; results that match no frame at all still fail.
+  CliFixture f;
+  f.d.write("frames.csv",
+            "image,u0,v0,u1,v1\n"
+            "images/a.png,0,12,31,12\n"
+            "images/b.png,0,12,31,12\n");
+  std::string out;
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl")}, &out), 0);
+  EXPECT_NE(out.find("frames without ground truth"), std::string::npos) << out;
+  EXPECT_NE(out.find("100.0"), std::string::npos) << out;  // both have a clear peak
+  f.d.write("frames.csv", "image,u0,v0,u1,v1\nimages/other.png,0,12,31,12\n");
+  EXPECT_EQ(runEvaluate({"--dataset", f.d.str(), "--results", f.d.file("r.jsonl")}, &out), 1);
+}
+
 TEST(EvaluateCli, UsageErrorsAndUnknownMethod) {
   CliFixture f;
   EXPECT_EQ(runEvaluate({"--dataset", f.d.str()}), 2);            // neither --results nor --poses

@@ -235,6 +235,60 @@ TEST(ScoreHeading, JoinsOnImageAndSplitsNearFar) {
   EXPECT_NE(table.str().find("50.00"), std::string::npos) << table.str();
 }
 
+TEST(ScoreHeading, FramesWithoutTruthAreDescribedNotScored) {
+  // Frames recorded at a venue have no ground truth: what the method says of them is summarised
+  // (peak, mass near it, flat or not) and they take no part in the scored figures.
+  test::TempDir d;
+  d.write("dataset.yml", test::datasetYml(true, false));
+  d.write("frames.csv",
+          "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
+          "images/a.png,0,12,31,12,0.5,0.5,90,0,0,90\n"  // truth: scored
+          "images/b.png,0,12,31,12,,,,,,\n"              // no truth, a clear peak
+          "images/c.png,0,12,31,12,,,,,,\n"              // no truth, flat
+          "images/d.png,0,12,31,12,,,,,,\n");            // no truth, no result
+  const dataset::Dataset ds = dataset::loadDataset(d.str());
+  ResultsFile r;
+  auto add = [&](const std::string& image, std::vector<double> p, double us) {
+    ResultRecord rec;
+    rec.image = image;
+    rec.method = "m";
+    rec.likelihood = std::move(p);
+    rec.elapsed_us = us;
+    r.records.push_back(rec);
+  };
+  add("images/a.png", peaks({{90, 10.0}}), 10.0);
+  add("images/b.png", peaks({{200, 400.0}}), 20.0);
+  add("images/c.png", uniform(360), 30.0);
+  const HeadingScores s = scoreHeading(ds, r, "m");
+  EXPECT_EQ(s.frames_scored, 1u);
+  EXPECT_DOUBLE_EQ(s.all.global_pct, 100.0);
+  ASSERT_EQ(s.unscored.size(), 2u);
+  EXPECT_EQ(s.unscored[0].image, "images/b.png");
+  EXPECT_DOUBLE_EQ(s.unscored[0].argmax_deg, 200.0);
+  EXPECT_NEAR(s.unscored[0].mass_near_peak, (400.0 + 10.0) / 759.0, 1e-12);  // the peak and 10 bins of 1
+  EXPECT_TRUE(std::isnan(s.unscored[0].truth_deg));
+  EXPECT_TRUE(std::isnan(s.unscored[0].nll));
+  EXPECT_FALSE(s.unscored[0].global_hit);
+  const UnscoredFigures& u = s.without_truth;
+  EXPECT_EQ(u.frames, 2u);
+  EXPECT_DOUBLE_EQ(u.clear_peak_pct, 50.0);  // b has more than half its mass at the peak
+  EXPECT_DOUBLE_EQ(u.flat_pct, 50.0);        // c is uniform
+  EXPECT_DOUBLE_EQ(u.mean_elapsed_us, 25.0);
+  std::ostringstream table, json;
+  printHeadingTable(table, {s});
+  EXPECT_NE(table.str().find("frames without ground truth"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("50.0"), std::string::npos) << table.str();
+  writeHeadingJson(json, {s}, "x");
+  EXPECT_NE(json.str().find("\"without_truth\": {\"frames\": 2"), std::string::npos) << json.str();
+  // A dataset with ground truth everywhere prints no such section.
+  std::ostringstream scoredOnly;
+  HeadingScores t = s;
+  t.unscored.clear();
+  t.without_truth = summariseUnscored({}, 360);
+  printHeadingTable(scoredOnly, {t});
+  EXPECT_EQ(scoredOnly.str().find("frames without ground truth"), std::string::npos);
+}
+
 TEST(ScoreHeading, CalibrationOfAPerfectlyCalibratedMethod) {
   // Two frames with all mass within 5 deg of the peak, both hits: predicted 1.0, observed 1.0.
   test::TempDir d;

@@ -131,6 +131,40 @@ TEST(Plots, RingStripsShowTheRingAtTheTruthAndAtTheArgmax) {
   }
 }
 
+TEST(Plots, AFrameWithoutTruthShowsTheRingAtItsTwoBestModes) {
+  // No ground truth: no truth line and no strip at the truth, but the ring at the argmax and at the
+  // runner-up, so a person can tell which of the two the view is.
+  PlotFixture f;
+  f.dir.write("frames.csv",
+              "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
+              "images/a.png,0,12,31,12,,,,,,\n");
+  f.ds = dataset::loadDataset(f.dir.str());
+  auto& p = f.results.records[0].likelihood;
+  p.assign(360, 0.2 / 358.0);
+  p[90] = 0.5;
+  p[270] = 0.3;  // the runner-up
+  f.scores = {scoreHeading(f.ds, f.results, "m")};
+  ASSERT_EQ(f.scores[0].unscored.size(), 1u);
+  EXPECT_EQ(framesToPlot(f.ds, f.scores, 5).size(), 1u);
+  const PlotStyle st;
+  const ring::Ring ring = halfRedRing();
+  std::string warning;
+  const cv::Mat img = renderFramePlot(f.ds, f.ds.frames[0], f.results, f.scores, warning, st, &ring);
+  constexpr int kStrip = 16 + 36;
+  ASSERT_EQ(img.rows, 22 + 540 + st.panel_height_px + 2 * kStrip);
+  const int argmaxRow = 22 + 540 + st.panel_height_px + 16 + 18, secondRow = argmaxRow + kStrip;
+  for (int x : {5, 360, 715}) {
+    EXPECT_GT(img.at<cv::Vec3b>(argmaxRow, x)[2], 200) << x;  // 90 deg: the red half
+    EXPECT_GT(img.at<cv::Vec3b>(secondRow, x)[0], 200) << x;  // 270 deg: the blue half
+  }
+  // No red truth line in the panel.
+  const int panelMid = 22 + 540 + st.panel_height_px / 2;
+  for (int x = 44; x < st.width_px - 10; ++x) {
+    const cv::Vec3b px = img.at<cv::Vec3b>(panelMid, x);
+    EXPECT_FALSE(px[2] > 180 && px[0] < 60 && px[1] < 60) << "red at column " << x;
+  }
+}
+
 TEST(Plots, MissesToPlotTakesTheMissesOfTheFirstMethod) {
   PlotFixture f;
   const auto misses = missesToPlot(f.ds, f.scores, 12);

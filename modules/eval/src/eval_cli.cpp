@@ -109,15 +109,19 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
     writeHeadingJson(os, scores, ds.name);
   }
   if (!plots.dir.empty()) writePlots(ds, results, scores, plots);
-  std::size_t scored = 0;
-  for (const auto& s : scores) scored += s.frames_scored;
+  std::size_t scored = 0, described = 0;
+  for (const auto& s : scores) {
+    scored += s.frames_scored;
+    described += s.unscored.size();
+  }
   if (scored == 0)
     std::cerr << "natlm evaluate: nothing scored: "
               << (scores.front().frames_with_truth == 0
                       ? "no frame of " + ds.pathOf("frames.csv") + " has a centre_heading_deg (ground truth)"
                       : std::string("no result matches a frame with ground truth"))
+              << (described ? "; the last table says what each method found in the frames without it" : "")
               << "\n";
-  return scored ? 0 : 1;
+  return scored || described ? 0 : 1;
 }
 
 int sequence(const dataset::Dataset& ds, const std::string& posesPath, const std::string& jsonPath) {

@@ -88,6 +88,22 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
   for (const auto& s : scores)
     out << pad(s.method, mw) << pad(std::to_string(s.all.bias_frames), 7)
         << pad((s.all.bias_deg > 0 ? "+" : "") + fmt(s.all.bias_deg, 2), 9) << "\n";
+  // 6. Frames without ground truth (when there are any): what each method says, nothing to score.
+  const bool unscored = std::any_of(scores.begin(), scores.end(),
+                                    [](const HeadingScores& s) { return s.without_truth.frames > 0; });
+  if (!unscored) return;
+  out << "\nframes without ground truth (what each method says of them; nothing to score them against:\n"
+      << "clear peak = at least half the mass within 5 deg of the argmax, flat = largest bin < 1.5 / N)\n"
+      << pad("method", mw) << pad("frames", 7) << pad("confidence", 11) << pad("mass 5deg", 10)
+      << pad("clear peak %", 13) << pad("flat %", 8) << pad("mean us", 10) << pad("p95 us", 10) << "\n";
+  for (const auto& s : scores) {
+    const UnscoredFigures& u = s.without_truth;
+    out << pad(s.method, mw) << pad(std::to_string(u.frames), 7) << pad(fmt(u.median_confidence, 3), 11)
+        << pad(fmt(u.median_mass_near_peak, 3), 10) << pad(fmt(u.clear_peak_pct, 1), 13)
+        << pad(fmt(u.flat_pct, 1), 8) << pad(fmt(u.mean_elapsed_us, 1), 10)
+        << pad(fmt(u.p95_elapsed_us, 1), 10) << "\n";
+  }
+  out << "(medians of the confidence and of the mass within 5 deg of the argmax)\n";
 }
 
 void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores, const std::string& dataset) {
@@ -104,6 +120,13 @@ void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& score
     figuresJson(out, s.near);
     out << ",\n   \"far\": ";
     figuresJson(out, s.far);
+    const UnscoredFigures& u = s.without_truth;
+    out << ",\n   \"without_truth\": {\"frames\": " << u.frames
+        << ", \"median_confidence\": " << jnum(u.median_confidence)
+        << ", \"median_mass_within_5deg_of_peak\": " << jnum(u.median_mass_near_peak)
+        << ", \"clear_peak_pct\": " << jnum(u.clear_peak_pct) << ", \"flat_pct\": " << jnum(u.flat_pct)
+        << ", \"mean_elapsed_us\": " << jnum(u.mean_elapsed_us)
+        << ", \"p95_elapsed_us\": " << jnum(u.p95_elapsed_us) << "}";
     out << ",\n   \"calibration_error\": " << jnum(s.calibration_error) << ", \"calibration\": [";
     for (std::size_t b = 0; b < s.calibration.size(); ++b) {
       const auto& c = s.calibration[b];

@@ -63,11 +63,20 @@ double negLogDensityPerDeg(const std::vector<double>& p, double truth_deg) {
   return -std::log(prob / binDeg);
 }
 
-FrameScore scoreFrame(const std::vector<double>& p, double truth_deg, std::optional<double> confidence) {
+FrameScore describeFrame(const std::vector<double>& p, std::optional<double> confidence) {
   FrameScore f;
-  f.truth_deg = wrap360(truth_deg);
+  f.truth_deg = f.error_deg = f.signed_error_deg = f.mass_near_truth = f.nll = detail::kNaN;
   const std::size_t k = argmaxBin(p);
   f.argmax_deg = binCentreDeg(k, p.size());
+  f.mass_near_peak = massWithinDeg(p, f.argmax_deg, kHitToleranceDeg);
+  f.peak_bin = p[k];
+  f.confidence = confidence ? *confidence : p[k];
+  return f;
+}
+
+FrameScore scoreFrame(const std::vector<double>& p, double truth_deg, std::optional<double> confidence) {
+  FrameScore f = describeFrame(p, confidence);
+  f.truth_deg = wrap360(truth_deg);
   f.error_deg = angularDistance(f.argmax_deg, f.truth_deg);
   f.signed_error_deg = wrap180(f.argmax_deg - f.truth_deg);
   f.global_hit = f.error_deg <= kHitToleranceDeg + kAngleSlackDeg;
@@ -76,10 +85,30 @@ FrameScore scoreFrame(const std::vector<double>& p, double truth_deg, std::optio
   for (double m : localMaximaDeg(p))
     if (angularDistance(m, f.truth_deg) <= kHitToleranceDeg + kAngleSlackDeg) f.local_hit = true;
   f.mass_near_truth = massWithinDeg(p, f.truth_deg, kHitToleranceDeg);
-  f.mass_near_peak = massWithinDeg(p, f.argmax_deg, kHitToleranceDeg);
   f.nll = negLogDensityPerDeg(p, f.truth_deg);
-  f.confidence = confidence ? *confidence : p[k];
   return f;
+}
+
+UnscoredFigures summariseUnscored(const std::vector<FrameScore>& frames, std::size_t bins) {
+  using namespace detail;
+  UnscoredFigures u;
+  u.frames = frames.size();
+  std::vector<double> conf, mass, elapsed;
+  std::size_t clear = 0, flat = 0;
+  for (const auto& f : frames) {
+    conf.push_back(f.confidence);
+    mass.push_back(f.mass_near_peak);
+    elapsed.push_back(f.elapsed_us);
+    clear += f.mass_near_peak >= 0.5;
+    flat += f.peak_bin < 1.5 / static_cast<double>(std::max<std::size_t>(bins, 1));
+  }
+  u.median_confidence = median(conf);
+  u.median_mass_near_peak = median(mass);
+  u.clear_peak_pct = pct(clear, frames.size());
+  u.flat_pct = pct(flat, frames.size());
+  u.mean_elapsed_us = mean(elapsed);
+  u.p95_elapsed_us = percentile(elapsed, 0.95);
+  return u;
 }
 
 HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
@@ -150,7 +179,18 @@ HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& result
   for (const auto& fr : ds.frames) {
     if (inFrames.count(fr.image)) continue;  // a repeated image row is scored once
     inFrames.emplace(fr.image, fr.centre_heading_deg.has_value());
-    if (!fr.centre_heading_deg) continue;
+    if (!fr.centre_heading_deg) {
+      if (const auto it = byImage.find(fr.image); it != byImage.end()) {
+        const ResultRecord& r = results.records[it->second];
+        FrameScore f = describeFrame(r.likelihood, r.confidence);
+        f.image = fr.image;
+        f.line = fr.line;
+        f.record = it->second;
+        f.elapsed_us = r.elapsed_us;
+        s.unscored.push_back(std::move(f));
+      }
+      continue;
+    }
     ++s.frames_with_truth;
     const auto it = byImage.find(fr.image);
     if (it == byImage.end()) {
@@ -173,6 +213,7 @@ HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& result
   }
   s.frames_scored = s.frames.size();
   s.all = summariseFrames(s.frames);
+  s.without_truth = summariseUnscored(s.unscored, s.bins);
   std::vector<FrameScore> nearF, farF;
   for (const auto& f : s.frames) {
     if (!f.radius_m) continue;

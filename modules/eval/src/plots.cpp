@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
+#include <limits>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -29,10 +30,28 @@ void text(cv::Mat& img, const std::string& s, double x, double y, double scale =
   cv::putText(img, s, pt(x, y), cv::FONT_HERSHEY_SIMPLEX, scale, c, thick, cv::LINE_AA);
 }
 
+// The frame's score, or its description when it has no ground truth (truth_deg NaN).
 const FrameScore* findFrame(const HeadingScores& s, const std::string& image) {
   for (const auto& f : s.frames)
     if (f.image == image) return &f;
+  for (const auto& f : s.unscored)
+    if (f.image == image) return &f;
   return nullptr;
+}
+
+// The runner-up: the local maximum at least 15 deg from the argmax with the most mass within 5 deg
+// of it, if that is at least 5% (a frame without ground truth shows the ring there too). NaN: none.
+double secondModeDeg(const std::vector<double>& p, double argmax_deg) {
+  double best = std::numeric_limits<double>::quiet_NaN(), bestMass = 0.05;
+  for (double m : localMaximaDeg(p)) {
+    if (angularDistance(m, argmax_deg) < 15.0) continue;
+    const double mass = massWithinDeg(p, m, kHitToleranceDeg);
+    if (mass >= bestMass) {
+      bestMass = mass;
+      best = m;
+    }
+  }
+  return best;
 }
 
 // One method's distribution over 0..360 deg: bars, truth, argmax, ticks every 45 deg, title.
@@ -58,7 +77,8 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
       cv::rectangle(img, pt(xOf(360 - binDeg / 2), y), pt(right, bottom), kBar, cv::FILLED);
     }
   }
-  cv::line(img, pt(xOf(f.truth_deg), top), pt(xOf(f.truth_deg), bottom), kRed, 2);
+  const bool truth = std::isfinite(f.truth_deg);
+  if (truth) cv::line(img, pt(xOf(f.truth_deg), top), pt(xOf(f.truth_deg), bottom), kRed, 2);
   const double ax = xOf(f.argmax_deg);
   const std::vector<cv::Point> tri{pt(ax - 5, top - 9), pt(ax + 5, top - 9), pt(ax, top)};
   cv::fillConvexPoly(img, tri, kGreen, cv::LINE_AA);
@@ -69,10 +89,20 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
   text(img, "0", 30, bottom, 0.33);
   const char* verdict = f.global_hit ? "global HIT" : f.local_hit ? "local hit" : "miss";
   char title[160];
-  std::snprintf(title, sizeof title, "%s: %s  (argmax %.0f, truth %.1f, err %.1f deg)", method.c_str(), verdict,
-                f.argmax_deg, f.truth_deg, f.error_deg);
+  if (truth)
+    std::snprintf(title, sizeof title, "%s: %s  (argmax %.0f, truth %.1f, err %.1f deg)", method.c_str(),
+                  verdict, f.argmax_deg, f.truth_deg, f.error_deg);
+  else
+    std::snprintf(title, sizeof title,
+                  "%s: argmax %.0f deg, %.0f%% of the mass within 5 deg (no ground truth)", method.c_str(),
+                  f.argmax_deg, 100.0 * f.mass_near_peak);
   text(img, "deg", right - 22, top + 12, 0.35, kGrey);
-  text(img, title, left, 14, 0.45, f.global_hit ? kGreen : f.local_hit ? cv::Scalar(0, 120, 200) : kRed, 1);
+  text(img, title, left, 14, 0.45,
+       !truth         ? kBlack
+       : f.global_hit ? kGreen
+       : f.local_hit  ? cv::Scalar(0, 120, 200)
+                      : kRed,
+       1);
   return img;
 }
 
@@ -174,7 +204,7 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
   for (const auto& s : scores) {
     const FrameScore* f = findFrame(s, frame.image);
     if (!f) continue;
-    if (ring && !truthShown) {
+    if (ring && !truthShown && std::isfinite(f->truth_deg)) {
       std::snprintf(caption, sizeof caption, "the ring at the truth, %.1f deg (as the centre spot sees it)",
                     f->truth_deg);
       parts.push_back(ringStrip(*ring, ds, scale, f->truth_deg, caption, st));
@@ -185,6 +215,13 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
       std::snprintf(caption, sizeof caption, "the ring at %s's argmax, %.0f deg", s.method.c_str(),
                     f->argmax_deg);
       parts.push_back(ringStrip(*ring, ds, scale, f->argmax_deg, caption, st));
+      // Without a truth to compare with, the runner-up too: which of the two does the view look like?
+      if (const double second = secondModeDeg(results.records[f->record].likelihood, f->argmax_deg);
+          !std::isfinite(f->truth_deg) && std::isfinite(second)) {
+        std::snprintf(caption, sizeof caption, "the ring at %s's second mode, %.0f deg", s.method.c_str(),
+                      second);
+        parts.push_back(ringStrip(*ring, ds, scale, second, caption, st));
+      }
     }
   }
   cv::Mat out;

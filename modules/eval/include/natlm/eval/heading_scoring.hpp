@@ -51,6 +51,7 @@ struct FrameScore {
   bool local_hit = false;          ///< any local maximum (or the global one) within 5 deg
   double mass_near_truth = 0.0;    ///< probability within 5 deg of the truth
   double mass_near_peak = 0.0;     ///< probability within 5 deg of the argmax (calibration's prediction)
+  double peak_bin = 0.0;           ///< the largest bin's probability
   double nll = 0.0;                ///< negative log density at the truth, per degree
   double confidence = 0.0;         ///< "confidence" key, else the largest bin
   double elapsed_us = 0.0;
@@ -58,6 +59,9 @@ struct FrameScore {
 
 /// Scores one distribution against a truth (the per-frame definitions in one place).
 FrameScore scoreFrame(const std::vector<double>& p, double truth_deg, std::optional<double> confidence);
+/// What can be said of a distribution without a truth: argmax_deg, mass_near_peak and confidence;
+/// truth_deg, error_deg, signed_error_deg, mass_near_truth and nll are NaN, the hits false.
+FrameScore describeFrame(const std::vector<double>& p, std::optional<double> confidence);
 
 /// Aggregates over a set of frames. Percentages are 0..100; NaN where undefined (no frames, ratio with
 /// no local hits).
@@ -79,6 +83,18 @@ struct HeadingFigures {
 };
 HeadingFigures summariseFrames(const std::vector<FrameScore>& frames);
 
+/// Frames without a true centre-heading (recorded at a venue, say): what a method says of them.
+struct UnscoredFigures {
+  std::size_t frames = 0;
+  double median_confidence = 0.0;
+  double median_mass_near_peak = 0.0;  ///< probability within 5 deg of the argmax
+  double clear_peak_pct = 0.0;         ///< frames with at least half the mass within 5 deg of the argmax
+  double flat_pct = 0.0;               ///< frames whose largest bin is below 1.5 / N: the method says nothing
+  double mean_elapsed_us = 0.0, p95_elapsed_us = 0.0;
+};
+/// Over the frames of describeFrame() (`bins` = N of the distributions). NaN where undefined.
+UnscoredFigures summariseUnscored(const std::vector<FrameScore>& frames, std::size_t bins);
+
 struct CalibrationBin {
   double lo = 0.0, hi = 0.0;       ///< predicted-mass range [lo, hi) (the last bin includes 1)
   std::size_t frames = 0;
@@ -98,6 +114,10 @@ struct HeadingScores {
   std::size_t results_unmatched = 0;  ///< results whose image is not in frames.csv
   std::size_t results_no_truth = 0;   ///< results for frames without a true centre-heading
   std::vector<FrameScore> frames;     ///< in frames.csv order
+  /// Frames without a true centre-heading that have a result (describeFrame), in frames.csv order,
+  /// and what they say together.
+  std::vector<FrameScore> unscored;
+  UnscoredFigures without_truth;
 };
 
 /// Methods in `results`, in order of first appearance.

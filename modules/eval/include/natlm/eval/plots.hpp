@@ -32,7 +32,8 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
 /// (mean mass within 5 deg of the argmax vs observed hit rate per calibration bin). BGR8.
 cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotStyle& style = {});
 
-/// The frames to plot: the first `k` of frames.csv that at least one of `scores` scored.
+/// The frames to plot: the first `k` of frames.csv that at least one of `scores` scored or described
+/// (a frame without ground truth is plotted without the truth, and with the ring at the second mode).
 std::vector<const dataset::FrameRecord*> framesToPlot(const dataset::Dataset& ds,
                                                       const std::vector<HeadingScores>& scores, int k);
 
