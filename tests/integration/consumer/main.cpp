@@ -1,10 +1,17 @@
-// Links the installed libraries, reads the installed config and runs the default estimator once.
+// Links the installed libraries, reads the installed config, calibrates and records as a firmware
+// does on the robot, and runs the default estimator once.
+#include <unistd.h>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "natlm/core/config.hpp"
+#include "natlm/dataset/dataset_writer.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/horizon/params.hpp"
-#include "natlm/ring/view_alignment.hpp"
+#include "natlm/ring/ring_recorder.hpp"
 
 int main() {
   const auto cfg = natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/heading.yml");
@@ -34,13 +41,34 @@ int main() {
       s->valid[static_cast<std::size_t>(c)] = 1;
     }
   }
-  std::vector<natlm::ring::CalibrationView> views{{&a, 0.0}, {&b, 40.0}};
-  natlm::ring::applyAlignment(
-      natlm::ring::alignViews(views, natlm::ring::loadAlignParams(
-                                         natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/ring.yml"))),
-      views);
-  const natlm::ring::Ring stitched = natlm::ring::buildRing(views, 0.25);
-  std::printf("consumer: calibration ring of %d bins from %zu views\n", stitched.bins, views.size());
+  natlm::ring::RingRecorder recorder(
+      natlm::ring::loadRecorderParams(natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/ring.yml")));
+  for (const auto& [scan, heading] : {std::pair{&a, 0.0}, std::pair{&b, 40.0}})
+    if (const std::string why = recorder.add(*scan, heading); !why.empty()) {
+      std::printf("consumer: calibration frame refused: %s\n", why.c_str());
+      return 1;
+    }
+  const natlm::ring::Ring stitched = recorder.build();
+  std::printf("consumer: calibration ring of %d bins from %d views, next heading %.1f deg\n", stitched.bins,
+              recorder.frames(), recorder.nextHeadingDeg());
+  // The frames themselves, written as a dataset the way a robot records them at a venue.
+  const std::vector<std::uint8_t> pixels(64 * 48 * 2, 128);  // YUYV, grey
+  natlm::CameraFrame frame;
+  frame.image = natlm::ImageView{pixels.data(), 64, 48, 128, natlm::PixelFormat::kYuyv};
+  frame.horizon = {0.0, 20.0, 63.0, 21.0};
+  frame.intrinsics = {64, 48, 60.0, 60.0, 31.5, 23.5, 0.5};
+  const auto dir = std::filesystem::temp_directory_path() / ("natlm_consumer_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  {
+    natlm::dataset::DatasetRecorder files(dir.string(), "consumer", frame.intrinsics);
+    files.addRingFrame(frame, 0.0);
+  }
+  const bool recorded = std::filesystem::exists(dir / "images/ring_0000.png");
+  std::filesystem::remove_all(dir);
+  if (!recorded) {
+    std::printf("consumer: the dataset recorder wrote no image\n");
+    return 1;
+  }
   auto est = natlm::heading::makeEstimator("default", &cfg);
   est->prepare(ring);
   std::printf("consumer: %s estimator ready, band of %d rows\n", std::string(est->name()).c_str(),
