@@ -56,11 +56,12 @@ class RingRecorder {
   [[nodiscard]] const RecorderParams& params() const { return p_; }
 
   /// What the kept frames cover at their recorded headings (before registration), at the ring's
-  /// resolution: the bins the stitched ring would have to interpolate are the missing arcs.
+  /// resolution: the bins the stitched ring would have to interpolate are the missing arcs. Costs a
+  /// stitch of the kept frames (milliseconds): call it per kept frame, not per camera frame.
   [[nodiscard]] Coverage coverage() const;
 
   /// The heading to record next: the one that centres the optical axis on the widest missing arc
-  /// (degrees [0, 360)); NaN when nothing is missing or no frame is kept.
+  /// (degrees [0, 360)); NaN when nothing is missing or no frame is kept. Calls coverage().
   [[nodiscard]] double nextHeadingDeg() const;
 
   /// Registers the kept frames by their overlaps (when params().align.enabled and two or more
