@@ -32,7 +32,7 @@ std::string scanProblem(const HorizonScan& s, double min_valid_share) {
   }
   if (static_cast<double>(usable) < min_valid_share * static_cast<double>(n))
     return "only " + std::to_string(100 * usable / n) +
-           "% of the band is usable (inside the image and outside " + "the detector's boxes)";
+           "% of the band is usable (inside the image and outside the detector's boxes)";
   return {};
 }
 
