@@ -113,3 +113,26 @@ TEST(RingRecorder, RefusesFramesItCannotUseAndStaysAsItWas) {
   odd.resolution_deg = 0.7;  // does not divide 360
   EXPECT_THROW(ring::RingRecorder{odd}, std::invalid_argument);
 }
+
+TEST(RingRecorder, NamesAFrameThatMatchesNoneOfItsNeighbours) {
+  // Nine frames of one world, and frame 4 of another (something moved through it): registration
+  // measures no overlap of frame 4, and unmatchedViews names it, and only it.
+  const auto world = test::SegmentWorld::random(6, 25), other = test::SegmentWorld::random(60, 25);
+  ring::RingRecorder rec;
+  for (int i = 0; i < 9; ++i) {
+    const double h = 40.0 * i - kHalfFov;
+    ASSERT_EQ(rec.add(test::scanOf(i == 4 ? other : world, h, 320, 299.0, 5), h), "");
+  }
+  ring::AlignReport ar;
+  (void)rec.build(nullptr, &ar);
+  EXPECT_EQ(ring::unmatchedViews(ar), std::vector<int>{4});
+  // By hand: a view with no overlap at all is not named; one with a single good pair is not either.
+  ring::AlignReport hand;
+  hand.correction_deg.assign(6, 0.0);  // view 5 overlaps nothing
+  hand.pairs = {{0, 1, 0.0, 0.9, 10.0, true},
+                {1, 2, 0.0, 0.2, 10.0, false},
+                {2, 3, 0.0, 0.1, 10.0, false},
+                {3, 4, 0.0, 0.8, 10.0, true}};
+  EXPECT_EQ(ring::unmatchedViews(hand), std::vector<int>{2});
+  EXPECT_TRUE(ring::unmatchedViews(ring::AlignReport{}).empty());
+}

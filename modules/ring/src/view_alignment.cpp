@@ -368,4 +368,18 @@ std::string describe(const AlignReport& r) {
   return out;
 }
 
+std::vector<int> unmatchedViews(const AlignReport& r) {
+  int views = static_cast<int>(r.correction_deg.size());
+  for (const auto& m : r.pairs) views = std::max({views, m.a + 1, m.b + 1});
+  std::vector<int> pairs(static_cast<std::size_t>(views), 0), used(pairs.size(), 0), out;
+  for (const auto& m : r.pairs)
+    for (int v : {m.a, m.b}) {
+      ++pairs[static_cast<std::size_t>(v)];
+      used[static_cast<std::size_t>(v)] += m.used ? 1 : 0;
+    }
+  for (int v = 0; v < views; ++v)
+    if (pairs[static_cast<std::size_t>(v)] > 0 && used[static_cast<std::size_t>(v)] == 0) out.push_back(v);
+  return out;
+}
+
 }  // namespace natlm::ring

@@ -50,6 +50,7 @@ int ringBuild(const std::vector<std::string>& args) {
     throw InputError(datasetDir + "/dataset.yml", 0, "ring_frames", "no calibration frames");
   const std::string csv = ds.pathOf("ring_frames.csv");
   HorizonScan scan;
+  std::vector<const dataset::RingFrameRecord*> kept;  // the recorder's frames, in its order
   natlm::cli::Progress progress("ring", ds.ring_frames.size());
   for (const auto& rf : ds.ring_frames) {
     try {
@@ -57,6 +58,7 @@ int ringBuild(const std::vector<std::string>& args) {
               noOccluders ? nullptr : &rf.occluders);
       if (const std::string why = recorder.add(scan, rf.heading_deg); !why.empty())
         throw InputError(csv, rf.line, "image", why);
+      kept.push_back(&rf);
     } catch (const InputError& e) {
       std::cerr << "warning: skipped calibration frame: " << e.what() << "\n";
     }
@@ -72,6 +74,13 @@ int ringBuild(const std::vector<std::string>& args) {
   ring::AlignReport aligned;
   ring::Ring ring = recorder.build(&report, &aligned);
   if (!aligned.correction_deg.empty()) std::fputs(ring::describe(aligned).c_str(), stdout);
+  for (int v : ring::unmatchedViews(aligned)) {
+    const dataset::RingFrameRecord& rf = *kept[static_cast<std::size_t>(v)];
+    std::cerr << "warning: " << csv << ":" << rf.line << ": calibration frame " << rf.image << " (view " << v
+              << ") matches none of its neighbours where they overlap: something moved (a person walking "
+                 "by, the robot still turning) or the overlap is blank; look at the ring picture, and record "
+                 "that heading again if it shows\n";
+  }
   if (!distances.empty()) {
     ring.distance_m = loadSurroundings(distances, ring.bins, ring.resolution_deg);
     const auto known =

@@ -64,4 +64,10 @@ void applyAlignment(const AlignReport& report, std::vector<CalibrationView>& vie
 /// A one-line-per-view summary for the CLI.
 std::string describe(const AlignReport& report);
 
+/// The views that overlap others but match none of them (every pair they are in scored below
+/// min_score or hit the search's edge), in index order: something in the frame moved or was not there
+/// for its neighbours (a person walking by, the robot still turning), or the overlaps show a blank
+/// stretch. Worth a look at the ring picture and, most often, recording that heading again.
+std::vector<int> unmatchedViews(const AlignReport& report);
+
 }  // namespace natlm::ring
