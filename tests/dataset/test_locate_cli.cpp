@@ -119,3 +119,19 @@ TEST(LocateCli, UsesTheOccludersColumnUnlessToldNot) {
   EXPECT_EQ(log.find("occluder boxes"), std::string::npos) << log;
   std::filesystem::remove_all(d);
 }
+
+TEST(RingBuildCli, NamesACalibrationFrameThatMatchesNoneOfItsNeighbours) {
+  // Frame 4 shows what lies 123 degrees away (as if the robot had been turned that far without the
+  // heading being written): natlm ring build names that frame, and only that one.
+  const auto d = natlm::test::tempDir("cli_unmatched");
+  natlm::test::writeYaml(d);
+  natlm::test::writeRingFrames(d);
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1\n";
+  const double half = std::atan2(159.5, 299.0) * 57.29577951308232;
+  cv::imwrite((d / "images/ring_04.png").string(), natlm::test::stripes(160.0 - half + 123.0));
+  ASSERT_TRUE(buildRing(d, (d / "ring.yml").string()));
+  const std::string log = slurp(d / "ring.log");
+  EXPECT_NE(log.find("ring_04.png (view 4) matches none of its neighbours"), std::string::npos) << log;
+  EXPECT_EQ(log.find("matches none", log.find("matches none") + 1), std::string::npos) << log;
+  std::filesystem::remove_all(d);
+}
