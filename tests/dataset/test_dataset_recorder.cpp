@@ -139,6 +139,13 @@ TEST(DatasetRecorder, RefusesBadFramesWithoutWritingThemAndNeverOverwrites) {
   is << after.rdbuf();
   EXPECT_EQ(is.str(), was.str());
   EXPECT_EQ(dataset::loadDataset(d.string()).ring_frames.size(), 1u);
+  // Nor a folder with tables of another origin and no dataset.yml.
+  const auto e = freshDir("rec_tables");
+  std::filesystem::create_directories(e);
+  std::ofstream(e / "frames.csv") << "image,u0,v0,u1,v1\n";
+  EXPECT_THROW(dataset::DatasetRecorder(e.string(), "x", kCamera), InputError);
+  EXPECT_FALSE(std::filesystem::exists(e / "dataset.yml"));
+  std::filesystem::remove_all(e);
   std::filesystem::remove_all(d);
 }
 

@@ -97,9 +97,10 @@ DatasetRecorder::DatasetRecorder(const std::string& dir, const std::string& name
   if (camera.width < 2 || camera.height < 2 || !(camera.fx > 0.0) || !std::isfinite(camera.fx))
     throw std::invalid_argument("dataset recorder: implausible camera size or focal length");
   const fs::path root(dir);
-  if (fs::exists(root / "dataset.yml"))
-    throw InputError((root / "dataset.yml").string(), 0, "",
-                     "a dataset is already recorded here; choose a new folder (nothing was overwritten)");
+  for (const char* f : {"dataset.yml", "ring_frames.csv", "frames.csv"})
+    if (fs::exists(root / f))
+      throw InputError((root / f).string(), 0, "",
+                       "a dataset is already recorded here; choose a new folder (nothing was overwritten)");
   std::error_code ec;
   fs::create_directories(root / "images", ec);
   if (ec) throw InputError(dir, 0, "", "cannot create the folder: " + ec.message());

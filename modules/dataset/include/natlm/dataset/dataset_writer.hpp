@@ -31,8 +31,8 @@ cv::Mat toBgr(const ImageView& image);
 class DatasetRecorder {
  public:
   /// Creates `dir` (and images/) and writes dataset.yml and the two tables' headers. Throws
-  /// InputError naming the folder when it already holds a dataset.yml (a recording is never
-  /// overwritten) or cannot be written.
+  /// InputError naming the file when the folder already holds a dataset.yml, ring_frames.csv or
+  /// frames.csv (a recording is never overwritten), or naming the folder when it cannot be written.
   DatasetRecorder(const std::string& dir, const std::string& name, const CameraIntrinsics& camera,
                   double field_length_m = 9.0, double field_width_m = 6.0);
 
