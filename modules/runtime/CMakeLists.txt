@@ -1,5 +1,6 @@
 # modules/runtime: the host that loads module plugins and wires them to topics (natlm run), and the
-# project's plugins: synthetic_heading (a stand-in source), echo (the test module), heading.
+# project's plugins: synthetic_heading (a stand-in source), echo (the test module), heading,
+# ring_recorder (calibration runs), team_summary.
 if(NOT TARGET natlm_dds)
   message(WARNING "natlm: natlm::runtime needs natlm::dds (Fast DDS): not built")
   return()
@@ -18,5 +19,9 @@ natlm_add_plugin(NAME synthetic_heading SOURCES plugins/synthetic_heading_module
 natlm_add_plugin(NAME echo SOURCES plugins/echo_module.cpp)
 if(TARGET natlm_heading AND TARGET natlm_horizon AND TARGET natlm_ring)
   natlm_add_plugin(NAME heading SOURCES plugins/heading_module.cpp DEPS natlm::heading natlm::horizon natlm::ring)
+endif()
+if(TARGET natlm_ring AND TARGET natlm_horizon AND TARGET natlm_dataset)
+  natlm_add_plugin(NAME ring_recorder SOURCES plugins/ring_recorder_module.cpp
+                   DEPS natlm::ring natlm::horizon natlm::dataset)
 endif()
 natlm_add_plugin(NAME team_summary SOURCES plugins/team_summary_module.cpp DEPS natlm::team)

@@ -1,0 +1,129 @@
+// The ring_recorder plugin end to end: camera frames of a made-up surroundings with the robot's pose
+// as it turns on the centre spot; frames without a fresh pose, off the centre spot or too close to a
+// kept heading are not used; once nine frames cover the circle the ring is written (and the frames
+// as a dataset), and it holds the surroundings' colours.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "natlm/core/config.hpp"
+#include "natlm/dataset/dataset.hpp"
+#include "natlm/ring/ring.hpp"
+#include "natlm/runtime/plugin_library.hpp"
+
+using namespace natlm;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr int kW = 320, kH = 240;
+constexpr double kFx = 299.0, kCx = 159.5, kRadToDeg = 57.29577951308232;
+
+// The surroundings: 24 bands of 15 degrees, each its own BGR colour; the floor below the horizon.
+std::array<std::uint8_t, 3> colourAt(double bearing_deg) {
+  const int k = static_cast<int>(std::floor(std::fmod(bearing_deg + 720.0, 360.0) / 15.0)) % 24;
+  return {static_cast<std::uint8_t>(40 + (k * 53) % 170), static_cast<std::uint8_t>(40 + (k * 97) % 170),
+          static_cast<std::uint8_t>(40 + (k * 31) % 170)};
+}
+
+std::vector<std::uint8_t> imageAt(double heading_deg) {
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(kW * kH * 3));
+  for (int u = 0; u < kW; ++u) {
+    const auto c = colourAt(heading_deg + std::atan2(kCx - u, kFx) * kRadToDeg);
+    for (int v = 0; v < kH; ++v)
+      for (int q = 0; q < 3; ++q)
+        img[static_cast<std::size_t>((v * kW + u) * 3 + q)] = c[static_cast<std::size_t>(q)];
+  }
+  return img;
+}
+
+PoseHypotheses poseAt(double x, double theta_deg, std::int64_t stamp_us) {
+  PoseHypotheses p;
+  p.stamp_us = stamp_us;
+  p.player = 1;
+  p.n = 1;
+  p.hypotheses[0].weight = 1.0f;
+  p.hypotheses[0].x_m = static_cast<float>(x);
+  p.hypotheses[0].theta_deg = static_cast<float>(theta_deg);
+  return p;
+}
+
+std::size_t linesIn(const fs::path& p) {
+  std::ifstream in(p);
+  std::size_t n = 0;
+  for (std::string l; std::getline(in, l);) ++n;
+  return n;
+}
+}  // namespace
+
+TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("natlm_ring_recorder_plugin_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "ring_recorder.yml")
+      << "%YAML:1.0\n---\nout: ring.yml\nrecord_dir: recording\n"
+      << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
+      << "ring_config: " << NATLM_SOURCE_DIR << "/config/ring.yml\n"
+      << "min_step_deg: 10.0\nhead_yaw_deg: 0.0\nmax_pose_age_s: 0.1\n"
+      << "max_centre_distance_m: 0.3\n";
+  auto loaded = runtime::createModule("ring_recorder", {NATLM_PLUGIN_DIR},
+                                      Config::load((dir / "ring_recorder.yml").string()));
+  ASSERT_TRUE(loaded.module);
+  EXPECT_EQ(loaded.module->info().name, "ring_recorder");
+  InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
+  loaded.module->connect(bus);
+  std::int64_t t = 1'000'000;
+  auto frame = [&](const std::vector<std::uint8_t>& img) {
+    CameraFrame f;
+    f.stamp_us = t;
+    f.player = 1;
+    f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
+    f.horizon = HorizonLine{0.0, 119.5, 319.0, 119.5};
+    f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
+    bus.publish("natlm/camera", f);
+    loaded.module->tick(bus, t);
+    t += 33'000;
+  };
+  const double half = std::atan2(kCx, kFx) * kRadToDeg;
+  // No pose yet, then a pose off the centre spot, then one too old: no frame is used (a used one, at
+  // 200 degrees, would be a tenth row in the recording).
+  const auto off = imageAt(200.0);
+  frame(off);
+  bus.publish("natlm/pose", poseAt(1.0, 200.0, t));
+  frame(off);
+  bus.publish("natlm/pose", poseAt(0.0, 200.0, t - 200'000));
+  frame(off);
+  EXPECT_FALSE(fs::exists(dir / "recording"));
+  // On the centre spot: nine headings 40 degrees apart cover the circle, a tenth 3 degrees from the
+  // first is skipped; the ring is written at the tick after the ninth frame.
+  for (int i = 0; i < 10; ++i) {
+    const double h = i == 9 ? 3.0 - half : 40.0 * i - half;
+    const auto img = imageAt(h);
+    bus.publish("natlm/pose", poseAt(0.0, std::fmod(h + 360.0, 360.0), t));
+    if (i == 8) {
+      EXPECT_FALSE(fs::exists(dir / "ring.yml"));
+    }
+    frame(img);
+  }
+  ASSERT_TRUE(fs::exists(dir / "ring.yml"));
+  EXPECT_EQ(linesIn(dir / "recording" / "ring_frames.csv"), 1u + 9u);  // header + nine frames
+  const dataset::Dataset rec = dataset::loadDataset((dir / "recording").string());
+  EXPECT_EQ(rec.ring_frames.size(), 9u);
+  const ring::Ring ring = ring::loadRing((dir / "ring.yml").string());
+  EXPECT_EQ(ring.bins, 1440);
+  for (int k = 0; k < ring.bins; ++k) ASSERT_TRUE(ring.valid(k)) << "gap at bin " << k;
+  // Mid-band bearings carry their band's colour (BGR -> the ring's Y within a few levels).
+  for (double b : {7.5, 97.5, 187.5, 277.5}) {
+    const auto c = colourAt(b);
+    const double y = 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
+    EXPECT_NEAR(ring.y[ring.at(ring.rows / 2, static_cast<int>(b / ring.resolution_deg))], y, 4.0) << b;
+  }
+  loaded = {};
+  fs::remove_all(dir);
+}
