@@ -38,6 +38,17 @@ TEST(Config, MissingAndOutOfRangeKeysAreNamed) {
   EXPECT_THROW(Config::load("/nonexistent/natlm.yml"), ConfigError);
 }
 
+TEST(Config, PathsAreTakenBesideTheConfigFile) {
+  // A relative path names a file beside the config (in a section too); an absolute one is kept.
+  const Config c = Config::fromString(
+      "%YAML:1.0\n---\nrel: \"../horizon.yml\"\nabs: \"/opt/natlm/ring.yml\"\nsec:\n  r: \"sub/x.yml\"\n",
+      "/etc/natlm/runtime/heading.yml");
+  EXPECT_EQ(c.path("rel"), "/etc/natlm/horizon.yml");
+  EXPECT_EQ(c.path("abs"), "/opt/natlm/ring.yml");
+  EXPECT_EQ(c.section("sec").path("r"), "/etc/natlm/runtime/sub/x.yml");
+  EXPECT_THROW((void)c.path("missing"), ConfigError);
+}
+
 TEST(Config, MutatedShippedConfigsLoadOrNameTheirOrigin) {
   static const std::string alphabet = ":,[]-.e0123456789 \n\"#ab";
   std::mt19937 rng(3);

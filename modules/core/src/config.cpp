@@ -114,4 +114,12 @@ std::string Config::stringOr(const std::string& key, const std::string& fallback
   return has(key) ? string(key) : fallback;
 }
 
+std::string Config::path(const std::string& key) const {
+  const std::filesystem::path p(string(key));
+  if (p.is_absolute()) return p.string();
+  return std::filesystem::absolute(std::filesystem::path(origin_).parent_path() / p)
+      .lexically_normal()
+      .string();
+}
+
 }  // namespace natlm

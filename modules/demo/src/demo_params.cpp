@@ -6,16 +6,6 @@
 #include "natlm/core/error.hpp"
 
 namespace natlm::demo {
-namespace {
-
-std::string besides(const Config& c, const std::string& key) {
-  const std::filesystem::path p(c.string(key));
-  if (p.is_absolute()) return p.string();
-  return std::filesystem::absolute(std::filesystem::path(c.origin()).parent_path() / p).lexically_normal().string();
-}
-
-}  // namespace
-
 RingSource parseRingSource(const std::string& name, const std::string& where) {
   if (name == "none") return RingSource::kNone;
   if (name == "truth") return RingSource::kTruth;
@@ -56,26 +46,26 @@ DemoParams DemoParams::load(const std::string& path) {
   s.timeout_s = survey.number("timeout_s", 0.1, 60.0);
   s.digest_timeout_s = survey.number("digest_timeout_s", 0.0, 60.0);
   s.max_messages = survey.integer("max_messages", 1, 240);
-  s.landmarks_config = besides(survey, "landmarks_config");
-  s.profile_file = besides(survey, "profile_file");
+  s.landmarks_config = survey.path("landmarks_config");
+  s.profile_file = survey.path("profile_file");
   s.writer_profile = survey.string("writer_profile");
   s.reader_profile = survey.string("reader_profile");
   if (p.ring_source == RingSource::kMap && !s.enabled)
     throw ConfigError(path + ": ring.distances is map but survey.enabled is 0 (the map comes from the survey)");
   const Config heading = c.section("heading");
   p.heading_method = heading.string("method");
-  p.horizon_config = besides(heading, "horizon_config");
-  p.heading_config = besides(heading, "heading_config");
+  p.horizon_config = heading.path("horizon_config");
+  p.heading_config = heading.path("heading_config");
   const Config filter = c.section("filter");
-  p.filter_config = besides(filter, "config");
+  p.filter_config = filter.path("config");
   p.pickup_signal = filter.boolean("pickup_signal");
   const Config team = c.section("team");
-  p.team_config = besides(team, "config");
+  p.team_config = team.path("config");
   p.team_every_n = team.integer("every_n_frames", 1, 300);
   const Config dds = c.section("dds");
-  p.local_profile_file = besides(dds, "local_profile_file");
+  p.local_profile_file = dds.path("local_profile_file");
   p.local_participant = dds.string("local_participant");
-  p.team_profile_file = besides(dds, "team_profile_file");
+  p.team_profile_file = dds.path("team_profile_file");
   p.team_participant = dds.string("team_participant");
   p.discovery_timeout_s = dds.number("discovery_timeout_s", 0.1, 60.0);
   p.linger_s = dds.number("linger_s", 0.0, 10.0);

@@ -2,7 +2,6 @@
 // its image), the horizon band sampled at once (the image is only valid during the callback), and
 // on tick the heading estimator's HeadingLikelihood out (source report, 3 and 4; the methods live
 // in modules/horizon, modules/ring and modules/heading; this class is only the glue).
-#include <filesystem>
 #include <memory>
 
 #include "natlm/core/config.hpp"
@@ -13,27 +12,18 @@
 #include "natlm/ring/ring.hpp"
 
 namespace natlm::runtime {
-namespace {
-
-std::string besides(const Config& c, const std::string& key) {
-  const std::filesystem::path p(c.string(key));
-  return p.is_absolute() ? p.string()
-                         : (std::filesystem::path(c.origin()).parent_path() / p).lexically_normal().string();
-}
-
-}  // namespace
 
 class HeadingModule final : public Module {
  public:
   explicit HeadingModule(const Config& c)
       : player_(static_cast<std::uint8_t>(c.integer("player", 1, 7))),
-        sampler_(horizon::loadSamplerParams(Config::load(besides(c, "horizon_config")))),
-        ring_(ring::loadRing(besides(c, "ring"))) {
+        sampler_(horizon::loadSamplerParams(Config::load(c.path("horizon_config")))),
+        ring_(ring::loadRing(c.path("ring"))) {
     if (const std::string m =
             ring::bandMismatch(ring_, sampler_.params().band_rows, sampler_.params().row_spacing_px);
         !m.empty())
-      throw ConfigError(besides(c, "ring") + ": " + m);
-    const Config heading_cfg = Config::load(besides(c, "heading_config"));
+      throw ConfigError(c.path("ring") + ": " + m);
+    const Config heading_cfg = Config::load(c.path("heading_config"));
     estimator_ = heading::makeEstimator(c.string("method"), &heading_cfg);
     estimator_->prepare(ring_);
     const int bins = heading_cfg.integer("bins", 8, 3600);

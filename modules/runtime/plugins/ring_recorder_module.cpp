@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -23,28 +22,18 @@
 #include "natlm/ring/ring_recorder.hpp"
 
 namespace natlm::runtime {
-namespace {
-
-std::string besides(const Config& c, const std::string& path) {
-  const std::filesystem::path p(path);
-  return p.is_absolute() ? p.string()
-                         : (std::filesystem::path(c.origin()).parent_path() / p).lexically_normal().string();
-}
-
-}  // namespace
 
 class RingRecorderModule final : public Module {
  public:
   explicit RingRecorderModule(const Config& c)
-      : sampler_(horizon::loadSamplerParams(Config::load(besides(c, c.string("horizon_config"))))),
-        recorder_(ring::loadRecorderParams(Config::load(besides(c, c.string("ring_config"))))),
-        out_(besides(c, c.string("out"))),
-        record_dir_(c.stringOr("record_dir", "")),
+      : sampler_(horizon::loadSamplerParams(Config::load(c.path("horizon_config")))),
+        recorder_(ring::loadRecorderParams(Config::load(c.path("ring_config")))),
+        out_(c.path("out")),
+        record_dir_(c.stringOr("record_dir", "").empty() ? "" : c.path("record_dir")),
         min_step_deg_(c.number("min_step_deg", 0.5, 90.0)),
         head_yaw_deg_(c.number("head_yaw_deg", -180.0, 180.0)),
         max_pose_age_us_(static_cast<std::int64_t>(c.number("max_pose_age_s", 0.001, 10.0) * 1e6)),
         max_centre_m_(c.number("max_centre_distance_m", 0.0, 5.0)) {
-    if (!record_dir_.empty()) record_dir_ = besides(c, record_dir_);
     scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
     info_ = ModuleInfo{
         "ring_recorder",

@@ -31,6 +31,10 @@ class Config {
   [[nodiscard]] double numberOr(const std::string& key, double fallback, double min, double max) const;
   [[nodiscard]] int integerOr(const std::string& key, int fallback, int min, int max) const;
   [[nodiscard]] std::string stringOr(const std::string& key, const std::string& fallback) const;
+  /// The string at `key` as a file path: as written when absolute, else taken relative to the folder
+  /// of this config's file (made absolute, normalised), so a config and the files it names move
+  /// together. Throws like string().
+  [[nodiscard]] std::string path(const std::string& key) const;
 
   [[nodiscard]] const std::string& origin() const { return origin_; }
   [[nodiscard]] const cv::FileNode& node() const { return node_; }
