@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -124,6 +125,48 @@ TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
     const double y = 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
     EXPECT_NEAR(ring.y[ring.at(ring.rows / 2, static_cast<int>(b / ring.resolution_deg))], y, 4.0) << b;
   }
+  loaded = {};
+  fs::remove_all(dir);
+}
+
+TEST(RingRecorderPlugin, AnUnwritableRingPathDoesNotLoseTheCalibration) {
+  // `out` in a folder that does not exist: the ring goes to the temporary folder instead.
+  const fs::path dir = fs::temp_directory_path() / ("natlm_ring_recorder_lost_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "ring_recorder.yml")
+      << "%YAML:1.0\n---\nout: no/such/folder/ring.yml\n"
+      << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
+      << "ring_config: " << NATLM_SOURCE_DIR << "/config/ring.yml\n"
+      << "min_step_deg: 10.0\nhead_yaw_deg: 0.0\nmax_pose_age_s: 0.1\nmax_centre_distance_m: 0.3\n";
+  auto loaded = runtime::createModule("ring_recorder", {NATLM_PLUGIN_DIR},
+                                      Config::load((dir / "ring_recorder.yml").string()));
+  ASSERT_TRUE(loaded.module);
+  InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
+  loaded.module->connect(bus);
+  const char* before = std::getenv("TMPDIR");
+  const std::string tmpdir = before ? before : "";
+  ::setenv("TMPDIR", dir.c_str(), 1);  // (where temp_directory_path() points)
+  const double half = std::atan2(kCx, kFx) * kRadToDeg;
+  std::int64_t t = 1'000'000;
+  for (int i = 0; i < 9; ++i, t += 33'000) {
+    const double h = std::fmod(40.0 * i - half + 360.0, 360.0);
+    const auto img = imageAt(h);
+    bus.publish("natlm/pose", poseAt(0.0, h, t));
+    CameraFrame f;
+    f.stamp_us = t;
+    f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
+    f.horizon = HorizonLine{0.0, 119.5, 319.0, 119.5};
+    f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
+    bus.publish("natlm/camera", f);
+    EXPECT_NO_THROW(loaded.module->tick(bus, t));
+  }
+  if (before)
+    ::setenv("TMPDIR", tmpdir.c_str(), 1);
+  else
+    ::unsetenv("TMPDIR");
+  ASSERT_TRUE(fs::exists(dir / "natlm_ring_recovered.yml"));
+  EXPECT_EQ(ring::loadRing((dir / "natlm_ring_recovered.yml").string()).bins, 1440);
   loaded = {};
   fs::remove_all(dir);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -69,9 +70,17 @@ class RingRecorderModule final : public Module {
     ring::RingBuildReport report;
     ring::AlignReport aligned;
     const ring::Ring ring = recorder_.build(&report, &aligned);
-    ring::saveRing(ring, out_);
+    std::string written = out_;
+    try {
+      ring::saveRing(ring, out_);
+    } catch (const std::exception& e) {  // a calibration is not lost to a bad path: keep it elsewhere
+      written = (std::filesystem::temp_directory_path() / "natlm_ring_recovered.yml").string();
+      std::fprintf(stderr, "ring_recorder: error: cannot write %s (%s); writing %s instead\n", out_.c_str(),
+                   e.what(), written.c_str());
+      ring::saveRing(ring, written);
+    }
     done_ = true;
-    std::fprintf(stderr, "ring_recorder: wrote %s from %d frames (%.1f deg of gaps)\n", out_.c_str(),
+    std::fprintf(stderr, "ring_recorder: wrote %s from %d frames (%.1f deg of gaps)\n", written.c_str(),
                  recorder_.frames(), report.gap_bins * ring.resolution_deg);
     for (int v : ring::unmatchedViews(aligned))
       std::fprintf(stderr,
