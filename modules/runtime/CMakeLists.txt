@@ -1,6 +1,6 @@
 # modules/runtime: the host that loads module plugins and wires them to topics (natlm run), and the
 # project's plugins: synthetic_heading (a stand-in source), echo (the test module), heading,
-# ring_recorder (calibration runs), team_summary.
+# ring_recorder (calibration runs), frame_recorder (practice games), team_summary.
 if(NOT TARGET natlm_dds)
   message(WARNING "natlm: natlm::runtime needs natlm::dds (Fast DDS): not built")
   return()
@@ -23,5 +23,8 @@ endif()
 if(TARGET natlm_ring AND TARGET natlm_horizon AND TARGET natlm_dataset)
   natlm_add_plugin(NAME ring_recorder SOURCES plugins/ring_recorder_module.cpp
                    DEPS natlm::ring natlm::horizon natlm::dataset)
+endif()
+if(TARGET natlm_dataset)
+  natlm_add_plugin(NAME frame_recorder SOURCES plugins/frame_recorder_module.cpp DEPS natlm::dataset)
 endif()
 natlm_add_plugin(NAME team_summary SOURCES plugins/team_summary_module.cpp DEPS natlm::team)

@@ -29,8 +29,8 @@ if(TARGET natlm_plugin_heading)
 endif()
 add_dependencies(test_runtime natlm_plugin_team_summary)
 if(TARGET natlm_plugin_ring_recorder)
-  natlm_add_test(NAME test_ring_recorder_plugin SOURCES test_ring_recorder_plugin.cpp
+  natlm_add_test(NAME test_recorder_plugins SOURCES test_recorder_plugins.cpp
                  DEPS natlm::runtime natlm::ring natlm::dataset LABELS runtime)
-  target_compile_definitions(test_ring_recorder_plugin PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
-  add_dependencies(test_ring_recorder_plugin natlm_plugin_ring_recorder)
+  target_compile_definitions(test_recorder_plugins PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(test_recorder_plugins natlm_plugin_ring_recorder natlm_plugin_frame_recorder)
 endif()

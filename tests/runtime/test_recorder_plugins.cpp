@@ -1,7 +1,8 @@
-// The ring_recorder plugin end to end: camera frames of a made-up surroundings with the robot's pose
-// as it turns on the centre spot; frames without a fresh pose, off the centre spot or too close to a
-// kept heading are not used; once nine frames cover the circle the ring is written (and the frames
-// as a dataset), and it holds the surroundings' colours.
+// The recording plugins end to end. ring_recorder: camera frames of a made-up surroundings with the
+// robot's pose as it turns on the centre spot; frames without a fresh pose, off the centre spot or too
+// close to a kept heading are not used; once nine frames cover the circle the ring is written (and
+// the frames as a dataset), and it holds the surroundings' colours. frame_recorder: one frame per
+// period into a dataset.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -167,6 +168,40 @@ TEST(RingRecorderPlugin, AnUnwritableRingPathDoesNotLoseTheCalibration) {
     ::unsetenv("TMPDIR");
   ASSERT_TRUE(fs::exists(dir / "natlm_ring_recovered.yml"));
   EXPECT_EQ(ring::loadRing((dir / "natlm_ring_recovered.yml").string()).bins, 1440);
+  loaded = {};
+  fs::remove_all(dir);
+}
+
+TEST(FrameRecorderPlugin, WritesOneFramePerPeriodUpToItsLimit) {
+  // Three seconds of 30 Hz frames, one per second, at most two: frames 0 and 30 are written, with
+  // their horizon; a frame of another size is refused and the next one written.
+  const fs::path dir = fs::temp_directory_path() / ("natlm_frame_recorder_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "frame_recorder.yml") << "%YAML:1.0\n---\ndir: frames\nperiod_s: 1.0\nmax_frames: 2\n";
+  auto loaded = runtime::createModule("frame_recorder", {NATLM_PLUGIN_DIR},
+                                      Config::load((dir / "frame_recorder.yml").string()));
+  ASSERT_TRUE(loaded.module);
+  InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
+  loaded.module->connect(bus);
+  const auto img = imageAt(30.0);
+  const std::vector<std::uint8_t> small(160 * 120 * 3, 90);
+  for (int i = 0; i < 90; ++i) {
+    CameraFrame f;
+    f.stamp_us = 1'000'000 + i * 33'334;
+    const bool odd = i == 30;  // the second one due: of the wrong size, so frame 31 is written
+    f.image = odd ? ImageView{small.data(), 160, 120, 480, PixelFormat::kBgr8}
+                  : ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
+    f.horizon = HorizonLine{0.0, 100.0 + i, 319.0, 100.0 + i};
+    f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
+    bus.publish("natlm/camera", f);
+    loaded.module->tick(bus, f.stamp_us);
+  }
+  const dataset::Dataset ds = dataset::loadDataset((dir / "frames").string());
+  ASSERT_EQ(ds.frames.size(), 2u);
+  EXPECT_DOUBLE_EQ(ds.frames[0].horizon.v0, 100.0);
+  EXPECT_DOUBLE_EQ(ds.frames[1].horizon.v0, 131.0);
+  EXPECT_FALSE(ds.frames[1].centre_heading_deg.has_value());
   loaded = {};
   fs::remove_all(dir);
 }
