@@ -82,6 +82,7 @@ std::vector<CalibrationView> RingRecorder::views() const {
 Coverage RingRecorder::coverage() const {
   Coverage c;
   c.frames = frames();
+  c.next_heading_deg = std::numeric_limits<double>::quiet_NaN();
   if (scans_.empty()) {
     c.missing.push_back({0.0, 360.0});
     return c;
@@ -108,14 +109,9 @@ Coverage RingRecorder::coverage() const {
   }
   std::stable_sort(c.missing.begin(), c.missing.end(),
                    [](const MissingArc& a, const MissingArc& b) { return a.width_deg > b.width_deg; });
+  if (!c.missing.empty())
+    c.next_heading_deg = wrap360(c.missing.front().from_deg + 0.5 * c.missing.front().width_deg);
   return c;
-}
-
-double RingRecorder::nextHeadingDeg() const {
-  if (scans_.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const Coverage c = coverage();
-  if (c.missing.empty()) return std::numeric_limits<double>::quiet_NaN();
-  return wrap360(c.missing.front().from_deg + 0.5 * c.missing.front().width_deg);
 }
 
 Ring RingRecorder::build(RingBuildReport* report, AlignReport* alignment) const {

@@ -65,8 +65,7 @@ class RingRecorderModule final : public Module {
   void tick(Bus&, std::int64_t) override {
     if (done_ || !changed_) return;
     changed_ = false;
-    const bool full = recorder_.frames() >= recorder_.params().max_frames;
-    if (!recorder_.coverage().missing.empty() && !full) return;
+    if (!covered_ && recorder_.frames() < recorder_.params().max_frames) return;
     ring::RingBuildReport report;
     ring::AlignReport aligned;
     const ring::Ring ring = recorder_.build(&report, &aligned);
@@ -123,8 +122,12 @@ class RingRecorderModule final : public Module {
         record_dir_.clear();
       }
     }
-    std::fprintf(stderr, "ring_recorder: kept frame %d at %.1f deg; next heading to record: %.1f deg\n",
-                 recorder_.frames(), heading, recorder_.nextHeadingDeg());
+    const ring::Coverage cov = recorder_.coverage();  // (a stitch: once per kept frame)
+    covered_ = cov.missing.empty();
+    std::fprintf(
+        stderr,
+        "ring_recorder: kept frame %d at %.1f deg, %.1f of 360 deg seen; next heading to record: %.1f deg\n",
+        recorder_.frames(), heading, cov.covered_deg, cov.next_heading_deg);
   }
 
   ModuleInfo info_;
@@ -140,7 +143,7 @@ class RingRecorderModule final : public Module {
   std::vector<double> headings_;
   std::optional<dataset::DatasetRecorder> files_;
   std::uint64_t off_centre_ = 0;
-  bool changed_ = false, done_ = false;
+  bool changed_ = false, covered_ = false, done_ = false;
 };
 
 }  // namespace natlm::runtime

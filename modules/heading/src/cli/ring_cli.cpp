@@ -107,7 +107,7 @@ int ringBuild(const std::vector<std::string>& args) {
                  "cover the circle: the widest gap starts at %.1f deg and is %.1f deg wide (a frame with its "
                  "optical axis at %.1f deg covers its middle)\n",
                  cov.covered_deg, cov.missing.empty() ? 0.0 : cov.missing.front().from_deg,
-                 cov.missing.empty() ? 0.0 : cov.missing.front().width_deg, recorder.nextHeadingDeg());
+                 cov.missing.empty() ? 0.0 : cov.missing.front().width_deg, cov.next_heading_deg);
   }
   return 0;
 }

@@ -39,6 +39,9 @@ struct Coverage {
   int frames = 0;
   double covered_deg = 0.0;         ///< of 360
   std::vector<MissingArc> missing;  ///< the arcs still to record, widest first
+  /// The heading whose frame centres the optical axis on the widest missing arc, degrees [0, 360);
+  /// NaN when nothing is missing or no frame is kept.
+  double next_heading_deg = 0.0;
 };
 
 class RingRecorder {
@@ -60,9 +63,8 @@ class RingRecorder {
   /// stitch of the kept frames (milliseconds): call it per kept frame, not per camera frame.
   [[nodiscard]] Coverage coverage() const;
 
-  /// The heading to record next: the one that centres the optical axis on the widest missing arc
-  /// (degrees [0, 360)); NaN when nothing is missing or no frame is kept. Calls coverage().
-  [[nodiscard]] double nextHeadingDeg() const;
+  /// coverage().next_heading_deg: the heading to record next.
+  [[nodiscard]] double nextHeadingDeg() const { return coverage().next_heading_deg; }
 
   /// Registers the kept frames by their overlaps (when params().align.enabled and two or more
   /// frames are kept; `alignment` then receives the corrections, else it is left empty) and
