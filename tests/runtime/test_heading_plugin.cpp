@@ -70,6 +70,6 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   loaded.module->tick(bus, 2000);
   EXPECT_EQ(got, 1);
   EXPECT_EQ(bus.stats("natlm/heading").dropped_invalid, 0u);  // the output passed verify()
-  loaded = {};
+  // (the bus, declared after the module, goes first: its callbacks point into the plugin)
   fs::remove_all(dir);
 }

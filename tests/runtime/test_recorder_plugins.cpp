@@ -55,6 +55,17 @@ PoseHypotheses poseAt(double x, double theta_deg, std::int64_t stamp_us) {
   return p;
 }
 
+// A level frame of `img` (kW x kH, BGR) taken at `stamp_us`.
+CameraFrame frameOf(const std::vector<std::uint8_t>& img, std::int64_t stamp_us) {
+  CameraFrame f;
+  f.stamp_us = stamp_us;
+  f.player = 1;
+  f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
+  f.horizon = HorizonLine{0.0, 119.5, 319.0, 119.5};
+  f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
+  return f;
+}
+
 std::size_t linesIn(const fs::path& p) {
   std::ifstream in(p);
   std::size_t n = 0;
@@ -82,13 +93,7 @@ TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
   loaded.module->connect(bus);
   std::int64_t t = 1'000'000;
   auto frame = [&](const std::vector<std::uint8_t>& img) {
-    CameraFrame f;
-    f.stamp_us = t;
-    f.player = 1;
-    f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
-    f.horizon = HorizonLine{0.0, 119.5, 319.0, 119.5};
-    f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
-    bus.publish("natlm/camera", f);
+    bus.publish("natlm/camera", frameOf(img, t));
     loaded.module->tick(bus, t);
     t += 33'000;
   };
@@ -126,7 +131,7 @@ TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
     const double y = 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
     EXPECT_NEAR(ring.y[ring.at(ring.rows / 2, static_cast<int>(b / ring.resolution_deg))], y, 4.0) << b;
   }
-  loaded = {};
+  // (the bus, declared after the module, goes first: its callbacks point into the plugin)
   fs::remove_all(dir);
 }
 
@@ -154,12 +159,7 @@ TEST(RingRecorderPlugin, AnUnwritableRingPathDoesNotLoseTheCalibration) {
     const double h = std::fmod(40.0 * i - half + 360.0, 360.0);
     const auto img = imageAt(h);
     bus.publish("natlm/pose", poseAt(0.0, h, t));
-    CameraFrame f;
-    f.stamp_us = t;
-    f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
-    f.horizon = HorizonLine{0.0, 119.5, 319.0, 119.5};
-    f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
-    bus.publish("natlm/camera", f);
+    bus.publish("natlm/camera", frameOf(img, t));
     EXPECT_NO_THROW(loaded.module->tick(bus, t));
   }
   if (before)
@@ -168,7 +168,7 @@ TEST(RingRecorderPlugin, AnUnwritableRingPathDoesNotLoseTheCalibration) {
     ::unsetenv("TMPDIR");
   ASSERT_TRUE(fs::exists(dir / "natlm_ring_recovered.yml"));
   EXPECT_EQ(ring::loadRing((dir / "natlm_ring_recovered.yml").string()).bins, 1440);
-  loaded = {};
+  // (the bus, declared after the module, goes first: its callbacks point into the plugin)
   fs::remove_all(dir);
 }
 
@@ -187,13 +187,10 @@ TEST(FrameRecorderPlugin, WritesOneFramePerPeriodUpToItsLimit) {
   const auto img = imageAt(30.0);
   const std::vector<std::uint8_t> small(160 * 120 * 3, 90);
   for (int i = 0; i < 90; ++i) {
-    CameraFrame f;
-    f.stamp_us = 1'000'000 + i * 33'334;
-    const bool odd = i == 30;  // the second one due: of the wrong size, so frame 31 is written
-    f.image = odd ? ImageView{small.data(), 160, 120, 480, PixelFormat::kBgr8}
-                  : ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
+    CameraFrame f = frameOf(img, 1'000'000 + i * 33'334);
+    if (i == 30)  // the second one due: of the wrong size, so frame 31 is written
+      f.image = ImageView{small.data(), 160, 120, 480, PixelFormat::kBgr8};
     f.horizon = HorizonLine{0.0, 100.0 + i, 319.0, 100.0 + i};
-    f.intrinsics = CameraIntrinsics{kW, kH, kFx, kFx, kCx, 119.5, 0.5};
     bus.publish("natlm/camera", f);
     loaded.module->tick(bus, f.stamp_us);
   }
@@ -202,6 +199,6 @@ TEST(FrameRecorderPlugin, WritesOneFramePerPeriodUpToItsLimit) {
   EXPECT_DOUBLE_EQ(ds.frames[0].horizon.v0, 100.0);
   EXPECT_DOUBLE_EQ(ds.frames[1].horizon.v0, 131.0);
   EXPECT_FALSE(ds.frames[1].centre_heading_deg.has_value());
-  loaded = {};
+  // (the bus, declared after the module, goes first: its callbacks point into the plugin)
   fs::remove_all(dir);
 }
