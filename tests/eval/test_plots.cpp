@@ -165,6 +165,27 @@ TEST(Plots, AFrameWithoutTruthShowsTheRingAtItsTwoBestModes) {
   }
 }
 
+TEST(Plots, ASummaryWithNothingScoredSaysSo) {
+  // Frames without ground truth only: the summary carries a red note where the curves would be.
+  PlotFixture f;
+  const cv::Mat scored = renderSummaryPlot(f.scores);
+  f.dir.write("frames.csv", "image,u0,v0,u1,v1\nimages/a.png,0,12,31,12\n");
+  f.ds = dataset::loadDataset(f.dir.str());
+  f.scores = {scoreHeading(f.ds, f.results, "m")};
+  ASSERT_TRUE(f.scores[0].frames.empty());
+  const cv::Mat none = renderSummaryPlot(f.scores);
+  auto reddish = [](const cv::Mat& img) {
+    int n = 0;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+        n += p[2] > 180 && p[0] < 90 && p[1] < 90;
+      }
+    return n;
+  };
+  EXPECT_GT(reddish(none), reddish(scored) + 100);
+}
+
 TEST(Plots, MissesToPlotTakesTheMissesOfTheFirstMethod) {
   PlotFixture f;
   const auto misses = missesToPlot(f.ds, f.scores, 12);

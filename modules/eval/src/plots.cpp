@@ -291,6 +291,15 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
     }
   }
   text(img, "reliability: mass within 5 deg of peak vs hit rate", L - 30, 18, 0.42);
+  // Nothing scored (a venue's recording): say so where the curves would be.
+  const bool scored =
+      std::any_of(scores.begin(), scores.end(), [](const HeadingScores& s) { return !s.frames.empty(); });
+  if (!scored)
+    for (const double x : {l + 10, L + 10}) {
+      text(img, "no frame with ground truth: nothing to score", x, 0.5 * (t + b) - 8, 0.45, kRed);
+      text(img, "(the frame plots and the table's last part say what each method found)", x,
+           0.5 * (t + b) + 12, 0.36);
+    }
   return img;
 }
 
