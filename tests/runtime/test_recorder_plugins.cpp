@@ -72,21 +72,34 @@ std::size_t linesIn(const fs::path& p) {
   for (std::string l; std::getline(in, l);) ++n;
   return n;
 }
+
+// An empty folder for one test.
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("natlm_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The plugin `name` loaded with `keys` as its config, written to dir/<name>.yml.
+runtime::LoadedModule loadPlugin(const std::string& name, const fs::path& dir, const std::string& keys) {
+  const fs::path cfg = dir / (name + ".yml");
+  std::ofstream(cfg) << "%YAML:1.0\n---\n" << keys;
+  return runtime::createModule(name, {NATLM_PLUGIN_DIR}, Config::load(cfg.string()));
+}
+
+// ring_recorder's keys: the shipped sampler and ring configs, 10-degree steps, 0.1 s, 0.3 m.
+std::string ringRecorderKeys(const std::string& out_and_dir) {
+  return out_and_dir + "horizon_config: " + NATLM_SOURCE_DIR +
+         "/config/horizon.yml\nring_config: " + NATLM_SOURCE_DIR +
+         "/config/ring.yml\nmin_step_deg: 10.0\nhead_yaw_deg: 0.0\nmax_pose_age_s: 0.1\n" +
+         "max_centre_distance_m: 0.3\n";
+}
 }  // namespace
 
 TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("natlm_ring_recorder_plugin_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "ring_recorder.yml")
-      << "%YAML:1.0\n---\nout: ring.yml\nrecord_dir: recording\n"
-      << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
-      << "ring_config: " << NATLM_SOURCE_DIR << "/config/ring.yml\n"
-      << "min_step_deg: 10.0\nhead_yaw_deg: 0.0\nmax_pose_age_s: 0.1\n"
-      << "max_centre_distance_m: 0.3\n";
-  auto loaded = runtime::createModule("ring_recorder", {NATLM_PLUGIN_DIR},
-                                      Config::load((dir / "ring_recorder.yml").string()));
+  const fs::path dir = freshDir("ring_recorder_plugin");
+  auto loaded = loadPlugin("ring_recorder", dir, ringRecorderKeys("out: ring.yml\nrecord_dir: recording\n"));
   ASSERT_TRUE(loaded.module);
   EXPECT_EQ(loaded.module->info().name, "ring_recorder");
   InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
@@ -137,16 +150,8 @@ TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
 
 TEST(RingRecorderPlugin, AnUnwritableRingPathDoesNotLoseTheCalibration) {
   // `out` in a folder that does not exist: the ring goes to the temporary folder instead.
-  const fs::path dir = fs::temp_directory_path() / ("natlm_ring_recorder_lost_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "ring_recorder.yml")
-      << "%YAML:1.0\n---\nout: no/such/folder/ring.yml\n"
-      << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
-      << "ring_config: " << NATLM_SOURCE_DIR << "/config/ring.yml\n"
-      << "min_step_deg: 10.0\nhead_yaw_deg: 0.0\nmax_pose_age_s: 0.1\nmax_centre_distance_m: 0.3\n";
-  auto loaded = runtime::createModule("ring_recorder", {NATLM_PLUGIN_DIR},
-                                      Config::load((dir / "ring_recorder.yml").string()));
+  const fs::path dir = freshDir("ring_recorder_lost");
+  auto loaded = loadPlugin("ring_recorder", dir, ringRecorderKeys("out: no/such/folder/ring.yml\n"));
   ASSERT_TRUE(loaded.module);
   InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
   loaded.module->connect(bus);
@@ -175,12 +180,8 @@ TEST(RingRecorderPlugin, AnUnwritableRingPathDoesNotLoseTheCalibration) {
 TEST(FrameRecorderPlugin, WritesOneFramePerPeriodUpToItsLimit) {
   // Three seconds of 30 Hz frames, one per second, at most two: frames 0 and 30 are written, with
   // their horizon; a frame of another size is refused and the next one written.
-  const fs::path dir = fs::temp_directory_path() / ("natlm_frame_recorder_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "frame_recorder.yml") << "%YAML:1.0\n---\ndir: frames\nperiod_s: 1.0\nmax_frames: 2\n";
-  auto loaded = runtime::createModule("frame_recorder", {NATLM_PLUGIN_DIR},
-                                      Config::load((dir / "frame_recorder.yml").string()));
+  const fs::path dir = freshDir("frame_recorder");
+  auto loaded = loadPlugin("frame_recorder", dir, "dir: frames\nperiod_s: 1.0\nmax_frames: 2\n");
   ASSERT_TRUE(loaded.module);
   InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
   loaded.module->connect(bus);
