@@ -34,6 +34,7 @@ inline HeadingLikelihood makeSample(int k, std::uint8_t player = 1) {
   }
   for (auto& x : h.p) x = static_cast<float>(x / sum);
   h.confidence = static_cast<float>(k % 100) / 100.0f;
+  h.camera_yaw_deg = static_cast<float>(k % 361) - 180.0f;
   h.n_modes = 1;
   h.modes[0] = HeadingMode{static_cast<float>(k % 360), 0.25f, 7.5f};
   return h;
@@ -42,7 +43,8 @@ inline HeadingLikelihood makeSample(int k, std::uint8_t player = 1) {
 inline bool bitEqual(const HeadingLikelihood& a, const HeadingLikelihood& b) {
   return a.stamp_us == b.stamp_us && a.player == b.player && a.p.size() == b.p.size() &&
          std::memcmp(a.p.data(), b.p.data(), a.p.size() * sizeof(float)) == 0 &&
-         std::memcmp(&a.confidence, &b.confidence, sizeof(float)) == 0 && a.n_modes == b.n_modes &&
+         std::memcmp(&a.confidence, &b.confidence, sizeof(float)) == 0 &&
+         std::memcmp(&a.camera_yaw_deg, &b.camera_yaw_deg, sizeof(float)) == 0 && a.n_modes == b.n_modes &&
          std::memcmp(a.modes.data(), b.modes.data(), sizeof(a.modes)) == 0;
 }
 

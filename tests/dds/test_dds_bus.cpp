@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <vector>
 
 #include "dds_test_support.hpp"
@@ -126,8 +127,9 @@ TEST(DdsBus, HostileSamplesAreDroppedAndCountedGoodOnesArrive) {
   send([](idl::HeadingLikelihood& s) { s.player(0); });          // unknown sender
   send([](idl::HeadingLikelihood& s) { s.n_modes(5); });         // more modes than the type holds
   send([](idl::HeadingLikelihood& s) { s.stamp_us(0); });
+  send([](idl::HeadingLikelihood& s) { s.camera_yaw_deg(std::numeric_limits<float>::infinity()); });
   tx.publish(topic, test::makeSample(42, 2));
-  ASSERT_TRUE(pollUntil(rx, [&] { return !got.empty() && rx.stats(topic).dropped_invalid == 6; }));
+  ASSERT_TRUE(pollUntil(rx, [&] { return !got.empty() && rx.stats(topic).dropped_invalid == 7; }));
   ASSERT_EQ(got.size(), 1u);
   EXPECT_TRUE(test::bitEqual(got[0], test::makeSample(42, 2)));
   EXPECT_EQ(rx.stats(topic).received, 1u);

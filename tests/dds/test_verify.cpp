@@ -48,6 +48,13 @@ TEST(Verify, HeadingLikelihoodChecks) {
   h.confidence = 1.5f;
   EXPECT_STREQ(verify(h, ctx), "confidence outside 0..1");
   h = flat();
+  h.camera_yaw_deg = -180.0f;  // the head turned fully back: allowed
+  EXPECT_EQ(verify(h, ctx), nullptr);
+  for (const float yaw : {180.5f, std::nanf("")}) {
+    h.camera_yaw_deg = yaw;
+    EXPECT_STREQ(verify(h, ctx), "camera yaw outside -180..180");
+  }
+  h = flat();
   h.n_modes = 1;
   h.modes[0].spread_deg = -1.0f;
   EXPECT_STREQ(verify(h, ctx), "mode out of range");

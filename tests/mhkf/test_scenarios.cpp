@@ -25,9 +25,13 @@ std::vector<FieldFeature> toFeatures(const std::vector<SimObs>& obs) {
 }
 
 /// A still robot at (x, y, th_deg) for `frames` frames at 30 Hz: features every frame, and (when
-/// `heading`) a clean likelihood around its true centre-heading.
+/// `heading`) a clean likelihood around its camera's true centre-heading, the head turned by
+/// head_yaw_deg (the likelihood says so when tell_yaw).
 struct StillScenario {
   double x = 2.0, y = 1.0, th_deg = 30.0;
+  double head_yaw_deg = 0.0;
+  bool tell_yaw = true;
+  Status last;
   MhkfParams params;
   SimConfig sim;
   Rng rng{11};
@@ -43,8 +47,9 @@ struct StillScenario {
     f.updateFeatures(feats);
     if (heading && sh) {
       HeadingLikelihood h;
-      sh->make(params.surround.centreHeadingDeg(x, y, th_deg * kRadPerDeg), t_us, 1, h);
-      f.updateHeading(h);
+      sh->make(params.surround.centreHeadingDeg(x, y, (th_deg + head_yaw_deg) * kRadPerDeg), t_us, 1, h);
+      if (tell_yaw) h.camera_yaw_deg = static_cast<float>(head_yaw_deg);
+      last = f.updateHeading(h);
     }
   }
 };
@@ -99,6 +104,39 @@ TEST(Symmetry, TheHeadingLikelihoodPicksTheRightTwin) {
   const Hypothesis* twin = nearest(f, -sc.x, -sc.y);
   if (twin) {
     EXPECT_LT(twin->weight, 0.01);
+  }
+}
+
+// The head turned 70 degrees to the left: the likelihood is over the camera's centre-heading, which
+// the filter predicts at the body's heading plus the camera's yaw; without that yaw no hypothesis
+// fits the likelihood.
+TEST(Symmetry, ATurnedHeadsLikelihoodPicksTheRightTwinAndTheBodysHeading) {
+  for (const bool tell : {true, false}) {
+    StillScenario sc;
+    sc.sim.max_range_m = 7.0;
+    sc.head_yaw_deg = 70.0;
+    sc.tell_yaw = tell;
+    Mhkf f(sc.params);
+    SimulatedHeadingParams shp;
+    shp.wrong_mode_prob = 0.0;
+    shp.flat_prob = 0.0;
+    SimulatedHeading sh(shp);
+    for (int i = 0; i < 5; ++i) sc.step(f, false);
+    ASSERT_NE(nearest(f, -sc.x, -sc.y), nullptr) << "both twins must exist before the heading arrives";
+    int disagreements = 0;
+    for (int i = 0; i < 30; ++i) {
+      sc.step(f, true, &sh);
+      disagreements += (sc.last.flags & kHeadingDisagrees) != 0 ? 1 : 0;
+    }
+    if (!tell) {
+      EXPECT_GT(disagreements, 0) << "a likelihood 70 degrees away from every hypothesis fits none";
+      continue;
+    }
+    EXPECT_EQ(disagreements, 0);
+    const Hypothesis& b = f.best();
+    EXPECT_LT(std::hypot(b.mean.x() - sc.x, b.mean.y() - sc.y), 0.2);
+    EXPECT_LT(angularDistance(b.headingDeg(), sc.th_deg), 5.0);  // the body's, not the camera's
+    EXPECT_GT(b.weight, 0.95);
   }
 }
 
@@ -206,6 +244,42 @@ TEST(Kidnap, RecoversWithinThreeSecondsWithHeading) {
   }
   EXPECT_GE(recovered_at, 0) << "not recovered within 3 s (90 frames at 30 Hz)";
   EXPECT_GE(f.diagnostics().reseeds, 1u);
+}
+
+// After a kidnap, one feature and the likelihood of a head turned 70 degrees seed the filter: the
+// candidates' body headings put the turned camera's centre-heading at the likelihood's mode.
+TEST(Kidnap, OneFeatureAndATurnedHeadsLikelihoodSeedTheBodysHeading) {
+  for (const bool tell : {true, false}) {
+    StillScenario sc;
+    sc.head_yaw_deg = 70.0;
+    sc.sim.max_range_m = 7.0;
+    Mhkf f(sc.params);
+    f.kidnapped();
+    SimulatedHeadingParams shp;
+    shp.wrong_mode_prob = 0.0;
+    shp.flat_prob = 0.0;
+    SimulatedHeading sh(shp);
+    sc.t_us += 33333;
+    f.predict({0.0, 0.0, 0.0}, sc.t_us);
+    HeadingLikelihood h;
+    sh.make(sc.params.surround.centreHeadingDeg(sc.x, sc.y, (sc.th_deg + sc.head_yaw_deg) * kRadPerDeg),
+            sc.t_us, 1, h);
+    if (tell) h.camera_yaw_deg = static_cast<float>(sc.head_yaw_deg);
+    f.updateHeading(h);
+    std::vector<SimObs> obs;
+    sc.sim.detect_prob = 1.0;
+    sc.sim.false_prob = 0.0;
+    testing::observe(sc.params.landmarks, sc.x, sc.y, sc.th_deg, sc.sim, sc.rng, 0.0, 1, obs);
+    ASSERT_FALSE(obs.empty());
+    const std::vector<FieldFeature> one = {toFeatures(obs).front()};
+    EXPECT_TRUE(f.updateFeatures(one).has(kReseeded));
+    bool found = false;
+    for (const Hypothesis& c : f.hypotheses())
+      found |= std::hypot(c.mean.x() - sc.x, c.mean.y() - sc.y) < 0.3 &&
+               angularDistance(c.headingDeg(), sc.th_deg) < 5.0;
+    EXPECT_EQ(found, tell) << (tell ? "no candidate at the true pose"
+                                    : "the camera's heading taken for the body's");
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The heading plugin end to end: a ring and a camera frame made here, the plugin loaded by name,
-// a CameraFrame in, a verified 360-bin HeadingLikelihood out with the frame's stamp.
+// a CameraFrame in, a verified 360-bin HeadingLikelihood out with the frame's stamp and head yaw; a
+// frame with an impossible head yaw gives no output.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -54,14 +55,17 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
   f.horizon = HorizonLine{0.0, 120.0, 319.0, 120.0};
   f.intrinsics = CameraIntrinsics{kW, kH, 300.0, 300.0, 159.5, 119.5, 0.5};
+  f.head_yaw_deg = -37.5f;
 
   InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
   loaded.module->connect(bus);
   int got = 0;
+  float yaw = 0.0f;
   bus.subscribe<HeadingLikelihood>("natlm/heading", [&](const HeadingLikelihood& h) {
     EXPECT_EQ(h.bins(), 360);
     EXPECT_EQ(h.stamp_us, 777);
     EXPECT_EQ(h.player, 2);
+    yaw = h.camera_yaw_deg;
     ++got;
   });
   loaded.module->tick(bus, 1000);  // no frame yet: no output
@@ -70,6 +74,13 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   loaded.module->tick(bus, 2000);
   EXPECT_EQ(got, 1);
   EXPECT_EQ(bus.stats("natlm/heading").dropped_invalid, 0u);  // the output passed verify()
+  EXPECT_FLOAT_EQ(yaw, -37.5f);  // the likelihood is the camera's: the filter needs the head's yaw
+  for (const float bad : {std::nanf(""), 181.0f}) {
+    f.head_yaw_deg = bad;
+    bus.publish("natlm/camera", f);
+    loaded.module->tick(bus, 3000);
+    EXPECT_EQ(got, 1) << bad;
+  }
   // (the bus, declared after the module, goes first: its callbacks point into the plugin)
   fs::remove_all(dir);
 }

@@ -13,6 +13,7 @@ bool toIdl(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihoo
   out.team(team);
   out.player(in.player);
   out.stamp_us(in.stamp_us);
+  out.camera_yaw_deg(in.camera_yaw_deg);
   out.confidence(in.confidence);
   out.n_modes(static_cast<std::uint8_t>(in.n_modes));
   for (std::size_t i = 0; i < out.modes().size(); ++i) {
@@ -29,6 +30,7 @@ const char* fromIdl(const idl::HeadingLikelihood& in, HeadingLikelihood& out) {
   if (in.n_modes() > HeadingLikelihood::kMaxModes) return "mode count";
   out.player = in.player();
   out.stamp_us = in.stamp_us();
+  out.camera_yaw_deg = in.camera_yaw_deg();
   out.confidence = in.confidence();
   out.n_modes = in.n_modes();
   for (std::size_t i = 0; i < out.modes.size(); ++i) {

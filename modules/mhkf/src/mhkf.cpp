@@ -342,20 +342,20 @@ void Mhkf::noteFeatureFit(bool fits, bool lone, Status& st) {
   if (feature_fit_ < params_.feature_fit_threshold) requestReseed(st);
 }
 
-double Mhkf::centreHeadingDeg(const Eigen::Vector3d& s) const {
-  return params_.surround.centreHeadingDeg(s.x(), s.y(), s.z());
+double Mhkf::centreHeadingDeg(const Eigen::Vector3d& s, double camera_yaw_deg) const {
+  return params_.surround.centreHeadingDeg(s.x(), s.y(), s.z() + camera_yaw_deg * kRadPerDeg);
 }
 
-Eigen::RowVector3d Mhkf::centreHeadingJacobian(const Eigen::Vector3d& s) const {
+Eigen::RowVector3d Mhkf::centreHeadingJacobian(const Eigen::Vector3d& s, double camera_yaw_deg) const {
   // Forward differences: exact enough for a smooth outline, and valid for a per-bearing table too.
   constexpr double kEpsXy = 1e-3, kEpsTh = 1e-4;
-  const double c0 = centreHeadingDeg(s);
+  const double c0 = centreHeadingDeg(s, camera_yaw_deg);
   Eigen::RowVector3d j;
   for (int k = 0; k < 3; ++k) {
     Eigen::Vector3d t = s;
     const double eps = k < 2 ? kEpsXy : kEpsTh;
     t(k) += eps;
-    j(k) = wrap180(centreHeadingDeg(t) - c0) / eps;
+    j(k) = wrap180(centreHeadingDeg(t, camera_yaw_deg) - c0) / eps;
   }
   return j;
 }

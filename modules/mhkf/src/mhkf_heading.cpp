@@ -51,8 +51,8 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
   Status st;
   if (!params_.use_heading) return st;
   const int n = h.bins();
-  bool ok = n >= 4 && n <= 3600 && std::isfinite(h.confidence) && h.n_modes >= 0 &&
-            h.n_modes <= HeadingLikelihood::kMaxModes;
+  bool ok = n >= 4 && n <= 3600 && std::isfinite(h.confidence) && std::fabs(h.camera_yaw_deg) <= 180.0f &&
+            h.n_modes >= 0 && h.n_modes <= HeadingLikelihood::kMaxModes;
   double sum = 0.0;
   for (int k = 0; ok && k < n; ++k) {
     const float v = h.p[static_cast<std::size_t>(k)];
@@ -87,6 +87,8 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
   }
   if (conf < params_.heading_ekf_min_confidence) n_seed_modes_ = 0;
   seed_modes_stamp_us_ = h.stamp_us;
+  const double yaw = h.camera_yaw_deg;  // (the camera looks this far left of the body's theta)
+  seed_camera_yaw_deg_ = yaw;
   const HeadingMode* top = n_seed_modes_ > 0 ? &seed_modes_[0] : nullptr;
   const bool unimodal = top && conf >= params_.heading_ekf_min_confidence && top->mass >= params_.heading_ekf_min_mass &&
                         (n_seed_modes_ < 2 || seed_modes_[1].mass < 0.5f * top->mass);
@@ -94,8 +96,8 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
   double mean_mult = 0.0;
   for (int i = 0; i < n_; ++i) {
     Hypothesis& hy = hyps_[static_cast<std::size_t>(i)];
-    const double c = centreHeadingDeg(hy.mean);
-    const Eigen::RowVector3d j = centreHeadingJacobian(hy.mean);
+    const double c = centreHeadingDeg(hy.mean, yaw);
+    const Eigen::RowVector3d j = centreHeadingJacobian(hy.mean, yaw);
     const double var_c = (j * hy.cov * j.transpose())(0, 0) + model_var;
     // Weight: w *= p(centre_heading_pred), smoothed by the hypothesis' own uncertainty.
     const double m = headingMultiplier(smoothedDensity(h, c, std::sqrt(var_c)), params_.heading_uniform_mix,

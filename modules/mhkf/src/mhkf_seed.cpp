@@ -74,7 +74,7 @@ double Mhkf::seedScore(const Eigen::Vector3d& s, std::span<const FieldFeature> f
     log_score += std::log((1.0 - p_out) * l + p_out * model.outlierDensity());
   }
   if (params_.use_heading && n_seed_modes_ > 0) {
-    const double c = centreHeadingDeg(s);
+    const double c = centreHeadingDeg(s, seed_camera_yaw_deg_);
     double dens = 0.0;
     for (int m = 0; m < n_seed_modes_; ++m) {
       const HeadingMode& md = seed_modes_[static_cast<std::size_t>(m)];
@@ -135,7 +135,8 @@ bool Mhkf::seedFrom(std::span<const FieldFeature> features, bool challenge) {
   }
   if (top.size() == 0 || n_seed_modes_ > 0) {
     // One feature plus a heading: from the likelihood's modes (fixed point so that the pose's
-    // predicted centre-heading equals the mode), or blind on a 45-degree grid.
+    // predicted centre-heading, of the camera turned by its yaw, equals the mode), or blind on a
+    // 45-degree grid.
     const int n_headings = n_seed_modes_ > 0 ? n_seed_modes_ : 8;
     const double th_sigma = n_seed_modes_ > 0 ? sth : params_.seed_blind_sigma_theta_deg * kRadPerDeg;
     for (int m = 0; m < n_headings; ++m) {
@@ -143,13 +144,13 @@ bool Mhkf::seedFrom(std::span<const FieldFeature> features, bool challenge) {
                                                   : 45.0 * m;
       for (int i = 0; i < na; ++i) {
         const LandmarkPosition& la = params_.landmarks.at(fa.kind, i);
-        double th = target_deg * kRadPerDeg;
+        double th = (target_deg - (n_seed_modes_ > 0 ? seed_camera_yaw_deg_ : 0.0)) * kRadPerDeg;
         Eigen::Vector3d s;
         for (int it = 0; it < 4; ++it) {
           const double dir = th + fa.bearing_deg * kRadPerDeg;
           s = {la.x_m - fa.range_m * std::cos(dir), la.y_m - fa.range_m * std::sin(dir), th};
           if (n_seed_modes_ == 0) break;
-          th += wrap180(target_deg - centreHeadingDeg(s)) * kRadPerDeg;
+          th += wrap180(target_deg - centreHeadingDeg(s, seed_camera_yaw_deg_)) * kRadPerDeg;
         }
         offer(s, std::max(sxy, fa.range_m * th_sigma * 0.5), th_sigma);
       }

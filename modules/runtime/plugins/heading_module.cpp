@@ -2,6 +2,7 @@
 // its image), the horizon band sampled at once (the image is only valid during the callback), and
 // on tick the heading estimator's HeadingLikelihood out (source report, 3 and 4; the methods live
 // in modules/horizon, modules/ring and modules/heading; this class is only the glue).
+#include <cmath>
 #include <memory>
 
 #include "natlm/core/config.hpp"
@@ -43,9 +44,15 @@ class HeadingModule final : public Module {
   [[nodiscard]] const ModuleInfo& info() const override { return info_; }
   void connect(Bus& bus) override {
     bus.subscribe<CameraFrame>("natlm/camera", [this](const CameraFrame& f) {
+      // (a head yaw kinematics cannot have: the output could not be related to the body)
+      if (!(std::fabs(f.head_yaw_deg) <= 180.0f)) {
+        ++bad_frames_;
+        return;
+      }
       try {
         sampler_.sample(f, scan_);
         stamp_us_ = f.stamp_us;
+        camera_yaw_deg_ = f.head_yaw_deg;
         fresh_ = true;
       } catch (const std::invalid_argument&) {
         ++bad_frames_;  // no horizon in this frame: no output this cycle
@@ -58,8 +65,10 @@ class HeadingModule final : public Module {
     estimator_->estimate(scan_, out_);
     out_.stamp_us = stamp_us_;
     out_.player = player_;
+    out_.camera_yaw_deg = camera_yaw_deg_;
     bus.publish("natlm/heading", out_);
   }
+  /// Frames without a horizon, or with an impossible head yaw.
   [[nodiscard]] std::uint64_t badFrames() const { return bad_frames_; }
 
  private:
@@ -71,6 +80,7 @@ class HeadingModule final : public Module {
   HorizonScan scan_;
   HeadingLikelihood out_;
   std::int64_t stamp_us_ = 0;
+  float camera_yaw_deg_ = 0.0f;
   bool fresh_ = false;
   std::uint64_t bad_frames_ = 0;
 };

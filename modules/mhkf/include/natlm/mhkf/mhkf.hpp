@@ -102,7 +102,8 @@ class Mhkf {
   Status predictNoOdometry(std::int64_t stamp_us);
   /// Field features observed at the current time (after predict).
   Status updateFeatures(std::span<const FieldFeature> features);
-  /// A heading likelihood over the centre-heading; ignored when older than heading_max_age_s.
+  /// A heading likelihood over the centre-heading of the camera, whose optical axis points at the
+  /// body's theta plus h.camera_yaw_deg (the head's yaw); ignored when older than heading_max_age_s.
   Status updateHeading(const HeadingLikelihood& h);
   /// Candidate poses from a relocalisation (mhkf_pose.cpp): while seeding (after a kidnap) they
   /// become the hypotheses; otherwise a Gaussian-mixture measurement (each hypothesis is weighed by
@@ -122,9 +123,11 @@ class Mhkf {
   /// True while waiting for observations to seed from (after reset/kidnap).
   [[nodiscard]] bool seeding() const { return needs_seed_; }
 
-  /// Predicted centre-heading (deg) and its Jacobian w.r.t. (x_m, y_m, theta_rad), deg per unit.
-  [[nodiscard]] double centreHeadingDeg(const Eigen::Vector3d& s) const;
-  [[nodiscard]] Eigen::RowVector3d centreHeadingJacobian(const Eigen::Vector3d& s) const;
+  /// Predicted centre-heading (deg) of a camera turned by camera_yaw_deg against the body of pose s
+  /// (x_m, y_m, theta_rad), and its Jacobian w.r.t. s, deg per unit.
+  [[nodiscard]] double centreHeadingDeg(const Eigen::Vector3d& s, double camera_yaw_deg = 0.0) const;
+  [[nodiscard]] Eigen::RowVector3d centreHeadingJacobian(const Eigen::Vector3d& s,
+                                                         double camera_yaw_deg = 0.0) const;
 
  private:
   // predict / manage (mhkf.cpp)
@@ -168,6 +171,7 @@ class Mhkf {
   std::array<HeadingMode, HeadingLikelihood::kMaxModes> seed_modes_{};
   int n_seed_modes_ = 0;
   std::int64_t seed_modes_stamp_us_ = 0;
+  double seed_camera_yaw_deg_ = 0.0;  // the camera's yaw when those modes were seen
   Diagnostics diag_;
 };
 
