@@ -61,3 +61,5 @@ match:                       # natlm sim match
    sway_pitch_deg: 1.5       # walking sway amplitude of the camera pitch, degrees [0, 20]
    sway_roll_deg: 1.5        # walking sway amplitude of the camera roll, degrees [0, 20]
    head_pitch_deg: 8.0       # mean camera pitch while playing, degrees [-30, 45]
+   head_scan_deg: 45.0       # amplitude of the head's side-to-side scan (yaw against the body), degrees [0, 119.5]; 0: straight
+   head_scan_period_s: 4.0   # one scan, out and back, seconds [0.5, 60]

@@ -87,3 +87,23 @@ TEST(Dataset, WritePngWritesWhatReadsBackAndNamesAPathItCannotWrite) {
     EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
   }
 }
+
+TEST(Dataset, SequenceHeadYawIsReadAndAnImpossibleOneNamed) {
+  const auto d = test::tempDir("seq_yaw");
+  std::ofstream(d / "dataset.yml")
+      << "%YAML:1.0\n---\nname: \"yaw\"\ncamera:\n   width: 320\n   height: 240\n"
+         "   fx: 299.0\n   fy: 299.0\n   cx: 159.5\n   cy: 119.5\n   height_m: 0.5\n"
+         "sequence: \"sequence.csv\"\n";
+  std::ofstream(d / "sequence.csv") << "t_s,robot,odom_dx_m,odom_dy_m,odom_dtheta_deg,head_yaw_deg\n"
+                                       "0.0,1,0,0,0,-45.5\n"
+                                       "0.1,1,0,0,0,\n"      // empty: a straight head
+                                       "0.2,1,0,0,0,190\n";  // no head turns that far
+  const auto ds = dataset::loadDataset(d.string());
+  ASSERT_EQ(ds.sequence.size(), 2u);
+  EXPECT_DOUBLE_EQ(ds.sequence[0].head_yaw_deg, -45.5);
+  EXPECT_DOUBLE_EQ(ds.sequence[1].head_yaw_deg, 0.0);
+  ASSERT_EQ(ds.row_errors.size(), 1u);
+  EXPECT_NE(ds.row_errors[0].find("sequence.csv:4: field 'head_yaw_deg'"), std::string::npos)
+      << ds.row_errors[0];
+  std::filesystem::remove_all(d);
+}

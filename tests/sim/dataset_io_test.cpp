@@ -1,4 +1,5 @@
 // A simulated dataset reads back through the project's own reader with the values written.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -64,6 +65,7 @@ TEST(SimDataset, MatchDatasetReadsBack) {
   const std::string dir = test::tempDir("match");
   const World w = randomWorld(3);
   SimParams p = test::smallParams();
+  p.match.head_scan_deg = 30.0;  // written as the head_yaw_deg column
   MatchOptions o;
   o.seed = 2, o.robots = 2, o.seconds = 4.0, o.images = true, o.image_stride = 30;
   const MatchSummary s = writeMatchDataset(w, p, o, dir);
@@ -76,8 +78,11 @@ TEST(SimDataset, MatchDatasetReadsBack) {
   ASSERT_EQ(ds.sequence.size(), 240u);
   EXPECT_EQ(ds.observations.size(), s.observations);
   int with_image = 0;
+  double widest_yaw = 0.0;
   for (const auto& r : ds.sequence) {
     ASSERT_TRUE(r.x_m && r.centre_heading_deg);
+    EXPECT_LE(std::fabs(r.head_yaw_deg), 30.0005);
+    widest_yaw = std::max(widest_yaw, std::fabs(r.head_yaw_deg));
     if (r.image) {
       ++with_image;
       EXPECT_EQ(dataset::loadImage(ds, *r.image, r.line, "sequence.csv").cols, 160);
@@ -87,6 +92,7 @@ TEST(SimDataset, MatchDatasetReadsBack) {
     for (const ImageBox& b : r.occluders) EXPECT_LE(b.u1, 159.0f);
   }
   EXPECT_EQ(with_image, 8);
+  EXPECT_GT(widest_yaw, 20.0);
   EXPECT_EQ(ds.sequence[1].robot, 2);
   EXPECT_NEAR(ds.sequence[2].t_s, 1.0 / 30.0, 1e-3);
 }

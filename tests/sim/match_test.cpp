@@ -95,28 +95,53 @@ TEST(SimMatch, KidnapMovesTruthNotOdometry) {
   EXPECT_GE(big_jumps, m.kidnaps / 2);
 }
 
+// With the head straight and scanning: observations are seen in the camera's view and reported in
+// the body's frame, so composed with the body's pose they land on field features.
 TEST(SimMatch, NoiseFreeObservationsLieOnFieldFeatures) {
-  SimParams p = quietParams();
-  MatchParams& mp = p.match;
-  mp.range_sigma_frac = 0, mp.range_sigma_min_m = 0, mp.bearing_sigma_deg = 0, mp.false_positive_rate = 0;
-  mp.detect_probability = 1.0;
-  const World w = test::emptyRoom();
-  const MatchResult m = simulateMatch(w, p, 2, 10.0, 4);
-  const std::vector<FieldFeature> feats = fieldFeatures(w.field);
-  EXPECT_EQ(feats.size(), 4u + 1u + 2u + 12u + 10u);  // posts, circle, spots, L, T
-  ASSERT_GT(m.observations.size(), 50u);
-  // Rows are time-major with robots 1..R: index = step * R + robot - 1.
-  for (const FeatureObservation& o : m.observations) {
-    const auto step = static_cast<std::size_t>(std::llround(o.t_s * mp.rate_hz));
-    const SequenceRecord& r = m.rows[step * 2 + static_cast<std::size_t>(o.robot - 1)];
-    const double b = (r.heading_deg + o.bearing_deg) * kRadPerDeg;
-    const double fx = r.x_m + o.range_m * std::cos(b), fy = r.y_m + o.range_m * std::sin(b);
-    double best = 1e9;
-    for (const FieldFeature& f : feats)
-      if (f.kind == o.kind) best = std::min(best, std::hypot(f.x_m - fx, f.y_m - fy));
-    EXPECT_LT(best, 1e-3) << o.kind << " at t " << o.t_s;
-    EXPECT_LE(std::fabs(o.bearing_deg), p.camera.hfovDeg() / 2);
+  for (const double scan : {0.0, 45.0}) {
+    SimParams p = quietParams();
+    MatchParams& mp = p.match;
+    mp.range_sigma_frac = 0, mp.range_sigma_min_m = 0, mp.bearing_sigma_deg = 0, mp.false_positive_rate = 0;
+    mp.detect_probability = 1.0;
+    mp.head_scan_deg = scan;
+    const World w = test::emptyRoom();
+    const MatchResult m = simulateMatch(w, p, 2, 10.0, 4);
+    const std::vector<FieldFeature> feats = fieldFeatures(w.field);
+    EXPECT_EQ(feats.size(), 4u + 1u + 2u + 12u + 10u);  // posts, circle, spots, L, T
+    ASSERT_GT(m.observations.size(), 50u);
+    // Rows are time-major with robots 1..R: index = step * R + robot - 1.
+    for (const FeatureObservation& o : m.observations) {
+      const auto step = static_cast<std::size_t>(std::llround(o.t_s * mp.rate_hz));
+      const SequenceRecord& r = m.rows[step * 2 + static_cast<std::size_t>(o.robot - 1)];
+      const double b = (r.heading_deg + o.bearing_deg) * kRadPerDeg;
+      const double fx = r.x_m + o.range_m * std::cos(b), fy = r.y_m + o.range_m * std::sin(b);
+      double best = 1e9;
+      for (const FieldFeature& f : feats)
+        if (f.kind == o.kind) best = std::min(best, std::hypot(f.x_m - fx, f.y_m - fy));
+      EXPECT_LT(best, 1e-3) << o.kind << " at t " << o.t_s << " scan " << scan;
+      EXPECT_LE(std::fabs(wrap180(o.bearing_deg - r.head_yaw_deg)),
+                p.camera.hfovDeg() / 2);  // in the camera's view
+    }
   }
+}
+
+// The head scans from side to side: the camera turns, the body (truth heading, odometry) does not.
+TEST(SimMatch, AScanningHeadTurnsTheCameraNotTheBody) {
+  SimParams p = quietParams();
+  p.match.head_scan_deg = 45.0;
+  p.match.head_scan_period_s = 4.0;
+  const MatchResult m = simulateMatch(test::emptyRoom(), p, 2, 8.0, 5);
+  double lo = 0.0, hi = 0.0;
+  for (const SequenceRecord& r : m.rows) {
+    EXPECT_LE(std::fabs(r.head_yaw_deg), 45.0 + 1e-9);
+    EXPECT_NEAR(wrap180(r.camera.heading_deg - r.heading_deg - r.head_yaw_deg), 0.0, 1e-9);
+    if (r.robot == 1) lo = std::min(lo, r.head_yaw_deg), hi = std::max(hi, r.head_yaw_deg);
+  }
+  EXPECT_LT(lo, -40.0);  // two scans in 8 s reach both sides
+  EXPECT_GT(hi, 40.0);
+  std::map<int, double> worst;
+  integrate(m, &worst);  // noise-free odometry follows the body
+  for (const auto& [robot, err] : worst) EXPECT_LT(err, 1e-6) << "robot " << robot;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "natlm/dataset/dataset.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include <opencv2/core.hpp>
@@ -100,6 +101,11 @@ void readSequence(Dataset& ds, const std::string& path) {
       row.y_m = t.optionalNumber(r, "y");
       row.heading_deg = t.optionalNumber(r, "heading_deg");
       row.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
+      if (const auto yaw = t.optionalNumber(r, "head_yaw_deg")) {
+        if (!(std::fabs(*yaw) <= 180.0))
+          throw InputError(path, t.lineOf(r), "head_yaw_deg", "outside -180..180: " + std::to_string(*yaw));
+        row.head_yaw_deg = *yaw;
+      }
       readOccluders(t, r, path, row.occluders);
       row.line = t.lineOf(r);
       ds.sequence.push_back(row);

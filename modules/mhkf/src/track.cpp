@@ -71,6 +71,7 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
     // The heading first: a filter waiting to seed then seeds from features AND heading modes.
     if (heading && params.use_heading && heading->headingFor(row, stamp_us, h)) {
       h.player = static_cast<std::uint8_t>(row.robot);
+      h.camera_yaw_deg = static_cast<float>(row.head_yaw_deg);
       s.filter.updateHeading(h);
       ++sum.heading_updates;
     }

@@ -18,6 +18,7 @@ struct RobotState {
   double pause_s = 0;               // standing still (looking around, waiting for the ball)
   double scale_bias = 0, drift_deg_per_m = 0;  // this robot's systematic odometry errors
   double phase = 0;                 // gait phase for the camera sway, radians
+  double scan_phase = 0;            // phase of the head's scan, radians
 };
 
 void newWaypoint(RobotState& r, const FieldSpec& f, Rng& rng) {
@@ -36,6 +37,7 @@ MatchResult simulateMatch(const World& world, const SimParams& params, int robot
   const StaticWorld truth(world);
   const std::vector<FieldFeature> features = fieldFeatures(f);
   Rng rng(subSeed(seed, 7777));
+  Rng scan_rng(subSeed(seed, 7778));  // (its own draws: a straight head leaves the rest unchanged)
   std::vector<RobotState> st(static_cast<std::size_t>(robots));
   for (RobotState& r : st) {
     // Kick-off-like start: anywhere on the field, facing roughly along the field.
@@ -46,10 +48,12 @@ MatchResult simulateMatch(const World& world, const SimParams& params, int robot
     r.scale_bias = rng.truncatedNormal(mp.odom_scale_sigma, 3 * mp.odom_scale_sigma);
     r.drift_deg_per_m = rng.truncatedNormal(mp.odom_drift_deg_per_m, 3 * mp.odom_drift_deg_per_m);
     r.phase = rng.uniform(0.0, 2 * std::numbers::pi);
+    r.scan_phase = scan_rng.uniform(0.0, 2 * std::numbers::pi);
   }
   MatchResult res;
   res.rows.reserve(steps * st.size());
   std::vector<RobotPose> cams(st.size());
+  std::vector<double> yaws(st.size(), 0.0);
   for (std::size_t k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt;
     for (std::size_t i = 0; i < st.size(); ++i) {
@@ -101,22 +105,27 @@ MatchResult simulateMatch(const World& world, const SimParams& params, int robot
         const double lim_x = f.length_m / 2 + f.border_m - 0.2, lim_y = f.width_m / 2 + f.border_m - 0.2;
         r.x = std::clamp(r.x, -lim_x, lim_x), r.y = std::clamp(r.y, -lim_y, lim_y);
       }
-      // Camera: head pitch plus walking sway at about two steps per second.
+      // Camera: head pitch plus walking sway at about two steps per second; the head scans from side
+      // to side (a sine of head_scan_deg amplitude).
       const double walk = speed / mp.walk_speed_max_mps;
       r.phase += 2 * std::numbers::pi * 2.0 * dt;
+      const double yaw =
+          mp.head_scan_deg * std::sin(2 * std::numbers::pi * t / mp.head_scan_period_s + r.scan_phase);
       RobotPose cam;
-      cam.x_m = r.x, cam.y_m = r.y, cam.heading_deg = r.th_deg;
+      cam.x_m = r.x, cam.y_m = r.y, cam.heading_deg = wrap360(r.th_deg + yaw);
       cam.pitch_deg = mp.head_pitch_deg + walk * mp.sway_pitch_deg * std::sin(2 * r.phase) + 0.3 * rng.normal();
       cam.roll_deg = walk * mp.sway_roll_deg * std::sin(r.phase) + 0.3 * rng.normal();
       cam.height_m = params.camera.intr.height_m + 0.005 * walk * std::sin(2 * r.phase);
       row.camera = cam;
+      row.head_yaw_deg = yaw;
       row.x_m = r.x, row.y_m = r.y, row.heading_deg = r.th_deg;
       row.centre_heading_deg = truth.centreHeading(cam);
       cams[i] = cam;
+      yaws[i] = yaw;
       res.rows.push_back(row);
     }
     for (std::size_t i = 0; i < st.size(); ++i)
-      detail::observe(features, cams, i, static_cast<double>(k) * dt, params, rng, res.observations);
+      detail::observe(features, cams, yaws[i], i, static_cast<double>(k) * dt, params, rng, res.observations);
   }
   return res;
 }

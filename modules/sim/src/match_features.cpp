@@ -32,8 +32,9 @@ namespace {
 const char* const kKinds[] = {"goalpost", "centre_circle", "penalty_spot", "corner", "t_junction"};
 }
 
-void observe(const std::vector<FieldFeature>& features, const std::vector<RobotPose>& cams, std::size_t self,
-             double t_s, const SimParams& params, Rng& rng, std::vector<FeatureObservation>& out) {
+void observe(const std::vector<FieldFeature>& features, const std::vector<RobotPose>& cams,
+             double head_yaw_deg, std::size_t self, double t_s, const SimParams& params, Rng& rng,
+             std::vector<FeatureObservation>& out) {
   const MatchParams& mp = params.match;
   const RobotPose& me = cams[self];
   const CameraIntrinsics& k = params.camera.intr;
@@ -45,7 +46,8 @@ void observe(const std::vector<FieldFeature>& features, const std::vector<RobotP
     o.range_sigma_m = std::max(mp.range_sigma_min_m, mp.range_sigma_frac * range);
     o.bearing_sigma_deg = mp.bearing_sigma_deg;
     o.range_m = std::max(0.05, range + o.range_sigma_m * rng.normal());
-    o.bearing_deg = wrap180(bearing + o.bearing_sigma_deg * rng.normal());
+    // (seen in the camera's view; reported against the body)
+    o.bearing_deg = wrap180(bearing + head_yaw_deg + o.bearing_sigma_deg * rng.normal());
     out.push_back(o);
   };
   const double c = std::cos(me.heading_deg * kRadPerDeg), s = std::sin(me.heading_deg * kRadPerDeg);

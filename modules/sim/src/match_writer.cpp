@@ -32,7 +32,7 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
   if (!seq) throw InputError(seq_path, 0, "", "cannot write");
   const bool boxes = opt.images && params.detector.enabled;
   seq << "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg,"
-         "kidnapped"
+         "kidnapped,head_yaw_deg"
       << (boxes ? ",occluders" : "") << "\n";
   const StaticWorld truth(world);
   // Rendering: the other match robots are the occluders, spectators stay put for the whole match.
@@ -80,7 +80,8 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
     seq << fmt3(row.t_s) << "," << row.robot << "," << image_cells << "," << fmt3(row.odom_dx_m) << ","
         << fmt3(row.odom_dy_m) << "," << fmt3(row.odom_dtheta_deg) << "," << fmt3(row.x_m) << ","
         << fmt3(row.y_m) << "," << fmtDeg(row.heading_deg) << "," << fmtDeg(row.centre_heading_deg) << ","
-        << (row.kidnapped ? 1 : 0) << (boxes ? "," + box_cell : std::string()) << "\n";
+        << (row.kidnapped ? 1 : 0) << "," << fmt3(row.head_yaw_deg)
+        << (boxes ? "," + box_cell : std::string()) << "\n";
     ++sum.rows;
     if (opt.on_step && (r + 1) % robots == 0) opt.on_step();
   }

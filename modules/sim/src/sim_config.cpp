@@ -60,6 +60,9 @@ SimParams loadSimParams(const std::string& path) {
   mp.sway_pitch_deg = m.number("sway_pitch_deg", 0.0, 20.0);
   mp.sway_roll_deg = m.number("sway_roll_deg", 0.0, 20.0);
   mp.head_pitch_deg = m.number("head_pitch_deg", -30.0, 45.0);
+  // (optional: sim.yml files written before them keep a straight head)
+  mp.head_scan_deg = m.numberOr("head_scan_deg", 0.0, 0.0, 119.5);
+  mp.head_scan_period_s = m.numberOr("head_scan_period_s", 4.0, 0.5, 60.0);
   p.ring_step_deg = cfg.section("ring").number("step_deg", 1.0, 180.0);
   if (cfg.has("detector")) {  // (optional: sim.yml files written before it keep working)
     const Config d = cfg.section("detector");

@@ -44,6 +44,10 @@ struct SequenceRow {
   HorizonLine horizon;
   double odom_dx_m = 0.0, odom_dy_m = 0.0, odom_dtheta_deg = 0.0;
   std::optional<double> x_m, y_m, heading_deg, centre_heading_deg;  ///< ground truth
+  /// The optional `head_yaw_deg` column (kinematics, not ground truth): the camera's yaw against the
+  /// body, degrees, [-180, 180]; 0 without it. heading_deg is then the body's, centre_heading_deg the
+  /// camera's.
+  double head_yaw_deg = 0.0;
   std::vector<ImageBox> occluders;  ///< the optional `occluders` column, as in frames.csv
   long line = 0;
 };

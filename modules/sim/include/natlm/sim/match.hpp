@@ -22,7 +22,8 @@ struct SequenceRecord {
   int robot = 1;
   double odom_dx_m = 0.0, odom_dy_m = 0.0, odom_dtheta_deg = 0.0;  ///< since the robot's previous row
   double x_m = 0.0, y_m = 0.0, heading_deg = 0.0, centre_heading_deg = 0.0;  ///< ground truth
-  RobotPose camera;      ///< the camera pose (truth plus walking sway of pitch and roll)
+  RobotPose camera;           ///< the camera pose (truth plus walking sway of pitch and roll, the head's yaw)
+  double head_yaw_deg = 0.0;  ///< the camera's yaw against the body: camera.heading_deg - heading_deg
   bool kidnapped = false;  ///< the referee moved the robot just before this row
 };
 

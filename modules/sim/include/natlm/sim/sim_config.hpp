@@ -55,6 +55,8 @@ struct MatchParams {
   double bearing_sigma_deg = 2.0;
   double sway_pitch_deg = 1.5, sway_roll_deg = 1.5;  ///< walking sway amplitude
   double head_pitch_deg = 8.0;         ///< mean camera pitch while playing
+  double head_scan_deg = 0.0;       ///< amplitude of the head's side-to-side scan (yaw), degrees; 0: straight
+  double head_scan_period_s = 4.0;  ///< one full scan, left and back, seconds
 };
 
 struct SimParams {
