@@ -122,10 +122,12 @@ TEST(PerceptionModule, RendersOnlyTheBandAroundTheKinematicHorizon) {
   InProcessBus bus;
   int frames = 0;
   double v0 = -1;
+  float yaw = 0.0f;
   std::array<bool, 3> lit{};  // row 0, row cy, last row: any non-black pixel
   bus.subscribe<CameraFrame>("natlm/camera", [&](const CameraFrame& f) {
     ++frames;
     v0 = f.horizon.v0;
+    yaw = f.head_yaw_deg;
     EXPECT_EQ(f.player, 1);
     const int rows[3] = {0, f.image.height / 2, f.image.height - 1};
     for (int i = 0; i < 3; ++i)
@@ -136,11 +138,12 @@ TEST(PerceptionModule, RendersOnlyTheBandAroundTheKinematicHorizon) {
   sim::RobotPose pose;
   pose.x_m = 1.0;
   pose.heading_deg = 30.0;
-  m.setPose(pose, {});
+  m.setPose(pose, 25.0, {});
   m.tick(bus, kStampOffsetUs);
   m.tick(bus, kStampOffsetUs + 1);  // no new pose: nothing published
   ASSERT_EQ(frames, 1);
   EXPECT_NEAR(v0, sp.camera.intr.cy, 1e-6);
+  EXPECT_FLOAT_EQ(yaw, 25.0f);  // the head's yaw, as kinematics reports it
   EXPECT_FALSE(lit[0]);  // 120 rows above the horizon: outside the +-21-row band
   EXPECT_TRUE(lit[1]);
   EXPECT_FALSE(lit[2]);

@@ -56,8 +56,9 @@ PoseHypotheses poseAt(double x, double theta_deg, std::int64_t stamp_us) {
 }
 
 // A level frame of `img` (kW x kH, BGR) taken at `stamp_us`.
-CameraFrame frameOf(const std::vector<std::uint8_t>& img, std::int64_t stamp_us) {
+CameraFrame frameOf(const std::vector<std::uint8_t>& img, std::int64_t stamp_us, float head_yaw_deg = 0.0f) {
   CameraFrame f;
+  f.head_yaw_deg = head_yaw_deg;
   f.stamp_us = stamp_us;
   f.player = 1;
   f.image = ImageView{img.data(), kW, kH, static_cast<std::size_t>(kW * 3), PixelFormat::kBgr8};
@@ -92,8 +93,7 @@ runtime::LoadedModule loadPlugin(const std::string& name, const fs::path& dir, c
 std::string ringRecorderKeys(const std::string& out_and_dir) {
   return out_and_dir + "horizon_config: " + NATLM_SOURCE_DIR +
          "/config/horizon.yml\nring_config: " + NATLM_SOURCE_DIR +
-         "/config/ring.yml\nmin_step_deg: 10.0\nhead_yaw_deg: 0.0\nmax_pose_age_s: 0.1\n" +
-         "max_centre_distance_m: 0.3\n";
+         "/config/ring.yml\nmin_step_deg: 10.0\nmax_pose_age_s: 0.1\n" + "max_centre_distance_m: 0.3\n";
 }
 }  // namespace
 
@@ -105,8 +105,8 @@ TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
   InProcessBus bus(VerifyContext{0, 0, 0, 0xFEu});
   loaded.module->connect(bus);
   std::int64_t t = 1'000'000;
-  auto frame = [&](const std::vector<std::uint8_t>& img) {
-    bus.publish("natlm/camera", frameOf(img, t));
+  auto frame = [&](const std::vector<std::uint8_t>& img, float head_yaw_deg = 0.0f) {
+    bus.publish("natlm/camera", frameOf(img, t, head_yaw_deg));
     loaded.module->tick(bus, t);
     t += 33'000;
   };
@@ -121,15 +121,17 @@ TEST(RingRecorderPlugin, TurnsFramesAndPosesIntoARing) {
   frame(off);
   EXPECT_FALSE(fs::exists(dir / "recording"));
   // On the centre spot: nine headings 40 degrees apart cover the circle, a tenth 3 degrees from the
-  // first is skipped; the ring is written at the tick after the ninth frame.
+  // first is skipped; the ring is written at the tick after the ninth frame. The head turns too: the
+  // optical axis is the body's heading (the pose) plus the head's yaw (the frame's).
   for (int i = 0; i < 10; ++i) {
     const double h = i == 9 ? 3.0 - half : 40.0 * i - half;
+    const double yaw = 30.0 * (i % 3 - 1);
     const auto img = imageAt(h);
-    bus.publish("natlm/pose", poseAt(0.0, std::fmod(h + 360.0, 360.0), t));
+    bus.publish("natlm/pose", poseAt(0.0, std::fmod(h - yaw + 720.0, 360.0), t));
     if (i == 8) {
       EXPECT_FALSE(fs::exists(dir / "ring.yml"));
     }
-    frame(img);
+    frame(img, static_cast<float>(yaw));
   }
   ASSERT_TRUE(fs::exists(dir / "ring.yml"));
   EXPECT_EQ(linesIn(dir / "recording" / "ring_frames.csv"), 1u + 9u);  // header + nine frames

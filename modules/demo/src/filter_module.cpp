@@ -37,12 +37,8 @@ void FilterModule::connect(Bus& bus) {
       ++foreign_headings_;
       return;
     }
-    std::copy(h.p.begin(), h.p.end(), heading_.p.begin());  // same size: no allocation
-    heading_.stamp_us = h.stamp_us;
-    heading_.player = h.player;
-    heading_.confidence = h.confidence;
-    heading_.n_modes = h.n_modes;
-    heading_.modes = h.modes;
+    heading_ =
+        h;  // every field (the camera's yaw too); same size: the bins' storage is reused, no allocation
     heading_fresh_ = true;
   });
 }

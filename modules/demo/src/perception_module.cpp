@@ -27,8 +27,10 @@ PerceptionModule::PerceptionModule(const sim::World& world, const sim::SimParams
                      {{"band_half_px", "px", 1, 500, "rows rendered either side of the kinematic horizon"}}};
 }
 
-void PerceptionModule::setPose(const sim::RobotPose& camera, const std::vector<sim::Occluder>& occluders) {
+void PerceptionModule::setPose(const sim::RobotPose& camera, double head_yaw_deg,
+                               const std::vector<sim::Occluder>& occluders) {
   pose_ = sim::withHeight(camera, params_.camera);
+  head_yaw_deg_ = head_yaw_deg;
   renderer_.setOccluders(occluders);
   occluders_.assign(occluders.begin(), occluders.end());
   have_pose_ = true;
@@ -49,6 +51,7 @@ void PerceptionModule::tick(Bus& bus, std::int64_t now_us) {
   const sim::Effects fx = sim::drawEffects(params_.effects, rng_);
   const cv::Mat& img = renderer_.renderRows(pose_, v_min, v_max, fx, rng_);
   CameraFrame frame = horizon::frameFromMat(img, line, params_.camera.intr, now_us);
+  frame.head_yaw_deg = static_cast<float>(head_yaw_deg_);  // (kinematics: the head's joint angle)
   frame.player = player_;
   if (params_.detector.enabled)
     dataset::setOccluders(

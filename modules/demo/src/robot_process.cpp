@@ -273,7 +273,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
     const std::int64_t now_us = kStampOffsetUs + std::llround(row.t_s * 1e6);
     if (i % static_cast<std::size_t>(p.perception_every_n) == 0) {
       static const std::vector<sim::Occluder> kNone;
-      perception.setPose(row.camera, p.occluders ? feed.others[i] : kNone);
+      perception.setPose(row.camera, row.head_yaw_deg, p.occluders ? feed.others[i] : kNone);
       perception.tick(bus, now_us);
       heading.module->tick(bus, now_us);
     }

@@ -18,12 +18,10 @@ class EchoModule final : public Module {
   [[nodiscard]] const ModuleInfo& info() const override { return info_; }
   void connect(Bus& bus) override {
     bus.subscribe<HeadingLikelihood>("in", [this](const HeadingLikelihood& h) {
-      latest_.stamp_us = h.stamp_us;
-      latest_.player = h.player;
-      latest_.p.assign(h.p.begin(), h.p.end());  // within the reserved capacity: no allocation
-      latest_.confidence = h.confidence;
-      latest_.n_modes = h.n_modes;
-      latest_.modes = h.modes;
+      // Every field (the camera's yaw too); the bins within the reserved capacity: no allocation.
+      if (h.p.size() > latest_.p.capacity())
+        return;  // (more than 3600 bins: not a likelihood verify() passes)
+      latest_ = h;
       fresh_ = true;
     });
   }

@@ -32,7 +32,6 @@ class RingRecorderModule final : public Module {
         out_(c.path("out")),
         record_dir_(c.stringOr("record_dir", "").empty() ? "" : c.path("record_dir")),
         min_step_deg_(c.number("min_step_deg", 0.5, 90.0)),
-        head_yaw_deg_(c.number("head_yaw_deg", -180.0, 180.0)),
         max_pose_age_us_(static_cast<std::int64_t>(c.number("max_pose_age_s", 0.001, 10.0) * 1e6)),
         max_centre_m_(c.number("max_centre_distance_m", 0.0, 5.0)) {
     scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
@@ -48,7 +47,6 @@ class RingRecorderModule final : public Module {
          {"ring_config", "path", 0, 0, "ring parameters (config/ring.yml: resolution, registration)"},
          {"min_step_deg", "deg", 0.5, 90.0,
           "a frame is kept when its optical axis is this far from every kept one's"},
-         {"head_yaw_deg", "deg", -180.0, 180.0, "the optical axis relative to the pose's heading"},
          {"max_pose_age_s", "s", 0.001, 10.0, "the pose must be at most this far from the frame in time"},
          {"max_centre_distance_m", "m", 0.0, 5.0, "frames taken farther from the centre spot are not used"}}};
   }
@@ -98,7 +96,10 @@ class RingRecorderModule final : public Module {
                      std::hypot(pose_->x_m, pose_->y_m));
       return;
     }
-    const double heading = wrap360(static_cast<double>(pose_->theta_deg) + head_yaw_deg_);
+    // The optical axis: the body's heading plus the head's yaw the frame reports.
+    if (!(std::fabs(f.head_yaw_deg) <= 180.0f)) return;
+    const double heading =
+        wrap360(static_cast<double>(pose_->theta_deg) + static_cast<double>(f.head_yaw_deg));
     for (double h : headings_)
       if (angularDistance(h, heading) < min_step_deg_) return;  // seen from here already
     try {
@@ -134,7 +135,7 @@ class RingRecorderModule final : public Module {
   horizon::HorizonSampler sampler_;
   ring::RingRecorder recorder_;
   std::string out_, record_dir_;
-  double min_step_deg_, head_yaw_deg_;
+  double min_step_deg_;
   std::int64_t max_pose_age_us_;
   double max_centre_m_;
   std::optional<PoseHypothesis> pose_;

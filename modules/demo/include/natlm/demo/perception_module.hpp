@@ -31,8 +31,10 @@ class PerceptionModule final : public Module {
   /// Renders the band for the pose set last and publishes the frame (stamped `now_us`).
   void tick(Bus& bus, std::int64_t now_us) override;
 
-  /// The camera pose of this frame and the other robots to draw (copied into reserved capacity).
-  void setPose(const sim::RobotPose& camera, const std::vector<sim::Occluder>& occluders);
+  /// The camera pose of this frame, the head's yaw against the body (what the frame reports from
+  /// kinematics) and the other robots to draw (copied into reserved capacity).
+  void setPose(const sim::RobotPose& camera, double head_yaw_deg,
+               const std::vector<sim::Occluder>& occluders);
   [[nodiscard]] std::uint64_t framesPublished() const { return frames_; }
 
  private:
@@ -45,6 +47,7 @@ class PerceptionModule final : public Module {
   std::uint8_t player_;
   double band_half_px_;
   sim::RobotPose pose_;
+  double head_yaw_deg_ = 0.0;
   bool have_pose_ = false;
   std::uint64_t frames_ = 0;
 };
