@@ -30,6 +30,7 @@ TeamSummary sampleSummary() {
   s.corr_xy = -0.5f;
   s.std_theta_deg = 12.34f;
   s.heading_confidence = 0.6f;
+  s.camera_yaw_deg = -47.125f;
   s.n_modes = 2;
   s.modes[0] = VonMisesMode{10.0f, 30.5f, 0.6f};
   s.modes[1] = VonMisesMode{190.25f, 12.0f, 0.3f};
@@ -56,6 +57,7 @@ TEST(TeamSummaryCodec, FitsTheLeagueLimitAndRoundTripsWithinQuantisation) {
   EXPECT_NEAR(d.corr_xy, -64.0f / 127.0f, 1e-5f);  // round(-63.5) = -64
   EXPECT_NEAR(d.std_theta_deg, 12.34f, 1e-3f);
   EXPECT_NEAR(d.heading_confidence, 153.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(d.camera_yaw_deg, -47.13f, 1e-4f);  // hundredths of a degree
   ASSERT_EQ(d.n_modes, 2);
   EXPECT_NEAR(d.modes[1].mean_deg, 190.25f, 1e-3f);
   EXPECT_NEAR(d.modes[0].kappa, 30.5f, 1e-3f);
@@ -68,9 +70,11 @@ TEST(TeamSummaryCodec, ClampsOutOfRangeValuesInsteadOfWrapping) {
   s.x_m = 1000.0f;           // beyond int16 centimetres
   s.std_x_m = -1.0f;         // negative: clamps to 0
   s.modes[0].kappa = 1e9f;   // beyond 6553.5
+  s.camera_yaw_deg = 250.0f;  // beyond the head's reach: clamps to 180
   TeamSummary d;
   ASSERT_EQ(decodeTeamSummary(encodeTeamSummary(s), d), nullptr);
   EXPECT_NEAR(d.x_m, 327.67f, 1e-3f);
+  EXPECT_EQ(d.camera_yaw_deg, 180.0f);
   EXPECT_EQ(d.std_x_m, 0.0f);
   EXPECT_NEAR(d.modes[0].kappa, 6553.5f, 1e-2f);
 }
@@ -82,13 +86,24 @@ TEST(TeamSummaryCodec, RejectsCorruptPayloads) {
   auto flipped = bytes;
   flipped[20] ^= 0x10;
   EXPECT_STREQ(decodeTeamSummary(flipped, d), "checksum");
-  // A well-formed checksum over an impossible field: n_modes = 7.
+  // A well-formed checksum over an impossible field: n_modes = 7, a camera yaw of 180.01 degrees.
+  auto withCrc = [](TeamSummaryPayload b) {
+    const auto crc = crc16(std::span<const std::uint8_t>(b.data(), 46));
+    b[46] = static_cast<std::uint8_t>(crc & 0xFF);
+    b[47] = static_cast<std::uint8_t>(crc >> 8);
+    return b;
+  };
   auto bad = bytes;
   bad[28] = 7;
-  const auto crc = crc16(std::span<const std::uint8_t>(bad.data(), 46));
-  bad[46] = static_cast<std::uint8_t>(crc & 0xFF);
-  bad[47] = static_cast<std::uint8_t>(crc >> 8);
-  EXPECT_STREQ(decodeTeamSummary(bad, d), "mode count");
+  EXPECT_STREQ(decodeTeamSummary(withCrc(bad), d), "mode count");
+  bad = bytes;
+  bad[44] = 18001 & 0xFF;
+  bad[45] = 18001 >> 8;
+  EXPECT_STREQ(decodeTeamSummary(withCrc(bad), d), "camera yaw out of range");
+  // A payload written before the yaw was defined (bytes 44-45 reserved, zero): a straight head.
+  bad[44] = bad[45] = 0;
+  ASSERT_EQ(decodeTeamSummary(withCrc(bad), d), nullptr);
+  EXPECT_EQ(d.camera_yaw_deg, 0.0f);
 }
 
 TEST(TeamSummaryCodec, Crc16MatchesTheStandardCheckValue) {
@@ -202,6 +217,22 @@ TEST(BudgetLimiter, StandingStillSendsHeartbeatsOnlyAndUrgentNewsGoesOut) {
   EXPECT_TRUE(lim.offer(s, 291.0));
   EXPECT_FALSE(lim.offer(s, 291.5));
   EXPECT_STREQ(lim.lastReason(), "interval");
+}
+
+TEST(BudgetLimiter, AScanningHeadIsNoNewsAModeThatMovesIs) {
+  BudgetLimiter lim(testBudget());
+  TeamSummary s;
+  s.player = 1;
+  s.n_modes = 1;
+  s.modes[0] = VonMisesMode{100.0f, 40.0f, 0.8f};
+  ASSERT_TRUE(lim.offer(s, 0.0));
+  // The head turns 45 degrees: the camera's centre-heading moves with it, the body's does not.
+  s.camera_yaw_deg = 45.0f;
+  s.modes[0].mean_deg = 145.0f;
+  EXPECT_FALSE(lim.offer(s, 2.0));
+  EXPECT_STREQ(lim.lastReason(), "no change");
+  s.modes[0].mean_deg = 175.0f;  // 30 degrees more than the head explains
+  EXPECT_TRUE(lim.offer(s, 4.0));
 }
 
 TEST(BudgetLimiter, PacingRefusesAnEarlyBurst) {

@@ -106,6 +106,9 @@ TEST(Verify, TeamSummaryAndColourBandsChecks) {
   s.modes[1].weight = 0.4f;
   s.corr_xy = -1.2f;
   EXPECT_STREQ(verify(s, ctx), "covariance out of range");
+  s.corr_xy = 0.0f;
+  s.camera_yaw_deg = std::nanf("");
+  EXPECT_STREQ(verify(s, ctx), "camera yaw outside -180..180");
 
   ColourBands b;
   b.stamp_us = 5;

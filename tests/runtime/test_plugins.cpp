@@ -1,6 +1,8 @@
 // Plugin loading: a real plugin by name, and the three errors a host must report clearly.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "natlm/core/config.hpp"
 #include "natlm/runtime/plugin_library.hpp"
 
@@ -35,16 +37,48 @@ TEST(Plugins, EchoLoadsByNameAndDeclaresItsPorts) {
   InProcessBus bus;
   m->connect(bus);
   int out = 0;
-  bus.subscribe<HeadingLikelihood>("out", [&](const HeadingLikelihood& h) { out += h.player; });
+  float yaw = 0.0f;
+  bus.subscribe<HeadingLikelihood>("out", [&](const HeadingLikelihood& h) {
+    out += h.player;
+    yaw = h.camera_yaw_deg;
+  });
   HeadingLikelihood h;
   h.stamp_us = 1;
   h.player = 3;
+  h.camera_yaw_deg = 12.5f;
   h.p.assign(360, 1.0f / 360.0f);
   bus.publish("in", h);
   m->tick(bus, 2);
   m->tick(bus, 3);  // nothing new: no second output
   EXPECT_EQ(out, 3);
+  EXPECT_EQ(yaw, 12.5f);  // every field of the sample, the camera's yaw too
   m.reset();  // the module goes before its library
+}
+
+// What a teammate gets: the heading's modes with the yaw of the camera they belong to.
+TEST(Plugins, TeamSummaryCarriesTheCamerasYaw) {
+  auto loaded =
+      createModule("team_summary", {NATLM_PLUGIN_DIR},
+                   Config::load(std::string(NATLM_SOURCE_DIR) + "/config/runtime/team_summary.yml"));
+  ASSERT_TRUE(loaded.module);
+  std::vector<TeamSummary> got;
+  InProcessBus bus;
+  loaded.module->connect(bus);
+  bus.subscribe<TeamSummary>("natlm/team/summary", [&](const TeamSummary& s) { got.push_back(s); });
+  HeadingLikelihood h;
+  h.stamp_us = 1'000'000;
+  h.player = 1;
+  h.confidence = 0.8f;
+  h.camera_yaw_deg = -35.0f;
+  h.p.assign(360, 0.1f / 359.0f);
+  h.p[90] = 0.9f;
+  bus.publish("natlm/heading", h);
+  loaded.module->tick(bus, 1'000'000);  // the first summary goes out at once
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].camera_yaw_deg, -35.0f);
+  ASSERT_GE(got[0].n_modes, 1);
+  EXPECT_NEAR(got[0].modes[0].mean_deg, 90.0f, 1.0f);  // the camera's centre-heading
+  EXPECT_TRUE((got[0].flags & TeamSummary::kHeadingValid) != 0);
 }
 
 TEST(Plugins, MissingConfigKeyFailsNamingIt) {

@@ -51,8 +51,11 @@ bool BudgetLimiter::significant(const TeamSummary& s) const {
   if (angularDistance(s.theta_deg, last_.theta_deg) >= params_.theta_change_deg) return true;
   if (std::fabs(s.heading_confidence - last_.heading_confidence) >= params_.confidence_change) return true;
   if (s.n_modes != last_.n_modes) return true;
+  // A mode is the camera's centre-heading: against the body (less the camera's yaw), so that a head
+  // scanning from side to side is no news by itself.
   for (int i = 0; i < s.n_modes; ++i)
-    if (angularDistance(s.modes[static_cast<std::size_t>(i)].mean_deg, last_.modes[static_cast<std::size_t>(i)].mean_deg) >=
+    if (angularDistance(s.modes[static_cast<std::size_t>(i)].mean_deg - s.camera_yaw_deg,
+                        last_.modes[static_cast<std::size_t>(i)].mean_deg - last_.camera_yaw_deg) >=
         params_.mode_change_deg)
       return true;
   return false;

@@ -10,6 +10,7 @@ namespace {
 
 constexpr std::size_t kModeOffset = 29;
 constexpr std::size_t kModeBytes = 5;
+constexpr std::size_t kYawOffset = 44;
 constexpr std::size_t kCrcOffset = 46;
 
 template <class I>
@@ -76,6 +77,8 @@ void encodeTeamSummary(const TeamSummary& s, std::span<std::uint8_t, kTeamSummar
     // keeps q/255 -> float -> q exact, so decode-encode is the identity (the fuzz target checks it).
     q[4] = static_cast<std::uint8_t>(std::clamp(std::isfinite(m.weight) ? std::floor(m.weight * 255.0f + 1e-3f) : 0.0f, 0.0f, 255.0f));
   }
+  put16(p + kYawOffset, static_cast<std::uint16_t>(
+                            quantise<std::int16_t>(std::clamp(s.camera_yaw_deg, -180.0f, 180.0f), 100.0)));
   put16(p + kCrcOffset, crc16(std::span<const std::uint8_t>(p, kCrcOffset)));
 }
 
@@ -90,7 +93,9 @@ const char* decodeTeamSummary(std::span<const std::uint8_t> in, TeamSummary& out
   const std::uint8_t* p = in.data();
   if (get16(p + kCrcOffset) != crc16(in.first(kCrcOffset))) return "checksum";
   if (p[0] != kTeamSummaryVersion) return "version";
-  if (get16(p + 44) != 0) return "reserved bytes";
+  const auto yaw = static_cast<std::int16_t>(get16(p + kYawOffset));
+  if (yaw < -18000 || yaw > 18000) return "camera yaw out of range";
+  out.camera_yaw_deg = static_cast<float>(yaw) / 100.0f;
   out.team = p[1];
   out.player = p[2];
   out.flags = p[3];

@@ -48,6 +48,7 @@ class TeamSummaryModule final : public Module {
     });
     bus.subscribe<HeadingLikelihood>("natlm/heading", [this](const HeadingLikelihood& h) {
       s_.heading_confidence = h.confidence;
+      s_.camera_yaw_deg = h.camera_yaw_deg;  // (the modes are the camera's centre-heading)
       s_.n_modes = dds::fitVonMises(h.p, s_.modes);
       heading_us_ = h.stamp_us;
     });

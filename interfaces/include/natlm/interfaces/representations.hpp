@@ -56,6 +56,7 @@ struct TeamSummary {
   float corr_xy = 0.0f;                  ///< correlation coefficient, -1..1
   float std_theta_deg = 0.0f;            ///< degrees, >= 0
   float heading_confidence = 0.0f;       ///< 0..1 (HeadingLikelihood::confidence)
+  float camera_yaw_deg = 0.0f;  ///< the modes' camera against the body (HeadingLikelihood::camera_yaw_deg)
   int n_modes = 0;
   std::array<VonMisesMode, kMaxModes> modes{};
 };
@@ -157,6 +158,7 @@ inline VerifyResult verify(const TeamSummary& s, const VerifyContext& c) {
       !detail::finiteIn(s.corr_xy, -1.0f, 1.0f) || !detail::finiteIn(s.std_theta_deg, 0.0f, 655.0f))
     return "covariance out of range";
   if (!detail::finiteIn(s.heading_confidence, 0.0f, 1.0f)) return "confidence outside 0..1";
+  if (!detail::finiteIn(s.camera_yaw_deg, -180.0f, 180.0f)) return "camera yaw outside -180..180";
   if (s.n_modes < 0 || s.n_modes > TeamSummary::kMaxModes) return "mode count";
   double w = 0.0;
   for (int i = 0; i < s.n_modes; ++i) {

@@ -26,7 +26,8 @@ struct BudgetParams {
   double heartbeat_s = 10.0;          ///< send at least this often when allowed, seconds
   double pose_change_m = 0.5;         ///< significant pose move, metres
   double theta_change_deg = 20.0;     ///< significant heading change, degrees
-  double mode_change_deg = 20.0;      ///< a heading mode moved by this much, degrees
+  double mode_change_deg =
+      20.0;  ///< a heading mode moved by this much against the body (less the camera yaw), degrees
   double confidence_change = 0.25;    ///< significant heading confidence change, 0..1
   int max_payload_bytes = 128;        ///< league limit on one message, bytes (>= kTeamSummaryBytes)
 

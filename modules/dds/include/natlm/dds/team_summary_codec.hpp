@@ -10,7 +10,10 @@
 //  20 std_x uint16 mm  22 std_y uint16 mm  24 corr_xy int8 (x127)  25 std_theta uint16 0.01 deg
 //  27 heading confidence uint8 (/255)      28 n_modes (0..3)
 //  29 + 5i: mode i: mean uint16 0.01 deg, kappa uint16 (0.1 units), weight uint8 (/255)
-//  44 reserved uint16 (0)                  46 CRC-16/CCITT-FALSE of bytes 0..45
+//  44 camera yaw int16 0.01 deg [-18000, 18000]: the head's yaw when the modes' frame was taken (the
+//     modes are the camera's centre-heading; 0 with the head straight, and in payloads written
+//     before the field was defined, when these bytes were reserved and zero)
+//  46 CRC-16/CCITT-FALSE of bytes 0..45
 #include <array>
 #include <cstddef>
 #include <cstdint>
