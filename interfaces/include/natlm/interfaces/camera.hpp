@@ -50,12 +50,12 @@ struct CameraFrame {
   std::uint8_t player = 0;    ///< player number 1..7 (0 = unknown)
   ImageView image;
   HorizonLine horizon;  ///< from kinematics: close to, not exactly, the true horizon
+  CameraIntrinsics intrinsics;
   /// From kinematics: the optical axis's yaw relative to the robot's body (its heading, the pose's
   /// theta), degrees, counter-clockwise, [-180, 180]: the head's yaw at capture. 0 with the head
   /// straight. The heading likelihood is over the camera's centre-heading; this is how a consumer
   /// relates it to the body (HeadingLikelihood::camera_yaw_deg).
   float head_yaw_deg = 0.0f;
-  CameraIntrinsics intrinsics;
   /// Optional: what the framework's detectors found in this frame that the ring did not record
   /// (robots, people), the first n_occluders boxes; the horizon sampler ignores the band's samples
   /// inside them. None: the default.

@@ -22,14 +22,14 @@ struct HeadingLikelihood {
 
   std::int64_t stamp_us = 0;
   std::uint8_t player = 0;
-  /// The camera's yaw relative to the robot's body when the frame was taken (CameraFrame::
-  /// head_yaw_deg), degrees, [-180, 180]: `p` is over the centre-heading of the camera's optical
-  /// axis, which points at the body's heading plus this.
-  float camera_yaw_deg = 0.0f;
   std::vector<float> p;  ///< [N], non-negative, sums to 1
   float confidence = 0.0f;
   int n_modes = 0;
   std::array<HeadingMode, kMaxModes> modes{};
+  /// The camera's yaw relative to the robot's body when the frame was taken (CameraFrame::
+  /// head_yaw_deg), degrees, [-180, 180]: `p` is over the centre-heading of the camera's optical
+  /// axis, which points at the body's heading plus this.
+  float camera_yaw_deg = 0.0f;
 
   [[nodiscard]] int bins() const { return static_cast<int>(p.size()); }
   [[nodiscard]] double binWidthDeg() const { return 360.0 / static_cast<double>(p.size()); }

@@ -56,9 +56,10 @@ struct TeamSummary {
   float corr_xy = 0.0f;                  ///< correlation coefficient, -1..1
   float std_theta_deg = 0.0f;            ///< degrees, >= 0
   float heading_confidence = 0.0f;       ///< 0..1 (HeadingLikelihood::confidence)
-  float camera_yaw_deg = 0.0f;  ///< the modes' camera against the body (HeadingLikelihood::camera_yaw_deg)
   int n_modes = 0;
   std::array<VonMisesMode, kMaxModes> modes{};
+  float camera_yaw_deg =
+      0.0f;  ///< the camera the modes are of, against the body (HeadingLikelihood::camera_yaw_deg)
 };
 
 /// One colour band between two edges on the horizon (source report, appendix: stereo method).
