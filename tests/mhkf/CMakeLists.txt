@@ -20,4 +20,8 @@ if(TARGET natlm AND TARGET natlm_sim AND TARGET natlm_heading)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/track_with_ring_test.sh $<TARGET_FILE:natlm>
                    ${PROJECT_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/test-tmp/track-with-ring)
   set_tests_properties(cli.track_with_ring PROPERTIES LABELS "mhkf;integration" TIMEOUT 300)
+  add_test(NAME cli.track_head_yaw
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/track_head_yaw_test.sh $<TARGET_FILE:natlm>
+                   ${PROJECT_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/test-tmp/track-head-yaw)
+  set_tests_properties(cli.track_head_yaw PROPERTIES LABELS "mhkf;integration" TIMEOUT 300)
 endif()
