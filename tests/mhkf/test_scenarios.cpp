@@ -54,6 +54,14 @@ struct StillScenario {
   }
 };
 
+/// A likelihood source that is always right: no wrong modes, no flat frames.
+SimulatedHeading cleanHeading() {
+  SimulatedHeadingParams shp;
+  shp.wrong_mode_prob = 0.0;
+  shp.flat_prob = 0.0;
+  return SimulatedHeading(shp);
+}
+
 const Hypothesis* nearest(const Mhkf& f, double x, double y) {
   const Hypothesis* best = nullptr;
   double d = 1e9;
@@ -90,10 +98,7 @@ TEST(Symmetry, TheHeadingLikelihoodPicksTheRightTwin) {
   blind.use_heading = false;
   // Seed both twins the same way as above (no heading yet), then let likelihoods arrive.
   Mhkf f(sc.params);
-  SimulatedHeadingParams shp;
-  shp.wrong_mode_prob = 0.0;
-  shp.flat_prob = 0.0;
-  SimulatedHeading sh(shp);
+  SimulatedHeading sh = cleanHeading();
   for (int i = 0; i < 5; ++i) sc.step(f, false);
   ASSERT_NE(nearest(f, -sc.x, -sc.y), nullptr) << "both twins must exist before the heading arrives";
   for (int i = 0; i < 30; ++i) sc.step(f, true, &sh);
@@ -117,10 +122,7 @@ TEST(Symmetry, ATurnedHeadsLikelihoodPicksTheRightTwinAndTheBodysHeading) {
     sc.head_yaw_deg = 70.0;
     sc.tell_yaw = tell;
     Mhkf f(sc.params);
-    SimulatedHeadingParams shp;
-    shp.wrong_mode_prob = 0.0;
-    shp.flat_prob = 0.0;
-    SimulatedHeading sh(shp);
+    SimulatedHeading sh = cleanHeading();
     for (int i = 0; i < 5; ++i) sc.step(f, false);
     ASSERT_NE(nearest(f, -sc.x, -sc.y), nullptr) << "both twins must exist before the heading arrives";
     int disagreements = 0;
@@ -255,10 +257,7 @@ TEST(Kidnap, OneFeatureAndATurnedHeadsLikelihoodSeedTheBodysHeading) {
     sc.sim.max_range_m = 7.0;
     Mhkf f(sc.params);
     f.kidnapped();
-    SimulatedHeadingParams shp;
-    shp.wrong_mode_prob = 0.0;
-    shp.flat_prob = 0.0;
-    SimulatedHeading sh(shp);
+    SimulatedHeading sh = cleanHeading();
     sc.t_us += 33333;
     f.predict({0.0, 0.0, 0.0}, sc.t_us);
     HeadingLikelihood h;
