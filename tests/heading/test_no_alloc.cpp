@@ -68,7 +68,11 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
       sampler.sample(boxed(i), frameScan);
       est->estimate(scan, h);
     }
+    // A head looking down at the ball: no horizon in view, every frame; trySample says so unallocated.
+    const CameraFrame down = horizon::frameFromMat(img, {0, -400.0, 319, -400.0}, cam);
+    for (int i = 0; i < 5; ++i) EXPECT_NE(sampler.trySample(down, frameScan), nullptr);
     EXPECT_EQ(natlm::testsupport::allocations() - before, 0) << method << " allocated on the per-frame path";
+    sampler.sample(boxed(4), frameScan);  // (the masks' counts below are of a frame with a horizon)
     EXPECT_GT(sampler.maskedColumns(), 0);
     EXPECT_GT(sampler.boxedSamples(), 0);
   }

@@ -117,6 +117,36 @@ TEST(HorizonSampler, RejectsBadLines) {
                std::invalid_argument);
 }
 
+// trySample: the same checks without exceptions (the per-frame path), the horizon out of view told
+// apart from a broken frame; sample() throws what trySample() returns.
+TEST(HorizonSampler, TrySampleNamesTheProblemWithoutThrowing) {
+  const cv::Mat img = rampImage();
+  horizon::HorizonSampler s({3, 2.0, 1.0, 1024, {}});
+  HorizonScan scan;
+  bool no_horizon = true;
+  EXPECT_EQ(s.trySample(horizon::frameFromMat(img, {0, 100, 319, 100}, cam()), scan, &no_horizon), nullptr);
+  EXPECT_FALSE(no_horizon);
+  EXPECT_TRUE(scan.finite);
+  const auto above = horizon::frameFromMat(img, {0, -500, 319, -500}, cam());
+  EXPECT_STREQ(s.trySample(above, scan, &no_horizon), "horizon line lies outside the image");
+  EXPECT_TRUE(no_horizon);
+  EXPECT_FALSE(scan.finite);
+  EXPECT_THROW(s.sample(above, scan), horizon::NoHorizonInView);
+  const auto broken = horizon::frameFromMat(img, {0, NAN, 319, 100}, cam());
+  EXPECT_STREQ(s.trySample(broken, scan, &no_horizon), "horizon line is not finite");
+  EXPECT_FALSE(no_horizon);
+  auto boxed = horizon::frameFromMat(img, {0, 100, 319, 100}, cam());
+  boxed.n_occluders = 1;
+  boxed.occluders[0] = {50.0f, 10.0f, 20.0f, 30.0f};  // u1 < u0
+  EXPECT_EQ(s.trySample(boxed, scan), horizon::HorizonSampler::kBadOccluders);
+  try {
+    s.sample(boxed, scan);
+    ADD_FAILURE() << "no exception for a bad box";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("occluder box 0"), std::string::npos) << e.what();
+  }
+}
+
 namespace {
 // A scene that depends only on the viewing direction: the same picture at any resolution.
 cv::Mat angularScene(int w, int h, double f) {

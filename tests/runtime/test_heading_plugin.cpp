@@ -1,6 +1,7 @@
 // The heading plugin end to end: a ring and a camera frame made here, the plugin loaded by name,
 // a CameraFrame in, a verified 360-bin HeadingLikelihood out with the frame's stamp and head yaw; a
-// frame with an impossible head yaw gives no output.
+// frame without the horizon in view (the head looking down) or with an impossible head yaw gives no
+// output, and the first says why.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include "natlm/core/config.hpp"
@@ -75,6 +77,14 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   EXPECT_EQ(got, 1);
   EXPECT_EQ(bus.stats("natlm/heading").dropped_invalid, 0u);  // the output passed verify()
   EXPECT_FLOAT_EQ(yaw, -37.5f);  // the likelihood is the camera's: the filter needs the head's yaw
+  CameraFrame down = f;
+  down.horizon = HorizonLine{0.0, -400.0, 319.0, -400.0};  // far above the image
+  testing::internal::CaptureStderr();
+  bus.publish("natlm/camera", down);
+  loaded.module->tick(bus, 2500);
+  const std::string said = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(got, 1);
+  EXPECT_NE(said.find("frame not used: horizon line lies outside the image"), std::string::npos) << said;
   for (const float bad : {std::nanf(""), 181.0f}) {
     f.head_yaw_deg = bad;
     bus.publish("natlm/camera", f);

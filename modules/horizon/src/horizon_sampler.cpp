@@ -93,36 +93,36 @@ int maskBoxes(const CameraFrame& frame, const float* lu, const float* lv, const 
 
 }  // namespace
 
-void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
+const char HorizonSampler::kBadOccluders[] = "bad occluder box";
+
+const char* HorizonSampler::trySample(const CameraFrame& frame, HorizonScan& out, bool* no_horizon) const {
+  if (no_horizon != nullptr) *no_horizon = false;
   out.finite = false;  // (until the band is written)
   const ImageView& im = frame.image;
   const CameraIntrinsics& k = frame.intrinsics;
-  if (!im.data || im.width < 2 || im.height < 2) throw std::invalid_argument("empty image");
+  if (!im.data || im.width < 2 || im.height < 2) return "empty image";
   const std::size_t bpp = im.format == PixelFormat::kBgr8 ? 3 : 2;
-  if (im.stride < static_cast<std::size_t>(im.width) * bpp)
-    throw std::invalid_argument("image stride too small");
-  if (im.format == PixelFormat::kYuyv && im.width % 2 != 0)
-    throw std::invalid_argument("YUYV width must be even");
+  if (im.stride < static_cast<std::size_t>(im.width) * bpp) return "image stride too small";
+  if (im.format == PixelFormat::kYuyv && im.width % 2 != 0) return "YUYV width must be even";
   const HorizonLine& h = frame.horizon;
   if (!std::isfinite(h.u0) || !std::isfinite(h.v0) || !std::isfinite(h.u1) || !std::isfinite(h.v1))
-    throw std::invalid_argument("horizon line is not finite");
+    return "horizon line is not finite";
   if (!(k.fx > 0.0) || !std::isfinite(k.fx) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
-    throw std::invalid_argument("bad intrinsics");
-  if (int box = -1; const char* why = occluderProblem(frame, box))
-    throw std::invalid_argument(box < 0 ? std::string(why) + " (" + std::to_string(frame.n_occluders) +
-                                              ", at most " + std::to_string(CameraFrame::kMaxOccluders) + ")"
-                                        : "occluder box " + std::to_string(box) + ": " + why +
-                                              " (u0 <= u1, v0 <= v1, finite)");
+    return "bad intrinsics";
+  if (int box = -1; occluderProblem(frame, box) != nullptr) return kBadOccluders;
   double du = h.u1 - h.u0, dv = h.v1 - h.v0;
   const double len = std::hypot(du, dv);
-  if (len < 1.0) throw std::invalid_argument("horizon line points coincide");
+  if (len < 1.0) return "horizon line points coincide";
   du /= len;
   dv /= len;
   if (du < 0.0) {  // direction points to the image's right
     du = -du;
     dv = -dv;
   }
-  if (du < 0.2) throw NoHorizonInView("horizon line is nearly vertical (|roll| > 78 deg)");
+  if (du < 0.2) {
+    if (no_horizon != nullptr) *no_horizon = true;
+    return "horizon line is nearly vertical (|roll| > 78 deg)";
+  }
   const double nu = -dv, nv = du;  // normal, pointing down in the image
   // Foot of the perpendicular from the principal point, and the distance to it.
   const double t0 = (k.cx - h.u0) * du + (k.cy - h.v0) * dv;
@@ -161,10 +161,30 @@ void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
   }
   const auto fnu = static_cast<float>(nu), fnv = static_cast<float>(nv), fs = static_cast<float>(pxScale);
   const int validCount = sampleBand(im, lu, lv, kc, fnu, fnv, fs, avx2_, sse2_, out);
-  if (validCount == 0) throw NoHorizonInView("horizon line lies outside the image");
+  if (validCount == 0) {
+    if (no_horizon != nullptr) *no_horizon = true;
+    return "horizon line lies outside the image";
+  }
   boxed_ = frame.n_occluders > 0 ? maskBoxes(frame, lu, lv, kc, fnu, fnv, fs, out) : 0;
   masked_ = mask_.apply(im, BandGeometry{pu, pv, du, dv, nu, nv, sMin, colStep}, out);
   out.finite = true;  // (interpolated 8-bit pixels and finite geometry: the estimators need not check)
+  return nullptr;
+}
+
+void HorizonSampler::sample(const CameraFrame& frame, HorizonScan& out) const {
+  bool no_horizon = false;
+  const char* why = trySample(frame, out, &no_horizon);
+  if (why == nullptr) return;
+  if (no_horizon) throw NoHorizonInView(why);
+  if (why == kBadOccluders) {  // (the details only here: building them allocates)
+    int box = -1;
+    const char* what = occluderProblem(frame, box);
+    throw std::invalid_argument(box < 0 ? std::string(what) + " (" + std::to_string(frame.n_occluders) +
+                                              ", at most " + std::to_string(CameraFrame::kMaxOccluders) + ")"
+                                        : "occluder box " + std::to_string(box) + ": " + what +
+                                              " (u0 <= u1, v0 <= v1, finite)");
+  }
+  throw std::invalid_argument(why);
 }
 
 }  // namespace natlm::horizon

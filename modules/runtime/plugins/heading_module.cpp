@@ -3,6 +3,7 @@
 // on tick the heading estimator's HeadingLikelihood out (source report, 3 and 4; the methods live
 // in modules/horizon, modules/ring and modules/heading; this class is only the glue).
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "natlm/core/config.hpp"
@@ -45,18 +46,15 @@ class HeadingModule final : public Module {
   void connect(Bus& bus) override {
     bus.subscribe<CameraFrame>("natlm/camera", [this](const CameraFrame& f) {
       // (a head yaw kinematics cannot have: the output could not be related to the body)
-      if (!(std::fabs(f.head_yaw_deg) <= 180.0f)) {
-        ++bad_frames_;
+      const char* why = !(std::fabs(f.head_yaw_deg) <= 180.0f) ? "head yaw outside -180..180"
+                                                               : sampler_.trySample(f, scan_);
+      if (why != nullptr) {  // no output this cycle (looking down at the ball: no horizon in view)
+        noteBadFrame(why, f.stamp_us);
         return;
       }
-      try {
-        sampler_.sample(f, scan_);
-        stamp_us_ = f.stamp_us;
-        camera_yaw_deg_ = f.head_yaw_deg;
-        fresh_ = true;
-      } catch (const std::invalid_argument&) {
-        ++bad_frames_;  // no horizon in this frame: no output this cycle
-      }
+      stamp_us_ = f.stamp_us;
+      camera_yaw_deg_ = f.head_yaw_deg;
+      fresh_ = true;
     });
   }
   void tick(Bus& bus, std::int64_t) override {
@@ -72,6 +70,17 @@ class HeadingModule final : public Module {
   [[nodiscard]] std::uint64_t badFrames() const { return bad_frames_; }
 
  private:
+  // Says why a frame gave no output: at its first frame, then at most every 30 s (frame stamps) with
+  // the count since. (No allocation: the reasons are static strings.)
+  void noteBadFrame(const char* why, std::int64_t stamp_us) {
+    ++bad_frames_;
+    if (reported_ != 0 && stamp_us - reported_us_ < 30'000'000) return;
+    std::fprintf(stderr, "heading: frame not used: %s (%llu frames without output so far)\n", why,
+                 static_cast<unsigned long long>(bad_frames_));
+    reported_us_ = stamp_us;
+    ++reported_;
+  }
+
   ModuleInfo info_;
   std::uint8_t player_;
   horizon::HorizonSampler sampler_;
@@ -82,7 +91,8 @@ class HeadingModule final : public Module {
   std::int64_t stamp_us_ = 0;
   float camera_yaw_deg_ = 0.0f;
   bool fresh_ = false;
-  std::uint64_t bad_frames_ = 0;
+  std::uint64_t bad_frames_ = 0, reported_ = 0;
+  std::int64_t reported_us_ = 0;
 };
 
 }  // namespace natlm::runtime

@@ -60,6 +60,12 @@ class HorizonSampler {
   /// occluder box, and NoHorizonInView (derived from it) for a horizon line that does not cross the
   /// image at all or a nearly vertical one.
   void sample(const CameraFrame& frame, HorizonScan& out) const;
+  /// The same without exceptions, for the per-frame path (a head looking down at the ball has no
+  /// horizon in view every frame; throwing would allocate): nullptr when `out` holds the band, else
+  /// a static string naming the problem, with *no_horizon (when given) true for the two cases
+  /// sample() reports as NoHorizonInView. A bad occluder box gives kBadOccluders (sample() names the box).
+  const char* trySample(const CameraFrame& frame, HorizonScan& out, bool* no_horizon = nullptr) const;
+  static const char kBadOccluders[];  ///< "bad occluder box" (one address: compare the pointer)
   [[nodiscard]] const SamplerParams& params() const { return params_; }
 
  private:
