@@ -221,8 +221,11 @@ TEST(Robustness, NaNInputsAreRejectedAndTheRestIsUsed) {
   h.p.assign(360, 1.0f / 360.0f);
   h.p[7] = std::nanf("");
   EXPECT_TRUE(f.updateHeading(h).has(kRejectedInput));
+  h.p[7] = 1.0f / 360.0f;
+  h.camera_yaw_deg = std::nanf("");  // a head yaw kinematics cannot have
+  EXPECT_TRUE(f.updateHeading(h).has(kRejectedInput));
   EXPECT_TRUE(f.best().mean.allFinite());
-  EXPECT_EQ(f.diagnostics().rejected_inputs, 2u);
+  EXPECT_EQ(f.diagnostics().rejected_inputs, 3u);
 }
 
 TEST(Kidnap, RecoversWithinThreeSecondsWithHeading) {
