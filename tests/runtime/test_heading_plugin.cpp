@@ -80,7 +80,8 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   CameraFrame down = f;
   down.horizon = HorizonLine{0.0, -400.0, 319.0, -400.0};  // far above the image
   testing::internal::CaptureStderr();
-  bus.publish("natlm/camera", down);
+  bus.publish("natlm/camera", f);     // a good frame, then before the tick one without a horizon:
+  bus.publish("natlm/camera", down);  // the newest frame decides (no likelihood from a scan it overwrote)
   loaded.module->tick(bus, 2500);
   const std::string said = testing::internal::GetCapturedStderr();
   EXPECT_EQ(got, 1);

@@ -49,6 +49,7 @@ class HeadingModule final : public Module {
       const char* why = !(std::fabs(f.head_yaw_deg) <= 180.0f) ? "head yaw outside -180..180"
                                                                : sampler_.trySample(f, scan_);
       if (why != nullptr) {  // no output this cycle (looking down at the ball: no horizon in view)
+        fresh_ = false;      // (nor for an earlier frame not yet estimated: the scan is this one's now)
         noteBadFrame(why, f.stamp_us);
         return;
       }
