@@ -183,6 +183,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
   if (shared_ == nullptr) integral_.reserve(4 * 64 * kMaxCols);
   boxes_.assign(hyps_.size() / p_.offsets_px.size(), {});
+  boxRows_.assign(boxes_.size(), {0, -1});
   for (auto& b : boxes_) b.reserve(4 * maxLen_ * 65);  // a band of up to 64 rows
   colSum_.reserve(4 * (kMaxCols + 4));
   rowSums_.reserve(4 * kMaxCols);

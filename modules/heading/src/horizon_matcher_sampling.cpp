@@ -66,20 +66,29 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
   // are in the cache, for all geometries.
   // (A geometry's table rows are as long as its line: 4 (jmax - jmin + 1) entries, packed, so that
   // the tables of all geometries take as little of the cache as they can.)
+  // Only the rows a group reads are summed into its table (a small magnification reads the middle
+  // of the band only): its entries then count from its first row, which no box's difference sees.
   const std::size_t groups = boxes_.size(), offsets = p_.offsets_px.size();
   auto lineOf = [](const Geometry& g) { return 4 * sz(g.jmax - g.jmin + 1); };
+  int first = scan.rows, last = -1;
   for (std::size_t gi = 0; gi < groups; ++gi) {
     Geometry& g = geom_[gi * offsets];
     if (!geometryCurrent(scan, g)) buildGeometry(scan, hyps_[gi * offsets], g);
     const std::size_t line = lineOf(g);
     boxes_[gi].resize(line * sz(scan.rows + 1));  // grows only for a band taller than any before
-    std::fill(boxes_[gi].begin(), boxes_[gi].begin() + static_cast<std::ptrdiff_t>(line), 0);
+    boxRows_[gi] = rowsRead(g);
+    const auto [top, bottom] = boxRows_[gi];
+    if (bottom < top) continue;
+    first = std::min(first, top);
+    last = std::max(last, bottom);
+    const auto row0 = boxes_[gi].begin() + static_cast<std::ptrdiff_t>(sz(top) * line);
+    std::fill(row0, row0 + static_cast<std::ptrdiff_t>(line), 0);
   }
   if (shared_ == nullptr) {
     rowSums_.resize(4 * sz(scan.cols + 1));
     colSum_.resize(4 * sz(scan.cols + 4));
   }
-  for (int r = 0; r < scan.rows; ++r) {
+  for (int r = first; r <= last; ++r) {
     const std::int32_t* pr;
     if (shared_ != nullptr) {
       pr = shared_->integral_.data() + 4 * sz(r) * shared_->stride_;
@@ -88,12 +97,39 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
       pr = rowSums_.data();
     }
     for (std::size_t gi = 0; gi < groups; ++gi) {
+      if (r < boxRows_[gi].first || r > boxRows_[gi].second) continue;
       const Geometry& g = geom_[gi * offsets];
       const std::size_t line = lineOf(g);
       addBoxRow(pr, g.k0.data(), g.k1.data(), g.jmax - g.jmin + 1, boxes_[gi].data() + sz(r) * line,
                 boxes_[gi].data() + sz(r + 1) * line);
     }
   }
+}
+
+std::pair<int, int> HorizonMatcher::rowsRead(const Geometry& g) const {
+  // A sample's window (rowWindow) spans offset +- half around vs * template row + horizon offset,
+  // half = max(vs * band_half, 1): its low end is concave in vs, its high end convex, both monotone
+  // in the template row and the offset, so the extremes lie at the corners of those ranges. One row
+  // of slack each way covers rowWindow's rounding and its nearest-row case.
+  const int len = g.jmax - g.jmin + 1;
+  if (len <= 0 || g.rows <= 0) return {0, -1};
+  const auto [vmin, vmax] = std::minmax_element(g.vs.begin(), g.vs.begin() + len);
+  const auto [kmin, kmax] = std::minmax_element(p_.ring_rows_px.begin(), p_.ring_rows_px.end());
+  const auto [omin, omax] = std::minmax_element(p_.offsets_px.begin(), p_.offsets_px.end());
+  const double sp = g.rows > 1 ? (static_cast<double>(g.row1) - g.row0) / (g.rows - 1) : 1.0;
+  double lo = 1e300, hi = -1e300;
+  for (const double vs : {static_cast<double>(*vmin), static_cast<double>(*vmax)})
+    for (const double k : {*kmin, *kmax}) {
+      const double half = std::max(vs * p_.band_half_px, 1.0);
+      for (const double edge : {vs * k + *omin - half, vs * k + *omax + half}) {
+        const double row = (edge - g.row0) / sp;
+        lo = std::min(lo, row);
+        hi = std::max(hi, row);
+      }
+    }
+  const int top = std::clamp(static_cast<int>(std::floor(lo)) - 1, 0, g.rows - 1);
+  const int bottom = std::clamp(static_cast<int>(std::ceil(hi)) + 1, 0, g.rows - 1);
+  return {top, bottom};
 }
 
 bool HorizonMatcher::geometryCurrent(const HorizonScan& scan, const Geometry& g) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "natlm/heading/correlation_kernel.hpp"
@@ -151,6 +152,9 @@ class HorizonMatcher final : public Estimator {
   void buildGeometryLike(const Geometry& like, const Hypothesis& h, Geometry& g) const;
   void buildRows(const Hypothesis& h, Geometry& g) const;
   void buildColumnBoxes(const HorizonScan& scan);
+  /// The band rows [first, last] any hypothesis of g's group can read (every offset, template row and
+  /// sample's magnification): the column-box table is made for those rows only.
+  [[nodiscard]] std::pair<int, int> rowsRead(const Geometry& g) const;
   static bool geometryCurrent(const HorizonScan& scan, const Geometry& g);
   bool sampleLine(const HorizonScan& scan, const Hypothesis& h, std::size_t row);
   void correlatePart(const Channel& ring, const std::vector<float>& line, int b0, int b1, double weight,
@@ -229,6 +233,7 @@ class HorizonMatcher final : public Estimator {
   std::vector<std::int32_t> colSum_;    // one row in fixed point, four planes
   std::vector<std::int32_t> rowSums_;   // one row's running sums, when no other matcher reads the band
   std::vector<std::vector<std::int32_t>> boxes_;  // per geometry (scale, skew, oblique): buildColumnBoxes
+  std::vector<std::pair<int, int>> boxRows_;      // per geometry: the rows its table holds (rowsRead)
   const HorizonMatcher* shared_ = nullptr;        // whose integral image to read (null: our own)
   std::size_t stride_ = 0, maxLen_ = 0;
 };
