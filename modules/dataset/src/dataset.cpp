@@ -1,6 +1,5 @@
 #include "natlm/dataset/dataset.hpp"
 
-#include <cmath>
 #include <filesystem>
 
 #include <opencv2/core.hpp>
@@ -9,6 +8,7 @@
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/occluder_boxes.hpp"
+#include "natlm/interfaces/camera.hpp"
 
 namespace natlm::dataset {
 namespace fs = std::filesystem;
@@ -102,7 +102,7 @@ void readSequence(Dataset& ds, const std::string& path) {
       row.heading_deg = t.optionalNumber(r, "heading_deg");
       row.centre_heading_deg = t.optionalNumber(r, "centre_heading_deg");
       if (const auto yaw = t.optionalNumber(r, "head_yaw_deg")) {
-        if (!(std::fabs(*yaw) <= 180.0))
+        if (!validHeadYaw(*yaw))
           throw InputError(path, t.lineOf(r), "head_yaw_deg", "outside -180..180: " + std::to_string(*yaw));
         row.head_yaw_deg = *yaw;
       }

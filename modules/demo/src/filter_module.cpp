@@ -37,8 +37,8 @@ void FilterModule::connect(Bus& bus) {
       ++foreign_headings_;
       return;
     }
-    heading_ =
-        h;  // every field (the camera's yaw too); same size: the bins' storage is reused, no allocation
+    // Every field (the camera's yaw too); the same size: the bins' storage is reused, no allocation.
+    heading_ = h;
     heading_fresh_ = true;
   });
 }

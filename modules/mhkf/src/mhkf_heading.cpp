@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/interfaces/camera.hpp"
 #include "natlm/mhkf/heading_model.hpp"
 #include "natlm/mhkf/mhkf.hpp"
 
@@ -51,7 +52,7 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
   Status st;
   if (!params_.use_heading) return st;
   const int n = h.bins();
-  bool ok = n >= 4 && n <= 3600 && std::isfinite(h.confidence) && std::fabs(h.camera_yaw_deg) <= 180.0f &&
+  bool ok = n >= 4 && n <= 3600 && std::isfinite(h.confidence) && validHeadYaw(h.camera_yaw_deg) &&
             h.n_modes >= 0 && h.n_modes <= HeadingLikelihood::kMaxModes;
   double sum = 0.0;
   for (int k = 0; ok && k < n; ++k) {

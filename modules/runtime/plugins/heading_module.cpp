@@ -2,7 +2,6 @@
 // its image), the horizon band sampled at once (the image is only valid during the callback), and
 // on tick the heading estimator's HeadingLikelihood out (source report, 3 and 4; the methods live
 // in modules/horizon, modules/ring and modules/heading; this class is only the glue).
-#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -46,8 +45,8 @@ class HeadingModule final : public Module {
   void connect(Bus& bus) override {
     bus.subscribe<CameraFrame>("natlm/camera", [this](const CameraFrame& f) {
       // (a head yaw kinematics cannot have: the output could not be related to the body)
-      const char* why = !(std::fabs(f.head_yaw_deg) <= 180.0f) ? "head yaw outside -180..180"
-                                                               : sampler_.trySample(f, scan_);
+      const char* why =
+          !validHeadYaw(f.head_yaw_deg) ? "head yaw outside -180..180" : sampler_.trySample(f, scan_);
       if (why != nullptr) {  // no output this cycle (looking down at the ball: no horizon in view)
         fresh_ = false;      // (nor for an earlier frame not yet estimated: the scan is this one's now)
         noteBadFrame(why, f.stamp_us);

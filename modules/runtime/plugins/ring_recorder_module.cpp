@@ -97,7 +97,7 @@ class RingRecorderModule final : public Module {
       return;
     }
     // The optical axis: the body's heading plus the head's yaw the frame reports.
-    if (!(std::fabs(f.head_yaw_deg) <= 180.0f)) return;
+    if (!validHeadYaw(f.head_yaw_deg)) return;
     const double heading =
         wrap360(static_cast<double>(pose_->theta_deg) + static_cast<double>(f.head_yaw_deg));
     for (double h : headings_)

@@ -2,6 +2,7 @@
 // Camera representations: intrinsics, the kinematic horizon line and a camera frame.
 // Framework-neutral: plain values and a non-owning image view, no OpenCV in this header.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -42,6 +43,11 @@ struct ImageView {
 struct ImageBox {
   float u0 = 0.0f, v0 = 0.0f, u1 = 0.0f, v1 = 0.0f;
 };
+
+/// A head yaw (camera against body, degrees) a robot's kinematics can report: finite, within
+/// -180..180. The one rule every consumer of CameraFrame::head_yaw_deg and
+/// HeadingLikelihood::camera_yaw_deg checks.
+[[nodiscard]] inline bool validHeadYaw(double deg) { return std::fabs(deg) <= 180.0; }
 
 /// One camera frame: what the horizon module consumes.
 struct CameraFrame {

@@ -118,7 +118,7 @@ inline VerifyResult verify(const HeadingLikelihood& h, const VerifyContext& c) {
   }
   if (std::fabs(sum - 1.0) > c.sum_tolerance) return "bins not normalised";
   if (!detail::finiteIn(h.confidence, 0.0f, 1.0f)) return "confidence outside 0..1";
-  if (!detail::finiteIn(h.camera_yaw_deg, -180.0f, 180.0f)) return "camera yaw outside -180..180";
+  if (!validHeadYaw(h.camera_yaw_deg)) return "camera yaw outside -180..180";
   if (h.n_modes < 0 || h.n_modes > HeadingLikelihood::kMaxModes) return "mode count";
   for (int i = 0; i < h.n_modes; ++i) {
     const auto& m = h.modes[static_cast<std::size_t>(i)];
@@ -159,7 +159,7 @@ inline VerifyResult verify(const TeamSummary& s, const VerifyContext& c) {
       !detail::finiteIn(s.corr_xy, -1.0f, 1.0f) || !detail::finiteIn(s.std_theta_deg, 0.0f, 655.0f))
     return "covariance out of range";
   if (!detail::finiteIn(s.heading_confidence, 0.0f, 1.0f)) return "confidence outside 0..1";
-  if (!detail::finiteIn(s.camera_yaw_deg, -180.0f, 180.0f)) return "camera yaw outside -180..180";
+  if (!validHeadYaw(s.camera_yaw_deg)) return "camera yaw outside -180..180";
   if (s.n_modes < 0 || s.n_modes > TeamSummary::kMaxModes) return "mode count";
   double w = 0.0;
   for (int i = 0; i < s.n_modes; ++i) {
