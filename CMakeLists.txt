@@ -29,6 +29,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(NatlmHelpers)
+include(NatlmPlugin)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -38,11 +39,19 @@ find_package(fastcdr QUIET)
 find_package(fastrtps 2.9 QUIET)
 
 add_subdirectory(interfaces)
-# Modules in dependency order; each folder holds one module (a pure core + a thin module class).
-set(NATLM_MODULES clicore core horizon dataset ring heading eval sim landmarks mhkf dds runtime demo cli
-    CACHE STRING "Modules to build, in dependency order (a subset builds a smaller natlm)")
-foreach(m ${NATLM_MODULES})
-  if(EXISTS ${PROJECT_SOURCE_DIR}/modules/${m}/CMakeLists.txt)
+# Modules in dependency order; each folder holds one module (a pure core + its firmware module).
+set(natlm_all_modules clicore core team horizon dataset ring heading eval sim landmarks mhkf dds runtime demo cli)
+set(NATLM_MODULES all CACHE STRING "Modules to build: all, or a list of them (a subset builds a smaller natlm)")
+if(NATLM_MODULES STREQUAL "all")
+  set(natlm_modules ${natlm_all_modules})
+else()
+  set(natlm_modules ${NATLM_MODULES})
+  if("dds" IN_LIST natlm_modules AND NOT "team" IN_LIST natlm_modules)
+    list(APPEND natlm_modules team)  # the team channel's codecs travel inside natlm::dds
+  endif()
+endif()
+foreach(m ${natlm_all_modules})
+  if(m IN_LIST natlm_modules AND EXISTS ${PROJECT_SOURCE_DIR}/modules/${m}/CMakeLists.txt)
     add_subdirectory(modules/${m})
   endif()
 endforeach()

@@ -1,6 +1,6 @@
 %YAML:1.0
 ---
-# ring_recorder module (modules/runtime/plugins/ring_recorder_module.cpp): calibration runs only, not
+# ring_recorder module (modules/ring/src/ring_recorder_module.cpp): calibration runs only, not
 # the match. Paths are relative to this file unless absolute; set `out` (and `record_dir`) for your robot.
 out: "/tmp/natlm_ring.yml"         # ring file written once the kept frames cover the circle
 record_dir: ""                     # also write the kept frames as a dataset into this new folder; "": no

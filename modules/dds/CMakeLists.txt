@@ -1,8 +1,5 @@
-# modules/dds: the Fast DDS transport (the only code that includes Fast DDS headers) and the team
-# summary codec + budget limiter (natlm::team, usable without DDS).
-natlm_add_module(NAME team
-  SOURCES src/team_summary_codec.cpp src/von_mises.cpp src/budget_limiter.cpp src/survey_codec.cpp
-  DEPS natlm::interfaces natlm::core)
+# modules/dds: the Fast DDS transport, the only code that includes Fast DDS headers (the team
+# channel's codecs, which travel inside it as bytes, are modules/team).
 
 if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND)
   message(WARNING "natlm: Fast DDS (fastrtps 2.9, fastcdr) not found: natlm::dds is not built")

@@ -5,6 +5,8 @@ natlm_add_module(NAME heading
           src/correlation_kernel.cpp src/correlation_kernel_fixed.cpp
           src/position_matcher.cpp src/scan_check.cpp
   DEPS natlm::interfaces natlm::core natlm::ring opencv_core)
+# The firmware module: camera frames in, heading likelihoods out.
+natlm_add_plugin(NAME heading SOURCES src/heading_module.cpp DEPS natlm::heading natlm::horizon natlm::ring)
 natlm_add_cli(NAME heading
   SOURCES src/cli/pipeline.cpp src/cli/ring_cli.cpp src/cli/surroundings.cpp src/cli/locate_cli.cpp
           src/cli/temperature_cli.cpp

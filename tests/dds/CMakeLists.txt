@@ -1,7 +1,4 @@
-# Tests of modules/dds: the team summary codec and budget limiter (no DDS), DdsBus in one process,
-# and two-process exchanges with the natlm_dds_peer helper.
-natlm_add_test(NAME test_team_summary SOURCES test_team_summary.cpp test_verify.cpp DEPS natlm::team LABELS dds)
-
+# Tests of modules/dds: DdsBus in one process, and two-process exchanges with the natlm_dds_peer helper.
 if(TARGET natlm_dds)
   add_executable(natlm_dds_peer dds_peer.cpp)
   target_link_libraries(natlm_dds_peer PRIVATE natlm::dds)

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "natlm/dds/survey_codec.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/survey_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 #include "natlm/demo/survey_collector.hpp"
 #include "natlm/landmarks/bands.hpp"
 #include "natlm/landmarks/survey_map.hpp"
@@ -21,8 +21,8 @@ using namespace natlm::demo;
 
 namespace {
 
-dds::SurveyChunk sampleChunk(int n) {
-  dds::SurveyChunk c;
+team::SurveyChunk sampleChunk(int n) {
+  team::SurveyChunk c;
   c.team = 3;
   c.player = 2;
   c.sequence = 513;
@@ -49,35 +49,35 @@ dds::SurveyChunk sampleChunk(int n) {
   return c;
 }
 
-std::vector<std::uint8_t> encoded(const dds::SurveyChunk& c) {
-  dds::SurveyPayload p{};
-  const std::size_t n = dds::encodeSurveyChunk(c, p);
+std::vector<std::uint8_t> encoded(const team::SurveyChunk& c) {
+  team::SurveyPayload p{};
+  const std::size_t n = team::encodeSurveyChunk(c, p);
   return {p.begin(), p.begin() + static_cast<std::ptrdiff_t>(n)};
 }
 
 // Rewrites the checksum so a test reaches the field checks behind it.
 void fixCrc(std::vector<std::uint8_t>& b) {
   if (b.size() < 2) return;
-  const std::uint16_t c = dds::crc16(std::span<const std::uint8_t>(b.data(), b.size() - 2));
+  const std::uint16_t c = team::crc16(std::span<const std::uint8_t>(b.data(), b.size() - 2));
   b[b.size() - 2] = static_cast<std::uint8_t>(c & 0xFFu);
   b[b.size() - 1] = static_cast<std::uint8_t>(c >> 8);
 }
 
 std::string decodeReason(const std::vector<std::uint8_t>& b) {
-  dds::SurveyChunk c;
-  const char* r = dds::decodeSurveyChunk(b, c);
+  team::SurveyChunk c;
+  const char* r = team::decodeSurveyChunk(b, c);
   return r == nullptr ? "" : r;
 }
 
 }  // namespace
 
 TEST(SurveyCodec, RoundTripKeepsTheQuantisedValues) {
-  const dds::SurveyChunk in = sampleChunk(dds::kSurveyBandsPerChunk);
+  const team::SurveyChunk in = sampleChunk(team::kSurveyBandsPerChunk);
   const auto bytes = encoded(in);
   EXPECT_EQ(bytes.size(), 16u + 8u * 13u + 2u);  // 122: within the league's 128
   EXPECT_LE(bytes.size(), 128u);
-  dds::SurveyChunk out;
-  ASSERT_EQ(dds::decodeSurveyChunk(bytes, out), nullptr);
+  team::SurveyChunk out;
+  ASSERT_EQ(team::decodeSurveyChunk(bytes, out), nullptr);
   EXPECT_EQ(out.team, 3);
   EXPECT_EQ(out.player, 2);
   EXPECT_EQ(out.sequence, 513);
@@ -107,23 +107,23 @@ TEST(SurveyCodec, RoundTripKeepsTheQuantisedValues) {
 }
 
 TEST(SurveyCodec, EncoderRefusesWhatDoesNotFit) {
-  dds::SurveyPayload p{};
-  dds::SurveyChunk c = sampleChunk(3);
+  team::SurveyPayload p{};
+  team::SurveyChunk c = sampleChunk(3);
   c.n = 14;
-  EXPECT_EQ(dds::encodeSurveyChunk(c, p), 0u);
+  EXPECT_EQ(team::encodeSurveyChunk(c, p), 0u);
   c = sampleChunk(3);
   c.view = 12;  // of 12 views: 0..11
-  EXPECT_EQ(dds::encodeSurveyChunk(c, p), 0u);
+  EXPECT_EQ(team::encodeSurveyChunk(c, p), 0u);
   c = sampleChunk(3);
   c.chunks = 9;
-  EXPECT_EQ(dds::encodeSurveyChunk(c, p), 0u);
+  EXPECT_EQ(team::encodeSurveyChunk(c, p), 0u);
   c = sampleChunk(3);
   c.bands[0].left_deg = NAN;  // clamped, never sent as garbage
   c.bands[1].left_deg = 400.0f;
-  const std::size_t n = dds::encodeSurveyChunk(c, p);
+  const std::size_t n = team::encodeSurveyChunk(c, p);
   ASSERT_GT(n, 0u);
-  dds::SurveyChunk out;
-  EXPECT_EQ(dds::decodeSurveyChunk(std::span<const std::uint8_t>(p.data(), n), out), nullptr);
+  team::SurveyChunk out;
+  EXPECT_EQ(team::decodeSurveyChunk(std::span<const std::uint8_t>(p.data(), n), out), nullptr);
 }
 
 TEST(SurveyCodec, HostileBytesAreRejectedWithTheirReason) {
@@ -168,8 +168,8 @@ TEST(SurveyCodec, MutationsNeverCrashAndWhatDecodesReencodesIdentically) {
       if (b.empty()) b.push_back(1);
     }
     if (rng() % 2 == 0) fixCrc(b);  // half the mutants reach the field checks
-    dds::SurveyChunk c;
-    if (dds::decodeSurveyChunk(b, c) != nullptr) continue;
+    team::SurveyChunk c;
+    if (team::decodeSurveyChunk(b, c) != nullptr) continue;
     ++decoded;
     EXPECT_EQ(encoded(c), b) << "trial " << trial;  // one spelling per value
   }
@@ -177,38 +177,38 @@ TEST(SurveyCodec, MutationsNeverCrashAndWhatDecodesReencodesIdentically) {
 }
 
 TEST(SurveyCodec, DigestRoundTripAndHostileDigests) {
-  dds::SurveyDigest d;
+  team::SurveyDigest d;
   d.team = 3;
   d.player = 1;
   d.n = 2;
   d.players = {1, 3};
   d.views = {0xFFFFFFull, (1ull << 63) | 5ull};
-  dds::SurveyPayload p{};
-  const std::size_t n = dds::encodeSurveyDigest(d, p);
+  team::SurveyPayload p{};
+  const std::size_t n = team::encodeSurveyDigest(d, p);
   ASSERT_EQ(n, 6u + 9u * 2u);
   std::vector<std::uint8_t> b(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(n));
-  EXPECT_TRUE(dds::isSurveyDigest(b));
-  EXPECT_FALSE(dds::isSurveyDigest(encoded(sampleChunk(2))));
-  dds::SurveyDigest out;
-  ASSERT_EQ(dds::decodeSurveyDigest(b, out), nullptr);
+  EXPECT_TRUE(team::isSurveyDigest(b));
+  EXPECT_FALSE(team::isSurveyDigest(encoded(sampleChunk(2))));
+  team::SurveyDigest out;
+  ASSERT_EQ(team::decodeSurveyDigest(b, out), nullptr);
   EXPECT_EQ(out.n, 2);
   EXPECT_EQ(out.players[1], 3);
   EXPECT_EQ(out.views[0], 0xFFFFFFull);
   EXPECT_EQ(out.views[1], (1ull << 63) | 5ull);
-  dds::SurveyDigest bad = d;
+  team::SurveyDigest bad = d;
   bad.players = {3, 1};  // not increasing
-  EXPECT_EQ(dds::encodeSurveyDigest(bad, p), 0u);
+  EXPECT_EQ(team::encodeSurveyDigest(bad, p), 0u);
   std::vector<std::uint8_t> m = b;
   m[4 + 9] = 1;  // the second entry's player repeats the first's
   fixCrc(m);
-  EXPECT_STREQ(dds::decodeSurveyDigest(m, out), "digest players");
+  EXPECT_STREQ(team::decodeSurveyDigest(m, out), "digest players");
   m = b;
   m[3] = 8;
   fixCrc(m);
-  EXPECT_STREQ(dds::decodeSurveyDigest(m, out), "digest entries");
+  EXPECT_STREQ(team::decodeSurveyDigest(m, out), "digest entries");
   m = b;
   m[5] ^= 1u;
-  EXPECT_STREQ(dds::decodeSurveyDigest(m, out), "checksum");
+  EXPECT_STREQ(team::decodeSurveyDigest(m, out), "checksum");
   // Mutations never crash.
   std::mt19937 rng(3);
   for (int t = 0; t < 5000; ++t) {
@@ -216,17 +216,17 @@ TEST(SurveyCodec, DigestRoundTripAndHostileDigests) {
     m[rng() % m.size()] = static_cast<std::uint8_t>(rng());
     if (rng() % 3 == 0) m.resize(rng() % (m.size() + 1));
     if (rng() % 2 == 0) fixCrc(m);
-    (void)dds::decodeSurveyDigest(m, out);
+    (void)team::decodeSurveyDigest(m, out);
   }
 }
 
 TEST(SurveyCollector, TakesTeammatesChunksAndCountsRejections) {
   SurveyCollector col(3, 3);
-  dds::SurveyChunk c = sampleChunk(2);  // player 2, view 4 of 12, chunk 1 of 2
+  team::SurveyChunk c = sampleChunk(2);  // player 2, view 4 of 12, chunk 1 of 2
   EXPECT_EQ(col.accept(2, encoded(c)), nullptr);
   EXPECT_STREQ(col.accept(2, encoded(c)), "duplicate chunk");
   EXPECT_STREQ(col.accept(1, encoded(c)), "sender differs from key");
-  dds::SurveyChunk other = c;
+  team::SurveyChunk other = c;
   other.team = 4;
   EXPECT_STREQ(col.accept(2, encoded(other)), "other team");
   other = c;
@@ -275,7 +275,7 @@ TwoRobots surveyTheWall() {
     landmarks::renderFlatScan(world, cam, pose, rng, scan);
     std::vector<landmarks::ColourBand> bands;
     ex.extract(scan, bands);
-    std::vector<dds::SurveyChunk> chunks;
+    std::vector<team::SurveyChunk> chunks;
     chunkView(0, static_cast<std::uint8_t>(robot), 0, 1, pose, bands, chunks);
     for (const auto& c : chunks) (robot == 1 ? t.chunks_a : t.chunks_b).push_back(encoded(c));
   }
@@ -324,17 +324,17 @@ TEST(SurveyCollector, DigestsLeaveOutAViewATeammateLost) {
   SurveyCollector col(0, 3);
   for (const auto& c : t.chunks_a) col.acceptOwn(c);
   for (const auto& c : t.chunks_b) col.accept(2, c);
-  const dds::SurveyDigest own = col.digest(1);
+  const team::SurveyDigest own = col.digest(1);
   ASSERT_EQ(own.n, 2);  // players 1 and 2, view 0 each
   EXPECT_EQ(own.views[0], 1u);
   EXPECT_EQ(col.views(&own).size(), 2u);  // no teammate digest yet: all complete views
-  dds::SurveyDigest from3;
+  team::SurveyDigest from3;
   from3.player = 3;
   from3.n = 1;
   from3.players = {1};
   from3.views = {1u};
-  dds::SurveyPayload p{};
-  const std::size_t n = dds::encodeSurveyDigest(from3, p);
+  team::SurveyPayload p{};
+  const std::size_t n = team::encodeSurveyDigest(from3, p);
   ASSERT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), nullptr);
   EXPECT_TRUE(col.hasDigest(3));
   EXPECT_STREQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), "duplicate digest");

@@ -10,7 +10,7 @@
 #include <fastcdr/FastBuffer.h>
 
 #include "natlm/dds/convert.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 namespace natlm::fuzz {
 namespace {
@@ -90,9 +90,9 @@ int verifySample(const std::uint8_t* data, std::size_t size) {
 
 int teamSummary(const std::uint8_t* data, std::size_t size) {
   TeamSummary s;
-  if (dds::decodeTeamSummary(std::span<const std::uint8_t>(data, size), s) != nullptr) return 0;
+  if (team::decodeTeamSummary(std::span<const std::uint8_t>(data, size), s) != nullptr) return 0;
   // Anything that decodes is a fixed point of encode: the wire has one spelling per value.
-  const auto again = dds::encodeTeamSummary(s);
+  const auto again = team::encodeTeamSummary(s);
   require(size == again.size() && std::memcmp(data, again.data(), size) == 0);
   require(std::isfinite(s.x_m) && s.theta_deg >= 0.0f && s.theta_deg < 360.0f);
   return 0;

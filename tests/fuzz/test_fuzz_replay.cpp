@@ -11,7 +11,7 @@
 
 #include "fuzz_targets.hpp"
 #include "natlm/dds/convert.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 using namespace natlm;
 
@@ -92,19 +92,19 @@ TEST(FuzzReplay, TeamSummaryDecoderSurvivesMutatedAndRandomInput) {
   s.stamp_us = 42;
   s.player = 2;
   s.n_modes = 3;
-  const auto valid = dds::encodeTeamSummary(s);
+  const auto valid = team::encodeTeamSummary(s);
   const std::vector<std::uint8_t> seed(valid.begin(), valid.end());
   int decoded = 0;
   for (int r = 0; r < 20000; ++r) {
     std::vector<std::uint8_t> m = seed;
     m[rng() % m.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
     if (r % 2 == 0) {  // also fix the checksum, so the field checks behind it get exercised
-      const auto crc = dds::crc16(std::span<const std::uint8_t>(m.data(), 46));
+      const auto crc = team::crc16(std::span<const std::uint8_t>(m.data(), 46));
       m[46] = static_cast<std::uint8_t>(crc & 0xFF);
       m[47] = static_cast<std::uint8_t>(crc >> 8);
     }
     TeamSummary d;
-    decoded += dds::decodeTeamSummary(m, d) == nullptr ? 1 : 0;
+    decoded += team::decodeTeamSummary(m, d) == nullptr ? 1 : 0;
     fuzz::teamSummary(m.data(), m.size());
   }
   EXPECT_GT(decoded, 1000);  // the checksum-fixed half mostly decodes: the fields behind it are reached

@@ -2,7 +2,6 @@
 if(NOT TARGET natlm_runtime)
   return()
 endif()
-include(${PROJECT_SOURCE_DIR}/modules/runtime/cmake/natlm_plugin.cmake)
 
 # Fixtures: the echo module built for a wrong ABI, and a library with no entry point.
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)

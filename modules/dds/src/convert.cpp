@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <span>
 
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 namespace natlm::dds {
 
@@ -79,16 +79,16 @@ const char* fromIdl(const idl::PoseHypotheses& in, PoseHypotheses& out) {
 }
 
 bool toIdl(const TeamSummary& in, idl::TeamSummary& out) {
-  static_assert(std::tuple_size_v<std::remove_reference_t<decltype(out.payload())>> == kTeamSummaryBytes,
-                "TeamSummary.idl payload size must equal kTeamSummaryBytes");
+  static_assert(std::tuple_size_v<std::remove_reference_t<decltype(out.payload())>> == team::kTeamSummaryBytes,
+                "TeamSummary.idl payload size must equal team::kTeamSummaryBytes");
   out.team(in.team);
   out.player(in.player);
-  encodeTeamSummary(in, std::span<std::uint8_t, kTeamSummaryBytes>(out.payload()));
+  team::encodeTeamSummary(in, std::span<std::uint8_t, team::kTeamSummaryBytes>(out.payload()));
   return true;
 }
 
 const char* fromIdl(const idl::TeamSummary& in, TeamSummary& out) {
-  if (const char* why = decodeTeamSummary(std::span<const std::uint8_t>(in.payload()), out)) return why;
+  if (const char* why = team::decodeTeamSummary(std::span<const std::uint8_t>(in.payload()), out)) return why;
   if (out.team != in.team() || out.player != in.player()) return "key does not match payload";
   return nullptr;
 }

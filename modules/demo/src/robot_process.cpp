@@ -15,7 +15,7 @@
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dds/dds_bus.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 #include "natlm/demo/demo_params.hpp"
 #include "natlm/demo/filter_module.hpp"
 #include "natlm/demo/perception_module.hpp"
@@ -211,7 +211,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   FilterModule filter(mp, player, bins, p.pickup_signal);
 
   std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0, team_received = 0, poses = 0;
-  dds::TeamSummaryPayload payload{};
+  team::TeamSummaryPayload payload{};
   // Buses after the modules: destroyed first (their callbacks point into plugin code).
   InProcessBus local;
   dds::DdsBusOptions own_options =
@@ -231,7 +231,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
       ++team_received;  // a teammate's, over DDS
       return;
     }
-    dds::encodeTeamSummary(s, payload);  // what goes on the wire: count its bytes
+    team::encodeTeamSummary(s, payload);  // what goes on the wire: count its bytes
     ++team_sent;
     team_bytes += payload.size();
     team_max_payload = std::max<std::uint64_t>(team_max_payload, payload.size());

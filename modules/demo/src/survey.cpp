@@ -10,7 +10,7 @@
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/core/median.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 #include "natlm/demo/survey_collector.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
@@ -128,7 +128,7 @@ std::uint16_t mapCrc(const std::vector<float>& d) {
     bytes.push_back(static_cast<std::uint8_t>(mm & 0xFFu));
     bytes.push_back(static_cast<std::uint8_t>(mm >> 8));
   }
-  return dds::crc16(bytes);
+  return team::crc16(bytes);
 }
 
 }  // namespace
@@ -144,9 +144,9 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   SurveyEye eye(ctx, ctx.seed * 1000033ULL + static_cast<std::uint64_t>(ctx.robot));
   landmarks::BandExtractor extractor(ctx.landmarks.bands);
   std::vector<landmarks::ColourBand> bands;
-  std::vector<dds::SurveyChunk> chunks;
+  std::vector<team::SurveyChunk> chunks;
   SurveyCollector collector(ctx.team, ctx.robots);
-  dds::SurveyPayload payload{};
+  team::SurveyPayload payload{};
   // The poses: where the robot entered the field (an SPL robot walks in from the touch line of its
   // team's side, placed there by hand) and its kick-off pose. Both are known to a few centimetres
   // and about a degree (survey.pose_sigma_*): the placement is, and odometry over the few metres
@@ -180,9 +180,9 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
         budget_left = false;
         break;
       }
-      for (dds::SurveyChunk& c : chunks) {
+      for (team::SurveyChunk& c : chunks) {
         c.sequence = static_cast<std::uint16_t>(out.sent);
-        const std::size_t n = dds::encodeSurveyChunk(c, payload);
+        const std::size_t n = team::encodeSurveyChunk(c, payload);
         const std::span<const std::uint8_t> bytes(payload.data(), n);
         if (n == 0 || !link.send(ctx.team, player, bytes)) continue;
         collector.acceptOwn(bytes);
@@ -209,8 +209,8 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   link.poll(take);
   // The digest: which views this robot holds complete. Every robot maps from the views all the
   // digests it got list, so one lost chunk costs the team that view, not its agreement.
-  const dds::SurveyDigest own = collector.digest(player);
-  if (const std::size_t n = dds::encodeSurveyDigest(own, payload);
+  const team::SurveyDigest own = collector.digest(player);
+  if (const std::size_t n = team::encodeSurveyDigest(own, payload);
       n > 0 && link.send(ctx.team, player, std::span<const std::uint8_t>(payload.data(), n))) {
     ++out.sent;
     out.bytes += n;

@@ -13,7 +13,7 @@ std::uint8_t colourByte(float c) {
   return static_cast<std::uint8_t>(std::clamp(std::isfinite(c) ? std::round(c) : 0.0f, 0.0f, 255.0f));
 }
 
-bool samePose(const dds::SurveyChunk& a, const dds::SurveyChunk& b) {
+bool samePose(const team::SurveyChunk& a, const team::SurveyChunk& b) {
   return a.x_m == b.x_m && a.y_m == b.y_m && a.heading_deg == b.heading_deg && a.views == b.views &&
          a.chunks == b.chunks;
 }
@@ -21,12 +21,12 @@ bool samePose(const dds::SurveyChunk& a, const dds::SurveyChunk& b) {
 }  // namespace
 
 int chunkView(std::uint8_t team, std::uint8_t player, int view, int views, const landmarks::Pose2& pose,
-              const std::vector<landmarks::ColourBand>& bands, std::vector<dds::SurveyChunk>& out) {
-  const int per = dds::kSurveyBandsPerChunk;
-  const int n = std::min(static_cast<int>(bands.size()), per * dds::kSurveyMaxChunks);
+              const std::vector<landmarks::ColourBand>& bands, std::vector<team::SurveyChunk>& out) {
+  const int per = team::kSurveyBandsPerChunk;
+  const int n = std::min(static_cast<int>(bands.size()), per * team::kSurveyMaxChunks);
   const int chunks = std::max(1, (n + per - 1) / per);
   for (int c = 0; c < chunks; ++c) {
-    dds::SurveyChunk& k = out.emplace_back();
+    team::SurveyChunk& k = out.emplace_back();
     k.team = team;
     k.player = player;
     k.view = static_cast<std::uint8_t>(view);
@@ -39,7 +39,7 @@ int chunkView(std::uint8_t team, std::uint8_t player, int view, int views, const
     k.n = std::min(per, n - c * per);
     for (int i = 0; i < k.n; ++i) {
       const landmarks::ColourBand& b = bands[static_cast<std::size_t>(c * per + i)];
-      dds::SurveyBand& s = k.bands[static_cast<std::size_t>(i)];
+      team::SurveyBand& s = k.bands[static_cast<std::size_t>(i)];
       s.left_deg = b.bearing_left_deg;
       s.right_deg = b.bearing_right_deg;
       s.y = colourByte(b.y);
@@ -61,8 +61,8 @@ const char* SurveyCollector::reject(const char* reason) {
 }
 
 const char* SurveyCollector::acceptDigest(std::uint8_t key_player, std::span<const std::uint8_t> bytes) {
-  dds::SurveyDigest d;
-  if (const char* why = dds::decodeSurveyDigest(bytes, d)) return reject(why);
+  team::SurveyDigest d;
+  if (const char* why = team::decodeSurveyDigest(bytes, d)) return reject(why);
   if (d.team != team_) return reject("other team");
   if (d.player < 1 || d.player > max_player_) return reject("unknown sender");
   if (key_player != 0 && key_player != d.player) return reject("sender differs from key");
@@ -79,15 +79,15 @@ bool SurveyCollector::viewComplete(const PlayerSlot& p, int view) const {
   return true;
 }
 
-dds::SurveyDigest SurveyCollector::digest(std::uint8_t player) const {
-  dds::SurveyDigest d;
+team::SurveyDigest SurveyCollector::digest(std::uint8_t player) const {
+  team::SurveyDigest d;
   d.team = team_;
   d.player = player;
   for (const auto& [pl, p] : players_) {
     std::uint64_t mask = 0;
     for (const auto& [n, v] : p.view)
       if (viewComplete(p, n)) mask |= std::uint64_t{1} << n;
-    if (mask == 0 || d.n >= dds::kSurveyMaxPlayers) continue;
+    if (mask == 0 || d.n >= team::kSurveyMaxPlayers) continue;
     d.players[static_cast<std::size_t>(d.n)] = static_cast<std::uint8_t>(pl);
     d.views[static_cast<std::size_t>(d.n)] = mask;
     ++d.n;
@@ -96,9 +96,9 @@ dds::SurveyDigest SurveyCollector::digest(std::uint8_t player) const {
 }
 
 const char* SurveyCollector::accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes) {
-  if (dds::isSurveyDigest(bytes)) return acceptDigest(key_player, bytes);
-  dds::SurveyChunk c;
-  if (const char* why = dds::decodeSurveyChunk(bytes, c)) return reject(why);
+  if (team::isSurveyDigest(bytes)) return acceptDigest(key_player, bytes);
+  team::SurveyChunk c;
+  if (const char* why = team::decodeSurveyChunk(bytes, c)) return reject(why);
   if (c.team != team_) return reject("other team");
   if (c.player < 1 || c.player > max_player_) return reject("unknown sender");
   if (key_player != 0 && key_player != c.player) return reject("sender differs from key");
@@ -129,10 +129,10 @@ bool SurveyCollector::complete(int player) const {
 
 int SurveyCollector::playersHeard() const { return static_cast<int>(players_.size()); }
 
-std::vector<landmarks::SurveyView> SurveyCollector::views(const dds::SurveyDigest* own) const {
+std::vector<landmarks::SurveyView> SurveyCollector::views(const team::SurveyDigest* own) const {
   // A view every digest lists (the own one included): the same set on every robot that has the
   // same digests.
-  auto listed = [](const dds::SurveyDigest& d, int player, int view) {
+  auto listed = [](const team::SurveyDigest& d, int player, int view) {
     for (int i = 0; i < d.n; ++i)
       if (d.players[static_cast<std::size_t>(i)] == player) return ((d.views[static_cast<std::size_t>(i)] >> view) & 1u) != 0;
     return false;
@@ -151,9 +151,9 @@ std::vector<landmarks::SurveyView> SurveyCollector::views(const dds::SurveyDiges
       sv.pose = {v.chunk[0].x_m, v.chunk[0].y_m, v.chunk[0].heading_deg};
       int col = 0;
       for (int c = 0; c < v.chunks; ++c) {
-        const dds::SurveyChunk& k = v.chunk[static_cast<std::size_t>(c)];
+        const team::SurveyChunk& k = v.chunk[static_cast<std::size_t>(c)];
         for (int i = 0; i < k.n; ++i) {
-          const dds::SurveyBand& s = k.bands[static_cast<std::size_t>(i)];
+          const team::SurveyBand& s = k.bands[static_cast<std::size_t>(i)];
           landmarks::ColourBand b;
           b.bearing_left_deg = s.left_deg;
           b.bearing_right_deg = s.right_deg;

@@ -5,11 +5,12 @@
 #include <cmath>
 
 #include "natlm/dds/convert.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
-#include "natlm/dds/von_mises.hpp"
+#include "natlm/team/team_summary_codec.hpp"
+#include "natlm/team/von_mises.hpp"
 
 using namespace natlm;
 using namespace natlm::dds;
+using namespace natlm::team;
 
 namespace {
 

@@ -19,12 +19,13 @@
 
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/dds_bus.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 extern char** environ;
 
 using namespace natlm;
 using namespace natlm::dds;
+using namespace natlm::team;
 using Clock = std::chrono::steady_clock;
 
 namespace {

@@ -6,7 +6,7 @@
 //
 // Built into a host statically, the line adds the module to natlm::staticModules(). Built as a
 // shared-library plugin (compile definition NATLM_BUILDING_PLUGIN, see
-// modules/runtime/cmake/natlm_plugin.cmake) it exports two Boost.DLL aliases instead:
+// cmake/NatlmPlugin.cmake) it exports two Boost.DLL aliases instead:
 //   natlm_plugin_abi    -> std::uint32_t()            checked first, layout-independent
 //   natlm_plugin_entry  -> const natlm::PluginEntry*() the factory
 // natlm::runtime::PluginLibrary loads them and fails with a clear error for a missing library, a

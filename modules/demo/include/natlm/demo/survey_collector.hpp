@@ -1,6 +1,6 @@
 #pragma once
 // The survey's messages on both ends: a view's colour bands split into survey chunks
-// (dds::SurveyChunk, <= 128 bytes each), and the receiver that checks every chunk (codec, sender,
+// (team::SurveyChunk, <= 128 bytes each), and the receiver that checks every chunk (codec, sender,
 // team, consistency with the view's other chunks), counts what it rejects by reason, and hands
 // out the views that arrived complete. A view with a missing chunk is not used (its bands would
 // be cut at an arbitrary place), so a teammate that vanishes mid-survey leaves its complete views.
@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "natlm/dds/survey_codec.hpp"
+#include "natlm/team/survey_codec.hpp"
 #include "natlm/landmarks/survey_map.hpp"
 
 namespace natlm::demo {
 
 /// Appends the chunks of one view (bands left to right, relative bearings) to `out`; at most
-/// dds::kSurveyMaxChunks chunks (the bands beyond are dropped). Returns the bands sent.
+/// team::kSurveyMaxChunks chunks (the bands beyond are dropped). Returns the bands sent.
 int chunkView(std::uint8_t team, std::uint8_t player, int view, int views, const landmarks::Pose2& pose,
-              const std::vector<landmarks::ColourBand>& bands, std::vector<dds::SurveyChunk>& out);
+              const std::vector<landmarks::ColourBand>& bands, std::vector<team::SurveyChunk>& out);
 
 class SurveyCollector {
  public:
@@ -41,9 +41,9 @@ class SurveyCollector {
   /// touching bands numbered as adjacent columns). With `agreed`, only views that every digest
   /// received so far (and this robot's own, `own`) lists as complete: teammates that exchanged
   /// digests then map from the same views even when one of them lost a chunk.
-  [[nodiscard]] std::vector<landmarks::SurveyView> views(const dds::SurveyDigest* own = nullptr) const;
+  [[nodiscard]] std::vector<landmarks::SurveyView> views(const team::SurveyDigest* own = nullptr) const;
   /// What this robot holds complete, as the digest it sends.
-  [[nodiscard]] dds::SurveyDigest digest(std::uint8_t player) const;
+  [[nodiscard]] team::SurveyDigest digest(std::uint8_t player) const;
   /// Players whose digest arrived.
   [[nodiscard]] bool hasDigest(int player) const { return digests_.count(player) != 0; }
   [[nodiscard]] std::uint64_t digestsTaken() const { return digests_.size(); }
@@ -54,8 +54,8 @@ class SurveyCollector {
  private:
   struct ViewSlot {
     std::uint8_t chunks = 0;
-    std::array<bool, dds::kSurveyMaxChunks> have{};
-    std::array<dds::SurveyChunk, dds::kSurveyMaxChunks> chunk{};
+    std::array<bool, team::kSurveyMaxChunks> have{};
+    std::array<team::SurveyChunk, team::kSurveyMaxChunks> chunk{};
   };
   struct PlayerSlot {
     std::uint8_t views = 0;
@@ -64,7 +64,7 @@ class SurveyCollector {
   const char* reject(const char* reason);
   const char* acceptDigest(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
   [[nodiscard]] bool viewComplete(const PlayerSlot& p, int view) const;
-  std::map<int, dds::SurveyDigest> digests_;
+  std::map<int, team::SurveyDigest> digests_;
   std::uint8_t team_;
   int max_player_;
   std::map<int, PlayerSlot> players_;

@@ -2,17 +2,17 @@
 // latest HeadingLikelihood, compacts them (best hypothesis, its covariance as standard deviations
 // and a correlation, the heading as up to 3 von Mises modes) and offers the result to the budget
 // limiter every tick; what the limiter lets through is published on natlm/team/summary (a 48-byte
-// payload: modules/dds/include/natlm/dds/team_summary_codec.hpp).
+// payload: modules/team/include/natlm/team/team_summary_codec.hpp).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "natlm/core/config.hpp"
-#include "natlm/dds/budget_limiter.hpp"
-#include "natlm/dds/von_mises.hpp"
+#include "natlm/team/budget_limiter.hpp"
+#include "natlm/team/von_mises.hpp"
 #include "natlm/interfaces/plugin.hpp"
 
-namespace natlm::runtime {
+namespace natlm::team {
 
 class TeamSummaryModule final : public Module {
  public:
@@ -20,7 +20,7 @@ class TeamSummaryModule final : public Module {
       : team_(static_cast<std::uint8_t>(c.integer("team", 0, 255))),
         player_(static_cast<std::uint8_t>(c.integer("player", 1, 7))),
         stale_us_(static_cast<std::int64_t>(c.number("stale_ms", 1.0, 60000.0) * 1000.0)),
-        limiter_(dds::BudgetParams::fromConfig(c.section("budget"))) {
+        limiter_(team::BudgetParams::fromConfig(c.section("budget"))) {
     info_ = ModuleInfo{"team_summary", "0.1.0",
                        {port<PoseHypotheses>("natlm/pose", "the filter's hypotheses"),
                         port<HeadingLikelihood>("natlm/heading", "this robot's heading likelihood")},
@@ -49,7 +49,7 @@ class TeamSummaryModule final : public Module {
     bus.subscribe<HeadingLikelihood>("natlm/heading", [this](const HeadingLikelihood& h) {
       s_.heading_confidence = h.confidence;
       s_.camera_yaw_deg = h.camera_yaw_deg;  // (the modes are the camera's centre-heading)
-      s_.n_modes = dds::fitVonMises(h.p, s_.modes);
+      s_.n_modes = team::fitVonMises(h.p, s_.modes);
       heading_us_ = h.stamp_us;
     });
   }
@@ -70,11 +70,11 @@ class TeamSummaryModule final : public Module {
   ModuleInfo info_;
   std::uint8_t team_, player_;
   std::int64_t stale_us_;
-  dds::BudgetLimiter limiter_;
+  team::BudgetLimiter limiter_;
   TeamSummary s_{};
   std::int64_t start_us_ = 0, pose_us_ = 0, heading_us_ = 0;
 };
 
-}  // namespace natlm::runtime
+}  // namespace natlm::team
 
-NATLM_REGISTER_MODULE(natlm::runtime::TeamSummaryModule, "team_summary", "0.1.0");
+NATLM_REGISTER_MODULE(natlm::team::TeamSummaryModule, "team_summary", "0.1.0");

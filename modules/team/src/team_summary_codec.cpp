@@ -1,11 +1,11 @@
 // Team summary codec (team_summary_codec.hpp has the layout).
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace natlm::dds {
+namespace natlm::team {
 namespace {
 
 constexpr std::size_t kModeOffset = 29;
@@ -135,4 +135,4 @@ const char* decodeTeamSummary(std::span<const std::uint8_t> in, TeamSummary& out
   return nullptr;
 }
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

@@ -25,7 +25,7 @@
 #include <cstdint>
 #include <span>
 
-namespace natlm::dds {
+namespace natlm::team {
 
 inline constexpr std::uint8_t kSurveyVersion = 1;
 inline constexpr int kSurveyBandsPerChunk = 13;
@@ -88,4 +88,4 @@ const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& o
 /// True when `in` claims to be a digest (its first byte), so a receiver knows which decoder to ask.
 inline bool isSurveyDigest(std::span<const std::uint8_t> in) { return !in.empty() && in[0] == kSurveyDigestKind; }
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

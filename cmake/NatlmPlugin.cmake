@@ -2,8 +2,7 @@
 # plugin, libnatlm_plugin_<n>.so in <build>/lib/natlm/plugins, installed to lib/natlm/plugins.
 # The sources end with NATLM_REGISTER_MODULE(...) (interfaces/plugin.hpp); this function compiles
 # them with NATLM_BUILDING_PLUGIN so the line exports the Boost.DLL entry points.
-# A module folder added before modules/runtime uses it with
-#   include(${PROJECT_SOURCE_DIR}/modules/runtime/cmake/natlm_plugin.cmake)
+# The top-level CMakeLists.txt includes this file, so every module folder can build its plugin.
 set(NATLM_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/natlm/plugins)  # before the guard: directory-scoped
 include_guard(GLOBAL)
 function(natlm_add_plugin)

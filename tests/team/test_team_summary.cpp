@@ -6,12 +6,12 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/config.hpp"
-#include "natlm/dds/budget_limiter.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
-#include "natlm/dds/von_mises.hpp"
+#include "natlm/team/budget_limiter.hpp"
+#include "natlm/team/team_summary_codec.hpp"
+#include "natlm/team/von_mises.hpp"
 
 using namespace natlm;
-using namespace natlm::dds;
+using namespace natlm::team;
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Von Mises modes of a heading likelihood (von_mises.hpp).
-#include "natlm/dds/von_mises.hpp"
+#include "natlm/team/von_mises.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "natlm/core/angles.hpp"
 
-namespace natlm::dds {
+namespace natlm::team {
 
 double kappaFromResultant(double r) {
   // Best & Fisher (1981), the usual piecewise approximation of the inverse of I1/I0.
@@ -104,4 +104,4 @@ void reconstructLikelihood(std::span<const VonMisesMode> modes, std::span<float>
     for (auto& x : p) x = static_cast<float>(x / total);
 }
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

@@ -21,7 +21,7 @@
 
 #include "natlm/interfaces/representations.hpp"
 
-namespace natlm::dds {
+namespace natlm::team {
 
 inline constexpr std::size_t kTeamSummaryBytes = 48;
 inline constexpr std::uint8_t kTeamSummaryVersion = 1;
@@ -39,4 +39,4 @@ const char* decodeTeamSummary(std::span<const std::uint8_t> in, TeamSummary& out
 /// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF), the payload's checksum.
 std::uint16_t crc16(std::span<const std::uint8_t> bytes);
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

@@ -1,13 +1,13 @@
 // Survey chunk codec (survey_codec.hpp has the layout).
-#include "natlm/dds/survey_codec.hpp"
+#include "natlm/team/survey_codec.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
-namespace natlm::dds {
+namespace natlm::team {
 namespace {
 
 constexpr std::int32_t kMaxRelCentiDeg = 18000;  // relative bearings within +-180 deg
@@ -168,4 +168,4 @@ const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& o
   return nullptr;
 }
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

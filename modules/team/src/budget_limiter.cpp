@@ -1,14 +1,14 @@
 // Budget limiter (budget_limiter.hpp).
-#include "natlm/dds/budget_limiter.hpp"
+#include "natlm/team/budget_limiter.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/config.hpp"
-#include "natlm/dds/team_summary_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
-namespace natlm::dds {
+namespace natlm::team {
 
 BudgetParams BudgetParams::fromConfig(const Config& c) {
   BudgetParams p;
@@ -86,4 +86,4 @@ bool BudgetLimiter::offer(const TeamSummary& s, double t) {
   return true;
 }
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

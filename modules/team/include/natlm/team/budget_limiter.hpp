@@ -13,7 +13,7 @@ namespace natlm {
 class Config;
 }
 
-namespace natlm::dds {
+namespace natlm::team {
 
 struct BudgetParams {
   int team_messages_per_game = 1200;  ///< messages, league limit for the whole team
@@ -64,4 +64,4 @@ class BudgetLimiter {
   const char* last_reason_ = "";
 };
 
-}  // namespace natlm::dds
+}  // namespace natlm::team

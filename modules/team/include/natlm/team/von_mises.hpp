@@ -6,7 +6,7 @@
 #include "natlm/interfaces/heading_likelihood.hpp"
 #include "natlm/interfaces/representations.hpp"
 
-namespace natlm::dds {
+namespace natlm::team {
 
 struct VonMisesFitParams {
   int max_modes = TeamSummary::kMaxModes;
@@ -28,4 +28,4 @@ void reconstructLikelihood(std::span<const VonMisesMode> modes, std::span<float>
 /// A1^-1: the von Mises concentration whose mean resultant length is R (0 <= R < 1).
 double kappaFromResultant(double r);
 
-}  // namespace natlm::dds
+}  // namespace natlm::team
