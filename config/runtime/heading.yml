@@ -1,7 +1,6 @@
 %YAML:1.0
 ---
 # heading module (modules/heading/src/heading_module.cpp). Paths are relative to this file.
-player: 1                          # player number written into the output, [1, 7]
 method: "default"                    # estimator - binning | xcorr | default
 ring: "../../data/ring.yml"          # ring recorded on the centre spot (natlm ring build)
 horizon_config: "../horizon.yml"     # horizon sampler parameters

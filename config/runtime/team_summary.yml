@@ -1,8 +1,6 @@
 %YAML:1.0
 ---
 # team_summary module (modules/team/src/team_summary_module.cpp).
-team: 0             # team number, [0, 255]
-player: 1           # player number, [1, 7]
 stale_ms: 1000.0    # pose / heading older than this is not flagged valid, milliseconds, [1, 60000]
 # The budget limiter, as in config/dds/team.yml:
 budget:

@@ -37,10 +37,11 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   r.weight.assign(static_cast<std::size_t>(r.bins), 1.0f);
   r.stability.assign(static_cast<std::size_t>(r.bins), 1.0f);
   ring::saveRing(r, (dir / "ring.yml").string());
-  std::ofstream(dir / "heading.yml") << "%YAML:1.0\n---\nplayer: 2\nmethod: xcorr\nring: ring.yml\n"
+  std::ofstream(dir / "heading.yml") << "%YAML:1.0\n---\nmethod: xcorr\nring: ring.yml\n"
                                      << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
                                      << "heading_config: " << NATLM_SOURCE_DIR << "/config/heading.yml\n";
-  auto loaded = runtime::createModule("heading", {NATLM_PLUGIN_DIR}, Config::load((dir / "heading.yml").string()));
+  auto loaded = runtime::createModule("heading", {NATLM_PLUGIN_DIR}, Config::load((dir / "heading.yml").string()),
+                                     RobotIdentity{0, 2});
   ASSERT_TRUE(loaded.module);
   EXPECT_EQ(loaded.module->info().name, "heading");
 

@@ -44,17 +44,17 @@ class HostFixture : public ::testing::Test {
                           bool team = false) {
     const std::string src = NATLM_SOURCE_DIR;
     std::ostringstream y;
-    y << "%YAML:1.0\n---\nstatus_period_s: 0.2\nplugin_dirs: [ \"" << NATLM_PLUGIN_DIR << "\" ]\nbus: " << bus
-      << "\n"
+    y << "%YAML:1.0\n---\nrobot: { team: 0, player: 1 }\nstatus_period_s: 0.2\nplugin_dirs: [ \""
+      << NATLM_PLUGIN_DIR << "\" ]\nbus: " << bus << "\n"
       << "dds:\n  profile_files: [ \"" << src
       << "/config/dds/local.xml\" ]\n  participant_profile: " << participant << "\n  domain_id: " << domain_
-      << "\n  team: 0\n  writer_profile: natlm_sensor_writer\n"
+      << "\n  writer_profile: natlm_sensor_writer\n"
       << "  reader_profile: natlm_sensor_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
       << "  allow_builtin_transports: false\n";
     if (team)
       y << "team_dds:\n  profile_files: [ \"" << src
         << "/config/dds/team.xml\" ]\n  participant_profile: natlm_team\n"
-        << "  domain_id: " << (domain_ + 1) % 233 << "\n  team: 0\n  writer_profile: natlm_team_writer\n"
+        << "  domain_id: " << (domain_ + 1) % 233 << "\n  writer_profile: natlm_team_writer\n"
         << "  reader_profile: natlm_team_reader\n  known_players: [ 1, 2 ]\n  check_stamp_age: false\n"
         << "  allow_builtin_transports: false\n";
     y << "modules:\n  - { name: source, plugin: synthetic_heading, config: \"" << src
@@ -87,14 +87,62 @@ TEST_F(HostFixture, ConfigNamesModulesRatesAndWiring) {
 
 TEST_F(HostFixture, BadConfigFailsNamingTheKey) {
   const auto path = (dir_ / "bad.yml").string();
-  std::ofstream(path)
-      << "%YAML:1.0\n---\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: carrier_pigeon\nmodules: []\n";
+  std::ofstream(path) << "%YAML:1.0\n---\nrobot: { team: 0, player: 1 }\nstatus_period_s: 1.0\nplugin_dirs: "
+                         "[]\nbus: carrier_pigeon\n"
+                      << "modules: []\n";
   try {
     (void)HostConfig::load(path);
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("'bus'"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(HostFixture, RobotIdentityIsRequiredOnce) {
+  std::string text;
+  {
+    std::ifstream in(writeConfig("inprocess"));
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto path = (dir_ / "no_robot.yml").string();
+  std::ofstream(path) << std::regex_replace(text, std::regex("robot: \\{[^}]*\\}\n"), "");
+  try {
+    (void)HostConfig::load(path);
+    FAIL() << "a host config without robot: was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'robot'"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(HostFixture, ARemapOfATopicTheModuleDoesNotDeclareIsRefused) {
+  HostConfig c = HostConfig::load(writeConfig("inprocess"));
+  c.modules[1].remap = {{"inn", "natlm/heading"}};  // (echo declares "in" and "out")
+  try {
+    Host host(c);
+    FAIL() << "a remap of an undeclared topic was accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'inn'"), std::string::npos) << what;
+    EXPECT_NE(what.find("its topics: in, out"), std::string::npos) << what;
+  }
+}
+
+TEST_F(HostFixture, AnInputNoModulePublishesIsNamed) {
+  HostConfig c = HostConfig::load(writeConfig("inprocess"));
+  {
+    Host host(c);
+    EXPECT_TRUE(host.wiringNotes().empty()) << host.wiringNotes().front();  // source feeds echo
+  }
+  c.modules.erase(c.modules.begin());  // echo alone: nobody publishes natlm/heading
+  Host host(c);
+  ASSERT_EQ(host.wiringNotes().size(), 1u);
+  EXPECT_NE(host.wiringNotes()[0].find("module 'echo': input natlm/heading (HeadingLikelihood)"),
+            std::string::npos)
+      << host.wiringNotes()[0];
+  std::ostringstream status;
+  const std::atomic<bool> stop{false};
+  host.run(0.3, stop, &status);
+  EXPECT_NE(status.str().find("nothing arrived on natlm/heading"), std::string::npos) << status.str();
 }
 
 TEST_F(HostFixture, InProcessChainDeliversAtTheConfiguredRate) {
@@ -253,7 +301,9 @@ TEST_F(HostFixture, NatlmRunPrintsStatusLinesAndStopsAfterSeconds) {
   const RunResult r =
       runNatlm(writeConfig("dds"), {"--seconds", "1.0"}, std::chrono::milliseconds(0), dir_ / "out.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("2 module(s): synthetic_heading 0.1.0 echo 0.1.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 module(s): source (synthetic_heading 0.2.0) echo (echo 0.2.0)"),
+            std::string::npos)
+      << r.output;
   // A status line per period with the topics and their rates (the numbers depend on the machine's load).
   EXPECT_TRUE(std::regex_search(
       r.output,

@@ -26,9 +26,10 @@ TEST(Plugins, EchoLoadsByNameAndDeclaresItsPorts) {
   const auto path = findPlugin("echo", {NATLM_PLUGIN_DIR});
   EXPECT_EQ(path.filename(), "libnatlm_plugin_echo.so");
   auto lib = PluginLibrary::load(path);
-  EXPECT_STREQ(lib->entry().name, "echo");
+  EXPECT_EQ(lib->entry().info->name, "echo");  // the declaration, before any module exists
+  EXPECT_EQ(lib->entry().info->config, "runtime/echo.yml");
   EXPECT_EQ(lib->entry().abi_version, kPluginAbiVersion);
-  auto m = lib->entry().create(Config::fromString("%YAML:1.0\nmax_age_ms: 0\n"));
+  auto m = lib->entry().create(Config::fromString("%YAML:1.0\nmax_age_ms: 0\n"), RobotIdentity{});
   ASSERT_TRUE(m);
   EXPECT_EQ(m->info().name, "echo");
   ASSERT_EQ(m->info().inputs.size(), 1u);
@@ -52,14 +53,14 @@ TEST(Plugins, EchoLoadsByNameAndDeclaresItsPorts) {
   m->tick(bus, 3);  // nothing new: no second output
   EXPECT_EQ(out, 3);
   EXPECT_EQ(yaw, 12.5f);  // every field of the sample, the camera's yaw too
-  m.reset();  // the module goes before its library
+  m.reset();              // the module goes before its library
 }
 
 // What a teammate gets: the heading's modes with the yaw of the camera they belong to.
 TEST(Plugins, TeamSummaryCarriesTheCamerasYaw) {
   auto loaded =
       createModule("team_summary", {NATLM_PLUGIN_DIR},
-                   Config::load(std::string(NATLM_SOURCE_DIR) + "/config/runtime/team_summary.yml"));
+                   Config::load(std::string(NATLM_SOURCE_DIR) + "/config/runtime/team_summary.yml"), {0, 1});
   ASSERT_TRUE(loaded.module);
   std::vector<TeamSummary> got;
   InProcessBus bus;
@@ -83,7 +84,9 @@ TEST(Plugins, TeamSummaryCarriesTheCamerasYaw) {
 
 TEST(Plugins, MissingConfigKeyFailsNamingIt) {
   auto lib = PluginLibrary::load(findPlugin("echo", {NATLM_PLUGIN_DIR}));
-  const std::string e = errorOf([&] { (void)lib->entry().create(Config::fromString("%YAML:1.0\nother: 1\n", "echo.yml")); });
+  const std::string e = errorOf([&] {
+    (void)lib->entry().create(Config::fromString("%YAML:1.0\nother: 1\n", "echo.yml"), RobotIdentity{});
+  });
   EXPECT_NE(e.find("max_age_ms"), std::string::npos) << e;
 }
 

@@ -33,7 +33,7 @@ DdsBusOptions DdsBusOptions::fromConfig(const Config& c, const std::string& base
   }
   o.participant_profile = c.string("participant_profile");
   o.domain_id = c.integer("domain_id", 0, 232);
-  o.team = static_cast<std::uint8_t>(c.integer("team", 0, 255));
+  o.team = static_cast<std::uint8_t>(c.integerOr("team", 0, 0, 255));  // a host takes it from `robot:`
   o.default_qos.writer_profile = c.string("writer_profile");
   o.default_qos.reader_profile = c.string("reader_profile");
   o.verify.known_players = 0;

@@ -4,6 +4,11 @@
 
 namespace natlm::demo {
 
+const ModuleInfo& FilterModule::info() const {
+  static constexpr ModuleInfo kInfo{"filter", "0.1.0", "", "", {}, {}, {}};
+  return kInfo;
+}
+
 void toBusPose(const mhkf::PoseHypotheses& in, PoseHypotheses& out) {
   out.stamp_us = in.stamp_us;
   out.player = in.player;
@@ -23,11 +28,6 @@ FilterModule::FilterModule(const mhkf::MhkfParams& params, std::uint8_t player, 
     : module_(params, player), player_(player), pickup_signal_(pickup_signal) {
   heading_.p.assign(static_cast<std::size_t>(heading_bins), 1.0f / static_cast<float>(heading_bins));
   out_.player = player;
-  info_ = ModuleInfo{"filter", "0.1.0",
-                     {port<HeadingLikelihood>("natlm/heading", "this robot's heading likelihood")},
-                     {port<PoseHypotheses>("natlm/pose", "weighted pose Gaussians")},
-                     {{"filter.config", "path", 0, 0, "config/mhkf.yml"},
-                      {"filter.pickup_signal", "bool", 0, 1, "pass the referee's pick-up to the filter"}}};
 }
 
 void FilterModule::connect(Bus& bus) {

@@ -11,6 +11,11 @@
 
 namespace natlm::demo {
 
+const ModuleInfo& PerceptionModule::info() const {
+  static constexpr ModuleInfo kInfo{"perception", "0.1.0", "", "", {}, {}, {}};
+  return kInfo;
+}
+
 PerceptionModule::PerceptionModule(const sim::World& world, const sim::SimParams& params, std::uint8_t player,
                                    double band_half_px, std::uint64_t seed, int max_occluders)
     : params_(params),
@@ -21,10 +26,6 @@ PerceptionModule::PerceptionModule(const sim::World& world, const sim::SimParams
       player_(player),
       band_half_px_(band_half_px) {
   occluders_.reserve(static_cast<std::size_t>(std::max(0, max_occluders)));
-  info_ = ModuleInfo{"perception", "0.1.0",
-                     {},
-                     {port<CameraFrame>("natlm/camera", "horizon band of the simulated camera (in-process)")},
-                     {{"band_half_px", "px", 1, 500, "rows rendered either side of the kinematic horizon"}}};
 }
 
 void PerceptionModule::setPose(const sim::RobotPose& camera, double head_yaw_deg,

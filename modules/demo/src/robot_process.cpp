@@ -83,10 +83,10 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
-/// The team_summary plugin's config with this robot's player number, and with the survey's share
+/// The team_summary plugin's config with the survey's share
 /// taken from the team's message budget (survey.max_messages for each robot the budget counts):
 /// both kinds of message count against the league's 1200 per team per game.
-Config teamConfig(const std::string& path, int robot, const SurveyParams& survey) {
+Config teamConfig(const std::string& path, const SurveyParams& survey) {
   const std::string original = readText(path);
   const Config budget = Config::fromString(original, path).section("budget");
   const int total = budget.integer("team_messages_per_game", 1, 100000);
@@ -96,30 +96,25 @@ Config teamConfig(const std::string& path, int robot, const SurveyParams& survey
                       ") leaves no budget.team_messages_per_game for team summaries");
   std::istringstream in(original);
   std::string line, text;
-  bool replaced = false, budget_replaced = false;
+  bool budget_replaced = false;
   while (std::getline(in, line)) {
-    if (line.rfind("player:", 0) == 0) {
-      line = "player: " + std::to_string(robot);
-      replaced = true;
-    }
     if (line.rfind("  team_messages_per_game:", 0) == 0) {
       line = "  team_messages_per_game: " + std::to_string(total - share);
       budget_replaced = true;
     }
     text += line + "\n";
   }
-  if (!replaced) throw ConfigError(path + ": key 'player' is missing");
   // The survey's share must come off the summaries' budget, or the team would overspend.
   if (share > 0 && !budget_replaced)
     throw ConfigError(path + ": 'budget.team_messages_per_game' must be a line of its own, indented two spaces");
   return Config::fromString(text, path);
 }
 
-Config headingConfig(const DemoParams& p, const std::string& ring, int robot) {
-  std::string y = "%YAML:1.0\n---\nplayer: " + std::to_string(robot) + "\nmethod: \"" + p.heading_method +
+Config headingConfig(const DemoParams& p, const std::string& ring) {
+  std::string y = "%YAML:1.0\n---\nmethod: \"" + p.heading_method +
                   "\"\nring: \"" + std::filesystem::absolute(ring).string() + "\"\nhorizon_config: \"" +
                   p.horizon_config + "\"\nheading_config: \"" + p.heading_config + "\"\n";
-  return Config::fromString(y, "demo heading config (robot " + std::to_string(robot) + ")");
+  return Config::fromString(y, "demo heading config");
 }
 
 }  // namespace
@@ -150,7 +145,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
 
   // The survey before kick-off (survey.hpp): the team's landmark map from every robot's views.
-  const auto team_no = static_cast<std::uint8_t>(Config::load(p.team_config).integer("team", 0, 255));
+  const std::uint8_t team_no = 0;  // the demo team
   if (p.survey.enabled) {
     dds::TeamPayloadLinkOptions lo;
     lo.profile_files = {p.team_profile_file, p.survey.profile_file};
@@ -203,9 +198,10 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
     std::cerr << "robot " << o.robot << ": " << mhkf::applyRingDistances(mp, ring_file.distance_m) << "\n";
 
   const auto dirs = runtime::defaultPluginDirs();
-  runtime::LoadedModule heading = runtime::createModule("heading", dirs, headingConfig(p, o.ring, o.robot));
+  const RobotIdentity identity{team_no, player};
+  runtime::LoadedModule heading = runtime::createModule("heading", dirs, headingConfig(p, o.ring), identity);
   runtime::LoadedModule team =
-      runtime::createModule("team_summary", dirs, teamConfig(p.team_config, o.robot, p.survey));
+      runtime::createModule("team_summary", dirs, teamConfig(p.team_config, p.survey), identity);
   PerceptionModule perception(world, sp, player, band_half_px,
                               o.seed * 1000003ULL + static_cast<std::uint64_t>(o.robot));
   FilterModule filter(mp, player, bins, p.pickup_signal);

@@ -6,16 +6,26 @@
 
 namespace natlm::runtime {
 
+inline constexpr PortInfo kEchoInputs[] = {port<HeadingLikelihood>("in", 0.0, "any heading likelihood")};
+inline constexpr PortInfo kEchoOutputs[] = {
+    port<HeadingLikelihood>("out", 0.0, "the latest input, unchanged")};
+inline constexpr ParameterInfo kEchoParameters[] = {
+    {"max_age_ms", "ms", 0, 60000, "inputs older than this at tick time are not echoed (0: no limit)"}};
+inline constexpr ModuleInfo kEchoModule{"echo",
+                                        "0.2.0",
+                                        "republishes the latest heading likelihood",
+                                        "runtime/echo.yml",
+                                        kEchoInputs,
+                                        kEchoOutputs,
+                                        kEchoParameters};
+
 class EchoModule final : public Module {
  public:
-  explicit EchoModule(const Config& c) : max_age_us_(static_cast<std::int64_t>(c.number("max_age_ms", 0.0, 60000.0) * 1000.0)) {
-    info_ = ModuleInfo{"echo", "0.1.0",
-                       {port<HeadingLikelihood>("in", "any heading likelihood")},
-                       {port<HeadingLikelihood>("out", "the latest input, unchanged")},
-                       {{"max_age_ms", "ms", 0, 60000, "inputs older than this at tick time are not echoed (0: no limit)"}}};
+  EchoModule(const Config& c, const RobotIdentity&)
+      : max_age_us_(static_cast<std::int64_t>(c.number("max_age_ms", 0.0, 60000.0) * 1000.0)) {
     latest_.p.reserve(3600);
   }
-  [[nodiscard]] const ModuleInfo& info() const override { return info_; }
+  [[nodiscard]] const ModuleInfo& info() const override { return kEchoModule; }
   void connect(Bus& bus) override {
     bus.subscribe<HeadingLikelihood>("in", [this](const HeadingLikelihood& h) {
       // Every field (the camera's yaw too); the bins within the reserved capacity: no allocation.
@@ -33,7 +43,6 @@ class EchoModule final : public Module {
   }
 
  private:
-  ModuleInfo info_;
   std::int64_t max_age_us_;
   HeadingLikelihood latest_;
   bool fresh_ = false;
@@ -41,4 +50,4 @@ class EchoModule final : public Module {
 
 }  // namespace natlm::runtime
 
-NATLM_REGISTER_MODULE(natlm::runtime::EchoModule, "echo", "0.1.0");
+NATLM_REGISTER_MODULE(natlm::runtime::EchoModule, natlm::runtime::kEchoModule);

@@ -9,23 +9,30 @@
 
 namespace natlm::runtime {
 
+inline constexpr PortInfo kSyntheticHeadingOutputs[] = {port<HeadingLikelihood>(
+    "natlm/heading", 0.0, "a turning von Mises peak over a uniform floor, once per tick")};
+inline constexpr ParameterInfo kSyntheticHeadingParameters[] = {
+    {"turn_deg_per_s", "deg/s", -720, 720, "how fast the peak turns"},
+    {"kappa", "", 0, 5000, "von Mises concentration of the peak"},
+    {"peak_weight", "", 0, 1, "mass of the peak; the rest is uniform"}};
+inline constexpr ModuleInfo kSyntheticHeadingModule{"synthetic_heading",
+                                                    "0.2.0",
+                                                    "a stand-in heading source",
+                                                    "runtime/synthetic_heading.yml",
+                                                    {},
+                                                    kSyntheticHeadingOutputs,
+                                                    kSyntheticHeadingParameters};
+
 class SyntheticHeadingModule final : public Module {
  public:
-  explicit SyntheticHeadingModule(const Config& c)
-      : player_(static_cast<std::uint8_t>(c.integer("player", 1, 7))),
-        turn_deg_per_s_(c.number("turn_deg_per_s", -720.0, 720.0)),
+  SyntheticHeadingModule(const Config& c, const RobotIdentity& robot)
+      : turn_deg_per_s_(c.number("turn_deg_per_s", -720.0, 720.0)),
         kappa_(c.number("kappa", 0.0, 5000.0)),
         peak_weight_(c.number("peak_weight", 0.0, 1.0)) {
-    info_ = ModuleInfo{"synthetic_heading", "0.1.0", {},
-                       {port<HeadingLikelihood>("natlm/heading", "a turning von Mises peak over a uniform floor")},
-                       {{"player", "", 1, 7, "player number written into the samples"},
-                        {"turn_deg_per_s", "deg/s", -720, 720, "how fast the peak turns"},
-                        {"kappa", "", 0, 5000, "von Mises concentration of the peak"},
-                        {"peak_weight", "", 0, 1, "mass of the peak; the rest is uniform"}}};
     out_.p.resize(360);
-    out_.player = player_;
+    out_.player = robot.player;
   }
-  [[nodiscard]] const ModuleInfo& info() const override { return info_; }
+  [[nodiscard]] const ModuleInfo& info() const override { return kSyntheticHeadingModule; }
   void connect(Bus&) override {}
   void tick(Bus& bus, std::int64_t now_us) override {
     if (start_us_ == 0) start_us_ = now_us;
@@ -41,15 +48,14 @@ class SyntheticHeadingModule final : public Module {
     out_.stamp_us = now_us;
     out_.confidence = static_cast<float>(peak_weight_);
     out_.n_modes = 1;
-    out_.modes[0] = HeadingMode{static_cast<float>(centre < 0 ? centre + 360.0 : centre), static_cast<float>(peak_weight_),
-                                static_cast<float>(kappa_ > 0 ? 180.0 / std::numbers::pi / std::sqrt(kappa_) : 180.0)};
+    out_.modes[0] = HeadingMode{
+        static_cast<float>(centre < 0 ? centre + 360.0 : centre), static_cast<float>(peak_weight_),
+        static_cast<float>(kappa_ > 0 ? 180.0 / std::numbers::pi / std::sqrt(kappa_) : 180.0)};
     if (out_.modes[0].centre_heading_deg >= 360.0f) out_.modes[0].centre_heading_deg = 0.0f;
     bus.publish("natlm/heading", out_);
   }
 
  private:
-  ModuleInfo info_;
-  std::uint8_t player_;
   double turn_deg_per_s_, kappa_, peak_weight_;
   std::int64_t start_us_ = 0;
   HeadingLikelihood out_;
@@ -57,4 +63,4 @@ class SyntheticHeadingModule final : public Module {
 
 }  // namespace natlm::runtime
 
-NATLM_REGISTER_MODULE(natlm::runtime::SyntheticHeadingModule, "synthetic_heading", "0.1.0");
+NATLM_REGISTER_MODULE(natlm::runtime::SyntheticHeadingModule, natlm::runtime::kSyntheticHeadingModule);

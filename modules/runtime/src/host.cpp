@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
@@ -11,12 +12,39 @@
 
 namespace natlm::runtime {
 
+namespace {
+
+/// The system topic a module's port name becomes under its remap.
+std::string_view resolved(const ModuleSpec& spec, std::string_view topic) {
+  const auto it = spec.remap.find(topic);
+  return it == spec.remap.end() ? topic : std::string_view(it->second);
+}
+
+/// A remap must rename a topic the module declares (a misspelled `from` would wire nothing).
+void checkRemaps(const ModuleSpec& spec, const ModuleInfo& info) {
+  for (const auto& [from, to] : spec.remap) {
+    bool declared = false;
+    std::string topics;
+    for (const auto* ports : {&info.inputs, &info.outputs})
+      for (const PortInfo& p : *ports) {
+        declared = declared || p.topic == from;
+        topics += (topics.empty() ? "" : ", ") + std::string(p.topic);
+      }
+    if (!declared)
+      throw ConfigError("module '" + spec.name + "': remap from '" + from + "': module " +
+                        std::string(info.name) +
+                        " declares no such topic (its topics: " + (topics.empty() ? "none" : topics) + ")");
+  }
+}
+
+}  // namespace
+
 struct Host::Instance {
   ModuleSpec spec;
   LoadedModule loaded;
   std::unique_ptr<RemappingBus> bus;
-  std::chrono::steady_clock::duration period{};
-  std::chrono::steady_clock::time_point next{};
+  std::int64_t period_us = 0;
+  std::int64_t next_us = 0;
   std::chrono::steady_clock::duration budget{};
   // tick costs: since the start, and since the last status line
   std::uint64_t ticks = 0, over = 0, line_ticks = 0, line_over = 0;
@@ -34,18 +62,33 @@ Host::Host(const HostConfig& config) : config_(config) {
     auto inst = std::make_unique<Instance>();
     inst->spec = spec;
     try {
-      inst->loaded = createModule(spec.plugin, dirs, Config::load(spec.config.string()));
+      inst->loaded = createModule(spec.plugin, dirs, Config::load(spec.config.string()), config.robot);
     } catch (const std::exception& e) {
       throw std::runtime_error("module '" + spec.name + "': " + e.what());
     }
+    checkRemaps(spec, inst->loaded.module->info());
     inst->bus = std::make_unique<RemappingBus>(*bus_, spec.remap);
-    inst->period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(1.0 / spec.rate_hz));
+    inst->period_us = std::max<std::int64_t>(1, std::llround(1e6 / spec.rate_hz));
     inst->budget = spec.budget_ms > 0.0 ? std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                               std::chrono::duration<double, std::milli>(spec.budget_ms))
-                                        : inst->period;
+                                        : std::chrono::microseconds(inst->period_us);
     instances_.push_back(std::move(inst));
   }
+  // Inputs no module here publishes: the firmware (Host::bus()) or another process over DDS must.
+  for (const auto& inst : instances_)
+    for (const PortInfo& in : inst->loaded.module->info().inputs) {
+      const std::string_view topic = resolved(inst->spec, in.topic);
+      bool fed = false;
+      for (const auto& other : instances_)
+        for (const PortInfo& out : other->loaded.module->info().outputs)
+          fed = fed || (other != inst && resolved(other->spec, out.topic) == topic);
+      if (fed) continue;
+      const bool remote = remote_ != nullptr && dds::ddsSupports(in.type);
+      wiring_notes_.push_back("module '" + inst->spec.name + "': input " + std::string(topic) + " (" +
+                              std::string(in.type) + ") is published by no module of this host" +
+                              (remote ? ": it must come over DDS or from the firmware"
+                                      : ": the firmware must publish it on the host's bus"));
+    }
   // Connect after every module exists, so a module's first publish finds its subscribers.
   for (auto& inst : instances_) inst->loaded.module->connect(*inst->bus);
 }
@@ -55,6 +98,7 @@ Host::~Host() = default;
 Bus& Host::bus() { return *bus_; }
 std::size_t Host::moduleCount() const { return instances_.size(); }
 const ModuleInfo& Host::moduleInfo(std::size_t i) const { return instances_.at(i)->loaded.module->info(); }
+const std::string& Host::moduleName(std::size_t i) const { return instances_.at(i)->spec.name; }
 
 ModuleTiming Host::timing(std::size_t i) const {
   const Instance& inst = *instances_.at(i);
@@ -104,6 +148,28 @@ std::string Host::statusLine(double elapsed_s, double period_s) {
   return line;
 }
 
+void Host::step(std::int64_t now_us) {
+  for (auto& inst : instances_) {
+    if (inst->ticks == 0 && inst->next_us == 0) inst->next_us = now_us;
+    if (now_us < inst->next_us) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    inst->loaded.module->tick(*inst->bus, now_us);
+    const auto took = std::chrono::steady_clock::now() - t0;
+    const bool over = took > inst->budget;
+    ++inst->ticks;
+    ++inst->line_ticks;
+    inst->over += over;
+    inst->line_over += over;
+    inst->total += took;
+    inst->line_total += took;
+    inst->longest = std::max(inst->longest, took);
+    inst->line_longest = std::max(inst->line_longest, took);
+    inst->next_us += inst->period_us;
+    if (inst->next_us <= now_us) inst->next_us = now_us + inst->period_us;  // fell behind: skip, do not burst
+  }
+  bus_->poll();
+}
+
 void Host::run(double seconds, const std::atomic<bool>& stop, std::ostream* status) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -114,38 +180,39 @@ void Host::run(double seconds, const std::atomic<bool>& stop, std::ostream* stat
   const auto status_period =
       std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(config_.status_period_s));
   auto next_status = start + status_period;
-  for (auto& inst : instances_) inst->next = start;
+  if (status != nullptr)
+    for (const auto& note : wiring_notes_) *status << "natlm run: " << note << std::endl;
+  bool first_status = true;
+  // The host clock: the system clock (stamps comparable across processes), scheduled by the
+  // steady clock's elapsed time so that a system clock step does not stall or burst the ticks.
+  const auto system_start_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                                   std::chrono::system_clock::now().time_since_epoch())
+                                   .count();
   while (!stop.load() && clock::now() < end) {
     const auto now = clock::now();
-    const auto now_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                            std::chrono::system_clock::now().time_since_epoch())
-                            .count();
-    for (auto& inst : instances_) {
-      if (now < inst->next) continue;
-      const auto t0 = clock::now();
-      inst->loaded.module->tick(*inst->bus, now_us);
-      const auto took = clock::now() - t0;
-      const bool over = took > inst->budget;
-      ++inst->ticks;
-      ++inst->line_ticks;
-      inst->over += over;
-      inst->line_over += over;
-      inst->total += took;
-      inst->line_total += took;
-      inst->longest = std::max(inst->longest, took);
-      inst->line_longest = std::max(inst->line_longest, took);
-      inst->next += inst->period;
-      if (inst->next < now) inst->next = now + inst->period;  // fell behind: skip, do not burst
-    }
-    bus_->poll();
+    step(system_start_us + std::chrono::duration_cast<std::chrono::microseconds>(now - start).count());
     if (status != nullptr && now >= next_status) {
+      if (first_status) {  // an input nobody fed in a whole status period: say which
+        first_status = false;
+        for (const auto& inst : instances_)
+          for (const PortInfo& in : inst->loaded.module->info().inputs) {
+            const std::string_view topic = resolved(inst->spec, in.topic);
+            if (bus_->stats(topic).received == 0)
+              *status << "natlm run: module '" << inst->spec.name << "': nothing arrived on " << topic << " ("
+                      << in.type << ") in " << config_.status_period_s << " s" << std::endl;
+          }
+      }
       *status << statusLine(std::chrono::duration<double>(now - start).count(), config_.status_period_s)
               << std::endl;
       next_status += status_period;
     }
     // Sleep until the next tick, waking early for DDS data.
+    const std::int64_t now_us =
+        system_start_us + std::chrono::duration_cast<std::chrono::microseconds>(clock::now() - start).count();
     auto wake = std::min(end, next_status);
-    for (const auto& inst : instances_) wake = std::min(wake, inst->next);
+    for (const auto& inst : instances_)
+      wake = std::min(
+          wake, clock::now() + std::chrono::microseconds(std::max<std::int64_t>(0, inst->next_us - now_us)));
     const auto wait = std::max(clock::duration::zero(), wake - clock::now());
     const auto capped = std::min<clock::duration>(wait, std::chrono::milliseconds(50));  // re-check stop
     if (remote_)

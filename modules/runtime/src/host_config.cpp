@@ -24,6 +24,9 @@ HostConfig HostConfig::load(const std::string& path) {
   const Config c = Config::load(path);
   const auto base = std::filesystem::absolute(path).parent_path();
   HostConfig h;
+  const Config robot = c.section("robot");
+  h.robot.team = static_cast<std::uint8_t>(robot.integer("team", 0, 255));
+  h.robot.player = static_cast<std::uint8_t>(robot.integer("player", 1, 7));
   h.status_period_s = c.number("status_period_s", 0.05, 3600.0);
   const cv::FileNode dirs = c.node()["plugin_dirs"];
   if (dirs.empty() || !dirs.isSeq())
@@ -35,8 +38,12 @@ HostConfig HostConfig::load(const std::string& path) {
   const std::string bus = c.string("bus");
   if (bus == "dds") {
     h.dds = dds::DdsBusOptions::fromConfig(c.section("dds"), base.string());
+    h.dds->team = h.robot.team;
     h.verify = h.dds->verify;
-    if (c.has("team_dds")) h.team_dds = dds::DdsBusOptions::fromConfig(c.section("team_dds"), base.string());
+    if (c.has("team_dds")) {
+      h.team_dds = dds::DdsBusOptions::fromConfig(c.section("team_dds"), base.string());
+      h.team_dds->team = h.robot.team;
+    }
   } else if (bus != "inprocess") {
     throw ConfigError(path + ": key 'bus' must be 'dds' or 'inprocess', not '" + bus + "'");
   }

@@ -1,6 +1,7 @@
 // Plugin loading with Boost.DLL (plugin_library.hpp).
 #include "natlm/runtime/plugin_library.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -25,24 +26,27 @@ std::shared_ptr<PluginLibrary> PluginLibrary::load(const std::filesystem::path& 
   if (ec) throw PluginError("plugin library " + path.string() + " could not be loaded: " + ec.message());
   auto& lib = p->handle_->lib;
   if (!lib.has("natlm_plugin_abi") || !lib.has("natlm_plugin_entry"))
-    throw PluginError("plugin library " + path.string() +
-                      " has no natlm entry point (symbols natlm_plugin_abi / natlm_plugin_entry): "
-                      "is NATLM_REGISTER_MODULE the last line of its module and was it built with natlm_add_plugin?");
+    throw PluginError(
+        "plugin library " + path.string() +
+        " has no natlm entry point (symbols natlm_plugin_abi / natlm_plugin_entry): "
+        "is NATLM_REGISTER_MODULE the last line of its module and was it built with natlm_add_plugin?");
   // The ABI number first: it is a plain function whatever else changed.
   const std::uint32_t abi = lib.get_alias<std::uint32_t()>("natlm_plugin_abi")();
   if (abi != kPluginAbiVersion) {
     std::ostringstream s;
-    s << "plugin library " << path.string() << " was built for natlm plugin ABI " << abi << ", this host speaks ABI "
-      << kPluginAbiVersion << ": rebuild the plugin against this natlm";
+    s << "plugin library " << path.string() << " was built for natlm plugin ABI " << abi
+      << ", this host speaks ABI " << kPluginAbiVersion << ": rebuild the plugin against this natlm";
     throw PluginError(s.str());
   }
   p->entry_ = lib.get_alias<const PluginEntry*()>("natlm_plugin_entry")();
-  if (p->entry_ == nullptr || p->entry_->create == nullptr || p->entry_->abi_version != kPluginAbiVersion)
+  if (p->entry_ == nullptr || p->entry_->create == nullptr || p->entry_->info == nullptr ||
+      p->entry_->abi_version != kPluginAbiVersion)
     throw PluginError("plugin library " + path.string() + " returned an invalid entry");
   return p;
 }
 
-std::filesystem::path findPlugin(const std::string& name_or_path, const std::vector<std::filesystem::path>& dirs) {
+std::filesystem::path findPlugin(const std::string& name_or_path,
+                                 const std::vector<std::filesystem::path>& dirs) {
   const std::filesystem::path direct(name_or_path);
   if (name_or_path.find('/') != std::string::npos || direct.extension() == ".so") {
     if (!std::filesystem::exists(direct)) throw PluginError("plugin library not found: " + name_or_path);
@@ -55,7 +59,8 @@ std::filesystem::path findPlugin(const std::string& name_or_path, const std::vec
     if (std::filesystem::exists(candidate)) return candidate;
     searched += "\n  " + candidate.string();
   }
-  throw PluginError("plugin '" + name_or_path + "' not found; looked for:" + (searched.empty() ? std::string(" (no plugin dirs)") : searched));
+  throw PluginError("plugin '" + name_or_path + "' not found; looked for:" +
+                    (searched.empty() ? std::string(" (no plugin dirs)") : searched));
 }
 
 std::vector<std::filesystem::path> defaultPluginDirs() {
@@ -79,17 +84,45 @@ std::vector<std::filesystem::path> defaultPluginDirs() {
   return dirs;
 }
 
+std::vector<std::filesystem::path> listPlugins(const std::vector<std::filesystem::path>& dirs) {
+  std::vector<std::filesystem::path> found;
+  std::vector<std::string> names;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(d, ec)) continue;
+    std::vector<std::filesystem::path> here;
+    for (const auto& e : std::filesystem::directory_iterator(d, ec)) {
+      const std::string f = e.path().filename().string();
+      if (f.starts_with("libnatlm_plugin_") && f.ends_with(".so")) here.push_back(e.path());
+    }
+    std::sort(here.begin(), here.end());
+    for (const auto& path : here) {  // the first folder that has a name wins, as in findPlugin
+      const std::string f = path.filename().string();
+      if (std::find(names.begin(), names.end(), f) != names.end()) continue;
+      names.push_back(f);
+      found.push_back(path);
+    }
+  }
+  return found;
+}
+
 LoadedModule createModule(const std::string& name_or_path, const std::vector<std::filesystem::path>& dirs,
-                          const Config& config) {
+                          const Config& config, const RobotIdentity& robot) {
   LoadedModule m;
   for (const PluginEntry* e : staticModules()) {
-    if (name_or_path == e->name) {
-      m.module = e->create(config);
+    if (name_or_path == e->info->name) {
+      m.module = e->create(config, robot);
       return m;
     }
   }
   m.library = PluginLibrary::load(findPlugin(name_or_path, dirs));
-  m.module = m.library->entry().create(config);
+  const ModuleInfo& info = *m.library->entry().info;
+  // Loaded by name, the file must hold the module of that name (a renamed or mixed-up library).
+  if (name_or_path.find('/') == std::string::npos && !name_or_path.ends_with(".so") &&
+      info.name != name_or_path)
+    throw PluginError("plugin library " + m.library->path().string() + " holds module '" +
+                      std::string(info.name) + "', not '" + name_or_path + "'");
+  m.module = m.library->entry().create(config, robot);
   return m;
 }
 

@@ -1,7 +1,9 @@
 // natlm run --config FILE [--seconds S]: the host (host.hpp) as a command. Stops cleanly on
 // SIGINT / SIGTERM: the loop finishes its cycle, modules and participants are torn down in order.
+// natlm run --list-modules: every plugin's declaration (module.hpp), without running anything.
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 
 #include "natlm/cli/options.hpp"
@@ -13,17 +15,76 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop.store(true); }
 
+std::string range(const natlm::ParameterInfo& p) {
+  if (p.min == 0.0 && p.max == 0.0) return p.unit.empty() ? "" : std::string(p.unit);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%g..%g%s%s", p.min, p.max, p.unit.empty() ? "" : " ",
+                std::string(p.unit).c_str());
+  return buf;
+}
+
+void describe(const natlm::ModuleInfo& m, const std::string& where, std::ostream& out) {
+  out << m.name << " " << m.version << ": " << m.summary << "\n  plugin  " << where << "\n  config  "
+      << m.config << "\n";
+  char buf[256];
+  for (const auto* ports : {&m.inputs, &m.outputs})
+    for (const natlm::PortInfo& p : *ports) {
+      const std::string rate =
+          p.rate_hz > 0.0 ? std::to_string(static_cast<int>(p.rate_hz + 0.5)) + " Hz" : "events";
+      std::snprintf(buf, sizeof buf, "  %-6s  %-22s %-18s %-7s ", ports == &m.inputs ? "in" : "out",
+                    std::string(p.topic).c_str(), std::string(p.type).c_str(), rate.c_str());
+      out << buf << p.description << "\n";
+    }
+  for (const natlm::ParameterInfo& p : m.parameters) {
+    std::snprintf(buf, sizeof buf, "  param   %-30s %-16s ", std::string(p.key).c_str(), range(p).c_str());
+    out << buf << p.description << "\n";
+  }
+}
+
+int listModules() {
+  for (const natlm::PluginEntry* e : natlm::staticModules())
+    describe(*e->info, "(linked into natlm)", std::cout);
+  const auto dirs = natlm::runtime::defaultPluginDirs();
+  const auto plugins = natlm::runtime::listPlugins(dirs);
+  int failed = 0;
+  for (const auto& path : plugins) {
+    try {
+      const auto lib = natlm::runtime::PluginLibrary::load(path);
+      describe(*lib->entry().info, path.string(), std::cout);
+    } catch (const std::exception& e) {
+      std::cerr << "natlm run: " << e.what() << "\n";
+      ++failed;
+    }
+  }
+  if (plugins.empty()) {
+    std::cerr << "natlm run: no plugins found in:";
+    for (const auto& d : dirs) std::cerr << " " << d.string();
+    std::cerr << "\n";
+    return 1;
+  }
+  return failed == 0 ? 0 : 1;
+}
+
 int run(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;
   po::options_description desc("natlm run");
   std::string config;
   double seconds = 0.0;
-  bool quiet = false;
-  desc.add_options()("config,c", po::value(&config)->required(), "runtime config (config/runtime/*.yml)")(
-      "seconds,s", po::value(&seconds)->default_value(0.0), "stop after this many seconds (0: until SIGINT/SIGTERM)")(
-      "quiet,q", po::bool_switch(&quiet), "no status lines");
+  bool quiet = false, list = false;
+  desc.add_options()("config,c", po::value(&config), "runtime config (config/runtime/*.yml)")(
+      "seconds,s", po::value(&seconds)->default_value(0.0),
+      "stop after this many seconds (0: until SIGINT/SIGTERM)")("quiet,q", po::bool_switch(&quiet),
+                                                                "no status lines")(
+      "list-modules", po::bool_switch(&list),
+      "print every plugin's declaration (inputs, outputs, parameters)");
   po::variables_map vm;
-  if (auto rc = natlm::cli::parseOptions(args, desc, vm, "natlm run --config FILE [--seconds S]")) return *rc;
+  const char* usage = "natlm run --config FILE [--seconds S] | natlm run --list-modules";
+  if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
+  if (list) return listModules();
+  if (config.empty()) {
+    std::cerr << "natlm: the option '--config' is required\nusage: " << usage << "\n(see --help)\n";
+    return 2;
+  }
   struct sigaction sa {};
   sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);
@@ -32,7 +93,8 @@ int run(const std::vector<std::string>& args) {
   natlm::runtime::Host host(natlm::runtime::HostConfig::load(config));
   std::cout << "natlm run: " << host.moduleCount() << " module(s):";
   for (std::size_t i = 0; i < host.moduleCount(); ++i)
-    std::cout << " " << host.moduleInfo(i).name << " " << host.moduleInfo(i).version;
+    std::cout << " " << host.moduleName(i) << " (" << host.moduleInfo(i).name << " "
+              << host.moduleInfo(i).version << ")";
   std::cout << std::endl;
   host.run(seconds, g_stop, quiet ? nullptr : &std::cout);
   std::cout << "natlm run: stopped" << (g_stop.load() ? " (signal)" : "") << std::endl;

@@ -1,8 +1,8 @@
 #pragma once
 // The plugin ABI: how a module library tells a host what it holds. One registration line, the last
-// line of the module's .cpp:
+// line of the module's .cpp, naming the class and its declaration (module.hpp):
 //
-//   NATLM_REGISTER_MODULE(natlm::heading::HeadingModule, "heading", "0.1.0");
+//   NATLM_REGISTER_MODULE(natlm::heading::HeadingModule, natlm::heading::kHeadingModule);
 //
 // Built into a host statically, the line adds the module to natlm::staticModules(). Built as a
 // shared-library plugin (compile definition NATLM_BUILDING_PLUGIN, see
@@ -21,13 +21,13 @@
 
 namespace natlm {
 
-inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: CameraFrame carries occluder boxes
+/// Changes whenever Module, Bus, Config, PluginEntry or a representation changes layout.
+inline constexpr std::uint32_t kPluginAbiVersion = 3;
 
 struct PluginEntry {
   std::uint32_t abi_version;  ///< first member, never moves
-  const char* name;           ///< module name, e.g. "heading"
-  const char* version;        ///< module version, e.g. "0.1.0"
-  std::unique_ptr<Module> (*create)(const Config& config);
+  const ModuleInfo* info;     ///< the module's declaration: name, version, ports, parameters
+  std::unique_ptr<Module> (*create)(const Config& config, const RobotIdentity& robot);
 };
 
 /// Modules linked into this executable (registered by NATLM_REGISTER_MODULE without
@@ -52,19 +52,21 @@ inline bool registerStaticModule(const PluginEntry* entry) {
 
 // Everything the macro defines has internal linkage (unnamed namespace), so several modules can be
 // linked into one executable without clashing.
-#define NATLM_PLUGIN_DEFINE_ENTRY(Class, name, version)                                              \
+#define NATLM_PLUGIN_DEFINE_ENTRY(Class, declaration)                                                \
   namespace {                                                                                        \
   namespace natlm_plugin_detail {                                                                    \
-  std::unique_ptr<::natlm::Module> create(const ::natlm::Config& c) { return std::make_unique<Class>(c); } \
-  const ::natlm::PluginEntry kEntry{NATLM_PLUGIN_ABI_VALUE, name, version, &create};                 \
+  std::unique_ptr<::natlm::Module> create(const ::natlm::Config& c, const ::natlm::RobotIdentity& r) { \
+    return std::make_unique<Class>(c, r);                                                            \
+  }                                                                                                  \
+  const ::natlm::PluginEntry kEntry{NATLM_PLUGIN_ABI_VALUE, &(declaration), &create};               \
   }                                                                                                  \
   }
 
 #ifdef NATLM_BUILDING_PLUGIN
 #include <boost/dll/alias.hpp>
 // Alias names must differ from the function names (Boost.DLL: the same name compiles, then crashes).
-#define NATLM_REGISTER_MODULE(Class, name, version)                                                  \
-  NATLM_PLUGIN_DEFINE_ENTRY(Class, name, version)                                                    \
+#define NATLM_REGISTER_MODULE(Class, declaration)                                                    \
+  NATLM_PLUGIN_DEFINE_ENTRY(Class, declaration)                                                      \
   namespace {                                                                                        \
   namespace natlm_plugin_detail {                                                                    \
   std::uint32_t abiVersion() { return NATLM_PLUGIN_ABI_VALUE; }                                      \
@@ -74,8 +76,8 @@ inline bool registerStaticModule(const PluginEntry* entry) {
   BOOST_DLL_ALIAS(natlm_plugin_detail::abiVersion, natlm_plugin_abi)                                 \
   BOOST_DLL_ALIAS(natlm_plugin_detail::entry, natlm_plugin_entry)
 #else
-#define NATLM_REGISTER_MODULE(Class, name, version)                                                  \
-  NATLM_PLUGIN_DEFINE_ENTRY(Class, name, version)                                                    \
+#define NATLM_REGISTER_MODULE(Class, declaration)                                                    \
+  NATLM_PLUGIN_DEFINE_ENTRY(Class, declaration)                                                      \
   namespace {                                                                                        \
   namespace natlm_plugin_detail {                                                                    \
   [[maybe_unused]] const bool kRegistered = ::natlm::registerStaticModule(&kEntry);                  \

@@ -20,7 +20,7 @@ class FilterModule final : public Module {
  public:
   FilterModule(const mhkf::MhkfParams& params, std::uint8_t player, int heading_bins, bool pickup_signal);
 
-  [[nodiscard]] const ModuleInfo& info() const override { return info_; }
+  [[nodiscard]] const ModuleInfo& info() const override;
   void connect(Bus& bus) override;
   void tick(Bus& bus, std::int64_t now_us) override;
 
@@ -35,7 +35,6 @@ class FilterModule final : public Module {
   [[nodiscard]] std::uint64_t foreignHeadings() const { return foreign_headings_; }
 
  private:
-  ModuleInfo info_;
   mhkf::MhkfModule module_;
   std::uint8_t player_;
   bool pickup_signal_;

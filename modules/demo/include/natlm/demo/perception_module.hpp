@@ -26,7 +26,7 @@ class PerceptionModule final : public Module {
   PerceptionModule(const sim::World& world, const sim::SimParams& params, std::uint8_t player, double band_half_px,
                    std::uint64_t seed, int max_occluders = 8);
 
-  [[nodiscard]] const ModuleInfo& info() const override { return info_; }
+  [[nodiscard]] const ModuleInfo& info() const override;
   void connect(Bus&) override {}
   /// Renders the band for the pose set last and publishes the frame (stamped `now_us`).
   void tick(Bus& bus, std::int64_t now_us) override;
@@ -38,7 +38,6 @@ class PerceptionModule final : public Module {
   [[nodiscard]] std::uint64_t framesPublished() const { return frames_; }
 
  private:
-  ModuleInfo info_;
   sim::SimParams params_;
   sim::Renderer renderer_;
   sim::StaticWorld truth_;  // what hides a robot from the detector

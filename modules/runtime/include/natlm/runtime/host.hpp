@@ -30,6 +30,7 @@ struct ModuleSpec {
 };
 
 struct HostConfig {
+  RobotIdentity robot;                             ///< `robot: {team, player}`: handed to every module
   std::vector<std::filesystem::path> plugin_dirs;  ///< searched before defaultPluginDirs()
   double status_period_s = 1.0;
   std::optional<dds::DdsBusOptions> dds;       ///< none: in-process only
@@ -37,8 +38,8 @@ struct HostConfig {
   VerifyContext verify;                        ///< in-process checks (known players, ...)
   std::vector<ModuleSpec> modules;
 
-  /// Reads config/runtime/*.yml (keys documented in config/runtime/demo_local.yml); relative
-  /// paths are relative to the file. Throws ConfigError naming the file and key.
+  /// Reads config/runtime/*.yml (keys documented in config/runtime/robot.yml); relative paths are
+  /// relative to the file. Throws ConfigError naming the file and key.
   static HostConfig load(const std::string& path);
 };
 
@@ -59,12 +60,24 @@ class Host {
   Host& operator=(const Host&) = delete;
 
   /// Ticks every module at its rate until `stop` is set or `seconds` passed (<= 0: no limit),
-  /// delivering DDS samples in between. Writes a status line per period to `status` (if set).
+  /// delivering DDS samples in between, on the system clock. Writes a status line per period to
+  /// `status` (if set), and once the wiring notes and any input on which nothing arrived in the
+  /// first status period.
   void run(double seconds, const std::atomic<bool>& stop, std::ostream* status);
+
+  /// One step of a caller's own loop (simulated time, a firmware's cycle): ticks, in config order,
+  /// every module whose next tick is due at `now_us` (the host clock, microseconds, never going
+  /// back), then delivers the DDS samples that arrived. The first call starts every module's clock.
+  void step(std::int64_t now_us);
 
   [[nodiscard]] Bus& bus();
   [[nodiscard]] std::size_t moduleCount() const;
   [[nodiscard]] const ModuleInfo& moduleInfo(std::size_t i) const;
+  /// Module i's instance name (`name:` in the config).
+  [[nodiscard]] const std::string& moduleName(std::size_t i) const;
+  /// What the wiring leaves to others, one line each: an input that no module of this host
+  /// publishes (the firmware, or another process over DDS, must).
+  [[nodiscard]] const std::vector<std::string>& wiringNotes() const { return wiring_notes_; }
   /// Module i's tick costs since the host started.
   [[nodiscard]] ModuleTiming timing(std::size_t i) const;
   /// One status line: per topic, samples/s published and received, drops, deadline misses, latency;
@@ -81,6 +94,7 @@ class Host {
   std::unique_ptr<dds::DdsBus> team_;
   std::unique_ptr<Bus> bus_;
   std::map<std::string, TopicStats, std::less<>> last_stats_;
+  std::vector<std::string> wiring_notes_;
   HostConfig config_;
 };
 

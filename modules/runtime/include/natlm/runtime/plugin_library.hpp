@@ -60,8 +60,13 @@ std::filesystem::path findPlugin(const std::string& name_or_path, const std::vec
 /// <dir of the executable>/../lib/natlm/plugins (build tree and install tree alike).
 std::vector<std::filesystem::path> defaultPluginDirs();
 
-/// Creates a module from a statically linked entry (staticModules()) or, failing that, a plugin.
+/// Every plugin file (libnatlm_plugin_*.so) in `dirs`, the first of each name, as findPlugin
+/// would pick it. Folders that do not exist are skipped.
+std::vector<std::filesystem::path> listPlugins(const std::vector<std::filesystem::path>& dirs);
+
+/// Creates a module from a statically linked entry (staticModules()) or, failing that, a plugin,
+/// for the robot `robot`. A plugin loaded by name must declare that name.
 LoadedModule createModule(const std::string& name_or_path, const std::vector<std::filesystem::path>& dirs,
-                          const Config& config);
+                          const Config& config, const RobotIdentity& robot = {});
 
 }  // namespace natlm::runtime
