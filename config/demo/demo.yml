@@ -2,10 +2,10 @@
 ---
 # natlm demo (modules/demo, docs/demo.md): one process per simulated robot. Paths are relative to
 # this file. Every key is required.
-perception:
-  every_n_frames: 1             # the heading module runs on every N-th camera frame (30 Hz / N), [1, 30]
-  band_margin_px: 3             # rows rendered beyond the horizon sampler's band, pixels, [0, 100]
-  occluders: 1                  # 1 = teammates are drawn into the frame at their true poses, 0 = not
+robot_config: "robot.yml"       # the firmware every robot runs: its modules, rates, topics and DDS participants
+referee:
+  pickup_signal: 1              # 1 = the referee's pick-up reaches the robot when it is kidnapped, 0 = withheld
+                                # (the filter must notice by itself; natlm demo --no-pickup)
 ring:
   distances: "truth"            # where the ring's distances come from - none | truth | map | floor:
                                 #  none: the ring has none; the filter uses config/mhkf.yml's constant room
@@ -39,21 +39,7 @@ survey:
   profile_file: "survey_dds.xml"         # QoS profiles of the survey topic natlm/team/survey
   writer_profile: "natlm_survey_writer"
   reader_profile: "natlm_survey_reader"
-heading:
-  method: "default"             # estimator - binning | xcorr | default
-  horizon_config: "../horizon.yml"   # horizon sampler parameters
-  heading_config: "../heading.yml"   # estimator parameters
-filter:
-  config: "../mhkf.yml"         # the filter's parameters
-  pickup_signal: 1              # 1 = the referee's pick-up reaches the filter (kidnapped()), 0 = it must notice
-team:
-  config: "../runtime/team_summary.yml"   # team_summary module and budget limiter (player is set per robot)
-  every_n_frames: 3             # team_summary ticks on every N-th frame (30 Hz / N), [1, 300]
 dds:
-  local_profile_file: "../dds/local.xml"  # a robot's own participant (natlm/heading, natlm/pose)
-  local_participant: "natlm_local_shm"    # natlm_local_shm | natlm_local_udp (loopback only)
-  team_profile_file: "../dds/team.xml"    # the team participant (natlm/team/*), unicast 127.0.0.1
-  team_participant: "natlm_team"
   discovery_timeout_s: 5.0      # a child waits this long for its readers before it starts, seconds, [0.1, 60]
   linger_s: 0.6                 # a child keeps receiving team samples this long after its last frame, seconds, [0, 10]
 plots:

@@ -1,9 +1,11 @@
-# natlm::mhkf — the multi-hypothesis Kalman filter (core + module class) and `natlm track`.
+# natlm::mhkf — the multi-hypothesis Kalman filter (the core), its firmware module and `natlm track`.
 natlm_add_module(NAME mhkf
   SOURCES src/field_model.cpp src/surround_distance.cpp src/params.cpp src/feature_model.cpp src/mhkf.cpp
-          src/mhkf_features.cpp src/mhkf_heading.cpp src/mhkf_seed.cpp src/mhkf_verify.cpp src/mhkf_pose.cpp src/mhkf_module.cpp
+          src/mhkf_features.cpp src/mhkf_heading.cpp src/mhkf_seed.cpp src/mhkf_verify.cpp src/mhkf_pose.cpp src/pose_output.cpp
           src/simulated_heading.cpp src/track.cpp
   DEPS natlm::core natlm::dataset natlm::interfaces Eigen3::Eigen)
+# The firmware module: heading likelihoods, odometry, field features in; pose hypotheses out.
+natlm_add_plugin(NAME mhkf SOURCES src/mhkf_module.cpp DEPS natlm::mhkf natlm::ring)
 
 set(mhkf_cli_sources src/mhkf_cli.cpp)
 set(mhkf_cli_deps natlm::mhkf)

@@ -7,3 +7,5 @@ natlm_add_module(NAME sim
   DEPS natlm::core natlm::interfaces natlm::dataset opencv_core opencv_imgcodecs)
 target_compile_definitions(natlm_sim PRIVATE NATLM_SIM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 natlm_add_cli(NAME sim SOURCES src/sim_cli.cpp DEPS natlm::sim)
+# The simulated robot's senses as a firmware module (camera, odometry, field features, pick-up).
+natlm_add_plugin(NAME sim_source SOURCES src/sim_source_module.cpp DEPS natlm::sim natlm::horizon natlm::dataset)

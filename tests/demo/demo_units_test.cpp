@@ -1,5 +1,5 @@
-// Units of natlm demo: the child process wrapper, the filter module's input rules, the pose
-// conversion, the perception band, the config's missing-key error and the domain ids.
+// Units of natlm demo: the child process wrapper, the config's missing-key error, the robot config
+// with the run's values, and the domain ids.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,11 +13,8 @@
 #include "natlm/core/error.hpp"
 #include "natlm/demo/child_process.hpp"
 #include "natlm/demo/demo_params.hpp"
-#include "natlm/demo/filter_module.hpp"
-#include "natlm/demo/perception_module.hpp"
+#include "natlm/demo/robot_firmware.hpp"
 #include "natlm/demo/robot_process.hpp"
-#include "natlm/mhkf/params.hpp"
-#include "natlm/sim/world.hpp"
 
 using namespace natlm;
 using namespace natlm::demo;
@@ -34,10 +31,6 @@ std::vector<std::string> drain(ChildProcess& p) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return lines;
-}
-
-mhkf::MhkfParams filterParams() {
-  return mhkf::loadParams(Config::load(std::string(NATLM_SOURCE_DIR) + "/config/mhkf.yml"));
 }
 
 }  // namespace
@@ -67,88 +60,6 @@ TEST(ChildProcess, MissingExecutableExits127) {
   EXPECT_EQ(p.exitCode(), 127);
 }
 
-TEST(FilterModule, TakesOnlyItsOwnPlayersHeading) {
-  FilterModule f(filterParams(), 2, 360, false);
-  InProcessBus bus;
-  f.connect(bus);
-  HeadingLikelihood h;
-  h.p.assign(360, 1.0f / 360.0f);
-  h.stamp_us = kStampOffsetUs;
-  h.player = 3;  // a teammate's
-  bus.publish("natlm/heading", h);
-  f.setInputs({}, {}, false);
-  f.tick(bus, kStampOffsetUs);
-  EXPECT_EQ(f.foreignHeadings(), 1u);
-  EXPECT_EQ(f.headingUpdates(), 0u);
-  h.player = 2;
-  h.p.assign(90, 1.0f / 90.0f);  // wrong bin count: the bus's verify() drops it before the filter
-  bus.publish("natlm/heading", h);
-  f.tick(bus, kStampOffsetUs + 33333);
-  EXPECT_EQ(bus.stats("natlm/heading").dropped_invalid, 1u);
-  EXPECT_EQ(f.headingUpdates(), 0u);
-  h.p.assign(360, 1.0f / 360.0f);
-  h.confidence = 0.25f;
-  bus.publish("natlm/heading", h);
-  f.tick(bus, kStampOffsetUs + 66666);
-  EXPECT_EQ(f.headingUpdates(), 1u);
-  EXPECT_FLOAT_EQ(f.lastConfidence(), 0.25f);
-}
-
-TEST(FilterModule, PoseConversionKeepsValuesAndVerifies) {
-  mhkf::PoseHypotheses in;
-  in.stamp_us = 5'000'000;
-  in.player = 4;
-  in.count = 2;
-  in.h[0] = {0.75f, 1.5f, -2.0f, 350.0f, {0.01f, 0.0f, 0.1f, 0.02f, 0.0f, 4.0f}};
-  in.h[1] = {0.25f, -1.5f, 2.0f, 170.0f, {0.01f, 0.0f, 0.1f, 0.02f, 0.0f, 4.0f}};
-  PoseHypotheses out;
-  toBusPose(in, out);
-  EXPECT_EQ(out.n, 2);
-  EXPECT_EQ(out.player, 4);
-  EXPECT_EQ(out.stamp_us, 5'000'000);
-  EXPECT_FLOAT_EQ(out.hypotheses[1].x_m, -1.5f);
-  EXPECT_FLOAT_EQ(out.hypotheses[0].theta_deg, 350.0f);
-  EXPECT_FLOAT_EQ(out.hypotheses[0].cov[5], 4.0f);
-  EXPECT_EQ(verify(out, VerifyContext{}), nullptr);
-}
-
-TEST(PerceptionModule, RendersOnlyTheBandAroundTheKinematicHorizon) {
-  const std::string cfg = std::string(NATLM_SOURCE_DIR) + "/config";
-  const sim::World world = sim::presetWorld("lab", cfg);
-  sim::SimParams sp = sim::loadSimParams(cfg + "/sim/sim.yml");
-  sp.horizon.pitch_sigma_deg = 0.0;  // the kinematic horizon is then the true one: v = cy for a level camera
-  sp.horizon.roll_sigma_deg = 0.0;
-  PerceptionModule m(world, sp, 1, 20.0, 7);
-  InProcessBus bus;
-  int frames = 0;
-  double v0 = -1;
-  float yaw = 0.0f;
-  std::array<bool, 3> lit{};  // row 0, row cy, last row: any non-black pixel
-  bus.subscribe<CameraFrame>("natlm/camera", [&](const CameraFrame& f) {
-    ++frames;
-    v0 = f.horizon.v0;
-    yaw = f.head_yaw_deg;
-    EXPECT_EQ(f.player, 1);
-    const int rows[3] = {0, f.image.height / 2, f.image.height - 1};
-    for (int i = 0; i < 3; ++i)
-      for (int u = 0; u < f.image.width * 3; ++u)
-        if (f.image.data[static_cast<std::size_t>(rows[i]) * f.image.stride + static_cast<std::size_t>(u)] != 0)
-          lit[static_cast<std::size_t>(i)] = true;
-  });
-  sim::RobotPose pose;
-  pose.x_m = 1.0;
-  pose.heading_deg = 30.0;
-  m.setPose(pose, 25.0, {});
-  m.tick(bus, kStampOffsetUs);
-  m.tick(bus, kStampOffsetUs + 1);  // no new pose: nothing published
-  ASSERT_EQ(frames, 1);
-  EXPECT_NEAR(v0, sp.camera.intr.cy, 1e-6);
-  EXPECT_FLOAT_EQ(yaw, 25.0f);  // the head's yaw, as kinematics reports it
-  EXPECT_FALSE(lit[0]);  // 120 rows above the horizon: outside the +-21-row band
-  EXPECT_TRUE(lit[1]);
-  EXPECT_FALSE(lit[2]);
-}
-
 TEST(DemoParams, MissingKeyIsNamed) {
   const fs::path src = fs::path(NATLM_SOURCE_DIR) / "config/demo/demo.yml";
   const fs::path dir = fs::temp_directory_path() / ("natlm_demo_params_" + std::to_string(::getpid()));
@@ -166,8 +77,8 @@ TEST(DemoParams, MissingKeyIsNamed) {
     EXPECT_NE(std::string(e.what()).find("linger_s"), std::string::npos) << e.what();
   }
   const DemoParams p = DemoParams::load(src.string());  // the shipped file is complete
-  EXPECT_TRUE(fs::path(p.filter_config).is_absolute());
-  EXPECT_TRUE(fs::exists(p.team_profile_file));
+  EXPECT_TRUE(fs::path(p.robot_config).is_absolute());
+  EXPECT_TRUE(fs::exists(p.robot_config));
   fs::remove_all(dir);
 }
 
@@ -207,6 +118,46 @@ TEST(DemoParams, RingDistancesSwitchIsReadAndRequired) {
     EXPECT_NE(std::string(e.what()).find("distances"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+// Every robot runs the shipped robot config: its own player and domain, the run's match and ring.
+TEST(RobotFirmware, TheRobotConfigGetsTheRunsValues) {
+  const DemoParams p = DemoParams::load(std::string(NATLM_SOURCE_DIR) + "/config/demo/demo.yml");
+  RobotRunValues v;
+  v.robot = 2;
+  v.robots = 3;
+  v.seed = 17;
+  v.world_file = "/run/world.yml";
+  v.sim_params = "/run/sim.yml";
+  v.ring = "/run/ring.yml";
+  v.filter_ring = "";
+  v.use_heading = false;
+  v.pickup_signal = false;
+  v.domain_base = 40;
+  v.team_messages_per_game = 1080;
+  runtime::HostConfig c = robotHostConfig(p, v);
+  EXPECT_EQ(c.robot.player, 2);
+  EXPECT_EQ(c.dds->domain_id, 42);
+  EXPECT_EQ(c.team_dds->domain_id, 40);
+  const auto& sim = moduleOf(c, "sim_source", p.robot_config);
+  const Config source = runtime::loadWithOverrides(sim.config.string(), sim.overrides);
+  EXPECT_EQ(source.integer("seed", 0, 1 << 30), 17);
+  EXPECT_EQ(source.string("world"), "/run/world.yml");
+  EXPECT_FALSE(source.boolean("pickup_signal"));
+  EXPECT_TRUE(fs::exists(source.path("horizon_config")));  // its own relative paths still resolve
+  const auto& mhkf = moduleOf(c, "mhkf", p.robot_config);
+  EXPECT_FALSE(runtime::loadWithOverrides(mhkf.config.string(), mhkf.overrides).boolean("use_heading"));
+  const auto& team = moduleOf(c, "team_summary", p.robot_config);
+  EXPECT_EQ(runtime::loadWithOverrides(team.config.string(), team.overrides)
+                .section("budget")
+                .integer("team_messages_per_game", 1, 100000),
+            1080);
+  try {
+    (void)runtime::applyOverrides("a: 1\nb:\n  c: 2\n", {{"b.d", "3"}}, "x.yml");
+    ADD_FAILURE() << "an override of a key that is not written was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'b.d'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DomainBase, StaysInTheDdsRangeForSevenRobots) {

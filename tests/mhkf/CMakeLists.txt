@@ -11,6 +11,13 @@ natlm_add_test(NAME test_mhkf
   LABELS mhkf)
 target_compile_definitions(test_mhkf PRIVATE NATLM_MHKF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# The firmware module, loaded as a plugin and driven through a bus.
+if(TARGET natlm_runtime AND TARGET natlm_plugin_mhkf)
+  natlm_add_test(NAME test_mhkf_module SOURCES test_mhkf_module.cpp DEPS natlm::runtime natlm::mhkf LABELS mhkf)
+  target_compile_definitions(test_mhkf_module PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(test_mhkf_module natlm_plugin_mhkf)
+endif()
+
 # Its own binary: it replaces the global operator new to count allocations.
 natlm_add_test(NAME test_mhkf_no_alloc SOURCES test_no_alloc.cpp DEPS natlm::mhkf LABELS mhkf)
 

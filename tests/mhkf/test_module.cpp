@@ -1,4 +1,4 @@
-// The module wrapper, its output representation and its config file.
+// The filter's config file (the module itself: test_mhkf_module.cpp).
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -7,7 +7,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
-#include "natlm/mhkf/mhkf_module.hpp"
+#include "natlm/mhkf/params.hpp"
 
 namespace natlm::mhkf {
 namespace {
@@ -51,41 +51,6 @@ TEST(Config, AnOutOfRangeValueFails) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 18, "max_hypotheses: 40");
   EXPECT_THROW((void)loadParams(Config::fromString(text, "mhkf.yml")), ConfigError);
-}
-
-TEST(Module, TickPublishesSortedVerifiedHypotheses) {
-  MhkfParams p;
-  MhkfModule m(p, 3);
-  const PoseHypotheses& out0 = m.tick();  // unknown pose: the spread placeholder
-  EXPECT_TRUE(out0.verify());
-  EXPECT_EQ(out0.player, 3);
-  EXPECT_GE(out0.count, 1);
-  m.onOdometry({0.0, 0.0, 0.0}, 1000);
-  const std::array<FieldFeature, 2> seen{FieldFeature{FeatureKind::kCentreCircle, 2.0, 0.0, 0.05, 1.0},
-                                         FieldFeature{FeatureKind::kGoalpost, 2.574, 18.1, 0.1, 1.0}};
-  m.onFeatures(seen);
-  const PoseHypotheses& out = m.tick();
-  EXPECT_TRUE(out.verify());
-  EXPECT_TRUE(out.status & kReseeded);  // seeded from the features
-  for (int i = 1; i < out.count; ++i) EXPECT_GE(out.h[static_cast<std::size_t>(i - 1)].weight, out.h[static_cast<std::size_t>(i)].weight);
-  EXPECT_EQ(m.tick().status, 0u);  // status bits are per cycle
-}
-
-TEST(Module, VerifyCatchesBrokenMessages) {
-  PoseHypotheses ph;
-  ph.count = 1;
-  ph.h[0] = PoseHypothesis{1.0f, 0.0f, 0.0f, 10.0f, {0.01f, 0.0f, 0.0f, 0.01f, 0.0f, 4.0f}};
-  EXPECT_TRUE(ph.verify());
-  ph.h[0].theta_deg = 360.0f;
-  EXPECT_FALSE(ph.verify());
-  ph.h[0].theta_deg = 10.0f;
-  ph.h[0].weight = 0.5f;  // does not sum to 1
-  EXPECT_FALSE(ph.verify());
-  ph.h[0].weight = 1.0f;
-  ph.h[0].cov[5] = -1.0f;
-  EXPECT_FALSE(ph.verify());
-  ph.count = 13;
-  EXPECT_FALSE(ph.verify());
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/mhkf/mhkf.hpp"
-#include "natlm/mhkf/mhkf_module.hpp"
 
 namespace natlm::mhkf {
 namespace {
@@ -107,28 +106,6 @@ TEST(PoseCandidates, HostileInputIsRejectedAndChangesNothing) {
   EXPECT_EQ(f.best().mean, before.mean);
   EXPECT_EQ(f.best().cov, before.cov);
   EXPECT_EQ(f.diagnostics().pose_updates, 0u);
-}
-
-TEST(PoseCandidates, TheModuleTakesThemAsPoseHypotheses) {
-  MhkfModule m(MhkfParams{}, 3);
-  m.onPickedUp();
-  (void)m.tick();
-  PoseHypotheses msg;
-  msg.count = 1;
-  msg.h[0] = {1.0f, -1.0f, 2.0f, 45.0f, {0.04f, 0.0f, 0.0f, 0.09f, 0.0f, 16.0f}};
-  m.onPoseCandidates(msg);
-  const PoseHypotheses& out = m.tick();
-  EXPECT_NE(out.status & kReseeded, 0u);
-  ASSERT_GE(out.count, 1);
-  EXPECT_NEAR(out.h[0].x_m, -1.0f, 1e-5f);
-  EXPECT_NEAR(out.h[0].y_m, 2.0f, 1e-5f);
-  EXPECT_NEAR(out.h[0].theta_deg, 45.0f, 1e-4f);
-  EXPECT_NEAR(out.h[0].cov[0], 0.09f, 1e-6f);  // sigma: the larger of the two position sigmas
-  EXPECT_NEAR(out.h[0].cov[5], 16.0f, 1e-3f);
-  // Weights that do not sum to one fail PoseHypotheses::verify().
-  msg.h[0].weight = 0.5f;
-  m.onPoseCandidates(msg);
-  EXPECT_NE(m.tick().status & kRejectedInput, 0u);
 }
 
 }  // namespace

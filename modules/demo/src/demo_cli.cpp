@@ -52,17 +52,23 @@ int demoRobot(const std::vector<std::string>& args) {
   po::options_description d("natlm demo robot (started by natlm demo)");
   d.add_options()("robot", po::value(&o.robot)->required(), "this robot, 1..robots")(
       "robots", po::value(&o.robots)->required(), "robots in the match")(
-      "seconds", po::value(&o.seconds)->required(), "match length, s")("seed", po::value(&o.seed)->required(), "match seed")(
-      "world", po::value(&o.world_file)->required(), "world file")("params", po::value(&o.sim_params)->required(),
-                                                                   "simulator parameters (sim.yml)")(
+      "seconds", po::value(&o.seconds)->required(), "match length, s")(
+      "seed", po::value(&o.seed)->required(), "match seed")("world", po::value(&o.world_file)->required(),
+                                                            "world file")(
+      "params", po::value(&o.sim_params)->required(), "simulator parameters (sim.yml)")(
       "config", po::value(&o.demo_config)->required(), "demo config (demo.yml)")(
-      "ring", po::value(&o.ring)->required(), "ring file")("out", po::value(&o.out_dir)->required(), "run folder")(
-      "speed", po::value(&o.speed)->default_value(0.0), "simulated seconds per wall second (0: as fast as it goes)")(
+      "ring", po::value(&o.ring)->required(), "ring file")("out", po::value(&o.out_dir)->required(),
+                                                           "run folder")(
+      "speed", po::value(&o.speed)->default_value(0.0),
+      "simulated seconds per wall second (0: as fast as it goes)")(
       "domain-base", po::value(&o.domain_base)->required(), "team DDS domain; own domain = base + robot")(
-      "no-heading", "the filter ignores heading likelihoods");
+      "no-heading", "the filter ignores heading likelihoods")("no-pickup",
+                                                              "the referee's pick-up is withheld");
   po::variables_map vm;
-  if (auto rc = cli::parseOptions(args, d, vm, "natlm demo robot --robot R --robots N ... (internal)")) return *rc;
+  if (auto rc = cli::parseOptions(args, d, vm, "natlm demo robot --robot R --robots N ... (internal)"))
+    return *rc;
   o.use_heading = vm.count("no-heading") == 0;
+  o.pickup_signal = vm.count("no-pickup") == 0;
   installSignals();
   return guarded([&] { return runRobot(o, g_stop, std::cout); });
 }
@@ -79,18 +85,21 @@ void runStep(const std::string& exe, const std::vector<std::string>& args, const
     if (g_stop.load()) throw InputError("interrupted during " + what);
     ::usleep(10000);
   }
-  if (p.exitCode() != 0) throw InputError(what + " failed (exit " + std::to_string(p.exitCode()) + "), see " + log);
+  if (p.exitCode() != 0)
+    throw InputError(what + " failed (exit " + std::to_string(p.exitCode()) + "), see " + log);
 }
 
 /// Builds the ring with `natlm ring build` on the dataset's calibration frames. ring.distances:
 /// truth gives it the simulator's true distances (dataset/surroundings.csv); floor the distances
 /// `natlm ring distances` finds in the calibration frames themselves (ground contact).
-void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring, const std::string& config_dir,
-               RingSource source, const std::string& log) {
-  std::vector<std::string> args{"ring", "build", "--dataset", dataset, "--out", ring, "--config-dir", config_dir};
+void buildRing(const std::string& exe, const std::string& dataset, const std::string& ring,
+               const std::string& config_dir, RingSource source, const std::string& log) {
+  std::vector<std::string> args{"ring",  "build", "--dataset",    dataset,
+                                "--out", ring,    "--config-dir", config_dir};
   if (source == RingSource::kTruth) {
     const std::string csv = (fs::path(dataset) / "surroundings.csv").string();
-    if (!fs::exists(csv)) throw InputError(csv, 0, "", "ring.distances is truth but the dataset has no surroundings.csv");
+    if (!fs::exists(csv))
+      throw InputError(csv, 0, "", "ring.distances is truth but the dataset has no surroundings.csv");
     args.insert(args.end(), {"--distances", csv});
   } else if (source == RingSource::kFloor) {
     const std::string csv = (fs::path(ring).parent_path() / "floor_distances.csv").string();
@@ -105,7 +114,8 @@ int demoMain(const std::vector<std::string>& args) {
   int robots = 3;
   double seconds = 60.0, speed = 0.0;
   std::uint64_t seed = 1;
-  std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(), demo_cfg;
+  std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(),
+                          demo_cfg;
   int domain_base = -1;
   po::options_description d("natlm demo");
   d.add_options()("robots", po::value(&robots)->default_value(3), "robots, each its own process, 1..7")(
@@ -114,18 +124,21 @@ int demoMain(const std::vector<std::string>& args) {
       "world", po::value(&world_file), "world file (instead of --preset)")(
       "preset", po::value(&preset)->default_value("lab"), "world preset: lab, lab-uncluttered, venue, blank")(
       "no-heading", "the filter ignores heading likelihoods (the symmetric baseline)")(
+      "no-pickup", "the referee's pick-up signal is withheld: the filters must notice kidnaps by themselves")(
       "compare", "run with and without heading likelihoods and print both")(
       "out", po::value(&out)->default_value("natlm-demo"), "output folder (dataset, ring, poses, plots)")(
       "summary", po::value(&summary), "write the figures as JSON to this file")(
-      "speed", po::value(&speed)->default_value(0.0), "simulated seconds per wall second (0: as fast as it goes)")(
-      "config-dir", po::value(&config_dir), "natlm config folder")(
+      "speed", po::value(&speed)->default_value(0.0),
+      "simulated seconds per wall second (0: as fast as it goes)")("config-dir", po::value(&config_dir),
+                                                                   "natlm config folder")(
       "config", po::value(&demo_cfg), "demo config (default <config-dir>/demo/demo.yml)")(
-      "domain-base", po::value(&domain_base), "DDS domain of the team topic; robot r uses base + r (default from the pid)")(
-      "quiet", "no live lines");
+      "domain-base", po::value(&domain_base),
+      "DDS domain of the team topic; robot r uses base + r (default from the pid)")("quiet", "no live lines");
   po::variables_map vm;
-  if (auto rc = cli::parseOptions(args, d, vm,
-                                  "natlm demo [--robots 3] [--seconds 60] [--seed N] [--world CFG|--preset lab] "
-                                  "[--no-heading] [--compare] [--out DIR] [--summary FILE] [--speed X]"))
+  if (auto rc = cli::parseOptions(
+          args, d, vm,
+          "natlm demo [--robots 3] [--seconds 60] [--seed N] [--world CFG|--preset lab] "
+          "[--no-heading] [--no-pickup] [--compare] [--out DIR] [--summary FILE] [--speed X]"))
     return *rc;
   installSignals();
   return guarded([&]() -> int {
@@ -143,7 +156,8 @@ int demoMain(const std::vector<std::string>& args) {
 
     // The world as a file the children read back; the dataset comes from the same read-back world.
     const std::string world_path = (root / "world.yml").string();
-    sim::saveWorld(world_file.empty() ? sim::presetWorld(preset, config_dir) : sim::loadWorld(world_file), world_path);
+    sim::saveWorld(world_file.empty() ? sim::presetWorld(preset, config_dir) : sim::loadWorld(world_file),
+                   world_path);
     const sim::World world = sim::loadWorld(world_path);
     const std::string sim_params = fs::absolute(sim::defaultSimParamsPath(config_dir)).string();
     const sim::SimParams sp = sim::loadSimParams(sim_params);
@@ -155,18 +169,19 @@ int demoMain(const std::vector<std::string>& args) {
     const std::string dataset_dir = (root / "dataset").string();
     const sim::MatchSummary ms = sim::writeMatchDataset(world, sp, mo, dataset_dir);
     const std::string ring = (root / "ring.yml").string();
-    buildRing(exe, dataset_dir, ring, config_dir, params.ring_source,
-              (root / "ring_build.log").string());
-    std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds << " s, seed " << seed
-              << ", " << ms.kidnaps << " kidnaps; ring " << ring << "; ring distances: " << ringSourceName(params.ring_source)
-              << (params.survey.enabled ? ", survey before kick-off" : "")
-              << "; DDS domains " << domain_base << ".."
-              << domain_base + robots << " (loopback)\n";
+    buildRing(exe, dataset_dir, ring, config_dir, params.ring_source, (root / "ring_build.log").string());
+    std::cout << "natlm demo: world '" << world.name << "', " << robots << " robots, " << seconds
+              << " s, seed " << seed << ", " << ms.kidnaps << " kidnaps; ring " << ring
+              << "; ring distances: " << ringSourceName(params.ring_source)
+              << (params.survey.enabled ? ", survey before kick-off" : "") << "; DDS domains " << domain_base
+              << ".." << domain_base + robots << " (loopback)\n";
     const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
 
     std::vector<bool> modes;
-    if (vm.count("compare")) modes = {true, false};
-    else modes = {vm.count("no-heading") == 0};
+    if (vm.count("compare"))
+      modes = {true, false};
+    else
+      modes = {vm.count("no-heading") == 0};
     std::vector<RunReport> reports;
     for (const bool use_heading : modes) {
       MatchRunOptions ro;
@@ -180,52 +195,63 @@ int demoMain(const std::vector<std::string>& args) {
       ro.ring = ring;
       ro.run_dir = (root / (use_heading ? "heading" : "no_heading")).string();
       ro.use_heading = use_heading;
+      ro.pickup_signal = params.pickup_signal && vm.count("no-pickup") == 0;
+      ro.truth = &ds;
       ro.speed = speed;
       ro.domain_base = domain_base;
       ro.live = vm.count("quiet") ? nullptr : &std::cout;
       std::cout << "\n-- run " << (use_heading ? "with heading likelihoods" : "without heading likelihoods")
-                << " (live: per robot position error, heading error, hypotheses, heading confidence, team messages sent)\n";
+                << " (live: per robot position error, heading error, hypotheses, heading confidence, team "
+                   "messages sent)\n";
       RunReport rep;
       rep.name = use_heading ? "with heading" : "no heading";
       rep.ring_source = ringSourceName(params.ring_source);
+      rep.pickup_signal = ro.pickup_signal;
       rep.run = runMatch(ro, params, g_stop);
       const auto poses = readRunPoses(ro.run_dir, robots, rep.warnings);
       rep.scores = eval::scoreSequence(ds, poses);
       if (rep.scores.poses_unmatched > 0)
-        rep.warnings.push_back(std::to_string(rep.scores.poses_unmatched) + " pose estimates matched no sequence row");
-      eval::writePng((fs::path(ro.run_dir) / "paths.png").string(), renderPathsPlot(ds, poses, world.field, params.field_px_per_m));
+        rep.warnings.push_back(std::to_string(rep.scores.poses_unmatched) +
+                               " pose estimates matched no sequence row");
+      eval::writePng((fs::path(ro.run_dir) / "paths.png").string(),
+                     renderPathsPlot(ds, poses, world.field, params.field_px_per_m));
       const fs::path survey_csv = fs::path(ro.run_dir) / "survey_map.csv";
       if (fs::exists(survey_csv)) {
         try {
-          eval::writePng((fs::path(ro.run_dir) / "survey_map.png").string(),
-                         renderSurveyPlot(survey_csv.string(), (fs::path(dataset_dir) / "surroundings.csv").string(),
-                                          world.field, params.field_px_per_m));
+          eval::writePng(
+              (fs::path(ro.run_dir) / "survey_map.png").string(),
+              renderSurveyPlot(survey_csv.string(), (fs::path(dataset_dir) / "surroundings.csv").string(),
+                               world.field, params.field_px_per_m));
         } catch (const InputError& e) {
           rep.warnings.push_back(std::string("no survey plot: ") + e.what());
         }
       }
-      const fs::path heat = fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".f32");
+      const fs::path heat =
+          fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".f32");
       if (params.heatmap_robot <= robots) {
         try {
-          eval::writePng((fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string(),
-                         renderHeadingHeatmap(heat.string(), seconds));
+          eval::writePng(
+              (fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string(),
+              renderHeadingHeatmap(heat.string(), seconds));
         } catch (const InputError& e) {
           rep.warnings.push_back(std::string("no heat map: ") + e.what());
         }
       }
       printRunTable(std::cout, rep);
-      std::cout << "plots: " << (fs::path(ro.run_dir) / "paths.png").string() << ", "
-                << (fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string()
-                << (fs::exists(fs::path(ro.run_dir) / "survey_map.png")
-                        ? ", " + (fs::path(ro.run_dir) / "survey_map.png").string()
-                        : std::string())
-                << "\n";
+      std::cout
+          << "plots: " << (fs::path(ro.run_dir) / "paths.png").string() << ", "
+          << (fs::path(ro.run_dir) / ("heading_r" + std::to_string(params.heatmap_robot) + ".png")).string()
+          << (fs::exists(fs::path(ro.run_dir) / "survey_map.png")
+                  ? ", " + (fs::path(ro.run_dir) / "survey_map.png").string()
+                  : std::string())
+          << "\n";
       reports.push_back(std::move(rep));
       if (g_stop.load()) break;
     }
     if (reports.size() == 2) printComparison(std::cout, reports[0], reports[1]);
     if (!summary.empty()) {
-      writeSummaryJson(summary, reports[0], reports.size() == 2 ? &reports[1] : nullptr, static_cast<int>(seed), seconds);
+      writeSummaryJson(summary, reports[0], reports.size() == 2 ? &reports[1] : nullptr,
+                       static_cast<int>(seed), seconds);
       std::cout << "summary: " << summary << "\n";
     }
     if (g_stop.load()) return 130;
@@ -241,6 +267,8 @@ int demoMain(const std::vector<std::string>& args) {
 }  // namespace
 }  // namespace natlm::demo
 
-NATLM_REGISTER_COMMAND("demo", "Simulated match: one process per robot over Fast DDS on loopback, with figures and plots",
-                       natlm::demo::demoMain);
-NATLM_REGISTER_COMMAND("demo robot", "One robot of natlm demo (started by natlm demo)", natlm::demo::demoRobot);
+NATLM_REGISTER_COMMAND(
+    "demo", "Simulated match: one process per robot over Fast DDS on loopback, with figures and plots",
+    natlm::demo::demoMain);
+NATLM_REGISTER_COMMAND("demo robot", "One robot of natlm demo (started by natlm demo)",
+                       natlm::demo::demoRobot);

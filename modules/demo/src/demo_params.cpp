@@ -16,10 +16,14 @@ RingSource parseRingSource(const std::string& name, const std::string& where) {
 
 const char* ringSourceName(RingSource s) {
   switch (s) {
-    case RingSource::kNone: return "none";
-    case RingSource::kTruth: return "truth";
-    case RingSource::kMap: return "map";
-    case RingSource::kFloor: return "floor";
+    case RingSource::kNone:
+      return "none";
+    case RingSource::kTruth:
+      return "truth";
+    case RingSource::kMap:
+      return "map";
+    case RingSource::kFloor:
+      return "floor";
   }
   return "?";
 }
@@ -27,10 +31,8 @@ const char* ringSourceName(RingSource s) {
 DemoParams DemoParams::load(const std::string& path) {
   const Config c = Config::load(path);
   DemoParams p;
-  const Config perception = c.section("perception");
-  p.perception_every_n = perception.integer("every_n_frames", 1, 30);
-  p.band_margin_px = perception.integer("band_margin_px", 0, 100);
-  p.occluders = perception.boolean("occluders");
+  p.robot_config = c.path("robot_config");
+  p.pickup_signal = c.section("referee").boolean("pickup_signal");
   p.ring_source = parseRingSource(c.section("ring").string("distances"), path);
   const Config survey = c.section("survey");
   SurveyParams& s = p.survey;
@@ -51,22 +53,9 @@ DemoParams DemoParams::load(const std::string& path) {
   s.writer_profile = survey.string("writer_profile");
   s.reader_profile = survey.string("reader_profile");
   if (p.ring_source == RingSource::kMap && !s.enabled)
-    throw ConfigError(path + ": ring.distances is map but survey.enabled is 0 (the map comes from the survey)");
-  const Config heading = c.section("heading");
-  p.heading_method = heading.string("method");
-  p.horizon_config = heading.path("horizon_config");
-  p.heading_config = heading.path("heading_config");
-  const Config filter = c.section("filter");
-  p.filter_config = filter.path("config");
-  p.pickup_signal = filter.boolean("pickup_signal");
-  const Config team = c.section("team");
-  p.team_config = team.path("config");
-  p.team_every_n = team.integer("every_n_frames", 1, 300);
+    throw ConfigError(path +
+                      ": ring.distances is map but survey.enabled is 0 (the map comes from the survey)");
   const Config dds = c.section("dds");
-  p.local_profile_file = dds.path("local_profile_file");
-  p.local_participant = dds.string("local_participant");
-  p.team_profile_file = dds.path("team_profile_file");
-  p.team_participant = dds.string("team_participant");
   p.discovery_timeout_s = dds.number("discovery_timeout_s", 0.1, 60.0);
   p.linger_s = dds.number("linger_s", 0.0, 10.0);
   const Config plots = c.section("plots");

@@ -1,7 +1,7 @@
 #include "natlm/demo/demo_report.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,17 +23,20 @@ std::string recoveries(const eval::RobotScores& s) {
   if (s.recovered == 0) {
     std::snprintf(buf, sizeof buf, "0/%zu", s.kidnaps);
   } else {
-    std::snprintf(buf, sizeof buf, "%zu/%zu, %.1f/%.1f s", s.recovered, s.kidnaps, s.recover_median_s, s.recover_max_s);
+    std::snprintf(buf, sizeof buf, "%zu/%zu, %.1f/%.1f s", s.recovered, s.kidnaps, s.recover_median_s,
+                  s.recover_max_s);
   }
   return buf;
 }
 
-void row(std::ostream& out, const std::string& who, const eval::RobotScores& s, std::uint64_t msgs, std::uint64_t bytes,
-         std::uint64_t max_payload, const std::string& dds) {
+void row(std::ostream& out, const std::string& who, const eval::RobotScores& s, std::uint64_t msgs,
+         std::uint64_t bytes, std::uint64_t max_payload, const std::string& dds) {
   char buf[256], half[16];
   // No settled rows (a short or interrupted run): no share to show.
-  if (s.settled == 0) std::snprintf(half, sizeof half, "-");
-  else std::snprintf(half, sizeof half, "%.1f", s.correct_half_settled_pct);
+  if (s.settled == 0)
+    std::snprintf(half, sizeof half, "-");
+  else
+    std::snprintf(half, sizeof half, "%.1f", s.correct_half_settled_pct);
   std::snprintf(buf, sizeof buf, "%-8s %8.3f %9.1f %9s %10zu  %-20s %6llu %7llu %5llu  %s\n", who.c_str(),
                 s.position_median_m, s.heading_median_deg, half, s.settled, recoveries(s).c_str(),
                 static_cast<unsigned long long>(msgs), static_cast<unsigned long long>(bytes),
@@ -54,6 +57,7 @@ std::string orNull(double v) { return v < 0.0 ? "null" : num(v); }
 void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) {
   const SurveyTotals s = surveyTotals(r.run);
   j << indent << "\"ring_distances\": \"" << r.ring_source << "\",\n";
+  j << indent << "\"pickup_signal\": " << (r.pickup_signal ? "true" : "false") << ",\n";
   if (s.robots == 0) {
     j << indent << "\"survey\": null,\n";
     return;
@@ -64,18 +68,19 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
     << ", \"view_pairs\": " << s.map.pairs << ", \"sightings\": " << s.map.sightings
     << ", \"landmarks\": " << s.map.landmarks
     << ", \"landmark_median_error_m\": " << orNull(s.map.landmark_median_error_m)
-    << ", \"landmark_errors\": " << s.map.landmark_errors << ", \"ring_coverage\": " << num(s.map.ring_coverage)
+    << ", \"landmark_errors\": " << s.map.landmark_errors
+    << ", \"ring_coverage\": " << num(s.map.ring_coverage)
     << ", \"ring_median_error_m\": " << orNull(s.map.ring_median_error_m)
     << ", \"map_agreed\": " << (s.agreed ? "true" : "false") << ", \"per_robot\": [";
   bool first = true;
   for (const RobotRun& rr : r.run.robots) {
     if (!rr.survey.present) continue;
     const SurveyReport& q = rr.survey;
-    j << (first ? "" : ", ") << "{\"robot\": " << rr.robot << ", \"sent\": " << q.sent << ", \"bytes\": " << q.bytes
-      << ", \"received\": " << q.received << ", \"rejected\": " << q.rejected
+    j << (first ? "" : ", ") << "{\"robot\": " << rr.robot << ", \"sent\": " << q.sent
+      << ", \"bytes\": " << q.bytes << ", \"received\": " << q.received << ", \"rejected\": " << q.rejected
       << ", \"teammates_complete\": " << q.teammates_complete << ", \"digests\": " << q.digests
-      << ", \"landmarks\": " << q.landmarks
-      << ", \"map_crc\": " << q.map_crc << ", \"wall_s\": " << num(q.wall_s) << "}";
+      << ", \"landmarks\": " << q.landmarks << ", \"map_crc\": " << q.map_crc
+      << ", \"wall_s\": " << num(q.wall_s) << "}";
     first = false;
   }
   j << "]},\n";
@@ -112,8 +117,8 @@ void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
     if (s != nullptr)
       j << ", \"median_position_error_m\": " << num(s->position_median_m)
         << ", \"median_heading_error_deg\": " << num(s->heading_median_deg)
-        << ", \"correct_half_pct\": " << num(s->settled > 0 ? s->correct_half_settled_pct : NAN) << ", \"kidnaps\": " << s->kidnaps
-        << ", \"recovered\": " << s->recovered;
+        << ", \"correct_half_pct\": " << num(s->settled > 0 ? s->correct_half_settled_pct : NAN)
+        << ", \"kidnaps\": " << s->kidnaps << ", \"recovered\": " << s->recovered;
     j << "}" << (i + 1 < r.run.robots.size() ? "," : "") << "\n";
   }
   j << indent << "]";
@@ -121,10 +126,12 @@ void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
 
 }  // namespace
 
-std::vector<eval::PoseRecord> readRunPoses(const std::string& run_dir, int robots, std::vector<std::string>& warnings) {
+std::vector<eval::PoseRecord> readRunPoses(const std::string& run_dir, int robots,
+                                           std::vector<std::string>& warnings) {
   std::vector<eval::PoseRecord> all;
   for (int r = 1; r <= robots; ++r) {
-    const std::string path = (std::filesystem::path(run_dir) / ("poses_r" + std::to_string(r) + ".jsonl")).string();
+    const std::string path =
+        (std::filesystem::path(run_dir) / ("poses_r" + std::to_string(r) + ".jsonl")).string();
     if (!std::filesystem::exists(path)) {
       warnings.push_back(path + ": missing (robot " + std::to_string(r) + " wrote no poses)");
       continue;
@@ -171,25 +178,28 @@ void printSurvey(std::ostream& out, const MatchRun& run) {
   const SurveyTotals s = surveyTotals(run);
   if (s.robots == 0) return;
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "survey before kick-off (natlm/team/survey): %llu messages sent (view chunks and digests), %llu B "
-                "(max %llu B), %llu chunks received by teammates, %llu rejected\n",
-                static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.bytes),
-                static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
-                static_cast<unsigned long long>(s.rejected));
+  std::snprintf(
+      buf, sizeof buf,
+      "survey before kick-off (natlm/team/survey): %llu messages sent (view chunks and digests), %llu B "
+      "(max %llu B), %llu chunks received by teammates, %llu rejected\n",
+      static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.bytes),
+      static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
+      static_cast<unsigned long long>(s.rejected));
   out << buf;
   const SurveyReport& m = s.map;
-  std::snprintf(buf, sizeof buf,
-                "  map: %d landmarks from %d view pairs (%d sightings); landmark error median %s m (n %d, within 6 m "
-                "of both robots)\n  ring distances: coverage %.1f %%, median error %s m against the truth; every "
-                "robot has the same map: %s (crc %u, %d robots)\n",
-                m.landmarks, m.pairs, m.sightings, orNull(m.landmark_median_error_m).c_str(), m.landmark_errors,
-                100.0 * m.ring_coverage, orNull(m.ring_median_error_m).c_str(), s.agreed ? "yes" : "NO", m.map_crc,
-                s.robots);
+  std::snprintf(
+      buf, sizeof buf,
+      "  map: %d landmarks from %d view pairs (%d sightings); landmark error median %s m (n %d, within 6 m "
+      "of both robots)\n  ring distances: coverage %.1f %%, median error %s m against the truth; every "
+      "robot has the same map: %s (crc %u, %d robots)\n",
+      m.landmarks, m.pairs, m.sightings, orNull(m.landmark_median_error_m).c_str(), m.landmark_errors,
+      100.0 * m.ring_coverage, orNull(m.ring_median_error_m).c_str(), s.agreed ? "yes" : "NO", m.map_crc,
+      s.robots);
   out << buf;
   for (const RobotRun& r : run.robots)
     if (r.survey.present && r.survey.teammates_complete + 1 < static_cast<int>(run.robots.size()))
-      out << "  r" << r.robot << ": only " << r.survey.teammates_complete << " teammates' surveys arrived complete\n";
+      out << "  r" << r.robot << ": only " << r.survey.teammates_complete
+          << " teammates' surveys arrived complete\n";
 }
 
 void printRunTable(std::ostream& out, const RunReport& r) {
@@ -206,14 +216,18 @@ void printRunTable(std::ostream& out, const RunReport& r) {
       continue;
     }
     row(out, "r" + std::to_string(rr.robot), *s, rr.team_sent, rr.team_bytes, rr.team_max_payload,
-        std::to_string(rr.poses_received) + "/" + std::to_string(rr.frames) + ", exit " + std::to_string(rr.exit_code));
+        std::to_string(rr.poses_received) + "/" + std::to_string(rr.frames) + ", exit " +
+            std::to_string(rr.exit_code));
   }
   const TeamTotals t = teamTotals(r.run);
   row(out, "overall", r.scores.overall, t.messages, t.bytes, t.max_payload,
       "team received " + std::to_string(t.received));
   out << "half % = correct half after the first 3 s and outside kidnap recovery windows; recoveries: "
          "recovered/kidnaps, median/max seconds to a 1 s stretch within 0.5 m and 30 deg.\n";
-  out << "ring distances: " << r.ring_source << "\n";
+  out << "ring distances: " << r.ring_source << "; the referee's pick-up signal: "
+      << (r.pickup_signal ? "given (the filters re-seed at once)"
+                          : "withheld (the filters notice kidnaps by themselves)")
+      << "\n";
   printSurvey(out, r.run);
   for (const auto& w : r.warnings) out << "warning: " << w << "\n";
 }
@@ -238,15 +252,18 @@ void printComparison(std::ostream& out, const RunReport& a, const RunReport& b) 
   line("correct half % (settled)", x.correct_half_settled_pct, y.correct_half_settled_pct, "%.1f");
   line("correct half % (all rows)", x.correct_half_pct, y.correct_half_pct, "%.1f");
   line("kidnaps recovered", static_cast<double>(x.recovered), static_cast<double>(y.recovered), "%.0f");
-  line("recovery median s", x.recovered ? x.recover_median_s : NAN, y.recovered ? y.recover_median_s : NAN, "%.1f");
-  line("team messages", static_cast<double>(teamTotals(a.run).messages), static_cast<double>(teamTotals(b.run).messages),
-       "%.0f");
+  line("recovery median s", x.recovered ? x.recover_median_s : NAN, y.recovered ? y.recover_median_s : NAN,
+       "%.1f");
+  line("team messages", static_cast<double>(teamTotals(a.run).messages),
+       static_cast<double>(teamTotals(b.run).messages), "%.0f");
 }
 
-void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed, double seconds) {
+void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed,
+                      double seconds) {
   std::ofstream j(path);
   if (!j) throw InputError(path + ": cannot write the summary");
-  j << "{\n  \"run\": \"" << main.name << "\",\n  \"seed\": " << seed << ",\n  \"seconds\": " << num(seconds) << ",\n";
+  j << "{\n  \"run\": \"" << main.name << "\",\n  \"seed\": " << seed << ",\n  \"seconds\": " << num(seconds)
+    << ",\n";
   runJson(j, main, "  ");
   if (other != nullptr) {
     j << ",\n  \"no_heading\": {\n";

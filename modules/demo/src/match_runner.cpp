@@ -3,26 +3,30 @@
 #include <poll.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 
+#include "natlm/core/angles.hpp"
+#include "natlm/core/error.hpp"
 #include "natlm/dds/dds_bus.hpp"
 #include "natlm/demo/child_process.hpp"
 #include "natlm/demo/robot_process.hpp"
+#include "natlm/runtime/host.hpp"
 
 namespace natlm::demo {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Applies one protocol line of a child (robot_process.hpp) to `r`; `sec` lines go to `live`.
-void parseLine(const std::string& line, RobotRun& r,
-               std::map<int, std::vector<std::optional<std::string>>>& live, int robots) {
+/// Applies one protocol line of a child (robot_process.hpp) to `r`.
+void parseLine(const std::string& line, RobotRun& r) {
   std::istringstream in(line);
   std::string kind;
   in >> kind;
@@ -32,17 +36,6 @@ void parseLine(const std::string& line, RobotRun& r,
     int robot = 0;
     SurveyReport sr;
     if (in >> robot && robot == r.robot && parseSurveyFields(in, sr)) r.survey = sr;
-  } else if (kind == "sec") {
-    int sec = 0, robot = 0, hyp = 0;
-    double pos = 0, head = 0, conf = 0;
-    unsigned long long sent = 0;
-    if (!(in >> sec >> robot >> pos >> head >> hyp >> conf >> sent) || robot < 1 || robot > robots) return;
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "r%d %5.2f m %5.1f deg h%-2d c%.2f tm%-3llu", robot, pos, head, hyp, conf,
-                  sent);
-    auto& slot = live[sec];
-    slot.resize(static_cast<std::size_t>(robots));
-    slot[static_cast<std::size_t>(robot - 1)] = buf;
   } else if (kind == "end") {
     int robot = 0;
     unsigned long long v[7] = {};
@@ -59,8 +52,88 @@ void parseLine(const std::string& line, RobotRun& r,
   }
 }
 
-void printLive(std::ostream* out, std::map<int, std::vector<std::optional<std::string>>>& live,
-               bool flush_all) {
+using Live = std::map<int, std::vector<std::optional<std::string>>>;  // per second, per robot
+
+/// What the parent logs of one robot from its DDS samples: poses_r<R>.jsonl (dataset-format.md,
+/// "Pose estimates"), the heat map robot's heading_r<R>.f32 (int32 bins, then per likelihood: t_s,
+/// true centre-heading, the bins as floats), and its live line per simulated second, scored against
+/// the match's truth (the robot itself knows none).
+class RobotLog {
+ public:
+  RobotLog(const MatchRunOptions& o, int robot, bool heat, RobotRun* run)
+      : robot_(robot), robots_(o.robots), run_(run) {
+    const std::filesystem::path dir(o.run_dir);
+    poses_.open(dir / ("poses_r" + std::to_string(robot) + ".jsonl"));
+    if (!poses_)
+      throw InputError((dir / ("poses_r" + std::to_string(robot) + ".jsonl")).string() + ": cannot write");
+    if (heat) heat_.open(dir / ("heading_r" + std::to_string(robot) + ".f32"), std::ios::binary);
+    if (o.truth != nullptr)
+      for (const auto& row : o.truth->sequence)
+        if (row.robot == robot) truth_[std::llround(row.t_s * 1000.0)] = &row;
+  }
+  void pose(const PoseHypotheses& p, Live& live) {
+    if (p.player != robot_ || p.n == 0) return;
+    ++run_->poses_received;
+    const double t_s = static_cast<double>(p.stamp_us - kStampOffsetUs) * 1e-6;
+    const PoseHypothesis& b = p.hypotheses[0];  // the filter's best
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "{\"t_s\": %.10g, \"robot\": %d, \"x\": %.4f, \"y\": %.4f, \"heading_deg\": %.3f, "
+                  "\"hypotheses\": %d, \"weight\": %.4f}\n",
+                  t_s, robot_, static_cast<double>(b.x_m), static_cast<double>(b.y_m),
+                  static_cast<double>(b.theta_deg), p.n, static_cast<double>(b.weight));
+    poses_ << buf;
+    const int sec = static_cast<int>(std::floor(t_s + 1e-9));
+    const dataset::SequenceRow* row = truthAt(t_s);
+    if (sec == last_sec_ || row == nullptr || !row->x_m || !row->y_m || !row->heading_deg) return;
+    last_sec_ = sec;
+    std::snprintf(buf, sizeof buf, "r%d %5.2f m %5.1f deg h%-2d c%.2f tm%-3llu", robot_,
+                  std::hypot(b.x_m - *row->x_m, b.y_m - *row->y_m),
+                  angularDistance(b.theta_deg, *row->heading_deg), p.n, static_cast<double>(confidence_),
+                  static_cast<unsigned long long>(run_->team_seen_by_parent));
+    auto& slot = live[sec];
+    slot.resize(static_cast<std::size_t>(robots_));
+    slot[static_cast<std::size_t>(robot_ - 1)] = buf;
+  }
+  void heading(const HeadingLikelihood& h) {
+    if (h.player != robot_) return;
+    confidence_ = h.confidence;
+    if (!heat_) return;
+    if (!heat_header_) {
+      const auto bins = static_cast<std::int32_t>(h.p.size());
+      heat_.write(reinterpret_cast<const char*>(&bins), sizeof bins);
+      heat_header_ = true;
+    }
+    const double t_s = static_cast<double>(h.stamp_us - kStampOffsetUs) * 1e-6;
+    const dataset::SequenceRow* row = truthAt(t_s);
+    const float rec[2] = {
+        static_cast<float>(t_s),
+        static_cast<float>(row != nullptr && row->centre_heading_deg ? *row->centre_heading_deg : -1.0)};
+    heat_.write(reinterpret_cast<const char*>(rec), sizeof rec);
+    heat_.write(reinterpret_cast<const char*>(h.p.data()),
+                static_cast<std::streamsize>(h.p.size() * sizeof(float)));
+  }
+  void close() {
+    poses_.close();
+    if (heat_.is_open()) heat_.close();
+  }
+
+ private:
+  [[nodiscard]] const dataset::SequenceRow* truthAt(double t_s) const {
+    const auto it = truth_.find(std::llround(t_s * 1000.0));
+    return it == truth_.end() ? nullptr : it->second;
+  }
+
+  int robot_, robots_;
+  RobotRun* run_;
+  std::ofstream poses_, heat_;
+  bool heat_header_ = false;
+  std::map<long long, const dataset::SequenceRow*> truth_;  // this robot's rows by milliseconds
+  float confidence_ = 0.0f;
+  int last_sec_ = -1;
+};
+
+void printLive(std::ostream* out, Live& live, bool flush_all) {
   while (!live.empty()) {
     auto it = live.begin();
     bool complete = true;
@@ -80,9 +153,10 @@ void printLive(std::ostream* out, std::map<int, std::vector<std::optional<std::s
 }  // namespace
 
 bool parseSurveyFields(std::istream& in, SurveyReport& s) {
-  if (!(in >> s.sent >> s.bytes >> s.max_payload >> s.received >> s.rejected >> s.views_sent >> s.teammates_complete >>
-        s.views_used >> s.pairs >> s.sightings >> s.landmarks >> s.landmark_median_error_m >> s.landmark_errors >>
-        s.ring_coverage >> s.ring_median_error_m >> s.map_crc >> s.digests >> s.wall_s >> s.reject_reasons))
+  if (!(in >> s.sent >> s.bytes >> s.max_payload >> s.received >> s.rejected >> s.views_sent >>
+        s.teammates_complete >> s.views_used >> s.pairs >> s.sightings >> s.landmarks >>
+        s.landmark_median_error_m >> s.landmark_errors >> s.ring_coverage >> s.ring_median_error_m >>
+        s.map_crc >> s.digests >> s.wall_s >> s.reject_reasons))
     return false;
   s.present = true;
   return true;
@@ -99,23 +173,31 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
   std::filesystem::create_directories(o.run_dir);
   run.robots.resize(static_cast<std::size_t>(o.robots));
   // The parent's listeners exist before the children start, so the children's wait for matched
-  // readers (discovery) covers them. One participant per robot domain, one on the team domain.
+  // readers (discovery) covers them. One participant per robot domain (as the robot config's own,
+  // reliable natlm/pose and natlm/heading), one on the team domain.
+  Live live;
+  const runtime::HostConfig robot_config = runtime::HostConfig::load(p.robot_config);
+  if (!robot_config.dds || !robot_config.team_dds)
+    throw ConfigError(p.robot_config + ": the demo needs the dds and team_dds sections");
+  std::vector<std::unique_ptr<RobotLog>> logs;
   std::vector<std::unique_ptr<dds::DdsBus>> pose_buses;
   for (int r = 1; r <= o.robots; ++r) {
     run.robots[static_cast<std::size_t>(r - 1)].robot = r;
-    dds::DdsBusOptions options =
-        dds::DdsBusOptions::forProfile(p.local_profile_file, p.local_participant, o.domain_base + r,
-                                       {"natlm_sensor_writer", "natlm_sensor_reader"});
-    options.topic_qos["natlm/pose"] = poseQos();
+    logs.push_back(
+        std::make_unique<RobotLog>(o, r, r == p.heatmap_robot, &run.robots[static_cast<std::size_t>(r - 1)]));
+    dds::DdsBusOptions options = *robot_config.dds;
+    options.domain_id = o.domain_base + r;
     auto bus = std::make_unique<dds::DdsBus>(options);
-    RobotRun* rr = &run.robots[static_cast<std::size_t>(r - 1)];
-    bus->subscribe<PoseHypotheses>("natlm/pose", [rr](const PoseHypotheses& ph) {
-      if (ph.player == rr->robot) ++rr->poses_received;
-    });
+    RobotLog* log = logs.back().get();
+    bus->subscribe<PoseHypotheses>("natlm/pose",
+                                   [log, &live](const PoseHypotheses& ph) { log->pose(ph, live); });
+    bus->subscribe<HeadingLikelihood>("natlm/heading",
+                                      [log](const HeadingLikelihood& h) { log->heading(h); });
     pose_buses.push_back(std::move(bus));
   }
-  dds::DdsBus team(dds::DdsBusOptions::forProfile(p.team_profile_file, p.team_participant, o.domain_base,
-                                                  {"natlm_team_writer", "natlm_team_reader"}));
+  dds::DdsBusOptions team_options = *robot_config.team_dds;
+  team_options.domain_id = o.domain_base;
+  dds::DdsBus team(team_options);
   team.subscribe<TeamSummary>("natlm/team/summary", [&run](const TeamSummary& s) {
     if (s.player >= 1 && s.player <= run.robots.size()) ++run.robots[s.player - 1u].team_seen_by_parent;
   });
@@ -136,13 +218,13 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
                                      "--speed",       std::to_string(o.speed),
                                      "--domain-base", std::to_string(o.domain_base)};
     if (!o.use_heading) args.push_back("--no-heading");
+    if (!o.pickup_signal) args.push_back("--no-pickup");
     const std::string log =
         (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(r) + ".log")).string();
     children.push_back(std::make_unique<ChildProcess>(o.exe, args, log));
   }
   // Bounded: a generous wall-clock limit for the whole run.
   const double limit_s = o.speed > 0.0 ? o.seconds / o.speed + 120.0 : 120.0 + 5.0 * o.seconds;
-  std::map<int, std::vector<std::optional<std::string>>> live;
   std::vector<std::string> lines;
   std::vector<pollfd> fds;
   for (;;) {
@@ -154,7 +236,7 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
     for (std::size_t i = 0; i < children.size(); ++i) {
       lines.clear();
       const bool open = children[i]->readLines(lines);
-      for (const auto& l : lines) parseLine(l, run.robots[i], live, o.robots);
+      for (const auto& l : lines) parseLine(l, run.robots[i]);
       const bool exited = children[i]->poll();
       all_done = all_done && exited && !open;
     }
@@ -171,12 +253,14 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
       for (std::size_t i = 0; i < children.size(); ++i) {
         lines.clear();
         children[i]->readLines(lines);
-        for (const auto& l : lines) parseLine(l, run.robots[i], live, o.robots);
+        for (const auto& l : lines) parseLine(l, run.robots[i]);
       }
       break;
     }
   }
+  for (auto& b : pose_buses) b->poll();
   printLive(o.live, live, true);
+  for (auto& l : logs) l->close();
   for (std::size_t i = 0; i < children.size(); ++i) run.robots[i].exit_code = children[i]->exitCode();
   run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return run;

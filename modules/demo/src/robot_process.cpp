@@ -5,121 +5,102 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
-#include "natlm/core/angles.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
-#include "natlm/dds/dds_bus.hpp"
-#include "natlm/team/team_summary_codec.hpp"
-#include "natlm/demo/demo_params.hpp"
-#include "natlm/demo/filter_module.hpp"
-#include "natlm/demo/perception_module.hpp"
+#include "natlm/demo/robot_firmware.hpp"
 #include "natlm/demo/survey.hpp"
-#include "natlm/landmarks/params.hpp"
 #include "natlm/horizon/params.hpp"
-#include "natlm/mhkf/feature_model.hpp"
-#include "natlm/mhkf/track.hpp"
+#include "natlm/landmarks/params.hpp"
 #include "natlm/ring/ring.hpp"
-#include "natlm/runtime/hybrid_bus.hpp"
-#include "natlm/runtime/plugin_library.hpp"
+#include "natlm/runtime/host.hpp"
 #include "natlm/sim/match.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 namespace natlm::demo {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The match as this robot sees it: its rows, per row the features seen since its previous row and
-/// the other robots' positions (occluders). Built once at start-up.
-struct RobotFeed {
-  std::vector<sim::SequenceRecord> rows;
-  std::vector<std::vector<mhkf::FieldFeature>> features;  // per row
-  std::vector<std::vector<sim::Occluder>> others;         // per row
-};
-
-RobotFeed buildFeed(const sim::MatchResult& m, int robot, int robots) {
-  RobotFeed f;
-  const std::size_t steps = m.rows.size() / static_cast<std::size_t>(robots);
-  if (steps * static_cast<std::size_t>(robots) != m.rows.size())
-    throw std::runtime_error("match rows are not time-major with every robot per step");
+/// The survey before kick-off (survey.hpp): the team's landmark map from every robot's views at
+/// their start poses. Returns its outcome; writes the `survey` protocol line.
+SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostConfig& robot_config,
+                     const sim::World& world, const sim::SimParams& sp, const ring::Ring& ring_file,
+                     const std::atomic<bool>& stop, std::ostream& lines) {
+  // What the robot's camera renders and samples: its heading and sim_source module configs.
+  const auto& heading = moduleOf(robot_config, "heading", p.robot_config);
+  const auto& source = moduleOf(robot_config, "sim_source", p.robot_config);
+  const Config heading_cfg = runtime::loadWithOverrides(heading.config.string(), heading.overrides);
+  const Config source_cfg = runtime::loadWithOverrides(source.config.string(), source.overrides);
+  const horizon::SamplerParams sampler =
+      horizon::loadSamplerParams(Config::load(heading_cfg.path("horizon_config")));
+  // Every robot's start: step 0 of the same deterministic match the robots' sim_source plays.
+  const sim::MatchResult m = sim::simulateMatch(world, sp, o.robots, std::min(o.seconds, 0.1), o.seed);
+  dds::TeamPayloadLinkOptions lo;
+  lo.profile_files = {robot_config.team_dds->profile_files.front(), p.survey.profile_file};
+  lo.participant_profile = robot_config.team_dds->participant_profile;
+  lo.domain_id = o.domain_base;
+  lo.writer_profile = p.survey.writer_profile;
+  lo.reader_profile = p.survey.reader_profile;
+  dds::TeamPayloadLink link(lo);
+  const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
+  const bool matched = link.waitForMatch(o.robots, wait);  // its own reader and every teammate's
+  SurveyContext sc;
+  sc.robot = o.robot;
+  sc.robots = o.robots;
+  sc.team = robot_config.robot.team;
+  sc.seed = o.seed;
+  sc.world = &world;
+  sc.sim_params = &sp;
+  sc.sampler = sampler;
+  sc.band_half_px =
+      0.5 * (sampler.band_rows - 1) * sampler.row_spacing_px + source_cfg.number("band_margin_px", 0, 100);
   const auto jersey = sim::Colour::rgb(40, 80, 200), shell = sim::Colour::rgb(215, 215, 215);
-  std::size_t next_obs = 0;
-  std::vector<const sim::FeatureObservation*> mine;
-  for (const auto& o : m.observations)
-    if (o.robot == robot) mine.push_back(&o);
-  std::stable_sort(mine.begin(), mine.end(), [](auto* a, auto* b) { return a->t_s < b->t_s; });
-  for (std::size_t k = 0; k < steps; ++k) {
-    const sim::SequenceRecord& r =
-        m.rows[k * static_cast<std::size_t>(robots) + static_cast<std::size_t>(robot - 1)];
-    if (r.robot != robot) throw std::runtime_error("match rows are not in robot order");
-    f.rows.push_back(r);
-    auto& feats = f.features.emplace_back();
-    while (next_obs < mine.size() && mine[next_obs]->t_s <= r.t_s + 1e-6) {
-      const sim::FeatureObservation& o = *mine[next_obs++];
-      if (const auto kind = mhkf::parseFeatureKind(o.kind);
-          kind && feats.size() < mhkf::kMaxFeaturesPerUpdate)
-        feats.push_back({*kind, o.range_m, o.bearing_deg, o.range_sigma_m, o.bearing_sigma_deg});
-    }
-    auto& occ = f.others.emplace_back();
-    for (int j = 1; j <= robots; ++j) {
-      if (j == robot) continue;
-      const auto& q = m.rows[k * static_cast<std::size_t>(robots) + static_cast<std::size_t>(j - 1)];
-      occ.push_back({sim::Occluder::Kind::kRobot, q.x_m, q.y_m, shell, jersey});
-    }
+  for (int j = 1; j <= o.robots; ++j) {
+    const sim::SequenceRecord& r = m.rows.at(static_cast<std::size_t>(j - 1));
+    if (j == o.robot)
+      sc.start_camera = r.camera;
+    else
+      sc.others.push_back({sim::Occluder::Kind::kRobot, r.x_m, r.y_m, shell, jersey});
+    sc.start_xy_m.push_back({r.x_m, r.y_m});
   }
-  return f;
+  sc.params = p.survey;
+  sc.landmarks = landmarks::loadParams(p.survey.landmarks_config);
+  sc.ring_bins = ring_file.bins;
+  sc.ring_resolution_deg = ring_file.resolution_deg;
+  const SurveyOutcome so = runSurvey(sc, link, stop);
+  std::cerr << "robot " << o.robot << ": survey " << (matched ? "" : "(discovery INCOMPLETE) ") << so.sent
+            << " chunks sent (" << so.bytes << " B), " << so.received << " received, " << so.rejected
+            << " rejected (" << so.reject_reasons << "), teammates complete " << so.teammates_complete << "/"
+            << o.robots - 1 << ", " << so.landmarks << " landmarks, ring coverage "
+            << 100.0 * so.ring_coverage << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
+  writeSurveyLine(lines, o.robot, so);
+  if (o.robot == p.heatmap_robot) {
+    std::filesystem::create_directories(o.out_dir);
+    writeSurveyMapCsv((std::filesystem::path(o.out_dir) / "survey_map.csv").string(), so,
+                      ring_file.resolution_deg);
+  }
+  return so;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// The team_summary plugin's config with the survey's share
-/// taken from the team's message budget (survey.max_messages for each robot the budget counts):
-/// both kinds of message count against the league's 1200 per team per game.
-Config teamConfig(const std::string& path, const SurveyParams& survey) {
-  const std::string original = readText(path);
-  const Config budget = Config::fromString(original, path).section("budget");
+/// The team_summary budget left once the survey's share is taken (survey.max_messages for each
+/// robot the budget counts): both kinds of message count against the league's 1200 per team per game.
+int summaryBudget(runtime::HostConfig& robot_config, const DemoParams& p) {
+  const auto& team = moduleOf(robot_config, "team_summary", p.robot_config);
+  const Config budget = Config::load(team.config.string()).section("budget");
   const int total = budget.integer("team_messages_per_game", 1, 100000);
-  const int share = surveyBudgetShare(survey, budget.integer("robots", 1, 20));
+  const int share = surveyBudgetShare(p.survey, budget.integer("robots", 1, 20));
   if (share >= total)
-    throw ConfigError(path + ": survey.max_messages x budget.robots (" + std::to_string(share) +
-                      ") leaves no budget.team_messages_per_game for team summaries");
-  std::istringstream in(original);
-  std::string line, text;
-  bool budget_replaced = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("  team_messages_per_game:", 0) == 0) {
-      line = "  team_messages_per_game: " + std::to_string(total - share);
-      budget_replaced = true;
-    }
-    text += line + "\n";
-  }
-  // The survey's share must come off the summaries' budget, or the team would overspend.
-  if (share > 0 && !budget_replaced)
-    throw ConfigError(path + ": 'budget.team_messages_per_game' must be a line of its own, indented two spaces");
-  return Config::fromString(text, path);
-}
-
-Config headingConfig(const DemoParams& p, const std::string& ring) {
-  std::string y = "%YAML:1.0\n---\nmethod: \"" + p.heading_method +
-                  "\"\nring: \"" + std::filesystem::absolute(ring).string() + "\"\nhorizon_config: \"" +
-                  p.horizon_config + "\"\nheading_config: \"" + p.heading_config + "\"\n";
-  return Config::fromString(y, "demo heading config");
+    throw ConfigError(team.config.string() + ": survey.max_messages x budget.robots (" +
+                      std::to_string(share) + ") leaves no budget.team_messages_per_game for team summaries");
+  return total - share;
 }
 
 }  // namespace
-
-dds::TopicQos poseQos() { return {"natlm_reliable_writer", "natlm_reliable_reader"}; }
 
 int domainBaseFor(long pid) { return 8 + static_cast<int>(pid % 27) * 8; }  // 8..216, + up to 7 robots
 
@@ -131,98 +112,46 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   const DemoParams p = DemoParams::load(o.demo_config);
   const sim::World world = sim::loadWorld(o.world_file);
   const sim::SimParams sp = sim::loadSimParams(o.sim_params);
-  const auto player = static_cast<std::uint8_t>(o.robot);
-
-  // --- start-up: everything allocated here ---
-  const RobotFeed feed =
-      buildFeed(sim::simulateMatch(world, sp, o.robots, o.seconds, o.seed), o.robot, o.robots);
-  const horizon::SamplerParams sampler = horizon::loadSamplerParams(Config::load(p.horizon_config));
-  const double band_half_px = 0.5 * (sampler.band_rows - 1) * sampler.row_spacing_px + p.band_margin_px;
-  const int bins = Config::load(p.heading_config).integer("bins", 8, 3600);
-  mhkf::MhkfParams mp = mhkf::loadParams(Config::load(p.filter_config));
-  mp.use_heading = o.use_heading;
   const ring::Ring ring_file = ring::loadRing(o.ring);
-  const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
 
-  // The survey before kick-off (survey.hpp): the team's landmark map from every robot's views.
-  const std::uint8_t team_no = 0;  // the demo team
+  RobotRunValues v;
+  v.robot = o.robot;
+  v.robots = o.robots;
+  v.seconds = o.seconds;
+  v.seed = o.seed;
+  v.world_file = std::filesystem::absolute(o.world_file).string();
+  v.sim_params = std::filesystem::absolute(o.sim_params).string();
+  v.ring = std::filesystem::absolute(o.ring).string();
+  v.use_heading = o.use_heading;
+  v.pickup_signal = o.pickup_signal;
+  v.domain_base = o.domain_base;
+  // A ring that knows distances drives the filter's centre-heading model too (docs/mhkf.md); with
+  // ring.distances map the distances are the team's survey map, in a copy of the ring.
+  v.filter_ring = p.ring_source == RingSource::kNone || p.ring_source == RingSource::kMap ? "" : v.ring;
+  runtime::HostConfig config = robotHostConfig(p, v);
   if (p.survey.enabled) {
-    dds::TeamPayloadLinkOptions lo;
-    lo.profile_files = {p.team_profile_file, p.survey.profile_file};
-    lo.participant_profile = p.team_participant;
-    lo.domain_id = o.domain_base;
-    lo.writer_profile = p.survey.writer_profile;
-    lo.reader_profile = p.survey.reader_profile;
-    dds::TeamPayloadLink link(lo);
-    // Its own reader and every teammate's.
-    const bool matched = link.waitForMatch(o.robots, wait);
-    SurveyContext sc;
-    sc.robot = o.robot;
-    sc.robots = o.robots;
-    sc.team = team_no;
-    sc.seed = o.seed;
-    sc.world = &world;
-    sc.sim_params = &sp;
-    sc.sampler = sampler;
-    sc.band_half_px = band_half_px;
-    sc.start_camera = feed.rows.front().camera;
-    sc.others = feed.others.front();
-    for (int j = 1, k = 0; j <= o.robots; ++j) {
-      if (j == o.robot) {
-        sc.start_xy_m.push_back({feed.rows.front().x_m, feed.rows.front().y_m});
-      } else {
-        const sim::Occluder& q = feed.others.front()[static_cast<std::size_t>(k++)];
-        sc.start_xy_m.push_back({q.x_m, q.y_m});
-      }
+    const SurveyOutcome so = survey(o, p, config, world, sp, ring_file, stop, lines);
+    v.team_messages_per_game = summaryBudget(config, p);
+    if (p.ring_source == RingSource::kMap) {
+      ring::Ring mapped = ring_file;
+      mapped.distance_m = so.distance_m;
+      v.filter_ring =
+          (std::filesystem::path(o.out_dir) / ("ring_map_r" + std::to_string(o.robot) + ".yml")).string();
+      ring::saveRing(mapped, v.filter_ring);
     }
-    sc.params = p.survey;
-    sc.landmarks = landmarks::loadParams(p.survey.landmarks_config);
-    sc.ring_bins = ring_file.bins;
-    sc.ring_resolution_deg = ring_file.resolution_deg;
-    const SurveyOutcome so = runSurvey(sc, link, stop);
-    std::cerr << "robot " << o.robot << ": survey " << (matched ? "" : "(discovery INCOMPLETE) ") << so.sent
-              << " chunks sent (" << so.bytes << " B), " << so.received << " received, " << so.rejected
-              << " rejected (" << so.reject_reasons << "), teammates complete " << so.teammates_complete << "/"
-              << o.robots - 1 << ", " << so.landmarks << " landmarks, ring coverage " << 100.0 * so.ring_coverage
-              << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
-    writeSurveyLine(lines, o.robot, so);
-    if (o.robot == p.heatmap_robot) {
-      std::filesystem::create_directories(o.out_dir);
-      writeSurveyMapCsv((std::filesystem::path(o.out_dir) / "survey_map.csv").string(), so, ring_file.resolution_deg);
-    }
-    if (p.ring_source == RingSource::kMap)
-      std::cerr << "robot " << o.robot << ": (survey map) " << mhkf::applyRingDistances(mp, so.distance_m) << "\n";
+    config = robotHostConfig(p, v);
   }
-  // A ring that knows distances drives the filter's centre-heading model too (docs/mhkf.md).
-  if (p.ring_source != RingSource::kMap)
-    std::cerr << "robot " << o.robot << ": " << mhkf::applyRingDistances(mp, ring_file.distance_m) << "\n";
+  const double rate_hz = sp.match.rate_hz;
+  if (std::fabs(moduleOf(config, "sim_source", p.robot_config).rate_hz - rate_hz) > 1e-9)
+    throw ConfigError(p.robot_config + ": the sim_source module must tick at the match rate, " +
+                      std::to_string(rate_hz) + " Hz (sim.yml match.rate_hz)");
 
-  const auto dirs = runtime::defaultPluginDirs();
-  const RobotIdentity identity{team_no, player};
-  runtime::LoadedModule heading = runtime::createModule("heading", dirs, headingConfig(p, o.ring), identity);
-  runtime::LoadedModule team =
-      runtime::createModule("team_summary", dirs, teamConfig(p.team_config, p.survey), identity);
-  PerceptionModule perception(world, sp, player, band_half_px,
-                              o.seed * 1000003ULL + static_cast<std::uint64_t>(o.robot));
-  FilterModule filter(mp, player, bins, p.pickup_signal);
-
-  std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0, team_received = 0, poses = 0;
+  // --- start-up: the firmware, every module constructed and connected ---
+  runtime::Host host(config);
+  std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0, team_received = 0;
   team::TeamSummaryPayload payload{};
-  // Buses after the modules: destroyed first (their callbacks point into plugin code).
-  InProcessBus local;
-  dds::DdsBusOptions own_options =
-      dds::DdsBusOptions::forProfile(p.local_profile_file, p.local_participant, o.domain_base + o.robot,
-                                     {"natlm_sensor_writer", "natlm_sensor_reader"});
-  own_options.topic_qos["natlm/pose"] = poseQos();
-  dds::DdsBus own(own_options);
-  dds::DdsBus team_bus(dds::DdsBusOptions::forProfile(p.team_profile_file, p.team_participant, o.domain_base,
-                                                      {"natlm_team_writer", "natlm_team_reader"}));
-  runtime::HybridBus bus(local, &own, &team_bus);
-  heading.module->connect(bus);
-  filter.connect(bus);
-  team.module->connect(bus);
-  perception.connect(bus);
-  bus.subscribe<TeamSummary>("natlm/team/summary", [&](const TeamSummary& s) {
+  const auto player = static_cast<std::uint8_t>(o.robot);
+  host.bus().subscribe<TeamSummary>("natlm/team/summary", [&](const TeamSummary& s) {
     if (s.player != player) {
       ++team_received;  // a teammate's, over DDS
       return;
@@ -232,82 +161,46 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
     team_bytes += payload.size();
     team_max_payload = std::max<std::uint64_t>(team_max_payload, payload.size());
   });
+  dds::DdsBus& own = *host.ddsBus();
+  dds::DdsBus& team_bus = *host.teamBus();
   own.advertise("natlm/pose", "PoseHypotheses");
   own.advertise("natlm/heading", "HeadingLikelihood");
   team_bus.advertise("natlm/team/summary", "TeamSummary");
+  const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
   const auto discovery_start = Clock::now();
-  const bool pose_matched = own.waitForMatch("natlm/pose", 1, wait);
+  const bool pose_matched = own.waitForMatch("natlm/pose", 1, wait);  // the parent's reader
   // The team writer matches this robot's own reader, its teammates' and the parent's.
   const bool team_matched = team_bus.waitForMatch("natlm/team/summary", o.robots + 1, wait);
   std::cerr << "robot " << o.robot << ": discovery " << (pose_matched ? "complete" : "INCOMPLETE (pose)")
             << ", " << (team_matched ? "complete" : "INCOMPLETE (team)") << " after "
             << std::chrono::duration<double>(Clock::now() - discovery_start).count() << " s\n";
+  for (const auto& note : host.wiringNotes()) std::cerr << "robot " << o.robot << ": " << note << "\n";
   lines << "ready " << o.robot << " " << (pose_matched ? 1 : 0) << " " << (team_matched ? 1 : 0) << std::endl;
 
-  std::filesystem::create_directories(o.out_dir);
-  std::ofstream pose_out(
-      (std::filesystem::path(o.out_dir) / ("poses_r" + std::to_string(o.robot) + ".jsonl")).string());
-  std::ofstream heat_out;
-  if (o.robot == p.heatmap_robot) {
-    heat_out.open(
-        (std::filesystem::path(o.out_dir) / ("heading_r" + std::to_string(o.robot) + ".f32")).string(),
-        std::ios::binary);
-    const auto b = static_cast<std::int32_t>(bins);
-    heat_out.write(reinterpret_cast<const char*>(&b), sizeof b);
-  }
-  bus.subscribe<PoseHypotheses>("natlm/pose", [&](const PoseHypotheses&) { ++poses; });
-
-  // --- the match: nothing allocates from here on ---
+  // --- the match: the host stepped on the simulated clock, one step per row ---
   const auto start = Clock::now();
+  const auto steps = static_cast<std::size_t>(std::llround(o.seconds * rate_hz));
   std::uint64_t frames = 0;
-  int last_sec = -1;
-  for (std::size_t i = 0; i < feed.rows.size() && !stop.load(); ++i) {
-    const sim::SequenceRecord& row = feed.rows[i];
+  for (std::size_t k = 0; k < steps && !stop.load(); ++k) {
+    const double t_s = static_cast<double>(k) / rate_hz;
     if (o.speed > 0.0)
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(row.t_s / o.speed)));
-    const std::int64_t now_us = kStampOffsetUs + std::llround(row.t_s * 1e6);
-    if (i % static_cast<std::size_t>(p.perception_every_n) == 0) {
-      static const std::vector<sim::Occluder> kNone;
-      perception.setPose(row.camera, row.head_yaw_deg, p.occluders ? feed.others[i] : kNone);
-      perception.tick(bus, now_us);
-      heading.module->tick(bus, now_us);
-    }
-    const std::uint64_t headings_before = filter.headingUpdates();
-    filter.setInputs({row.odom_dx_m, row.odom_dy_m, row.odom_dtheta_deg}, feed.features[i], row.kidnapped);
-    filter.tick(bus, now_us);
-    if (i % static_cast<std::size_t>(p.team_every_n) == 0) team.module->tick(bus, now_us);
-    bus.poll();
+      std::this_thread::sleep_until(
+          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_s / o.speed)));
+    host.step(kStampOffsetUs + std::llround(t_s * 1e6));
     ++frames;
-    mhkf::writePoseLine(pose_out, row.t_s, o.robot, filter.filter());
-    if (heat_out && filter.headingUpdates() > headings_before) {
-      const float rec[2] = {static_cast<float>(row.t_s), static_cast<float>(row.centre_heading_deg)};
-      heat_out.write(reinterpret_cast<const char*>(rec), sizeof rec);
-      const auto& hp = filter.lastHeading().p;
-      heat_out.write(reinterpret_cast<const char*>(hp.data()),
-                     static_cast<std::streamsize>(hp.size() * sizeof(float)));
-    }
-    const int sec = static_cast<int>(std::floor(row.t_s));
-    if (sec != last_sec) {
-      last_sec = sec;
-      const mhkf::Hypothesis& b = filter.filter().best();
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "sec %d %d %.3f %.2f %d %.3f %llu", sec, o.robot,
-                    std::hypot(b.mean.x() - row.x_m, b.mean.y() - row.y_m),
-                    angularDistance(b.headingDeg(), row.heading_deg), filter.filter().size(),
-                    static_cast<double>(filter.lastConfidence()), static_cast<unsigned long long>(team_sent));
-      lines << buf << std::endl;
-    }
   }
   // Teammates still running: keep receiving their summaries a little.
   const auto linger_end = Clock::now() + std::chrono::milliseconds(static_cast<long>(p.linger_s * 1000.0));
   while (Clock::now() < linger_end && !stop.load()) {
     team_bus.waitForData(std::chrono::milliseconds(20));
-    bus.poll();
+    host.bus().poll();
   }
-  own.waitForAcknowledgments("natlm/pose", wait);  // the parent has every pose before we go
-  lines << "end " << o.robot << " " << frames << " " << filter.headingUpdates() << " " << team_sent << " "
-        << team_bytes << " " << team_max_payload << " " << team_received << " " << poses << std::endl;
+  // The parent has every pose and likelihood before we go.
+  own.waitForAcknowledgments("natlm/pose", wait);
+  own.waitForAcknowledgments("natlm/heading", wait);
+  lines << "end " << o.robot << " " << frames << " " << own.stats("natlm/heading").published << " "
+        << team_sent << " " << team_bytes << " " << team_max_payload << " " << team_received << " "
+        << own.stats("natlm/pose").published << std::endl;
   return 0;
 }
 

@@ -10,22 +10,10 @@
 
 namespace natlm::mhkf {
 
-namespace {
-constexpr std::array<std::string_view, kFeatureKinds> kNames = {"goalpost", "centre_circle", "penalty_spot",
-                                                                 "corner", "t_junction"};
-}
-
-std::optional<FeatureKind> parseFeatureKind(std::string_view name) {
-  for (std::size_t i = 0; i < kNames.size(); ++i)
-    if (kNames[i] == name) return static_cast<FeatureKind>(i);
-  return std::nullopt;
-}
-
-std::string_view featureKindName(FeatureKind kind) { return kNames[static_cast<std::size_t>(kind)]; }
-
 void FieldLandmarks::add(FeatureKind kind, LandmarkPosition p) {
   int& n = counts_[index(kind)];
-  if (n >= kMaxPerKind) throw ConfigError("field landmarks: more than 16 of kind " + std::string(featureKindName(kind)));
+  if (n >= kMaxPerKind)
+    throw ConfigError("field landmarks: more than 16 of kind " + std::string(featureKindName(kind)));
   positions_[index(kind)][static_cast<std::size_t>(n++)] = p;
 }
 
@@ -52,8 +40,8 @@ FieldLandmarks FieldLandmarks::splDefault() {
 
 FieldLandmarks FieldLandmarks::fromConfig(const Config& landmarks) {
   FieldLandmarks f;
-  for (std::size_t k = 0; k < kNames.size(); ++k) {
-    const std::string key(kNames[k]);
+  for (std::size_t k = 0; k < kFieldFeatureKindNames.size(); ++k) {
+    const std::string key(kFieldFeatureKindNames[k]);
     const std::vector<double> xy = landmarks.numbers(key);
     if (xy.size() % 2 != 0)
       throw ConfigError(landmarks.origin() + ": landmarks." + key + " must hold x, y pairs (metres)");

@@ -62,7 +62,8 @@ Host::Host(const HostConfig& config) : config_(config) {
     auto inst = std::make_unique<Instance>();
     inst->spec = spec;
     try {
-      inst->loaded = createModule(spec.plugin, dirs, Config::load(spec.config.string()), config.robot);
+      inst->loaded = createModule(spec.plugin, dirs, loadWithOverrides(spec.config.string(), spec.overrides),
+                                  config.robot);
     } catch (const std::exception& e) {
       throw std::runtime_error("module '" + spec.name + "': " + e.what());
     }

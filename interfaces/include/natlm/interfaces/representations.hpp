@@ -10,6 +10,7 @@
 
 #include "natlm/interfaces/camera.hpp"
 #include "natlm/interfaces/heading_likelihood.hpp"
+#include "natlm/interfaces/motion_and_features.hpp"
 
 namespace natlm {
 
@@ -23,14 +24,17 @@ struct PoseHypothesis {
   std::array<float, 6> cov{};
 };
 
-/// The filter's output: up to kMax hypotheses, `n` of them valid.
+/// Weighted pose Gaussians: the filter's output (heaviest first, the filter's best at index 0), or
+/// candidate poses from a relocalisation. Up to kMax hypotheses, `n` of them valid.
 struct PoseHypotheses {
   static constexpr int kMax = 12;
-  std::int64_t stamp_us = 0;  ///< microseconds (host clock)
+  std::int64_t stamp_us = 0;  ///< microseconds (host clock): the last input folded in
   std::uint8_t team = 0;
   std::uint8_t player = 0;
   int n = 0;
   std::array<PoseHypothesis, kMax> hypotheses{};
+  std::uint32_t status =
+      0;  ///< the filter's status bits of the cycle (mhkf.hpp, StatusFlag); 0 for candidates
 };
 
 /// One von Mises component of a compact heading likelihood (TeamSummary).
@@ -48,10 +52,10 @@ struct TeamSummary {
   std::int64_t stamp_us = 0;  ///< microseconds (sender's clock)
   std::uint8_t team = 0;
   std::uint8_t player = 0;
-  std::uint8_t flags = 0;     ///< Flag bits
-  std::uint16_t sequence = 0; ///< per-sender message counter (wraps)
-  float x_m = 0.0f, y_m = 0.0f;  ///< metres, |.| < 327 (int16 centimetres on the wire)
-  float theta_deg = 0.0f;        ///< degrees [0, 360)
+  std::uint8_t flags = 0;                ///< Flag bits
+  std::uint16_t sequence = 0;            ///< per-sender message counter (wraps)
+  float x_m = 0.0f, y_m = 0.0f;          ///< metres, |.| < 327 (int16 centimetres on the wire)
+  float theta_deg = 0.0f;                ///< degrees [0, 360)
   float std_x_m = 0.0f, std_y_m = 0.0f;  ///< standard deviations, metres, >= 0
   float corr_xy = 0.0f;                  ///< correlation coefficient, -1..1
   float std_theta_deg = 0.0f;            ///< degrees, >= 0
@@ -64,8 +68,8 @@ struct TeamSummary {
 
 /// One colour band between two edges on the horizon (source report, appendix: stereo method).
 struct ColourBand {
-  float bearing_start_deg = 0.0f;  ///< field bearing, degrees [0, 360)
-  float bearing_end_deg = 0.0f;    ///< field bearing, degrees [0, 360)
+  float bearing_start_deg = 0.0f;      ///< field bearing, degrees [0, 360)
+  float bearing_end_deg = 0.0f;        ///< field bearing, degrees [0, 360)
   float y = 0.0f, u = 0.0f, v = 0.0f;  ///< mean colour, 0..255
 };
 
@@ -82,12 +86,12 @@ struct ColourBands {
 
 /// What a receiver knows when it checks a sample.
 struct VerifyContext {
-  std::int64_t now_us = 0;           ///< receiver's clock; 0 = do not check the stamp's age
-  std::int64_t max_age_us = 2'000'000;     ///< older than now - max_age is stale
-  std::int64_t max_future_us = 200'000;    ///< newer than now + max_future is insane
-  std::uint32_t known_players = 0xFEu;     ///< bit k set: player k may send (1..7 by default)
+  std::int64_t now_us = 0;                             ///< receiver's clock; 0 = do not check the stamp's age
+  std::int64_t max_age_us = 2'000'000;                 ///< older than now - max_age is stale
+  std::int64_t max_future_us = 200'000;                ///< newer than now + max_future is insane
+  std::uint32_t known_players = 0xFEu;                 ///< bit k set: player k may send (1..7 by default)
   int heading_bins = HeadingLikelihood::kDefaultBins;  ///< required bin count
-  float sum_tolerance = 1e-3f;       ///< |sum - 1| allowed for a distribution
+  float sum_tolerance = 1e-3f;                         ///< |sum - 1| allowed for a distribution
 };
 
 /// nullptr when the sample is usable, else a static string naming the first failed check.
@@ -140,7 +144,8 @@ inline VerifyResult verify(const PoseHypotheses& h, const VerifyContext& c) {
     if (!detail::finiteIn(p.x_m, -100.0f, 100.0f) || !detail::finiteIn(p.y_m, -100.0f, 100.0f) ||
         !detail::finiteIn(p.theta_deg, 0.0f, 360.0f))
       return "pose out of range";
-    for (float v : p.cov) if (!std::isfinite(v)) return "covariance not finite";
+    for (float v : p.cov)
+      if (!std::isfinite(v)) return "covariance not finite";
     // Diagonal variances must be non-negative (a covariance matrix is positive semi-definite).
     if (p.cov[0] < 0.0f || p.cov[3] < 0.0f || p.cov[5] < 0.0f) return "negative variance";
     sum += p.weight;
@@ -182,7 +187,8 @@ inline VerifyResult verify(const ColourBands& b, const VerifyContext& c) {
   if (b.n < 0 || b.n > ColourBands::kMax) return "band count";
   for (int i = 0; i < b.n; ++i) {
     const auto& d = b.bands[static_cast<std::size_t>(i)];
-    if (!detail::finiteIn(d.bearing_start_deg, 0.0f, 360.0f) || !detail::finiteIn(d.bearing_end_deg, 0.0f, 360.0f))
+    if (!detail::finiteIn(d.bearing_start_deg, 0.0f, 360.0f) ||
+        !detail::finiteIn(d.bearing_end_deg, 0.0f, 360.0f))
       return "band bearing out of range";
     if (!detail::finiteIn(d.y, 0.0f, 255.0f) || !detail::finiteIn(d.u, 0.0f, 255.0f) ||
         !detail::finiteIn(d.v, 0.0f, 255.0f))
@@ -206,6 +212,37 @@ inline VerifyResult occluderProblem(const CameraFrame& f, int& box) {
   return nullptr;
 }
 
+inline VerifyResult verify(const Odometry& o, const VerifyContext& c) {
+  if (auto r = detail::checkStamp(o.stamp_us, c)) return r;
+  // (a step of a Nao's walk: centimetres and degrees; a metre or half a turn is not odometry)
+  if (!std::isfinite(o.dx_m) || !std::isfinite(o.dy_m) || std::fabs(o.dx_m) > 1.0 || std::fabs(o.dy_m) > 1.0)
+    return "odometry translation not finite or above 1 m";
+  if (!std::isfinite(o.dtheta_deg) || std::fabs(o.dtheta_deg) > 180.0)
+    return "odometry turn outside -180..180";
+  return nullptr;
+}
+
+inline VerifyResult verify(const FieldFeatures& f, const VerifyContext& c) {
+  if (auto r = detail::checkStamp(f.stamp_us, c)) return r;
+  if (f.n < 0 || f.n > FieldFeatures::kMax) return "feature count";
+  for (int i = 0; i < f.n; ++i) {
+    const FieldFeature& x = f.features[static_cast<std::size_t>(i)];
+    if (static_cast<int>(x.kind) >= kFieldFeatureKinds) return "feature kind";
+    if (!std::isfinite(x.range_m) || x.range_m < 0.0 || x.range_m > 100.0) return "feature range";
+    if (!std::isfinite(x.bearing_deg) || std::fabs(x.bearing_deg) > 360.0) return "feature bearing";
+    if (!std::isfinite(x.range_sigma_m) || x.range_sigma_m <= 0.0 || !std::isfinite(x.bearing_sigma_deg) ||
+        x.bearing_sigma_deg <= 0.0)
+      return "feature sigma not positive";
+  }
+  return nullptr;
+}
+
+inline VerifyResult verify(const GameEvent& e, const VerifyContext& c) {
+  if (auto r = detail::checkStamp(e.stamp_us, c)) return r;
+  if (e.kind != GameEvent::kPickedUp) return "unknown game event";
+  return nullptr;
+}
+
 /// A CameraFrame only travels in-process (the host hands it over); check what a module relies on.
 inline VerifyResult verify(const CameraFrame& f, const VerifyContext& c) {
   if (auto r = detail::checkStamp(f.stamp_us, c)) return r;
@@ -215,11 +252,39 @@ inline VerifyResult verify(const CameraFrame& f, const VerifyContext& c) {
 }
 
 /// The name of each representation on the bus (a topic carries exactly one of them).
-template <class T> struct RepresentationName;
-template <> struct RepresentationName<HeadingLikelihood> { static constexpr std::string_view value = "HeadingLikelihood"; };
-template <> struct RepresentationName<PoseHypotheses> { static constexpr std::string_view value = "PoseHypotheses"; };
-template <> struct RepresentationName<TeamSummary> { static constexpr std::string_view value = "TeamSummary"; };
-template <> struct RepresentationName<ColourBands> { static constexpr std::string_view value = "ColourBands"; };
-template <> struct RepresentationName<CameraFrame> { static constexpr std::string_view value = "CameraFrame"; };
+template <class T>
+struct RepresentationName;
+template <>
+struct RepresentationName<HeadingLikelihood> {
+  static constexpr std::string_view value = "HeadingLikelihood";
+};
+template <>
+struct RepresentationName<PoseHypotheses> {
+  static constexpr std::string_view value = "PoseHypotheses";
+};
+template <>
+struct RepresentationName<TeamSummary> {
+  static constexpr std::string_view value = "TeamSummary";
+};
+template <>
+struct RepresentationName<ColourBands> {
+  static constexpr std::string_view value = "ColourBands";
+};
+template <>
+struct RepresentationName<CameraFrame> {
+  static constexpr std::string_view value = "CameraFrame";
+};
+template <>
+struct RepresentationName<Odometry> {
+  static constexpr std::string_view value = "Odometry";
+};
+template <>
+struct RepresentationName<FieldFeatures> {
+  static constexpr std::string_view value = "FieldFeatures";
+};
+template <>
+struct RepresentationName<GameEvent> {
+  static constexpr std::string_view value = "GameEvent";
+};
 
 }  // namespace natlm

@@ -1,6 +1,7 @@
 #pragma once
-// Parameters of `natlm demo` (config/demo/demo.yml): how often each robot's modules run, which
-// module configs they read, and the DDS profiles of a robot's participants. Every key is required.
+// Parameters of `natlm demo` (config/demo/demo.yml): the firmware each robot runs (a robot config),
+// the referee, where the ring's distances come from, the survey before kick-off, the plots. Every
+// key is required.
 #include <string>
 
 namespace natlm::demo {
@@ -14,35 +15,27 @@ const char* ringSourceName(RingSource s);
 /// The survey before kick-off (survey.hpp, docs/demo.md "The survey").
 struct SurveyParams {
   bool enabled = true;
-  int views = 12;                  ///< views per pose, view k aimed at bearing 360 k / views from the centre
-  bool sideline = true;            ///< also survey from the sideline entry point (x as the start, on the touch line)
-  double target_range_m = 6.0;     ///< ... at a point this far from the field centre, metres
-  int max_view_offset = 1;         ///< pair views whose numbers differ by at most this
-  double min_baseline_m = 0.5;     ///< ... of robots at least this far apart, metres
-  double max_baseline_m = 4.0;     ///< ... and at most this far, metres
-  double pose_sigma_m = 0.03;      ///< error of the start pose a robot believes, metres (1 sigma)
-  double pose_sigma_deg = 0.5;     ///< ... and of its heading, degrees (1 sigma)
-  double timeout_s = 3.0;          ///< wall seconds to wait for the teammates' views
-  double digest_timeout_s = 1.0;   ///< ... and then for their digests
-  int max_messages = 40;           ///< survey messages per robot per game (counted against the team budget)
-  std::string landmarks_config;    ///< absolute path (config/landmarks.yml)
-  std::string profile_file;        ///< absolute path (config/demo/survey_dds.xml: the survey topic's QoS)
+  int views = 12;        ///< views per pose, view k aimed at bearing 360 k / views from the centre
+  bool sideline = true;  ///< also survey from the sideline entry point (x as the start, on the touch line)
+  double target_range_m = 6.0;    ///< ... at a point this far from the field centre, metres
+  int max_view_offset = 1;        ///< pair views whose numbers differ by at most this
+  double min_baseline_m = 0.5;    ///< ... of robots at least this far apart, metres
+  double max_baseline_m = 4.0;    ///< ... and at most this far, metres
+  double pose_sigma_m = 0.03;     ///< error of the start pose a robot believes, metres (1 sigma)
+  double pose_sigma_deg = 0.5;    ///< ... and of its heading, degrees (1 sigma)
+  double timeout_s = 3.0;         ///< wall seconds to wait for the teammates' views
+  double digest_timeout_s = 1.0;  ///< ... and then for their digests
+  int max_messages = 40;          ///< survey messages per robot per game (counted against the team budget)
+  std::string landmarks_config;   ///< absolute path (config/landmarks.yml)
+  std::string profile_file;       ///< absolute path (config/demo/survey_dds.xml: the survey topic's QoS)
   std::string writer_profile, reader_profile;
 };
 
 struct DemoParams {
-  int perception_every_n = 1;   ///< heading on every N-th camera frame
-  int band_margin_px = 3;       ///< rows rendered beyond the sampler's band, pixels
-  bool occluders = true;        ///< teammates drawn into each other's frames
+  std::string robot_config;   ///< absolute path (config/demo/robot.yml): the firmware each robot runs
+  bool pickup_signal = true;  ///< referee.pickup_signal: the referee's pick-up reaches the robots
   RingSource ring_source = RingSource::kTruth;  ///< ring.distances: none | truth | map | floor
   SurveyParams survey;
-  std::string heading_method = "default";
-  std::string horizon_config, heading_config;  ///< absolute paths
-  std::string filter_config;                   ///< absolute path (config/mhkf.yml)
-  bool pickup_signal = false;   ///< pass the referee's pick-up to the filter
-  std::string team_config;      ///< absolute path (config/runtime/team_summary.yml)
-  int team_every_n = 3;         ///< team_summary tick every N-th frame
-  std::string local_profile_file, local_participant, team_profile_file, team_participant;
   double discovery_timeout_s = 5.0;  ///< seconds
   double linger_s = 0.6;             ///< seconds
   int heatmap_robot = 1;

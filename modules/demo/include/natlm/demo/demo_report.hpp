@@ -17,11 +17,13 @@ struct RunReport {
   eval::SequenceScores scores;
   MatchRun run;
   std::vector<std::string> warnings;  ///< bad pose lines, unmatched estimates
-  std::string ring_source;            ///< ring.distances: none | truth | map
+  std::string ring_source;            ///< ring.distances: none | truth | map | floor
+  bool pickup_signal = true;          ///< the referee's pick-up reached the robots
 };
 
 /// Every poses_r<R>.jsonl of `run_dir` (robots 1..robots) in one list; bad lines go to `warnings`.
-std::vector<eval::PoseRecord> readRunPoses(const std::string& run_dir, int robots, std::vector<std::string>& warnings);
+std::vector<eval::PoseRecord> readRunPoses(const std::string& run_dir, int robots,
+                                           std::vector<std::string>& warnings);
 
 /// Team totals of a run.
 struct TeamTotals {
@@ -44,6 +46,7 @@ void printRunTable(std::ostream& out, const RunReport& report);
 void printComparison(std::ostream& out, const RunReport& with, const RunReport& without);
 /// JSON with the keys (correct_half_pct, median_position_error_m, median_heading_error_deg,
 /// team_messages, max_team_payload_bytes, ...) for `main`, per robot, and `other` under "no_heading".
-void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed, double seconds);
+void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed,
+                      double seconds);
 
 }  // namespace natlm::demo

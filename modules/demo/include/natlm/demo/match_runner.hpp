@@ -1,7 +1,8 @@
 #pragma once
 // The parent's side of one demo run: starts one `natlm demo robot` process per robot, listens on
-// each robot's natlm/pose (its own DDS domain) and on the team topic, prints a live line per
-// simulated second from the children's `sec` lines, and collects their end-of-run counters.
+// each robot's natlm/pose and natlm/heading (its own DDS domain: poses_r<R>.jsonl, the heat map) and
+// on the team topic, prints a live line per simulated second from the poses against the match's
+// truth, and collects the children's end-of-run counters.
 // Bounded: a run that overstays its deadline, or a stop request (SIGINT), ends every child.
 #include <atomic>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "natlm/dataset/dataset.hpp"
 #include "natlm/demo/demo_params.hpp"
 
 namespace natlm::demo {
@@ -18,13 +20,15 @@ struct MatchRunOptions {
   int robots = 3;
   double seconds = 60.0;
   std::uint64_t seed = 1;
-  std::string exe;            ///< the natlm executable (selfExecutable())
+  std::string exe;  ///< the natlm executable (selfExecutable())
   std::string world_file, sim_params, demo_config, ring;
-  std::string run_dir;        ///< poses_r<R>.jsonl, heading_r<R>.f32, robot_<R>.log
+  std::string run_dir;  ///< poses_r<R>.jsonl, heading_r<R>.f32, robot_<R>.log
   bool use_heading = true;
+  bool pickup_signal = true;  ///< false: the referee's pick-up is withheld
   double speed = 0.0;         ///< simulated seconds per wall second; <= 0: as fast as it goes
   int domain_base = 0;
-  std::ostream* live = nullptr;  ///< live lines (none: quiet)
+  std::ostream* live = nullptr;             ///< live lines (none: quiet)
+  const dataset::Dataset* truth = nullptr;  ///< the match's sequence with ground truth (live lines, heat map)
 };
 
 /// A robot's survey as its `survey` line reports it (survey.hpp, SurveyOutcome).
@@ -48,8 +52,9 @@ struct RobotRun {
   int robot = 0;
   int exit_code = -1;
   bool ready = false, ended = false;
-  std::uint64_t frames = 0, heading_updates = 0;
-  std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0, team_received = 0;  ///< the child's counts
+  std::uint64_t frames = 0, heading_updates = 0;  ///< rows played; heading likelihoods published
+  std::uint64_t team_sent = 0, team_bytes = 0, team_max_payload = 0,
+                team_received = 0;  ///< the child's counts
   std::uint64_t poses_published = 0;
   std::uint64_t poses_received = 0;       ///< natlm/pose samples the parent received over DDS
   std::uint64_t team_seen_by_parent = 0;  ///< this robot's team summaries the parent received over DDS

@@ -7,27 +7,24 @@
 #include <optional>
 #include <string_view>
 
+#include "natlm/interfaces/motion_and_features.hpp"
+
 namespace natlm {
 class Config;
 }
 
 namespace natlm::mhkf {
 
-enum class FeatureKind : std::uint8_t { kGoalpost, kCentreCircle, kPenaltySpot, kCorner, kTJunction };
-inline constexpr int kFeatureKinds = 5;
+using FeatureKind = FieldFeatureKind;  // (the representation, interfaces/motion_and_features.hpp)
+inline constexpr int kFeatureKinds = kFieldFeatureKinds;
 
 /// "goalpost", "centre_circle", "penalty_spot", "corner", "t_junction" (observations.csv); else nullopt.
-std::optional<FeatureKind> parseFeatureKind(std::string_view name);
-std::string_view featureKindName(FeatureKind kind);
+inline std::optional<FeatureKind> parseFeatureKind(std::string_view name) {
+  return parseFieldFeatureKind(name);
+}
+inline std::string_view featureKindName(FeatureKind kind) { return fieldFeatureKindName(kind); }
 
-/// One observation of a field feature in the robot frame.
-struct FieldFeature {
-  FeatureKind kind = FeatureKind::kGoalpost;
-  double range_m = 0.0;            ///< distance from the robot, metres
-  double bearing_deg = 0.0;        ///< CCW from straight ahead, degrees
-  double range_sigma_m = 0.1;      ///< the detector's stated 1-sigma range error, metres
-  double bearing_sigma_deg = 2.0;  ///< the detector's stated 1-sigma bearing error, degrees
-};
+using natlm::FieldFeature;  // one observation in the robot frame
 
 struct LandmarkPosition {
   double x_m = 0.0, y_m = 0.0;

@@ -18,10 +18,9 @@
 
 namespace natlm::mhkf {
 
-/// Odometry since the previous call, robot frame (x forward, y left).
-struct Odometry {
-  double dx_m = 0.0, dy_m = 0.0, dtheta_deg = 0.0;
-};
+/// Odometry since the previous call, robot frame (x forward, y left): the representation
+/// (interfaces/motion_and_features.hpp); predict() takes the stamp separately.
+using natlm::Odometry;
 
 /// One Gaussian: mean (x_m, y_m, theta_rad) and covariance (m^2, m*rad, rad^2).
 struct Hypothesis {
@@ -32,12 +31,12 @@ struct Hypothesis {
   /// A challenger from an automatic re-seed or a twin challenge: it competes in every update but is
   /// not the output (best()) until verified against several cycles of features and heading.
   bool tentative = false;
-  std::int64_t born_us = 0;      ///< filter time the challenger was made
-  double rel_feature_ll = 0.0;   ///< sum over features since birth of log l(this) - log l(incumbent), nats
-  int feature_updates = 0;       ///< features scored since birth
-  int feature_fits = 0;          ///< ... of which fitted it (inside the gate)
-  int heading_votes = 0;         ///< confident heading likelihoods since birth
-  int heading_agree = 0;         ///< ... of which rated it above uniform (multiplier >= 1)
+  std::int64_t born_us = 0;     ///< filter time the challenger was made
+  double rel_feature_ll = 0.0;  ///< sum over features since birth of log l(this) - log l(incumbent), nats
+  int feature_updates = 0;      ///< features scored since birth
+  int feature_fits = 0;         ///< ... of which fitted it (inside the gate)
+  int heading_votes = 0;        ///< confident heading likelihoods since birth
+  int heading_agree = 0;        ///< ... of which rated it above uniform (multiplier >= 1)
   [[nodiscard]] double headingDeg() const;
 };
 
@@ -67,7 +66,9 @@ enum StatusFlag : std::uint32_t {
 
 struct Status {
   std::uint32_t flags = kStatusOk;
-  [[nodiscard]] bool ok() const { return (flags & (kRejectedInput | kStaleHeading | kDroppedHypothesis)) == 0; }
+  [[nodiscard]] bool ok() const {
+    return (flags & (kRejectedInput | kStaleHeading | kDroppedHypothesis)) == 0;
+  }
   [[nodiscard]] bool has(StatusFlag f) const { return (flags & f) != 0; }
 };
 
@@ -81,7 +82,7 @@ struct Diagnostics {
 
 class Mhkf {
  public:
-  static constexpr int kCapacity = 32;  ///< working set (spawns) before pruning to max_hypotheses
+  static constexpr int kCapacity = 32;           ///< working set (spawns) before pruning to max_hypotheses
   static constexpr int kMaxPoseCandidates = 16;  ///< per updatePoseCandidates call
 
   explicit Mhkf(const MhkfParams& params);
@@ -112,7 +113,9 @@ class Mhkf {
   /// with a non-finite or implausible candidate is rejected.
   Status updatePoseCandidates(std::span<const PoseCandidate> candidates);
 
-  [[nodiscard]] std::span<const Hypothesis> hypotheses() const { return {hyps_.data(), static_cast<std::size_t>(n_)}; }
+  [[nodiscard]] std::span<const Hypothesis> hypotheses() const {
+    return {hyps_.data(), static_cast<std::size_t>(n_)};
+  }
   [[nodiscard]] int size() const { return n_; }
   /// The output: the heaviest verified hypothesis (a challenger only once verified, or when no
   /// verified one is left). There is always at least one.

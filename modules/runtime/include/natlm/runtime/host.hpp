@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "natlm/dds/dds_bus.hpp"
+#include "natlm/runtime/config_overrides.hpp"
 #include "natlm/runtime/plugin_library.hpp"
 
 namespace natlm::runtime {
@@ -27,6 +28,9 @@ struct ModuleSpec {
   /// ticks are counted as over budget in the status line and in Host::timing.
   double budget_ms = 0.0;
   std::map<std::string, std::string, std::less<>> remap;  ///< module topic -> system topic
+  /// Values of `config` replaced on load (config_overrides.hpp): set by a program that runs the same
+  /// robot config for several robots or runs (natlm demo), not read from the file.
+  ConfigOverrides overrides;
 };
 
 struct HostConfig {
@@ -71,6 +75,10 @@ class Host {
   void step(std::int64_t now_us);
 
   [[nodiscard]] Bus& bus();
+  /// The robot's own DDS participant and the team's (nullptr when the config has none): for
+  /// waiting on discovery or acknowledgments.
+  [[nodiscard]] dds::DdsBus* ddsBus() { return remote_.get(); }
+  [[nodiscard]] dds::DdsBus* teamBus() { return team_.get(); }
   [[nodiscard]] std::size_t moduleCount() const;
   [[nodiscard]] const ModuleInfo& moduleInfo(std::size_t i) const;
   /// Module i's instance name (`name:` in the config).
