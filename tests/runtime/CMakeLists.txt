@@ -26,7 +26,7 @@ if(TARGET natlm_plugin_heading)
   target_compile_definitions(test_heading_plugin PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
   add_dependencies(test_heading_plugin natlm_plugin_heading)
 endif()
-add_dependencies(test_runtime natlm_plugin_team_summary)
+add_dependencies(test_runtime natlm_plugin_team_summary natlm_plugin_sim_source natlm_plugin_heading natlm_plugin_mhkf)
 if(TARGET natlm_plugin_ring_recorder)
   natlm_add_test(NAME test_recorder_plugins SOURCES test_recorder_plugins.cpp
                  DEPS natlm::runtime natlm::ring natlm::dataset LABELS runtime)

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -317,4 +318,32 @@ TEST_F(HostFixture, NatlmRunStopsCleanlyOnSigterm) {
       runNatlm(writeConfig("dds", "natlm_local_udp"), {}, std::chrono::milliseconds(300), dir_ / "out.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("stopped (signal)"), std::string::npos) << r.output;
+}
+
+// The reference wiring of one robot (config/runtime/robot.yml) runs as shipped: the simulated
+// source, heading on a ring built with natlm ring build, the filter publishing poses, the team
+// summary; a --set of a module nobody declares is a usage error.
+TEST_F(HostFixture, TheShippedRobotConfigRunsTheWholePipeline) {
+  const std::string ring = (dir_ / "ring.yml").string();
+  const std::string build = std::string(NATLM_EXE) + " ring build --dataset " + NATLM_SOURCE_DIR +
+                            "/data/sample-match --out " + ring + " > " + (dir_ / "ring.log").string() +
+                            " 2>&1";
+  ASSERT_EQ(std::system(build.c_str()), 0);
+  const std::string robot = std::string(NATLM_SOURCE_DIR) + "/config/runtime/robot.yml";
+  const RunResult r = runNatlm(
+      robot, {"--set", "heading.ring=" + ring, "--domain", std::to_string(domain_ % 231), "--seconds", "2.5"},
+      std::chrono::milliseconds(0), dir_ / "out.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(
+      r.output.find("4 module(s): source (sim_source 0.2.0) heading (heading 0.2.0) mhkf (mhkf 0.2.0) team "
+                    "(team_summary 0.2.0)"),
+      std::string::npos)
+      << r.output;
+  // Likelihoods and poses at the camera's rate (the numbers depend on the machine's load).
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("natlm/heading pub [1-9][0-9]/s"))) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("natlm/pose pub [1-9][0-9]/s"))) << r.output;
+  const RunResult bad =
+      runNatlm(robot, {"--set", "headnig.ring=" + ring}, std::chrono::milliseconds(0), dir_ / "bad.txt");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("no module named 'headnig'"), std::string::npos) << bad.output;
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "natlm/cli/options.hpp"
@@ -71,14 +72,23 @@ int run(const std::vector<std::string>& args) {
   std::string config;
   double seconds = 0.0;
   bool quiet = false, list = false;
+  int domain = -1;
+  std::vector<std::string> sets;
   desc.add_options()("config,c", po::value(&config), "runtime config (config/runtime/*.yml)")(
+      "set", po::value(&sets)->composing(),
+      "MODULE.KEY=VALUE: a value of a module's config replaced (MODULE: its name in the runtime config; "
+      "KEY: a top-level key or section.key); repeatable")(
       "seconds,s", po::value(&seconds)->default_value(0.0),
       "stop after this many seconds (0: until SIGINT/SIGTERM)")("quiet,q", po::bool_switch(&quiet),
                                                                 "no status lines")(
+      "domain", po::value(&domain),
+      "DDS domain of the robot's own participant (its team participant: the next one), [0, 231]")(
       "list-modules", po::bool_switch(&list),
       "print every plugin's declaration (inputs, outputs, parameters)");
   po::variables_map vm;
-  const char* usage = "natlm run --config FILE [--seconds S] | natlm run --list-modules";
+  const char* usage =
+      "natlm run --config FILE [--set MODULE.KEY=VALUE]... [--domain N] [--seconds S] | natlm run "
+      "--list-modules";
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
   if (list) return listModules();
   if (config.empty()) {
@@ -90,7 +100,41 @@ int run(const std::vector<std::string>& args) {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
-  natlm::runtime::Host host(natlm::runtime::HostConfig::load(config));
+  natlm::runtime::HostConfig host_config = natlm::runtime::HostConfig::load(config);
+  if (vm.count("domain")) {
+    if (domain < 0 || domain > 231 || !host_config.dds) {
+      std::cerr << "natlm: --domain " << domain
+                << ": needs a dds bus and a domain in 0..231\nusage: " << usage << "\n";
+      return 2;
+    }
+    host_config.dds->domain_id = domain;
+    if (host_config.team_dds) host_config.team_dds->domain_id = domain + 1;
+  }
+  for (const std::string& set : sets) {
+    const auto dot = set.find('.'), eq = set.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || dot > eq) {
+      std::cerr << "natlm: --set " << set << ": expected MODULE.KEY=VALUE\nusage: " << usage << "\n";
+      return 2;
+    }
+    const std::string name = set.substr(0, dot), key = set.substr(dot + 1, eq - dot - 1);
+    std::string value = set.substr(eq + 1);
+    char* end = nullptr;
+    (void)std::strtod(value.c_str(), &end);
+    const bool number = !value.empty() && end != nullptr && *end == '\0';
+    if (!number && !(value.size() >= 2 && value.front() == '"' && value.back() == '"'))
+      value = "\"" + value + "\"";
+    bool found = false;
+    for (auto& m : host_config.modules)
+      if (m.name == name) {
+        m.overrides.emplace_back(key, value);
+        found = true;
+      }
+    if (!found) {
+      std::cerr << "natlm: --set " << set << ": " << config << " has no module named '" << name << "'\n";
+      return 2;
+    }
+  }
+  natlm::runtime::Host host(host_config);
   std::cout << "natlm run: " << host.moduleCount() << " module(s):";
   for (std::size_t i = 0; i < host.moduleCount(); ++i)
     std::cout << " " << host.moduleName(i) << " (" << host.moduleInfo(i).name << " "
