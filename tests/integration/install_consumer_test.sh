@@ -15,5 +15,6 @@ cmake -S "$src/tests/integration/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PAT
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$tmp/configure.log"
 cmake --build "$tmp/consumer" -j2 > "$tmp/build.log"
 "$tmp/consumer/consumer"
+"$tmp/consumer/consumer_pipeline"
 # The installed CLI finds its installed config.
 "$tmp/prefix/bin/natlm" --help > /dev/null
