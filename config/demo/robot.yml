@@ -3,7 +3,8 @@
 # The firmware each robot of natlm demo runs (a runtime config, like config/runtime/robot.yml):
 # natlm demo starts one host per robot from this file. It sets robot.player, the DDS domain ids
 # (the team's, and base + player for the robot's own) and, for the run, the match (sim_source:
-# world, seed, robots, seconds, the referee's pick-up) and the ring (heading, mhkf); every other
+# world, seed, robots, seconds, the referee's pick-up), the ring (heading, mhkf) and the survey's
+# landmark map (landmarks); every other
 # value is read from the files below, the same files a team copies. Paths are relative to this file.
 robot:
   team: 0                       # team number, [0, 255] (also the key of its DDS samples)
@@ -38,3 +39,4 @@ modules:
   - { name: heading, plugin: heading, config: "../runtime/heading.yml", rate_hz: 30.0 }
   - { name: mhkf, plugin: mhkf, config: "../runtime/mhkf.yml", rate_hz: 30.0 }
   - { name: team, plugin: team_summary, config: "../runtime/team_summary.yml", rate_hz: 10.0 }
+  - { name: landmarks, plugin: landmarks, config: "../runtime/landmarks.yml", rate_hz: 30.0 }

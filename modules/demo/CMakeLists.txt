@@ -15,7 +15,7 @@ natlm_add_module(NAME demo
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)
 natlm_add_cli(NAME demo SOURCES src/demo_cli.cpp DEPS natlm::demo)
 # The children load these plugins: build them with the natlm executable.
-foreach(p sim_source heading mhkf team_summary)
+foreach(p sim_source heading mhkf team_summary landmarks)
   if(TARGET natlm_plugin_${p})
     add_dependencies(natlm_demo natlm_plugin_${p})
   endif()

@@ -10,3 +10,10 @@ natlm_add_test(NAME test_landmarks_eval
   DEPS natlm_landmarks_cli natlm::landmarks
   LABELS unit landmarks)
 target_include_directories(test_landmarks_eval PRIVATE ${PROJECT_SOURCE_DIR}/modules/landmarks/src)
+# The firmware module, loaded as a plugin.
+if(TARGET natlm_runtime AND TARGET natlm_plugin_landmarks)
+  natlm_add_test(NAME test_landmarks_module SOURCES test_landmarks_module.cpp DEPS natlm::runtime natlm::landmarks
+                 LABELS landmarks)
+  target_compile_definitions(test_landmarks_module PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(test_landmarks_module natlm_plugin_landmarks)
+endif()

@@ -33,3 +33,9 @@ if(TARGET natlm_plugin_ring_recorder)
   target_compile_definitions(test_recorder_plugins PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
   add_dependencies(test_recorder_plugins natlm_plugin_ring_recorder natlm_plugin_frame_recorder)
 endif()
+
+# docs/topics.md against every plugin's declaration.
+natlm_add_test(NAME test_topics_doc SOURCES test_topics_doc.cpp DEPS natlm::runtime LABELS runtime)
+target_compile_definitions(test_topics_doc PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
+get_property(_all_plugins GLOBAL PROPERTY NATLM_PLUGINS)
+add_dependencies(test_topics_doc ${_all_plugins})

@@ -9,7 +9,8 @@
 namespace natlm::dds {
 
 bool toIdl(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out) {
-  if (in.bins() != kIdlHeadingBins || in.n_modes < 0 || in.n_modes > HeadingLikelihood::kMaxModes) return false;
+  if (in.bins() != kIdlHeadingBins || in.n_modes < 0 || in.n_modes > HeadingLikelihood::kMaxModes)
+    return false;
   out.team(team);
   out.player(in.player);
   out.stamp_us(in.stamp_us);
@@ -48,6 +49,7 @@ bool toIdl(const PoseHypotheses& in, idl::PoseHypotheses& out) {
   out.player(in.player);
   out.stamp_us(in.stamp_us);
   out.n_hypotheses(static_cast<std::uint8_t>(in.n));
+  out.status(in.status);
   for (std::size_t i = 0; i < out.hypotheses().size(); ++i) {
     const auto& h = in.hypotheses[i];
     auto& o = out.hypotheses()[i];
@@ -66,6 +68,7 @@ const char* fromIdl(const idl::PoseHypotheses& in, PoseHypotheses& out) {
   out.player = in.player();
   out.stamp_us = in.stamp_us();
   out.n = in.n_hypotheses();
+  out.status = in.status();
   for (std::size_t i = 0; i < out.hypotheses.size(); ++i) {
     const auto& h = in.hypotheses()[i];
     auto& o = out.hypotheses[i];
@@ -79,8 +82,9 @@ const char* fromIdl(const idl::PoseHypotheses& in, PoseHypotheses& out) {
 }
 
 bool toIdl(const TeamSummary& in, idl::TeamSummary& out) {
-  static_assert(std::tuple_size_v<std::remove_reference_t<decltype(out.payload())>> == team::kTeamSummaryBytes,
-                "TeamSummary.idl payload size must equal team::kTeamSummaryBytes");
+  static_assert(
+      std::tuple_size_v<std::remove_reference_t<decltype(out.payload())>> == team::kTeamSummaryBytes,
+      "TeamSummary.idl payload size must equal team::kTeamSummaryBytes");
   out.team(in.team);
   out.player(in.player);
   team::encodeTeamSummary(in, std::span<std::uint8_t, team::kTeamSummaryBytes>(out.payload()));

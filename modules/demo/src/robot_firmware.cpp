@@ -32,6 +32,8 @@ runtime::HostConfig robotHostConfig(const DemoParams& p, const RobotRunValues& v
   moduleOf(c, "heading", p.robot_config).overrides = {{"ring", quoted(v.ring)}};
   moduleOf(c, "mhkf", p.robot_config).overrides = {{"ring", quoted(v.filter_ring)},
                                                    {"use_heading", v.use_heading ? "1" : "0"}};
+  for (auto& m : c.modules)
+    if (m.plugin == "landmarks") m.overrides = {{"map", quoted(v.landmark_map)}};
   if (v.team_messages_per_game > 0)
     moduleOf(c, "team_summary", p.robot_config).overrides = {
         {"budget.team_messages_per_game", std::to_string(v.team_messages_per_game)}};

@@ -15,6 +15,7 @@
 #include "natlm/demo/robot_firmware.hpp"
 #include "natlm/demo/survey.hpp"
 #include "natlm/horizon/params.hpp"
+#include "natlm/landmarks/landmark_map_io.hpp"
 #include "natlm/landmarks/params.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/runtime/host.hpp"
@@ -132,6 +133,11 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   if (p.survey.enabled) {
     const SurveyOutcome so = survey(o, p, config, world, sp, ring_file, stop, lines);
     v.team_messages_per_game = summaryBudget(config, p);
+    if (!so.map.empty()) {  // the team's landmarks, for relocalisation in the match
+      v.landmark_map =
+          (std::filesystem::path(o.out_dir) / ("landmark_map_r" + std::to_string(o.robot) + ".csv")).string();
+      landmarks::saveLandmarkMap(so.map, v.landmark_map);
+    }
     if (p.ring_source == RingSource::kMap) {
       ring::Ring mapped = ring_file;
       mapped.distance_m = so.distance_m;
@@ -198,6 +204,9 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   // The parent has every pose and likelihood before we go.
   own.waitForAcknowledgments("natlm/pose", wait);
   own.waitForAcknowledgments("natlm/heading", wait);
+  for (const char* topic : {"natlm/heading", "natlm/pose", "natlm/bands", "natlm/pose_candidates"})
+    std::cerr << "robot " << o.robot << ": " << topic << " " << host.bus().stats(topic).published
+              << " published\n";
   lines << "end " << o.robot << " " << frames << " " << own.stats("natlm/heading").published << " "
         << team_sent << " " << team_bytes << " " << team_max_payload << " " << team_received << " "
         << own.stats("natlm/pose").published << std::endl;

@@ -2,7 +2,8 @@
 // The firmware one demo robot runs: the robot config (config/demo/robot.yml, DemoParams::robot_config)
 // with this robot's player number, the run's DDS domains, and the run's values set on its modules'
 // configs (runtime::ModuleSpec::overrides): the match for sim_source, the ring for heading and
-// mhkf, the team budget left after the survey for team_summary.
+// mhkf, the survey's landmark map for landmarks (when the config has that module), the team budget
+// left after the survey for team_summary.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -19,6 +20,7 @@ struct RobotRunValues {
   std::string world_file, sim_params;  ///< absolute paths
   std::string ring;                    ///< the heading module's ring
   std::string filter_ring;             ///< the ring whose distances the filter uses ("" = none)
+  std::string landmark_map;            ///< the survey's landmark map for relocalisation ("" = none)
   bool use_heading = true;
   bool pickup_signal = true;        ///< the referee's pick-up reaches the robot
   int domain_base = 0;              ///< team domain; the robot's own is base + robot

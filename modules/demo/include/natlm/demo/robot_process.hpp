@@ -1,12 +1,13 @@
 #pragma once
 // One robot of the demo match, run in its own process (`natlm demo robot ...`, started by the
 // parent): a firmware. Before kick-off it takes part in the team's survey (survey.hpp); then it runs
-// the robot config (config/demo/robot.yml: sim_source, heading, mhkf, team_summary, loaded as
+// the robot config (config/demo/robot.yml: sim_source, heading, mhkf, team_summary, landmarks, loaded as
 // plugins; robot_firmware.hpp sets the run's values) in a runtime::Host stepped on the simulated
 // clock, one step per match row (30 Hz):
 //
 //   sim_source --natlm/camera, odometry, features, game_event--> heading --natlm/heading--> mhkf
 //   mhkf --natlm/pose--> team_summary --natlm/team/summary--> teammates
+//   natlm/camera, natlm/pose --> landmarks --natlm/bands; natlm/pose_candidates--> mhkf
 //
 // over its own Fast DDS participant (domain base + robot, loopback only: config/dds/local.xml; the
 // parent logs natlm/pose and natlm/heading from it) and the team participant (domain base, unicast
@@ -20,7 +21,8 @@
 //   ready <robot> <pose readers matched> <team endpoints matched>
 //   end <robot> <frames> <heading likelihoods published> <team_sent> <team_bytes> <team_max_payload>
 //       <team_received> <poses published>
-// Files in out_dir: survey_map.csv (the heat map robot), ring_map_r<robot>.yml (ring.distances map).
+// Files in out_dir: survey_map.csv (the heat map robot), ring_map_r<robot>.yml (ring.distances map),
+// landmark_map_r<robot>.csv (the survey's landmarks, for the landmarks module's relocalisation).
 #include <atomic>
 #include <cstdint>
 #include <ostream>
