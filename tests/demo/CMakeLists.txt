@@ -6,3 +6,8 @@ natlm_add_test(NAME test_demo_run SOURCES demo_run_test.cpp DEPS natlm::demo nat
 # The run test starts build/bin/natlm (the children load the heading and team_summary plugins).
 add_dependencies(test_demo_run natlm)
 natlm_add_test(NAME test_demo_survey SOURCES survey_test.cpp survey_link_test.cpp DEPS natlm::demo LABELS demo unit)
+# The demo in a network namespace with only loopback.
+add_test(NAME demo.loopback_only_netns
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_loopback_netns_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
+                 ${CMAKE_BINARY_DIR}/test-tmp/demo-netns)
+set_tests_properties(demo.loopback_only_netns PROPERTIES LABELS "demo;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)
