@@ -7,11 +7,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "scratch.hpp"
+
 namespace natlm::test {
 
 inline std::filesystem::path tempDir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("natlm_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
+  auto d = natlm::testsupport::testScratch(name).path();
   std::filesystem::create_directories(d / "images");
   return d;
 }

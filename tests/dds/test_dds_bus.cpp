@@ -12,6 +12,7 @@
 #include "dds_test_support.hpp"
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/drop_bus.hpp"
+#include "scratch.hpp"
 
 using namespace natlm;
 using namespace natlm::dds;
@@ -57,8 +58,8 @@ TEST(DdsBus, UnknownParticipantProfileFailsNamingIt) {
 
 TEST(DdsBus, RefusesAProfileThatUsesTheBuiltinTransports) {
   // A participant profile that forgets useBuiltinTransports=false would multicast on every interface.
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_dds_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const auto dir = scratch.path();
   const auto xml = (dir / "builtin.xml").string();
   std::ofstream(xml) << R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>

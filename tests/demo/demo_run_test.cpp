@@ -14,6 +14,7 @@
 #include "natlm/demo/demo_params.hpp"
 #include "natlm/demo/robot_process.hpp"
 #include "natlm/eval/json.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
@@ -39,8 +40,8 @@ double finiteNumber(const natlm::eval::JsonValue& obj, const char* key) {
 }  // namespace
 
 TEST(DemoRun, ThreeRobotProcessesExchangeSamplesAndScore) {
-  const fs::path dir = fs::temp_directory_path() / ("natlm_demo_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const fs::path dir = scratch.path() / "demo";
   // Domains of this test's own: offset from natlm demo's default so a demo run by hand does not meet it.
   const int base = (natlm::demo::domainBaseFor(::getpid()) + 4) % 216 + 8;
   const std::string cmd = std::string(NATLM_BINARY_DIR) + "/bin/natlm demo --robots 3 --seconds 8 --seed 2 --quiet" +

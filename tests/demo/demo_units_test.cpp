@@ -18,6 +18,7 @@
 #include "natlm/demo/robot_process.hpp"
 #include "natlm/mhkf/params.hpp"
 #include "natlm/sim/world.hpp"
+#include "scratch.hpp"
 
 using namespace natlm;
 using namespace natlm::demo;
@@ -151,8 +152,8 @@ TEST(PerceptionModule, RendersOnlyTheBandAroundTheKinematicHorizon) {
 
 TEST(DemoParams, MissingKeyIsNamed) {
   const fs::path src = fs::path(NATLM_SOURCE_DIR) / "config/demo/demo.yml";
-  const fs::path dir = fs::temp_directory_path() / ("natlm_demo_params_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const fs::path dir = scratch.path();
   std::ifstream in(src);
   std::ofstream out(dir / "demo.yml");
   std::string line;
@@ -173,8 +174,8 @@ TEST(DemoParams, MissingKeyIsNamed) {
 
 TEST(DemoParams, RingDistancesSwitchIsReadAndRequired) {
   const fs::path src = fs::path(NATLM_SOURCE_DIR) / "config/demo/demo.yml";
-  const fs::path dir = fs::temp_directory_path() / ("natlm_demo_ring_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const fs::path dir = scratch.path();
   // Copies the shipped file with the ring.distances value replaced (the key renamed when `value` is
   // empty: dropping it would leave the section empty, a YAML error rather than a missing key).
   auto variant = [&](const std::string& value) {

@@ -2,22 +2,15 @@
 // Tiny datasets written to a fresh temp folder, so tests need nothing outside the repository.
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
+
+#include "scratch.hpp"
 
 namespace natlm::eval::test {
 
 class TempDir {
  public:
-  TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("natlm_eval_" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
+  TempDir() : scratch_("d" + std::to_string(count_++)), path_(scratch_.path()) {}
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
   [[nodiscard]] std::string str() const { return path_.string(); }
@@ -28,6 +21,8 @@ class TempDir {
   }
 
  private:
+  static inline int count_ = 0;  // (several in one test)
+  natlm::testsupport::ScratchDir scratch_;
   std::filesystem::path path_;
 };
 

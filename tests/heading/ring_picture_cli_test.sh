@@ -4,7 +4,7 @@
 # corrupt ring are refused with the option or file named.
 set -eu
 natlm="$1"; out="$2"
-rm -rf "$out" && mkdir -p "$out"
+. "$(dirname "$0")/../support/scratch.sh"; scratch_dir "$out"; out="$scratch"
 "$natlm" sim frames --preset lab --seed 5 --frames 2 --out "$out/d" >/dev/null
 "$natlm" ring build --dataset "$out/d" --out "$out/ring.yml" --picture "$out/ring.png" >/dev/null
 [ -s "$out/ring.png" ] || { echo "FAIL: ring build wrote no picture"; exit 1; }

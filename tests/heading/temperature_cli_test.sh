@@ -4,7 +4,7 @@
 # without a true centre-heading and bad --temperatures are refused with the field named.
 set -eu
 natlm="$1"; out="$2"
-rm -rf "$out" && mkdir -p "$out"
+. "$(dirname "$0")/../support/scratch.sh"; scratch_dir "$out"; out="$scratch"
 "$natlm" sim frames --preset lab --seed 3 --frames 40 --out "$out/d" >/dev/null
 "$natlm" ring build --dataset "$out/d" --out "$out/ring.yml" >/dev/null
 "$natlm" locate --dataset "$out/d" --ring "$out/ring.yml" --out "$out/r.jsonl" >/dev/null

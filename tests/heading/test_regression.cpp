@@ -14,15 +14,15 @@
 #include "natlm/sim/dataset_writer.hpp"
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
+#include "scratch.hpp"
 #include "synthetic.hpp"
 
 using namespace natlm;
 
 TEST(HeadingRegression, DefaultBeatsTheReportOnASimulatedLab) {
   const std::string cfgDir = std::string(NATLM_SOURCE_DIR) + "/config";
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("natlm_regression_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
   sim::FramesOptions opt;
   opt.seed = 7;
   opt.frames = 40;

@@ -8,11 +8,12 @@
 
 #include "mutate.hpp"
 #include "natlm/core/error.hpp"
+#include "scratch.hpp"
 #include "surroundings.hpp"
 
 namespace {
 std::string writeCsv(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("natlm_surroundings_" + name + ".csv");
+  const auto p = natlm::testsupport::testScratch().path() / ("surroundings_" + name + ".csv");
   std::ofstream(p) << text;
   return p.string();
 }

@@ -14,6 +14,6 @@ ls "$tmp/prefix/lib/natlm/plugins/"*.so > /dev/null 2>&1 || { echo "no plugins i
 cmake -S "$src/tests/integration/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$tmp/configure.log"
 cmake --build "$tmp/consumer" -j2 > "$tmp/build.log"
-"$tmp/consumer/consumer"
+TMPDIR="$tmp" "$tmp/consumer/consumer"  # (its files under the scratch folder)
 # The installed CLI finds its installed config.
 "$tmp/prefix/bin/natlm" --help > /dev/null

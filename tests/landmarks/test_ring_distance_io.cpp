@@ -11,6 +11,7 @@
 #include "natlm/dataset/csv.hpp"
 #include "natlm/landmarks/ring_distance.hpp"
 #include "natlm/landmarks/ring_distance_io.hpp"
+#include "scratch.hpp"
 
 namespace natlm::landmarks {
 namespace {
@@ -44,7 +45,8 @@ TEST(RingDistanceIo, QuarterDegreeBinsEndBelow360) {
 }
 
 TEST(RingDistanceIo, FileReadsBackWithTheSameValues) {
-  const auto path = (std::filesystem::temp_directory_path() / "natlm_test_ring_distance_io.csv").string();
+  const natlm::testsupport::ScratchDir scratch;
+  const auto path = scratch.file("ring_distance_io.csv");
   std::vector<float> d(720, 0.0f);
   for (std::size_t k = 100; k < 200; ++k) d[k] = 3.0f + 0.01f * static_cast<float>(k - 100);
   writeRingDistances(path, d, 0.5);

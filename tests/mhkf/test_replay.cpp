@@ -17,6 +17,7 @@
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/mhkf/simulated_heading.hpp"
 #include "natlm/mhkf/track.hpp"
+#include "scratch.hpp"
 #include "sim_world.hpp"
 
 namespace natlm::mhkf {
@@ -49,7 +50,8 @@ std::vector<PoseLine> parse(const std::string& text) {
 class Replay : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::string(std::string(NATLM_BINARY_DIR) + "/test-tmp/mhkf-replay");
+    scratch_ = new natlm::testsupport::ScratchDir();
+    dir_ = new std::string(scratch_->str());
     testing::SimConfig cfg;
     cfg.duration_s = 20.0;
     cfg.kidnap_at_s = 8.0;
@@ -59,6 +61,7 @@ class Replay : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     delete dir_;
+    delete scratch_;
     delete seq_;
   }
   static std::string run(bool heading, TrackSummary* sum = nullptr) {
@@ -74,9 +77,11 @@ class Replay : public ::testing::Test {
     if (sum) *sum = s;
     return out.str();
   }
+  static natlm::testsupport::ScratchDir* scratch_;
   static std::string* dir_;
   static testing::SimSequence* seq_;
 };
+natlm::testsupport::ScratchDir* Replay::scratch_ = nullptr;
 std::string* Replay::dir_ = nullptr;
 testing::SimSequence* Replay::seq_ = nullptr;
 

@@ -5,7 +5,7 @@
 # keeps the correct half clearly less often.
 set -eu
 natlm="$1"; config="$2"; out="$3"
-rm -rf "$out" && mkdir -p "$out"
+. "$(dirname "$0")/../support/scratch.sh"; scratch_dir "$out"; out="$scratch"
 "$natlm" sim match --preset lab --robots 3 --seconds 60 --seed 3 --params "$config/sim/sim.yml" --out "$out/seq" >/dev/null
 head -1 "$out/seq/sequence.csv" | grep -q ",head_yaw_deg" || { echo "FAIL: no head_yaw_deg column"; exit 1; }
 # A ring that knows the surroundings' distances: the filter's centre-heading model (docs/mhkf.md).

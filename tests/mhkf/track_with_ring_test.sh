@@ -3,7 +3,7 @@
 # beside mhkf.yml (the band the ring was built with), and a missing one is named.
 set -eu
 natlm="$1"; config="$2"; out="$3"
-rm -rf "$out" && mkdir -p "$out"
+. "$(dirname "$0")/../support/scratch.sh"; scratch_dir "$out"; out="$scratch"
 "$natlm" sim match --preset lab --robots 1 --seconds 4 --images --seed 5 --out "$out/seq" >/dev/null
 "$natlm" ring build --dataset "$out/seq" --out "$out/ring.yml" >/dev/null
 "$natlm" track --dataset "$out/seq" --ring "$out/ring.yml" --config "$config/mhkf.yml" --out "$out/poses.jsonl" \

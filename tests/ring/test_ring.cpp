@@ -9,6 +9,7 @@
 #include "mutate.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
+#include "scratch.hpp"
 #include "synthetic.hpp"
 
 using namespace natlm;
@@ -51,8 +52,8 @@ TEST(Ring, ReportsGaps) {
 
 TEST(RingFile, RoundTripsAndRejectsCorruptFiles) {
   const auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ring_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
   const std::string path = (dir / "ring.yml").string();
   ring::saveRing(ring, path);
   const auto back = ring::loadRing(path);
@@ -81,8 +82,8 @@ TEST(RingFile, RoundTripsAndRejectsCorruptFiles) {
 TEST(RingFile, SavingAnInconsistentRingNamesTheArrayAndWritesNothing) {
   // A ring assembled by a firmware's own code: short arrays are refused (never read past), a ring
   // without stability is saved as stable everywhere.
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ringsave_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
   const std::string path = (dir / "r.yml").string();
   auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
   ring.stability.clear();
@@ -112,8 +113,8 @@ TEST(RingFile, SavingAnInconsistentRingNamesTheArrayAndWritesNothing) {
 
 TEST(RingFile, AFileWithANegativeWeightNamesTheFileAndTheField) {
   // What findRingProblem refuses loadRing refuses too, so a loaded ring passes every prepare().
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ringneg_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
   const std::string path = (dir / "neg.yml").string();
   auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
   ring::saveRing(ring, path);
@@ -141,8 +142,8 @@ TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
   // InputError naming the file, never with anything else.
   auto ring = test::ringOf(test::SegmentWorld::random(10, 12), 5.0, 3);
   ring.distance_m.assign(static_cast<std::size_t>(ring.bins), 6.5f);
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_ringfuzz_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
   const std::string good = (dir / "good.yml").string(), bad = (dir / "bad.yml").string();
   ring::saveRing(ring, good);
   std::ifstream in(good);

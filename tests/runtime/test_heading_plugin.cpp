@@ -15,13 +15,14 @@
 #include "natlm/core/config.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/runtime/plugin_library.hpp"
+#include "scratch.hpp"
 
 using namespace natlm;
 namespace fs = std::filesystem;
 
 TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
-  const fs::path dir = fs::temp_directory_path() / ("natlm_heading_plugin_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const natlm::testsupport::ScratchDir scratch;
+  const fs::path dir = scratch.path();
   // A ring with three colour cycles around the field (so the scan is not uniform).
   ring::Ring r;
   r.resolution_deg = 0.25;

@@ -12,12 +12,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <thread>
 
 #include "natlm/core/config.hpp"
 #include "natlm/runtime/host.hpp"
+#include "scratch.hpp"
 
 extern char** environ;
 
@@ -32,13 +34,12 @@ class HostFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("natlm_rt_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<natlm::testsupport::ScratchDir>();
+    dir_ = scratch_->path();
     domain_ = static_cast<int>(
         (std::hash<std::string>{}(info->name()) ^ static_cast<std::size_t>(::getpid())) % 233);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { scratch_.reset(); }
 
   std::string writeConfig(const std::string& bus, const std::string& participant = "natlm_local_shm",
                           bool team = false) {
@@ -69,6 +70,7 @@ class HostFixture : public ::testing::Test {
     return path;
   }
 
+  std::unique_ptr<natlm::testsupport::ScratchDir> scratch_;
   fs::path dir_;
   int domain_ = 0;
 };

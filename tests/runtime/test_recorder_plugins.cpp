@@ -18,6 +18,7 @@
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/runtime/plugin_library.hpp"
+#include "scratch.hpp"
 
 using namespace natlm;
 namespace fs = std::filesystem;
@@ -76,10 +77,7 @@ std::size_t linesIn(const fs::path& p) {
 
 // An empty folder for one test.
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("natlm_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return natlm::testsupport::testScratch(name).path();
 }
 
 // The plugin `name` loaded with `keys` as its config, written to dir/<name>.yml.

@@ -5,6 +5,7 @@
 
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
+#include "scratch.hpp"
 
 namespace natlm::sim::test {
 
@@ -31,12 +32,7 @@ inline SimParams smallParams(int width = 160, int height = 120) {
   return p;
 }
 
-/// A fresh temporary folder under the build tree's test scratch area.
-inline std::string tempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("natlm_sim_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+/// A fresh scratch folder of the running test (tests/support/scratch.hpp), one per `name`.
+inline std::string tempDir(const std::string& name) { return natlm::testsupport::testScratch(name).str(); }
 
 }  // namespace natlm::sim::test
