@@ -1,10 +1,13 @@
 #include "natlm/dataset/dataset.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/occluder_boxes.hpp"
@@ -14,6 +17,15 @@ namespace natlm::dataset {
 namespace fs = std::filesystem;
 
 std::string Dataset::pathOf(const std::string& image) const { return (fs::path(root) / image).string(); }
+
+std::vector<std::string> inputFiles(const Dataset& ds) {
+  std::vector<std::string> out = ds.files;
+  for (const auto& r : ds.ring_frames) out.push_back(ds.pathOf(r.image));
+  for (const auto& r : ds.frames) out.push_back(ds.pathOf(r.image));
+  for (const auto& r : ds.sequence)
+    if (r.image) out.push_back(ds.pathOf(*r.image));
+  return out;
+}
 
 namespace {
 
@@ -190,6 +202,9 @@ void readHeader(const cv::FileStorage& f, const std::string& yml, const std::str
     if (!n.isString()) throw InputError(yml, 0, key, "must be a file name");
     return (fs::path(dir) / static_cast<std::string>(n)).string();
   };
+  ds.files.push_back(yml);
+  for (const char* key : {"ring_frames", "frames", "sequence", "observations"})
+    if (auto p = table(key); !p.empty()) ds.files.push_back(p);
   if (auto p = table("ring_frames"); !p.empty()) readRingFrames(ds, p);
   if (auto p = table("frames"); !p.empty()) readFrames(ds, p);
   if (auto p = table("sequence"); !p.empty()) readSequence(ds, p);
@@ -217,14 +232,17 @@ cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const 
 }
 
 void writePng(const std::string& path, const cv::Mat& img) {
-  // (OpenCV's default PNG settings: a stronger deflate level gains nothing on noisy frames)
+  // Encoded in memory, then written whole (core/atomic_file.hpp). (OpenCV's default PNG settings: a
+  // stronger deflate level gains nothing on noisy frames.)
+  std::vector<std::uint8_t> png;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, img);
+    ok = cv::imencode(".png", img, png);
   } catch (const cv::Exception& e) {
-    throw InputError(path, 0, "", std::string("cannot write PNG: ") + e.what());
+    throw WriteError(path, std::string("cannot encode PNG: ") + e.what());
   }
-  if (!ok) throw InputError(path, 0, "", "cannot write PNG (does the folder exist and is it writable?)");
+  if (!ok) throw WriteError(path, "cannot encode PNG");
+  writeFileAtomic(path, png);
 }
 
 }  // namespace natlm::dataset

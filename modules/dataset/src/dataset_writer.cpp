@@ -19,12 +19,6 @@ namespace fs = std::filesystem;
 namespace natlm::dataset {
 namespace {
 
-std::ofstream openOut(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "", "cannot write (is the folder writable?)");
-  return out;
-}
-
 std::uint8_t byteOf(float x) { return static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L)); }
 
 std::string cell(double x) {
@@ -48,7 +42,8 @@ void writeDatasetYml(const std::string& path, const std::string& name, const Cam
                      bool with_frames) {
   if (name.find_first_of("\"\\\n\r") != std::string::npos)
     throw std::invalid_argument("dataset name must not hold a quote, a backslash or a line break");
-  std::ofstream out = openOut(path);
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
   char buf[512];
   std::snprintf(
       buf, sizeof buf,
@@ -61,7 +56,7 @@ void writeDatasetYml(const std::string& path, const std::string& name, const Cam
   std::snprintf(buf, sizeof buf, "field:\n   length_m: %.2f\n   width_m: %.2f\n", field_length_m,
                 field_width_m);
   out << buf;
-  if (!out) throw InputError(path, 0, "", "write failed");
+  file.commit();
 }
 
 cv::Mat toBgr(const ImageView& im) {
@@ -104,11 +99,10 @@ DatasetRecorder::DatasetRecorder(const std::string& dir, const std::string& name
   std::error_code ec;
   fs::create_directories(root / "images", ec);
   if (ec) throw InputError(dir, 0, "", "cannot create the folder: " + ec.message());
-  ring_csv_ = openOut((root / "ring_frames.csv").string());
-  ring_csv_ << "image,u0,v0,u1,v1,x,y,heading_deg,occluders\n" << std::flush;
-  frames_csv_ = openOut((root / "frames.csv").string());
-  frames_csv_ << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg,occluders\n"
-              << std::flush;
+  ring_csv_ = std::make_unique<AppendFile>((root / "ring_frames.csv").string(), true);
+  ring_csv_->write("image,u0,v0,u1,v1,x,y,heading_deg,occluders\n");
+  frames_csv_ = std::make_unique<AppendFile>((root / "frames.csv").string(), true);
+  frames_csv_->write("image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg,occluders\n");
   // (dataset.yml last: a folder with one is a complete recording, even if it holds no frame yet)
   writeDatasetYml((root / "dataset.yml").string(), name, camera, field_length_m, field_width_m);
 }
@@ -133,19 +127,15 @@ std::string DatasetRecorder::writeImage(const CameraFrame& f, const char* kind, 
 std::string DatasetRecorder::addRingFrame(const CameraFrame& frame, double heading_deg) {
   if (!std::isfinite(heading_deg)) throw std::invalid_argument("calibration heading is not finite");
   const std::string image = writeImage(frame, "ring", ring_count_);
-  ring_csv_ << image << "," << horizonCells(frame.horizon) << ",0.000,0.000," << cell(heading_deg) << ","
-            << boxesOf(frame) << "\n"
-            << std::flush;
-  if (!ring_csv_) throw InputError((fs::path(dir_) / "ring_frames.csv").string(), 0, "", "write failed");
+  ring_csv_->write(image + "," + horizonCells(frame.horizon) + ",0.000,0.000," + cell(heading_deg) + "," +
+                   boxesOf(frame) + "\n");
   ++ring_count_;
   return image;
 }
 
 std::string DatasetRecorder::addFrame(const CameraFrame& frame) {
   const std::string image = writeImage(frame, "frame", frame_count_);
-  frames_csv_ << image << "," << horizonCells(frame.horizon) << ",,,,,,," << boxesOf(frame) << "\n"
-              << std::flush;
-  if (!frames_csv_) throw InputError((fs::path(dir_) / "frames.csv").string(), 0, "", "write failed");
+  frames_csv_->write(image + "," + horizonCells(frame.horizon) + ",,,,,,," + boxesOf(frame) + "\n");
   ++frame_count_;
   return image;
 }

@@ -10,6 +10,7 @@
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/eval/heading_scoring.hpp"
 #include "natlm/eval/plots.hpp"
@@ -26,12 +27,6 @@ void report(const std::vector<std::string>& msgs, const char* kind, const char* 
     std::cerr << kind << ": " << msgs[i] << consequence << "\n";
   if (msgs.size() > kMaxMessages)
     std::cerr << kind << ": ... and " << msgs.size() - kMaxMessages << " more\n";
-}
-
-std::ofstream openOut(const std::string& path) {
-  std::ofstream os(path);
-  if (!os) throw InputError(path, 0, "", "cannot write file");
-  return os;
 }
 
 struct PlotOptions {
@@ -73,6 +68,10 @@ bool g_filtered = false;  // --min-distance dropped frames: their results are un
 
 int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::vector<std::string> methods,
              const PlotOptions& plots, const std::string& jsonPath) {
+  std::vector<std::string> inputs = dataset::inputFiles(ds);
+  inputs.push_back(resultsPath);
+  inputs.push_back(plots.ringPath);
+  if (!jsonPath.empty()) refuseOutputOverInput(jsonPath, inputs, "--json");
   const ResultsFile results = readResults(resultsPath);
   report(results.errors, "error", " (line skipped)");
   report(results.warnings, "warning", "");
@@ -105,8 +104,9 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
             << ": " << results.records.size() << " lines used, " << results.errors.size() << " skipped\n\n";
   printHeadingTable(std::cout, scores);
   if (!jsonPath.empty()) {
-    auto os = openOut(jsonPath);
-    writeHeadingJson(os, scores, ds.name);
+    AtomicFile os(jsonPath);
+    writeHeadingJson(os.stream(), scores, ds.name);
+    os.commit();
   }
   if (!plots.dir.empty()) writePlots(ds, results, scores, plots);
   std::size_t scored = 0, described = 0;
@@ -125,6 +125,9 @@ int headings(const dataset::Dataset& ds, const std::string& resultsPath, std::ve
 }
 
 int sequence(const dataset::Dataset& ds, const std::string& posesPath, const std::string& jsonPath) {
+  std::vector<std::string> inputs = dataset::inputFiles(ds);
+  inputs.push_back(posesPath);
+  if (!jsonPath.empty()) refuseOutputOverInput(jsonPath, inputs, "--json");
   const PosesFile poses = readPoses(posesPath);
   report(poses.errors, "error", " (line skipped)");
   const SequenceScores s = scoreSequence(ds, poses.poses);
@@ -132,8 +135,9 @@ int sequence(const dataset::Dataset& ds, const std::string& posesPath, const std
             << ": " << poses.poses.size() << " lines used, " << poses.errors.size() << " skipped\n\n";
   printSequenceTable(std::cout, s);
   if (!jsonPath.empty()) {
-    auto os = openOut(jsonPath);
-    writeSequenceJson(os, s, ds.name);
+    AtomicFile os(jsonPath);
+    writeSequenceJson(os.stream(), s, ds.name);
+    os.commit();
   }
   return s.overall.scored ? 0 : 1;
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
 #include "natlm/core/median.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/landmarks/params.hpp"
 
@@ -157,11 +159,12 @@ int evalCommand(const std::vector<std::string>& args) {
     std::cerr << "natlm: no scenes to evaluate\n";
     return 2;
   }
-  std::ofstream file;
+  std::optional<AtomicFile> file;  // (renamed over `out` after the table: a failed run leaves it alone)
   if (!out.empty()) {
-    file.open(out);
-    if (!file) {
-      std::cerr << "natlm: cannot write " << out << "\n";
+    try {
+      file.emplace(out);
+    } catch (const WriteError& e) {
+      std::cerr << "natlm: " << e.what() << "\n";
       return 1;
     }
   }
@@ -185,10 +188,18 @@ int evalCommand(const std::vector<std::string>& args) {
   progress.finish();
   for (const auto& [name, s] : rows) {
     printRow(std::cout, name, s, 1, opt.no_heading);
-    if (file) printRow(file, name, s, 1, opt.no_heading);
+    if (file) printRow(file->stream(), name, s, 1, opt.no_heading);
   }
   printRow(std::cout, "all", all, static_cast<int>(rows.size()), opt.no_heading);
-  if (file) printRow(file, "all", all, static_cast<int>(rows.size()), opt.no_heading);
+  if (file) {
+    printRow(file->stream(), "all", all, static_cast<int>(rows.size()), opt.no_heading);
+    try {
+      file->commit();
+    } catch (const WriteError& e) {
+      std::cerr << "natlm: " << e.what() << "\n";
+      return 1;
+    }
+  }
   return rows.size() == scenes.size() ? 0 : 1;
 }
 

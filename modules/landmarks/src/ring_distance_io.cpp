@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 
 namespace natlm::landmarks {
@@ -30,11 +31,9 @@ void writeRingDistances(std::ostream& os, const std::vector<float>& distance_m, 
 }
 
 void writeRingDistances(const std::string& path, const std::vector<float>& distance_m, double resolution_deg) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, 0, "", "cannot open for writing");
-  writeRingDistances(f, distance_m, resolution_deg);
-  f.flush();
-  if (!f) throw InputError(path, 0, "", "write failed");
+  AtomicFile f(path);
+  writeRingDistances(f.stream(), distance_m, resolution_deg);
+  f.commit();
 }
 
 }  // namespace natlm::landmarks

@@ -11,6 +11,7 @@
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/mhkf/params.hpp"
@@ -93,17 +94,13 @@ int track(const std::vector<std::string>& args) {
     } else if (params.use_heading) {
       std::cerr << "natlm track: no --ring and no --simulated-heading: running without heading likelihoods\n";
     }
-    std::ofstream out(out_path);
-    if (!out) {
-      std::cerr << "natlm track: cannot write " << out_path << "\n";
-      return 1;
-    }
-    const auto sum = natlm::mhkf::runTrack(ds, params, source.get(), out);
-    out.close();
-    if (!out) {
-      std::cerr << "natlm track: error writing " << out_path << "\n";
-      return 1;
-    }
+    std::vector<std::string> inputs = natlm::dataset::inputFiles(ds);
+    inputs.push_back(ring);
+    inputs.push_back(config);
+    natlm::refuseOutputOverInput(out_path, inputs, "--out");
+    natlm::AtomicFile out(out_path);  // (renamed over out_path at the end; throws naming it)
+    const auto sum = natlm::mhkf::runTrack(ds, params, source.get(), out.stream());
+    out.commit();
     std::cout << "natlm track: " << sum.rows << " rows, " << sum.feature_updates << " feature updates, "
               << sum.heading_updates << " heading updates, " << sum.reseeds << " re-seeds, "
               << sum.rejected_inputs << " rejected inputs -> " << out_path << "\n";

@@ -2,12 +2,12 @@
 // ground contact (floor_distance.hpp), as the CSV `natlm ring build --distances` reads.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
@@ -83,8 +83,9 @@ int ringDistances(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw InputError(dataset_dir + "/dataset.yml", 0, "camera", e.what());
   }
-  std::ofstream o(out);
-  if (!o) throw InputError(out + ": cannot write");
+  refuseOutputOverInput(out, dataset::inputFiles(ds), "--out");
+  AtomicFile file(out);
+  std::ostream& o = file.stream();
   o << "bearing_deg,distance_m\n";
   char line[64];
   for (std::size_t k = 0; k < d.size(); ++k) {
@@ -95,6 +96,7 @@ int ringDistances(const std::vector<std::string>& args) {
       std::snprintf(line, sizeof line, "%.3f,\n", static_cast<double>(k) * res);
     o << line;
   }
+  file.commit();
   std::printf(
       "distances by ground contact: %d of %zu bins known (%.1f%%) from %zu frames, %d columns "
       "(%d more inside the field's lines, dropped); floor beyond the carpet YUV %.0f %.0f %.0f\nwrote %s\n",

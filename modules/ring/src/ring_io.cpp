@@ -1,9 +1,11 @@
 // Ring files: OpenCV FileStorage (YAML, or JSON / gzip by extension), versioned and validated on load.
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <opencv2/core.hpp>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
 
@@ -42,8 +44,21 @@ void saveRing(const Ring& ring, const std::string& path) {
   // No stability measured (a ring made elsewhere): every bin counts as stable.
   const std::vector<float> stable(ring.stability.empty() ? static_cast<std::size_t>(ring.bins) : 0, 1.0f);
   const std::vector<float>& stability = ring.stability.empty() ? stable : ring.stability;
-  cv::FileStorage fs(path, cv::FileStorage::WRITE);
-  if (!fs.isOpened()) throw InputError(path, 0, "", "cannot write ring file");
+  // The file is made whole in memory (or, gzip'ed, in the temporary, then read back), then renamed
+  // over `path` (core/atomic_file.hpp): a full disk or a failed write leaves an old ring as it was.
+  const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  std::optional<AtomicFile> file;
+  if (gz) {
+    file.emplace(path);
+    if (file->temporary().empty()) throw WriteError(path, "a compressed ring must go to a regular file");
+  }
+  cv::FileStorage fs;
+  try {
+    fs.open(gz ? file->temporary() : path, cv::FileStorage::WRITE | (gz ? 0 : cv::FileStorage::MEMORY));
+  } catch (const cv::Exception& e) {
+    throw WriteError(path, std::string("cannot write ring file: ") + e.what());
+  }
+  if (!fs.isOpened()) throw WriteError(path, "cannot write ring file");
   fs << "natlm_ring_version" << kFormatVersion;
   fs << "resolution_deg" << ring.resolution_deg << "bins" << ring.bins << "rows" << ring.rows;
   fs << "row_offset_px" << asMat(ring.row_offset_px, 1, ring.rows);
@@ -51,7 +66,18 @@ void saveRing(const Ring& ring, const std::string& path) {
      << asMat(ring.v, ring.rows, ring.bins);
   fs << "weight" << asMat(ring.weight, 1, ring.bins) << "stability" << asMat(stability, 1, ring.bins);
   if (!ring.distance_m.empty()) fs << "distance_m" << asMat(ring.distance_m, 1, ring.bins);
+  if (!gz) {
+    writeFileAtomic(path, fs.releaseAndGetString());
+    return;
+  }
   fs.release();
+  try {
+    const Ring back = loadRing(file->temporary());
+    if (back.bins != ring.bins || back.rows != ring.rows) throw WriteError(path, "read back differs");
+  } catch (const InputError& e) {
+    throw WriteError(path, std::string("the written ring does not read back (disk full?): ") + e.what());
+  }
+  file->commit();
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/dataset_writer.hpp"
 #include "natlm/sim/detector.hpp"
@@ -39,16 +40,6 @@ std::string fmtDeg(double deg) {
 
 namespace {
 
-std::ofstream openOut(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "", "cannot write (is the folder writable?)");
-  return out;
-}
-
-}  // namespace
-
-namespace {
-
 std::string horizonCells(const HorizonLine& h) {
   return fmt3(h.u0) + "," + fmt3(h.v0) + "," + fmt3(h.u1) + "," + fmt3(h.v1);
 }
@@ -59,7 +50,8 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
                      const std::string& dir) {
   fs::create_directories(fs::path(dir) / "images");
   Renderer renderer(world, params.camera);
-  std::ofstream csv = openOut((fs::path(dir) / "ring_frames.csv").string());
+  AtomicFile csv_file((fs::path(dir) / "ring_frames.csv").string());
+  std::ostream& csv = csv_file.stream();
   const bool boxes = params.detector.enabled;
   csv << "image,u0,v0,u1,v1,x,y,heading_deg" << (boxes ? ",occluders" : "") << "\n";
   const StaticWorld truth(world);
@@ -87,13 +79,14 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
                           subSeed(seed, 8000000ULL + static_cast<std::uint64_t>(i)));
     csv << "\n";
   }
-  if (!csv) throw InputError(dir + "/ring_frames.csv", 0, "", "write failed");
+  csv_file.commit();
   writeSurroundings(world, params.camera.intr.height_m, 0.25, (fs::path(dir) / "surroundings.csv").string());
 }
 
 void writeSurroundings(const World& world, double height_m, double step_deg, const std::string& path) {
   const StaticWorld truth(world);
-  std::ofstream csv = openOut(path);
+  AtomicFile csv_file(path);
+  std::ostream& csv = csv_file.stream();
   csv << "bearing_deg,distance_m\n";
   const int n = static_cast<int>(std::lround(360.0 / step_deg));
   for (int k = 0; k < n; ++k) {
@@ -101,7 +94,7 @@ void writeSurroundings(const World& world, double height_m, double step_deg, con
     const double d = truth.rangeFromCentre(b, height_m);
     csv << fmtDeg(b) << "," << (std::isfinite(d) && d > 0.0 ? fmt3(d) : std::string("")) << "\n";
   }
-  if (!csv) throw InputError(path, 0, "", "write failed");
+  csv_file.commit();
 }
 
 void writeFramesDataset(const World& world, const SimParams& params, const FramesOptions& opt,
@@ -115,7 +108,8 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
   Renderer renderer(world, params.camera);
   const StaticWorld truth(world);
   const std::string csv_path = (fs::path(dir) / "frames.csv").string();
-  std::ofstream csv = openOut(csv_path);
+  AtomicFile csv_file(csv_path);  // (renamed into place after the last frame: all or nothing)
+  std::ostream& csv = csv_file.stream();
   const bool boxes = params.detector.enabled;
   csv << "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg"
       << (boxes ? ",occluders" : "") << "\n";
@@ -130,7 +124,6 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
     char name[64];
     std::snprintf(name, sizeof name, "images/frame_%04d.png", i);
     writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
-    // Each row is flushed as soon as its image exists: an interrupted run keeps what it made.
     csv << name << "," << horizonCells(kin) << "," << fmt3(pose.x_m) << "," << fmt3(pose.y_m) << ","
         << fmtDeg(pose.heading_deg) << "," << fmt3(pose.pitch_deg) << "," << fmt3(pose.roll_deg) << ","
         << fmtDeg(truth.centreHeading(pose));
@@ -138,10 +131,11 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
       csv << ","
           << detectorCell(params.camera, pose, occluders, truth, params.detector,
                           subSeed(opt.seed, 7000000ULL + static_cast<std::uint64_t>(i)));
-    csv << std::endl;
-    if (!csv) throw InputError(csv_path, i + 2, "", "write failed");
+    csv << "\n";
+    csv_file.check();
     if (opt.on_frame) opt.on_frame();
   }
+  csv_file.commit();
 }
 
 }  // namespace natlm::sim

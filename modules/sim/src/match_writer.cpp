@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/dataset_writer.hpp"
 #include "natlm/sim/dataset_writer.hpp"
@@ -28,8 +29,8 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
   MatchSummary sum;
   sum.kidnaps = m.kidnaps;
   const std::string seq_path = (fs::path(dir) / "sequence.csv").string();
-  std::ofstream seq(seq_path);
-  if (!seq) throw InputError(seq_path, 0, "", "cannot write");
+  AtomicFile seq_file(seq_path);
+  std::ostream& seq = seq_file.stream();
   const bool boxes = opt.images && params.detector.enabled;
   seq << "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg,"
          "kidnapped,head_yaw_deg"
@@ -85,11 +86,10 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
     ++sum.rows;
     if (opt.on_step && (r + 1) % robots == 0) opt.on_step();
   }
-  seq.flush();
-  if (!seq) throw InputError(seq_path, 0, "", "write failed");
+  seq_file.commit();
   const std::string obs_path = (fs::path(dir) / "observations.csv").string();
-  std::ofstream obs(obs_path);
-  if (!obs) throw InputError(obs_path, 0, "", "cannot write");
+  AtomicFile obs_file(obs_path);
+  std::ostream& obs = obs_file.stream();
   obs << "t_s,robot,kind,range_m,bearing_deg,range_sigma_m,bearing_sigma_deg,false_positive\n";
   for (const FeatureObservation& o : m.observations) {
     obs << fmt3(o.t_s) << "," << o.robot << "," << o.kind << "," << fmt3(o.range_m) << "," << fmt3(o.bearing_deg)
@@ -97,8 +97,7 @@ MatchSummary writeMatchDataset(const World& world, const SimParams& params, cons
         << "\n";
     ++sum.observations;
   }
-  obs.flush();
-  if (!obs) throw InputError(obs_path, 0, "", "write failed");
+  obs_file.commit();
   return sum;
 }
 

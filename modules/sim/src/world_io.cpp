@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/sim/world.hpp"
 
@@ -158,8 +159,8 @@ World loadWorld(const std::string& path) {
 }
 
 void saveWorld(const World& w, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw ConfigError(path + ": cannot write world file");
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
   out << std::fixed << std::setprecision(4);
   const FieldSpec& f = w.field;
   const RoomSpec& r = w.room;
@@ -209,7 +210,7 @@ void saveWorld(const World& w, const std::string& path) {
       << "   robots_min: " << d.robots_min << "\n   robots_max: " << d.robots_max
       << "\n   people_min: " << d.people_min << "\n   people_max: " << d.people_max
       << "\n   people_band_m: " << d.people_band_m << "\n";
-  if (!out) throw ConfigError(path + ": write failed");
+  file.commit();
 }
 
 std::string defaultConfigDir() {

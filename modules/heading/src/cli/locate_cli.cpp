@@ -2,12 +2,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/dataset/results_writer.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/horizon/params.hpp"
@@ -63,8 +63,11 @@ int locate(const std::vector<std::string>& args) {
     est.push_back(makeEstimator(m, &cfg.heading));
     est.back()->prepare(ring);
   }
-  std::ofstream os(out);
-  if (!os) throw InputError(out, 0, "", "cannot write results file");
+  std::vector<std::string> inputs = dataset::inputFiles(ds);
+  inputs.push_back(ringPath);
+  refuseOutputOverInput(out, inputs, "--out");
+  AtomicFile results(out);  // (renamed over `out` at the end: a failed run leaves an old file as it was)
+  std::ostream& os = results.stream();
   int errors = static_cast<int>(ds.row_errors.size());
   for (const auto& e : ds.row_errors) std::cerr << "error: " << e << " (row skipped)\n";
   const std::string csv = ds.pathOf("frames.csv");
@@ -97,7 +100,6 @@ int locate(const std::vector<std::string>& args) {
       h.p.assign(static_cast<std::size_t>(bins), 1.0f / static_cast<float>(bins));
       h.n_modes = 0;
       for (std::size_t m = 0; m < est.size(); ++m) dataset::writeResultLine(os, fr.image, methods[m], h, 0.0);
-      os.flush();
       ++done;
       continue;
     } catch (const InputError& e) {
@@ -114,10 +116,11 @@ int locate(const std::vector<std::string>& args) {
       total[m] += us;
       dataset::writeResultLine(os, fr.image, methods[m], h, us);
     }
-    os.flush();  // a later failure keeps every line written so far
+    results.check();  // (a full disk stops the run, naming the file)
     ++done;
   }
   progress.finish();
+  results.commit();
   std::printf("located %zu of %zu frames (%d errors) -> %s\n", done, ds.frames.size(), errors, out.c_str());
   if (blind > 0)
     std::printf(

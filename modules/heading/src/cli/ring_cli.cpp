@@ -7,6 +7,7 @@
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring.hpp"
@@ -42,6 +43,15 @@ int ringBuild(const std::vector<std::string>& args) {
   const Configs cfg = loadConfigs(configDir);
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(cfg.horizon));
   const dataset::Dataset ds = dataset::loadDataset(datasetDir);
+  {
+    std::vector<std::string> inputs = dataset::inputFiles(ds);
+    inputs.push_back(distances);
+    refuseOutputOverInput(out, inputs, "--out");
+    if (!picture.empty()) {
+      refuseOutputOverInput(picture, inputs, "--picture");
+      refuseOutputOverInput(picture, {out}, "--picture");
+    }
+  }
   ring::RecorderParams rp = ring::loadRecorderParams(cfg.ring);
   rp.max_frames = std::max<int>(1, static_cast<int>(ds.ring_frames.size()));  // every row of the file
   ring::RingRecorder recorder(rp);
@@ -130,6 +140,7 @@ int ringShow(const std::vector<std::string>& args) {
     throw InputError("--px-per-deg must be in [1, 40], got " + std::to_string(style.px_per_deg));
   if (style.band_height_px < 8 || style.band_height_px > 2000)
     throw InputError("--height must be in [8, 2000], got " + std::to_string(style.band_height_px));
+  refuseOutputOverInput(out, {ringPath}, "--out");
   const ring::Ring ring = ring::loadRing(ringPath);
   dataset::writePng(out, ring::renderRingPicture(ring, style));
   std::printf("wrote %s (%d bins at %.3f deg, %d rows)\n", out.c_str(), ring.bins, ring.resolution_deg,

@@ -72,10 +72,16 @@ struct Dataset {
   /// Rows that could not be read (bad number, NaN, ...): one message each, naming file and line.
   /// Those rows are skipped; everything else is still usable.
   std::vector<std::string> row_errors;
+  /// dataset.yml and the tables it names (those that exist or not), as paths under `root`.
+  std::vector<std::string> files;
 
   /// Absolute path of an image named relative to the dataset folder.
   [[nodiscard]] std::string pathOf(const std::string& image) const;
 };
+
+/// Every file a dataset is read from: `files` and the images its rows name (for refusing an output
+/// that would overwrite one of them, core/atomic_file.hpp refuseOutputOverInput).
+std::vector<std::string> inputFiles(const Dataset& ds);
 
 /// Loads `dir`/dataset.yml and the tables it names. Throws InputError for a missing or malformed
 /// dataset.yml or header; bad data rows go to `row_errors`.

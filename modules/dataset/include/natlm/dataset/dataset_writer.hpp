@@ -3,11 +3,12 @@
 // them: a robot records its calibration frames on the centre spot at the venue (and, if wanted,
 // frames to localise), and `natlm ring build`, `natlm locate` and `natlm evaluate` read the folder
 // afterwards. The simulator writes dataset.yml with the same function.
-#include <fstream>
+#include <memory>
 #include <string>
 
 #include <opencv2/core/mat.hpp>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/interfaces/camera.hpp"
 
 namespace natlm::dataset {
@@ -27,7 +28,9 @@ cv::Mat toBgr(const ImageView& image);
 /// Writes camera frames into a new dataset folder: each frame's image as images/<kind>_NNNN.png and
 /// a row in ring_frames.csv (calibration frames, with the heading of the optical axis) or frames.csv
 /// (frames to localise; ground truth empty, the horizon and detector boxes as the frame holds them).
-/// Each row is flushed as it is written, so a recording cut short keeps every frame before the cut.
+/// Each image is written whole (core/atomic_file.hpp) before its row, and each row is appended to its
+/// table as it comes (a recording cut short keeps every frame before the cut); a write that fails
+/// throws InputError naming the file.
 class DatasetRecorder {
  public:
   /// Creates `dir` (and images/) and writes dataset.yml and the two tables' headers. Throws
@@ -52,7 +55,7 @@ class DatasetRecorder {
   std::string writeImage(const CameraFrame& frame, const char* kind, int index);
   std::string dir_;
   CameraIntrinsics camera_;
-  std::ofstream ring_csv_, frames_csv_;
+  std::unique_ptr<AppendFile> ring_csv_, frames_csv_;
   int ring_count_ = 0, frame_count_ = 0;
 };
 
