@@ -4,6 +4,7 @@
 // a message, where the namespace cannot be made.
 #include <sched.h>
 #include <sys/mount.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -79,6 +80,11 @@ TEST(AtomicFile, KeepsTheModeOfTheFileItReplaces) {
   natlm::writeFileAtomic(path, std::string("b"));
   EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  const mode_t mask = ::umask(0022);  // a new file: 0666 less the umask
+  natlm::writeFileAtomic(dir.file("new.csv"), std::string("c"));
+  ::umask(mask);
+  EXPECT_EQ(fs::status(dir.file("new.csv")).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
 }
 
 TEST(AtomicFile, FollowsASymbolicLinkAndReplacesWhatItPointsTo) {

@@ -100,11 +100,13 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), out_(&buf_) {
   const fs::file_status st = fs::status(target, ec);
   if (fs::is_directory(st)) throw WriteError(path_, "is a folder, not a file");
   const bool in_place = !ec && fs::exists(st) && !fs::is_regular_file(st);
-  int mode = 0666;
+  int mode = 0666;  // (a new file: narrowed by the umask)
+  bool keep_mode = false;
   if (!in_place) {
     temp_ = temporaryFor(target);
     struct stat old {};
-    if (::stat(final_.c_str(), &old) == 0) mode = static_cast<int>(old.st_mode & 07777);
+    keep_mode = ::stat(final_.c_str(), &old) == 0;
+    if (keep_mode) mode = static_cast<int>(old.st_mode & 07777);
   }
   const int fd = in_place ? ::open(final_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY)
                           : ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
@@ -113,8 +115,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), out_(&buf_) {
     temp_.clear();  // (nothing was created)
     throw WriteError(path_, "cannot write (does the folder exist and is it writable?)" + errnoText(e));
   }
-  if (!in_place)
-    (void)::fchmod(fd, static_cast<mode_t>(mode));  // (the umask does not narrow an old file's mode)
+  if (keep_mode) (void)::fchmod(fd, static_cast<mode_t>(mode));  // (an old file's mode, umask or not)
   buf_.attach(fd);
 }
 
