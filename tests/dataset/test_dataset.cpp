@@ -18,7 +18,13 @@ TEST(Csv, NamesFileLineAndColumnOfABadValue) {
     EXPECT_EQ(std::string(e.what()), "t.csv:3: field 'b': 'nan' is not a finite number");
   }
   EXPECT_THROW((void)t.number(2, "b"), InputError);
-  EXPECT_THROW(dataset::CsvTable::parse("a,b\n1,2,3\n", "t.csv"), InputError);
+  // A row of another field count is skipped, named by file and line; the other rows stay.
+  const auto skip = dataset::CsvTable::parse("a,b\n1,2,3\n4,5\n", "t.csv");
+  ASSERT_EQ(skip.rows(), 1u);
+  EXPECT_EQ(skip.number(0, "a"), 4.0);
+  ASSERT_EQ(skip.skipped().size(), 1u);
+  EXPECT_EQ(skip.skipped()[0], "t.csv:2: row has 3 fields, header has 2");
+  EXPECT_THROW(dataset::CsvTable::parse("", "t.csv"), InputError);
   EXPECT_THROW(t.requireColumns({"c"}), InputError);
   EXPECT_FALSE(t.optionalNumber(0, "missing").has_value());
 }

@@ -34,6 +34,8 @@ TEST(DatasetFuzz, MutatedCsvTextParsesOrNamesItsOrigin) {
     try {
       const auto t = dataset::CsvTable::parse(text, "fuzz.csv");
       ++parsed;
+      rejected += t.skipped().empty() ? 0 : 1;  // (a malformed row is skipped, the rest kept)
+      for (const auto& m : t.skipped()) ASSERT_EQ(m.rfind("fuzz.csv:", 0), 0u) << m;
       for (std::size_t r = 0; r < t.rows(); ++r) {
         if (!t.hasColumn("x")) break;
         try {

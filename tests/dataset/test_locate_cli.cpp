@@ -1,5 +1,5 @@
 // natlm ring build + locate end to end on a fixture, with bad frames in the middle: locate reports
-// each by file and line and goes on, keeping every line it wrote.
+// each by file and line and goes on, writes every good frame's lines, and exits 1.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,8 +51,9 @@ TEST(LocateCli, GoesOnAfterBadFramesAndKeepsWhatItWrote) {
                               " --method xcorr --method default --out " + out + cfg + " > " +
                               (d / "loc.log").string() + " 2>&1")
                                  .c_str());
-  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(WEXITSTATUS(rc), 1) << "frames failed: the exit code says so";
   const std::string log = slurp(d / "loc.log");
+  EXPECT_NE(log.find("3 frame(s) or row(s) failed"), std::string::npos) << log;
   EXPECT_NE(log.find("frames.csv:3"), std::string::npos) << log;     // missing image
   EXPECT_NE(log.find("frames.csv:4"), std::string::npos) << log;     // wrong size
   EXPECT_NE(log.find("frames.csv:5"), std::string::npos) << log;     // NaN

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "natlm/core/error.hpp"
+#include "natlm/core/input_file.hpp"
 
 namespace natlm::dataset {
 namespace {
@@ -37,11 +38,7 @@ std::vector<std::string> splitLine(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open CSV file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+  return parse(readRegularFile(path, "CSV file", std::size_t{1} << 30), path);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& origin) {
@@ -53,8 +50,12 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& origin) {
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (line.find('\0') != std::string::npos) throw InputError(origin, lineNo, "", "binary data in CSV");
     if (line.empty() || line == "\r") continue;
+    if (line.find('\0') != std::string::npos) {
+      if (header.empty()) throw InputError(origin, lineNo, "", "binary data in CSV");
+      t.skipped_.push_back(InputError(origin, lineNo, "", "binary data").what());
+      continue;
+    }
     if (header.empty()) {
       header = splitLine(line);
       for (std::size_t i = 0; i < header.size(); ++i) t.index_[header[i]] = i;
@@ -62,9 +63,11 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& origin) {
     }
     auto fields = splitLine(line);
     if (fields.size() != header.size()) {
-      throw InputError(origin, lineNo, "",
-                       "row has " + std::to_string(fields.size()) + " fields, header has " +
-                           std::to_string(header.size()));
+      t.skipped_.push_back(InputError(origin, lineNo, "",
+                                      "row has " + std::to_string(fields.size()) + " fields, header has " +
+                                          std::to_string(header.size()))
+                               .what());
+      continue;
     }
     t.rows_.push_back(std::move(fields));
     t.lines_.push_back(lineNo);

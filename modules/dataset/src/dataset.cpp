@@ -1,5 +1,6 @@
 #include "natlm/dataset/dataset.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -7,8 +8,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "natlm/core/angles.hpp"
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/core/input_file.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/interfaces/camera.hpp"
@@ -17,6 +20,37 @@ namespace natlm::dataset {
 namespace fs = std::filesystem;
 
 std::string Dataset::pathOf(const std::string& image) const { return (fs::path(root) / image).string(); }
+
+std::optional<std::pair<int, int>> imageSizeFromHeader(std::string_view b) {
+  auto u8 = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(b[i])); };
+  auto be16 = [&](std::size_t i) { return static_cast<int>(u8(i) << 8 | u8(i + 1)); };
+  auto be32 = [&](std::size_t i) { return static_cast<long long>(be16(i)) << 16 | be16(i + 2); };
+  if (b.size() >= 24 && b.substr(0, 8) == "\x89PNG\r\n\x1a\n" && b.substr(12, 4) == "IHDR") {
+    const long long w = be32(16), h = be32(20);
+    if (w > 1 << 20 || h > 1 << 20)
+      return std::pair<int, int>{1 << 20, 1 << 20};  // (absurd: never the camera)
+    return std::pair<int, int>{static_cast<int>(w), static_cast<int>(h)};
+  }
+  if (b.size() >= 4 && u8(0) == 0xFF && u8(1) == 0xD8) {  // JPEG: the first start-of-frame segment
+    std::size_t i = 2;
+    while (i + 9 < b.size()) {
+      if (u8(i) != 0xFF) return std::nullopt;
+      const unsigned marker = u8(i + 1);
+      if (marker == 0xFF) {  // fill byte
+        ++i;
+        continue;
+      }
+      if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {  // no length
+        i += 2;
+        continue;
+      }
+      const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+      if (sof) return std::pair<int, int>{be16(i + 7), be16(i + 5)};
+      i += 2 + static_cast<std::size_t>(be16(i + 2));
+    }
+  }
+  return std::nullopt;
+}
 
 std::vector<std::string> inputFiles(const Dataset& ds) {
   std::vector<std::string> out = ds.files;
@@ -37,6 +71,34 @@ double requireReal(const cv::FileNode& parent, const char* key, const std::strin
   return n.real();
 }
 
+/// A number of `key` in [lo, hi]; InputError naming the key otherwise (NaN included).
+double realIn(const cv::FileNode& parent, const char* key, const std::string& file, const std::string& ctx,
+              double lo, double hi, const std::string& why) {
+  const double v = requireReal(parent, key, file, ctx);
+  if (!(v >= lo && v <= hi))
+    throw InputError(file, 0, ctx + key, std::to_string(v) + " is implausible: " + why);
+  return v;
+}
+
+/// A whole number of `key` in [lo, hi], checked before any conversion to int.
+int intIn(const cv::FileNode& parent, const char* key, const std::string& file, const std::string& ctx,
+          int lo, int hi) {
+  const double v =
+      realIn(parent, key, file, ctx, lo, hi,
+             "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (v != std::floor(v)) throw InputError(file, 0, ctx + key, std::to_string(v) + " is not a whole number");
+  return static_cast<int>(v);
+}
+
+/// A robot number of a CSV row: a whole number in [0, 255], checked before the conversion to int.
+int robotOf(const CsvTable& t, std::size_t r, const std::string& path) {
+  const double v = t.number(r, "robot");
+  if (!(v >= 0.0 && v <= 255.0) || v != std::floor(v))
+    throw InputError(path, t.lineOf(r), "robot",
+                     "'" + t.text(r, "robot") + "' is not a robot number (0..255)");
+  return static_cast<int>(v);
+}
+
 HorizonLine readHorizon(const CsvTable& t, std::size_t r) {
   return {t.number(r, "u0"), t.number(r, "v0"), t.number(r, "u1"), t.number(r, "v1")};
 }
@@ -50,6 +112,7 @@ void readOccluders(const CsvTable& t, std::size_t r, const std::string& path, st
 
 void readRingFrames(Dataset& ds, const std::string& path) {
   const CsvTable t = CsvTable::read(path);
+  ds.row_errors.insert(ds.row_errors.end(), t.skipped().begin(), t.skipped().end());
   t.requireColumns({"image", "u0", "v0", "u1", "v1", "x", "y", "heading_deg"});
   for (std::size_t r = 0; r < t.rows(); ++r) {
     try {
@@ -71,6 +134,7 @@ void readRingFrames(Dataset& ds, const std::string& path) {
 
 void readFrames(Dataset& ds, const std::string& path) {
   const CsvTable t = CsvTable::read(path);
+  ds.row_errors.insert(ds.row_errors.end(), t.skipped().begin(), t.skipped().end());
   t.requireColumns({"image", "u0", "v0", "u1", "v1"});
   for (std::size_t r = 0; r < t.rows(); ++r) {
     try {
@@ -96,12 +160,13 @@ void readFrames(Dataset& ds, const std::string& path) {
 
 void readSequence(Dataset& ds, const std::string& path) {
   const CsvTable t = CsvTable::read(path);
+  ds.row_errors.insert(ds.row_errors.end(), t.skipped().begin(), t.skipped().end());
   t.requireColumns({"t_s", "robot", "odom_dx_m", "odom_dy_m", "odom_dtheta_deg"});
   for (std::size_t r = 0; r < t.rows(); ++r) {
     try {
       SequenceRow row;
       row.t_s = t.number(r, "t_s");
-      row.robot = static_cast<int>(t.number(r, "robot"));
+      row.robot = robotOf(t, r, path);
       if (t.hasColumn("image") && !t.text(r, "image").empty()) {
         row.image = t.text(r, "image");
         row.horizon = readHorizon(t, r);
@@ -129,12 +194,13 @@ void readSequence(Dataset& ds, const std::string& path) {
 
 void readObservations(Dataset& ds, const std::string& path) {
   const CsvTable t = CsvTable::read(path);
+  ds.row_errors.insert(ds.row_errors.end(), t.skipped().begin(), t.skipped().end());
   t.requireColumns({"t_s", "robot", "kind", "range_m", "bearing_deg", "range_sigma_m", "bearing_sigma_deg"});
   for (std::size_t r = 0; r < t.rows(); ++r) {
     try {
       Observation o;
       o.t_s = t.number(r, "t_s");
-      o.robot = static_cast<int>(t.number(r, "robot"));
+      o.robot = robotOf(t, r, path);
       o.kind = t.text(r, "kind");
       o.range_m = t.number(r, "range_m");
       o.bearing_deg = t.number(r, "bearing_deg");
@@ -158,9 +224,10 @@ Dataset loadDataset(const std::string& dir) {
   ds.root = dir;
   const std::string yml = (fs::path(dir) / "dataset.yml").string();
   if (!fs::exists(yml)) throw InputError(yml, 0, "", "dataset.yml not found (is this a dataset folder?)");
+  const std::string text = readRegularFile(yml, "dataset.yml", std::size_t{1} << 20);
   cv::FileStorage f;
   try {
-    f.open(yml, cv::FileStorage::READ);
+    f.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   } catch (const std::exception& e) {  // cv::Exception, and std::length_error for some malformed keys
     throw InputError(yml, 0, "", std::string("malformed YAML: ") + e.what());
   }
@@ -181,20 +248,28 @@ void readHeader(const cv::FileStorage& f, const std::string& yml, const std::str
   ds.name = f["name"].empty() ? fs::path(dir).filename().string() : static_cast<std::string>(f["name"]);
   cv::FileNode cam = f["camera"];
   if (cam.empty() || !cam.isMap()) throw InputError(yml, 0, "camera", "missing camera section");
-  ds.camera.width = static_cast<int>(requireReal(cam, "width", yml, "camera."));
-  ds.camera.height = static_cast<int>(requireReal(cam, "height", yml, "camera."));
-  ds.camera.fx = requireReal(cam, "fx", yml, "camera.");
-  ds.camera.fy = cam["fy"].empty() ? ds.camera.fx : requireReal(cam, "fy", yml, "camera.");
-  ds.camera.cx = requireReal(cam, "cx", yml, "camera.");
-  ds.camera.cy = requireReal(cam, "cy", yml, "camera.");
-  ds.camera.height_m = cam["height_m"].empty() ? 0.5 : requireReal(cam, "height_m", yml, "camera.");
-  if (ds.camera.width <= 0 || ds.camera.height <= 0 || ds.camera.width > 8192 || ds.camera.height > 8192 ||
-      !(ds.camera.fx > 0.0))
-    throw InputError(yml, 0, "camera", "implausible camera size or focal length");
+  // Plausible ranges, each failure naming its key: a focal length of 1e-300 or a width of 1e20 is a
+  // corrupt file, not a camera (and never reaches a conversion to int).
+  CameraIntrinsics& c = ds.camera;
+  c.width = intIn(cam, "width", yml, "camera.", 2, 8192);
+  c.height = intIn(cam, "height", yml, "camera.", 2, 8192);
+  // fx: a horizontal field of view of 5..170 degrees; fy within a factor 2 of fx.
+  const double fx_lo = c.width / (2.0 * std::tan(85.0 * kRadPerDeg)),
+               fx_hi = c.width / (2.0 * std::tan(2.5 * kRadPerDeg));
+  c.fx = realIn(cam, "fx", yml, "camera.", fx_lo, fx_hi,
+                "a horizontal field of view of 5..170 degrees needs fx in [" + std::to_string(fx_lo) + ", " +
+                    std::to_string(fx_hi) + "] pixels for a width of " + std::to_string(c.width));
+  c.fy = cam["fy"].empty()
+             ? c.fx
+             : realIn(cam, "fy", yml, "camera.", 0.5 * c.fx, 2.0 * c.fx, "must be within a factor 2 of fx");
+  c.cx = realIn(cam, "cx", yml, "camera.", 0.0, c.width, "the principal point must lie in the image");
+  c.cy = realIn(cam, "cy", yml, "camera.", 0.0, c.height, "the principal point must lie in the image");
+  c.height_m =
+      cam["height_m"].empty() ? 0.5 : realIn(cam, "height_m", yml, "camera.", 1e-3, 10.0, "metres, (0, 10]");
   cv::FileNode field = f["field"];
   if (!field.empty()) {
-    ds.field_length_m = requireReal(field, "length_m", yml, "field.");
-    ds.field_width_m = requireReal(field, "width_m", yml, "field.");
+    ds.field_length_m = realIn(field, "length_m", yml, "field.", 0.5, 100.0, "metres, [0.5, 100]");
+    ds.field_width_m = realIn(field, "width_m", yml, "field.", 0.5, 100.0, "metres, [0.5, 100]");
   }
   auto table = [&](const char* key) -> std::string {
     cv::FileNode n = f[key];
@@ -216,9 +291,23 @@ cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const 
   const std::string path = ds.pathOf(image);
   const std::string where = csv.empty() ? path : csv;
   if (!fs::exists(path)) throw InputError(where, line, "image", "image file not found: " + path);
+  // A regular file of at most 256 MiB, whose header (PNG, JPEG) gives the camera's size: checked
+  // before OpenCV allocates what the header claims.
+  std::string bytes;
+  try {
+    bytes = readRegularFile(path, "image", std::size_t{256} << 20);
+  } catch (const InputError& e) {
+    throw InputError(where, line, "image", e.what());
+  }
+  if (const auto size = imageSizeFromHeader(bytes);
+      size && (size->first != ds.camera.width || size->second != ds.camera.height))
+    throw InputError(where, line, "image",
+                     path + " is " + std::to_string(size->first) + "x" + std::to_string(size->second) +
+                         ", camera is " + std::to_string(ds.camera.width) + "x" +
+                         std::to_string(ds.camera.height) + " (from the file's header, before decoding)");
   cv::Mat m;
   try {
-    m = cv::imread(path, cv::IMREAD_COLOR);
+    m = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()), cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
     throw InputError(where, line, "image", "cannot decode " + path + ": " + e.what());
   }

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "natlm/core/error.hpp"
+#include "natlm/core/input_file.hpp"
 #include "natlm/eval/json.hpp"
 
 namespace natlm::eval {
@@ -151,6 +152,7 @@ ResultsFile parseResults(const std::string& text, const std::string& origin) {
 }
 
 ResultsFile readResults(const std::string& path) {
+  requireRegularFile(path, "results file");  // (a FIFO would block the reader)
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open results file");
   return parseResultsStream(in, path);
@@ -204,6 +206,7 @@ PosesFile parsePoses(const std::string& text, const std::string& origin) {
 }
 
 PosesFile readPoses(const std::string& path) {
+  requireRegularFile(path, "poses file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open poses file");
   return parsePosesStream(in, path);

@@ -20,6 +20,7 @@ namespace {
 /// Per-bin truth (bearing_deg,distance_m) for the comparison; bins without a row stay 0.
 std::vector<double> readTruth(const std::string& path, int bins, double res) {
   const auto t = dataset::CsvTable::read(path);
+  for (const auto& e : t.skipped()) std::cerr << "warning: " << e << " (row skipped)\n";
   t.requireColumns({"bearing_deg", "distance_m"});
   std::vector<double> out(static_cast<std::size_t>(bins), 0.0);
   for (std::size_t r = 0; r < t.rows(); ++r) {

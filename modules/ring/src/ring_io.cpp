@@ -1,5 +1,6 @@
 // Ring files: OpenCV FileStorage (YAML, or JSON / gzip by extension), versioned and validated on load.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 
@@ -7,6 +8,7 @@
 
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/core/input_file.hpp"
 #include "natlm/ring/ring.hpp"
 
 namespace natlm::ring {
@@ -18,11 +20,44 @@ cv::Mat asMat(const std::vector<float>& v, int rows, int cols) {
   return cv::Mat(rows, cols, CV_32F, const_cast<float*>(v.data())).clone();
 }
 
+/// A whole number of the node in [lo, hi], checked before any conversion to int; nullopt otherwise.
+std::optional<int> intIn(const cv::FileNode& n, int lo, int hi) {
+  if (n.empty() || (!n.isInt() && !n.isReal())) return std::nullopt;
+  const double v = n.real();
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) return std::nullopt;
+  return static_cast<int>(v);
+}
+
+/// A node's number as written ("?" for anything else), for messages.
+std::string numberText(const cv::FileNode& n) {
+  if (n.empty() || (!n.isInt() && !n.isReal())) return "?";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", n.real());
+  return buf;
+}
+
 std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const char* key, int rows,
                            int cols) {
+  // The matrix header (rows, cols, dt) and the data's length are checked against the ring's size
+  // before OpenCV reads the matrix: a corrupt header would have it allocate what the header claims.
+  const cv::FileNode node = n[key];
+  if (node.empty()) throw InputError(path, 0, key, "missing");
+  if (!node.isMap()) throw InputError(path, 0, key, "not a matrix (rows, cols, dt, data)");
+  const auto r = intIn(node["rows"], 0, 1 << 20), c = intIn(node["cols"], 0, 1 << 20);
+  const cv::FileNode dt = node["dt"], data = node["data"];
+  if (!r || !c || *r != rows || *c != cols)
+    throw InputError(path, 0, key,
+                     "matrix header says " + numberText(node["rows"]) + "x" + numberText(node["cols"]) +
+                         ", expected " + std::to_string(rows) + "x" + std::to_string(cols));
+  if (!dt.isString() || static_cast<std::string>(dt) != "f")
+    throw InputError(path, 0, key, "matrix element type must be \"f\" (32-bit float)");
+  if (!data.isSeq() || data.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols))
+    throw InputError(path, 0, key,
+                     "matrix data holds " + std::to_string(data.isSeq() ? data.size() : 0) +
+                         " values, expected " + std::to_string(static_cast<long long>(rows) * cols));
   cv::Mat m;
   try {
-    n[key] >> m;
+    node >> m;
   } catch (const cv::Exception& e) {
     throw InputError(path, 0, key, std::string("unreadable matrix: ") + e.what());
   }
@@ -86,6 +121,7 @@ Ring readRing(const cv::FileNode& root, const std::string& path);
 
 Ring loadRing(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "ring file not found");
+  requireRegularFile(path, "ring file");  // (a FIFO would block the reader)
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
@@ -108,19 +144,21 @@ namespace {
 Ring readRing(const cv::FileNode& root, const std::string& path) {
   if (root["natlm_ring_version"].empty())
     throw InputError(path, 0, "natlm_ring_version", "missing: not a natlm ring file");
-  const int version = static_cast<int>(root["natlm_ring_version"]);
+  const auto version = intIn(root["natlm_ring_version"], 0, 1 << 20);
   if (version != kFormatVersion)
     throw InputError(path, 0, "natlm_ring_version",
-                     "version " + std::to_string(version) + " is not supported (expected " +
-                         std::to_string(kFormatVersion) + ")");
+                     (version ? "version " + std::to_string(*version) : std::string("this version")) +
+                         " is not supported (expected " + std::to_string(kFormatVersion) + ")");
   Ring ring;
   if (root["resolution_deg"].empty() || root["bins"].empty() || root["rows"].empty())
     throw InputError(path, 0, "resolution_deg/bins/rows", "missing");
   ring.resolution_deg = root["resolution_deg"].real();
-  ring.bins = static_cast<int>(root["bins"]);
-  ring.rows = static_cast<int>(root["rows"]);
-  if (ring.bins < 8 || ring.bins > 36000 || ring.rows < 1 || ring.rows > 63 ||
-      std::fabs(ring.bins * ring.resolution_deg - 360.0) > 1e-6)
+  const auto bins = intIn(root["bins"], 8, 36000), rows = intIn(root["rows"], 1, 63);
+  if (!bins || !rows || !std::isfinite(ring.resolution_deg))
+    throw InputError(path, 0, "bins", "bins must be a whole number in [8, 36000] and rows in [1, 63]");
+  ring.bins = *bins;
+  ring.rows = *rows;
+  if (std::fabs(ring.bins * ring.resolution_deg - 360.0) > 1e-6)
     throw InputError(path, 0, "bins", "bins, rows and resolution_deg are inconsistent");
   ring.row_offset_px = readMat(root, path, "row_offset_px", 1, ring.rows);
   ring.y = readMat(root, path, "y", ring.rows, ring.bins);

@@ -135,7 +135,10 @@ int locate(const std::vector<std::string>& args) {
   for (std::size_t m = 0; m < est.size(); ++m)
     std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(),
                 done ? total[m] / static_cast<double>(done) : 0.0);
-  return errors > 0 && done == 0 ? 1 : 0;
+  if (errors > 0)
+    std::fprintf(stderr, "natlm locate: %d frame(s) or row(s) failed (named above); the %zu others are in %s\n",
+                 errors, done, out.c_str());
+  return errors > 0 ? 1 : 0;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <utility>
 
 #include "natlm/core/angles.hpp"
@@ -13,6 +14,7 @@ namespace natlm::heading::cli {
 std::vector<float> loadSurroundings(const std::string& path, int bins, double resolution_deg,
                                     double max_gap_deg) {
   const auto t = dataset::CsvTable::read(path);
+  for (const auto& e : t.skipped()) std::cerr << "warning: " << e << " (row skipped)\n";
   t.requireColumns({"bearing_deg", "distance_m"});
   std::vector<std::pair<double, double>> known;  // (bearing, distance)
   for (std::size_t r = 0; r < t.rows(); ++r) {

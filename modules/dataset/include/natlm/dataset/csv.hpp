@@ -9,8 +9,9 @@ namespace natlm::dataset {
 
 class CsvTable {
  public:
-  /// Reads the whole file. Throws InputError for a missing file, an empty file or a row whose
-  /// field count differs from the header's.
+  /// Reads the whole file (a regular file of at most 1 GiB). Throws InputError for a missing file, one
+  /// that is not a regular file, or an empty file. A data row whose field count differs from the
+  /// header's, or that holds binary data, is skipped and named in skipped().
   static CsvTable read(const std::string& path);
   static CsvTable parse(const std::string& text, const std::string& origin);
 
@@ -27,12 +28,15 @@ class CsvTable {
   /// 1-based line number of a data row in the file (for messages).
   [[nodiscard]] long lineOf(std::size_t row) const { return lines_.at(row); }
   [[nodiscard]] const std::string& origin() const { return origin_; }
+  /// The rows that were skipped while reading, one message each naming file and line.
+  [[nodiscard]] const std::vector<std::string>& skipped() const { return skipped_; }
 
  private:
   std::string origin_;
   std::unordered_map<std::string, std::size_t> index_;
   std::vector<std::vector<std::string>> rows_;
   std::vector<long> lines_;
+  std::vector<std::string> skipped_;
 };
 
 }  // namespace natlm::dataset

@@ -3,6 +3,8 @@
 // Never uses ground-truth columns to localise; they are parsed only for scoring.
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -88,8 +90,14 @@ std::vector<std::string> inputFiles(const Dataset& ds);
 Dataset loadDataset(const std::string& dir);
 
 /// Loads an image of the dataset as BGR8 and checks its size against the camera. Throws InputError
-/// naming the image (and `line` of the CSV that named it) for a missing, corrupt or wrong-size file.
+/// naming the image (and `line` of the CSV that named it) for a missing, corrupt or wrong-size file,
+/// one that is not a regular file (a FIFO would block) or larger than 256 MiB; a PNG's or JPEG's
+/// size is checked from its header before it is decoded.
 cv::Mat loadImage(const Dataset& ds, const std::string& image, long line, const std::string& csv);
+
+/// (width, height) from a PNG's IHDR or a JPEG's first start-of-frame segment; nullopt for another
+/// format or a header too short to tell.
+std::optional<std::pair<int, int>> imageSizeFromHeader(std::string_view bytes);
 
 /// Writes `img` as PNG (the image files, plots and pictures every tool writes). Throws InputError
 /// naming `path` when it cannot be written (a folder that does not exist, a full disk).

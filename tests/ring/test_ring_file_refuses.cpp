@@ -1,0 +1,89 @@
+// A ring file whose matrix headers lie is refused before OpenCV allocates what they claim; a ring
+// path that is a FIFO is refused instead of blocking; sizes that do not fit an int are refused.
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "natlm/core/error.hpp"
+#include "natlm/ring/ring.hpp"
+#include "scratch.hpp"
+#include "synthetic.hpp"
+
+using namespace natlm;
+
+namespace {
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// loadRing's message for `text` written to a file in `dir`, or "loaded".
+std::string loadMessage(const natlm::testsupport::ScratchDir& dir, const std::string& name,
+                        const std::string& text) {
+  const std::string p = dir.write(name, text);
+  try {
+    (void)ring::loadRing(p);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+
+}  // namespace
+
+TEST(RingFileRefuses, LyingMatrixHeadersBeforeAllocating) {
+  const natlm::testsupport::ScratchDir dir;
+  const auto ring = test::ringOf(test::SegmentWorld::random(9, 12), 1.0, 3);
+  const std::string good = dir.file("ring.yml");
+  ring::saveRing(ring, good);
+  const std::string text = slurp(good);
+  struct Case {
+    std::string name, from, to, expect;
+  };
+  const Case cases[] = {
+      {"rows.yml", "rows: 3\n   cols: 360", "rows: 2000000\n   cols: 360",
+       "field 'y': matrix header says 2000000x360"},
+      {"cols.yml", "rows: 3\n   cols: 360", "rows: 3\n   cols: 1000000",
+       "field 'y': matrix header says 3x1000000"},
+      {"dt.yml", "dt: f", "dt: d", "matrix element type"},
+      {"bins.yml", "bins: 360", "bins: 1e20", "field 'bins'"},
+      {"rowsint.yml", "\nrows: 3", "\nrows: 3.5", "field 'bins'"},
+      {"version.yml", "natlm_ring_version: 1", "natlm_ring_version: 1e300", "field 'natlm_ring_version'"},
+  };
+  for (const auto& c : cases) {
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from << " not in\n" << text.substr(0, 600);
+    std::string bad = text;
+    bad.replace(at, c.from.size(), c.to);
+    const std::string msg = loadMessage(dir, c.name, bad);
+    EXPECT_NE(msg.find(c.name), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << c.name << ": " << msg;
+  }
+  // The data shorter than the header says.
+  std::string shortData = text;
+  const auto y = shortData.find("y: !!opencv-matrix");
+  ASSERT_NE(y, std::string::npos);
+  const auto data = shortData.find("data: [ ", y);
+  shortData.erase(data + 8, shortData.find(',', data) + 1 - (data + 8));
+  EXPECT_NE(loadMessage(dir, "short.yml", shortData).find("matrix data holds 1079 values, expected 1080"),
+            std::string::npos)
+      << loadMessage(dir, "short.yml", shortData);
+}
+
+TEST(RingFileRefuses, AFifoInsteadOfBlocking) {
+  const natlm::testsupport::ScratchDir dir;
+  const std::string fifo = dir.file("ring.yml");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    (void)ring::loadRing(fifo);
+    FAIL() << "a FIFO loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fifo + ": ring file is not a regular file"), std::string::npos)
+        << e.what();
+  }
+}
