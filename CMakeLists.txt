@@ -17,6 +17,18 @@ option(NATLM_WERROR "Treat warnings as errors" OFF)
 option(NATLM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NATLM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# The fuzz build instruments all of natlm's code for libFuzzer's coverage (not only the fuzz entry
+# points), with AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow included), any
+# finding fatal. Clang only (preset "fuzz"; tests/fuzz).
+if(NATLM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NATLM_FUZZ needs clang (libFuzzer): use the fuzz preset or -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

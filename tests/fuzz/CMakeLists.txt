@@ -1,28 +1,26 @@
-# Fuzz targets for receiver-side sample verification and the team summary decoder. With clang and
-# -DNATLM_FUZZ=ON: libFuzzer binaries fuzz_verify_sample and fuzz_team_summary. Always: the
-# replay test that drives the same entry points with a generated corpus and random inputs.
-if(NOT TARGET natlm_dds)
+# Fuzz targets for every decoder and parser natlm has (fuzz_targets.hpp). Always: the replay test,
+# which drives the same entry points with the committed seed corpus (corpus/<target>/), mutations
+# of it and random inputs. With clang and -DNATLM_FUZZ=ON (preset "fuzz", which instruments all of
+# natlm's code): a libFuzzer binary fuzz_<target> per target, and the target fuzz_all.
+if(NOT TARGET natlm_dds OR NOT TARGET natlm_eval)
   return()
 endif()
 add_library(natlm_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(natlm_fuzz_targets PUBLIC natlm::dds)
+target_link_libraries(natlm_fuzz_targets PUBLIC natlm::dds natlm::dataset natlm::eval natlm::ring natlm::horizon)
 natlm_target_settings(natlm_fuzz_targets)
 
 natlm_add_test(NAME test_fuzz_replay SOURCES test_fuzz_replay.cpp DEPS natlm_fuzz_targets LABELS fuzz)
+target_compile_definitions(test_fuzz_replay PRIVATE NATLM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
 if(NATLM_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "NATLM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
-  endif()
-  target_compile_options(natlm_fuzz_targets PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  target_link_options(natlm_fuzz_targets INTERFACE -fsanitize=address,undefined)  # the replay test too
-  foreach(t verifySample teamSummary)
+  add_custom_target(fuzz_all)
+  foreach(t verifySample teamSummary surveyChunk surveyDigest datasetCsv datasetYml config ringFile resultsLine)
     string(REGEX REPLACE "([A-Z])" "_\\1" snake ${t})
     string(TOLOWER ${snake} snake)
     add_executable(fuzz_${snake} libfuzzer_main.cpp)
     target_compile_definitions(fuzz_${snake} PRIVATE NATLM_FUZZ_TARGET=${t})
-    target_compile_options(fuzz_${snake} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(fuzz_${snake} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${snake} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(fuzz_${snake} PRIVATE natlm_fuzz_targets)
+    add_dependencies(fuzz_all fuzz_${snake})
   endforeach()
 endif()

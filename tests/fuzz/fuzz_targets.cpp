@@ -5,11 +5,21 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <string>
 
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 
+#include "natlm/core/config.hpp"
+#include "natlm/core/error.hpp"
+#include "natlm/dataset/csv.hpp"
+#include "natlm/dataset/dataset.hpp"
 #include "natlm/dds/convert.hpp"
+#include "natlm/eval/results_io.hpp"
+#include "natlm/horizon/params.hpp"
+#include "natlm/ring/ring.hpp"
+#include "natlm/ring/ring_recorder.hpp"
+#include "natlm/team/survey_codec.hpp"
 #include "natlm/team/team_summary_codec.hpp"
 
 namespace natlm::fuzz {
@@ -80,10 +90,18 @@ void checkSummary(const std::uint8_t* data, std::size_t size) {
 int verifySample(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   switch (data[0] % 4) {
-    case 0: checkHeading(data + 1, size - 1); break;
-    case 1: checkPose(data + 1, size - 1); break;
-    case 2: checkBands(data + 1, size - 1); break;
-    default: checkSummary(data + 1, size - 1); break;
+    case 0:
+      checkHeading(data + 1, size - 1);
+      break;
+    case 1:
+      checkPose(data + 1, size - 1);
+      break;
+    case 2:
+      checkBands(data + 1, size - 1);
+      break;
+    default:
+      checkSummary(data + 1, size - 1);
+      break;
   }
   return 0;
 }
@@ -95,6 +113,117 @@ int teamSummary(const std::uint8_t* data, std::size_t size) {
   const auto again = team::encodeTeamSummary(s);
   require(size == again.size() && std::memcmp(data, again.data(), size) == 0);
   require(std::isfinite(s.x_m) && s.theta_deg >= 0.0f && s.theta_deg < 360.0f);
+  return 0;
+}
+
+int surveyChunk(const std::uint8_t* data, std::size_t size) {
+  team::SurveyChunk c;
+  if (team::decodeSurveyChunk(std::span<const std::uint8_t>(data, size), c) != nullptr) return 0;
+  team::SurveyPayload again{};
+  const std::size_t n = team::encodeSurveyChunk(c, again);
+  require(n == size && std::memcmp(data, again.data(), size) == 0);
+  require(c.n >= 0 && c.n <= team::kSurveyBandsPerChunk && c.chunk < c.chunks && c.view < c.views);
+  return 0;
+}
+
+int surveyDigest(const std::uint8_t* data, std::size_t size) {
+  team::SurveyDigest d;
+  if (team::decodeSurveyDigest(std::span<const std::uint8_t>(data, size), d) != nullptr) return 0;
+  team::SurveyPayload again{};
+  const std::size_t n = team::encodeSurveyDigest(d, again);
+  require(n == size && std::memcmp(data, again.data(), size) == 0);
+  require(d.n >= 0 && d.n <= team::kSurveyMaxPlayers);
+  return 0;
+}
+
+namespace {
+std::string text(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+bool names(const std::exception& e, const std::string& origin) {
+  return std::string(e.what()).find(origin) != std::string::npos;
+}
+}  // namespace
+
+int datasetCsv(const std::uint8_t* data, std::size_t size) {
+  try {
+    const auto t = dataset::CsvTable::parse(text(data, size), "fuzz.csv");
+    for (const auto& m : t.skipped()) require(m.rfind("fuzz.csv:", 0) == 0);
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      for (const char* col : {"image", "u0", "robot", "x"}) {
+        if (!t.hasColumn(col)) continue;
+        try {
+          const auto v = t.optionalNumber(r, col);
+          require(!v || std::isfinite(*v));
+        } catch (const InputError& e) {
+          require(names(e, "fuzz.csv:"));
+        }
+      }
+    }
+  } catch (const InputError& e) {
+    require(names(e, "fuzz.csv"));
+  }
+  return 0;
+}
+
+int datasetYml(const std::uint8_t* data, std::size_t size) {
+  // (a folder that does not exist: the tables it names fail by name, the camera is checked first)
+  try {
+    const auto ds = dataset::parseDataset(text(data, size), "/nonexistent-natlm-fuzz");
+    const auto& c = ds.camera;
+    require(c.width >= 2 && c.width <= 8192 && c.height >= 2 && c.height <= 8192);
+    require(std::isfinite(c.fx) && c.fx > 0.0 && std::isfinite(c.fy) && c.fy > 0.0);
+  } catch (const InputError& e) {
+    require(names(e, "/nonexistent-natlm-fuzz"));
+  }
+  return 0;
+}
+
+int config(const std::uint8_t* data, std::size_t size) {
+  try {
+    const Config c = Config::fromString(text(data, size), "fuzz.yml");
+    try {
+      (void)horizon::loadSamplerParams(c);
+    } catch (const ConfigError&) {
+    } catch (const InputError&) {
+    }
+    try {
+      (void)ring::loadRecorderParams(c);
+    } catch (const ConfigError&) {
+    } catch (const InputError&) {
+    }
+  } catch (const ConfigError&) {
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+int ringFile(const std::uint8_t* data, std::size_t size) {
+  try {
+    const ring::Ring r = ring::parseRing(text(data, size), "fuzz-ring.yml");
+    require(!ring::findRingProblem(r).has_value());
+  } catch (const InputError& e) {
+    require(names(e, "fuzz-ring.yml"));
+  }
+  return 0;
+}
+
+int resultsLine(const std::uint8_t* data, std::size_t size) {
+  const std::string t = text(data, size);
+  try {
+    const auto f = eval::parseResults(t, "fuzz.jsonl");
+    for (const auto& e : f.errors) require(e.find("fuzz.jsonl") != std::string::npos);
+    for (const auto& r : f.records)
+      for (double p : r.likelihood) require(std::isfinite(p) && p >= 0.0);
+  } catch (const InputError& e) {
+    require(names(e, "fuzz.jsonl"));
+  }
+  try {
+    const auto f = eval::parsePoses(t, "fuzz.jsonl");
+    for (const auto& e : f.errors) require(e.find("fuzz.jsonl") != std::string::npos);
+  } catch (const InputError& e) {
+    require(names(e, "fuzz.jsonl"));
+  }
   return 0;
 }
 

@@ -15,4 +15,25 @@ int verifySample(const std::uint8_t* data, std::size_t size);
 /// Property: decoding never crashes; a decoded summary re-encodes to the same bytes.
 int teamSummary(const std::uint8_t* data, std::size_t size);
 
+/// Survey chunk (team/survey_codec.hpp). Property: a decoded chunk re-encodes to the same bytes.
+int surveyChunk(const std::uint8_t* data, std::size_t size);
+/// Survey digest. Property: a decoded digest re-encodes to the same bytes.
+int surveyDigest(const std::uint8_t* data, std::size_t size);
+
+/// A dataset table's text (dataset/csv.hpp). Property: parses or throws InputError naming the
+/// origin; every skipped row and every cell error names it too.
+int datasetCsv(const std::uint8_t* data, std::size_t size);
+/// dataset.yml's text (dataset::parseDataset over an empty folder). Property: loads with a
+/// plausible camera, or throws InputError naming dataset.yml.
+int datasetYml(const std::uint8_t* data, std::size_t size);
+/// A module config's text (Config::fromString), read as the horizon sampler's and the ring
+/// recorder's parameters. Property: reads, or throws ConfigError/InputError.
+int config(const std::uint8_t* data, std::size_t size);
+/// A ring file's text (ring::parseRing). Property: loads a ring that passes findRingProblem, or
+/// throws InputError naming the origin.
+int ringFile(const std::uint8_t* data, std::size_t size);
+/// natlm locate's and natlm track's JSON Lines (eval::parseResults, eval::parsePoses). Property:
+/// every line is used or named as an error; used likelihoods are finite and non-negative.
+int resultsLine(const std::uint8_t* data, std::size_t size);
+
 }  // namespace natlm::fuzz

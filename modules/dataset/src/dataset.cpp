@@ -224,7 +224,13 @@ Dataset loadDataset(const std::string& dir) {
   ds.root = dir;
   const std::string yml = (fs::path(dir) / "dataset.yml").string();
   if (!fs::exists(yml)) throw InputError(yml, 0, "", "dataset.yml not found (is this a dataset folder?)");
-  const std::string text = readRegularFile(yml, "dataset.yml", std::size_t{1} << 20);
+  return parseDataset(readRegularFile(yml, "dataset.yml", std::size_t{1} << 20), dir);
+}
+
+Dataset parseDataset(const std::string& text, const std::string& dir) {
+  Dataset ds;
+  ds.root = dir;
+  const std::string yml = (fs::path(dir) / "dataset.yml").string();
   cv::FileStorage f;
   try {
     f.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

@@ -122,6 +122,8 @@ Ring readRing(const cv::FileNode& root, const std::string& path);
 Ring loadRing(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "ring file not found");
   requireRegularFile(path, "ring file");  // (a FIFO would block the reader)
+  const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  if (!gz) return parseRing(readRegularFile(path, "ring file", std::size_t{1} << 30), path);
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
@@ -137,6 +139,25 @@ Ring loadRing(const std::string& path) {
     throw;
   } catch (const std::exception& e) {  // a node of the wrong kind
     throw InputError(path, 0, "", std::string("corrupt ring file: ") + e.what());
+  }
+}
+
+Ring parseRing(const std::string& text, const std::string& origin) {
+  cv::FileStorage fs;
+  try {
+    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  } catch (const std::exception& e) {
+    throw InputError(origin, 0, "", std::string("corrupt ring file: ") + e.what());
+  }
+  if (!fs.isOpened()) throw InputError(origin, 0, "", "cannot read ring file");
+  if (!fs.root().isMap())
+    throw InputError(origin, 0, "", "corrupt ring file: the top level is not a map of keys");
+  try {
+    return readRing(fs.root(), origin);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(origin, 0, "", std::string("corrupt ring file: ") + e.what());
   }
 }
 

@@ -88,6 +88,8 @@ std::vector<std::string> inputFiles(const Dataset& ds);
 /// Loads `dir`/dataset.yml and the tables it names. Throws InputError for a missing or malformed
 /// dataset.yml or header; bad data rows go to `row_errors`.
 Dataset loadDataset(const std::string& dir);
+/// loadDataset with dataset.yml's `text` given (the tables it names are read from `dir`).
+Dataset parseDataset(const std::string& text, const std::string& dir);
 
 /// Loads an image of the dataset as BGR8 and checks its size against the camera. Throws InputError
 /// naming the image (and `line` of the CSV that named it) for a missing, corrupt or wrong-size file,

@@ -71,5 +71,8 @@ void saveRing(const Ring& ring, const std::string& path);
 /// Loads a ring; throws InputError naming the file and the field for a corrupt, truncated or
 /// inconsistent file (sizes that do not match `bins`, non-finite values, unknown version).
 Ring loadRing(const std::string& path);
+/// loadRing from a ring file's text (YAML, JSON or XML, told apart by its first line; not gzip);
+/// `origin` names it in errors.
+Ring parseRing(const std::string& text, const std::string& origin);
 
 }  // namespace natlm::ring
