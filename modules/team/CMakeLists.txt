@@ -4,5 +4,7 @@
 # travel over modules/dds.
 natlm_add_module(NAME team
   SOURCES src/team_summary_codec.cpp src/von_mises.cpp src/budget_limiter.cpp src/survey_codec.cpp
-  DEPS natlm::interfaces natlm::core)
+          src/team_auth.cpp
+  DEPS natlm::interfaces natlm::core
+  PRIVATE_DEPS PkgConfig::SODIUM)
 natlm_add_plugin(NAME team_summary SOURCES src/team_summary_module.cpp DEPS natlm::team)

@@ -2,6 +2,8 @@
 #include "natlm/dds/convert.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <mutex>
 #include <span>
 
 #include "natlm/team/team_summary_codec.hpp"
@@ -78,17 +80,55 @@ const char* fromIdl(const idl::PoseHypotheses& in, PoseHypotheses& out) {
   return nullptr;
 }
 
+namespace {
+
+struct SummaryAuth {
+  std::mutex mutex;
+  std::shared_ptr<team::TeamAuthenticator> auth;
+};
+
+SummaryAuth& summaryAuth() {
+  static SummaryAuth s;
+  return s;
+}
+
+std::shared_ptr<team::TeamAuthenticator> currentSummaryAuth() {
+  SummaryAuth& s = summaryAuth();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (!s.auth) s.auth = std::make_shared<team::TeamAuthenticator>(team::demoTeamKey(), std::uint8_t{0});
+  return s.auth;
+}
+
+}  // namespace
+
+void configureTeamSummaryAuth(const team::TeamKey& key, std::uint8_t team_no) {
+  auto next = std::make_shared<team::TeamAuthenticator>(key, team_no);
+  SummaryAuth& s = summaryAuth();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  s.auth = std::move(next);
+}
+
+team::TeamAuthStats teamSummaryAuthStats() { return currentSummaryAuth()->stats(); }
+
 bool toIdl(const TeamSummary& in, idl::TeamSummary& out) {
-  static_assert(std::tuple_size_v<std::remove_reference_t<decltype(out.payload())>> == team::kTeamSummaryBytes,
-                "TeamSummary.idl payload size must equal team::kTeamSummaryBytes");
+  static_assert(std::tuple_size_v<std::remove_reference_t<decltype(out.payload())>> ==
+                    team::kTeamSummaryBytes + team::kTeamAuthBytes,
+                "TeamSummary.idl payload size must equal team::kTeamSummaryBytes + team::kTeamAuthBytes");
   out.team(in.team);
   out.player(in.player);
-  team::encodeTeamSummary(in, std::span<std::uint8_t, team::kTeamSummaryBytes>(out.payload()));
-  return true;
+  auto& p = out.payload();
+  team::encodeTeamSummary(in, std::span<std::uint8_t, team::kTeamSummaryBytes>(p.data(), team::kTeamSummaryBytes));
+  return currentSummaryAuth()->seal(team::TeamMessageKind::kSummary, std::span<std::uint8_t>(p),
+                                    team::kTeamSummaryBytes) == p.size();
 }
 
 const char* fromIdl(const idl::TeamSummary& in, TeamSummary& out) {
-  if (const char* why = team::decodeTeamSummary(std::span<const std::uint8_t>(in.payload()), out)) return why;
+  std::size_t len = 0;
+  if (const char* why = currentSummaryAuth()->open(team::TeamMessageKind::kSummary,
+                                                   std::span<const std::uint8_t>(in.payload()), len))
+    return why;
+  if (const char* why = team::decodeTeamSummary(std::span<const std::uint8_t>(in.payload().data(), len), out))
+    return why;
   if (out.team != in.team() || out.player != in.player()) return "key does not match payload";
   return nullptr;
 }

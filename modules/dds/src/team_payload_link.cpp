@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -23,6 +25,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "natlm/dds/idl/TeamPayloadPubSubTypes.h"
+#include "natlm/team/survey_codec.hpp"
 
 namespace natlm::dds {
 
@@ -36,6 +39,7 @@ struct TeamPayloadLink::Impl final : public fdds::DataWriterListener, public fdd
   fdds::DataReader* reader = nullptr;
   idl::TeamPayload send_{}, recv_{};
   TeamPayloadStats stats;
+  std::unique_ptr<team::TeamAuthenticator> auth;  // (options.authenticate)
   std::atomic<int> writer_matched{0};
   std::atomic<int> reader_matched{0};
   std::mutex mutex;
@@ -71,6 +75,7 @@ struct TeamPayloadLink::Impl final : public fdds::DataWriterListener, public fdd
 TeamPayloadLink::TeamPayloadLink(const TeamPayloadLinkOptions& o) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = o;
+  if (o.authenticate) m.auth = std::make_unique<team::TeamAuthenticator>(o.key, o.team);
   if (o.domain_id < 0 || o.domain_id > 232)
     throw std::invalid_argument("DDS: domain id " + std::to_string(o.domain_id) + " outside 0..232");
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -113,16 +118,26 @@ TeamPayloadLink::~TeamPayloadLink() = default;
 
 bool TeamPayloadLink::send(std::uint8_t team, std::uint8_t player, std::span<const std::uint8_t> bytes) {
   Impl& m = *impl_;
-  if (bytes.size() > kTeamPayloadMaxBytes) {
+  if (bytes.size() > kTeamPayloadMaxBytes - (m.auth ? team::kTeamAuthBytes : 0)) {
     ++m.stats.send_failed;
     return false;
   }
   m.send_.team(team);
   m.send_.player(player);
-  m.send_.length(static_cast<std::uint8_t>(bytes.size()));
   auto& p = m.send_.payload();
   std::fill(p.begin(), p.end(), std::uint8_t{0});
   std::copy(bytes.begin(), bytes.end(), p.begin());
+  std::size_t n = bytes.size();
+  if (m.auth) {
+    const auto kind = team::isSurveyDigest(bytes) ? team::TeamMessageKind::kSurveyDigest
+                                                  : team::TeamMessageKind::kSurveyChunk;
+    n = m.auth->seal(kind, std::span<std::uint8_t>(p), n);
+    if (n == 0) {
+      ++m.stats.send_failed;
+      return false;
+    }
+  }
+  m.send_.length(static_cast<std::uint8_t>(n));
   if (!m.writer->write(&m.send_)) {
     ++m.stats.send_failed;
     return false;
@@ -148,8 +163,21 @@ int TeamPayloadLink::poll(const std::function<void(std::uint8_t, std::span<const
       ++m.stats.dropped_length;
       continue;
     }
+    std::span<const std::uint8_t> bytes(m.recv_.payload().data(), m.recv_.length());
+    if (m.auth) {
+      std::size_t len = 0;
+      const auto kind = team::isSurveyDigest(bytes) ? team::TeamMessageKind::kSurveyDigest
+                                                    : team::TeamMessageKind::kSurveyChunk;
+      if (const char* why = m.auth->open(kind, bytes, len)) {
+        ++(std::strcmp(why, "foreign team") == 0 ? m.stats.dropped_foreign_team
+           : std::strcmp(why, "replayed") == 0   ? m.stats.dropped_replayed
+                                                 : m.stats.dropped_forged);  // (and malformed)
+        continue;
+      }
+      bytes = bytes.first(len);
+    }
     ++m.stats.received;
-    on_payload(m.recv_.player(), std::span<const std::uint8_t>(m.recv_.payload().data(), m.recv_.length()));
+    on_payload(m.recv_.player(), bytes);
     ++delivered;
   }
   return delivered;

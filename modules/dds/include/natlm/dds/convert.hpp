@@ -11,6 +11,7 @@
 #include "natlm/dds/idl/PoseHypotheses.h"
 #include "natlm/dds/idl/TeamSummary.h"
 #include "natlm/interfaces/representations.hpp"
+#include "natlm/team/team_auth.hpp"
 
 namespace natlm::dds {
 
@@ -22,8 +23,19 @@ const char* fromIdl(const idl::HeadingLikelihood& in, HeadingLikelihood& out);
 bool toIdl(const PoseHypotheses& in, idl::PoseHypotheses& out);
 const char* fromIdl(const idl::PoseHypotheses& in, PoseHypotheses& out);
 
+/// The TeamSummary topic is authenticated (team/team_auth.hpp): toIdl seals the payload with the
+/// process's team authenticator, fromIdl opens it and fails with "foreign team", "forged" or
+/// "replayed" (a bus counts those as dropped_invalid; teamSummaryAuthStats() counts them by cause).
 bool toIdl(const TeamSummary& in, idl::TeamSummary& out);
 const char* fromIdl(const idl::TeamSummary& in, TeamSummary& out);
+
+/// The key and this robot's team for the TeamSummary topic, for the whole process (one team
+/// participant per robot process; the replay window is the process's). Until it is called: the
+/// demo key (team_auth.hpp) and team 0, as config/dds/team_auth.yml and team_summary.yml ship.
+/// Resets the counters and the replay window.
+void configureTeamSummaryAuth(const team::TeamKey& key, std::uint8_t team);
+/// What the process's TeamSummary receivers accepted and dropped (foreign team, forged, replayed).
+team::TeamAuthStats teamSummaryAuthStats();
 
 bool toIdl(const ColourBands& in, idl::ColourBands& out);
 const char* fromIdl(const idl::ColourBands& in, ColourBands& out);

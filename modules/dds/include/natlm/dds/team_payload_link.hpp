@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "natlm/team/team_auth.hpp"
+
 namespace natlm::dds {
 
 inline constexpr std::size_t kTeamPayloadMaxBytes = 128;  ///< league limit on one team message
@@ -27,10 +29,18 @@ struct TeamPayloadLinkOptions {
   std::string topic = "natlm/team/survey";
   std::string writer_profile = "natlm_team_writer", reader_profile = "natlm_team_reader";
   bool allow_builtin_transports = false;
+  /// Authenticate the payloads (team/team_auth.hpp): send() seals each (so a payload holds at most
+  /// kTeamPayloadMaxBytes - kTeamAuthBytes = 104 bytes: a survey chunk of up to
+  /// team::kSurveyAuthBandsPerChunk bands), poll() opens each and drops, counting, another team's
+  /// (not `team`), a forged and a replayed one. Kinds: a survey digest (its first byte) or chunk.
+  bool authenticate = false;
+  team::TeamKey key = team::demoTeamKey();  ///< config/dds/team_auth.yml (team::loadTeamKey)
+  std::uint8_t team = 0;                    ///< this robot's team: the only one accepted
 };
 
 struct TeamPayloadStats {
   std::uint64_t sent = 0, send_failed = 0, received = 0, dropped_length = 0;
+  std::uint64_t dropped_foreign_team = 0, dropped_forged = 0, dropped_replayed = 0;  ///< authenticate only
 };
 
 class TeamPayloadLink {

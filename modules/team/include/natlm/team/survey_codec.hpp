@@ -29,6 +29,9 @@ namespace natlm::team {
 
 inline constexpr std::uint8_t kSurveyVersion = 1;
 inline constexpr int kSurveyBandsPerChunk = 13;
+/// Bands per chunk that leave room for the team channel's authentication (team_auth.hpp, 24 bytes)
+/// within the league's 128: 18 + 8 x 10 + 24 = 122.
+inline constexpr int kSurveyAuthBandsPerChunk = 10;
 inline constexpr int kSurveyMaxViews = 64;
 inline constexpr int kSurveyMaxChunks = 8;
 inline constexpr std::size_t kSurveyHeaderBytes = 16;
