@@ -17,6 +17,18 @@ option(NATLM_WERROR "Treat warnings as errors" OFF)
 option(NATLM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NATLM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# The fuzz build instruments all of natlm's code for libFuzzer's coverage (not only the fuzz entry
+# points), with AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow included), any
+# finding fatal. Clang only (preset "fuzz"; tests/fuzz).
+if(NATLM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NATLM_FUZZ needs clang (libFuzzer): use the fuzz preset or -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
@@ -35,6 +47,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)  # the team channel's MAC
 find_package(fastcdr QUIET)
 find_package(fastrtps 2.9 QUIET)
 

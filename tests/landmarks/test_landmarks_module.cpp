@@ -3,8 +3,6 @@
 // errors of a bad one.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,21 +13,13 @@
 #include "natlm/core/error.hpp"
 #include "natlm/landmarks/landmark_map_io.hpp"
 #include "natlm/runtime/plugin_library.hpp"
+#include "scratch.hpp"
 
 namespace natlm {
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kConfig = std::string(NATLM_SOURCE_DIR) + "/config";
-
-fs::path scratch() {
-  const auto* t = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() /
-                     ("natlm_landmarks_module_" + std::string(t->name()) + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 Config moduleConfig(const std::string& map) {
   return Config::fromString(
@@ -102,7 +92,8 @@ TEST(LandmarksModule, BandsGoOutWithTheOpticalAxisWhileThePoseIsSure) {
 }
 
 TEST(LandmarksModule, AMapRoundTripsAndABadOneIsNamedWithItsLine) {
-  const fs::path d = scratch();
+  const testsupport::ScratchDir scratch;
+  const fs::path d = scratch.path();
   std::vector<landmarks::Landmark> map(2);
   map[0].x_m = 5.5;
   map[0].y_m = -1.25;
@@ -133,7 +124,6 @@ TEST(LandmarksModule, AMapRoundTripsAndABadOneIsNamedWithItsLine) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_NE(std::string(e.what()).find("blob"), std::string::npos) << e.what();
   }
-  fs::remove_all(d);
 }
 
 }  // namespace

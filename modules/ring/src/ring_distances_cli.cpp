@@ -2,12 +2,12 @@
 // ground contact (floor_distance.hpp), as the CSV `natlm ring build --distances` reads.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/progress.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
@@ -20,6 +20,7 @@ namespace {
 /// Per-bin truth (bearing_deg,distance_m) for the comparison; bins without a row stay 0.
 std::vector<double> readTruth(const std::string& path, int bins, double res) {
   const auto t = dataset::CsvTable::read(path);
+  for (const auto& e : t.skipped()) std::cerr << "warning: " << e << " (row skipped)\n";
   t.requireColumns({"bearing_deg", "distance_m"});
   std::vector<double> out(static_cast<std::size_t>(bins), 0.0);
   for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -83,8 +84,9 @@ int ringDistances(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw InputError(dataset_dir + "/dataset.yml", 0, "camera", e.what());
   }
-  std::ofstream o(out);
-  if (!o) throw InputError(out + ": cannot write");
+  refuseOutputOverInput(out, dataset::inputFiles(ds), "--out");
+  AtomicFile file(out);
+  std::ostream& o = file.stream();
   o << "bearing_deg,distance_m\n";
   char line[64];
   for (std::size_t k = 0; k < d.size(); ++k) {
@@ -95,6 +97,7 @@ int ringDistances(const std::vector<std::string>& args) {
       std::snprintf(line, sizeof line, "%.3f,\n", static_cast<double>(k) * res);
     o << line;
   }
+  file.commit();
   std::printf(
       "distances by ground contact: %d of %zu bins known (%.1f%%) from %zu frames, %d columns "
       "(%d more inside the field's lines, dropped); floor beyond the carpet YUV %.0f %.0f %.0f\nwrote %s\n",
