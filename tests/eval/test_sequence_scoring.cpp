@@ -97,6 +97,8 @@ TEST(SequenceScoring, OneKidnapHandComputed) {
   EXPECT_NEAR(s.kidnaps[0].jump_m, std::hypot(4.0, 2.0), 1e-9);
   ASSERT_TRUE(s.kidnaps[0].recover_s);
   EXPECT_NEAR(*s.kidnaps[0].recover_s, 1.5, 1e-9);
+  EXPECT_TRUE(s.kidnaps[0].mirrored);  // (2, 1, 0) -> (-2, -1, 180): onto the mirrored pose
+  EXPECT_TRUE(s.flips.empty());
 
   const RobotScores& r3 = s.robots[1];
   EXPECT_EQ(r3.robot, 3);
@@ -120,6 +122,50 @@ TEST(SequenceScoring, OneKidnapHandComputed) {
   std::ostringstream js;
   writeSequenceJson(js, s, "tiny");
   EXPECT_NE(js.str().find("\"recover_s\": 1.5"), std::string::npos) << js.str();
+}
+
+TEST(SequenceScoring, AFlipWithoutAKidnapIsReportedWithItsRecovery) {
+  // Robot 2's estimate jumps onto the mirror at 3.2 s (no kidnap behind it) and is right again from
+  // 3.6 s: one flip, 0.3 s on the wrong half, recovered 0.4 s after it began.
+  Fixture f;
+  for (auto& p : f.poses)
+    if (p.robot == 2 && p.t_s >= 3.15 && p.t_s < 3.55) p.x_m = -2.0, p.y_m = -1.0, p.heading_deg = 180.0;
+  const SequenceScores s = scoreSequence(f.ds, f.poses);
+  ASSERT_EQ(s.flips.size(), 1u);
+  EXPECT_EQ(s.flips[0].robot, 2);
+  EXPECT_NEAR(s.flips[0].t_s, 3.2, 1e-9);
+  EXPECT_NEAR(s.flips[0].wrong_s, 0.3, 1e-9);
+  ASSERT_TRUE(s.flips[0].recover_s);
+  EXPECT_NEAR(*s.flips[0].recover_s, 0.4, 1e-9);
+  EXPECT_EQ(s.robots[0].flips, 1u);
+  EXPECT_EQ(s.overall.flips, 1u);
+  std::ostringstream out;
+  printSequenceTable(out, s);
+  EXPECT_NE(out.str().find("flips"), std::string::npos) << out.str();
+}
+
+TEST(SequenceScoring, AFlipAcrossTheCentreLineWithinHalfAMetreEnds) {
+  // The truth stands at x = 0.35 m; from 4.0 to 4.5 s the estimate is at x = -0.1 m: within 0.5 m
+  // (a "good" row) yet across the line (wrong half). The flip must end where rows are good and on
+  // the right half again (4.6 s), and the scoring must finish.
+  test::TempDir dir;
+  std::string csv =
+      "t_s,robot,image,u0,v0,u1,v1,odom_dx_m,odom_dy_m,odom_dtheta_deg,x,y,heading_deg,centre_heading_deg\n";
+  std::vector<PoseRecord> poses;
+  for (int i = 0; i < 80; ++i) {
+    const double t = 0.1 * i;
+    csv += seqRow(t, 5, 0.0, 0.35, 0.0, 0.0);
+    poses.push_back(pose(t, 5, i >= 40 && i <= 45 ? -0.1 : 0.35, 0.0, 0.0));
+  }
+  dir.write("dataset.yml", test::datasetYml(false, true));
+  dir.write("sequence.csv", csv);
+  const dataset::Dataset ds = dataset::loadDataset(dir.str());
+  const SequenceScores s = scoreSequence(ds, poses);
+  ASSERT_EQ(s.flips.size(), 1u);
+  EXPECT_NEAR(s.flips[0].t_s, 4.0, 1e-9);
+  EXPECT_NEAR(s.flips[0].wrong_s, 0.5, 1e-9);
+  ASSERT_TRUE(s.flips[0].recover_s);
+  EXPECT_NEAR(*s.flips[0].recover_s, 0.6, 1e-9);
 }
 
 TEST(SequenceScoring, NeverRecoveredKidnapExcludesTheRestFromSettled) {

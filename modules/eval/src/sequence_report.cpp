@@ -22,12 +22,14 @@ void row(std::ostream& out, const RobotScores& s) {
 void robotJson(std::ostream& out, const RobotScores& s) {
   out << "{\"robot\": " << s.robot << ", \"rows\": " << s.rows << ", \"scored\": " << s.scored
       << ", \"missing\": " << s.missing << ", \"position_median_m\": " << jnum(s.position_median_m)
-      << ", \"position_p95_m\": " << jnum(s.position_p95_m) << ", \"heading_median_deg\": "
-      << jnum(s.heading_median_deg) << ", \"heading_p95_deg\": " << jnum(s.heading_p95_deg)
+      << ", \"position_p95_m\": " << jnum(s.position_p95_m)
+      << ", \"heading_median_deg\": " << jnum(s.heading_median_deg)
+      << ", \"heading_p95_deg\": " << jnum(s.heading_p95_deg)
       << ", \"correct_half_pct\": " << jnum(s.correct_half_pct) << ", \"settled\": " << s.settled
-      << ", \"correct_half_settled_pct\": " << jnum(s.correct_half_settled_pct) << ", \"kidnaps\": " << s.kidnaps
-      << ", \"recovered\": " << s.recovered << ", \"recover_median_s\": " << jnum(s.recover_median_s)
-      << ", \"recover_max_s\": " << jnum(s.recover_max_s) << "}";
+      << ", \"correct_half_settled_pct\": " << jnum(s.correct_half_settled_pct)
+      << ", \"kidnaps\": " << s.kidnaps << ", \"recovered\": " << s.recovered
+      << ", \"recover_median_s\": " << jnum(s.recover_median_s)
+      << ", \"recover_max_s\": " << jnum(s.recover_max_s) << ", \"flips\": " << s.flips << "}";
 }
 
 }  // namespace
@@ -41,10 +43,20 @@ void printSequenceTable(std::ostream& out, const SequenceScores& scores) {
   for (const auto& r : scores.robots) row(out, r);
   row(out, scores.overall);
   if (!scores.kidnaps.empty()) {
-    out << "\nkidnaps\n" << pad("robot", -7) << pad("t s", 9) << pad("jump m", 9) << pad("recover s", 11) << "\n";
+    out << "\nkidnaps\n"
+        << pad("robot", -7) << pad("t s", 9) << pad("jump m", 9) << pad("mirror", 8) << pad("recover s", 11)
+        << "\n";
     for (const auto& k : scores.kidnaps)
       out << pad(std::to_string(k.robot), -7) << pad(fmt(k.t_s, 2), 9) << pad(fmt(k.jump_m, 2), 9)
-          << pad(k.recover_s ? fmt(*k.recover_s, 2) : "never", 11) << "\n";
+          << pad(k.mirrored ? "yes" : "no", 8) << pad(k.recover_s ? fmt(*k.recover_s, 2) : "never", 11)
+          << "\n";
+  }
+  if (!scores.flips.empty()) {
+    out << "\nflips (wrong half with no kidnap)\n"
+        << pad("robot", -7) << pad("t s", 9) << pad("wrong s", 9) << pad("recover s", 11) << "\n";
+    for (const auto& f : scores.flips)
+      out << pad(std::to_string(f.robot), -7) << pad(fmt(f.t_s, 2), 9) << pad(fmt(f.wrong_s, 2), 9)
+          << pad(f.recover_s ? fmt(*f.recover_s, 2) : "never", 11) << "\n";
   }
   if (scores.poses_unmatched) out << "\n" << scores.poses_unmatched << " pose estimate(s) matched no sequence row\n";
 }
@@ -61,8 +73,15 @@ void writeSequenceJson(std::ostream& out, const SequenceScores& scores, const st
   for (std::size_t i = 0; i < scores.kidnaps.size(); ++i) {
     const auto& k = scores.kidnaps[i];
     out << (i ? ", " : "") << "{\"robot\": " << k.robot << ", \"t_s\": " << jnum(k.t_s)
-        << ", \"jump_m\": " << jnum(k.jump_m) << ", \"recover_s\": " << (k.recover_s ? jnum(*k.recover_s) : "null")
-        << "}";
+        << ", \"jump_m\": " << jnum(k.jump_m) << ", \"mirrored\": " << (k.mirrored ? "true" : "false")
+        << ", \"recover_s\": " << (k.recover_s ? jnum(*k.recover_s) : "null") << "}";
+  }
+  out << "],\n \"flips\": [";
+  for (std::size_t i = 0; i < scores.flips.size(); ++i) {
+    const auto& f = scores.flips[i];
+    out << (i ? ", " : "") << "{\"robot\": " << f.robot << ", \"t_s\": " << jnum(f.t_s)
+        << ", \"wrong_s\": " << jnum(f.wrong_s)
+        << ", \"recover_s\": " << (f.recover_s ? jnum(*f.recover_s) : "null") << "}";
   }
   out << "],\n \"poses_unmatched\": " << scores.poses_unmatched << "}\n";
 }

@@ -1,4 +1,4 @@
-// Sequence scoring (issue 6): position/heading error, correct half, kidnaps and recovery times.
+// Sequence scoring: position/heading error, correct half, kidnaps and recovery times.
 #include "natlm/eval/sequence_scoring.hpp"
 
 #include <algorithm>
@@ -19,7 +19,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Row {
   double t_s = 0.0;
   double x = 0.0, y = 0.0, heading = 0.0;  // truth
-  double dx = 0.0, dy = 0.0;               // odometry since the previous row, robot frame
+  double dx = 0.0, dy = 0.0, dth = 0.0;    // odometry since the previous row, robot frame (m, deg)
   bool has_pose = false;
   bool prev_has_truth = false;             // the robot's previous row had truth (kidnap test possible)
   double pos_err = 0.0, head_err = 0.0;
@@ -28,18 +28,20 @@ struct Row {
 
 int signOf(double v) { return (v > 0.0) - (v < 0.0); }
 
-// The earliest time >= kidnap.t_s (and before `until`) from which every row is good for hold_s.
+// The earliest time >= kidnap.t_s (and before `until`) from which every row is good for hold_s
+// (and on the correct half too, with `half`).
 std::optional<double> recoveryStart(const std::vector<Row>& rows, double t_kidnap, double until,
-                                    const SequenceParams& p) {
+                                    const SequenceParams& p, bool half = false) {
+  auto ok = [&](const Row& r) { return r.good && (!half || r.half_ok); };
   std::size_t r = 0;
   while (r < rows.size() && rows[r].t_s < t_kidnap) ++r;
   while (r < rows.size() && rows[r].t_s < until) {
-    if (!rows[r].good) {
+    if (!ok(rows[r])) {
       ++r;
       continue;
     }
     std::size_t q = r;
-    while (q < rows.size() && rows[q].t_s < until && rows[q].good) {
+    while (q < rows.size() && rows[q].t_s < until && ok(rows[q])) {
       if (rows[q].t_s - rows[r].t_s >= p.recovered_hold_s - 1e-6) return rows[r].t_s;
       ++q;
     }
@@ -49,7 +51,7 @@ std::optional<double> recoveryStart(const std::vector<Row>& rows, double t_kidna
 }
 
 RobotScores summarise(int robot, const std::vector<Row>& rows, std::size_t missing,
-                      const std::vector<Kidnap>& kidnaps) {
+                      const std::vector<Kidnap>& kidnaps, const std::vector<Flip>& flips) {
   using namespace detail;
   RobotScores s;
   s.robot = robot;
@@ -80,6 +82,7 @@ RobotScores summarise(int robot, const std::vector<Row>& rows, std::size_t missi
     ++s.kidnaps;
     if (k.recover_s) rec.push_back(*k.recover_s);
   }
+  for (const auto& f : flips) s.flips += robot == 0 || f.robot == robot;
   s.recovered = rec.size();
   s.recover_median_s = median(rec);
   s.recover_max_s = rec.empty() ? kNaN : *std::max_element(rec.begin(), rec.end());
@@ -132,6 +135,7 @@ SequenceScores scoreSequence(const dataset::Dataset& ds, const std::vector<PoseR
       row.heading = *sr->heading_deg;
       row.dx = sr->odom_dx_m;
       row.dy = sr->odom_dy_m;
+      row.dth = sr->odom_dtheta_deg;
       row.prev_has_truth = prevTruth;
       prevTruth = true;
       // The nearest estimate in time, if within the join tolerance.
@@ -160,7 +164,12 @@ SequenceScores scoreSequence(const dataset::Dataset& ds, const std::vector<PoseR
       const double c = std::cos(a.heading * kRadPerDeg), s = std::sin(a.heading * kRadPerDeg);
       const double px = a.x + c * rows[i].dx - s * rows[i].dy, py = a.y + s * rows[i].dx + c * rows[i].dy;
       const double jump = std::hypot(rows[i].x - px, rows[i].y - py);
-      if (jump > p.kidnap_jump_m) kid.push_back({robot, rows[i].t_s, jump, std::nullopt});
+      // Onto the mirrored pose (-x, -y, heading + 180) of where it would have been: the one kidnap
+      // the symmetric features cannot notice.
+      const bool mirrored =
+          std::hypot(rows[i].x + px, rows[i].y + py) < p.kidnap_jump_m &&
+          angularDistance(rows[i].heading, a.heading + rows[i].dth + 180.0) < p.recovered_heading_deg;
+      if (jump > p.kidnap_jump_m) kid.push_back({robot, rows[i].t_s, jump, mirrored, std::nullopt});
     }
     // Recovery and the windows excluded from the settled share: [kidnap, recovered) or, never
     // recovered, [kidnap, next kidnap).
@@ -176,12 +185,37 @@ SequenceScores scoreSequence(const dataset::Dataset& ds, const std::vector<PoseR
       for (const auto& [w0, w1] : windows)
         if (r.t_s >= w0 && r.t_s < w1) r.settled = false;
     }
-    out.robots.push_back(summarise(robot, rows, missing, kid));
+    // Flips: a settled row on the wrong half starts one; it lasts to the last wrong-half row before
+    // the next stretch that is good and on the correct half (its recovery, held like a kidnap's).
+    std::vector<Flip> flips;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!rows[i].has_pose || !rows[i].settled || rows[i].half_ok) continue;
+      double until = kInf;
+      for (const auto& k : kid)
+        if (k.t_s > rows[i].t_s) {
+          until = k.t_s;
+          break;
+        }
+      Flip f{robot, rows[i].t_s, 0.0, std::nullopt};
+      // Recovered: good and on the correct half (a row can be within 0.5 m yet across the line).
+      const auto start = recoveryStart(rows, f.t_s, until, p, true);
+      if (start) f.recover_s = *start - f.t_s;
+      const double end = start ? *start : until;
+      std::size_t j = i + 1;
+      while (j < rows.size() && rows[j].t_s < end) {
+        if (rows[j].has_pose && !rows[j].half_ok) f.wrong_s = rows[j].t_s - f.t_s;
+        ++j;
+      }
+      flips.push_back(f);
+      i = j - 1;  // (the loop's ++i continues at j, past this flip: always forward)
+    }
+    out.robots.push_back(summarise(robot, rows, missing, kid, flips));
     out.kidnaps.insert(out.kidnaps.end(), kid.begin(), kid.end());
+    out.flips.insert(out.flips.end(), flips.begin(), flips.end());
     allRows.insert(allRows.end(), rows.begin(), rows.end());
     allMissing += missing;
   }
-  out.overall = summarise(0, allRows, allMissing, out.kidnaps);
+  out.overall = summarise(0, allRows, allMissing, out.kidnaps, out.flips);
   out.poses_unmatched = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
   return out;
 }

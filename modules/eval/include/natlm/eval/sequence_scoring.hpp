@@ -1,9 +1,9 @@
 #pragma once
-// Sequence scoring (issue 6): pose estimates of one or more robots against a dataset's sequence.csv.
+// Sequence scoring: pose estimates of one or more robots against a dataset's sequence.csv.
 // Definitions in docs/evaluate.md ("Sequence figures").
 //
 // Inputs : a dataset with a sequence (dataset-format.md "Sequences"), pose estimates (JSON Lines).
-// Outputs: SequenceScores (per robot and overall, kidnaps with their recovery times).
+// Outputs: SequenceScores (per robot and overall, kidnaps and flips with their recovery times).
 #include <cstddef>
 #include <optional>
 #include <ostream>
@@ -30,7 +30,18 @@ struct Kidnap {
   int robot = 0;
   double t_s = 0.0;          ///< time of the first row after the jump
   double jump_m = 0.0;       ///< distance between the truth and the odometry prediction
+  bool mirrored = false;     ///< onto the prediction's mirror: (-x, -y) within kidnap_jump_m, heading + 180
+                             ///< within recovered_heading_deg
   std::optional<double> recover_s;  ///< time from the kidnap to the start of the good stretch; none: never
+};
+
+/// A flip: the estimate left the correct half with no kidnap behind it (after settle_s, outside
+/// every kidnap's recovery window): a slow drift into the mirror, or a wrong decision.
+struct Flip {
+  int robot = 0;
+  double t_s = 0.0;                 ///< first row on the wrong half
+  double wrong_s = 0.0;             ///< length of that stretch on the wrong half (to its last wrong row)
+  std::optional<double> recover_s;  ///< from t_s to the start of the next good stretch; none: never
 };
 
 /// Figures for one robot (robot > 0) or for all robots together (robot == 0).
@@ -46,12 +57,14 @@ struct RobotScores {
   double correct_half_settled_pct = 0.0;  ///< over the settled rows
   std::size_t kidnaps = 0, recovered = 0;
   double recover_median_s = 0.0, recover_max_s = 0.0;  ///< over recovered kidnaps
+  std::size_t flips = 0;
 };
 
 struct SequenceScores {
   std::vector<RobotScores> robots;  ///< ascending robot number
   RobotScores overall;
   std::vector<Kidnap> kidnaps;      ///< every robot's, in time order per robot
+  std::vector<Flip> flips;          ///< every robot's, in time order per robot
   std::size_t poses_unmatched = 0;  ///< estimates that match no sequence row
 };
 
