@@ -26,11 +26,10 @@ heading:                             # heading likelihoods over the centre-headi
   model_sigma_deg: 5.0               # error of the centre-heading model (surroundings), deg, [0.1, 90]
   max_age_s: 0.3                     # older likelihoods are ignored as stale, s, [0, 10]
   ekf_min_confidence: 0.2            # confidence (1 - normalised entropy) for an EKF update and for
-                                     # counting a disagreement, [0, 1]
+                                     # seeding from the likelihood's modes, [0, 1]
   ekf_min_mass: 0.5                  # mass of the top mode needed for an EKF update, [0, 1]
   ekf_gate_deg: 20.0                 # the mode must lie this close to the prediction, deg, [0, 180]
   min_spread_deg: 2.0                # floor of a mode's spread (measurement sigma), deg, [0.1, 90]
-  disagree_multiplier: 0.5           # weighted multiplier below this = disagreement, [0, 1]
   seed_min_mass: 0.15                # modes with this mass seed hypotheses, [0, 1]
 hypotheses:
   merge_chi2: 2.0                    # Mahalanobis^2 between means (summed covariances) to merge, [0, 50]
@@ -38,24 +37,28 @@ hypotheses:
   min_var_xy_m2: 1.0e-6              # covariance repair floor for x, y, m^2, [1e-12, 1]
   min_var_theta_rad2: 1.0e-6         # covariance repair floor for heading, rad^2, [1e-12, 1]
   max_sigma_xy_m: 4.0                # cap of a hypothesis' position sigma, m, [0.1, 20]
-reseed:                              # after a kidnap, or when everything disagrees for a while
-  after_bad_s: 0.5                   # disagreement lasting this long re-seeds, s, [0, 60]
-  min_bad_updates: 3                 # ... over at least this many updates, [1, 1000]
-  max_gap_s: 0.2                     # confident disagreements further apart than this are not one streak, s, [0, 60]
+reseed:                              # noticing a contradiction (sequential tests) and verifying challengers
+  twin_llr_nats: 3.0                 # accumulated heading log-likelihood ratio, mirrored twin against the output,
+                                     # at which the twin enters outweighing the output, nats, [0.1, 100]
+  heading_llr_nats: 3.0              # accumulated heading evidence "elsewhere" (uniform) against the output
+                                     # that re-seeds challengers, nats, [0.1, 100]
+  feature_llr_nats: 6.0              # the same from field features (a false one costs at most
+                                     # ln(1 / features.outlier_prob) = 2.3 nats), nats, [0.1, 100]
+  independent_s: 0.3                 # observations closer in time than this share one observation's evidence
+                                     # (weight dt / independent_s), s, [0, 10]
+  feature_memory_s: 2.0              # features seen up to this long ago (since the contradiction began),
+                                     # carried by odometry, seed the challengers, s, [0, 10]
+  outlier_window: 200                # features over which the share the output does not explain is estimated
+                                     # (the feature test assumes the larger of it and features.outlier_prob), [1, 100000]
   keep_weight: 0.05                  # floor of the incumbent's weight while challengers are verified, [0, 0.5]
-  twin_min_feature_fit: 0.6          # heading disagrees while the features fit at least this well (running
-                                     # share): challenge with the mirrored twin instead of re-seeding, [0, 1]
-  verify_s: 0.5                      # a challenger (re-seed candidate, twin) is verified this late at the earliest, s, [0, 10]
+  verify_s: 0.5                      # a challenger (re-seed candidate, relocalisation) is verified this late at the earliest, s, [0, 10]
   verify_min_features: 3             # ... after at least this many features fitted it (in the gate), [0, 1000]
   verify_weight_ratio: 3.0           # ... when it outweighs the incumbent this many times, [1, 1000]
   verify_ll_margin: 3.0              # ... and explains the features at most this much worse, nats, [0, 1000]
   verify_decisive_ll: 12.0           # explains the features this much better: verified at once, nats, [0, 1000]
+  verify_heading_nats: 2.0           # ... with heading: its summed log heading multiplier (evidence against a
+                                     # uniform centre-heading) reaches this, nats, [0, 1000]
   verify_max_s: 2.0                  # a challenger not verified after this long is dropped, s, [0, 60]
-  verify_min_headings: 5             # ... with heading: after at least this many confident likelihoods, [0, 1000]
-  verify_heading_agree: 0.6          # ... of which this share rated it above uniform, [0, 1]
-  feature_fit_alpha: 0.15            # step of the running share of fitting feature updates (a lone
-                                     # feature moves it half as much), [0.001, 1]
-  feature_fit_threshold: 0.3         # running share below this re-seeds, [0, 1]
   sigma_xy_m: 0.25                   # position sigma of a seeded hypothesis, m, [0.01, 5]
   sigma_theta_deg: 8.0               # heading sigma of a seed with a known heading, deg, [0.1, 90]
   blind_sigma_theta_deg: 25.0        # heading sigma of a seed on the 45-degree grid, deg, [0.1, 90]

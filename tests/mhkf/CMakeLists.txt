@@ -4,11 +4,14 @@ target_include_directories(natlm_mhkf_testsim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(natlm_mhkf_testsim PUBLIC natlm::mhkf)
 natlm_target_settings(natlm_mhkf_testsim)
 
+# The replay reads its sequence back from files the way `natlm track` does (its dataset adapter).
 natlm_add_test(NAME test_mhkf
   SOURCES test_filter_math.cpp test_scenarios.cpp test_replay.cpp test_module.cpp test_challengers.cpp
-          test_ring_distances.cpp test_pose_candidates.cpp
-  DEPS natlm::mhkf natlm_mhkf_testsim
+          test_ring_distances.cpp test_pose_candidates.cpp test_symmetry.cpp
+          ${PROJECT_SOURCE_DIR}/modules/mhkf/src/track_dataset.cpp
+  DEPS natlm::mhkf natlm::dataset natlm_mhkf_testsim
   LABELS mhkf)
+target_include_directories(test_mhkf PRIVATE ${PROJECT_SOURCE_DIR}/modules/mhkf/src)
 target_compile_definitions(test_mhkf PRIVATE NATLM_MHKF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Its own binary: it replaces the global operator new to count allocations.

@@ -1,6 +1,7 @@
-// Challengers (mhkf_verify.cpp): a heading disagreement while the features fit challenges with the
-// mirrored twin, which takes over only after verification; a confidently wrong heading does not carry
-// a well-fitting pose away; scattered confident disagreements are no streak.
+// The heading's sequential test against the mirrored twin (mhkf_symmetry.cpp) and the challengers'
+// verification (mhkf_verify.cpp): the twin takes over when the accumulated evidence says so, however
+// the informative frames are spread; a confidently wrong heading does not carry a well-fitting pose
+// away; disagreements among agreeing frames are no contradiction.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -67,28 +68,47 @@ double posError(const Mhkf& f, double x, double y) {
   return std::hypot(f.best().mean.x() - x, f.best().mean.y() - y);
 }
 
-TEST(Challengers, TheMirroredTwinTakesOverOnlyAfterVerification) {
-  // The robot stands at (-2, -1, 210 deg); the filter believes the twin (2, 1, 30 deg), which sees
-  // the same features. Only the heading likelihood says otherwise.
+/// A still robot at (-2, -1, 210 deg) whose filter believes the twin (2, 1, 30 deg), which sees the
+/// same features. `informative_every`: a likelihood around the truth's centre-heading every that many
+/// frames, flat ones in between. `frames` is the first frame at which the output is the truth
+/// (within 0.3 m and 10 deg), -1 if none within `max_frames`.
+struct TwinRun {
+  explicit TwinRun(const MhkfParams& p) : filter(p) {}
+  Mhkf filter;
+  int frames = -1;
+};
+
+TwinRun runOnTheTwin(const MhkfParams& p, int max_frames, int informative_every) {
   Still sc(-2.0, -1.0, 210.0);
-  Mhkf f(sc.params);
-  f.reset({2.0, 1.0, 30.0 * kRadPerDeg}, Eigen::Vector3d(0.01, 0.01, 0.003).asDiagonal());
-  int challenged_at = -1, switched_at = -1;
-  for (int i = 0; i < 120 && switched_at < 0; ++i) {
-    sc.step(f, false, sc.trueCentreDeg());
-    if (challenged_at < 0 && f.diagnostics().twin_challenges > 0) challenged_at = i;
-    if (posError(f, sc.x, sc.y) < 0.3 && angularDistance(f.best().headingDeg(), sc.th_deg) < 10.0)
-      switched_at = i;
+  sc.params = p;
+  TwinRun r(p);
+  r.filter.reset({2.0, 1.0, 30.0 * kRadPerDeg}, Eigen::Vector3d(0.01, 0.01, 0.003).asDiagonal());
+  for (int i = 0; i < max_frames && r.frames < 0; ++i) {
+    sc.step(r.filter, i % informative_every != 0, sc.trueCentreDeg());
+    if (posError(r.filter, sc.x, sc.y) < 0.3 &&
+        angularDistance(r.filter.best().headingDeg(), sc.th_deg) < 10.0)
+      r.frames = i;
   }
-  ASSERT_GE(challenged_at, 0) << "no twin challenge";
-  ASSERT_GE(switched_at, 0) << "the twin never took over (4 s)";
-  // Sustained disagreement first (reseed.after_bad_s = 0.5 s = 15 frames), then verify_s (0.5 s)
-  // before the output moves: one or two frames of heading never flip the half.
-  EXPECT_GE(challenged_at, 14);
-  EXPECT_GE(switched_at - challenged_at, 14);
-  EXPECT_LE(switched_at, 90) << "took more than 3 s";
-  EXPECT_EQ(f.diagnostics().reseeds, 0u) << "the twin resolves it; nothing is re-seeded";
-  EXPECT_EQ(f.diagnostics().confirmed_challengers, 1u);
+  return r;
+}
+
+TEST(Challengers, TheMirroredTwinTakesOverWhenTheHeadingEvidenceReachesTheThreshold) {
+  // Only the heading likelihood says the filter is on the twin (the features fit both). The twin
+  // takes over once the accumulated log-likelihood ratio reaches reseed.twin_llr_nats: a sequential
+  // test, so a higher threshold needs more frames (at 30 Hz frames share their evidence over
+  // reseed.independent_s = 0.3 s: about 0.36 nats per frame after the first's 3.2).
+  MhkfParams p;
+  const TwinRun r3 = runOnTheTwin(p, 120, 1);
+  ASSERT_GE(r3.frames, 0) << "the twin never took over (4 s)";
+  EXPECT_EQ(r3.filter.diagnostics().twin_challenges, 1u);
+  EXPECT_EQ(r3.filter.diagnostics().reseeds, 0u) << "the twin resolves it; nothing is re-seeded";
+  EXPECT_EQ(r3.filter.best().origin, Origin::kTwinHeading);
+  EXPECT_GE(r3.filter.best().origin_nats, p.twin_llr_nats);
+  p.twin_llr_nats = 8.0;
+  const TwinRun r8 = runOnTheTwin(p, 120, 1);
+  ASSERT_GE(r8.frames, 0);
+  EXPECT_GE(r8.frames - r3.frames, 10) << "8 nats at 0.36 per frame need more than ten further frames";
+  EXPECT_LE(r8.frames, 30) << "took more than 1 s";
 }
 
 TEST(Challengers, AConfidentlyWrongHeadingDoesNotCarryAWellFittingPoseAway) {
@@ -111,16 +131,25 @@ TEST(Challengers, AConfidentlyWrongHeadingDoesNotCarryAWellFittingPoseAway) {
   EXPECT_EQ(f.diagnostics().confirmed_challengers, 0u);
 }
 
-TEST(Challengers, ScatteredConfidentDisagreementsAreNoStreak) {
-  // One confident wrong likelihood every 8th frame (0.27 s apart, more than reseed.max_gap_s =
-  // 0.2 s), flat ones in between: never three in a row, so neither a twin challenge nor a re-seed.
+TEST(Challengers, DisagreementsAmongAgreeingFramesAreNoContradiction) {
+  // One confident likelihood towards the twin every 8th frame, the others confident and right: the
+  // agreeing frames restart the test, so neither a twin nor a re-seed.
   Still sc(2.0, 1.0, 30.0);
   Mhkf f(sc.params);
   f.reset({sc.x, sc.y, sc.th_deg * kRadPerDeg}, Eigen::Vector3d(0.01, 0.01, 0.003).asDiagonal());
-  for (int i = 0; i < 150; ++i) sc.step(f, i % 8 != 0, sc.trueCentreDeg() + 180.0);
+  for (int i = 0; i < 150; ++i) sc.step(f, false, sc.trueCentreDeg() + (i % 8 == 0 ? 180.0 : 0.0));
   EXPECT_EQ(f.diagnostics().twin_challenges, 0u);
   EXPECT_EQ(f.diagnostics().reseeds, 0u);
   EXPECT_LT(posError(f, sc.x, sc.y), 0.2);
+}
+
+TEST(Challengers, UninformativeFramesInBetweenDoNotResetTheTest) {
+  // The same robot sees a confident likelihood only every 8th frame (0.27 s apart, about a 3 Hz
+  // camera), flat ones in between: a count of consecutive disagreements would never form, the
+  // accumulated evidence does. The twin takes over at the second or third informative frame.
+  const TwinRun r = runOnTheTwin(MhkfParams{}, 120, 8);
+  ASSERT_GE(r.frames, 0) << "the twin never took over (4 s)";
+  EXPECT_LE(r.frames, 2 * 8 + 1);
 }
 
 TEST(Challengers, TheOutputIsVerifiedAndListedFirst) {

@@ -30,6 +30,9 @@ TEST(Config, TheShippedFileLoadsWithItsValues) {
   EXPECT_TRUE(p.surround.isConstant());
   EXPECT_DOUBLE_EQ(p.surround.distanceAt(123.0), 8.0);
   EXPECT_TRUE(p.use_ring_distances);
+  EXPECT_DOUBLE_EQ(p.twin_llr_nats, 3.0);
+  EXPECT_DOUBLE_EQ(p.feature_llr_nats, 6.0);
+  EXPECT_DOUBLE_EQ(p.independent_s, 0.3);
 }
 
 TEST(Config, AMissingKeyFailsNamingIt) {
@@ -42,6 +45,20 @@ TEST(Config, AMissingKeyFailsNamingIt) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("gate_chi2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Config, AnUnknownKeyFailsNamingIt) {
+  // A retired key (the old heading streak's) or a misspelt one is an error, not ignored.
+  std::string text = configText();
+  const auto at = text.find("  keep_weight:");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "  max_gap_s: 0.2\n");
+  try {
+    (void)loadParams(Config::fromString(text, "mhkf.yml"));
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("reseed.max_gap_s"), std::string::npos) << e.what();
   }
 }
 

@@ -43,6 +43,38 @@ void runCycles(const MhkfParams& params) {
 
 TEST(NoAllocation, FilterCyclesAfterStartUp) { runCycles(MhkfParams{}); }
 
+TEST(NoAllocation, TheSequentialTestsTheTwinAndTheirReseeds) {
+  // The contradiction paths: a likelihood at the mirrored twin's centre-heading (the twin comes
+  // in), then features of another place (the feature test re-seeds from remembered features), then a
+  // likelihood pointing nowhere the set predicts (the heading test).
+  MhkfParams params;
+  Mhkf f(params);
+  f.reset({2.0, 1.0, 0.5}, Eigen::Vector3d(0.01, 0.01, 0.003).asDiagonal());
+  SimulatedHeadingParams shp;
+  shp.wrong_mode_prob = 0.0;
+  shp.flat_prob = 0.0;
+  SimulatedHeading sh(shp);
+  HeadingLikelihood h;
+  sh.make(10.0, 0, 1, h);
+  const std::array<FieldFeature, 2> here{FieldFeature{FeatureKind::kGoalpost, 2.6, 15.0, 0.1, 2.0},
+                                         FieldFeature{FeatureKind::kCorner, 2.3, 27.0, 0.1, 2.0}};
+  const std::array<FieldFeature, 2> elsewhere{FieldFeature{FeatureKind::kPenaltySpot, 0.7, -60.0, 0.05, 1.0},
+                                              FieldFeature{FeatureKind::kCentreCircle, 0.8, 80.0, 0.05, 1.0}};
+  const double twin_centre = params.surround.centreHeadingDeg(-2.0, -1.0, 0.5 + 3.14159265358979);
+  const long before = natlm::testsupport::allocations();
+  for (int i = 0; i < 300; ++i) {
+    const std::int64_t t = 100000 * (i + 1);  // 10 Hz: every likelihood counts fully
+    f.predict({0.0, 0.0, 0.0}, t);
+    f.updateFeatures(i < 100 ? std::span<const FieldFeature>(here)
+                             : std::span<const FieldFeature>(elsewhere));
+    sh.make(i < 100 ? twin_centre : 10.0 + 97.0 * i, t, 1, h);
+    f.updateHeading(h);
+  }
+  EXPECT_EQ(natlm::testsupport::allocations() - before, 0);
+  EXPECT_GE(f.diagnostics().twin_challenges, 1u);
+  EXPECT_GE(f.diagnostics().feature_reseeds + f.diagnostics().heading_reseeds, 1u);
+}
+
 TEST(NoAllocation, FilterCyclesWithARingThatKnowsDistances) {
   MhkfParams params;
   // A static array, not a vector: this file replaces operator new, so no heap use of its own here.

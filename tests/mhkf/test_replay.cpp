@@ -18,6 +18,7 @@
 #include "natlm/mhkf/simulated_heading.hpp"
 #include "natlm/mhkf/track.hpp"
 #include "sim_world.hpp"
+#include "track_dataset.hpp"
 
 namespace natlm::mhkf {
 namespace {
@@ -70,7 +71,10 @@ class Replay : public ::testing::Test {
     shp.seed = 3;
     SimulatedHeadingSource src(shp);
     std::ostringstream out;
-    const TrackSummary s = runTrack(ds, p, &src, out);
+    const DatasetTrack in = trackInputFrom(ds);
+    EXPECT_EQ(in.unknown_feature_kinds, 0u);
+    EXPECT_EQ(in.input.rows.size(), ds.sequence.size());
+    const TrackSummary s = runTrack(in.input, p, &src, out);
     if (sum) *sum = s;
     return out.str();
   }

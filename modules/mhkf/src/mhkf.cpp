@@ -20,7 +20,31 @@ bool finite(const Hypothesis& h) { return std::isfinite(h.weight) && h.mean.allF
 
 double Hypothesis::headingDeg() const { return wrap360(mean.z() * kDegPerRad); }
 
-Mhkf::Mhkf(const MhkfParams& params) : params_(params) { resetUnknown(); }
+const char* originName(Origin o) {
+  switch (o) {
+    case Origin::kStart:
+      return "start";
+    case Origin::kSeed:
+      return "seed";
+    case Origin::kPickup:
+      return "pick-up signal";
+    case Origin::kFeatureSpawn:
+      return "feature association";
+    case Origin::kTwinHeading:
+      return "heading vs mirrored twin";
+    case Origin::kReseedHeading:
+      return "heading contradiction";
+    case Origin::kReseedFeatures:
+      return "feature contradiction";
+    case Origin::kPoseCandidate:
+      return "relocalisation";
+  }
+  return "?";
+}
+
+Mhkf::Mhkf(const MhkfParams& params) : params_(params), outlier_share_(params.feature_outlier_prob) {
+  resetUnknown();
+}
 
 void Mhkf::reset(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
   n_ = 1;
@@ -28,8 +52,13 @@ void Mhkf::reset(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
   hyps_[0].mean.z() = wrapPi(mean.z());
   needs_seed_ = false;
   keep_on_seed_ = false;
-  bad_count_ = 0;
-  feature_fit_ = 1.0;
+  clearTests();
+}
+
+void Mhkf::clearTests() {
+  twin_llr_ = heading_off_llr_ = feature_off_llr_ = 0.0;
+  tested_id_ = 0;
+  contradiction_ = Origin::kStart;
 }
 
 void Mhkf::resetUnknown() {
@@ -51,8 +80,11 @@ void Mhkf::resetUnknown() {
   normalise();
   needs_seed_ = true;
   keep_on_seed_ = false;
-  bad_count_ = 0;
-  feature_fit_ = 1.0;
+  seed_origin_ = Origin::kSeed;
+  seed_nats_ = 0.0;
+  seed_since_us_ = now_us_;
+  n_recent_ = 0;  // what was seen before does not describe where the robot is now
+  clearTests();
 }
 
 Status Mhkf::setHypotheses(std::span<const Hypothesis> hyps) {
@@ -64,14 +96,14 @@ Status Mhkf::setHypotheses(std::span<const Hypothesis> hyps) {
   }
   needs_seed_ = false;
   keep_on_seed_ = false;
-  bad_count_ = 0;
-  feature_fit_ = 1.0;
+  clearTests();
   return condition();
 }
 
 void Mhkf::kidnapped() {
   ++diag_.reseeds;
   resetUnknown();
+  seed_origin_ = Origin::kPickup;
 }
 
 const Hypothesis& Mhkf::best() const {
@@ -143,6 +175,11 @@ Status Mhkf::predict(const Odometry& odom, std::int64_t stamp_us) {
   const double sth = std::sqrt(
       std::pow(params_.odom_rot_sigma_per_rad * std::fabs(dth) + params_.odom_rot_sigma_per_m * d, 2) +
       std::pow(params_.process_theta_sigma_deg_per_sqrt_s * kRadPerDeg, 2) * dt_s);
+  {  // the odometry frame the recent features are kept in
+    const double c = std::cos(odom_pose_.z()), s = std::sin(odom_pose_.z());
+    odom_pose_ += Eigen::Vector3d(c * odom.dx_m - s * odom.dy_m, s * odom.dx_m + c * odom.dy_m, dth);
+    odom_pose_.z() = wrapPi(odom_pose_.z());
+  }
   for (int i = 0; i < n_; ++i) {
     Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     const double c = std::cos(h.mean.z()), s = std::sin(h.mean.z());
@@ -171,6 +208,7 @@ Status Mhkf::predictNoOdometry(std::int64_t stamp_us) {
   }
   const double sxy = params_.missing_odom_xy_sigma_m_per_sqrt_s * std::sqrt(dt_s);
   const double sth = params_.missing_odom_theta_sigma_deg_per_sqrt_s * kRadPerDeg * std::sqrt(dt_s);
+  n_recent_ = 0;  // without odometry the recent features cannot be carried into the robot's frame
   for (int i = 0; i < n_; ++i) addProcessNoise(hyps_[static_cast<std::size_t>(i)], dt_s, sxy, sth);
   st.flags |= condition().flags;
   return st;
@@ -293,53 +331,6 @@ void Mhkf::pruneAndCap() {
     hyps_[static_cast<std::size_t>(lightest)] = hyps_[static_cast<std::size_t>(--n_)];
   }
   normalise();
-}
-
-void Mhkf::requestReseed(Status& st) {
-  // Everything disagrees with what the robot sees for a while: it was moved (B-Human's SelfLocator
-  // resets on low validity the same way). Re-seed at the next features, keeping the old best lightly.
-  if (needs_seed_) return;
-  needs_seed_ = true;
-  keep_on_seed_ = true;
-  bad_count_ = 0;
-  feature_fit_ = 1.0;
-  st.flags |= kReseeded;
-}
-
-void Mhkf::noteHeadingAgreement(bool good, Status& st) {
-  if (good) {
-    bad_count_ = 0;
-    return;
-  }
-  // Sustained disagreement only: confident disagreements scattered among uninformative frames (a
-  // likelihood that lost its landmarks wanders) are not one streak.
-  if (bad_count_ > 0 && static_cast<double>(now_us_ - bad_last_us_) > params_.reseed_max_gap_s * 1e6) bad_count_ = 0;
-  if (bad_count_++ == 0) bad_since_us_ = now_us_;
-  bad_last_us_ = now_us_;
-  if (bad_count_ < params_.reseed_min_bad_updates ||
-      static_cast<double>(now_us_ - bad_since_us_) < params_.reseed_after_bad_s * 1e6)
-    return;
-  // The features still fit: the heading says "wrong half", and the one pose the features cannot
-  // tell apart from this one is its mirrored twin. Challenge with it rather than re-seeding from a
-  // frame or two of sparse features (which lands anywhere along the centre-heading line).
-  // If the twin was tried lately and the disagreement is back, the pose itself is wrong (a seed at
-  // the wrong place that happens to fit some features): re-seed, the candidates verified as well.
-  const bool twin_tried = twin_tried_us_ >= 0 && static_cast<double>(now_us_ - twin_tried_us_) <= 2.0 * params_.verify_max_s * 1e6;
-  if (feature_fit_ >= params_.twin_min_feature_fit && !twin_tried) {
-    bad_count_ = 0;
-    twin_tried_us_ = now_us_;
-    challengeWithTwin(st);
-    return;
-  }
-  requestReseed(st);
-}
-
-void Mhkf::noteFeatureFit(bool fits, bool lone, Status& st) {
-  // A running share rather than a streak: an occasional accidental fit (or a false feature among
-  // good ones) must neither hide a kidnap nor cause one. A lone feature counts half: it may be false.
-  const double a = lone ? 0.5 * params_.feature_fit_alpha : params_.feature_fit_alpha;
-  feature_fit_ += a * ((fits ? 1.0 : 0.0) - feature_fit_);
-  if (feature_fit_ < params_.feature_fit_threshold) requestReseed(st);
 }
 
 double Mhkf::centreHeadingDeg(const Eigen::Vector3d& s, double camera_yaw_deg) const {

@@ -16,6 +16,10 @@
 #include "natlm/mhkf/params.hpp"
 #include "natlm/mhkf/simulated_heading.hpp"
 #include "natlm/mhkf/track.hpp"
+#include "track_dataset.hpp"
+#ifdef NATLM_MHKF_HAVE_EVAL
+#include "natlm/eval/sequence_scoring.hpp"
+#endif
 #ifdef NATLM_MHKF_HAVE_VISION
 #include "vision_heading.hpp"
 #endif
@@ -23,6 +27,59 @@
 namespace {
 
 namespace po = natlm::cli::po;
+
+#ifdef NATLM_MHKF_HAVE_EVAL
+// The evidence behind a recovery: the last change of the robot's output between the event and the
+// start of its good stretch (its origin names the test or signal that brought that hypothesis in).
+std::string evidenceFor(const natlm::mhkf::TrackSummary& sum, int robot, double t0_s,
+                        std::optional<double> recover_s) {
+  if (!recover_s) return "-";
+  const double t1 = t0_s + *recover_s + 1e-6;
+  const natlm::mhkf::OutputSwitch* last = nullptr;
+  for (const auto& w : sum.switches)
+    if (w.robot == robot && w.t_s >= t0_s - 1e-6 && w.t_s <= t1) last = &w;
+  if (!last)
+    return *recover_s < 1e-6 ? "none needed (the output was right)"
+                             : "no switch (the updates moved the output)";
+  char buf[160];
+  if (last->origin_nats > 0.0)
+    std::snprintf(buf, sizeof buf, "%s, %.1f nats, at %.2f s", natlm::mhkf::originName(last->origin),
+                  last->origin_nats, last->t_s);
+  else
+    std::snprintf(buf, sizeof buf, "%s, at %.2f s", natlm::mhkf::originName(last->origin), last->t_s);
+  return buf;
+}
+
+void printRecoveries(const natlm::dataset::Dataset& ds, const natlm::mhkf::TrackSummary& sum) {
+  std::vector<natlm::eval::PoseRecord> poses;
+  poses.reserve(sum.estimates.size());
+  for (const auto& e : sum.estimates) {
+    natlm::eval::PoseRecord r;
+    r.t_s = e.t_s;
+    r.robot = e.robot;
+    r.x_m = e.x_m;
+    r.y_m = e.y_m;
+    r.heading_deg = e.heading_deg;
+    poses.push_back(r);
+  }
+  const natlm::eval::SequenceScores sc = natlm::eval::scoreSequence(ds, poses);
+  std::cout << "\n";
+  natlm::eval::printSequenceTable(std::cout, sc);
+  if (sc.kidnaps.empty() && sc.flips.empty()) return;
+  std::cout
+      << "\nrecoveries: per kidnap or flip, the time to recovery and the evidence behind the output that "
+         "recovered\n";
+  std::printf("%-6s %8s  %-15s %10s  %s\n", "robot", "t s", "event", "recover s", "evidence");
+  for (const auto& k : sc.kidnaps)
+    std::printf("%-6d %8.2f  %-15s %10s  %s\n", k.robot, k.t_s, k.mirrored ? "kidnap (mirror)" : "kidnap",
+                k.recover_s ? std::to_string(*k.recover_s).substr(0, 5).c_str() : "never",
+                evidenceFor(sum, k.robot, k.t_s, k.recover_s).c_str());
+  for (const auto& f : sc.flips)
+    std::printf("%-6d %8.2f  %-15s %10s  %s\n", f.robot, f.t_s, "flip",
+                f.recover_s ? std::to_string(*f.recover_s).substr(0, 5).c_str() : "never",
+                evidenceFor(sum, f.robot, f.t_s, f.recover_s).c_str());
+}
+#endif
 
 std::string defaultConfig() {
   if (const char* d = std::getenv("NATLM_CONFIG_DIR"); d && *d) return std::string(d) + "/mhkf.yml";
@@ -55,6 +112,7 @@ int track(const std::vector<std::string>& args) {
     natlm::mhkf::MhkfParams params = natlm::mhkf::loadParams(natlm::Config::load(config));
     if (vm.count("no-heading")) params.use_heading = false;
     const natlm::dataset::Dataset ds = natlm::dataset::loadDataset(dataset);
+    const natlm::mhkf::DatasetTrack input = natlm::mhkf::trackInputFrom(ds);
     for (const auto& e : ds.row_errors) std::cerr << "natlm track: skipped row: " << e << "\n";
     if (ds.sequence.empty()) {
       std::cerr << "natlm track: " << dataset << " has no sequence (dataset.yml must name sequence: ...)\n";
@@ -98,17 +156,20 @@ int track(const std::vector<std::string>& args) {
       std::cerr << "natlm track: cannot write " << out_path << "\n";
       return 1;
     }
-    const auto sum = natlm::mhkf::runTrack(ds, params, source.get(), out);
+    const auto sum = natlm::mhkf::runTrack(input.input, params, source.get(), out);
     out.close();
     if (!out) {
       std::cerr << "natlm track: error writing " << out_path << "\n";
       return 1;
     }
     std::cout << "natlm track: " << sum.rows << " rows, " << sum.feature_updates << " feature updates, "
-              << sum.heading_updates << " heading updates, " << sum.reseeds << " re-seeds, "
+              << sum.heading_updates << " heading updates, " << sum.reseeds << " re-seeds ("
+              << sum.heading_reseeds << " by the heading's test, " << sum.feature_reseeds
+              << " by the features'), " << sum.twins << " mirrored twins by the heading's test, "
               << sum.rejected_inputs << " rejected inputs -> " << out_path << "\n";
-    if (sum.unknown_feature_kinds)
-      std::cerr << "natlm track: " << sum.unknown_feature_kinds << " observations of unknown kind ignored\n";
+    if (input.unknown_feature_kinds)
+      std::cerr << "natlm track: " << input.unknown_feature_kinds
+                << " observations of unknown kind ignored\n";
     if (sum.with_truth > 0) {
       using natlm::mhkf::quantile;
       std::printf(
@@ -117,6 +178,9 @@ int track(const std::vector<std::string>& args) {
           sum.with_truth, quantile(sum.position_error_m, 0.5), quantile(sum.position_error_m, 0.95),
           quantile(sum.heading_error_deg, 0.5), quantile(sum.heading_error_deg, 0.95),
           100.0 * static_cast<double>(sum.correct_half) / static_cast<double>(sum.with_truth));
+#ifdef NATLM_MHKF_HAVE_EVAL
+      printRecoveries(ds, sum);
+#endif
     }
     return 0;
   } catch (const std::exception& e) {

@@ -2,7 +2,9 @@
 // point symmetry: the mirrored twin (-x, -y, theta + 180) of a pose predicts a centre-heading about
 // 180 degrees away, so the likelihood weighs the two very differently.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 
 #include "natlm/core/angles.hpp"
 #include "natlm/interfaces/camera.hpp"
@@ -94,21 +96,49 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
   const bool unimodal = top && conf >= params_.heading_ekf_min_confidence && top->mass >= params_.heading_ekf_min_mass &&
                         (n_seed_modes_ < 2 || seed_modes_[1].mass < 0.5f * top->mass);
   const double model_var = params_.heading_model_sigma_deg * params_.heading_model_sigma_deg;
-  double mean_mult = 0.0;
+  auto multiplier = [&](const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, double& c,
+                        Eigen::RowVector3d& j) {
+    c = centreHeadingDeg(mean, yaw);
+    j = centreHeadingJacobian(mean, yaw);
+    const double var_c = (j * cov * j.transpose())(0, 0) + model_var;
+    // w *= p(centre_heading_pred), smoothed by the hypothesis' own uncertainty.
+    return headingMultiplier(smoothedDensity(h, c, std::sqrt(var_c)), params_.heading_uniform_mix,
+                             params_.heading_max_multiplier);
+  };
+  // The sequential tests (mhkf_symmetry.cpp) compare the output with its mirrored twin, which the
+  // set need not hold: its multiplier from the output's state before this update.
+  const int inc = needs_seed_ ? -1 : incumbentIndex();
+  double m_inc = 1.0, m_twin = 1.0;
+  if (inc >= 0) {
+    const Hypothesis& b = hyps_[static_cast<std::size_t>(inc)];
+    const Eigen::Vector3d twin(-b.mean.x(), -b.mean.y(), b.mean.z() + std::numbers::pi);
+    Eigen::Matrix3d twin_cov = b.cov;
+    twin_cov(0, 2) = twin_cov(2, 0) = -b.cov(0, 2);
+    twin_cov(1, 2) = twin_cov(2, 1) = -b.cov(1, 2);
+    double c = 0.0;
+    Eigen::RowVector3d j;
+    m_twin = multiplier(twin, twin_cov, c, j);
+  }
+  const double k = evidenceWeight(last_heading_us_);
+  // Every hypothesis' prediction and multiplier first (the challengers' evidence is relative to the
+  // incumbent's), then the weights and the EKF steps.
+  std::array<double, kCapacity> pred{}, mult{};
+  std::array<Eigen::RowVector3d, kCapacity> jac{};
   for (int i = 0; i < n_; ++i) {
-    Hypothesis& hy = hyps_[static_cast<std::size_t>(i)];
-    const double c = centreHeadingDeg(hy.mean, yaw);
-    const Eigen::RowVector3d j = centreHeadingJacobian(hy.mean, yaw);
-    const double var_c = (j * hy.cov * j.transpose())(0, 0) + model_var;
-    // Weight: w *= p(centre_heading_pred), smoothed by the hypothesis' own uncertainty.
-    const double m = headingMultiplier(smoothedDensity(h, c, std::sqrt(var_c)), params_.heading_uniform_mix,
-                                       params_.heading_max_multiplier);
-    mean_mult += hy.weight * m;
+    const auto u = static_cast<std::size_t>(i);
+    mult[u] = multiplier(hyps_[u].mean, hyps_[u].cov, pred[u], jac[u]);
+  }
+  if (inc >= 0) m_inc = mult[static_cast<std::size_t>(inc)];
+  for (int i = 0; i < n_; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    Hypothesis& hy = hyps_[u];
+    const double m = mult[u], c = pred[u];
+    const Eigen::RowVector3d& j = jac[u];
     hy.weight *= m;
-    if (hy.tentative && conf >= params_.heading_ekf_min_confidence) {
-      // A challenger's votes: does a confident likelihood rate it above uniform (verification)?
-      ++hy.heading_votes;
-      if (m >= 1.0) ++hy.heading_agree;
+    // A challenger's heading evidence against uniform and against the incumbent (verification).
+    if (hy.tentative) {
+      hy.heading_ll += k * std::log(m);
+      hy.rel_heading_ll += k * (std::log(m) - std::log(m_inc));
     }
     if (!unimodal) continue;
     // EKF step on a confident, unimodal likelihood: z = mode, h(s) = centre-heading(s), H = dh/ds.
@@ -117,19 +147,14 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
     const double spread = std::max(static_cast<double>(top->spread_deg), params_.heading_min_spread_deg);
     const double rz = spread * spread + model_var;
     const double s = (j * hy.cov * j.transpose())(0, 0) + rz;
-    const Eigen::Vector3d k = hy.cov * j.transpose() / s;
-    hy.mean += k * nu;
-    const Eigen::Matrix3d ikh = Eigen::Matrix3d::Identity() - k * j;
-    hy.cov = ikh * hy.cov * ikh.transpose() + rz * k * k.transpose();
+    const Eigen::Vector3d kk = hy.cov * j.transpose() / s;
+    hy.mean += kk * nu;
+    const Eigen::Matrix3d ikh = Eigen::Matrix3d::Identity() - kk * j;
+    hy.cov = ikh * hy.cov * ikh.transpose() + rz * kk * kk.transpose();
     ++diag_.heading_ekf_updates;
   }
-  // A confident likelihood that fits no hypothesis (weighted mean multiplier below the threshold)
-  // counts towards re-seeding: the robot may stand on the wrong half.
-  if (conf >= params_.heading_ekf_min_confidence) {
-    const bool good = mean_mult >= params_.heading_disagree_multiplier;
-    if (!good) st.flags |= kHeadingDisagrees;
-    noteHeadingAgreement(good, st);
-  }
+  normalise();
+  testHeading(inc, m_inc, m_twin, k, st);
   st.flags |= condition().flags;
   return st;
 }

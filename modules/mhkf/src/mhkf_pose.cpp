@@ -79,12 +79,12 @@ Status Mhkf::updatePoseCandidates(std::span<const PoseCandidate> candidates) {
       h.mean = z[k];
       h.cov = r[k];
       h.id = next_id_++;
+      h.origin = Origin::kPoseCandidate;
       h.born_us = now_us_;
     }
     needs_seed_ = false;
     keep_on_seed_ = false;
-    bad_count_ = 0;
-    feature_fit_ = 1.0;
+    clearTests();
     st.flags |= kReseeded;
     ++diag_.reseeds;
     ++diag_.pose_seeds;
@@ -143,6 +143,7 @@ Status Mhkf::updatePoseCandidates(std::span<const PoseCandidate> candidates) {
     h.cov = r[k];
     h.id = next_id_++;
     h.tentative = true;
+    h.origin = Origin::kPoseCandidate;
     h.born_us = now_us_;
     st.flags |= kChallenged;
     ++diag_.pose_challengers;

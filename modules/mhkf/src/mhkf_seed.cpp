@@ -179,11 +179,11 @@ bool Mhkf::seedFrom(std::span<const FieldFeature> features, bool challenge) {
                 .asDiagonal();
     h.id = next_id_++;
     h.tentative = challenge && first > 0;
+    h.origin = seed_origin_;
+    h.origin_nats = seed_nats_;
     h.born_us = now_us_;
   }
   normalise();
-  bad_count_ = 0;
-  feature_fit_ = 1.0;
   return true;
 }
 

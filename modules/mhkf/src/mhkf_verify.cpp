@@ -1,5 +1,5 @@
-// Mhkf: challengers and their verification. An automatic re-seed (docs/mhkf.md, "Re-seeding") or a
-// twin challenge adds hypotheses that compete in every update but do not become the output until
+// Mhkf: challengers and their verification. An automatic re-seed (mhkf_symmetry.cpp) or a
+// relocalisation adds hypotheses that compete in every update but do not become the output until
 // they have been verified against several cycles of features and heading likelihoods:
 //
 //   - the incumbent (the heaviest verified hypothesis) stays the output and keeps at least
@@ -7,14 +7,16 @@
 //   - each challenger sums, per feature, log l(challenger) - log l(incumbent): it must explain what
 //     the robot sees about as well as the incumbent (verify_ll_margin), and outweigh it clearly
 //     (verify_weight_ratio) for verify_s, or explain the features decisively better (a kidnap);
+//   - the heading must support it: its summed log multiplier (evidence against a uniform
+//     centre-heading) reaches verify_heading_nats;
 //   - a challenger that explains the features clearly worse, or is not verified within
 //     verify_max_s, is dropped.
 //
 // Why: features at sparse places fit many poses, and the centre-heading (source report, 3.1) is the
 // same along a whole line of poses (parallax), so a seed from one frame can land metres away while
 // the heading likelihood keeps approving it; the heading may also be confidently wrong for seconds
-// (occlusion). Only the mirrored twin is indistinguishable by features; that is the case the heading
-// is there to decide (report, 1.1), and the one a heading disagreement with fitting features tests.
+// (occlusion). The mirrored twin needs none of this: it explains the features exactly as the output
+// does, so the heading's sequential test alone decides it (mhkf_symmetry.cpp).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -39,41 +41,6 @@ bool Mhkf::haveChallengers() const {
   for (int i = 0; i < n_; ++i)
     if (hyps_[static_cast<std::size_t>(i)].tentative) return true;
   return false;
-}
-
-void Mhkf::challengeWithTwin(Status& st) {
-  const int inc = incumbentIndex();
-  if (inc < 0 || n_ >= kCapacity) return;
-  const Hypothesis& b = hyps_[static_cast<std::size_t>(inc)];
-  // The twin (-x, -y, theta + 180): the field's point symmetry maps every feature of one onto the
-  // other, so it explains the features exactly as well. Its covariance is D P D, D = diag(-1, -1, 1).
-  const Eigen::Vector3d twin(-b.mean.x(), -b.mean.y(),
-                             wrap180((b.mean.z() + std::numbers::pi) * kDegPerRad) * kRadPerDeg);
-  for (int i = 0; i < n_; ++i) {
-    const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
-    Eigen::Vector3d d = h.mean - twin;
-    d.z() = wrap180(d.z() * kDegPerRad) * kRadPerDeg;
-    if (d.dot((h.cov + b.cov).inverse() * d) < params_.feature_gate_chi2) return;  // it competes already
-  }
-  Hypothesis t = b;
-  t.mean = twin;
-  t.cov(0, 2) = -t.cov(0, 2);
-  t.cov(2, 0) = -t.cov(2, 0);
-  t.cov(1, 2) = -t.cov(1, 2);
-  t.cov(2, 1) = -t.cov(2, 1);
-  t.id = next_id_++;
-  t.tentative = true;
-  t.born_us = now_us_;
-  t.rel_feature_ll = 0.0;
-  t.feature_updates = 0;
-  t.feature_fits = 0;
-  t.heading_votes = 0;
-  t.heading_agree = 0;
-  // As heavy as the incumbent: the features cannot tell them apart, the heading has to.
-  hyps_[static_cast<std::size_t>(n_++)] = t;
-  normalise();
-  st.flags |= kChallenged;
-  ++diag_.twin_challenges;
 }
 
 void Mhkf::scoreChallengers(const std::array<double, kCapacity>& ll) {
@@ -117,20 +84,26 @@ void Mhkf::verifyChallengers(Status& st) {
     const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     if (h.tentative && (c < 0 || h.weight > hyps_[static_cast<std::size_t>(c)].weight)) c = i;
   }
-  if (c < 0) return;
+  if (c < 0) {
+    contradiction_ = Origin::kStart;
+    return;
+  }
   Hypothesis& h = hyps_[static_cast<std::size_t>(c)];
+  // Without heading likelihoods nothing can tell a challenger from its mirrored twin: it need only
+  // stand out from the others (the output is then one of the two, as in the symmetric baseline).
+  const int twin = params_.use_heading ? -1 : twinIndex(c);
   double w_other = 0.0;
   for (int i = 0; i < n_; ++i)
-    if (i != c) w_other = std::max(w_other, hyps_[static_cast<std::size_t>(i)].weight);
+    if (i != c && i != twin) w_other = std::max(w_other, hyps_[static_cast<std::size_t>(i)].weight);
   const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
   // It must fit features itself, not only be no worse than an incumbent that fits none (a kidnap).
   const bool leads =
       h.weight >= params_.verify_weight_ratio * w_other && h.feature_fits >= params_.verify_min_features;
-  // The heading must agree with it, not merely disagree with the incumbent: a likelihood that is
-  // wrong for a while (occlusion) rates both low, and the weights alone would then drift.
-  const bool heading_ok =
-      !params_.use_heading || (h.heading_votes >= params_.verify_min_headings &&
-                               h.heading_agree >= params_.verify_heading_agree * h.heading_votes);
+  // The heading must agree with it, not merely disagree with the incumbent (a likelihood that is
+  // wrong for a while, occlusion, rates both low, and the weights alone would then drift), and it
+  // must prefer it to the incumbent: where features are sparse or cluttered a pose built from a
+  // few of them, on the same centre-heading line (parallax), is confirmed by chance fits.
+  const bool heading_ok = !params_.use_heading || h.heading_ll >= params_.verify_heading_nats;
   // Decisive: the features say the incumbent is wrong (a kidnap) and this one is the clear answer
   // (no need to wait verify_s); the heading still has to agree, since after a drift or a kidnap
   // one feature at a time fits a whole family of poses.
@@ -142,6 +115,12 @@ void Mhkf::verifyChallengers(Status& st) {
     st.flags |= kConfirmed;
     ++diag_.confirmed_challengers;
   }
+  // The contradiction is settled once none of its challengers waits any more.
+  bool waiting = false;
+  for (int i = 0; i < n_; ++i)
+    waiting = waiting || (hyps_[static_cast<std::size_t>(i)].tentative &&
+                          hyps_[static_cast<std::size_t>(i)].origin == contradiction_);
+  if (!waiting) contradiction_ = Origin::kStart;
   normalise();
 }
 

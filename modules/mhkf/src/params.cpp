@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "natlm/core/config.hpp"
@@ -9,11 +10,28 @@
 
 namespace natlm::mhkf {
 
+namespace {
+// An unknown key is an error naming it (a misspelt or retired key must not be silently ignored).
+void rejectUnknown(const Config& c, const std::string& section, std::initializer_list<const char*> known) {
+  for (const std::string& k : c.node().keys()) {
+    if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; }))
+      throw ConfigError(c.origin() + ": unknown key '" + (section.empty() ? "" : section + ".") + k + "'");
+  }
+}
+}  // namespace
+
 MhkfParams loadParams(const Config& cfg) {
+  rejectUnknown(cfg, "",
+                {"max_hypotheses", "odometry", "features", "heading", "hypotheses", "reseed",
+                 "pose_candidates", "field", "surround"});
   MhkfParams p;
   p.max_hypotheses = cfg.integer("max_hypotheses", 1, 12);
 
   const Config odo = cfg.section("odometry");
+  rejectUnknown(odo, "odometry",
+                {"trans_sigma_per_m", "rot_sigma_per_rad", "rot_sigma_per_m", "process_xy_sigma_m_per_sqrt_s",
+                 "process_theta_sigma_deg_per_sqrt_s", "missing_xy_sigma_m_per_sqrt_s",
+                 "missing_theta_sigma_deg_per_sqrt_s"});
   p.odom_trans_sigma_per_m = odo.number("trans_sigma_per_m", 0.0, 1.0);
   p.odom_rot_sigma_per_rad = odo.number("rot_sigma_per_rad", 0.0, 1.0);
   p.odom_rot_sigma_per_m = odo.number("rot_sigma_per_m", 0.0, 2.0);
@@ -23,6 +41,9 @@ MhkfParams loadParams(const Config& cfg) {
   p.missing_odom_theta_sigma_deg_per_sqrt_s = odo.number("missing_theta_sigma_deg_per_sqrt_s", 0.0, 360.0);
 
   const Config fe = cfg.section("features");
+  rejectUnknown(fe, "features",
+                {"outlier_prob", "max_range_m", "gate_chi2", "spawn_likelihood_ratio", "min_range_sigma_m",
+                 "range_sigma_per_m", "min_bearing_sigma_deg"});
   p.feature_outlier_prob = fe.number("outlier_prob", 0.0, 0.9);
   p.feature_max_range_m = fe.number("max_range_m", 1.0, 30.0);
   p.feature_gate_chi2 = fe.number("gate_chi2", 1.0, 100.0);
@@ -32,6 +53,9 @@ MhkfParams loadParams(const Config& cfg) {
   p.min_bearing_sigma_deg = fe.number("min_bearing_sigma_deg", 0.01, 45.0);
 
   const Config he = cfg.section("heading");
+  rejectUnknown(he, "heading",
+                {"use", "uniform_mix", "max_multiplier", "model_sigma_deg", "max_age_s", "ekf_min_confidence",
+                 "ekf_min_mass", "ekf_gate_deg", "min_spread_deg", "seed_min_mass"});
   p.use_heading = he.boolean("use");
   p.heading_uniform_mix = he.number("uniform_mix", 0.01, 1.0);
   p.heading_max_multiplier = he.number("max_multiplier", 1.0, 1000.0);
@@ -41,10 +65,11 @@ MhkfParams loadParams(const Config& cfg) {
   p.heading_ekf_min_mass = he.number("ekf_min_mass", 0.0, 1.0);
   p.heading_ekf_gate_deg = he.number("ekf_gate_deg", 0.0, 180.0);
   p.heading_min_spread_deg = he.number("min_spread_deg", 0.1, 90.0);
-  p.heading_disagree_multiplier = he.number("disagree_multiplier", 0.0, 1.0);
   p.heading_seed_min_mass = he.number("seed_min_mass", 0.0, 1.0);
 
   const Config hy = cfg.section("hypotheses");
+  rejectUnknown(hy, "hypotheses",
+                {"merge_chi2", "prune_weight", "min_var_xy_m2", "min_var_theta_rad2", "max_sigma_xy_m"});
   p.merge_chi2 = hy.number("merge_chi2", 0.0, 50.0);
   p.prune_weight = hy.number("prune_weight", 0.0, 0.5);
   p.min_var_xy_m2 = hy.number("min_var_xy_m2", 1e-12, 1.0);
@@ -52,26 +77,32 @@ MhkfParams loadParams(const Config& cfg) {
   p.max_sigma_xy_m = hy.number("max_sigma_xy_m", 0.1, 20.0);
 
   const Config re = cfg.section("reseed");
-  p.reseed_after_bad_s = re.number("after_bad_s", 0.0, 60.0);
-  p.reseed_min_bad_updates = re.integer("min_bad_updates", 1, 1000);
-  p.reseed_max_gap_s = re.number("max_gap_s", 0.0, 60.0);
+  rejectUnknown(re, "reseed",
+                {"twin_llr_nats", "heading_llr_nats", "feature_llr_nats", "independent_s", "feature_memory_s",
+                 "outlier_window", "keep_weight", "verify_s", "verify_min_features", "verify_weight_ratio",
+                 "verify_ll_margin", "verify_decisive_ll", "verify_heading_nats", "verify_max_s",
+                 "sigma_xy_m", "sigma_theta_deg", "blind_sigma_theta_deg"});
+  p.twin_llr_nats = re.number("twin_llr_nats", 0.1, 100.0);
+  p.heading_llr_nats = re.number("heading_llr_nats", 0.1, 100.0);
+  p.feature_llr_nats = re.number("feature_llr_nats", 0.1, 100.0);
+  p.independent_s = re.number("independent_s", 0.0, 10.0);
+  p.feature_memory_s = re.number("feature_memory_s", 0.0, 10.0);
+  p.outlier_window = re.number("outlier_window", 1.0, 100000.0);
   p.reseed_keep_weight = re.number("keep_weight", 0.0, 0.5);
-  p.twin_min_feature_fit = re.number("twin_min_feature_fit", 0.0, 1.0);
   p.verify_s = re.number("verify_s", 0.0, 10.0);
   p.verify_min_features = re.integer("verify_min_features", 0, 1000);
   p.verify_weight_ratio = re.number("verify_weight_ratio", 1.0, 1000.0);
   p.verify_ll_margin = re.number("verify_ll_margin", 0.0, 1000.0);
   p.verify_decisive_ll = re.number("verify_decisive_ll", 0.0, 1000.0);
+  p.verify_heading_nats = re.number("verify_heading_nats", 0.0, 1000.0);
   p.verify_max_s = re.number("verify_max_s", 0.0, 60.0);
-  p.verify_min_headings = re.integer("verify_min_headings", 0, 1000);
-  p.verify_heading_agree = re.number("verify_heading_agree", 0.0, 1.0);
-  p.feature_fit_alpha = re.number("feature_fit_alpha", 0.001, 1.0);
-  p.feature_fit_threshold = re.number("feature_fit_threshold", 0.0, 1.0);
   p.seed_sigma_xy_m = re.number("sigma_xy_m", 0.01, 5.0);
   p.seed_sigma_theta_deg = re.number("sigma_theta_deg", 0.1, 90.0);
   p.seed_blind_sigma_theta_deg = re.number("blind_sigma_theta_deg", 0.1, 90.0);
 
   const Config po = cfg.section("pose_candidates");
+  rejectUnknown(po, "pose_candidates",
+                {"outlier_prob", "gate_chi2", "spawn_min_weight", "min_sigma_xy_m", "min_sigma_theta_deg"});
   p.pose_outlier_prob = po.number("outlier_prob", 0.0, 0.9);
   p.pose_gate_chi2 = po.number("gate_chi2", 1.0, 100.0);
   p.pose_spawn_min_weight = po.number("spawn_min_weight", 0.0, 1.0);
@@ -79,12 +110,16 @@ MhkfParams loadParams(const Config& cfg) {
   p.pose_min_sigma_theta_deg = po.number("min_sigma_theta_deg", 0.01, 90.0);
 
   const Config fi = cfg.section("field");
+  rejectUnknown(fi, "field", {"length_m", "width_m", "margin_m", "landmarks"});
+  rejectUnknown(fi.section("landmarks"), "field.landmarks",
+                {"goalpost", "centre_circle", "penalty_spot", "corner", "t_junction"});
   p.field_length_m = fi.number("length_m", 1.0, 30.0);
   p.field_width_m = fi.number("width_m", 1.0, 20.0);
   p.field_margin_m = fi.number("margin_m", 0.0, 5.0);
   p.landmarks = FieldLandmarks::fromConfig(fi.section("landmarks"));
 
   const Config su = cfg.section("surround");
+  rejectUnknown(su, "surround", {"mode", "distance_m", "distances_m", "use_ring_distances"});
   const std::string mode = su.string("mode");
   p.use_ring_distances = su.boolean("use_ring_distances");
   try {

@@ -62,7 +62,8 @@ void SimulatedHeading::make(double truth_deg, std::int64_t stamp_us, std::uint8_
   }
 }
 
-bool SimulatedHeadingSource::headingFor(const dataset::SequenceRow& row, std::int64_t stamp_us, HeadingLikelihood& out) {
+bool SimulatedHeadingSource::headingFor(std::size_t /*row_index*/, const TrackRow& row, std::int64_t stamp_us,
+                                        HeadingLikelihood& out) {
   if (!row.centre_heading_deg) return false;
   sim_.make(*row.centre_heading_deg, stamp_us, static_cast<std::uint8_t>(row.robot), out);
   return true;

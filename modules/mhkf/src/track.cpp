@@ -41,13 +41,15 @@ namespace {
 struct RobotState {
   explicit RobotState(const MhkfParams& p) : filter(p) {}
   Mhkf filter;
-  std::vector<std::size_t> obs;  // indices into ds.observations, by time
+  std::vector<std::size_t> obs;  // indices into in.observations, by time
   std::size_t next_obs = 0;
   std::vector<FieldFeature> features;
+  std::uint32_t output_id = 0;
 };
 }  // namespace
 
-TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, HeadingSource* heading, std::ostream& out) {
+TrackSummary runTrack(const TrackInput& in, const MhkfParams& params, HeadingSource* heading,
+                      std::ostream& out) {
   TrackSummary sum;
   std::map<int, std::unique_ptr<RobotState>> robots;
   auto stateOf = [&](int robot) -> RobotState& {
@@ -58,18 +60,20 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
     }
     return *s;
   };
-  for (std::size_t i = 0; i < ds.observations.size(); ++i) stateOf(ds.observations[i].robot).obs.push_back(i);
+  for (std::size_t i = 0; i < in.observations.size(); ++i) stateOf(in.observations[i].robot).obs.push_back(i);
   for (auto& [id, s] : robots)
-    std::stable_sort(s->obs.begin(), s->obs.end(),
-                     [&](std::size_t a, std::size_t b) { return ds.observations[a].t_s < ds.observations[b].t_s; });
+    std::stable_sort(s->obs.begin(), s->obs.end(), [&](std::size_t a, std::size_t b) {
+      return in.observations[a].t_s < in.observations[b].t_s;
+    });
   HeadingLikelihood h;
   h.p.reserve(3600);
-  for (const dataset::SequenceRow& row : ds.sequence) {
+  for (std::size_t r = 0; r < in.rows.size(); ++r) {
+    const TrackRow& row = in.rows[r];
     RobotState& s = stateOf(row.robot);
     const auto stamp_us = static_cast<std::int64_t>(std::llround(row.t_s * 1e6));
     s.filter.predict({row.odom_dx_m, row.odom_dy_m, row.odom_dtheta_deg}, stamp_us);
     // The heading first: a filter waiting to seed then seeds from features AND heading modes.
-    if (heading && params.use_heading && heading->headingFor(row, stamp_us, h)) {
+    if (heading && params.use_heading && heading->headingFor(r, row, stamp_us, h)) {
       h.player = static_cast<std::uint8_t>(row.robot);
       h.camera_yaw_deg = static_cast<float>(row.head_yaw_deg);
       s.filter.updateHeading(h);
@@ -77,15 +81,9 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
     }
     // Features seen up to this row's time (and after the previous row's).
     s.features.clear();
-    while (s.next_obs < s.obs.size() && ds.observations[s.obs[s.next_obs]].t_s <= row.t_s + 1e-6) {
-      const dataset::Observation& o = ds.observations[s.obs[s.next_obs++]];
-      const auto kind = parseFeatureKind(o.kind);
-      if (!kind) {
-        ++sum.unknown_feature_kinds;
-        continue;
-      }
-      if (s.features.size() < kMaxFeaturesPerUpdate)
-        s.features.push_back({*kind, o.range_m, o.bearing_deg, o.range_sigma_m, o.bearing_sigma_deg});
+    while (s.next_obs < s.obs.size() && in.observations[s.obs[s.next_obs]].t_s <= row.t_s + 1e-6) {
+      const TrackObservation& o = in.observations[s.obs[s.next_obs++]];
+      if (s.features.size() < kMaxFeaturesPerUpdate) s.features.push_back(o.feature);
     }
     if (!s.features.empty()) {
       s.filter.updateFeatures(s.features);
@@ -93,8 +91,14 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
     }
     writePoseLine(out, row.t_s, row.robot, s.filter);
     ++sum.rows;
+    const Hypothesis& b = s.filter.best();
+    sum.estimates.push_back({row.t_s, row.robot, b.mean.x(), b.mean.y(), b.headingDeg()});
+    if (b.id != s.output_id) {
+      s.output_id = b.id;
+      sum.switches.push_back(
+          {row.t_s, row.robot, b.origin, b.origin_nats, b.mean.x(), b.mean.y(), b.headingDeg()});
+    }
     if (row.x_m && row.y_m && row.heading_deg) {
-      const Hypothesis& b = s.filter.best();
       ++sum.with_truth;
       sum.position_error_m.push_back(std::hypot(b.mean.x() - *row.x_m, b.mean.y() - *row.y_m));
       sum.heading_error_deg.push_back(angularDistance(b.headingDeg(), *row.heading_deg));
@@ -106,6 +110,9 @@ TrackSummary runTrack(const dataset::Dataset& ds, const MhkfParams& params, Head
     sum.rejected_inputs += d.rejected_inputs;
     sum.stale_headings += d.stale_headings;
     sum.reseeds += d.reseeds;
+    sum.twins += d.twin_challenges;
+    sum.heading_reseeds += d.heading_reseeds;
+    sum.feature_reseeds += d.feature_reseeds;
   }
   return sum;
 }

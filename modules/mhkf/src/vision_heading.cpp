@@ -33,7 +33,10 @@ class VisionHeading final : public HeadingSource {
     scan_.reserve(sampler_.params().band_rows, sampler_.params().max_cols);
   }
 
-  bool headingFor(const dataset::SequenceRow& row, std::int64_t stamp_us, HeadingLikelihood& out) override {
+  bool headingFor(std::size_t row_index, const TrackRow& /*track_row*/, std::int64_t stamp_us,
+                  HeadingLikelihood& out) override {
+    if (row_index >= ds_.sequence.size()) return false;
+    const dataset::SequenceRow& row = ds_.sequence[row_index];
     if (!row.image) return false;
     try {
       const cv::Mat img = dataset::loadImage(ds_, *row.image, row.line, "sequence.csv");

@@ -5,13 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "natlm/dataset/dataset.hpp"
 #include "natlm/mhkf/track.hpp"
 
 namespace natlm::mhkf {
 
-/// The sampler and the estimator read `config_dir`/horizon.yml and heading.yml, as `natlm locate`
-/// does (a ring built with one band must be matched with the same band). Throws InputError for an
-/// unreadable ring or config; per-row image errors are reported by headingFor's caller.
+/// Row i of the track input is ds.sequence[i] (trackInputFrom). The sampler and the estimator read
+/// `config_dir`/horizon.yml and heading.yml, as `natlm locate` does (a ring built with one band must be
+/// matched with the same band). Throws InputError for an unreadable ring or config; per-row image errors are
+/// reported by headingFor's caller.
 std::unique_ptr<HeadingSource> makeVisionHeading(const dataset::Dataset& ds, const std::string& ring_path,
                                                  const std::string& method, const std::string& config_dir);
 

@@ -23,21 +23,38 @@ struct Odometry {
   double dx_m = 0.0, dy_m = 0.0, dtheta_deg = 0.0;
 };
 
+/// Where a hypothesis came from: what made the filter consider that pose (reports, tests).
+enum class Origin : std::uint8_t {
+  kStart,           ///< reset(), setHypotheses(), or the spread of resetUnknown()
+  kSeed,            ///< seeded from the first features (start-up)
+  kPickup,          ///< seeded after the pick-up signal (kidnapped())
+  kFeatureSpawn,    ///< the alternative association of an ambiguous feature
+  kTwinHeading,     ///< the mirrored twin, by the heading's sequential test against the output
+  kReseedHeading,   ///< a challenger seeded after the heading's test found the output contradicted
+  kReseedFeatures,  ///< a challenger seeded after the features' test found the output contradicted
+  kPoseCandidate,   ///< a candidate pose of a relocalisation (updatePoseCandidates)
+};
+[[nodiscard]] const char* originName(Origin o);
+
 /// One Gaussian: mean (x_m, y_m, theta_rad) and covariance (m^2, m*rad, rad^2).
 struct Hypothesis {
   double weight = 0.0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Identity();
   std::uint32_t id = 0;  ///< stable while the hypothesis lives (merges keep the heavier one's)
-  /// A challenger from an automatic re-seed or a twin challenge: it competes in every update but is
+  /// A challenger from an automatic re-seed or a relocalisation: it competes in every update but is
   /// not the output (best()) until verified against several cycles of features and heading.
   bool tentative = false;
-  std::int64_t born_us = 0;      ///< filter time the challenger was made
-  double rel_feature_ll = 0.0;   ///< sum over features since birth of log l(this) - log l(incumbent), nats
-  int feature_updates = 0;       ///< features scored since birth
+  Origin origin = Origin::kStart;
+  double origin_nats = 0.0;  ///< the accumulated log-likelihood ratio that made it, nats (tests' triggers)
+  std::int64_t born_us = 0;  ///< filter time the hypothesis was made
+  double rel_feature_ll =
+      0.0;  ///< challenger: sum over features since birth of log l(this) - log l(incumbent), nats
+  int feature_updates = 0;       ///< challenger: features scored since birth
   int feature_fits = 0;          ///< ... of which fitted it (inside the gate)
-  int heading_votes = 0;         ///< confident heading likelihoods since birth
-  int heading_agree = 0;         ///< ... of which rated it above uniform (multiplier >= 1)
+  double heading_ll = 0.0;       ///< challenger: heading evidence since birth, sum of log multiplier, nats
+  double rel_heading_ll =
+      0.0;  ///< ... of which more than the incumbent's: sum of log m(this) - log m(incumbent)
   [[nodiscard]] double headingDeg() const;
 };
 
@@ -61,7 +78,7 @@ enum StatusFlag : std::uint32_t {
   kAllOutliers = 1u << 5,         ///< no observation fitted any hypothesis
   kHeadingDisagrees = 1u << 6,    ///< a confident heading likelihood fitted no hypothesis
   kSpawned = 1u << 7,             ///< an alternative association spawned a hypothesis
-  kChallenged = 1u << 8,          ///< challengers (re-seed candidates or the mirrored twin) were added
+  kChallenged = 1u << 8,          ///< challengers (re-seed candidates) or the mirrored twin were added
   kConfirmed = 1u << 9,           ///< a challenger passed verification and may be the output now
 };
 
@@ -75,7 +92,9 @@ struct Status {
 struct Diagnostics {
   std::uint64_t rejected_inputs = 0, stale_headings = 0, repaired_covariances = 0, dropped_hypotheses = 0;
   std::uint64_t reseeds = 0, spawns = 0, merges = 0, heading_ekf_updates = 0;
-  std::uint64_t twin_challenges = 0, confirmed_challengers = 0, rejected_challengers = 0;
+  std::uint64_t twin_challenges = 0;  ///< mirrored twins the heading's sequential test brought in
+  std::uint64_t heading_reseeds = 0, feature_reseeds = 0;  ///< re-seeds by the sequential tests
+  std::uint64_t confirmed_challengers = 0, rejected_challengers = 0;
   std::uint64_t pose_updates = 0, pose_seeds = 0, pose_challengers = 0;
 };
 
@@ -123,11 +142,19 @@ class Mhkf {
   /// True while waiting for observations to seed from (after reset/kidnap).
   [[nodiscard]] bool seeding() const { return needs_seed_; }
 
+  /// The sequential tests' accumulated log-likelihood ratios against the output, nats (>= 0):
+  /// heading for the mirrored twin, heading for "elsewhere", features for "elsewhere".
+  [[nodiscard]] double twinEvidence() const { return twin_llr_; }
+  [[nodiscard]] double headingContradiction() const { return heading_off_llr_; }
+  [[nodiscard]] double featureContradiction() const { return feature_off_llr_; }
+
   /// Predicted centre-heading (deg) of a camera turned by camera_yaw_deg against the body of pose s
   /// (x_m, y_m, theta_rad), and its Jacobian w.r.t. s, deg per unit.
   [[nodiscard]] double centreHeadingDeg(const Eigen::Vector3d& s, double camera_yaw_deg = 0.0) const;
   [[nodiscard]] Eigen::RowVector3d centreHeadingJacobian(const Eigen::Vector3d& s,
                                                          double camera_yaw_deg = 0.0) const;
+
+  static constexpr int kRecentFeatures = 16;  ///< features remembered for seeding (feature_memory_s)
 
  private:
   // predict / manage (mhkf.cpp)
@@ -138,13 +165,21 @@ class Mhkf {
   void mergeClose();
   void pruneAndCap();
   void normalise();
-  void noteHeadingAgreement(bool good, Status& st);
-  void noteFeatureFit(bool fits, bool lone, Status& st);
-  void requestReseed(Status& st);
-  // challengers: twin challenge, incumbent protection, verification (mhkf_verify.cpp)
+  void clearTests();
+  // sequential tests, the mirrored twin, recent features (mhkf_symmetry.cpp)
+  [[nodiscard]] double evidenceWeight(std::int64_t& last_us) const;
+  [[nodiscard]] int twinIndex(int of) const;
+  void testHeading(int inc, double m_inc, double m_twin, double k, Status& st);
+  void testFeatures(double batch_llr);
+  void addTwin(int inc, int existing, double llr, Status& st);
+  void requestReseed(Origin why, double nats, Status& st);
+  void weighContradiction(Origin channel, double llr, double threshold);
+  bool seedFromRecent(Status& st);
+  void rememberFeatures(std::span<const FieldFeature> features);
+  int recentFeatures(std::int64_t since_us, std::array<FieldFeature, kRecentFeatures>& out) const;
+  // challengers: incumbent protection, verification (mhkf_verify.cpp)
   [[nodiscard]] int incumbentIndex() const;
   [[nodiscard]] bool haveChallengers() const;
-  void challengeWithTwin(Status& st);
   void protectIncumbent();
   void verifyChallengers(Status& st);
   void scoreChallengers(const std::array<double, kCapacity>& ll);
@@ -162,11 +197,30 @@ class Mhkf {
   bool have_time_ = false;
   bool needs_seed_ = true;
   bool keep_on_seed_ = false;  // an automatic re-seed keeps the hypotheses and adds challengers
-  // Heading disagreement streak, and the running share of feature updates that fit (either re-seeds).
-  int bad_count_ = 0;
-  std::int64_t bad_since_us_ = 0, bad_last_us_ = 0;
-  std::int64_t twin_tried_us_ = -1;  // last twin challenge (a repeated disagreement re-seeds)
-  double feature_fit_ = 1.0;
+  Origin seed_origin_ = Origin::kSeed;  // what the next seed's hypotheses are called
+  double seed_nats_ = 0.0;
+  std::int64_t seed_since_us_ = 0;  // recent features from this time on may seed
+  // The sequential tests (CUSUM): accumulated log-likelihood ratios against the output, nats.
+  double twin_llr_ = 0.0, heading_off_llr_ = 0.0, feature_off_llr_ = 0.0;
+  std::int64_t heading_off_since_us_ = 0, feature_off_since_us_ = 0;  // their change points
+  std::int64_t last_heading_us_ = -1, last_feature_us_ = -1;          // for the evidence weight
+  std::uint32_t tested_id_ = 0;                                       // the output the tests refer to
+  // The contradiction that made the current challengers (kReseedHeading, kReseedFeatures; kStart:
+  // none) and its evidence since (a plain sum: at -threshold it is withdrawn with its challengers).
+  Origin contradiction_ = Origin::kStart;
+  double contradiction_llr_ = 0.0;
+  // The share of features the output does not explain, estimated while nothing contradicts it (at
+  // least features.outlier_prob): a cluttered detector's non-fits are weaker evidence.
+  double outlier_share_ = 0.0;
+  // Recent features with the odometry pose they were seen from (a ring, newest at recent_head_ - 1).
+  struct RecentFeature {
+    FieldFeature f;
+    std::int64_t t_us = 0;
+    Eigen::Vector3d odom = Eigen::Vector3d::Zero();
+  };
+  std::array<RecentFeature, kRecentFeatures> recent_{};
+  int n_recent_ = 0, recent_head_ = 0;
+  Eigen::Vector3d odom_pose_ = Eigen::Vector3d::Zero();  // integrated odometry (x_m, y_m, theta_rad)
   // Last fresh heading likelihood's modes, for seeding.
   std::array<HeadingMode, HeadingLikelihood::kMaxModes> seed_modes_{};
   int n_seed_modes_ = 0;

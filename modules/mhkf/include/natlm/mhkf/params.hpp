@@ -43,7 +43,6 @@ struct MhkfParams {
   double heading_ekf_min_mass = 0.5;    ///< mass of the top mode needed for an EKF update
   double heading_ekf_gate_deg = 20.0;   ///< mode within this of the prediction to update, degrees
   double heading_min_spread_deg = 2.0;  ///< floor of a mode's spread used as measurement sigma
-  double heading_disagree_multiplier = 0.5;  ///< weighted multiplier below this is a disagreement
   double heading_seed_min_mass = 0.15;  ///< modes with at least this mass seed hypotheses
 
   // Pose candidates (relocalisation from the surroundings, updatePoseCandidates).
@@ -60,22 +59,23 @@ struct MhkfParams {
   double min_var_theta_rad2 = 1e-6; ///< eigenvalue floor for heading, rad^2
   double max_sigma_xy_m = 4.0;      ///< covariance cap (a lost hypothesis stays linearisable), metres
 
-  // Re-seeding.
-  double reseed_after_bad_s = 0.5;  ///< disagreement lasting this long re-seeds, seconds
-  int reseed_min_bad_updates = 3;   ///< ... and counting at least this many updates
-  double reseed_max_gap_s = 0.2;    ///< confident disagreements further apart than this break the streak
-  double reseed_keep_weight = 0.05; ///< floor of the incumbent's weight while challengers are verified
-  double twin_min_feature_fit = 0.6;  ///< heading disagrees but features fit this well: challenge with the twin
+  // Sequential tests (docs/mhkf.md, "Noticing a contradiction"): accumulated log-likelihood ratios
+  // against the output, each restarted at zero when the evidence favours the output (CUSUM).
+  double twin_llr_nats = 3.0;     ///< heading: the mirrored twin outweighs the output at this, nats
+  double heading_llr_nats = 3.0;  ///< heading: "the pose is elsewhere" at this re-seeds, nats
+  double feature_llr_nats = 6.0;  ///< features: idem, nats
+  double independent_s = 0.3;     ///< observations closer than this share their evidence, seconds
+  double feature_memory_s = 2.0;  ///< recent features this old at most seed the challengers, seconds
+  double outlier_window = 200.0;  ///< features over which the share the output does not explain is estimated
+  // Challengers (re-seed candidates, relocalisation candidates) and their verification.
+  double reseed_keep_weight = 0.05;  ///< floor of the incumbent's weight while challengers are verified
   double verify_s = 0.5;            ///< a challenger is verified after this long at the earliest, seconds
   int verify_min_features = 3;      ///< ... and after at least this many features fitted it (in the gate)
   double verify_weight_ratio = 3.0; ///< ... when it outweighs the incumbent this many times
   double verify_ll_margin = 3.0;    ///< ... and explains the features at most this much worse (nats)
   double verify_decisive_ll = 12.0; ///< explains the features this much better (nats): verified at once
-  int verify_min_headings = 5;      ///< confident heading likelihoods needed to verify (with heading)
-  double verify_heading_agree = 0.6;  ///< share of them that must rate the challenger above uniform
-  double verify_max_s = 2.0;        ///< not verified after this long: dropped, seconds
-  double feature_fit_alpha = 0.15;  ///< step of the running feature-fit average per update (lone: half)
-  double feature_fit_threshold = 0.3;  ///< running fit below this re-seeds, [0, 1]
+  double verify_heading_nats = 2.0;  ///< heading evidence for it against uniform needed (with heading), nats
+  double verify_max_s = 2.0;         ///< not verified after this long: dropped, seconds
   double seed_sigma_xy_m = 0.25;    ///< sigma of a hypothesis seeded from a feature, metres
   double seed_sigma_theta_deg = 8.0;  ///< ... with a heading from a confident mode, degrees
   double seed_blind_sigma_theta_deg = 25.0;  ///< ... with a heading guessed on a 45-degree grid

@@ -39,7 +39,8 @@ class SimulatedHeading {
 class SimulatedHeadingSource final : public HeadingSource {
  public:
   explicit SimulatedHeadingSource(const SimulatedHeadingParams& params) : sim_(params) {}
-  bool headingFor(const dataset::SequenceRow& row, std::int64_t stamp_us, HeadingLikelihood& out) override;
+  bool headingFor(std::size_t row_index, const TrackRow& row, std::int64_t stamp_us,
+                  HeadingLikelihood& out) override;
 
  private:
   SimulatedHeading sim_;
