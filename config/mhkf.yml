@@ -48,8 +48,9 @@ reseed:                              # noticing a contradiction (sequential test
                                      # (weight dt / independent_s), s, [0, 10]
   feature_memory_s: 2.0              # features seen up to this long ago (since the contradiction began),
                                      # carried by odometry, seed the challengers, s, [0, 10]
-  outlier_window: 200                # features over which the share the output does not explain is estimated
-                                     # (the feature test assumes the larger of it and features.outlier_prob), [1, 100000]
+  outlier_window: 200                # features over which the share the output does not explain (in frames where
+                                     # it explains some) is estimated; the feature test assumes the larger of it and
+                                     # features.outlier_prob, features, [1, 100000]
   keep_weight: 0.05                  # floor of the incumbent's weight while challengers are verified, [0, 0.5]
   verify_s: 0.5                      # a challenger (re-seed candidate, relocalisation) is verified this late at the earliest, s, [0, 10]
   verify_min_features: 3             # ... after at least this many features fitted it (in the gate), [0, 1000]

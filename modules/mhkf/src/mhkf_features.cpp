@@ -43,12 +43,15 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
   }
   // The feature test's log-likelihood ratio of this frame: per feature log u - log l(output), u the
   // density of a feature nothing explains, l the output's (1 - p) N + p u with p the larger of
-  // features.outlier_prob and the share of features the output has not explained lately.
+  // features.outlier_prob and the share of features the output did not explain in frames where it
+  // explained some (those frames confirm it, so their unexplained features are clutter; a frame
+  // where nothing fits may be a kidnap and teaches nothing).
   const double u = FeatureModel(params_, obs[0]).outlierDensity();
   const double p_cfg = params_.feature_outlier_prob;
   const double p_eff = std::max(p_cfg, outlier_share_);
   const bool settled = inc >= 0 && !haveChallengers();
   double batch_llr = 0.0;
+  int inc_fits = 0;
   double best_fit = 0.0;
   std::array<double, kCapacity> ll{};  // log-likelihood of this feature per hypothesis (challengers' score)
   for (const FieldFeature& f : obs) {
@@ -67,11 +70,15 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
       const double gauss =
           fits ? std::max(0.0, (std::exp(l_inc) - p_cfg * u) / std::max(1.0 - p_cfg, 1e-9)) : 0.0;
       batch_llr += std::log(u) - std::log((1.0 - p_eff) * gauss + p_eff * u);
-      if (settled) outlier_share_ += ((fits ? 0.0 : 1.0) - outlier_share_) / params_.outlier_window;
+      inc_fits += fits ? 1 : 0;
     }
     normalise();
   }
   if (best_fit < 0.5) st.flags |= kAllOutliers;
+  if (settled && inc_fits > 0)
+    for (std::size_t f = 0; f < obs.size(); ++f)
+      outlier_share_ +=
+          ((static_cast<int>(f) < inc_fits ? 0.0 : 1.0) - outlier_share_) / params_.outlier_window;
   if (inc >= 0) testFeatures(batch_llr);
   // Features that keep contradicting the output (a kidnap: nothing fits, frame after frame) re-seed;
   // a burst of false features next to real ones does not, the real ones restart the test.
