@@ -80,6 +80,7 @@ Status Mhkf::updateFeatures(std::span<const FieldFeature> features) {
       outlier_share_ +=
           ((static_cast<int>(f) < inc_fits ? 0.0 : 1.0) - outlier_share_) / params_.outlier_window;
   if (inc >= 0) testFeatures(batch_llr);
+  testChallengers(-std::log(p_eff));
   // Features that keep contradicting the output (a kidnap: nothing fits, frame after frame) re-seed;
   // a burst of false features next to real ones does not, the real ones restart the test.
   if (feature_off_llr_ >= params_.feature_llr_nats && !haveChallengers())

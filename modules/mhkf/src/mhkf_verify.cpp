@@ -9,8 +9,9 @@
 //     (verify_weight_ratio) for verify_s, or explain the features decisively better (a kidnap);
 //   - the heading must support it: its summed log multiplier (evidence against a uniform
 //     centre-heading) reaches verify_heading_nats;
-//   - a challenger that explains the features clearly worse, or is not verified within
-//     verify_max_s, is dropped.
+//   - a challenger that explains the features clearly worse, that the feature test or the heading
+//     contradicts as it contradicted the output, or that is not verified within verify_max_s, is
+//     dropped.
 //
 // Why: features at sparse places fit many poses, and the centre-heading (source report, 3.1) is the
 // same along a whole line of poses (parallax), so a seed from one frame can land metres away while
@@ -54,8 +55,22 @@ void Mhkf::scoreChallengers(const std::array<double, kCapacity>& ll) {
     Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     if (!h.tentative) continue;
     h.rel_feature_ll += ll[static_cast<std::size_t>(i)] - l_inc;
+    h.frame_llr += l_outlier - std::log(params_.feature_outlier_prob) -
+                   ll[static_cast<std::size_t>(i)];  // log u - log l
     ++h.feature_updates;
     if (ll[static_cast<std::size_t>(i)] > l_outlier + 1e-9) ++h.feature_fits;
+  }
+}
+
+void Mhkf::testChallengers(double max_frame_llr) {
+  // Each challenger faces the output's feature test (mhkf_symmetry.cpp) on the frames since its
+  // birth: one the features contradict as clearly as they contradicted the output is dropped, so
+  // that a seed from a few frames that was wrong does not hold up the next one.
+  for (int i = 0; i < n_; ++i) {
+    Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
+    if (!h.tentative) continue;
+    h.contra_llr = std::max(0.0, h.contra_llr + std::min(h.frame_llr, max_frame_llr));
+    h.frame_llr = 0.0;
   }
 }
 
@@ -70,7 +85,9 @@ void Mhkf::verifyChallengers(Status& st) {
   for (int i = 0; i < n_;) {
     const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
-    if (h.tentative && (h.rel_feature_ll < -2.0 * params_.verify_ll_margin || age_s > params_.verify_max_s)) {
+    if (h.tentative &&
+        (h.rel_feature_ll < -2.0 * params_.verify_ll_margin || age_s > params_.verify_max_s ||
+         h.contra_llr >= params_.feature_llr_nats || h.heading_ll <= -params_.heading_llr_nats)) {
       hyps_[static_cast<std::size_t>(i)] = hyps_[static_cast<std::size_t>(--n_)];
       ++diag_.rejected_challengers;
       continue;

@@ -52,6 +52,8 @@ struct Hypothesis {
       0.0;  ///< challenger: sum over features since birth of log l(this) - log l(incumbent), nats
   int feature_updates = 0;       ///< challenger: features scored since birth
   int feature_fits = 0;          ///< ... of which fitted it (inside the gate)
+  double contra_llr = 0.0;  ///< challenger: the feature test against it, as against the output (CUSUM), nats
+  double frame_llr = 0.0;   ///< (this frame's part of it, summed over its features)
   double heading_ll = 0.0;       ///< challenger: heading evidence since birth, sum of log multiplier, nats
   double rel_heading_ll =
       0.0;  ///< ... of which more than the incumbent's: sum of log m(this) - log m(incumbent)
@@ -183,6 +185,7 @@ class Mhkf {
   void protectIncumbent();
   void verifyChallengers(Status& st);
   void scoreChallengers(const std::array<double, kCapacity>& ll);
+  void testChallengers(double max_frame_llr);
   // features (mhkf_features.cpp)
   int updateOne(int i, const FieldFeature& f, Status& st, std::array<double, kCapacity>& ll);
   // seeding (mhkf_seed.cpp)
