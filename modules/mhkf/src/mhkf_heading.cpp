@@ -119,7 +119,8 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
     Eigen::RowVector3d j;
     m_twin = multiplier(twin, twin_cov, c, j);
   }
-  const double k = evidenceWeight(last_heading_us_);
+  const double evidence =
+      evidenceWeight(last_heading_us_);  // this frame's share of evidence (mhkf_symmetry.cpp)
   // Every hypothesis' prediction and multiplier first (the challengers' evidence is relative to the
   // incumbent's), then the weights and the EKF steps.
   std::array<double, kCapacity> pred{}, mult{};
@@ -137,8 +138,8 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
     hy.weight *= m;
     // A challenger's heading evidence against uniform and against the incumbent (verification).
     if (hy.tentative) {
-      hy.heading_ll += k * std::log(m);
-      hy.rel_heading_ll += k * (std::log(m) - std::log(m_inc));
+      hy.heading_ll += evidence * std::log(m);
+      hy.rel_heading_ll += evidence * (std::log(m) - std::log(m_inc));
     }
     if (!unimodal) continue;
     // EKF step on a confident, unimodal likelihood: z = mode, h(s) = centre-heading(s), H = dh/ds.
@@ -147,14 +148,14 @@ Status Mhkf::updateHeading(const HeadingLikelihood& h) {
     const double spread = std::max(static_cast<double>(top->spread_deg), params_.heading_min_spread_deg);
     const double rz = spread * spread + model_var;
     const double s = (j * hy.cov * j.transpose())(0, 0) + rz;
-    const Eigen::Vector3d kk = hy.cov * j.transpose() / s;
-    hy.mean += kk * nu;
-    const Eigen::Matrix3d ikh = Eigen::Matrix3d::Identity() - kk * j;
-    hy.cov = ikh * hy.cov * ikh.transpose() + rz * kk * kk.transpose();
+    const Eigen::Vector3d k = hy.cov * j.transpose() / s;
+    hy.mean += k * nu;
+    const Eigen::Matrix3d ikh = Eigen::Matrix3d::Identity() - k * j;
+    hy.cov = ikh * hy.cov * ikh.transpose() + rz * k * k.transpose();
     ++diag_.heading_ekf_updates;
   }
   normalise();
-  testHeading(inc, m_inc, m_twin, k, st);
+  testHeading(inc, m_inc, m_twin, evidence, st);
   st.flags |= condition().flags;
   return st;
 }

@@ -85,9 +85,13 @@ void Mhkf::verifyChallengers(Status& st) {
   for (int i = 0; i < n_;) {
     const Hypothesis& h = hyps_[static_cast<std::size_t>(i)];
     const double age_s = static_cast<double>(now_us_ - h.born_us) * 1e-6;
-    if (h.tentative &&
-        (h.rel_feature_ll < -2.0 * params_.verify_ll_margin || age_s > params_.verify_max_s ||
-         h.contra_llr >= params_.feature_llr_nats || h.heading_ll <= -params_.heading_llr_nats)) {
+    // (The challenger's own feature test drops it only while it has not shown that it fits: one that
+    // did may be right and still converging, its gate tighter than its error.)
+    const bool contradicted =
+        (h.contra_llr >= params_.feature_llr_nats && h.feature_fits < params_.verify_min_features) ||
+        h.heading_ll <= -params_.heading_llr_nats;
+    if (h.tentative && (h.rel_feature_ll < -2.0 * params_.verify_ll_margin || age_s > params_.verify_max_s ||
+                        contradicted)) {
       hyps_[static_cast<std::size_t>(i)] = hyps_[static_cast<std::size_t>(--n_)];
       ++diag_.rejected_challengers;
       continue;
