@@ -168,3 +168,30 @@ TEST(ParsersRefuse, AnImageWhoseHeaderClaimsAnotherSizeIsRefusedBeforeDecoding) 
   EXPECT_EQ(size->second, 240);
   EXPECT_FALSE(dataset::imageSizeFromHeader("BM not a known header").has_value());
 }
+
+TEST(ParsersRefuse, YamlTextThatHangsOpenCvIsRefusedBeforeItIsParsed) {
+  // The fuzz target dataset_yml found a 225-byte dataset.yml on which OpenCV 4.6's YAML reader loops
+  // forever: a sequence line "-" followed by non-ASCII bytes. Such bytes are refused outside quotes
+  // and comments; inside them they are fine.
+  const auto d = test::tempDir("hang");
+  std::ofstream(d / "dataset.yml") << "%YAML:1.0\n---\nna\n-" << std::string(85, '\xff')
+                                   << "--\nname: \"x\"\n";
+  try {
+    (void)dataset::loadDataset(d.string());
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset.yml:4: a non-ASCII byte outside a quoted string"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(d / "dataset.yml") << kYml << "# Zürich, 2° C\n";
+  std::ofstream(d / "ring_frames.csv") << "image,u0,v0,u1,v1,x,y,heading_deg\n";
+  std::ofstream(d / "frames.csv") << "image,u0,v0,u1,v1\n";
+  EXPECT_EQ(dataset::loadDataset(d.string()).name, "fixture");
+  std::string quoted = kYml;
+  quoted.replace(quoted.find("\"fixture\""), 9, "\"Zürich\"");
+  std::ofstream(d / "dataset.yml") << quoted;
+  EXPECT_EQ(dataset::loadDataset(d.string()).name, "Zürich");
+  std::ofstream(d / "dataset.yml") << kYml << "bad: \x01\n";
+  EXPECT_THROW((void)dataset::loadDataset(d.string()), InputError);
+}

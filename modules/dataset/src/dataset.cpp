@@ -231,6 +231,7 @@ Dataset parseDataset(const std::string& text, const std::string& dir) {
   Dataset ds;
   ds.root = dir;
   const std::string yml = (fs::path(dir) / "dataset.yml").string();
+  requireSafeYamlText(text, yml);
   cv::FileStorage f;
   try {
     f.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

@@ -143,6 +143,7 @@ Ring loadRing(const std::string& path) {
 }
 
 Ring parseRing(const std::string& text, const std::string& origin) {
+  requireSafeYamlText(text, origin);  // (JSON and XML too: a ring file is ASCII)
   cv::FileStorage fs;
   try {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
