@@ -174,7 +174,7 @@ int datasetYml(const std::uint8_t* data, std::size_t size) {
     require(c.width >= 2 && c.width <= 8192 && c.height >= 2 && c.height <= 8192);
     require(std::isfinite(c.fx) && c.fx > 0.0 && std::isfinite(c.fy) && c.fy > 0.0);
   } catch (const InputError& e) {
-    require(names(e, "/nonexistent-natlm-fuzz"));
+    require(!e.file().empty());  // dataset.yml, or a table it names (a table may be an absolute path)
   }
   return 0;
 }

@@ -23,8 +23,8 @@ int surveyDigest(const std::uint8_t* data, std::size_t size);
 /// A dataset table's text (dataset/csv.hpp). Property: parses or throws InputError naming the
 /// origin; every skipped row and every cell error names it too.
 int datasetCsv(const std::uint8_t* data, std::size_t size);
-/// dataset.yml's text (dataset::parseDataset over an empty folder). Property: loads with a
-/// plausible camera, or throws InputError naming dataset.yml.
+/// dataset.yml's text (dataset::parseDataset over a folder that does not exist). Property: loads
+/// with a plausible camera, or throws InputError naming a file (dataset.yml or a table it names).
 int datasetYml(const std::uint8_t* data, std::size_t size);
 /// A module config's text (Config::fromString), read as the horizon sampler's and the ring
 /// recorder's parameters. Property: reads, or throws ConfigError/InputError.
