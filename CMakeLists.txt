@@ -35,6 +35,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)  # natlm::Config
 find_package(fastcdr QUIET)
 find_package(fastrtps 2.9 QUIET)
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config ccache
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-      libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev
+      libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -7,7 +7,7 @@ if(NOT TARGET natlm_dds)
 endif()
 
 natlm_add_module(NAME runtime
-  SOURCES src/plugin_library.cpp src/host_config.cpp src/host.cpp
+  SOURCES src/plugin_library.cpp src/host_config.cpp src/host.cpp src/remap_check.cpp
   DEPS natlm::interfaces natlm::core natlm::dds ${CMAKE_DL_LIBS})
 target_compile_definitions(natlm_runtime PRIVATE BOOST_DLL_USE_STD_FS NATLM_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 install(FILES ${PROJECT_SOURCE_DIR}/cmake/NatlmPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/natlm)

@@ -33,3 +33,20 @@ if(TARGET natlm_plugin_ring_recorder)
   target_compile_definitions(test_recorder_plugins PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
   add_dependencies(test_recorder_plugins natlm_plugin_ring_recorder natlm_plugin_frame_recorder)
 endif()
+# Every shipped config against the code that reads it (needs every module that reads one).
+set(_config_readers natlm_heading natlm_horizon natlm_ring natlm_landmarks natlm_mhkf natlm_sim natlm_team natlm_demo)
+set(_all_readers ON)
+foreach(t ${_config_readers} natlm_plugin_heading natlm_plugin_ring_recorder natlm_plugin_frame_recorder
+          natlm_plugin_team_summary)
+  if(NOT TARGET ${t})
+    set(_all_readers OFF)
+  endif()
+endforeach()
+if(_all_readers)
+  natlm_add_test(NAME test_shipped_configs SOURCES test_shipped_configs.cpp
+                 DEPS natlm::runtime natlm::heading natlm::horizon natlm::ring natlm::landmarks natlm::mhkf
+                      natlm::sim natlm::team natlm::demo LABELS runtime unit)
+  target_compile_definitions(test_shipped_configs PRIVATE NATLM_PLUGIN_DIR="${NATLM_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(test_shipped_configs natlm_plugin_echo natlm_plugin_synthetic_heading natlm_plugin_heading
+                   natlm_plugin_ring_recorder natlm_plugin_frame_recorder natlm_plugin_team_summary)
+endif()

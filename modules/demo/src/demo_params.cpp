@@ -72,6 +72,7 @@ DemoParams DemoParams::load(const std::string& path) {
   const Config plots = c.section("plots");
   p.heatmap_robot = plots.integer("heatmap_robot", 1, 7);
   p.field_px_per_m = plots.number("field_px_per_m", 10.0, 400.0);
+  c.rejectUnknownKeys();
   return p;
 }
 

@@ -10,6 +10,19 @@
 #include "natlm/heading/position_matcher.hpp"
 
 namespace natlm::heading {
+namespace {
+
+RegionBinning::Params loadBinningParams(const Config* params) {
+  RegionBinning::Params p;
+  if (params && params->has("binning")) {
+    const Config c = params->section("binning");
+    p.regions = c.integer("regions", 2, 3600);
+    p.equal_threshold = static_cast<float>(c.number("equal_threshold", 0.0, 765.0));
+  }
+  return p;
+}
+
+}  // namespace
 
 PositionMatcher::Params loadDefaultParams(const Config* params) {
   HorizonMatcher::Params p;
@@ -73,22 +86,26 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     pm.keep_positions = c.integer("keep_positions", 0, 10000);
     pm.warped.scales = c.numbers("scales");
   }
+  if (params) {  // the whole of heading.yml is read: refuse what no estimator reads
+    (void)loadBinningParams(params);
+    params->rejectUnknownKeys();
+  }
   return pm;
 }
 
 std::vector<std::string> methodNames() { return {"binning", "xcorr", "default"}; }
 
 std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params) {
+  // Every method checks the whole file (each estimator's section, unknown keys).
   if (method == "binning") {
-    RegionBinning::Params p;
-    if (params && params->has("binning")) {
-      const Config c = params->section("binning");
-      p.regions = c.integer("regions", 2, 3600);
-      p.equal_threshold = static_cast<float>(c.number("equal_threshold", 0.0, 765.0));
-    }
+    const RegionBinning::Params p = loadBinningParams(params);
+    if (params) (void)loadDefaultParams(params);
     return std::make_unique<RegionBinning>(p);
   }
-  if (method == "xcorr") return std::make_unique<CrossCorrelation>(CrossCorrelation::Params{});
+  if (method == "xcorr") {
+    if (params) (void)loadDefaultParams(params);
+    return std::make_unique<CrossCorrelation>(CrossCorrelation::Params{});
+  }
   if (method == "default") return std::make_unique<PositionMatcher>(loadDefaultParams(params));
   throw std::invalid_argument("unknown heading method '" + std::string(method) +
                               "' (known: binning, xcorr, default)");

@@ -29,6 +29,7 @@ SamplerParams loadSamplerParams(const Config& c) {
     q.scan_step_px = o.number("scan_step_px", 0.5, 16.0);
     q.dilate_px = o.integer("dilate_px", 0, 100);
   }
+  c.rejectUnknownKeys();
   return p;
 }
 

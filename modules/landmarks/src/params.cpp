@@ -60,6 +60,7 @@ LandmarksParams loadParams(const Config& cfg) {
   p.map.fuse_radius_m = mp.number("fuse_radius_m", 0.0, 5.0);
   p.map.colour_threshold = mp.number("colour_threshold", 1.0, 765.0);
   p.map.min_support = mp.integer("min_support", 1, 1000);
+  cfg.rejectUnknownKeys();
   return p;
 }
 

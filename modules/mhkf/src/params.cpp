@@ -88,16 +88,20 @@ MhkfParams loadParams(const Config& cfg) {
   const std::string mode = su.string("mode");
   p.use_ring_distances = su.boolean("use_ring_distances");
   try {
+    // Both keys may be written; the one the mode does not use is still checked.
     if (mode == "constant") {
       p.surround = SurroundDistance::constant(su.number("distance_m", 0.5, 1000.0));
+      if (su.has("distances_m")) (void)su.numbers("distances_m");
     } else if (mode == "table") {
       p.surround = SurroundDistance::table(su.numbers("distances_m"));
+      if (su.has("distance_m")) (void)su.number("distance_m", 0.5, 1000.0);
     } else {
       throw ConfigError(cfg.origin() + ": surround.mode must be 'constant' or 'table', got '" + mode + "'");
     }
   } catch (const std::invalid_argument& e) {
     throw ConfigError(cfg.origin() + ": surround: " + e.what());
   }
+  cfg.rejectUnknownKeys();
   return p;
 }
 

@@ -17,6 +17,7 @@ FloorParams loadFloorParams(const Config& ring_cfg) {
   p.floor_gap_px = f.integer("floor_gap_px", 0, 100);
   p.floor_probe_px = f.integer("floor_probe_px", 1, 50);
   p.max_distance_m = f.number("max_distance_m", 1e-3, 1000.0);
+  f.rejectUnknownKeys();
   return p;
 }
 

@@ -13,6 +13,7 @@
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/ring/floor_params.hpp"
+#include "natlm/ring/ring_recorder.hpp"
 
 namespace natlm::ring::cli {
 namespace {
@@ -48,6 +49,7 @@ int ringDistances(const std::vector<std::string>& args) {
   const Config cfg = Config::load(config_dir + "/ring.yml");
   const double res = cfg.number("resolution_deg", 0.01, 10.0);
   FloorParams params = loadFloorParams(cfg);
+  (void)loadRecorderParams(cfg);  // the rest of ring.yml, so that an unknown key anywhere in it is refused
   const dataset::Dataset ds = dataset::loadDataset(dataset_dir);
   for (const auto& e : ds.row_errors) std::cerr << "warning: " << e << "\n";
   if (ds.ring_frames.empty())

@@ -8,6 +8,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/config.hpp"
+#include "natlm/ring/floor_params.hpp"
 
 namespace natlm::ring {
 namespace {
@@ -42,6 +43,8 @@ RecorderParams loadRecorderParams(const Config& c) {
   RecorderParams p;
   p.resolution_deg = c.number("resolution_deg", 0.01, 10.0);
   p.align = loadAlignParams(c);
+  if (c.has("floor")) (void)loadFloorParams(c);  // (ring distances' section: checked with the file)
+  c.rejectUnknownKeys();
   return p;
 }
 

@@ -201,6 +201,7 @@ AlignParams loadAlignParams(const Config& c) {
     p.gain_prior = a.number("gain_prior", 0.001, 5.0);
     p.offset_prior = a.number("offset_prior", 0.01, 255.0);
   }
+  a.rejectUnknownKeys();
   return p;
 }
 

@@ -1,17 +1,12 @@
 // HostConfig::load (host.hpp): the runtime config file.
 #include <filesystem>
+#include <optional>
 
 #include "natlm/core/config.hpp"
 #include "natlm/runtime/host.hpp"
 
 namespace natlm::runtime {
 namespace {
-
-std::string fieldOf(const cv::FileNode& item, const std::string& where, const char* key) {
-  const cv::FileNode v = item[key];
-  if (!v.isString()) throw ConfigError(where + "." + key + " missing or not a string");
-  return static_cast<std::string>(v);
-}
 
 std::filesystem::path relativeTo(const std::filesystem::path& base, const std::string& p) {
   const std::filesystem::path path(p);
@@ -25,50 +20,33 @@ HostConfig HostConfig::load(const std::string& path) {
   const auto base = std::filesystem::absolute(path).parent_path();
   HostConfig h;
   h.status_period_s = c.number("status_period_s", 0.05, 3600.0);
-  const cv::FileNode dirs = c.node()["plugin_dirs"];
-  if (dirs.empty() || !dirs.isSeq())
-    throw ConfigError(path + ": key 'plugin_dirs' missing or not a list (may be [])");
-  for (const auto& d : dirs) {
-    if (!d.isString()) throw ConfigError(path + ": plugin_dirs entries must be strings");
-    h.plugin_dirs.push_back(relativeTo(base, static_cast<std::string>(d)));
-  }
+  if (!c.has("plugin_dirs")) throw ConfigError(c.where("plugin_dirs") + " is missing (it may be [])");
+  for (const auto& d : c.strings("plugin_dirs")) h.plugin_dirs.push_back(relativeTo(base, d));
   const std::string bus = c.string("bus");
+  if (bus != "dds" && bus != "inprocess")
+    throw ConfigError(c.where("bus") + " must be 'dds' or 'inprocess', not '" + bus + "'");
+  // The dds sections are checked with bus: inprocess too (switching the bus is a one-word edit).
+  std::optional<dds::DdsBusOptions> local, team;
+  if (bus == "dds" || c.has("dds")) local = dds::DdsBusOptions::fromConfig(c.section("dds"), base.string());
+  if (c.has("team_dds")) team = dds::DdsBusOptions::fromConfig(c.section("team_dds"), base.string());
   if (bus == "dds") {
-    h.dds = dds::DdsBusOptions::fromConfig(c.section("dds"), base.string());
+    h.dds = local;
     h.verify = h.dds->verify;
-    if (c.has("team_dds")) h.team_dds = dds::DdsBusOptions::fromConfig(c.section("team_dds"), base.string());
-  } else if (bus != "inprocess") {
-    throw ConfigError(path + ": key 'bus' must be 'dds' or 'inprocess', not '" + bus + "'");
+    h.team_dds = team;
   }
-  const cv::FileNode mods = c.node()["modules"];
-  if (mods.empty() || !mods.isSeq()) throw ConfigError(path + ": key 'modules' missing or not a list");
-  int i = 0;
-  for (const auto& item : mods) {
-    const std::string where = path + ": modules[" + std::to_string(i++) + "]";
+  for (const Config& item : c.sections("modules")) {
     ModuleSpec m;
-    m.name = fieldOf(item, where, "name");
-    m.plugin = fieldOf(item, where, "plugin");
-    m.config = relativeTo(base, fieldOf(item, where, "config"));
-    const cv::FileNode rate = item["rate_hz"];
-    if (!rate.isReal() && !rate.isInt()) throw ConfigError(where + ".rate_hz missing or not a number");
-    m.rate_hz = static_cast<double>(rate);
-    if (!(m.rate_hz > 0.0 && m.rate_hz <= 10000.0))
-      throw ConfigError(where + ".rate_hz outside (0, 10000] Hz");
-    if (const cv::FileNode budget = item["budget_ms"]; !budget.empty()) {
-      if (!budget.isReal() && !budget.isInt()) throw ConfigError(where + ".budget_ms not a number");
-      m.budget_ms = static_cast<double>(budget);
-      if (!(m.budget_ms > 0.0 && m.budget_ms <= 1e6))
-        throw ConfigError(where + ".budget_ms outside (0, 1e6] ms");
-    }
-    const cv::FileNode remap = item["remap"];
-    if (!remap.empty()) {
-      if (!remap.isSeq()) throw ConfigError(where + ".remap must be a list of {from, to}");
-      for (const auto& r : remap)
-        m.remap[fieldOf(r, where + ".remap", "from")] = fieldOf(r, where + ".remap", "to");
-    }
+    m.name = item.string("name");
+    m.plugin = item.string("plugin");
+    m.config = relativeTo(base, item.string("config"));
+    m.rate_hz = item.number("rate_hz", 1e-6, 10000.0);
+    m.budget_ms = item.numberOr("budget_ms", 0.0, 1e-6, 1e6);
+    if (item.has("remap"))
+      for (const Config& r : item.sections("remap")) m.remap[r.string("from")] = r.string("to");
     h.modules.push_back(std::move(m));
   }
   if (h.modules.empty()) throw ConfigError(path + ": 'modules' is empty: nothing to run");
+  c.rejectUnknownKeys();
   return h;
 }
 

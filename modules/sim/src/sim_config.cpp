@@ -72,6 +72,7 @@ SimParams loadSimParams(const std::string& path) {
     p.detector.range_max_m = d.number("range_max_m", 0.0, 100.0);
     p.detector.false_rate = d.numberOr("false_rate", 0.0, 0.0, 10.0);
   }
+  cfg.rejectUnknownKeys();
   return p;
 }
 

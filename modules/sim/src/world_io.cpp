@@ -1,5 +1,6 @@
-// World files: YAML (OpenCV FileStorage) read with natlm::Config so that every error names the
+// World files: YAML read with natlm::Config so that every error names the
 // file and the key, e.g. "lab.yml: key 'objects.desk_1.height_m' is missing". Keys: docs/sim.md.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -34,12 +35,6 @@ Shape readShape(const Config& c, const std::string& item) {
     if (s == shapeName(sh)) return sh;
   throw ConfigError(c.origin() + ": key 'objects." + item + ".shape' = '" + s +
                     "' is not one of box, cylinder, desk, chair");
-}
-
-std::vector<std::string> keysOf(const Config& c) {
-  std::vector<std::string> keys;
-  for (const auto& k : c.node().keys()) keys.push_back(k);
-  return keys;
 }
 
 std::string col(const Colour& c) {
@@ -112,7 +107,7 @@ World loadWorld(const std::string& path) {
 
   if (cfg.has("segments")) {
     const Config segs = cfg.section("segments");
-    for (const std::string& key : keysOf(segs)) {
+    for (const std::string& key : segs.keys()) {
       const Config s = segs.section(key);
       WallSegment seg;
       seg.name = key;
@@ -128,7 +123,7 @@ World loadWorld(const std::string& path) {
   }
   if (cfg.has("objects")) {
     const Config objs = cfg.section("objects");
-    for (const std::string& key : keysOf(objs)) {
+    for (const std::string& key : objs.keys()) {
       const Config o = objs.section(key);
       StaticObject ob;
       ob.name = key;
@@ -154,6 +149,7 @@ World loadWorld(const std::string& path) {
   w.dynamic.people_min = d.integer("people_min", 0, 100);
   w.dynamic.people_max = d.integer("people_max", w.dynamic.people_min, 100);
   w.dynamic.people_band_m = d.number("people_band_m", 0.1, 20.0);
+  cfg.rejectUnknownKeys();
   return w;
 }
 

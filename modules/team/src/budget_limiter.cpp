@@ -28,6 +28,7 @@ BudgetParams BudgetParams::fromConfig(const Config& c) {
   if (p.max_payload_bytes < static_cast<int>(kTeamSummaryBytes))
     throw ConfigError(c.origin() + ": max_payload_bytes " + std::to_string(p.max_payload_bytes) +
                       " is below the team summary's encoded size of " + std::to_string(kTeamSummaryBytes) + " bytes");
+  c.rejectUnknownKeys();
   return p;
 }
 

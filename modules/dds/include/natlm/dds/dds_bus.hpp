@@ -12,7 +12,10 @@
 //
 // Network rule: construction fails if the participant would use Fast DDS's builtin transports
 // (multicast on every interface, the fallback of a missing or misspelled profile) unless the
-// options explicitly allow it.
+// options explicitly allow it, and if any of its transports could reach another host (a UDP or TCP
+// transport without an interface allowlist, or with a non-loopback address in it) unless the
+// options name its profile in allow_network_profile. Both are checked on the profile before the
+// participant exists and on the participant's own QoS after.
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -51,10 +54,13 @@ struct DdsBusOptions {
   VerifyContext verify;                    ///< receivers' checks (known senders, bins, ...)
   bool check_stamp_age = false;            ///< also reject stale / future stamps (system clock)
   bool allow_builtin_transports = false;   ///< leave loopback only if a user's config says so
+  /// The participant profile allowed to leave this host (a real team's robots); empty: none.
+  std::string allow_network_profile;
 
   /// From a `dds` config section: profile_files (list, relative to `base_dir`), participant_profile,
   /// domain_id, team, writer_profile, reader_profile, known_players (list), check_stamp_age,
-  /// allow_builtin_transports, optional `topics` map of {writer_profile, reader_profile}.
+  /// allow_builtin_transports, optional allow_network_profile, optional `topics` list of
+  /// {name, writer_profile, reader_profile}. Any other key is refused.
   static DdsBusOptions fromConfig(const Config& section, const std::string& base_dir);
   /// One profile file, a participant profile from it, a domain and the default topic QoS.
   static DdsBusOptions forProfile(const std::string& profile_file, const std::string& participant, int domain,
@@ -102,6 +108,9 @@ class DdsBus final : public Bus {
 
   [[nodiscard]] bool usesBuiltinTransports() const;
   [[nodiscard]] int domainId() const;
+  /// Incompatible QoS reported by Fast DDS so far (a remote endpoint on one of this bus's topics that
+  /// cannot match): each (topic, side, policy) once, as printed to stderr when it happened.
+  [[nodiscard]] std::vector<std::string> qosMismatches() const;
 
   struct Impl;
 

@@ -32,7 +32,9 @@ class Estimator {
 
 /// Names accepted by makeEstimator ("binning", "xcorr", "default", ...).
 std::vector<std::string> methodNames();
-/// Creates a method. `params` may be null (built-in defaults); unknown names throw.
+/// Creates a method. `params` may be null (built-in defaults), else it is the whole heading config
+/// (config/heading.yml): every method's section is checked and a key no method reads is refused
+/// (ConfigError). Unknown method names throw std::invalid_argument.
 std::unique_ptr<Estimator> makeEstimator(std::string_view method, const Config* params = nullptr);
 
 /// Every method's prepare() calls it first (ring.hpp).

@@ -55,7 +55,8 @@ ring::Ring warpRing(const ring::Ring& ring, double x_m, double y_m, double fallb
                     std::vector<float>& centre_deg);
 
 /// The "default" method's parameters from a heading config (config/heading.yml; null: built-in
-/// defaults), as makeEstimator("default", params) uses them. Throws ConfigError naming a bad key.
+/// defaults), as makeEstimator("default", params) uses them. Throws ConfigError naming a bad key,
+/// or a key of the file no estimator reads.
 PositionMatcher::Params loadDefaultParams(const Config* params);
 
 }  // namespace natlm::heading

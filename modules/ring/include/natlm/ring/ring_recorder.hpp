@@ -26,6 +26,8 @@ struct RecorderParams {
 };
 
 /// resolution_deg and align: from ring.yml (ConfigError names a bad key); the rest at its defaults.
+/// `ring_config` is the whole file: its floor section is checked too, and any key no ring loader
+/// reads is refused (Config::rejectUnknownKeys).
 RecorderParams loadRecorderParams(const Config& ring_config);
 
 /// An arc of the circle that no kept frame has seen: [from_deg, from_deg + width_deg), degrees
