@@ -1,13 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- natlm local profiles: one robot's modules talking to each other (heading -> filter).
-     Loaded by explicit path (DdsBusOptions::profile_files). Everything stays on this host:
-     shared memory, or UDPv4 restricted to 127.0.0.1 with unicast discovery; the builtin transports
-     (multicast on every interface) are off, and DdsBus refuses a participant that uses them.
+<!-- natlm local profiles: one robot's modules talking to each other (heading -> filter), and any
+     other program on this host that wants natlm's topics (docs/topics.md, "Connect your own
+     program"). Loaded by explicit path (DdsBusOptions::profile_files), or by a stock Fast DDS program
+     through FASTRTPS_DEFAULT_PROFILES_FILE (natlm_local is the default participant profile).
+     Everything stays on this host: shared memory, and UDPv4 restricted to 127.0.0.1 with unicast
+     discovery; the builtin transports (multicast on every interface) are off, and DdsBus refuses a
+     participant that uses them or a UDP transport without a loopback allowlist.
      Profiles:
-       natlm_local_shm / natlm_local_udp      participants (SHM only / UDP loopback only)
-       natlm_sensor_writer / _reader          natlm/heading: best effort, keep last 1, deadline 66 ms
-                                              (two frames at 30 Hz)
-       natlm_state_writer / _reader           natlm/pose: best effort, keep last 1, deadline 200 ms
+       natlm_local                            participant: SHM and UDP on 127.0.0.1 (the default)
+       natlm_local_shm / natlm_local_udp      participants: SHM only / UDP loopback only
+       natlm_sensor_writer / _reader          natlm/heading: writer reliable, keep last 1, deadline
+                                              66 ms (two frames at 30 Hz); reader best effort
+       natlm_state_writer / _reader           natlm/pose: the same, deadline 200 ms
        natlm_reliable_writer / _reader        logging and tests: reliable, keep last 1000 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -25,6 +29,34 @@
         <maxInitialPeersRange>32</maxInitialPeersRange>  <!-- participants per host reachable by initial peers -->
       </transport_descriptor>
     </transport_descriptors>
+
+    <!-- SHM for natlm's own processes and UDP on 127.0.0.1 for everyone else: a stock participant on
+         this host finds it through the initial peer 127.0.0.1 (or by loading this file), natlm's
+         own announcements reach the unicast discovery ports 7410 + 250 * domain + 2 * id of
+         participant ids 0..31 on 127.0.0.1. -->
+    <participant profile_name="natlm_local" is_default_profile="true">
+      <rtps>
+        <name>natlm_local</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>natlm_shm</transport_id>
+          <transport_id>natlm_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement>
+            <leaseDuration><sec>2</sec><nanosec>0</nanosec></leaseDuration>
+          </discovery_config>
+          <!-- unicast discovery over UDP on 127.0.0.1; data on every transport (SHM first on this host) -->
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
 
     <participant profile_name="natlm_local_shm">
       <rtps>
@@ -65,10 +97,15 @@
       </rtps>
     </participant>
 
+    <!-- Writers offer what any reader may ask: reliable (a best-effort reader matches too), keep
+         last 1 (the newest sample wins; write() never blocks), a finite deadline (a reader that asks
+         for one up to this period matches). Readers ask for the least they need: best effort, no
+         deadline (a stock writer, deadline infinite, matches); staleness is the receiver's measure
+         (stale_after_ms of the runtime config, TopicStats::deadline_missed). -->
     <data_writer profile_name="natlm_sensor_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>66000000</nanosec></period></deadline>
       </qos>
@@ -79,7 +116,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>66000000</nanosec></period></deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -87,7 +123,7 @@
     <data_writer profile_name="natlm_state_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
       </qos>
     </data_writer>
@@ -95,7 +131,6 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
       </qos>
     </data_reader>
 

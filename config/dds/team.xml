@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- natlm team profile: summaries and colour bands to teammates. Unicast to configured peers,
-     no multicast, best effort. The defaults stay on 127.0.0.1 (a simulated team on one host).
+     no multicast. The defaults stay on 127.0.0.1 (a simulated team on one host).
      For a real team, replace the addresses below by the robots' addresses, e.g. 10.0.<team>.<player>:
      one <locator> per teammate in initialPeersList, and this robot's own address in the
-     interfaceWhiteList and the unicast locator lists. -->
+     interfaceWhiteList and the unicast locator lists, and name natlm_team in the runtime config's
+     allow_network_profile (DdsBus refuses a non-loopback allowlist otherwise). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -38,9 +39,18 @@
       </rtps>
     </participant>
 
+    <!-- As the local profiles: the writer offers reliable, keep last 1 and a deadline of 20 s (two of
+         the summary's 10 s heartbeats; on-demand samples such as colour bands miss it without
+         effect), so best-effort and reliable readers, with or without a deadline up to 20 s, match;
+         natlm's reader asks for best effort and no deadline (a stock writer matches). With only
+         best-effort readers a reliable writer sends no heartbeats and gets no acknowledgments:
+         the traffic is the samples alone. -->
     <data_writer profile_name="natlm_team_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>20</sec><nanosec>0</nanosec></period></deadline>
+      </qos>
     </data_writer>
     <data_reader profile_name="natlm_team_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>

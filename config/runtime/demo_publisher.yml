@@ -8,11 +8,12 @@ plugin_dirs: []                 # searched first (relative to this file), then $
 bus: "dds"                        # dds - in-process + Fast DDS; inprocess - no DDS at all
 dds:
   profile_files: [ "../dds/local.xml" ]     # XML QoS profiles, loaded by explicit path
-  participant_profile: "natlm_local_udp"      # natlm_local_shm | natlm_local_udp (loopback only)
+  participant_profile: "natlm_local_udp"      # natlm_local (SHM + UDP 127.0.0.1) | natlm_local_shm | natlm_local_udp
   domain_id: 42                             # DDS domain, [0, 232]
   team: 0                                   # team key of this robot's samples, [0, 255]
   writer_profile: "natlm_sensor_writer"       # default data writer profile
   reader_profile: "natlm_sensor_reader"       # default data reader profile
+  stale_after_ms: 66                        # a topic without a new sample this long counts as stale (status "deadline"), ms; 0: off
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]    # players whose samples are accepted, each [0, 31]
   check_stamp_age: 0                        # 1 = reject stale / future stamps (same-host clocks only)
   allow_builtin_transports: 0               # 1 would let Fast DDS multicast on every interface

@@ -13,6 +13,7 @@ dds:
   team: 0
   writer_profile: natlm_sensor_writer
   reader_profile: natlm_sensor_reader
+  stale_after_ms: 66
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]
   check_stamp_age: false
   allow_builtin_transports: false

@@ -37,6 +37,7 @@ install(TARGETS natlm_dds_idl EXPORT natlmTargets ARCHIVE DESTINATION ${CMAKE_IN
 install(FILES ${gen_hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/natlm/dds/idl)
 
 natlm_add_module(NAME dds
-  SOURCES src/convert.cpp src/dds_channel.cpp src/dds_bus.cpp src/dds_options.cpp src/team_payload_link.cpp
+  SOURCES src/convert.cpp src/dds_channel.cpp src/dds_bus.cpp src/dds_options.cpp src/participant_guard.cpp src/qos_mismatch.cpp
+          src/team_payload_link.cpp
   DEPS natlm::interfaces natlm::core natlm::team natlm_dds_idl
   PRIVATE_DEPS fastrtps)

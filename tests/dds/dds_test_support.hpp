@@ -54,8 +54,8 @@ inline DdsBusOptions localOptions(const std::string& participant, int domain, bo
   o.profile_files = {std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
   o.participant_profile = participant;
   o.domain_id = domain;
-  o.default_qos = reliable ? TopicQos{"natlm_reliable_writer", "natlm_reliable_reader"}
-                           : TopicQos{"natlm_sensor_writer", "natlm_sensor_reader"};
+  o.default_qos = reliable ? TopicQos{"natlm_reliable_writer", "natlm_reliable_reader", 0.0}
+                           : TopicQos{"natlm_sensor_writer", "natlm_sensor_reader", 66.0};
   o.verify.known_players = 0x3Eu;  // players 1..5
   return o;
 }

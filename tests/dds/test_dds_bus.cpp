@@ -1,5 +1,6 @@
-// DdsBus in one process: profile handling, the loopback rule, verification and drop counting.
-// (Two-process exchange is in test_dds_processes.cpp.)
+// DdsBus in one process: profile handling, the loopback rule (builtin transports, UDP without a
+// loopback allowlist), QoS that other programs' endpoints match (and the mismatches that are
+// reported), verification and drop counting. (Two-process exchange is in test_dds_processes.cpp.)
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -7,11 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <thread>
 #include <vector>
 
 #include "dds_test_support.hpp"
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/drop_bus.hpp"
+#include "natlm/dds/team_payload_link.hpp"
 
 using namespace natlm;
 using namespace natlm::dds;
@@ -75,9 +78,76 @@ TEST(DdsBus, RefusesAProfileThatUsesTheBuiltinTransports) {
   std::filesystem::remove_all(dir);
 }
 
+namespace {
+
+/// A scratch profile file with `body` inside <profiles>; removed with the object.
+struct ScratchProfiles {
+  std::filesystem::path dir;
+  std::string file;
+  explicit ScratchProfiles(const std::string& body) {
+    dir = std::filesystem::temp_directory_path() /
+          ("natlm_dds_" + testName() + "_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    file = (dir / "profiles.xml").string();
+    std::ofstream(file) << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                        << "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\"><profiles>\n"
+                        << body << "\n</profiles></dds>\n";
+  }
+  ~ScratchProfiles() { std::filesystem::remove_all(dir); }
+};
+
+std::string errorOf(const DdsBusOptions& o) {
+  try {
+    DdsBus bus(o);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+}  // namespace
+
+TEST(DdsBus, RefusesAUdpTransportThatCouldLeaveThisHost) {
+  // useBuiltinTransports false is not enough: a UDPv4 transport without an interface allowlist binds
+  // (and sends discovery on) every interface, one whose allowlist names another address too.
+  const ScratchProfiles xml(R"(
+<transport_descriptors>
+  <transport_descriptor><transport_id>open_udp</transport_id><type>UDPv4</type></transport_descriptor>
+  <transport_descriptor><transport_id>lan_udp</transport_id><type>UDPv4</type>
+    <interfaceWhiteList><address>127.0.0.1</address><address>10.0.0.7</address></interfaceWhiteList>
+  </transport_descriptor>
+</transport_descriptors>
+<participant profile_name="natlm_test_open_udp"><rtps><useBuiltinTransports>false</useBuiltinTransports>
+  <userTransports><transport_id>open_udp</transport_id></userTransports></rtps></participant>
+<participant profile_name="natlm_test_lan_udp"><rtps><useBuiltinTransports>false</useBuiltinTransports>
+  <userTransports><transport_id>lan_udp</transport_id></userTransports></rtps></participant>)");
+  auto o = test::localOptions("natlm_test_open_udp", test::domainFor(testName()), false);
+  o.profile_files = {xml.file};
+  std::string e = errorOf(o);
+  EXPECT_NE(e.find("'natlm_test_open_udp'"), std::string::npos) << e;
+  EXPECT_NE(e.find("UDPv4 transport without an interface allowlist"), std::string::npos) << e;
+  o.allow_network_profile = "natlm_team";  // allowing another profile changes nothing
+  EXPECT_NE(errorOf(o).find("without an interface allowlist"), std::string::npos);
+  o.participant_profile = "natlm_test_lan_udp";
+  e = errorOf(o);
+  EXPECT_NE(e.find("'natlm_test_lan_udp'"), std::string::npos) << e;
+  EXPECT_NE(e.find("names '10.0.0.7', not a loopback address"), std::string::npos) << e;
+  // The team's byte channel obeys the same rule.
+  TeamPayloadLinkOptions t;
+  t.profile_files = {xml.file};
+  t.participant_profile = "natlm_test_open_udp";
+  t.domain_id = o.domain_id;
+  try {
+    TeamPayloadLink link(t);
+    FAIL() << "a UDP transport without an allowlist was accepted";
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find("'natlm_test_open_udp'"), std::string::npos) << err.what();
+  }
+}
+
 TEST(DdsBus, ProjectProfilesStayOffTheBuiltinTransports) {
   const int domain = test::domainFor(testName());
-  for (const char* profile : {"natlm_local_shm", "natlm_local_udp"}) {
+  for (const char* profile : {"natlm_local", "natlm_local_shm", "natlm_local_udp"}) {
     DdsBus bus(test::localOptions(profile, domain, false));
     EXPECT_FALSE(bus.usesBuiltinTransports()) << profile;
   }
@@ -86,6 +156,106 @@ TEST(DdsBus, ProjectProfilesStayOffTheBuiltinTransports) {
   team.default_qos = {"natlm_team_writer", "natlm_team_reader"};
   DdsBus bus(team);
   EXPECT_FALSE(bus.usesBuiltinTransports());
+}
+
+namespace {
+
+// Endpoints as another program would make them: Fast DDS's defaults but for the one policy named.
+const char* kStockEndpoints = R"(
+<data_writer profile_name="stock_writer"><qos><reliability><kind>BEST_EFFORT</kind></reliability></qos></data_writer>
+<data_reader profile_name="stock_reliable_reader"><qos><reliability><kind>RELIABLE</kind></reliability></qos></data_reader>
+<data_reader profile_name="stock_deadline_reader"><qos><deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline></qos></data_reader>)";
+
+/// tx writes on `topic` with `writer`, rx reads with `reader`: whether a sample crosses in 3 s.
+bool crosses(const std::string& topic, const std::string& writer, const std::string& reader,
+             const std::string& file, std::vector<std::string>* tx_mismatches = nullptr,
+             std::vector<std::string>* rx_mismatches = nullptr,
+             std::chrono::milliseconds match_timeout = 3000ms) {
+  const int domain = test::domainFor(testName());
+  auto to = test::localOptions("natlm_local_shm", domain, false);
+  to.profile_files.push_back(file);
+  to.default_qos = {writer, "natlm_sensor_reader"};
+  auto ro = to;
+  ro.default_qos = {"natlm_sensor_writer", reader};
+  DdsBus tx(to), rx(ro);
+  int got = 0;
+  rx.subscribe<HeadingLikelihood>(topic, [&](const HeadingLikelihood&) { ++got; });
+  tx.advertise(topic, "HeadingLikelihood");
+  const bool matched = tx.waitForMatch(topic, 1, match_timeout);
+  const auto end = std::chrono::steady_clock::now() + (matched ? 3000ms : 300ms);
+  for (int k = 0; got == 0 && std::chrono::steady_clock::now() < end; ++k) {
+    tx.publish(topic, test::makeSample(k));
+    rx.waitForData(20ms);
+    rx.poll();
+  }
+  if (tx_mismatches) *tx_mismatches = tx.qosMismatches();
+  if (rx_mismatches) *rx_mismatches = rx.qosMismatches();
+  return got > 0;
+}
+
+}  // namespace
+
+TEST(DdsBus, OtherProgramsEndpointsMatchBothWays) {
+  const ScratchProfiles xml(kStockEndpoints);
+  // natlm's writers offer reliable and a finite deadline: a reliable reader matches (before: best
+  // effort, Fast DDS policy 11, incompatible).
+  std::vector<std::string> txm, rxm;
+  EXPECT_TRUE(crosses("natlm/heading", "natlm_sensor_writer", "stock_reliable_reader", xml.file, &txm, &rxm));
+  EXPECT_TRUE(txm.empty() && rxm.empty());
+  // natlm's readers ask for no deadline: a writer that offers none (infinite) matches (before: a
+  // 66 ms deadline, policy 4).
+  EXPECT_TRUE(crosses("natlm/heading", "stock_writer", "natlm_sensor_reader", xml.file, &txm, &rxm));
+  EXPECT_TRUE(txm.empty() && rxm.empty());
+  // The pose and team profiles the same way.
+  EXPECT_TRUE(crosses("natlm/pose", "natlm_state_writer", "stock_reliable_reader", xml.file));
+  EXPECT_TRUE(crosses("natlm/pose", "stock_writer", "natlm_state_reader", xml.file));
+}
+
+TEST(DdsBus, AQosMismatchIsReportedOnceWithThePolicyAndTopic) {
+  // A reader asking for a 10 ms deadline cannot match a writer offering 66 ms: both sides say so.
+  const ScratchProfiles xml(kStockEndpoints);
+  std::vector<std::string> txm, rxm;
+  EXPECT_FALSE(
+      crosses("natlm/heading", "natlm_sensor_writer", "stock_deadline_reader", xml.file, &txm, &rxm, 1000ms));
+  ASSERT_EQ(txm.size(), 1u);
+  EXPECT_NE(txm[0].find("topic 'natlm/heading'"), std::string::npos) << txm[0];
+  EXPECT_NE(txm[0].find("DEADLINE (Fast DDS policy 4)"), std::string::npos) << txm[0];
+  EXPECT_NE(txm[0].find("a remote reader requests"), std::string::npos) << txm[0];
+  ASSERT_EQ(rxm.size(), 1u);
+  EXPECT_NE(rxm[0].find("this reader requests a DEADLINE"), std::string::npos) << rxm[0];
+  // A best-effort writer and a reliable reader: RELIABILITY (policy 11).
+  EXPECT_FALSE(
+      crosses("natlm/heading", "stock_writer", "stock_reliable_reader", xml.file, &txm, &rxm, 1000ms));
+  ASSERT_EQ(rxm.size(), 1u);
+  EXPECT_NE(rxm[0].find("RELIABILITY (Fast DDS policy 11)"), std::string::npos) << rxm[0];
+}
+
+TEST(DdsBus, StalenessIsTheReceiversMeasure) {
+  // No deadline on the reader: stale_after_ms counts the periods without a new sample instead.
+  const int domain = test::domainFor(testName());
+  const std::string topic = "natlm/test/stale/" + std::to_string(domain);
+  auto o = test::localOptions("natlm_local_shm", domain, false);
+  o.default_qos.stale_after_ms = 50.0;
+  DdsBus rx(o), tx(o);
+  int got = 0;
+  rx.subscribe<HeadingLikelihood>(topic, [&](const HeadingLikelihood&) { ++got; });
+  tx.advertise(topic, "HeadingLikelihood");
+  ASSERT_TRUE(tx.waitForMatch(topic, 1, 5000ms));
+  std::this_thread::sleep_for(120ms);
+  rx.poll();
+  EXPECT_EQ(rx.stats(topic).deadline_missed, 0u);  // nothing counts before the first sample
+  ASSERT_TRUE(pollUntil(rx, [&] {
+    if (got == 0) tx.publish(topic, test::makeSample(0));
+    return got > 0;
+  }));
+  EXPECT_EQ(rx.stats(topic).deadline_missed, 0u);
+  std::this_thread::sleep_for(230ms);  // four periods and a bit without a sample
+  rx.poll();
+  const auto missed = rx.stats(topic).deadline_missed;
+  EXPECT_GE(missed, 4u);
+  EXPECT_LE(missed, 6u);
+  rx.poll();
+  EXPECT_EQ(rx.stats(topic).deadline_missed, missed);  // each period once
 }
 
 TEST(DdsBus, MissingWriterProfileFailsNamingTopicAndProfile) {

@@ -94,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(Transports, TwoProcess, ::testing::Values("natlm_local_
 TEST(TwoProcessFaults, KilledPublisherMissesDeadlinesAndARestartRecovers) {
   const int domain = test::domainFor(testName());
   const std::string topic = "natlm/test/kill/" + std::to_string(domain);
-  DdsBus rx(test::localOptions("natlm_local_udp", domain, false));  // best effort, deadline 66 ms
+  DdsBus rx(test::localOptions("natlm_local_udp", domain, false));  // best effort, stale after 66 ms (counted here)
   int got = 0;
   rx.subscribe<HeadingLikelihood>(topic, [&](const HeadingLikelihood&) { ++got; });
   const std::vector<std::string> args{"natlm_local_udp", std::to_string(domain), topic, "0", "100", "forever"};

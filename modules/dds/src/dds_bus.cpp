@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include "dds_channel.hpp"
+#include "participant_guard.hpp"
 
 namespace natlm::dds {
 
@@ -22,6 +23,7 @@ struct DdsBus::Impl {
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   DataSignal signal;
+  QosMismatchLog mismatches;  // (before the channels: their listeners report into it)
   std::map<std::string, std::unique_ptr<Channel>, std::less<>> channels;
 
   ~Impl() {
@@ -45,7 +47,7 @@ struct DdsBus::Impl {
         throw std::logic_error("DDS topic '" + std::string(topic) + "' carries " + it->second->type + ", not " + std::string(type));
       return *it->second;
     }
-    auto ch = makeChannel(std::string(topic), std::string(type), signal);
+    auto ch = makeChannel(std::string(topic), std::string(type), signal, mismatches);
     if (!ch) throw std::invalid_argument("DDS topic '" + std::string(topic) + "': type " + std::string(type) + " cannot travel over DDS");
     fdds::TypeSupport ts = ch->makeTypeSupport();
     if (participant->find_type(ts.get_type_name()).empty() && ts.register_type(participant) != ReturnCode_t::RETCODE_OK)
@@ -66,7 +68,10 @@ struct DdsBus::Impl {
   }
   void ensureReader(Channel& ch) {
     if (ch.reader != nullptr) return;
-    const auto& profile = qosFor(ch.name).reader_profile;
+    const auto& qos = qosFor(ch.name);
+    const auto& profile = qos.reader_profile;
+    ch.stale_after = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double, std::milli>(qos.stale_after_ms));
     ch.reader = subscriber->create_datareader_with_profile(ch.topic, profile, &ch);
     if (ch.reader == nullptr)
       throw std::runtime_error("DDS: creating the reader of '" + ch.name + "' with profile '" + profile +
@@ -97,17 +102,15 @@ DdsBus::DdsBus(const DdsBusOptions& options) : impl_(std::make_unique<Impl>()) {
   fdds::DomainParticipantQos probe;
   if (factory->get_participant_qos_from_profile(options.participant_profile, probe) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("DDS: participant profile '" + options.participant_profile + "' not found in " + impl_->profileList());
-  if (probe.transport().use_builtin_transports && !options.allow_builtin_transports)
-    throw std::runtime_error("DDS: participant profile '" + options.participant_profile +
-                             "' would use the builtin transports (multicast on every interface); set "
-                             "useBuiltinTransports false, or allow_builtin_transports in the config");
+  const NetworkAllowance allow{options.allow_builtin_transports, options.allow_network_profile};
+  requireLoopbackOnly(probe, options.participant_profile, allow, "participant profile");
   impl_->participant = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(options.domain_id),
                                                                 options.participant_profile);
   if (impl_->participant == nullptr)
     throw std::runtime_error("DDS: creating participant with profile '" + options.participant_profile + "' on domain " +
                              std::to_string(options.domain_id) + " failed");
-  if (impl_->participant->get_qos().transport().use_builtin_transports && !options.allow_builtin_transports)
-    throw std::runtime_error("DDS: participant uses the builtin transports despite profile '" + options.participant_profile + "'");
+  // The participant's own QoS, as created (what it really uses, whatever the profile said).
+  requireLoopbackOnly(impl_->participant->get_qos(), options.participant_profile, allow, "participant");
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   if (impl_->publisher == nullptr) throw std::runtime_error("DDS: creating the publisher failed");
   impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -142,9 +145,7 @@ int DdsBus::poll() {
   for (auto& [name, ch] : impl_->channels) {
     if (ch->reader == nullptr) continue;
     n += ch->drain(own, impl_->options.verify, impl_->options.check_stamp_age);
-    fdds::RequestedDeadlineMissedStatus st;
-    if (ch->reader->get_requested_deadline_missed_status(st) == ReturnCode_t::RETCODE_OK)
-      ch->stats.deadline_missed = static_cast<std::uint64_t>(st.total_count);
+    ch->countStale(std::chrono::steady_clock::now());
   }
   return n;
 }
@@ -205,6 +206,8 @@ void DdsBus::publishIdl(std::string_view topic, const idl::HeadingLikelihood& s)
 void DdsBus::publishIdl(std::string_view topic, const idl::PoseHypotheses& s) { publishIdlImpl<PoseHypotheses>(*impl_, topic, s); }
 void DdsBus::publishIdl(std::string_view topic, const idl::TeamSummary& s) { publishIdlImpl<TeamSummary>(*impl_, topic, s); }
 void DdsBus::publishIdl(std::string_view topic, const idl::ColourBands& s) { publishIdlImpl<ColourBands>(*impl_, topic, s); }
+
+std::vector<std::string> DdsBus::qosMismatches() const { return impl_->mismatches.messages(); }
 
 bool DdsBus::usesBuiltinTransports() const { return impl_->participant->get_qos().transport().use_builtin_transports; }
 int DdsBus::domainId() const { return impl_->options.domain_id; }

@@ -55,6 +55,9 @@ class TypedChannel final : public Channel {
       stats.latency_last_us = now - static_cast<std::int64_t>(info.source_timestamp.to_ns() / 1000);
       if (stats.latency_last_us > stats.latency_max_us) stats.latency_max_us = stats.latency_last_us;
       ++stats.received;
+      last_rx = std::chrono::steady_clock::now();
+      any_rx = true;
+      stale_counted = 0;
       for (auto& cb : callbacks) {
         cb(&cpp_);
         ++delivered;
@@ -71,15 +74,21 @@ class TypedChannel final : public Channel {
 
 }  // namespace
 
-std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string& type, DataSignal& signal) {
+std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string& type, DataSignal& signal,
+                                     QosMismatchLog& mismatches) {
   if (type == RepresentationName<HeadingLikelihood>::value)
-    return std::make_unique<TypedChannel<HeadingLikelihood, idl::HeadingLikelihood, idl::HeadingLikelihoodPubSubType>>(topic, type, signal);
+    return std::make_unique<
+        TypedChannel<HeadingLikelihood, idl::HeadingLikelihood, idl::HeadingLikelihoodPubSubType>>(
+        topic, type, signal, mismatches);
   if (type == RepresentationName<PoseHypotheses>::value)
-    return std::make_unique<TypedChannel<PoseHypotheses, idl::PoseHypotheses, idl::PoseHypothesesPubSubType>>(topic, type, signal);
+    return std::make_unique<TypedChannel<PoseHypotheses, idl::PoseHypotheses, idl::PoseHypothesesPubSubType>>(
+        topic, type, signal, mismatches);
   if (type == RepresentationName<TeamSummary>::value)
-    return std::make_unique<TypedChannel<TeamSummary, idl::TeamSummary, idl::TeamSummaryPubSubType>>(topic, type, signal);
+    return std::make_unique<TypedChannel<TeamSummary, idl::TeamSummary, idl::TeamSummaryPubSubType>>(
+        topic, type, signal, mismatches);
   if (type == RepresentationName<ColourBands>::value)
-    return std::make_unique<TypedChannel<ColourBands, idl::ColourBands, idl::ColourBandsPubSubType>>(topic, type, signal);
+    return std::make_unique<TypedChannel<ColourBands, idl::ColourBands, idl::ColourBandsPubSubType>>(
+        topic, type, signal, mismatches);
   return nullptr;
 }
 

@@ -2,6 +2,7 @@
 // One natlm topic on Fast DDS: its Topic, DataWriter, DataReader, listeners and the preallocated
 // samples they convert through (private to modules/dds).
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <string>
@@ -16,6 +17,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "natlm/interfaces/bus.hpp"
+#include "qos_mismatch.hpp"
 
 namespace natlm::dds {
 
@@ -35,8 +37,8 @@ struct DataSignal {
 
 class Channel : public eprosima::fastdds::dds::DataWriterListener, public eprosima::fastdds::dds::DataReaderListener {
  public:
-  Channel(std::string topic_name, std::string type_name, DataSignal& signal)
-      : name(std::move(topic_name)), type(std::move(type_name)), signal_(signal) {}
+  Channel(std::string topic_name, std::string type_name, DataSignal& signal, QosMismatchLog& mismatches)
+      : name(std::move(topic_name)), type(std::move(type_name)), signal_(signal), mismatches_(mismatches) {}
   ~Channel() override = default;
 
   /// The generated TopicDataType of this channel's IDL type.
@@ -57,6 +59,15 @@ class Channel : public eprosima::fastdds::dds::DataWriterListener, public eprosi
     reader_matched.store(s.current_count);
   }
   void on_data_available(eprosima::fastdds::dds::DataReader*) override { signal_.notify(); }
+  void on_offered_incompatible_qos(eprosima::fastdds::dds::DataWriter*,
+                                   const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& s) override {
+    mismatches_.report(name, true, static_cast<int>(s.last_policy_id));
+  }
+  void on_requested_incompatible_qos(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override {
+    mismatches_.report(name, false, static_cast<int>(s.last_policy_id));
+  }
 
   std::string name;
   std::string type;
@@ -68,12 +79,29 @@ class Channel : public eprosima::fastdds::dds::DataWriterListener, public eprosi
   TopicStats stats;
   std::atomic<int> writer_matched{0};
   std::atomic<int> reader_matched{0};
+  // Staleness, the receiver's measure (TopicQos::stale_after_ms): periods since the last sample.
+  std::chrono::steady_clock::duration stale_after{};
+  std::chrono::steady_clock::time_point last_rx{};
+  bool any_rx = false;
+  std::uint64_t stale_counted = 0;  // periods of the current gap already counted
+
+  /// Counts the periods of `stale_after` that passed since the last sample (once each).
+  void countStale(std::chrono::steady_clock::time_point now) {
+    if (stale_after.count() <= 0 || !any_rx) return;
+    const auto periods = static_cast<std::uint64_t>((now - last_rx) / stale_after);
+    if (periods > stale_counted) {
+      stats.deadline_missed += periods - stale_counted;
+      stale_counted = periods;
+    }
+  }
 
  private:
   DataSignal& signal_;
+  QosMismatchLog& mismatches_;
 };
 
 /// Creates the channel for a C++ representation name; nullptr if DDS cannot carry it.
-std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string& type, DataSignal& signal);
+std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string& type, DataSignal& signal,
+                                     QosMismatchLog& mismatches);
 
 }  // namespace natlm::dds

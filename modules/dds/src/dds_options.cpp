@@ -17,6 +17,7 @@ DdsBusOptions DdsBusOptions::fromConfig(const Config& c, const std::string& base
   o.team = static_cast<std::uint8_t>(c.integer("team", 0, 255));
   o.default_qos.writer_profile = c.string("writer_profile");
   o.default_qos.reader_profile = c.string("reader_profile");
+  o.default_qos.stale_after_ms = c.numberOr("stale_after_ms", 0.0, 0.0, 3.6e6);
   o.verify.known_players = 0;
   for (double p : c.numbers("known_players")) {
     if (p < 0 || p > 31 || p != static_cast<double>(static_cast<int>(p)))
@@ -27,9 +28,11 @@ DdsBusOptions DdsBusOptions::fromConfig(const Config& c, const std::string& base
   o.allow_builtin_transports = c.boolean("allow_builtin_transports");
   o.allow_network_profile = c.stringOr("allow_network_profile", "");
   if (c.has("topics")) {
-    // A list of {name, writer_profile, reader_profile}: YAML keys here cannot hold '/'.
+    // A list of {name, writer_profile, reader_profile, stale_after_ms}: YAML keys here cannot hold '/'.
     for (const Config& t : c.sections("topics"))
-      o.topic_qos[t.string("name")] = TopicQos{t.string("writer_profile"), t.string("reader_profile")};
+      o.topic_qos[t.string("name")] =
+          TopicQos{t.string("writer_profile"), t.string("reader_profile"),
+                   t.numberOr("stale_after_ms", o.default_qos.stale_after_ms, 0.0, 3.6e6)};
   }
   c.rejectUnknownKeys();
   return o;

@@ -23,6 +23,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "natlm/dds/idl/TeamPayloadPubSubTypes.h"
+#include "participant_guard.hpp"
+#include "qos_mismatch.hpp"
 
 namespace natlm::dds {
 
@@ -41,6 +43,7 @@ struct TeamPayloadLink::Impl final : public fdds::DataWriterListener, public fdd
   std::mutex mutex;
   std::condition_variable cv;
   bool ready = false;
+  QosMismatchLog mismatches;
 
   ~Impl() override {
     if (participant != nullptr) {
@@ -53,6 +56,13 @@ struct TeamPayloadLink::Impl final : public fdds::DataWriterListener, public fdd
   }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
     reader_matched.store(s.current_count);
+  }
+  void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override {
+    mismatches.report(options.topic, true, static_cast<int>(s.last_policy_id));
+  }
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus& s) override {
+    mismatches.report(options.topic, false, static_cast<int>(s.last_policy_id));
   }
   void on_data_available(fdds::DataReader*) override {
     {
@@ -83,16 +93,14 @@ TeamPayloadLink::TeamPayloadLink(const TeamPayloadLinkOptions& o) : impl_(std::m
   fdds::DomainParticipantQos probe;
   if (factory->get_participant_qos_from_profile(o.participant_profile, probe) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("DDS: participant profile '" + o.participant_profile + "' not found in " + m.files());
-  if (probe.transport().use_builtin_transports && !o.allow_builtin_transports)
-    throw std::runtime_error("DDS: participant profile '" + o.participant_profile +
-                             "' would use the builtin transports (multicast on every interface)");
+  const NetworkAllowance allow{o.allow_builtin_transports, o.allow_network_profile};
+  requireLoopbackOnly(probe, o.participant_profile, allow, "participant profile");
   m.participant = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(o.domain_id),
                                                            o.participant_profile);
   if (m.participant == nullptr)
     throw std::runtime_error("DDS: creating participant '" + o.participant_profile + "' on domain " +
                              std::to_string(o.domain_id) + " failed");
-  if (m.participant->get_qos().transport().use_builtin_transports && !o.allow_builtin_transports)
-    throw std::runtime_error("DDS: participant uses the builtin transports despite profile '" + o.participant_profile + "'");
+  requireLoopbackOnly(m.participant->get_qos(), o.participant_profile, allow, "participant");
   fdds::TypeSupport ts(new idl::TeamPayloadPubSubType());
   if (ts.register_type(m.participant) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("DDS: registering type " + ts.get_type_name() + " failed");
@@ -172,6 +180,7 @@ bool TeamPayloadLink::waitForMatch(int count, std::chrono::milliseconds timeout)
 int TeamPayloadLink::matchedReaders() const { return impl_->writer_matched.load(); }
 int TeamPayloadLink::matchedWriters() const { return impl_->reader_matched.load(); }
 const TeamPayloadStats& TeamPayloadLink::stats() const { return impl_->stats; }
+std::vector<std::string> TeamPayloadLink::qosMismatches() const { return impl_->mismatches.messages(); }
 bool TeamPayloadLink::usesBuiltinTransports() const {
   return impl_->participant->get_qos().transport().use_builtin_transports;
 }

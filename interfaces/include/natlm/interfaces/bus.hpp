@@ -27,7 +27,8 @@ struct TopicStats {
   std::uint64_t received = 0;         ///< samples delivered to callbacks (after verification)
   std::uint64_t dropped_invalid = 0;  ///< samples that failed verify() or could not be converted
   std::uint64_t dropped_injected = 0; ///< samples dropped on purpose by a fault-injection decorator
-  std::uint64_t deadline_missed = 0;  ///< reader deadline misses (DDS only)
+  std::uint64_t deadline_missed = 0;  ///< periods of the topic's staleness limit without a new sample,
+                                      ///< counted by the receiver (DDS only: TopicQos::stale_after_ms)
   std::int64_t latency_last_us = 0;   ///< source timestamp to delivery of the last sample (DDS only)
   std::int64_t latency_max_us = 0;    ///< largest latency since the last resetLatency() (DDS only)
 };

@@ -38,18 +38,22 @@ class ColourBands;
 
 namespace natlm::dds {
 
-/// Data writer / reader profile names of one topic (XML profile_name attributes).
+/// Data writer / reader profile names of one topic (XML profile_name attributes), and how stale the
+/// topic may get. Readers ask for no deadline (a writer that offers none still matches): staleness is
+/// the receiver's measure, TopicStats::deadline_missed counting each `stale_after_ms` without a new
+/// sample once one arrived (0: not counted).
 struct TopicQos {
   std::string writer_profile;
   std::string reader_profile;
+  double stale_after_ms = 0.0;
 };
 
 struct DdsBusOptions {
   std::vector<std::string> profile_files;  ///< XML profile files, loaded in order
-  std::string participant_profile = "natlm_local_shm";
+  std::string participant_profile = "natlm_local";
   int domain_id = 0;                       ///< 0..232
   std::uint8_t team = 0;                   ///< team key written into samples that lack one
-  TopicQos default_qos{"natlm_sensor_writer", "natlm_sensor_reader"};
+  TopicQos default_qos{"natlm_sensor_writer", "natlm_sensor_reader", 66.0};  ///< two frames at 30 Hz
   std::map<std::string, TopicQos, std::less<>> topic_qos;  ///< per-topic overrides
   VerifyContext verify;                    ///< receivers' checks (known senders, bins, ...)
   bool check_stamp_age = false;            ///< also reject stale / future stamps (system clock)
@@ -58,9 +62,10 @@ struct DdsBusOptions {
   std::string allow_network_profile;
 
   /// From a `dds` config section: profile_files (list, relative to `base_dir`), participant_profile,
-  /// domain_id, team, writer_profile, reader_profile, known_players (list), check_stamp_age,
-  /// allow_builtin_transports, optional allow_network_profile, optional `topics` list of
-  /// {name, writer_profile, reader_profile}. Any other key is refused.
+  /// domain_id, team, writer_profile, reader_profile, optional stale_after_ms (default 0), known_players
+  /// (list), check_stamp_age, allow_builtin_transports, optional allow_network_profile, optional
+  /// `topics` list of {name, writer_profile, reader_profile, optional stale_after_ms}. Any other key
+  /// is refused.
   static DdsBusOptions fromConfig(const Config& section, const std::string& base_dir);
   /// One profile file, a participant profile from it, a domain and the default topic QoS.
   static DdsBusOptions forProfile(const std::string& profile_file, const std::string& participant, int domain,

@@ -2,7 +2,8 @@
 // TeamPayloadLink: one team topic of raw byte payloads (interfaces' representations do not have
 // them: the codec is the contract, e.g. survey_codec.hpp) over its own Fast DDS participant.
 // Profiles are loaded by explicit path and chosen by name, as DdsBus does; construction fails if
-// the participant would use Fast DDS's builtin (multicast, every interface) transports.
+// the participant would use Fast DDS's builtin (multicast, every interface) transports or a transport
+// that could reach another host (participant_guard.hpp, as DdsBus).
 // Fast DDS headers stay in the .cpp (fastdds-notes.md: compile time).
 //
 // Receiving: poll() takes every waiting sample on the caller's thread and hands its bytes to the
@@ -27,6 +28,7 @@ struct TeamPayloadLinkOptions {
   std::string topic = "natlm/team/survey";
   std::string writer_profile = "natlm_team_writer", reader_profile = "natlm_team_reader";
   bool allow_builtin_transports = false;
+  std::string allow_network_profile;  ///< the participant profile allowed off loopback; empty: none
 };
 
 struct TeamPayloadStats {
@@ -57,6 +59,8 @@ class TeamPayloadLink {
   [[nodiscard]] int matchedWriters() const;
   [[nodiscard]] const TeamPayloadStats& stats() const;
   [[nodiscard]] bool usesBuiltinTransports() const;
+  /// Incompatible QoS reported so far (DdsBus::qosMismatches).
+  [[nodiscard]] std::vector<std::string> qosMismatches() const;
 
   struct Impl;
 
