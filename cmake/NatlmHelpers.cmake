@@ -66,7 +66,8 @@ function(natlm_install_package)
       COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/natlmConfig.cmake ${PROJECT_BINARY_DIR}/natlmConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/natlm)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/natlm/config)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/natlm/config
+          COMPONENT natlm_config)
 endfunction()
 
 # natlm_add_cli(NAME <m> SOURCES ... DEPS ...): the module's natlm subcommands, as an OBJECT library

@@ -35,6 +35,8 @@ target_include_directories(natlm_dds_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_r
 target_link_libraries(natlm_dds_idl PUBLIC fastcdr fastrtps)
 install(TARGETS natlm_dds_idl EXPORT natlmTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${gen_hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/natlm/dds/idl)
+# Every IDL a program needs to speak natlm's topics, beside the representations' (share/natlm/idl).
+install(FILES idl/TeamPayload.idl DESTINATION ${CMAKE_INSTALL_DATADIR}/natlm/idl COMPONENT natlm_idl)
 
 natlm_add_module(NAME dds
   SOURCES src/convert.cpp src/dds_channel.cpp src/dds_bus.cpp src/dds_options.cpp src/participant_guard.cpp src/qos_mismatch.cpp
