@@ -25,3 +25,8 @@ add_dependencies(test_stock_interop natlm natlm_plugin_synthetic_heading natlm_p
 gtest_discover_tests(test_stock_interop DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS interop FIXTURES_REQUIRED natlm_stock_programs
                                 RESOURCE_LOCK natlm_stock_work)
+add_test(NAME interop.default_participant_finds_natlm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_participant_test.sh $<TARGET_FILE:natlm> ${_work}/build
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(interop.default_participant_finds_natlm PROPERTIES LABELS interop SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED natlm_stock_programs RESOURCE_LOCK natlm_stock_work TIMEOUT 60)

@@ -76,6 +76,22 @@ for t in HeadingLikelihood TeamSummary; do
             std::fflush(stdout);" "$fresh/${t}Subscriber.cxx"
       ;;
   esac
+  if [ $t = HeadingLikelihood ]; then
+    # A second subscriber that keeps Fast DDS's default participant (builtin transports, multicast
+    # discovery): only the domain and the topic changed. Run in a network namespace of its own by
+    # default_participant_test.sh: natlm_local's unicast announcements alone must find it.
+    f=$fresh/${t}SubscriberDefault.cxx
+    cp "$fresh/${t}Subscriber.cxx" "$f"
+    replace "DomainParticipantFactory::get_instance()->load_XML_profiles_file(\"$profile\");
+    participant_ = DomainParticipantFactory::get_instance()->create_participant_with_profile(
+        std::atoi(std::getenv(\"NATLM_INTEROP_DOMAIN\")), \"natlm_local\");" \
+      'participant_ = DomainParticipantFactory::get_instance()->create_participant(
+        std::atoi(std::getenv("NATLM_INTEROP_DOMAIN")), pqos);' "$f"
+    cat >>"$fresh/CMakeLists.txt" <<EOF2
+add_executable(${t}Default ${t}PubSubTypes.cxx ${t}Publisher.cxx ${t}SubscriberDefault.cxx ${t}PubSubMain.cxx)
+target_link_libraries(${t}Default fastcdr fastrtps ${t}_lib)
+EOF2
+  fi
   # Only what changed is copied over: make rebuilds nothing when the IDL and the docs' lines did not.
   for f in "$fresh"/*; do
     cmp -s "$f" "$src/$(basename "$f")" || cp "$f" "$src/"
