@@ -42,9 +42,7 @@
     <!-- As the local profiles: the writer offers reliable, keep last 1 and a deadline of 20 s (two of
          the summary's 10 s heartbeats; on-demand samples such as colour bands miss it without
          effect), so best-effort and reliable readers, with or without a deadline up to 20 s, match;
-         natlm's reader asks for best effort and no deadline (a stock writer matches). With only
-         best-effort readers a reliable writer sends no heartbeats and gets no acknowledgments:
-         the traffic is the samples alone. -->
+         natlm's reader asks for best effort and no deadline (a stock writer matches). -->
     <data_writer profile_name="natlm_team_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
