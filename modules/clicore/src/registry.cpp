@@ -8,8 +8,8 @@ std::vector<Command>& table() {
 }
 }  // namespace
 
-bool registerCommand(const char* name, const char* summary, Handler handler) {
-  table().push_back({name, summary, handler});
+bool registerCommand(const char* name, const char* summary, Handler handler, bool hidden) {
+  table().push_back({name, summary, handler, hidden});
   return true;
 }
 

@@ -243,4 +243,5 @@ int demoMain(const std::vector<std::string>& args) {
 
 NATLM_REGISTER_COMMAND("demo", "Simulated match: one process per robot over Fast DDS on loopback, with figures and plots",
                        natlm::demo::demoMain);
-NATLM_REGISTER_COMMAND("demo robot", "One robot of natlm demo (started by natlm demo)", natlm::demo::demoRobot);
+NATLM_REGISTER_INTERNAL_COMMAND("demo robot", "One robot of natlm demo (started by natlm demo)",
+                                natlm::demo::demoRobot);
