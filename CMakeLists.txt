@@ -16,6 +16,13 @@ option(NATLM_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(NATLM_WERROR "Treat warnings as errors" OFF)
 option(NATLM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NATLM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(BUILD_SHARED_LIBS "Build natlm's module libraries as shared libraries (default: static)" OFF)
+
+# Release: programs, shared libraries and plugins linked without their symbol tables (no debug
+# information is built at all; the dynamic symbols a plugin exports stay).
+foreach(kind EXE SHARED MODULE)
+  set(CMAKE_${kind}_LINKER_FLAGS_RELEASE "${CMAKE_${kind}_LINKER_FLAGS_RELEASE} -s")
+endforeach()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -27,6 +34,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 include(GNUInstallDirs)
+# Installed programs and libraries find natlm's shared libraries in <prefix>/<libdir> wherever the
+# prefix is (the plugins, one folder deeper, set theirs in NatlmPlugin.cmake).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(NatlmHelpers)
 include(NatlmPlugin)

@@ -1,6 +1,12 @@
 # Shared build settings for every natlm target.
 set(NATLM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+# GCC 12 at -O3 (Release) reports std::string concatenations as overlapping memcpy (-Wrestrict,
+# GCC bug 105329, fixed in 13): a false positive in libstdc++'s inlined code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND NATLM_WARNINGS -Wno-restrict)
+endif()
 
 function(natlm_target_settings target)
   target_compile_options(${target} PRIVATE ${NATLM_WARNINGS})

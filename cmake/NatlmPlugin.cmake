@@ -10,7 +10,8 @@ function(natlm_add_plugin)
   set(t natlm_plugin_${A_NAME})
   add_library(${t} MODULE ${A_SOURCES})
   set_target_properties(${t} PROPERTIES OUTPUT_NAME natlm_plugin_${A_NAME}
-                                        LIBRARY_OUTPUT_DIRECTORY ${NATLM_PLUGIN_OUTPUT_DIR})
+                                        LIBRARY_OUTPUT_DIRECTORY ${NATLM_PLUGIN_OUTPUT_DIR}
+                                        INSTALL_RPATH "$ORIGIN/../..")  # <libdir>/natlm/plugins -> <libdir>
   target_compile_definitions(${t} PRIVATE NATLM_BUILDING_PLUGIN BOOST_DLL_USE_STD_FS ${A_DEFINITIONS})
   target_link_libraries(${t} PRIVATE natlm::interfaces natlm::core ${A_DEPS})
   natlm_target_settings(${t})

@@ -2,5 +2,4 @@
 add_library(natlm_cli_core STATIC src/registry.cpp src/progress.cpp src/config_dir.cpp)
 target_include_directories(natlm_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(natlm_cli_core PUBLIC Boost::program_options natlm::core)
-target_compile_definitions(natlm_cli_core PRIVATE NATLM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 natlm_target_settings(natlm_cli_core)

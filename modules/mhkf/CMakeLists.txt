@@ -14,7 +14,13 @@ if(TARGET natlm_horizon AND TARGET natlm_ring AND TARGET natlm_heading)
   set(mhkf_have_vision ON)
 endif()
 natlm_add_cli(NAME mhkf SOURCES ${mhkf_cli_sources} DEPS ${mhkf_cli_deps})
-target_compile_definitions(natlm_mhkf_cli PRIVATE NATLM_MHKF_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/mhkf.yml")
+# natlm track's default --config (after $NATLM_CONFIG_DIR): mhkf.yml in natlm::defaultConfigDir(),
+# the installed share/natlm/config for an installed natlm (natlm/core/install_dirs.hpp, included
+# here for the expression).
+target_compile_definitions(natlm_mhkf_cli PRIVATE
+  "NATLM_MHKF_DEFAULT_CONFIG=(natlm::defaultConfigDir() + \"/mhkf.yml\")")
+target_compile_options(natlm_mhkf_cli PRIVATE
+  -include ${PROJECT_SOURCE_DIR}/modules/core/include/natlm/core/install_dirs.hpp)
 if(mhkf_have_vision)
   target_compile_definitions(natlm_mhkf_cli PRIVATE NATLM_MHKF_HAVE_VISION=1)
 endif()

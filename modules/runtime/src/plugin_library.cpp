@@ -1,11 +1,14 @@
 // Plugin loading with Boost.DLL (plugin_library.hpp).
 #include "natlm/runtime/plugin_library.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+
+#include "natlm/core/install_dirs.hpp"
 
 namespace natlm::runtime {
 
@@ -75,6 +78,11 @@ std::vector<std::filesystem::path> defaultPluginDirs() {
     if (std::string(NATLM_INSTALL_LIBDIR) != "lib")  // an install tree, e.g. lib/x86_64-linux-gnu
       dirs.push_back((prefix / NATLM_INSTALL_LIBDIR / "natlm" / "plugins").lexically_normal());
 #endif
+  }
+  // The installed natlm's: a firmware built against it (find_package), or natlm's configured prefix.
+  for (const auto& d : installedPluginDirs()) {
+    const std::filesystem::path p(d);
+    if (std::find(dirs.begin(), dirs.end(), p) == dirs.end()) dirs.push_back(p);
   }
   return dirs;
 }

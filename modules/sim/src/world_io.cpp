@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "natlm/core/config.hpp"
+#include "natlm/core/install_dirs.hpp"
 #include "natlm/sim/world.hpp"
 
 namespace natlm::sim {
@@ -208,10 +209,7 @@ void saveWorld(const World& w, const std::string& path) {
   if (!out) throw ConfigError(path + ": write failed");
 }
 
-std::string defaultConfigDir() {
-  if (const char* env = std::getenv("NATLM_CONFIG_DIR"); env && *env) return env;
-  return NATLM_SIM_SOURCE_CONFIG_DIR;
-}
+std::string defaultConfigDir() { return natlm::defaultConfigDir(); }
 
 World presetWorld(const std::string& name, const std::string& config_dir) {
   namespace fs = std::filesystem;

@@ -4,5 +4,6 @@ project(natlm_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(natlm 0.2 REQUIRED)
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE natlm::heading natlm::horizon natlm::ring natlm::dataset natlm::core)
+target_link_libraries(consumer PRIVATE natlm::heading natlm::horizon natlm::ring natlm::dataset natlm::runtime
+                                       natlm::core)
 target_compile_definitions(consumer PRIVATE NATLM_CONFIG_DIR="${natlm_CONFIG_DIR}")

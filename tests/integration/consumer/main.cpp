@@ -1,5 +1,7 @@
-// Links the installed libraries, reads the installed config, calibrates and records as a firmware
-// does on the robot, and runs the default estimator once.
+// Links the installed libraries, finds the installed config and plugins by default (no environment
+// variable, no path compiled in by this project: natlm::defaultConfigDir() and
+// runtime::defaultPluginDirs()), calibrates and records as a firmware does on the robot, runs the
+// default estimator once and loads a plugin by name.
 #include <unistd.h>
 #include <cstdio>
 #include <filesystem>
@@ -8,15 +10,36 @@
 #include <vector>
 
 #include "natlm/core/config.hpp"
+#include "natlm/core/install_dirs.hpp"
 #include "natlm/dataset/dataset_writer.hpp"
 #include "natlm/heading/estimator.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/ring/ring_recorder.hpp"
+#include "natlm/runtime/plugin_library.hpp"
 
 int main() {
-  const auto cfg = natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/heading.yml");
-  const auto hp =
-      natlm::horizon::loadSamplerParams(natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/horizon.yml"));
+  // The config folder natlm finds by itself is the installed package's (NATLM_CONFIG_DIR here is
+  // what find_package(natlm) said, only to compare).
+  const std::string config_dir = natlm::defaultConfigDir();
+  if (std::filesystem::weakly_canonical(config_dir) != std::filesystem::weakly_canonical(NATLM_CONFIG_DIR)) {
+    std::printf("consumer: natlm::defaultConfigDir() is %s, not the installed %s\n", config_dir.c_str(),
+                NATLM_CONFIG_DIR);
+    return 1;
+  }
+  std::printf("consumer: config from %s\n", config_dir.c_str());
+  // A plugin by name, from the default places only.
+  {
+    auto echo = natlm::runtime::createModule("echo", natlm::runtime::defaultPluginDirs(),
+                                             natlm::Config::fromString("max_age_ms: 500\n", "echo.yml"));
+    if (!echo.module || echo.module->info().name != "echo") {
+      std::printf("consumer: the echo plugin did not load\n");
+      return 1;
+    }
+    std::printf("consumer: plugin %s loaded from %s\n", echo.module->info().name.c_str(),
+                echo.library ? echo.library->path().string().c_str() : "(static)");
+  }
+  const auto cfg = natlm::Config::load(config_dir + "/heading.yml");
+  const auto hp = natlm::horizon::loadSamplerParams(natlm::Config::load(config_dir + "/horizon.yml"));
   natlm::ring::Ring ring;
   ring.bins = 360;
   ring.resolution_deg = 1.0;
@@ -42,7 +65,7 @@ int main() {
     }
   }
   natlm::ring::RingRecorder recorder(
-      natlm::ring::loadRecorderParams(natlm::Config::load(std::string(NATLM_CONFIG_DIR) + "/ring.yml")));
+      natlm::ring::loadRecorderParams(natlm::Config::load(config_dir + "/ring.yml")));
   for (const auto& [scan, heading] : {std::pair{&a, 0.0}, std::pair{&b, 40.0}})
     if (const std::string why = recorder.add(*scan, heading); !why.empty()) {
       std::printf("consumer: calibration frame refused: %s\n", why.c_str());

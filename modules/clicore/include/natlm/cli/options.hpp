@@ -56,7 +56,7 @@ inline std::optional<int> parseOptions(const std::vector<std::string>& args, po:
 }  // namespace natlm::cli
 
 namespace natlm::cli {
-/// The folder holding natlm's config files: $NATLM_CONFIG_DIR, else <prefix>/share/natlm/config next
-/// to the installed binary, else the source tree's config/ (a build tree).
+/// The folder holding natlm's config files: natlm::defaultConfigDir() (natlm/core/install_dirs.hpp:
+/// $NATLM_CONFIG_DIR, the installed share/natlm/config, the source tree's config/ in a build tree).
 std::string defaultConfigDir();
 }  // namespace natlm::cli

@@ -57,7 +57,9 @@ struct LoadedModule {
 std::filesystem::path findPlugin(const std::string& name_or_path, const std::vector<std::filesystem::path>& dirs);
 
 /// Where plugins are looked for by default: $NATLM_PLUGIN_PATH (':'-separated), then
-/// <dir of the executable>/../lib/natlm/plugins (build tree and install tree alike).
+/// <dir of the executable>/../lib/natlm/plugins (build tree and install tree alike), then the
+/// installed natlm's <prefix>/<libdir>/natlm/plugins (natlm::installedPluginDirs: the package a
+/// firmware was built against with find_package, then the prefix natlm was configured with).
 std::vector<std::filesystem::path> defaultPluginDirs();
 
 /// Creates a module from a statically linked entry (staticModules()) or, failing that, a plugin.

@@ -104,7 +104,7 @@ void saveWorld(const World& world, const std::string& path);
 /// unknown name, listing the known ones.
 World presetWorld(const std::string& name, const std::string& config_dir);
 World presetWorld(const std::string& name);  ///< with defaultConfigDir()
-/// $NATLM_CONFIG_DIR if set, else the source tree's config/ folder.
+/// natlm::defaultConfigDir() (natlm/core/install_dirs.hpp).
 std::string defaultConfigDir();
 
 /// Clutter levels of the random world generator.
