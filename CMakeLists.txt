@@ -16,6 +16,13 @@ option(NATLM_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(NATLM_WERROR "Treat warnings as errors" OFF)
 option(NATLM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NATLM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(BUILD_SHARED_LIBS "Build natlm's module libraries as shared libraries (default: static)" OFF)
+
+# Release: programs, shared libraries and plugins linked without their symbol tables (no debug
+# information is built at all; the dynamic symbols a plugin exports stay).
+foreach(kind EXE SHARED MODULE)
+  set(CMAKE_${kind}_LINKER_FLAGS_RELEASE "${CMAKE_${kind}_LINKER_FLAGS_RELEASE} -s")
+endforeach()
 
 # The fuzz build instruments all of natlm's code for libFuzzer's coverage (not only the fuzz entry
 # points), with AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow included), any
@@ -39,6 +46,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 include(GNUInstallDirs)
+# Installed programs and libraries find natlm's shared libraries in <prefix>/<libdir> wherever the
+# prefix is (the plugins, one folder deeper, set theirs in NatlmPlugin.cmake).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(NatlmHelpers)
 include(NatlmPlugin)
@@ -49,6 +59,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)  # the team channel's MAC
+find_package(yaml-cpp 0.7 REQUIRED)  # natlm::Config
 find_package(fastcdr QUIET)
 find_package(fastrtps 2.9 QUIET)
 

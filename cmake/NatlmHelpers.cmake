@@ -1,6 +1,12 @@
 # Shared build settings for every natlm target.
 set(NATLM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+# GCC 12 at -O3 (Release) reports std::string concatenations as overlapping memcpy (-Wrestrict,
+# GCC bug 105329, fixed in 13): a false positive in libstdc++'s inlined code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND NATLM_WARNINGS -Wno-restrict)
+endif()
 
 function(natlm_target_settings target)
   target_compile_options(${target} PRIVATE ${NATLM_WARNINGS})
@@ -66,7 +72,8 @@ function(natlm_install_package)
       COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/natlmConfig.cmake ${PROJECT_BINARY_DIR}/natlmConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/natlm)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/natlm/config)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/natlm/config
+          COMPONENT natlm_config)
 endfunction()
 
 # natlm_add_cli(NAME <m> SOURCES ... DEPS ...): the module's natlm subcommands, as an OBJECT library

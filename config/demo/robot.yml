@@ -9,6 +9,7 @@
 robot:
   team: 0                       # team number, [0, 255] (also the key of its DDS samples)
   player: 1                     # player number, [1, 7]: set per robot by natlm demo
+  team_key: "../dds/team_auth.yml"  # the team channel's key (optional; without it the published demo key)
 status_period_s: 1.0            # seconds between status lines, [0.05, 3600]
 plugin_dirs: []                 # searched first (relative to this file), then $NATLM_PLUGIN_PATH, <exe>/../lib/natlm/plugins
 bus: "dds"

@@ -15,6 +15,7 @@ dds:
   domain_id: 42
   writer_profile: natlm_sensor_writer
   reader_profile: natlm_sensor_reader
+  stale_after_ms: 66
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]
   check_stamp_age: false
   allow_builtin_transports: false

@@ -5,7 +5,6 @@ natlm_add_module(NAME sim
           src/effects.cpp src/world_io.cpp src/world_random.cpp src/sim_config.cpp src/dataset_writer.cpp
           src/match.cpp src/match_features.cpp src/match_writer.cpp src/detector.cpp
   DEPS natlm::core natlm::interfaces natlm::dataset opencv_core opencv_imgcodecs)
-target_compile_definitions(natlm_sim PRIVATE NATLM_SIM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 natlm_add_cli(NAME sim SOURCES src/sim_cli.cpp DEPS natlm::sim)
 # The simulated robot's senses as a firmware module (camera, odometry, field features, pick-up).
 natlm_add_plugin(NAME sim_source SOURCES src/sim_source_module.cpp DEPS natlm::sim natlm::horizon natlm::dataset)

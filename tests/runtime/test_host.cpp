@@ -125,8 +125,8 @@ TEST_F(HostFixture, ARemapOfATopicTheModuleDoesNotDeclareIsRefused) {
     FAIL() << "a remap of an undeclared topic was accepted";
   } catch (const std::exception& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("'inn'"), std::string::npos) << what;
-    EXPECT_NE(what.find("its topics: in, out"), std::string::npos) << what;
+    EXPECT_NE(what.find("'from: inn'"), std::string::npos) << what;
+    EXPECT_NE(what.find("nearest: 'in', all: in, out"), std::string::npos) << what;
   }
 }
 

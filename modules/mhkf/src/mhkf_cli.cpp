@@ -14,6 +14,7 @@
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/core/install_dirs.hpp"
 #include "natlm/mhkf/params.hpp"
 #include "natlm/mhkf/simulated_heading.hpp"
 #include "natlm/mhkf/track.hpp"
@@ -82,9 +83,10 @@ void printRecoveries(const natlm::dataset::Dataset& ds, const natlm::mhkf::Track
 }
 #endif
 
+/// mhkf.yml in $NATLM_CONFIG_DIR, else the installed or source config folder (install_dirs.hpp).
 std::string defaultConfig() {
   if (const char* d = std::getenv("NATLM_CONFIG_DIR"); d && *d) return std::string(d) + "/mhkf.yml";
-  return NATLM_MHKF_DEFAULT_CONFIG;
+  return natlm::defaultConfigDir() + "/mhkf.yml";
 }
 
 int track(const std::vector<std::string>& args) {

@@ -10,28 +10,11 @@
 
 namespace natlm::mhkf {
 
-namespace {
-// An unknown key is an error naming it (a misspelt or retired key must not be silently ignored).
-void rejectUnknown(const Config& c, const std::string& section, std::initializer_list<const char*> known) {
-  for (const std::string& k : c.node().keys()) {
-    if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; }))
-      throw ConfigError(c.origin() + ": unknown key '" + (section.empty() ? "" : section + ".") + k + "'");
-  }
-}
-}  // namespace
-
 MhkfParams loadParams(const Config& cfg) {
-  rejectUnknown(cfg, "",
-                {"max_hypotheses", "odometry", "features", "heading", "hypotheses", "reseed",
-                 "pose_candidates", "field", "surround"});
   MhkfParams p;
   p.max_hypotheses = cfg.integer("max_hypotheses", 1, 12);
 
   const Config odo = cfg.section("odometry");
-  rejectUnknown(odo, "odometry",
-                {"trans_sigma_per_m", "rot_sigma_per_rad", "rot_sigma_per_m", "process_xy_sigma_m_per_sqrt_s",
-                 "process_theta_sigma_deg_per_sqrt_s", "missing_xy_sigma_m_per_sqrt_s",
-                 "missing_theta_sigma_deg_per_sqrt_s"});
   p.odom_trans_sigma_per_m = odo.number("trans_sigma_per_m", 0.0, 1.0);
   p.odom_rot_sigma_per_rad = odo.number("rot_sigma_per_rad", 0.0, 1.0);
   p.odom_rot_sigma_per_m = odo.number("rot_sigma_per_m", 0.0, 2.0);
@@ -41,9 +24,6 @@ MhkfParams loadParams(const Config& cfg) {
   p.missing_odom_theta_sigma_deg_per_sqrt_s = odo.number("missing_theta_sigma_deg_per_sqrt_s", 0.0, 360.0);
 
   const Config fe = cfg.section("features");
-  rejectUnknown(fe, "features",
-                {"outlier_prob", "max_range_m", "gate_chi2", "spawn_likelihood_ratio", "min_range_sigma_m",
-                 "range_sigma_per_m", "min_bearing_sigma_deg"});
   p.feature_outlier_prob = fe.number("outlier_prob", 0.0, 0.9);
   p.feature_max_range_m = fe.number("max_range_m", 1.0, 30.0);
   p.feature_gate_chi2 = fe.number("gate_chi2", 1.0, 100.0);
@@ -53,9 +33,6 @@ MhkfParams loadParams(const Config& cfg) {
   p.min_bearing_sigma_deg = fe.number("min_bearing_sigma_deg", 0.01, 45.0);
 
   const Config he = cfg.section("heading");
-  rejectUnknown(he, "heading",
-                {"use", "uniform_mix", "max_multiplier", "model_sigma_deg", "max_age_s", "ekf_min_confidence",
-                 "ekf_min_mass", "ekf_gate_deg", "min_spread_deg", "seed_min_mass"});
   p.use_heading = he.boolean("use");
   p.heading_uniform_mix = he.number("uniform_mix", 0.01, 1.0);
   p.heading_max_multiplier = he.number("max_multiplier", 1.0, 1000.0);
@@ -68,8 +45,6 @@ MhkfParams loadParams(const Config& cfg) {
   p.heading_seed_min_mass = he.number("seed_min_mass", 0.0, 1.0);
 
   const Config hy = cfg.section("hypotheses");
-  rejectUnknown(hy, "hypotheses",
-                {"merge_chi2", "prune_weight", "min_var_xy_m2", "min_var_theta_rad2", "max_sigma_xy_m"});
   p.merge_chi2 = hy.number("merge_chi2", 0.0, 50.0);
   p.prune_weight = hy.number("prune_weight", 0.0, 0.5);
   p.min_var_xy_m2 = hy.number("min_var_xy_m2", 1e-12, 1.0);
@@ -77,11 +52,6 @@ MhkfParams loadParams(const Config& cfg) {
   p.max_sigma_xy_m = hy.number("max_sigma_xy_m", 0.1, 20.0);
 
   const Config re = cfg.section("reseed");
-  rejectUnknown(re, "reseed",
-                {"twin_llr_nats", "heading_llr_nats", "feature_llr_nats", "independent_s", "feature_memory_s",
-                 "outlier_window", "keep_weight", "verify_s", "verify_min_features", "verify_weight_ratio",
-                 "verify_ll_margin", "verify_decisive_ll", "verify_heading_nats", "verify_max_s",
-                 "sigma_xy_m", "sigma_theta_deg", "blind_sigma_theta_deg"});
   p.twin_llr_nats = re.number("twin_llr_nats", 0.1, 100.0);
   p.heading_llr_nats = re.number("heading_llr_nats", 0.1, 100.0);
   p.feature_llr_nats = re.number("feature_llr_nats", 0.1, 100.0);
@@ -101,8 +71,6 @@ MhkfParams loadParams(const Config& cfg) {
   p.seed_blind_sigma_theta_deg = re.number("blind_sigma_theta_deg", 0.1, 90.0);
 
   const Config po = cfg.section("pose_candidates");
-  rejectUnknown(po, "pose_candidates",
-                {"outlier_prob", "gate_chi2", "spawn_min_weight", "min_sigma_xy_m", "min_sigma_theta_deg"});
   p.pose_outlier_prob = po.number("outlier_prob", 0.0, 0.9);
   p.pose_gate_chi2 = po.number("gate_chi2", 1.0, 100.0);
   p.pose_spawn_min_weight = po.number("spawn_min_weight", 0.0, 1.0);
@@ -110,29 +78,29 @@ MhkfParams loadParams(const Config& cfg) {
   p.pose_min_sigma_theta_deg = po.number("min_sigma_theta_deg", 0.01, 90.0);
 
   const Config fi = cfg.section("field");
-  rejectUnknown(fi, "field", {"length_m", "width_m", "margin_m", "landmarks"});
-  rejectUnknown(fi.section("landmarks"), "field.landmarks",
-                {"goalpost", "centre_circle", "penalty_spot", "corner", "t_junction"});
   p.field_length_m = fi.number("length_m", 1.0, 30.0);
   p.field_width_m = fi.number("width_m", 1.0, 20.0);
   p.field_margin_m = fi.number("margin_m", 0.0, 5.0);
   p.landmarks = FieldLandmarks::fromConfig(fi.section("landmarks"));
 
   const Config su = cfg.section("surround");
-  rejectUnknown(su, "surround", {"mode", "distance_m", "distances_m", "use_ring_distances"});
   const std::string mode = su.string("mode");
   p.use_ring_distances = su.boolean("use_ring_distances");
   try {
+    // Both keys may be written; the one the mode does not use is still checked.
     if (mode == "constant") {
       p.surround = SurroundDistance::constant(su.number("distance_m", 0.5, 1000.0));
+      if (su.has("distances_m")) (void)su.numbers("distances_m");
     } else if (mode == "table") {
       p.surround = SurroundDistance::table(su.numbers("distances_m"));
+      if (su.has("distance_m")) (void)su.number("distance_m", 0.5, 1000.0);
     } else {
       throw ConfigError(cfg.origin() + ": surround.mode must be 'constant' or 'table', got '" + mode + "'");
     }
   } catch (const std::invalid_argument& e) {
     throw ConfigError(cfg.origin() + ": surround: " + e.what());
   }
+  cfg.rejectUnknownKeys();
   return p;
 }
 

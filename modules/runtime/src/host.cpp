@@ -8,7 +8,10 @@
 #include <thread>
 
 #include "natlm/core/config.hpp"
+#include "natlm/dds/convert.hpp"
+#include "natlm/team/team_auth.hpp"
 #include "natlm/runtime/hybrid_bus.hpp"
+#include "natlm/runtime/remap_check.hpp"
 
 namespace natlm::runtime {
 
@@ -18,23 +21,6 @@ namespace {
 std::string_view resolved(const ModuleSpec& spec, std::string_view topic) {
   const auto it = spec.remap.find(topic);
   return it == spec.remap.end() ? topic : std::string_view(it->second);
-}
-
-/// A remap must rename a topic the module declares (a misspelled `from` would wire nothing).
-void checkRemaps(const ModuleSpec& spec, const ModuleInfo& info) {
-  for (const auto& [from, to] : spec.remap) {
-    bool declared = false;
-    std::string topics;
-    for (const auto* ports : {&info.inputs, &info.outputs})
-      for (const PortInfo& p : *ports) {
-        declared = declared || p.topic == from;
-        topics += (topics.empty() ? "" : ", ") + std::string(p.topic);
-      }
-    if (!declared)
-      throw ConfigError("module '" + spec.name + "': remap from '" + from + "': module " +
-                        std::string(info.name) +
-                        " declares no such topic (its topics: " + (topics.empty() ? "none" : topics) + ")");
-  }
 }
 
 }  // namespace
@@ -53,7 +39,13 @@ struct Host::Instance {
 
 Host::Host(const HostConfig& config) : config_(config) {
   local_ = std::make_unique<InProcessBus>(config.verify);
-  if (config.dds) remote_ = std::make_unique<dds::DdsBus>(*config.dds);
+  if (config.dds) {
+    // The team channel's authenticator is the process's: this robot's team under its team's key.
+    dds::configureTeamSummaryAuth(
+        config.team_key.empty() ? team::demoTeamKey() : team::loadTeamKey(Config::load(config.team_key.string())),
+        config.robot.team);
+    remote_ = std::make_unique<dds::DdsBus>(*config.dds);
+  }
   if (config.dds && config.team_dds) team_ = std::make_unique<dds::DdsBus>(*config.team_dds);
   bus_ = std::make_unique<HybridBus>(*local_, remote_.get(), team_.get());
   auto dirs = config.plugin_dirs;
@@ -67,7 +59,7 @@ Host::Host(const HostConfig& config) : config_(config) {
     } catch (const std::exception& e) {
       throw std::runtime_error("module '" + spec.name + "': " + e.what());
     }
-    checkRemaps(spec, inst->loaded.module->info());
+    checkRemaps(spec, inst->loaded.module->info(), "module '" + spec.name + "'");
     inst->bus = std::make_unique<RemappingBus>(*bus_, spec.remap);
     inst->period_us = std::max<std::int64_t>(1, std::llround(1e6 / spec.rate_hz));
     inst->budget = spec.budget_ms > 0.0 ? std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -35,6 +35,7 @@ struct ModuleSpec {
 
 struct HostConfig {
   RobotIdentity robot;                             ///< `robot: {team, player}`: handed to every module
+  std::filesystem::path team_key;                  ///< `robot.team_key`: the team channel's key file (empty: demo key)
   std::vector<std::filesystem::path> plugin_dirs;  ///< searched before defaultPluginDirs()
   double status_period_s = 1.0;
   std::optional<dds::DdsBusOptions> dds;       ///< none: in-process only
