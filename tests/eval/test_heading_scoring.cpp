@@ -176,6 +176,36 @@ TEST(HeadingFigures, MostConfidentHalf) {
   EXPECT_NEAR(summariseFrames(frames).confident_half_pct, 200.0 / 3.0, 1e-12);
 }
 
+// The symmetry breaker's figures: argmax on the correct half, mass there, confident wrong halves.
+TEST(HeadingPrimitives, MassOnTheCorrectHalf) {
+  EXPECT_NEAR(massOnHalf(uniform(360), 37.0), 0.5, 1e-12);  // 179 whole bins, two half bins
+  EXPECT_NEAR(massOnHalf(uniform(360), 37.5), 0.5, 1e-12);  // 180 whole bins
+  auto p = peaks({{100, 1.0}, {280, 3.0}}, 0.0);
+  EXPECT_NEAR(massOnHalf(p, 110.0), 0.25, 1e-12);
+  EXPECT_NEAR(massOnHalf(p, 290.0), 0.75, 1e-12);
+  EXPECT_NEAR(massOnHalf(p, 190.0), 0.5, 1e-12);  // both peaks exactly 90 deg away: half each
+  const FrameScore wrong = scoreFrame(p, 110.0, std::nullopt), right = scoreFrame(p, 200.0, std::nullopt);
+  EXPECT_FALSE(wrong.correct_half);  // argmax 280, 170 deg off
+  EXPECT_TRUE(right.correct_half);   // 80 deg off
+  EXPECT_FALSE(scoreFrame(p, 190.0, std::nullopt).correct_half);  // exactly 90 deg: not correct
+}
+
+TEST(HeadingFigures, WrongHalfPeaksAmongTheMostConfident) {
+  std::vector<FrameScore> frames(5);
+  const double conf[] = {0.9, 0.1, 0.8, 0.7, 0.2};
+  const bool half[] = {true, false, false, true, false};
+  for (std::size_t i = 0; i < 5; ++i) {
+    frames[i].confidence = conf[i];
+    frames[i].correct_half = half[i];
+    frames[i].mass_correct_half = half[i] ? 0.9 : 0.3;
+  }
+  const HeadingFigures g = summariseFrames(frames);
+  EXPECT_EQ(g.confident_frames, 3u);      // 0.9, 0.8, 0.7
+  EXPECT_EQ(g.confident_wrong_half, 1u);  // 0.8; the wrong halves at 0.1 and 0.2 are not counted
+  EXPECT_DOUBLE_EQ(g.correct_half_pct, 40.0);
+  EXPECT_NEAR(g.mean_mass_correct_half, (0.9 * 2 + 0.3 * 3) / 5.0, 1e-12);
+}
+
 // End to end through a tiny dataset: join on image, missing frames, unmatched results, near/far.
 TEST(ScoreHeading, JoinsOnImageAndSplitsNearFar) {
   test::TempDir d;

@@ -33,6 +33,10 @@ void figuresJson(std::ostream& out, const HeadingFigures& g) {
       << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth)
       << ", \"mean_nll_per_deg\": " << jnum(g.mean_nll)
       << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
+      << ", \"correct_half_pct\": " << jnum(g.correct_half_pct)
+      << ", \"mean_mass_correct_half\": " << jnum(g.mean_mass_correct_half)
+      << ", \"confident_wrong_half\": " << g.confident_wrong_half
+      << ", \"confident_frames\": " << g.confident_frames
       << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us)
       << ", \"sd_elapsed_us\": " << jnum(g.sd_elapsed_us)
       << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us) << ", \"bias_deg\": " << jnum(g.bias_deg)
@@ -43,11 +47,17 @@ void figuresJson(std::ostream& out, const HeadingFigures& g) {
 
 void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scores) {
   const int mw = methodWidth(scores);
-  // 1. The report's table (section 4.3), in its column order.
-  out << pad("method", mw) << pad("local max %", 12) << pad("global max %", 14) << pad("ratio %", 9) << "\n";
+  // 1. The report's table (section 4.3), in its column order; beside it, the symmetry breaker's
+  // figures: argmax on the correct half, the mean mass there, wrong-half argmaxes among the most
+  // confident half of the frames.
+  out << pad("method", mw) << pad("local max %", 12) << pad("global max %", 14) << pad("ratio %", 9) << " | "
+      << pad("correct half %", 15) << pad("mass on half", 13) << pad("wrong half in top half", 23) << "\n";
   for (const auto& s : scores)
     out << pad(s.method, mw) << pad(fmt(s.all.local_pct), 12) << pad(fmt(s.all.global_pct), 14)
-        << pad(fmt(s.all.ratio_pct), 9) << "\n";
+        << pad(fmt(s.all.ratio_pct), 9) << " | " << pad(fmt(s.all.correct_half_pct, 1), 15)
+        << pad(fmt(s.all.mean_mass_correct_half, 3), 13)
+        << pad(std::to_string(s.all.confident_wrong_half) + " of " + std::to_string(s.all.confident_frames), 23)
+        << "\n";
   // 2. The further figures.
   out << "\n"
       << pad("method", mw) << pad("median err deg", 15) << pad("<=10 deg %", 11) << pad("mass 5deg", 10)

@@ -54,6 +54,16 @@ double massWithinDeg(const std::vector<double>& p, double centre_deg, double rad
   return m;
 }
 
+double massOnHalf(const std::vector<double>& p, double truth_deg) {
+  double m = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double d = angularDistance(binCentreDeg(k, p.size()), truth_deg);
+    if (d < kHalfDeg - kAngleSlackDeg) m += p[k];
+    else if (d <= kHalfDeg + kAngleSlackDeg) m += 0.5 * p[k];
+  }
+  return m;
+}
+
 double negLogDensityPerDeg(const std::vector<double>& p, double truth_deg) {
   const auto n = static_cast<long>(p.size());
   const double binDeg = 360.0 / static_cast<double>(n);
@@ -85,6 +95,8 @@ FrameScore scoreFrame(const std::vector<double>& p, double truth_deg, std::optio
   for (double m : localMaximaDeg(p))
     if (angularDistance(m, f.truth_deg) <= kHitToleranceDeg + kAngleSlackDeg) f.local_hit = true;
   f.mass_near_truth = massWithinDeg(p, f.truth_deg, kHitToleranceDeg);
+  f.correct_half = f.error_deg < kHalfDeg - kAngleSlackDeg;
+  f.mass_correct_half = massOnHalf(p, f.truth_deg);
   f.nll = negLogDensityPerDeg(p, f.truth_deg);
   return f;
 }
@@ -115,10 +127,12 @@ HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
   using namespace detail;
   HeadingFigures g;
   g.frames = frames.size();
-  std::size_t local = 0, global = 0, within = 0;
-  std::vector<double> err, mass, nll, elapsed, near;
+  std::size_t local = 0, global = 0, within = 0, half = 0;
+  std::vector<double> err, mass, nll, elapsed, near, halfMass;
   for (const auto& f : frames) {
     local += f.local_hit;
+    half += f.correct_half;
+    halfMass.push_back(f.mass_correct_half);
     global += f.global_hit;
     if (f.error_deg <= kWithinDeg + kAngleSlackDeg) {
       ++within;
@@ -138,6 +152,8 @@ HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
   g.bias_frames = near.size();
   g.mean_mass_near_truth = mean(mass);
   g.mean_nll = mean(nll);
+  g.correct_half_pct = pct(half, frames.size());
+  g.mean_mass_correct_half = mean(halfMass);
   g.mean_elapsed_us = mean(elapsed);
   g.p95_elapsed_us = percentile(elapsed, 0.95);
   g.sd_elapsed_us = kNaN;
@@ -151,10 +167,14 @@ HeadingFigures summariseFrames(const std::vector<FrameScore>& frames) {
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return frames[a].confidence > frames[b].confidence; });
-  const std::size_t half = (frames.size() + 1) / 2;
+  const std::size_t top = (frames.size() + 1) / 2;
   std::size_t hits = 0;
-  for (std::size_t i = 0; i < half; ++i) hits += frames[order[i]].global_hit;
-  g.confident_half_pct = pct(hits, half);
+  for (std::size_t i = 0; i < top; ++i) {
+    hits += frames[order[i]].global_hit;
+    g.confident_wrong_half += !frames[order[i]].correct_half;
+  }
+  g.confident_frames = top;
+  g.confident_half_pct = pct(hits, top);
   return g;
 }
 

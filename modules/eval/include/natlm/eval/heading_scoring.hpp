@@ -21,6 +21,7 @@ inline constexpr double kWithinDeg = 10.0;          ///< "share within 10 deg"
 inline constexpr double kNearFarRadiusM = 2.0;      ///< near: truth within this of the centre spot
 inline constexpr double kProbabilityFloor = 1e-12;  ///< floor before the log, so a zero is not +inf
 inline constexpr int kCalibrationBins = 10;         ///< reliability bins over predicted mass [0, 1]
+inline constexpr double kHalfDeg = 90.0;            ///< the correct half: within this of the truth
 
 // ---- primitives on one distribution p[0..N) (bin k centred on k*360/N deg) ----
 /// Lowest index of the largest bin.
@@ -34,6 +35,9 @@ std::size_t argmaxBin(const std::vector<double>& p);
 std::vector<double> localMaximaDeg(const std::vector<double>& p);
 /// Sum of the bins whose centre lies within `radius_deg` of `centre_deg` (circular, inclusive).
 double massWithinDeg(const std::vector<double>& p, double centre_deg, double radius_deg);
+/// The mass on the half of the circle centred on `truth_deg`: bins less than 90 deg away count
+/// whole, a bin exactly 90 deg away counts half (so a flat distribution puts 0.5 there).
+double massOnHalf(const std::vector<double>& p, double truth_deg);
 /// -ln(max(p[k], 1e-12) / (360/N)) for the bin k that contains `truth_deg`; ln 360 for a uniform p.
 double negLogDensityPerDeg(const std::vector<double>& p, double truth_deg);
 
@@ -51,6 +55,8 @@ struct FrameScore {
   bool local_hit = false;          ///< any local maximum (or the global one) within 5 deg
   double mass_near_truth = 0.0;    ///< probability within 5 deg of the truth
   double mass_near_peak = 0.0;     ///< probability within 5 deg of the argmax (calibration's prediction)
+  bool correct_half = false;       ///< the argmax less than 90 deg from the truth
+  double mass_correct_half = 0.0;  ///< probability on the half centred on the truth (massOnHalf)
   double peak_bin = 0.0;           ///< the largest bin's probability
   double nll = 0.0;                ///< negative log density at the truth, per degree
   double confidence = 0.0;         ///< "confidence" key, else the largest bin
@@ -74,6 +80,14 @@ struct HeadingFigures {
   double mean_mass_near_truth = 0.0;
   double mean_nll = 0.0;           ///< nats; uniform = ln 360 = 5.886
   double confident_half_pct = 0.0; ///< global-max accuracy on the ceil(n/2) most confident frames
+  /// The symmetry breaker's figures: the share of frames whose argmax lies on the correct half (less
+  /// than 90 deg from the truth), the mean mass on that half (0.5 for a flat distribution), and how
+  /// many of the ceil(n/2) most confident frames have their argmax on the wrong half (what sends a
+  /// filter to the mirrored pose).
+  double correct_half_pct = 0.0;
+  double mean_mass_correct_half = 0.0;
+  std::size_t confident_wrong_half = 0;
+  std::size_t confident_frames = 0;  ///< ceil(n/2): the frames confident_wrong_half counts among
   /// Median of signed_error_deg over the frames with error_deg <= kWithinDeg (NaN when none): a
   /// ring turned by b degrees (its zero not where the field's is) moves every peak by about b.
   double bias_deg = 0.0;
