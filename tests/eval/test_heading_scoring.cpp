@@ -67,7 +67,7 @@ TEST(HeadingPrimitives, NllUsesTheBinContainingTheTruthAndAFloor) {
   const std::vector<double> p{0.1, 0.7, 0.2, 0.0};
   EXPECT_NEAR(negLogDensityPerDeg(p, 134.9), -std::log(0.7 / 90.0), 1e-12);
   EXPECT_NEAR(negLogDensityPerDeg(p, 135.0), -std::log(0.2 / 90.0), 1e-12);
-  EXPECT_NEAR(negLogDensityPerDeg(p, 359.0), -std::log(0.1 / 90.0), 1e-12);  // wraps into bin 0
+  EXPECT_NEAR(negLogDensityPerDeg(p, 359.0), -std::log(0.1 / 90.0), 1e-12);   // wraps into bin 0
   EXPECT_NEAR(negLogDensityPerDeg(p, 300.0), -std::log(1e-12 / 90.0), 1e-9);  // zero bin: floored
 }
 
@@ -104,17 +104,32 @@ TEST(HeadingPrimitives, PlateauCountsOnceAtItsCentre) {
   ASSERT_EQ(m.size(), 1u);
   EXPECT_DOUBLE_EQ(m[0], 102.0);
   // A wide secondary plateau: its centre, not its edge, must be within 5 deg for a local hit.
-  p = peaks({{10, 9.0}, {200, 4.0}, {201, 4.0}, {202, 4.0}, {203, 4.0}, {204, 4.0}, {205, 4.0}, {206, 4.0},
-             {207, 4.0}, {208, 4.0}, {209, 4.0}, {210, 4.0}, {211, 4.0}, {212, 4.0}, {213, 4.0}, {214, 4.0},
-             {215, 4.0}, {216, 4.0}});
-  EXPECT_TRUE(scoreFrame(p, 212.0, std::nullopt).local_hit);    // centre 208
-  EXPECT_FALSE(scoreFrame(p, 201.0, std::nullopt).local_hit);   // on the plateau, 7 deg from its centre
+  p = peaks({{10, 9.0},
+             {200, 4.0},
+             {201, 4.0},
+             {202, 4.0},
+             {203, 4.0},
+             {204, 4.0},
+             {205, 4.0},
+             {206, 4.0},
+             {207, 4.0},
+             {208, 4.0},
+             {209, 4.0},
+             {210, 4.0},
+             {211, 4.0},
+             {212, 4.0},
+             {213, 4.0},
+             {214, 4.0},
+             {215, 4.0},
+             {216, 4.0}});
+  EXPECT_TRUE(scoreFrame(p, 212.0, std::nullopt).local_hit);   // centre 208
+  EXPECT_FALSE(scoreFrame(p, 201.0, std::nullopt).local_hit);  // on the plateau, 7 deg from its centre
 }
 
 TEST(HeadingPrimitives, MassWithinFiveDegrees) {
   const auto p = uniform(360);
-  EXPECT_NEAR(massWithinDeg(p, 10.0, 5.0), 11.0 / 360.0, 1e-12);   // bins 5..15
-  EXPECT_NEAR(massWithinDeg(p, 10.5, 5.0), 10.0 / 360.0, 1e-12);   // bins 6..15
+  EXPECT_NEAR(massWithinDeg(p, 10.0, 5.0), 11.0 / 360.0, 1e-12);  // bins 5..15
+  EXPECT_NEAR(massWithinDeg(p, 10.5, 5.0), 10.0 / 360.0, 1e-12);  // bins 6..15
 }
 
 // The report's section 4.3 figures: 141 local and 44 global hits of 200 -> 70.50, 22.00, 31.21.
@@ -133,7 +148,7 @@ TEST(HeadingFigures, RatioAsTheReportPrintsIt) {
   EXPECT_DOUBLE_EQ(g.median_error_deg, 99.5);
   EXPECT_DOUBLE_EQ(g.within10_pct, 5.5);  // errors 0..10
   EXPECT_DOUBLE_EQ(g.mean_elapsed_us, 100.5);
-  EXPECT_DOUBLE_EQ(g.p95_elapsed_us, 190.0);  // nearest rank: the 190th of 200
+  EXPECT_DOUBLE_EQ(g.p95_elapsed_us, 190.0);                            // nearest rank: the 190th of 200
   EXPECT_NEAR(g.sd_elapsed_us, std::sqrt(200.0 * 201.0 / 12.0), 1e-9);  // 1..200: n(n+1)/12
   EXPECT_TRUE(std::isnan(summariseFrames({}).ratio_pct));
 }
@@ -185,8 +200,8 @@ TEST(HeadingPrimitives, MassOnTheCorrectHalf) {
   EXPECT_NEAR(massOnHalf(p, 290.0), 0.75, 1e-12);
   EXPECT_NEAR(massOnHalf(p, 190.0), 0.5, 1e-12);  // both peaks exactly 90 deg away: half each
   const FrameScore wrong = scoreFrame(p, 110.0, std::nullopt), right = scoreFrame(p, 200.0, std::nullopt);
-  EXPECT_FALSE(wrong.correct_half);  // argmax 280, 170 deg off
-  EXPECT_TRUE(right.correct_half);   // 80 deg off
+  EXPECT_FALSE(wrong.correct_half);                               // argmax 280, 170 deg off
+  EXPECT_TRUE(right.correct_half);                                // 80 deg off
   EXPECT_FALSE(scoreFrame(p, 190.0, std::nullopt).correct_half);  // exactly 90 deg: not correct
 }
 
@@ -212,11 +227,11 @@ TEST(ScoreHeading, JoinsOnImageAndSplitsNearFar) {
   d.write("dataset.yml", test::datasetYml(true, false));
   d.write("frames.csv",
           "image,u0,v0,u1,v1,x,y,heading_deg,pitch_deg,roll_deg,centre_heading_deg\n"
-          "images/a.png,0,12,31,12,0.5,0.5,90,0,0,90\n"      // near, hit
-          "images/b.png,0,12,31,12,3.0,1.0,180,0,0,180\n"    // far, second peak: local only
-          "images/c.png,0,12,31,12,-3.0,0,0,0,0,10\n"        // far, miss
-          "images/d.png,0,12,31,12,1.0,0,0,0,0,45\n"         // no result: missing
-          "images/e.png,0,12,31,12,,,,,,\n");                // no truth
+          "images/a.png,0,12,31,12,0.5,0.5,90,0,0,90\n"    // near, hit
+          "images/b.png,0,12,31,12,3.0,1.0,180,0,0,180\n"  // far, second peak: local only
+          "images/c.png,0,12,31,12,-3.0,0,0,0,0,10\n"      // far, miss
+          "images/d.png,0,12,31,12,1.0,0,0,0,0,45\n"       // no result: missing
+          "images/e.png,0,12,31,12,,,,,,\n");              // no truth
   const dataset::Dataset ds = dataset::loadDataset(d.str());
   ASSERT_EQ(ds.frames.size(), 5u);
   ResultsFile r;

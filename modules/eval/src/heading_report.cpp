@@ -56,24 +56,25 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
     out << pad(s.method, mw) << pad(fmt(s.all.local_pct), 12) << pad(fmt(s.all.global_pct), 14)
         << pad(fmt(s.all.ratio_pct), 9) << " | " << pad(fmt(s.all.correct_half_pct, 1), 15)
         << pad(fmt(s.all.mean_mass_correct_half, 3), 13)
-        << pad(std::to_string(s.all.confident_wrong_half) + " of " + std::to_string(s.all.confident_frames), 23)
+        << pad(std::to_string(s.all.confident_wrong_half) + " of " + std::to_string(s.all.confident_frames),
+               23)
         << "\n";
   // 2. The further figures.
   out << "\n"
       << pad("method", mw) << pad("median err deg", 15) << pad("<=10 deg %", 11) << pad("mass 5deg", 10)
-      << pad("NLL/deg", 8) << pad("top-half acc %", 15) << pad("mean us", 10) << pad("sd us", 9) << pad("p95 us", 10)
-      << pad("scored", 7) << pad("missing", 8) << "\n";
+      << pad("NLL/deg", 8) << pad("top-half acc %", 15) << pad("mean us", 10) << pad("sd us", 9)
+      << pad("p95 us", 10) << pad("scored", 7) << pad("missing", 8) << "\n";
   for (const auto& s : scores)
     out << pad(s.method, mw) << pad(fmt(s.all.median_error_deg, 1), 15) << pad(fmt(s.all.within10_pct, 1), 11)
         << pad(fmt(s.all.mean_mass_near_truth, 3), 10) << pad(fmt(s.all.mean_nll, 3), 8)
         << pad(fmt(s.all.confident_half_pct, 1), 15) << pad(fmt(s.all.mean_elapsed_us, 1), 10)
         << pad(fmt(s.all.sd_elapsed_us, 1), 9) << pad(fmt(s.all.p95_elapsed_us, 1), 10)
-        << pad(std::to_string(s.frames_scored), 7)
-        << pad(std::to_string(s.frames_missing), 8) << "\n";
+        << pad(std::to_string(s.frames_scored), 7) << pad(std::to_string(s.frames_missing), 8) << "\n";
   // 3. Near / far from the centre spot (parallax grows with the distance; report section 5).
   out << "\n"
       << pad("method", mw) << pad("subset", -8) << pad("frames", 7) << pad("local%", 9) << pad("global%", 10)
-      << pad("ratio%", 8) << pad("med deg", 9) << pad("<=10 %", 10) << pad("mass5", 9) << pad("NLL", 8) << "\n";
+      << pad("ratio%", 8) << pad("med deg", 9) << pad("<=10 %", 10) << pad("mass5", 9) << pad("NLL", 8)
+      << "\n";
   for (const auto& s : scores) {
     out << pad(s.method, mw) << pad("<=2 m", -8);
     figuresRow(out, s.near);
@@ -82,12 +83,14 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
   }
   // 4. Reliability: does the mass near the peak predict how often the peak is right?
   out << "\ncalibration (predicted = mass within 5 deg of the argmax, observed = global-max hit rate)\n"
-      << pad("method", mw) << pad("bin", -12) << pad("frames", 7) << pad("predicted", 10) << pad("observed", 9) << "\n";
+      << pad("method", mw) << pad("bin", -12) << pad("frames", 7) << pad("predicted", 10)
+      << pad("observed", 9) << "\n";
   for (const auto& s : scores) {
     for (const auto& c : s.calibration) {
       if (!c.frames) continue;
-      out << pad(s.method, mw) << pad(fmt(c.lo, 1) + "-" + fmt(c.hi, 1), -12) << pad(std::to_string(c.frames), 7)
-          << pad(fmt(c.mean_predicted, 3), 10) << pad(fmt(c.hit_rate, 3), 9) << "\n";
+      out << pad(s.method, mw) << pad(fmt(c.lo, 1) + "-" + fmt(c.hi, 1), -12)
+          << pad(std::to_string(c.frames), 7) << pad(fmt(c.mean_predicted, 3), 10)
+          << pad(fmt(c.hit_rate, 3), 9) << "\n";
     }
     out << pad(s.method, mw) << "expected calibration error " << fmt(s.calibration_error, 3) << "\n";
   }
@@ -116,7 +119,8 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
   out << "(medians of the confidence and of the mass within 5 deg of the argmax)\n";
 }
 
-void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores, const std::string& dataset) {
+void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores,
+                      const std::string& dataset) {
   out << "{\"dataset\": " << jstr(dataset) << ", \"hit_tolerance_deg\": " << jnum(kHitToleranceDeg)
       << ", \"near_far_radius_m\": " << jnum(kNearFarRadiusM) << ", \"methods\": [";
   for (std::size_t i = 0; i < scores.size(); ++i) {
@@ -140,7 +144,8 @@ void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& score
     out << ",\n   \"calibration_error\": " << jnum(s.calibration_error) << ", \"calibration\": [";
     for (std::size_t b = 0; b < s.calibration.size(); ++b) {
       const auto& c = s.calibration[b];
-      out << (b ? ", " : "") << "{\"lo\": " << jnum(c.lo) << ", \"hi\": " << jnum(c.hi) << ", \"frames\": " << c.frames
+      out << (b ? ", " : "") << "{\"lo\": " << jnum(c.lo) << ", \"hi\": " << jnum(c.hi)
+          << ", \"frames\": " << c.frames
           << ", \"mean_predicted\": " << jnum(c.frames ? c.mean_predicted : detail::kNaN)
           << ", \"hit_rate\": " << jnum(c.frames ? c.hit_rate : detail::kNaN) << "}";
     }

@@ -58,8 +58,10 @@ double massOnHalf(const std::vector<double>& p, double truth_deg) {
   double m = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double d = angularDistance(binCentreDeg(k, p.size()), truth_deg);
-    if (d < kHalfDeg - kAngleSlackDeg) m += p[k];
-    else if (d <= kHalfDeg + kAngleSlackDeg) m += 0.5 * p[k];
+    if (d < kHalfDeg - kAngleSlackDeg)
+      m += p[k];
+    else if (d <= kHalfDeg + kAngleSlackDeg)
+      m += 0.5 * p[k];
   }
   return m;
 }
@@ -185,7 +187,8 @@ std::vector<std::string> methodsIn(const ResultsFile& results) {
   return m;
 }
 
-HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& results, const std::string& method) {
+HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& results,
+                           const std::string& method) {
   HeadingScores s;
   s.method = method;
   std::unordered_map<std::string, std::size_t> byImage;  // image -> record index
@@ -228,8 +231,10 @@ HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& result
   }
   for (const auto& [image, idx] : byImage) {
     const auto it = inFrames.find(image);
-    if (it == inFrames.end()) ++s.results_unmatched;
-    else if (!it->second) ++s.results_no_truth;
+    if (it == inFrames.end())
+      ++s.results_unmatched;
+    else if (!it->second)
+      ++s.results_no_truth;
   }
   s.frames_scored = s.frames.size();
   s.all = summariseFrames(s.frames);
@@ -259,8 +264,8 @@ HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& result
     if (!c.frames) continue;
     c.mean_predicted /= static_cast<double>(c.frames);
     c.hit_rate /= static_cast<double>(c.frames);
-    s.calibration_error +=
-        static_cast<double>(c.frames) / static_cast<double>(s.frames.size()) * std::fabs(c.mean_predicted - c.hit_rate);
+    s.calibration_error += static_cast<double>(c.frames) / static_cast<double>(s.frames.size()) *
+                           std::fabs(c.mean_predicted - c.hit_rate);
   }
   if (s.frames.empty()) s.calibration_error = detail::kNaN;
   return s;

@@ -49,8 +49,8 @@ struct FrameScore {
   double truth_deg = 0.0;          ///< true centre-heading
   std::optional<double> radius_m;  ///< distance of the true position from the centre spot
   double argmax_deg = 0.0;
-  double error_deg = 0.0;          ///< circular |argmax - truth|, [0, 180]
-  double signed_error_deg = 0.0;   ///< argmax - truth in [-180, 180), + counter-clockwise
+  double error_deg = 0.0;         ///< circular |argmax - truth|, [0, 180]
+  double signed_error_deg = 0.0;  ///< argmax - truth in [-180, 180), + counter-clockwise
   bool global_hit = false;
   bool local_hit = false;          ///< any local maximum (or the global one) within 5 deg
   double mass_near_truth = 0.0;    ///< probability within 5 deg of the truth
@@ -74,12 +74,12 @@ FrameScore describeFrame(const std::vector<double>& p, std::optional<double> con
 struct HeadingFigures {
   std::size_t frames = 0;
   double local_pct = 0.0, global_pct = 0.0;
-  double ratio_pct = 0.0;          ///< global / local * 100, as the report prints it
+  double ratio_pct = 0.0;  ///< global / local * 100, as the report prints it
   double median_error_deg = 0.0;
   double within10_pct = 0.0;
   double mean_mass_near_truth = 0.0;
-  double mean_nll = 0.0;           ///< nats; uniform = ln 360 = 5.886
-  double confident_half_pct = 0.0; ///< global-max accuracy on the ceil(n/2) most confident frames
+  double mean_nll = 0.0;            ///< nats; uniform = ln 360 = 5.886
+  double confident_half_pct = 0.0;  ///< global-max accuracy on the ceil(n/2) most confident frames
   /// The symmetry breaker's figures: the share of frames whose argmax lies on the correct half (less
   /// than 90 deg from the truth), the mean mass on that half (0.5 for a flat distribution), and how
   /// many of the ceil(n/2) most confident frames have their argmax on the wrong half (what sends a
@@ -93,7 +93,7 @@ struct HeadingFigures {
   double bias_deg = 0.0;
   std::size_t bias_frames = 0;  ///< the frames bias_deg is the median of
   double mean_elapsed_us = 0.0, p95_elapsed_us = 0.0;
-  double sd_elapsed_us = 0.0;      ///< sample standard deviation (n-1), as the report's speed table
+  double sd_elapsed_us = 0.0;  ///< sample standard deviation (n-1), as the report's speed table
 };
 HeadingFigures summariseFrames(const std::vector<FrameScore>& frames);
 
@@ -110,18 +110,18 @@ struct UnscoredFigures {
 UnscoredFigures summariseUnscored(const std::vector<FrameScore>& frames, std::size_t bins);
 
 struct CalibrationBin {
-  double lo = 0.0, hi = 0.0;       ///< predicted-mass range [lo, hi) (the last bin includes 1)
+  double lo = 0.0, hi = 0.0;  ///< predicted-mass range [lo, hi) (the last bin includes 1)
   std::size_t frames = 0;
-  double mean_predicted = 0.0;     ///< mean mass within 5 deg of the argmax
-  double hit_rate = 0.0;           ///< observed global-max hit rate, 0..1
+  double mean_predicted = 0.0;  ///< mean mass within 5 deg of the argmax
+  double hit_rate = 0.0;        ///< observed global-max hit rate, 0..1
 };
 
 struct HeadingScores {
   std::string method;
-  std::size_t bins = 0;            ///< N of the method's distributions
-  HeadingFigures all, near, far;   ///< near: radius <= 2 m; far: > 2 m (frames with a true position)
+  std::size_t bins = 0;           ///< N of the method's distributions
+  HeadingFigures all, near, far;  ///< near: radius <= 2 m; far: > 2 m (frames with a true position)
   std::vector<CalibrationBin> calibration;
-  double calibration_error = 0.0;  ///< expected calibration error: sum frames/n * |predicted - hit rate|
+  double calibration_error = 0.0;     ///< expected calibration error: sum frames/n * |predicted - hit rate|
   std::size_t frames_with_truth = 0;  ///< frames.csv rows with centre_heading_deg
   std::size_t frames_scored = 0;
   std::size_t frames_missing = 0;     ///< with truth but no result of this method
@@ -142,6 +142,7 @@ HeadingScores scoreHeading(const dataset::Dataset& ds, const ResultsFile& result
 /// The report's table first, then the further figures, near/far, calibration. Aligned columns.
 void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scores);
 /// All figures (not the per-frame scores) as one JSON object.
-void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores, const std::string& dataset);
+void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores,
+                      const std::string& dataset);
 
 }  // namespace natlm::eval
