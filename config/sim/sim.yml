@@ -17,6 +17,10 @@ pose:                        # random frame poses
 horizon_error:               # joint-angle error behind the kinematic horizon (source report, section 5)
    pitch_sigma_deg: 0.7      # degrees [0, 10]
    roll_sigma_deg: 0.5       # degrees [0, 10] (dev-sim: 0.66 pitch, 0.46 roll rms)
+   pitch_offset_deg: 0.0     # a fixed error on top (a head calibration off), degrees [-10, 10]; natlm sim frames
+   roll_offset_deg: 0.0      # the same for the roll, degrees [-10, 10]
+   offset_random_sign: 0     # 1: each frame's offsets up or down at random (an error of that size either way) (1/0)
+   on_ring_frames: 0         # 1: the calibration frames' horizon lines carry the same error; 0: exact (1/0)
 effects:                     # photometric effects, drawn per frame
    gain_min: 0.75            # exposure gain (lighting change), [0.1, 3]
    gain_max: 1.25            # [gain_min, 3]

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -56,8 +58,56 @@ TEST(SimDataset, FramesDatasetReadsBack) {
     EXPECT_LT(angularDistance(truth.centreHeading(pose), *f.centre_heading_deg), 0.2) << f.image;
     // The kinematic horizon is near the true one: 0.7 deg sigma, so well within 5 deg of pitch.
     const double true_mid = 59.5 - p.camera.intr.fy * std::tan(f.truth->pitch_deg * kRadPerDeg);
-    EXPECT_LT(std::fabs((f.horizon.v0 + f.horizon.v1) / 2 - true_mid), p.camera.intr.fy * std::tan(5 * kRadPerDeg));
+    EXPECT_LT(std::fabs((f.horizon.v0 + f.horizon.v1) / 2 - true_mid),
+              p.camera.intr.fy * std::tan(5 * kRadPerDeg));
     EXPECT_EQ(dataset::loadImage(ds, f.image, f.line, "frames.csv").rows, 120);
+  }
+}
+
+// A fixed horizon error moves every kinematic horizon by that pitch (random signs: either way) and
+// leaves the images and the truth alone; on the calibration frames only when asked.
+TEST(SimDataset, FixedHorizonOffsetMovesOnlyTheKinematicLine) {
+  const World w = randomWorld(3);
+  SimParams p = test::smallParams();
+  p.horizon.pitch_sigma_deg = p.horizon.roll_sigma_deg = 0.0;
+  FramesOptions o;
+  o.seed = 4, o.frames = 8, o.name = "unit";
+  const std::string d0 = test::tempDir("offset0"), d1 = test::tempDir("offset3"),
+                    d2 = test::tempDir("offset3r");
+  writeFramesDataset(w, p, o, d0);
+  p.horizon.pitch_offset_deg = 3.0;
+  writeFramesDataset(w, p, o, d1);
+  p.horizon.offset_random_sign = true;
+  p.horizon.on_ring_frames = true;
+  writeFramesDataset(w, p, o, d2);
+  const dataset::Dataset a = dataset::loadDataset(d0), b = dataset::loadDataset(d1),
+                         c = dataset::loadDataset(d2);
+  ASSERT_EQ(a.frames.size(), 8u);
+  ASSERT_EQ(b.frames.size(), 8u);
+  ASSERT_EQ(c.frames.size(), 8u);
+  auto mid = [](const dataset::FrameRecord& f) { return (f.horizon.v0 + f.horizon.v1) / 2; };
+  int up = 0, down = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const double pitch = a.frames[i].truth->pitch_deg * kRadPerDeg, e = 3.0 * kRadPerDeg;
+    const double shift = p.camera.intr.fy * (std::tan(pitch + e) - std::tan(pitch));  // (roll: cos ~ 1)
+    EXPECT_NEAR(mid(a.frames[i]) - mid(b.frames[i]), shift, 0.05 * shift) << i;  // looks further down: up
+    const double dc = mid(a.frames[i]) - mid(c.frames[i]);
+    EXPECT_GT(std::fabs(dc), 0.9 * shift) << i;
+    (dc > 0 ? up : down)++;
+    EXPECT_EQ(a.frames[i].centre_heading_deg, c.frames[i].centre_heading_deg);
+    EXPECT_EQ(a.frames[i].truth->pitch_deg, c.frames[i].truth->pitch_deg);
+  }
+  EXPECT_GT(up, 0);
+  EXPECT_GT(down, 0);
+  // The images are the same; the calibration frames' lines move only with on_ring_frames.
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(d0 + "/" + a.frames[5].image), bytes(d2 + "/" + c.frames[5].image));
+  for (std::size_t i = 0; i < a.ring_frames.size(); ++i) {
+    EXPECT_EQ(a.ring_frames[i].horizon.v0, b.ring_frames[i].horizon.v0);
+    EXPECT_GT(std::fabs(a.ring_frames[i].horizon.v0 - c.ring_frames[i].horizon.v0), 1.0);
   }
 }
 
@@ -99,7 +149,8 @@ TEST(SimDataset, MatchDatasetReadsBack) {
 
 TEST(SimDataset, PresetsLoadAndDiffer) {
   const std::string cfg = std::string(NATLM_SOURCE_DIR) + "/config";
-  const World lab = presetWorld("lab", cfg), blank = presetWorld("blank", cfg), venue = presetWorld("venue", cfg);
+  const World lab = presetWorld("lab", cfg), blank = presetWorld("blank", cfg),
+              venue = presetWorld("venue", cfg);
   const World open = presetWorld("lab-uncluttered", cfg);
   EXPECT_EQ(lab.name, "lab");
   EXPECT_GT(lab.segments.size() + lab.objects.size(), open.segments.size() + open.objects.size());

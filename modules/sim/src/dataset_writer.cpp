@@ -53,6 +53,21 @@ std::string horizonCells(const HorizonLine& h) {
   return fmt3(h.u0) + "," + fmt3(h.v0) + "," + fmt3(h.u1) + "," + fmt3(h.v1);
 }
 
+// The pose the joint angles report: `pose` with the horizon error's fixed offsets (sim_config.hpp),
+// their signs, when random, from a stream of their own (frame `index`), so nothing else changes.
+RobotPose offsetPose(const RobotPose& pose, const HorizonErrorParams& h, std::uint64_t seed, int index) {
+  RobotPose p = pose;
+  double sp = 1.0, sr = 1.0;
+  if (h.offset_random_sign) {
+    Rng signs(subSeed(seed, 9000000ULL + static_cast<std::uint64_t>(index)));
+    sp = signs.chance(0.5) ? 1.0 : -1.0;
+    sr = signs.chance(0.5) ? 1.0 : -1.0;
+  }
+  p.pitch_deg += sp * h.pitch_offset_deg;
+  p.roll_deg += sr * h.roll_offset_deg;
+  return p;
+}
+
 }  // namespace
 
 void writeRingFrames(const World& world, const SimParams& params, std::uint64_t seed,
@@ -79,8 +94,13 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
     char name[64];
     std::snprintf(name, sizeof name, "images/ring_%02d.png", i);
     writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));
-    csv << name << "," << horizonCells(trueHorizon(params.camera, pose)) << ",0.000,0.000,"
-        << fmtDeg(pose.heading_deg);
+    HorizonLine horizon = trueHorizon(params.camera, pose);
+    if (params.horizon.on_ring_frames) {  // (its own streams: the images stay the same)
+      Rng err(subSeed(seed, 9500000ULL + static_cast<std::uint64_t>(i)));
+      horizon = kinematicHorizon(params.camera, offsetPose(pose, params.horizon, seed, 100000 + i),
+                                 params.horizon.pitch_sigma_deg, params.horizon.roll_sigma_deg, err);
+    }
+    csv << name << "," << horizonCells(horizon) << ",0.000,0.000," << fmtDeg(pose.heading_deg);
     if (boxes)
       csv << ","
           << detectorCell(params.camera, pose, occluders, truth, params.detector,
@@ -125,8 +145,9 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
     const std::vector<Occluder> occluders = placeOccluders(world, rng, pose.x_m, pose.y_m);
     renderer.setOccluders(occluders);
     const Effects fx = drawEffects(params.effects, rng);
-    const HorizonLine kin = kinematicHorizon(params.camera, pose, params.horizon.pitch_sigma_deg,
-                                             params.horizon.roll_sigma_deg, rng);
+    const HorizonLine kin =
+        kinematicHorizon(params.camera, offsetPose(pose, params.horizon, opt.seed, i),
+                         params.horizon.pitch_sigma_deg, params.horizon.roll_sigma_deg, rng);
     char name[64];
     std::snprintf(name, sizeof name, "images/frame_%04d.png", i);
     writePng((fs::path(dir) / name).string(), renderer.render(pose, fx, rng));

@@ -22,6 +22,11 @@ SimParams loadSimParams(const std::string& path) {
   const Config h = cfg.section("horizon_error");
   p.horizon.pitch_sigma_deg = h.number("pitch_sigma_deg", 0.0, 10.0);
   p.horizon.roll_sigma_deg = h.number("roll_sigma_deg", 0.0, 10.0);
+  // (optional: files without them have no fixed error)
+  p.horizon.pitch_offset_deg = h.numberOr("pitch_offset_deg", 0.0, -10.0, 10.0);
+  p.horizon.roll_offset_deg = h.numberOr("roll_offset_deg", 0.0, -10.0, 10.0);
+  p.horizon.offset_random_sign = h.has("offset_random_sign") && h.boolean("offset_random_sign");
+  p.horizon.on_ring_frames = h.has("on_ring_frames") && h.boolean("on_ring_frames");
   const Config e = cfg.section("effects");
   EffectsParams& ef = p.effects;
   ef.gain_min = e.number("gain_min", 0.1, 3.0);
@@ -95,13 +100,15 @@ Effects drawEffects(const EffectsParams& p, Rng& rng, bool ring) {
 
 RobotPose drawPose(const SimParams& p, const FieldSpec& field, Rng& rng) {
   RobotPose pose;
-  const double hx = field.length_m / 2 + p.pose.field_margin_m, hy = field.width_m / 2 + p.pose.field_margin_m;
+  const double hx = field.length_m / 2 + p.pose.field_margin_m,
+               hy = field.width_m / 2 + p.pose.field_margin_m;
   pose.x_m = rng.uniform(-hx, hx);
   pose.y_m = rng.uniform(-hy, hy);
   pose.heading_deg = rng.uniform(0.0, 360.0);
   pose.pitch_deg = rng.uniform(p.pose.pitch_min_deg, p.pose.pitch_max_deg);
   pose.roll_deg = rng.truncatedNormal(p.pose.roll_sigma_deg, p.pose.roll_max_deg);
-  pose.height_m = p.camera.intr.height_m + rng.truncatedNormal(p.pose.height_sigma_m, 3 * p.pose.height_sigma_m);
+  pose.height_m =
+      p.camera.intr.height_m + rng.truncatedNormal(p.pose.height_sigma_m, 3 * p.pose.height_sigma_m);
   return pose;
 }
 
