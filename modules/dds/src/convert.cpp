@@ -23,6 +23,7 @@ bool toIdl(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihoo
     m.spread_deg(in.modes[i].spread_deg);
   }
   std::copy(in.p.begin(), in.p.end(), out.p().begin());
+  out.horizon_offset_deg(in.horizon_offset_deg);
   return true;
 }
 
@@ -39,6 +40,7 @@ const char* fromIdl(const idl::HeadingLikelihood& in, HeadingLikelihood& out) {
   }
   out.p.resize(kIdlHeadingBins);  // no-op after the first sample
   std::copy(in.p().begin(), in.p().end(), out.p.begin());
+  out.horizon_offset_deg = in.horizon_offset_deg();
   return nullptr;
 }
 

@@ -30,6 +30,11 @@ struct HeadingLikelihood {
   /// head_yaw_deg), degrees, [-180, 180]: `p` is over the centre-heading of the camera's optical
   /// axis, which points at the body's heading plus this.
   float camera_yaw_deg = 0.0f;
+  /// How far the horizon the estimator found in the image lies below the kinematic horizon it was
+  /// given, degrees of pitch (negative: above). A firmware can add it to its kinematic pitch (a head
+  /// calibration that is off shows as a steady value). 0 when the method does not estimate it or
+  /// the view said nothing.
+  float horizon_offset_deg = 0.0f;
 
   [[nodiscard]] int bins() const { return static_cast<int>(p.size()); }
   [[nodiscard]] double binWidthDeg() const { return 360.0 / static_cast<double>(p.size()); }

@@ -21,7 +21,7 @@
 
 namespace natlm {
 
-inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: CameraFrame carries occluder boxes
+inline constexpr std::uint32_t kPluginAbiVersion = 3;  // 3: HeadingLikelihood::horizon_offset_deg
 
 struct PluginEntry {
   std::uint32_t abi_version;  ///< first member, never moves
