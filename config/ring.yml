@@ -14,6 +14,11 @@ align:                # the calibration views registered by their overlaps befor
   photometric: 1      # 1: also a Y gain (exposure) and U, V offsets (white balance) per frame from the overlaps' mean colours
   gain_prior: 0.3     # expected spread of the log Y gain between frames, [0.001, 5]
   offset_prior: 15.0  # expected spread of the U, V offsets between frames, 0..255 units, [0.01, 255]
+  vertical: 1         # 1: also each frame's horizon against its kinematic line, from the overlaps' 2-D correlation (the ring keeps one horizon: the frames' mean)
+  max_vertical_px: 16.0     # largest vertical shift searched between two overlapping frames, reference pixels (horizon.yml), [0.5, 40]
+  vertical_min_score: 0.5   # 2-D normalised correlation a pair's best shift needs to be used, [0, 1]
+  vertical_sigma_px: 1.0    # uncertainty of one pair's vertical measurement, reference pixels, [0.01, 20]
+  vertical_prior_px: 8.0    # how far a frame's horizon is expected off, reference pixels, [0.01, 100]
 floor:                # natlm ring distances: distances of the surroundings by ground contact (docs/heading.md)
   bottom_rows: 8      # rows at the image's bottom giving the carpet colour, pixels, [1, 100]
   carpet_chroma_tol: 12.0  # carpet: U, V within this of that colour, 0..255

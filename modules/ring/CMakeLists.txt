@@ -1,5 +1,5 @@
 natlm_add_module(NAME ring
-  SOURCES src/ring_builder.cpp src/ring_io.cpp src/floor_distance.cpp src/floor_params.cpp src/view_alignment.cpp
+  SOURCES src/ring_builder.cpp src/ring_io.cpp src/floor_distance.cpp src/floor_params.cpp src/view_alignment.cpp src/view_overlaps.cpp
           src/ring_picture.cpp src/ring_check.cpp src/ring_recorder.cpp
   DEPS natlm::interfaces natlm::core opencv_core
   PRIVATE_DEPS natlm::horizon opencv_imgproc)

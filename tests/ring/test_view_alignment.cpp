@@ -1,8 +1,10 @@
 // Calibration views registered by their overlaps: recorded heading errors are found and taken out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 #include "natlm/core/angles.hpp"
 #include "natlm/ring/view_alignment.hpp"
@@ -122,4 +124,84 @@ TEST(ViewAlignment, FindsAViewTakenAtAnotherExposureAndWhiteBalance) {
   off.photometric = false;
   const ring::AlignReport r0 = ring::alignViews(v.views, off);
   for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(r0.y_gain[i], 1.0);
+}
+
+namespace {
+// Nine views of a world whose segments stand on a floor, their bottoms at different depths below the
+// horizon (vertical structure), view i's horizon `horizon_px[i]` below the line its band was taken
+// along (a head tilted a little differently in every frame): row offset o shows what lies at
+// o - horizon_px[i].
+Views recordTilted(const test::SegmentWorld& w, const std::vector<double>& horizon_px) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> depth(4.0, 30.0);
+  std::vector<double> bottom;
+  for (std::size_t k = 0; k < w.y.size(); ++k) bottom.push_back(depth(rng));
+  Views v;
+  for (int i = 0; i < 9; ++i) {
+    HorizonScan s = test::scanOf(w, 40.0 * i - kHalf, 320, 299.0, 45);
+    for (int c = 0; c < s.cols; ++c) {
+      const auto k =
+          static_cast<std::size_t>(w.at(40.0 * i - kHalf + s.bearing_deg[static_cast<std::size_t>(c)]));
+      for (int r = 0; r < s.rows; ++r) {
+        const double o =
+            s.row_offset_px[static_cast<std::size_t>(r)] - horizon_px[static_cast<std::size_t>(i)];
+        // The floor below the segment's bottom, the edge blurred over 4 px as a lens blurs it.
+        // (at one elevation, as a level camera sees it: farther from the line towards the sides)
+        const double edge = bottom[k] / std::cos(s.bearing_deg[static_cast<std::size_t>(c)] * kRadPerDeg);
+        const auto f = static_cast<float>(std::clamp((o - edge) / 4.0 + 0.5, 0.0, 1.0));
+        const std::size_t j = s.at(r, c);
+        s.y[j] += f * (90.0f - s.y[j]);
+        s.u[j] += f * (100.0f - s.u[j]);
+        s.v[j] += f * (110.0f - s.v[j]);
+      }
+    }
+    v.scans.push_back(std::move(s));
+  }
+  for (int i = 0; i < 9; ++i) v.views.push_back({&v.scans[static_cast<std::size_t>(i)], 40.0 * i - kHalf});
+  return v;
+}
+}  // namespace
+
+TEST(ViewAlignment, FindsTheHorizonOfEachView) {
+  const auto world = test::SegmentWorld::random(26, 40);
+  const std::vector<double> shift{0.0, 3.0, -4.0, 0.0, 6.0, -2.0, 0.0, 1.5, -3.0};
+  const double mean = std::accumulate(shift.begin(), shift.end(), 0.0) / 9.0;
+  const Views v = recordTilted(world, shift);
+  const ring::AlignReport r = ring::alignViews(v.views, ring::AlignParams{});
+  ASSERT_EQ(r.horizon_px.size(), 9u);
+  int used = 0;
+  for (const auto& m : r.pairs) used += m.vertical_used;
+  EXPECT_GE(used, 8);
+  // Relative to each other (the prior keeps their mean at 0).
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR(r.horizon_px[i], shift[i] - mean, 0.5) << "view " << i;
+  // Stitched with them, overlapping views agree again.
+  // Level views stay level; off, nothing moves.
+  const Views level = recordTilted(world, std::vector<double>(9, 0.0));
+  for (double h : ring::alignViews(level.views, ring::AlignParams{}).horizon_px) EXPECT_NEAR(h, 0.0, 0.3);
+  ring::AlignParams off;
+  off.vertical = false;
+  for (double h : ring::alignViews(v.views, off).horizon_px) EXPECT_EQ(h, 0.0);
+}
+
+// The ring builder takes a view's horizon into account: its row at offset o reads the view's band at
+// o + horizon_px (two band rows down here), between rows when it falls there.
+TEST(ViewAlignment, TheRingReadsEachViewAtItsHorizon) {
+  const auto world = test::SegmentWorld::random(27, 40);
+  Views v = recordTilted(world, std::vector<double>(9, 0.0));
+  for (auto& s : v.scans)  // a vertical ramp, so that every row differs
+    for (int r = 0; r < s.rows; ++r)
+      for (int c = 0; c < s.cols; ++c) s.y[s.at(r, c)] = static_cast<float>(40 + 3 * r);
+  const ring::Ring flat = ring::buildRing(v.views, 0.25);
+  for (auto& view : v.views) view.horizon_px = 4.0;  // two rows of 2 px
+  const ring::Ring down = ring::buildRing(v.views, 0.25);
+  for (auto& view : v.views) view.horizon_px = 1.0;  // half a row
+  const ring::Ring half = ring::buildRing(v.views, 0.25);
+  for (int k = 0; k < flat.bins; k += 37)
+    for (int r = 0; r + 2 < flat.rows; ++r) {
+      EXPECT_NEAR(down.y[down.at(r, k)], flat.y[flat.at(r + 2, k)], 1e-3) << r;
+      EXPECT_NEAR(half.y[half.at(r, k)], 0.5 * (flat.y[flat.at(r, k)] + flat.y[flat.at(r + 1, k)]), 1e-3)
+          << r;
+    }
+  for (auto& view : v.views) view.horizon_px = std::nan("");
+  EXPECT_THROW((void)ring::buildRing(v.views, 0.25), std::invalid_argument);
 }

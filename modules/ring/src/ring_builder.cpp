@@ -22,7 +22,7 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
     if (!v.scan || v.scan->rows != rows) throw std::invalid_argument("calibration views differ in band rows");
     if (!std::isfinite(v.heading_deg)) throw std::invalid_argument("calibration heading is not finite");
     if (!(v.y_gain > 0.0) || !std::isfinite(v.y_gain) || !std::isfinite(v.u_offset) ||
-        !std::isfinite(v.v_offset))
+        !std::isfinite(v.v_offset) || !std::isfinite(v.horizon_px))
       throw std::invalid_argument("calibration view: y_gain must be > 0 and the offsets finite");
   }
   Ring ring;
@@ -42,6 +42,10 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
   long overlapCount = 0;
   for (const auto& view : views) {
     const HorizonScan& s = *view.scan;
+    // (band rows are evenly spaced: the horizon's offset in rows)
+    const double spacing =
+        rows > 1 ? (static_cast<double>(s.row_offset_px.back()) - s.row_offset_px.front()) / (rows - 1) : 1.0;
+    const double shiftRows = view.horizon_px / spacing;
     std::fill(vw.begin(), vw.end(), 0.0);
     std::fill(vy.begin(), vy.end(), 0.0);
     std::fill(vu.begin(), vu.end(), 0.0);
@@ -54,11 +58,18 @@ Ring buildRing(const std::vector<CalibrationView>& views, double resolution_deg,
       const int ks[2] = {wrapIndex(k0, bins), wrapIndex(k0 + 1, bins)};
       const double ws[2] = {1.0 - f, f};
       for (int r = 0; r < rows; ++r) {
-        const std::size_t i = s.at(r, c);
-        if (!s.valid[i]) continue;
-        const double y = std::clamp(s.y[i] / view.y_gain, 0.0, 255.0);
-        const double u = std::clamp(s.u[i] - view.u_offset, 0.0, 255.0);
-        const double v = std::clamp(s.v[i] - view.v_offset, 0.0, 255.0);
+        // The view's band at this ring row's offset plus its horizon (between two band rows), or
+        // nothing where that leaves the band.
+        const double q = r + shiftRows;
+        const int ra = static_cast<int>(std::floor(q + 1e-9));
+        if (ra < 0 || ra >= rows) continue;
+        const int rb = std::min(ra + 1, rows - 1);
+        const double g = std::clamp(q - ra, 0.0, 1.0);
+        const std::size_t i = s.at(ra, c), i1 = s.at(rb, c);
+        if (!s.valid[i] || (g > 1e-9 && !s.valid[i1])) continue;
+        const double y = std::clamp(((1 - g) * s.y[i] + g * s.y[i1]) / view.y_gain, 0.0, 255.0);
+        const double u = std::clamp((1 - g) * s.u[i] + g * s.u[i1] - view.u_offset, 0.0, 255.0);
+        const double v = std::clamp((1 - g) * s.v[i] + g * s.v[i1] - view.v_offset, 0.0, 255.0);
         for (int t = 0; t < 2; ++t) {
           const std::size_t j = ring.at(r, ks[t]);
           sy[j] += ws[t] * y;

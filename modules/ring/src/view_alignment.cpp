@@ -12,177 +12,12 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/config.hpp"
+#include "view_overlaps.hpp"
 
 namespace natlm::ring {
-namespace {
-
-inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
-
-// One view resampled onto an even grid of bearings (its own frame, degrees from the optical axis):
-// sample m of row r at bearing b0 + m * step, channels Y, U, V; valid where both neighbouring
-// columns were.
-struct Profile {
-  double b0 = 0.0;
-  int count = 0, rows = 0;
-  std::vector<float> ch[3];
-  std::vector<std::uint8_t> valid;
-  [[nodiscard]] std::size_t at(int r, int m) const { return sz(r) * sz(count) + sz(m); }
-};
-
-Profile resample(const HorizonScan& s, double step) {
-  Profile p;
-  if (s.cols < 2) return p;
-  const double lo = std::min(s.bearing_deg.front(), s.bearing_deg.back());
-  const double hi = std::max(s.bearing_deg.front(), s.bearing_deg.back());
-  p.b0 = lo;
-  p.count = static_cast<int>(std::floor((hi - lo) / step)) + 1;
-  p.rows = s.rows;
-  for (auto& c : p.ch) c.assign(sz(p.rows) * sz(p.count), 0.0f);
-  p.valid.assign(sz(p.rows) * sz(p.count), 0);
-  // Profile rows keep one elevation: a row at offset o from the horizon at the optical axis lies at
-  // o / cos(bearing) towards the image's sides (unless the sampler already kept the elevation), and
-  // the two frames of a pair see their overlap at different bearings from their axes.
-  const double row0 = s.row_offset_px.front();
-  const double sp = s.rows > 1 ? (s.row_offset_px.back() - row0) / (s.rows - 1) : 1.0;
-  // Bearings decrease with the column: walk the columns from the right (lowest bearing).
-  int c = s.cols - 1;
-  for (int m = 0; m < p.count; ++m) {
-    const double b = lo + m * step;
-    while (c > 1 && s.bearing_deg[sz(c - 1)] <= b) --c;
-    const double b1 = s.bearing_deg[sz(c)], b0 = s.bearing_deg[sz(c - 1)];  // b1 <= b <= b0
-    const double f = b0 > b1 ? std::clamp((b - b1) / (b0 - b1), 0.0, 1.0) : 0.0;
-    const double k = s.constant_elevation ? 1.0 : 1.0 / std::cos(b * kRadPerDeg);
-    for (int r = 0; r < s.rows; ++r) {
-      const double q = s.rows > 1 ? (k * s.row_offset_px[sz(r)] - row0) / sp : 0.0;
-      if (q < -1e-9 || q > s.rows - 1 + 1e-9) continue;  // this elevation leaves the band here
-      const int ra = std::min(static_cast<int>(std::floor(q + 1e-9)), s.rows - 1),
-                rb = std::min(ra + 1, s.rows - 1);
-      const double g = std::clamp(q - ra, 0.0, 1.0);
-      const std::size_t a1 = s.at(ra, c), a0 = s.at(ra, c - 1), c1 = s.at(rb, c), c0 = s.at(rb, c - 1);
-      if (!s.valid[a1] || !s.valid[a0] || !s.valid[c1] || !s.valid[c0]) continue;
-      const std::size_t j = p.at(r, m);
-      auto at = [&](const std::vector<float>& ch) {
-        const double top = (1 - f) * ch[a1] + f * ch[a0], bottom = (1 - f) * ch[c1] + f * ch[c0];
-        return static_cast<float>((1 - g) * top + g * bottom);
-      };
-      p.ch[0][j] = at(s.y);
-      p.ch[1][j] = at(s.u);
-      p.ch[2][j] = at(s.v);
-      p.valid[j] = 1;
-    }
-  }
-  return p;
-}
-
-// Where view b's samples fall under view a's at b-bearing = a-bearing - shift: a's sample m of a row
-// sits between b's samples base + m and base + m + 1, at fraction f.
-struct OverlapGrid {
-  int base;
-  double f;
-  OverlapGrid(const Profile& a, const Profile& b, double shift, double step) {
-    const double off = (a.b0 - shift - b.b0) / step;  // b index of a's sample 0
-    base = static_cast<int>(std::floor(off));
-    f = off - base;
-  }
-  // fn(ia, ib0, ib1) for every sample of row r valid in both views, in order along the row.
-  template <class Fn>
-  void row(const Profile& a, const Profile& b, int r, Fn&& fn) const {
-    for (int m = std::max(0, -base); m < a.count; ++m) {
-      const int k = base + m;
-      if (k + 1 >= b.count) break;
-      const std::size_t ia = a.at(r, m), ib0 = b.at(r, k), ib1 = b.at(r, k + 1);
-      if (a.valid[ia] && b.valid[ib0] && b.valid[ib1]) fn(ia, ib0, ib1);
-    }
-  }
-};
-
-// Normalised correlation, pooled over the channels with contrast, of view a's samples against view b's
-// at b-bearing = a-bearing - shift (linear interpolation in b). Every row is centred on its own mean
-// over the overlap, so only what changes along the horizon counts: a blank wall above a floor has
-// strong vertical structure but says nothing about the turn. -2 when nothing overlaps or nothing has
-// contrast.
-double overlapScore(const Profile& a, const Profile& b, double shift, double step, double minStd,
-                    int minCount) {
-  const OverlapGrid g(a, b, shift, step);
-  // Pooled over the channels with contrast: a channel counts by its variance along the horizon, so
-  // a nearly flat chroma channel's noise cannot outvote the luma's edges.
-  double tab = 0.0, taa = 0.0, tbb = 0.0;
-  for (int ch = 0; ch < 3; ++ch) {
-    const std::vector<float>& ca = a.ch[ch];
-    const std::vector<float>& cb = b.ch[ch];
-    double n = 0, cab = 0, caa = 0, cbb = 0;
-    for (int r = 0; r < a.rows; ++r) {
-      double nr = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-      g.row(a, b, r, [&](std::size_t ia, std::size_t ib0, std::size_t ib1) {
-        const double x = ca[ia], y = (1 - g.f) * cb[ib0] + g.f * cb[ib1];
-        nr += 1;
-        sa += x;
-        sb += y;
-        saa += x * x;
-        sbb += y * y;
-        sab += x * y;
-      });
-      if (nr < 2) continue;
-      n += nr;
-      cab += sab - sa * sb / nr;
-      caa += saa - sa * sa / nr;
-      cbb += sbb - sb * sb / nr;
-    }
-    if (n < minCount * a.rows) return -2.0;
-    if (caa < n * minStd * minStd || cbb < n * minStd * minStd) continue;
-    tab += cab;
-    taa += caa;
-    tbb += cbb;
-  }
-  return taa > 0.0 && tbb > 0.0 ? tab / std::sqrt(taa * tbb) : -2.0;
-}
-
-// Mean Y, U, V of the overlap of views a and b at b-bearing = a-bearing - shift, every row; n = 0
-// when they do not overlap.
-struct OverlapMeans {
-  double n = 0, a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
-};
-OverlapMeans overlapMeans(const Profile& a, const Profile& b, double shift, double step) {
-  OverlapMeans o;
-  const OverlapGrid g(a, b, shift, step);
-  for (int r = 0; r < a.rows; ++r)
-    g.row(a, b, r, [&](std::size_t ia, std::size_t ib0, std::size_t ib1) {
-      o.n += 1;
-      for (int ch = 0; ch < 3; ++ch) {
-        o.a[ch] += a.ch[ch][ia];
-        o.b[ch] += (1 - g.f) * b.ch[ch][ib0] + g.f * b.ch[ch][ib1];
-      }
-    });
-  if (o.n > 0)
-    for (int ch = 0; ch < 3; ++ch) {
-      o.a[ch] /= o.n;
-      o.b[ch] /= o.n;
-    }
-  return o;
-}
-
-// Weighted least squares x_a - x_b = d over the pairs (weight w = 1 / sd^2 each), with a prior
-// pulling every x towards 0.
-std::vector<double> solvePairs(int n, const std::vector<int>& pa, const std::vector<int>& pb,
-                               const std::vector<double>& d, const std::vector<double>& w,
-                               double priorSigma) {
-  cv::Mat A = cv::Mat::eye(n, n, CV_64F) / (priorSigma * priorSigma);
-  cv::Mat rhs(n, 1, CV_64F, cv::Scalar(0)), x;
-  for (std::size_t k = 0; k < d.size(); ++k) {
-    A.at<double>(pa[k], pa[k]) += w[k];
-    A.at<double>(pb[k], pb[k]) += w[k];
-    A.at<double>(pa[k], pb[k]) -= w[k];
-    A.at<double>(pb[k], pa[k]) -= w[k];
-    rhs.at<double>(pa[k]) += w[k] * d[k];
-    rhs.at<double>(pb[k]) -= w[k] * d[k];
-  }
-  cv::solve(A, rhs, x, cv::DECOMP_CHOLESKY);
-  std::vector<double> out(sz(n));
-  for (int i = 0; i < n; ++i) out[sz(i)] = x.at<double>(i);
-  return out;
-}
-
-}  // namespace
+using detail::OverlapMeans;
+using detail::Profile;
+using detail::sz;
 
 AlignParams loadAlignParams(const Config& c) {
   AlignParams p;
@@ -201,8 +36,79 @@ AlignParams loadAlignParams(const Config& c) {
     p.gain_prior = a.number("gain_prior", 0.001, 5.0);
     p.offset_prior = a.number("offset_prior", 0.01, 255.0);
   }
+  if (a.has("vertical")) {  // optional (configs before it have none): on
+    p.vertical = a.boolean("vertical");
+    p.max_vertical_px = a.number("max_vertical_px", 0.5, 40.0);
+    p.vertical_min_score = a.number("vertical_min_score", 0.0, 1.0);
+    p.vertical_sigma_px = a.number("vertical_sigma_px", 0.01, 20.0);
+    p.vertical_prior_px = a.number("vertical_prior_px", 0.01, 100.0);
+  }
   return p;
 }
+
+namespace {
+// The views' horizons (AlignParams::vertical): every used pair's vertical shift at its corrected turn,
+// searched in steps of a quarter of a band row and refined by a parabola, then least squares with a
+// prior pulling each towards 0 (the views' mean fixes the ring's horizon), reweighted like the turns.
+void alignVertically(const std::vector<CalibrationView>& views, const std::vector<Profile>& prof,
+                     const AlignParams& p, int minCount, AlignReport& rep) {
+  const HorizonScan& s0 = *views.front().scan;
+  const double spacing =
+      (static_cast<double>(s0.row_offset_px.back()) - s0.row_offset_px.front()) / (s0.rows - 1);
+  if (!(spacing > 0.0)) return;
+  const double stepRows = 0.25;
+  const int reach = static_cast<int>(std::lround(p.max_vertical_px / spacing / stepRows));
+  std::vector<int> ia, ib;
+  std::vector<double> dv;
+  for (auto& m : rep.pairs) {
+    if (!m.used) continue;
+    const double delta = wrap180(views[sz(m.b)].heading_deg - views[sz(m.a)].heading_deg);
+    const double turn = delta + rep.correction_deg[sz(m.b)] - rep.correction_deg[sz(m.a)];
+    std::vector<double> sc(sz(2 * reach + 1), -2.0);
+    double best = -2.0;
+    int bestI = 0;
+    for (int i = -reach; i <= reach; ++i) {
+      sc[sz(i + reach)] = detail::verticalScore(prof[sz(m.a)], prof[sz(m.b)], turn, p.step_deg, i * stepRows,
+                                                p.min_contrast, minCount);
+      if (sc[sz(i + reach)] > best) {
+        best = sc[sz(i + reach)];
+        bestI = i;
+      }
+    }
+    double t = bestI;
+    if (bestI > -reach && bestI < reach) {
+      const double l = sc[sz(bestI + reach - 1)], c = sc[sz(bestI + reach)], r = sc[sz(bestI + reach + 1)];
+      const double den = l - 2 * c + r;
+      if (den < 0 && l > -1.5 && r > -1.5) t += std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
+    }
+    m.vertical_px = t * stepRows * spacing;
+    m.vertical_score = best;
+    // A peak, not a plateau: a band without vertical structure (the same colours on every row) fits
+    // every shift alike and says nothing. Two rows either side must score clearly lower.
+    const int side = static_cast<int>(std::lround(2.0 / stepRows));
+    const double l2 = bestI - side >= -reach ? sc[sz(bestI - side + reach)] : -2.0,
+                 r2 = bestI + side <= reach ? sc[sz(bestI + side + reach)] : -2.0;
+    const bool peak = best - std::max(l2, r2) >= 0.02;
+    m.vertical_used = peak && best >= p.vertical_min_score && bestI > -reach && bestI < reach;
+    if (!m.vertical_used) continue;
+    ib.push_back(m.b);
+    ia.push_back(m.a);
+    dv.push_back(m.vertical_px);
+  }
+  if (dv.empty()) return;
+  const int n = static_cast<int>(views.size());
+  const double w0 = 1.0 / (p.vertical_sigma_px * p.vertical_sigma_px);
+  std::vector<double> w(dv.size(), w0), h(sz(n), 0.0);
+  for (int it = 0; it < 3; ++it) {  // (Huber at two sigmas)
+    if (it > 0)
+      for (std::size_t k = 0; k < dv.size(); ++k)
+        w[k] = w0 * std::min(1.0, 2.0 * p.vertical_sigma_px /
+                                      std::max(std::fabs(h[sz(ib[k])] - h[sz(ia[k])] - dv[k]), 1e-9));
+    h = detail::solvePairs(n, ib, ia, dv, w, p.vertical_prior_px);
+  }
+  rep.horizon_px = h;
+}
+}  // namespace
 
 AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignParams& p) {
   if (!(p.step_deg > 0.0) || !(p.max_correction_deg > 0.0) || !(p.measure_sigma_deg > 0.0) ||
@@ -218,10 +124,11 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
   rep.y_gain.assign(sz(n), 1.0);
   rep.u_offset.assign(sz(n), 0.0);
   rep.v_offset.assign(sz(n), 0.0);
+  rep.horizon_px.assign(sz(n), 0.0);
   if (!p.enabled || n < 2) return rep;
   std::vector<Profile> prof;
   prof.reserve(sz(n));
-  for (const auto& v : views) prof.push_back(resample(*v.scan, p.step_deg));
+  for (const auto& v : views) prof.push_back(detail::resample(*v.scan, p.step_deg));
   const int minCount = std::max(3, static_cast<int>(p.min_overlap_deg / p.step_deg));
   const int reach = static_cast<int>(std::lround(p.max_correction_deg / p.step_deg));
   for (int a = 0; a < n; ++a) {
@@ -239,7 +146,8 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
       std::vector<double> sc(sz(2 * reach + 1), -3.0);  // -3: not evaluated
       auto eval = [&](int i) {
         double& v = sc[sz(i + reach)];
-        if (v < -2.5) v = overlapScore(pa, pb, delta + i * p.step_deg, p.step_deg, p.min_contrast, minCount);
+        if (v < -2.5)
+          v = detail::overlapScore(pa, pb, delta + i * p.step_deg, p.step_deg, p.min_contrast, minCount);
         return v;
       };
       std::vector<std::pair<double, int>> coarse;
@@ -290,7 +198,7 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
     if (it > 0)
       for (std::size_t k = 0; k < turn.size(); ++k)
         w[k] = w0 * std::min(1.0, 1.0 / std::max(std::fabs(c[sz(tb[k])] - c[sz(ta[k])] - turn[k]), 1e-9));
-    c = solvePairs(n, tb, ta, turn, w, p.prior_sigma_deg);
+    c = detail::solvePairs(n, tb, ta, turn, w, p.prior_sigma_deg);
   }
   double ss = 0;
   for (std::size_t k = 0; k < turn.size(); ++k) {
@@ -299,6 +207,11 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
   }
   rep.rms_residual_deg = turn.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(turn.size()));
   rep.correction_deg = c;
+  if (p.vertical && views.front().scan->rows > 1) alignVertically(views, prof, p, minCount, rep);
+  const HorizonScan& s0 = *views.front().scan;  // (the views' horizons in band rows)
+  const double rowSpacing =
+      s0.rows > 1 ? (static_cast<double>(s0.row_offset_px.back()) - s0.row_offset_px.front()) / (s0.rows - 1)
+                  : 1.0;
   if (p.photometric) {
     // Mean colours of every overlap at the corrected turn: log Y ratios give the exposure, U and V
     // differences the white balance, each view relative to the others.
@@ -306,9 +219,9 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
     std::vector<double> dy, du, dv;
     for (const auto& m : rep.pairs) {
       const double delta = wrap180(views[sz(m.b)].heading_deg - views[sz(m.a)].heading_deg);
-      const OverlapMeans o =
-          overlapMeans(prof[sz(m.a)], prof[sz(m.b)],
-                       delta + rep.correction_deg[sz(m.b)] - rep.correction_deg[sz(m.a)], p.step_deg);
+      const OverlapMeans o = overlapMeans(
+          prof[sz(m.a)], prof[sz(m.b)], delta + rep.correction_deg[sz(m.b)] - rep.correction_deg[sz(m.a)],
+          p.step_deg, (rep.horizon_px[sz(m.b)] - rep.horizon_px[sz(m.a)]) / rowSpacing);
       if (o.n < minCount * prof[sz(m.a)].rows || o.a[0] < 8.0 || o.b[0] < 8.0) continue;
       ia.push_back(m.a);
       ib.push_back(m.b);
@@ -318,10 +231,10 @@ AlignReport alignViews(const std::vector<CalibrationView>& views, const AlignPar
     }
     if (!dy.empty()) {
       // sd 0.02 of a log ratio, 1 grey level of an offset per overlap
-      const auto ly =
-          solvePairs(n, ia, ib, dy, std::vector<double>(dy.size(), 1.0 / (0.02 * 0.02)), p.gain_prior);
-      const auto ou = solvePairs(n, ia, ib, du, std::vector<double>(du.size(), 1.0), p.offset_prior);
-      const auto ov = solvePairs(n, ia, ib, dv, std::vector<double>(dv.size(), 1.0), p.offset_prior);
+      const auto ly = detail::solvePairs(n, ia, ib, dy, std::vector<double>(dy.size(), 1.0 / (0.02 * 0.02)),
+                                         p.gain_prior);
+      const auto ou = detail::solvePairs(n, ia, ib, du, std::vector<double>(du.size(), 1.0), p.offset_prior);
+      const auto ov = detail::solvePairs(n, ia, ib, dv, std::vector<double>(dv.size(), 1.0), p.offset_prior);
       for (int i = 0; i < n; ++i) {
         rep.y_gain[sz(i)] = std::exp(ly[sz(i)]);
         rep.u_offset[sz(i)] = ou[sz(i)];
@@ -341,6 +254,7 @@ void applyAlignment(const AlignReport& r, std::vector<CalibrationView>& views) {
     views[i].y_gain = r.y_gain[i];
     views[i].u_offset = r.u_offset[i];
     views[i].v_offset = r.v_offset[i];
+    if (i < r.horizon_px.size()) views[i].horizon_px = r.horizon_px[i];
   }
 }
 
@@ -361,8 +275,10 @@ std::string describe(const AlignReport& r) {
     out += buf;
   }
   for (std::size_t i = 0; i < r.correction_deg.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "  view %zu: heading %+.2f deg, Y gain %.3f, U %+.1f, V %+.1f\n", i,
-                  r.correction_deg[i], r.y_gain[i], r.u_offset[i], r.v_offset[i]);
+    std::snprintf(buf, sizeof buf,
+                  "  view %zu: heading %+.2f deg, Y gain %.3f, U %+.1f, V %+.1f, horizon %+.1f px\n", i,
+                  r.correction_deg[i], r.y_gain[i], r.u_offset[i], r.v_offset[i],
+                  i < r.horizon_px.size() ? r.horizon_px[i] : 0.0);
     out += buf;
   }
   return out;

@@ -35,6 +35,9 @@ struct CalibrationView {
   /// Photometric correction applied while stitching (view_alignment.hpp): Y / y_gain, U - u_offset,
   /// V - v_offset, so that frames taken at another exposure or white balance agree at the seams.
   double y_gain = 1.0, u_offset = 0.0, v_offset = 0.0;
+  /// Where the view's horizon lies below its kinematic line, in the scan's row units (view_alignment.hpp
+  /// measures it from the overlaps): the ring's row at offset o takes the view's band at o + horizon_px.
+  double horizon_px = 0.0;
 };
 
 struct RingBuildReport {

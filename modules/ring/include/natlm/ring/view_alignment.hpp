@@ -32,6 +32,15 @@ struct AlignParams {
   bool photometric = true;
   double gain_prior = 0.3;     ///< expected spread of the log Y gain between views
   double offset_prior = 15.0;  ///< expected spread of the U, V offsets, 0..255 units
+  /// Vertical part: per view where its horizon lies against its kinematic line (the robot's head
+  /// tilts a little differently in every frame), from the whole overlap's 2-D correlation at the
+  /// measured turn over vertical shifts, least squares with a prior, so that the stitched ring keeps
+  /// one horizon (the views' mean: nothing in them fixes the absolute level).
+  bool vertical = true;
+  double max_vertical_px = 16.0;    ///< largest relative vertical shift searched per pair, row units
+  double vertical_min_score = 0.5;  ///< 2-D normalised correlation a pair's best shift needs, [0, 1]
+  double vertical_sigma_px = 1.0;   ///< uncertainty of one pair's vertical measurement, row units
+  double vertical_prior_px = 8.0;   ///< how far a view's horizon is expected off, row units
 };
 
 /// Reads ring.yml's `align:` section; a config without one gives the defaults (enabled).
@@ -44,11 +53,15 @@ struct PairMeasurement {
   double score = 0;        ///< normalised correlation at the best turn, [-1, 1]
   double overlap_deg = 0;  ///< overlap at the recorded headings
   bool used = false;       ///< passed min_score and was not at the edge of the search
+  double vertical_px = 0;  ///< measured horizon_b - horizon_a (row units, + is down)
+  double vertical_score = 0;   ///< 2-D normalised correlation at that shift
+  bool vertical_used = false;  ///< passed vertical_min_score, not at the edge of the search
 };
 
 struct AlignReport {
   std::vector<double> correction_deg;              ///< per view, added to its recorded heading
   std::vector<double> y_gain, u_offset, v_offset;  ///< per view (CalibrationView's fields); 1, 0, 0 = none
+  std::vector<double> horizon_px;                  ///< per view (CalibrationView::horizon_px); 0 = none
   std::vector<PairMeasurement> pairs;
   double rms_residual_deg = 0;  ///< of the used pair measurements after the corrections
 };
