@@ -13,8 +13,10 @@ default:                  # the project's estimator (docs/heading.md)
   skews: [0.0]            # oblique-view skews searched: view bearing = s*d*(1 + skew*s*d/30deg), unitless
   obliques_deg: []        # circle warp (docs/heading.md) when not empty: view obliquities searched, degrees, (-80, 80)
   ring_rows_px: [-15.0, -5.0, 5.0, 15.0]  # template rows, reference pixels (horizon.yml) from the horizon in the ring frames (+ is down)
-  offsets_px: [-10.0, -5.0, 0.0, 5.0, 10.0]     # horizon errors searched, reference pixels
-  adaptive_offsets: 1     # 1: the three offsets nearest 0 always, the outer ones only while the best fit sits at the outermost one tried (docs/heading.md, "Horizon error"); 0: all
+  offsets_px: [-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0]  # horizon errors searched, reference pixels (5.24 per degree)
+  adaptive_offsets: 1     # 1: the three offsets nearest the search's centre always (0, or the tracked horizon), the outer ones only while the best fit sits at the outermost one tried (docs/heading.md, "The horizon from the image"); 0: all
+  horizon_track_rate: 0.0  # >0: the search's centre follows the horizon found in confident frames (a head calibration that is off), this share of the way per frame (a running mean at first); 0: every frame searched around 0, [0, 1]
+  horizon_track_confidence: 0.3  # ... frames at least this confident move it, [0, 1]
   band_half_px: 3.0       # vertical averaging around each template row, reference pixels (ring space), [0, 100]
   parts: 3                # the view's line cut into this many parts; all but the middle one may slide (parallax), [1, 16]
   part_slack_deg: 2.0     # how far an outer part may slide against the middle one, ring degrees (rounded to work bins), [0, 30]

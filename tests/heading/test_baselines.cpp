@@ -23,6 +23,7 @@ double runArgmaxDeg(heading::Estimator& e, const ring::Ring& ring, const Horizon
   const double sum = std::accumulate(h.p.begin(), h.p.end(), 0.0);
   EXPECT_NEAR(sum, 1.0, 1e-4);
   for (float x : h.p) EXPECT_GE(x, 0.0f);
+  EXPECT_EQ(h.horizon_offset_deg, 0.0f);  // (the report's methods do not look for the horizon)
   return test::argmax(h.p) * h.binWidthDeg();
 }
 

@@ -278,6 +278,57 @@ TEST(HorizonMatcher, AdaptiveOffsetsReachAFartherHorizonLikeTheFullSearch) {
   EXPECT_NEAR(top(*adaptive, right), top(*narrow, right), 1e-9);
 }
 
+// The horizon the default method reports: the offset of its best fit, refined between the offsets
+// searched (HeadingLikelihood::horizon_offset_deg, degrees at the row units' focal length).
+TEST(HorizonMatcher, ReportsTheHorizonItFoundInTheView) {
+  const auto world = test::SegmentWorld::random(21, 30);
+  const ring::Ring ring = stripedRing(world);
+  heading::HorizonMatcher m(heading::HorizonMatcher::Params{});  // the shipped offsets, +-20 px
+  m.prepare(ring);
+  for (const double error : {0.0, 7.0, -12.0, 16.0}) {
+    const HeadingLikelihood h = run(m, stripedScan(world, 123.0, error));
+    EXPECT_NEAR(m.horizonOffsetPx(), error, 2.0) << error;
+    EXPECT_NEAR(h.horizon_offset_deg, std::atan(m.horizonOffsetPx() / 300.0) * kDegPerRad, 1e-4) << error;
+    EXPECT_LE(angularDistance(test::argmax(h.p), 123.0), 2.0) << error;
+  }
+  m.setRowFocalPx(600.0);  // rows in the pixels of a camera twice as sharp: half the angle
+  const HeadingLikelihood h = run(m, stripedScan(world, 123.0, 16.0));
+  EXPECT_NEAR(h.horizon_offset_deg, std::atan(m.horizonOffsetPx() / 600.0) * kDegPerRad, 1e-4);
+  EXPECT_THROW(m.setRowFocalPx(0.0), std::invalid_argument);
+  // A view that says nothing says nothing of the horizon either.
+  EXPECT_EQ(run(m, test::scanOf(test::SegmentWorld::uniform(100, 120, 130), 10.0)).horizon_offset_deg, 0.0f);
+}
+
+// A head calibration that is off moves every frame's horizon alike: with tracking on, the search's
+// centre follows it (the offsets around it are searched first), while errors either way, frame by
+// frame, leave it where it is.
+TEST(HorizonMatcher, TrackingFollowsASteadyHorizonErrorOnly) {
+  const auto world = test::SegmentWorld::random(21, 30);
+  const ring::Ring ring = stripedRing(world);
+  heading::HorizonMatcher::Params p;
+  p.horizon_track_rate = 0.1;
+  heading::HorizonMatcher steady(p), alternating(p), off(heading::HorizonMatcher::Params{});
+  for (auto* m : {&steady, &alternating, &off}) m->prepare(ring);
+  for (int i = 0; i < 30; ++i) {
+    const double heading = 11.0 * i;
+    (void)run(steady, stripedScan(world, heading, 16.0));
+    (void)run(off, stripedScan(world, heading, 16.0));
+    (void)run(alternating, stripedScan(world, heading, i % 2 ? 12.0 : -12.0));
+  }
+  EXPECT_NEAR(steady.horizonCentrePx(), 16.0, 3.0);
+  EXPECT_LT(std::fabs(alternating.horizonCentrePx()), 5.0);
+  EXPECT_EQ(off.horizonCentrePx(), 0.0);
+  // The tracked search starts where the horizon is: the frame's best fit is found with fewer
+  // hypotheses, and as well as the search from 0 finds it.
+  const HorizonScan next = stripedScan(world, 250.0, 16.0);
+  ASSERT_TRUE(steady.score(next));
+  ASSERT_TRUE(off.score(next));
+  EXPECT_NEAR(steady.topScore(), off.topScore(), 0.05);
+  EXPECT_NEAR(steady.horizonOffsetPx(), 16.0, 2.0);
+  steady.prepare(ring);  // a new ring (a new venue): the tracking starts again
+  EXPECT_EQ(steady.horizonCentrePx(), 0.0);
+}
+
 TEST(HorizonMatcher, AFrameIsScoredWithItsOwnGeometryWhateverFramesCameBefore) {
   // The outer horizon offsets skip frames where the horizon is right; when they come back, their
   // samples must be this frame's, as the column boxes are, not those of the last frame they were

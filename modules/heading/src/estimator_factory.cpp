@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,9 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.ring_rows_px = c.numbers("ring_rows_px");
     p.offsets_px = c.numbers("offsets_px");
     p.adaptive_offsets = c.boolean("adaptive_offsets");
+    // (optional: configs written before them track nothing)
+    p.horizon_track_rate = c.numberOr("horizon_track_rate", 0.0, 0.0, 1.0);
+    p.horizon_track_confidence = c.numberOr("horizon_track_confidence", 0.3, 0.0, 1.0);
     p.band_half_px = c.number("band_half_px", 0.0, 100.0);
     p.parts = c.integer("parts", 1, 16);
     p.part_slack_deg = c.number("part_slack_deg", 0.0, 30.0);
@@ -74,6 +78,11 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     pm.warped.scales = c.numbers("scales");
   }
   return pm;
+}
+
+void Estimator::setRowFocalPx(double focal_px) {
+  if (!(focal_px > 0.0) || !std::isfinite(focal_px))
+    throw std::invalid_argument("row focal length must be finite and > 0");
 }
 
 std::vector<std::string> methodNames() { return {"binning", "xcorr", "default"}; }

@@ -69,6 +69,10 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
   if (!(p_.contrast_weight >= 0.0 && p_.contrast_weight <= 100.0) || !(p_.contrast_ratio > 1.0) ||
       !(p_.contrast_cap > 0.0))
     throw std::invalid_argument("contrast_weight must be in [0, 100], contrast_ratio > 1, contrast_cap > 0");
+  if (!(p_.horizon_track_rate >= 0.0 && p_.horizon_track_rate <= 1.0) ||
+      !(p_.horizon_track_confidence >= 0.0 && p_.horizon_track_confidence <= 1.0) || !(p_.row_focal_px > 0.0))
+    throw std::invalid_argument(
+        "horizon_track_rate and horizon_track_confidence must be in [0, 1], row_focal_px > 0");
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
@@ -218,6 +222,17 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     gapScratch_.assign(sz(n_), 0.0);
   }
   blur_.assign(sz(p_.bins + 2 * kMaxBlurTaps + 1), 0.0f);
+  horizonPx_ = centrePx_ = 0.0;
+  tracked_ = 0;
+  spreadPx2_ = 0.0;
+  midOffset_ = 0;
+  for (std::size_t i = 1; i < p_.offsets_px.size(); ++i)
+    if (std::fabs(p_.offsets_px[i]) < std::fabs(p_.offsets_px[midOffset_])) midOffset_ = i;
+}
+
+void HorizonMatcher::setRowFocalPx(double focal_px) {
+  Estimator::setRowFocalPx(focal_px);  // (checks it)
+  p_.row_focal_px = focal_px;
 }
 
 void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
@@ -282,9 +297,7 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     // The three offsets around 0 for every warp; then, while the best fit sits at the outermost
     // offset evaluated, the next one out for that warp and its two neighbours (a horizon further
     // off than usual costs a few hypotheses, not a wider search on every frame).
-    std::size_t mid = 0;
-    for (std::size_t i = 1; i < nOff; ++i)
-      if (std::fabs(p_.offsets_px[i]) < std::fabs(p_.offsets_px[mid])) mid = i;
+    const std::size_t mid = midOffset_;  // (the offset nearest 0, or the tracked horizon)
     std::size_t lo = mid > 0 ? mid - 1 : 0, hi = std::min(mid + 1, nOff - 1);
     for (const auto& h : hyps_)
       if (h.index % nOff >= lo && h.index % nOff <= hi) merge(h);
@@ -307,7 +320,10 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     for (const auto& h : chosen) merge(h);
   }
   const auto [lo, hi] = std::minmax_element(best_.begin(), best_.end());  // once per frame
-  return any && *hi > *lo;
+  const bool informative = any && *hi > *lo;
+  horizonPx_ = 0.0;
+  if (informative) refineHorizon();
+  return informative;
 }
 
 void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
@@ -319,6 +335,10 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   if (informative)
     blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(hyps_[winner_].scale)));
   likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out, blur, &blur_);
+  out.horizon_offset_deg =
+      informative ? static_cast<float>(kDegPerRad * std::atan(horizonPx_ / p_.row_focal_px)) : 0.0f;
+  if (informative && p_.horizon_track_rate > 0.0 && out.confidence >= p_.horizon_track_confidence)
+    trackHorizon(horizonPx_);
 }
 
 void HorizonMatcher::fillGaps() {

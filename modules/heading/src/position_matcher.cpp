@@ -145,6 +145,12 @@ void PositionMatcher::prepare(const ring::Ring& ring) {
   screened_.reserve(at_.size());
 }
 
+void PositionMatcher::setRowFocalPx(double focal_px) {
+  plain_.setRowFocalPx(focal_px);
+  for (auto& pos : at_) pos.matcher->setRowFocalPx(focal_px);
+  p_.plain.row_focal_px = p_.warped.row_focal_px = focal_px;
+}
+
 void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   requireConsistentScan(scan, "default");
   if (at_.empty()) {
@@ -168,10 +174,15 @@ void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) 
                       [](const auto& a, const auto& b) { return a.first > b.first; });
     screened_.resize(sz(p_.keep_positions));
   }
+  double top = -std::numeric_limits<double>::infinity(), horizonPx = 0.0;
   for (const auto& [screenScore, index] : screened_) {
     auto& pos = at_[index];
     if (!pos.matcher->score(scan)) continue;
     informative = true;
+    if (pos.matcher->topScore() > top) {  // the horizon the best-fitting position found
+      top = pos.matcher->topScore();
+      horizonPx = pos.matcher->horizonOffsetPx();
+    }
     const auto& s = pos.matcher->workScores();
     // Robot heading b at this position puts the optical axis on centre-heading centre_bin[b]; where
     // consecutive headings skip centre bins (the far side, seen compressed), interpolate.
@@ -194,6 +205,8 @@ void PositionMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) 
     if (v == kUnset) v = informative ? lowest : 0.0;
   if (!informative) std::fill(best_.begin(), best_.end(), 0.0);
   likelihoodFromScores(best_, informative, p_.warped.temperature, p_.warped.uniform_floor, out);
+  out.horizon_offset_deg =
+      informative ? static_cast<float>(kDegPerRad * std::atan(horizonPx / p_.warped.row_focal_px)) : 0.0f;
 }
 
 }  // namespace natlm::heading

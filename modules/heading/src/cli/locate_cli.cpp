@@ -61,6 +61,9 @@ int locate(const std::vector<std::string>& args) {
   std::vector<std::unique_ptr<Estimator>> est;
   for (const auto& m : methods) {
     est.push_back(makeEstimator(m, &cfg.heading));
+    // (the scans' row offsets are reference pixels, or the camera's own when there is no reference)
+    const double ref = sampler.params().reference_focal_px;
+    est.back()->setRowFocalPx(ref > 0.0 ? ref : ds.camera.fx);
     est.back()->prepare(ring);
   }
   std::ofstream os(out);
@@ -72,6 +75,7 @@ int locate(const std::vector<std::string>& args) {
   HeadingLikelihood h;
   h.p.assign(static_cast<std::size_t>(bins), 0.0f);
   std::vector<double> total(est.size(), 0.0);
+  std::vector<std::vector<double>> horizon(est.size());  // each method's horizon offsets, degrees
   double sampling = 0.0;  // the horizon sampler's time, which a firmware pays once per frame
   std::size_t sampled = 0;
   std::size_t done = 0, blind = 0, boxedFrames = 0;
@@ -112,6 +116,7 @@ int locate(const std::vector<std::string>& args) {
       const double us =
           std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
       total[m] += us;
+      if (h.horizon_offset_deg != 0.0f) horizon[m].push_back(h.horizon_offset_deg);
       dataset::writeResultLine(os, fr.image, methods[m], h, us);
     }
     os.flush();  // a later failure keeps every line written so far
@@ -132,6 +137,20 @@ int locate(const std::vector<std::string>& args) {
   for (std::size_t m = 0; m < est.size(); ++m)
     std::printf("  %-10s mean %.1f us per frame\n", methods[m].c_str(),
                 done ? total[m] / static_cast<double>(done) : 0.0);
+  for (std::size_t m = 0; m < est.size(); ++m) {
+    // The horizon the method found against the kinematic one: a steady offset is a head calibration
+    // that is off (or a ring recorded with the horizon elsewhere).
+    auto& v = horizon[m];
+    if (v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    auto q = [&](double f) {
+      return v[std::min(v.size() - 1, static_cast<std::size_t>(f * static_cast<double>(v.size())))];
+    };
+    std::printf(
+        "  %-10s horizon found %+.2f deg below the kinematic one (median of %zu frames; 10-90%%: %+.2f to "
+        "%+.2f)\n",
+        methods[m].c_str(), q(0.5), v.size(), q(0.1), q(0.9));
+  }
   return errors > 0 && done == 0 ? 1 : 0;
 }
 

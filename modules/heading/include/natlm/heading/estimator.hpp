@@ -28,6 +28,11 @@ class Estimator {
   /// flat distribution; a scan whose arrays do not match its rows and cols throws
   /// std::invalid_argument (requireConsistentScan).
   virtual void estimate(const HorizonScan& scan, HeadingLikelihood& out) = 0;
+  /// The focal length, in the units of the scans' row offsets, for HeadingLikelihood::
+  /// horizon_offset_deg: config/horizon.yml's reference_focal_px (the camera's fx when that is 0).
+  /// Methods that do not estimate the horizon ignore it; the default method assumes 300 (the shipped
+  /// horizon.yml) until told. Throws std::invalid_argument unless > 0.
+  virtual void setRowFocalPx(double focal_px);
 };
 
 /// Names accepted by makeEstimator ("binning", "xcorr", "default", ...).

@@ -42,10 +42,22 @@ class HorizonMatcher final : public Estimator {
     std::vector<double> obliques_deg{};
     std::vector<double> ring_rows_px{-15.0, -5.0, 5.0,
                                      15.0};  ///< template rows, px from the horizon (ring frames)
-    std::vector<double> offsets_px{-10.0, -5.0, 0.0, 5.0, 10.0};  ///< horizon errors searched, px
-    /// With more than three offsets: the three nearest 0 always, the outer ones only while the best
-    /// fit sits at the outermost offset evaluated (for that warp and its neighbours).
+    std::vector<double> offsets_px{-20.0, -15.0, -10.0, -5.0, 0.0,
+                                   5.0,   10.0,  15.0,  20.0};  ///< horizon errors searched, px
+    /// With more than three offsets: the three nearest the search's centre always (0, or the
+    /// tracked horizon below), the outer ones only while the best fit sits at the outermost offset
+    /// evaluated (for that warp and its neighbours).
     bool adaptive_offsets = true;
+    /// The horizon's offset tracked over frames (a head calibration that is off moves every frame's
+    /// horizon alike): after each frame whose confidence reaches horizon_track_confidence, the centre
+    /// of the adaptive search moves this share of the way to the offset that frame found. 0: the
+    /// centre stays at 0 (every frame on its own).
+    double horizon_track_rate = 0.0;
+    double horizon_track_confidence = 0.3;
+    /// The focal length, in the units of the scan's row offsets, that turns the offset found into
+    /// degrees (HeadingLikelihood::horizon_offset_deg): config/horizon.yml's reference_focal_px
+    /// (the image's fx when that is 0).
+    double row_focal_px = 300.0;
     double band_half_px = 3.0;        ///< vertical averaging around each template row, px (ring space)
     double centre_sigma_deg = 100.0;  ///< Gaussian column weight around the optical axis, view degrees
     double view_half_deg = 40.0;      ///< widest half view angle handled, degrees
@@ -105,6 +117,7 @@ class HorizonMatcher final : public Estimator {
   [[nodiscard]] std::string_view name() const override { return "default"; }
   void prepare(const ring::Ring& ring) override;
   void estimate(const HorizonScan& scan, HeadingLikelihood& out) override;
+  void setRowFocalPx(double focal_px) override;
   /// The scores alone (what estimate() turns into a distribution): workScores()[c] for the view's
   /// optical axis at c * 360 / workBins() degrees of the ring. False when the view carries no
   /// information (every score equal).
@@ -117,6 +130,16 @@ class HorizonMatcher final : public Estimator {
   /// A cheap look: the best score of any hypothesis and heading on the horizon's template row alone.
   double screen(const HorizonScan& scan);
   [[nodiscard]] const Params& params() const { return p_; }
+  /// The last score()'s horizon offset, in the scan's row units (+ is down): the winning
+  /// hypothesis's offset, refined by a parabola through its neighbours' best scores. 0 when the view
+  /// said nothing.
+  [[nodiscard]] double horizonOffsetPx() const { return horizonPx_; }
+  /// The best score of the last score() (the winning hypothesis at its best heading).
+  [[nodiscard]] double topScore() const { return hypTop_.empty() ? 0.0 : hypTop_[winner_]; }
+  /// The adaptive search's centre (Params::horizon_track_rate), row units; 0 after prepare().
+  [[nodiscard]] double horizonCentrePx() const { return centrePx_; }
+  /// Moves the tracked centre towards `offset_px` by horizon_track_rate (after a confident frame).
+  void trackHorizon(double offset_px);
 
  private:
   struct Channel {  // one template row and colour channel of the ring, padded circularly
@@ -202,6 +225,11 @@ class HorizonMatcher final : public Estimator {
   std::vector<double> gapScratch_;  // fillGaps()'s copy of the scores
   std::vector<double> hypTop_;      // each hypothesis's best score in the last score() (adaptive offsets)
   std::size_t winner_ = 0;  // the last score()'s best hypothesis (index into hyps_; its top score in hypTop_)
+  double horizonPx_ = 0.0, centrePx_ = 0.0;  // horizonOffsetPx(), horizonCentrePx()
+  int tracked_ = 0;                          // confident frames trackHorizon() has seen
+  double spreadPx2_ = 0.0;                   // their mean squared innovation (trackHorizon)
+  std::size_t midOffset_ = 0;                // the adaptive search's middle offset (index)
+  void refineHorizon();
   std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
   struct InvStd {

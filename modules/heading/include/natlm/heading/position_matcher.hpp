@@ -31,6 +31,7 @@ class PositionMatcher final : public Estimator {
   [[nodiscard]] std::string_view name() const override { return "default"; }
   void prepare(const ring::Ring& ring) override;
   void estimate(const HorizonScan& scan, HeadingLikelihood& out) override;
+  void setRowFocalPx(double focal_px) override;
   /// Hypothesised positions in use (empty: the ring knows no distances, the plain matcher runs).
   [[nodiscard]] const std::vector<std::pair<double, double>>& positions() const { return positions_; }
 
