@@ -23,6 +23,8 @@ default:                  # the project's estimator (docs/heading.md)
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
   temperature: 0.8         # correlation-score units per e-fold of probability, [1e-4, 100]
+  calibration_temperature: [0.106, -0.238, -0.248, -0.468]  # the temperature times exp(t0 + t1 (0.75 - q) + t2 (1 - usable) + t3 (1 - terms / max)), from the best match's score per term q, the share of its view usable and the terms that correlated (docs/heading.md, "Honest likelihoods"); []: none
+  calibration_floor: [-2.84, -1.60, 8.46, 2.67]  # ... and a uniform share of uniform_floor + (1 - uniform_floor) sigma(f0 + f1 margin + f2 (q - 0.75) + f3 (1 - usable)), margin the best score over the best 15 degrees away; []: none
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   gap_quantile: 0.9       # headings the ring has no data for (a gap) score at least this quantile of the others' scores, [0, 1]
   gap_reach_deg: 25.0     # ... a gap: more than half of +- this around the heading unseen, degrees, [1, 90]

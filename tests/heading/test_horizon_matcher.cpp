@@ -329,6 +329,38 @@ TEST(HorizonMatcher, TrackingFollowsASteadyHorizonErrorOnly) {
   EXPECT_EQ(steady.horizonCentrePx(), 0.0);
 }
 
+// The likelihood's sharpness and floor follow the match's quality: a view the ring explains well
+// keeps its peak, a view of some other room that fits nowhere well is spread, whatever its scores'
+// differences alone would say.
+TEST(HorizonMatcher, APoorMatchIsSpreadMoreThanAGoodOne) {
+  const auto world = test::SegmentWorld::random(21, 30);
+  const ring::Ring ring = stripedRing(world);
+  heading::HorizonMatcher::Params plainP;
+  plainP.calibration_temperature.clear();
+  plainP.calibration_floor.clear();
+  heading::HorizonMatcher calibrated(heading::HorizonMatcher::Params{}), plain(plainP);
+  calibrated.prepare(ring);
+  plain.prepare(ring);
+  const HorizonScan good = stripedScan(world, 123.0, 0.0);
+  const HorizonScan other = stripedScan(test::SegmentWorld::random(99, 30), 40.0, 0.0);  // another room
+  const HeadingLikelihood cg = run(calibrated, good), pg = run(plain, good);
+  const HeadingLikelihood co = run(calibrated, other), po = run(plain, other);
+  const auto q = calibrated.quality();  // (of the last view: the other room)
+  (void)run(calibrated, good);
+  EXPECT_GT(calibrated.quality().per_term, q.per_term);
+  EXPECT_GT(calibrated.quality().margin, q.margin);
+  EXPECT_EQ(test::argmax(cg.p), test::argmax(pg.p));
+  EXPECT_GT(massNear(cg, 123.0), 0.8);
+  // The other room: flatter than the plain likelihood, its floor above the plain one.
+  auto low = [](const HeadingLikelihood& h) { return *std::min_element(h.p.begin(), h.p.end()); };
+  EXPECT_LT(co.confidence, po.confidence);
+  EXPECT_GT(low(co), low(po));
+  EXPECT_GE(low(cg), 0.02f / 360.0f * 0.999f);  // never below the plain floor
+  heading::HorizonMatcher::Params bad;
+  bad.calibration_floor = {1.0, 2.0};
+  EXPECT_THROW(heading::HorizonMatcher{bad}, std::invalid_argument);
+}
+
 TEST(HorizonMatcher, AFrameIsScoredWithItsOwnGeometryWhateverFramesCameBefore) {
   // The outer horizon offsets skip frames where the horizon is right; when they come back, their
   // samples must be this frame's, as the column boxes are, not those of the last frame they were

@@ -33,6 +33,15 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.parts = c.integer("parts", 1, 16);
     p.part_slack_deg = c.number("part_slack_deg", 0.0, 30.0);
     p.temperature = c.number("temperature", 1e-4, 100.0);
+    // (optional: configs written before them have no calibration)
+    p.calibration_temperature =
+        c.has("calibration_temperature") ? c.numbers("calibration_temperature") : std::vector<double>{};
+    p.calibration_floor = c.has("calibration_floor") ? c.numbers("calibration_floor") : std::vector<double>{};
+    for (const auto* v : {&p.calibration_temperature, &p.calibration_floor})
+      if (!v->empty() && v->size() != 4)
+        throw ConfigError(c.origin() +
+                          ": keys 'default.calibration_temperature' and 'default.calibration_floor' need 4 "
+                          "numbers each (or [])");
     p.marginalise = c.boolean("marginalise");
     p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
     p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
@@ -66,6 +75,8 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
   pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
   pm.warped.gap_quantile = 0.0;  // (a warped panorama's holes are filled from their neighbours)
   pm.warped.parts = 1;           // (one rigid template per position: docs/heading.md, "Sliding parts")
+  pm.warped.calibration_temperature.clear();  // (fitted on the plain matcher's scores)
+  pm.warped.calibration_floor.clear();
   pm.warped.scales = {0.85, 1.0, 1.18};
   if (params && params->has("default")) {
     const Config c = params->section("default").section("positions");

@@ -73,6 +73,11 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
       !(p_.horizon_track_confidence >= 0.0 && p_.horizon_track_confidence <= 1.0) || !(p_.row_focal_px > 0.0))
     throw std::invalid_argument(
         "horizon_track_rate and horizon_track_confidence must be in [0, 1], row_focal_px > 0");
+  for (const auto* c : {&p_.calibration_temperature, &p_.calibration_floor})
+    if (!c->empty() &&
+        (c->size() != 4 || !std::all_of(c->begin(), c->end(), [](double x) { return std::isfinite(x); })))
+      throw std::invalid_argument(
+          "calibration_temperature and calibration_floor need 4 finite numbers each (or none)");
 }
 
 void HorizonMatcher::prepare(const ring::Ring& ring) {
@@ -206,6 +211,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   lzFixed_.assign(sz(maxLen + 2), 0);
   best_.assign(sz(n_), 0.0);
   hypTop_.assign(hyps_.size(), 0.0);
+  hypTerms_.assign(hyps_.size(), 0.0f);
+  hypUsable_.assign(hyps_.size(), 0.0f);
   // Gaps in the ring (no calibration frame saw them): the share of unseen ring around each work bin,
   // over the view's half-width at the ring's own scale.
   gapShare_.clear();
@@ -278,6 +285,8 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     // The hypothesis with the highest score anywhere is the one that wins at best_'s maximum.
     const double top = maxOf(score_.data(), n_);
     hypTop_[h.index] = top;
+    hypTerms_[sz(static_cast<int>(h.index))] = static_cast<float>(terms_);
+    hypUsable_[sz(static_cast<int>(h.index))] = fullW_ > 0.0 ? static_cast<float>(usableW_ / fullW_) : 0.0f;
     if (!any || top > hypTop_[winner_]) winner_ = h.index;
     if (!any) {
       std::copy(score_.begin(), score_.end(), best_.begin());
@@ -322,7 +331,11 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   const auto [lo, hi] = std::minmax_element(best_.begin(), best_.end());  // once per frame
   const bool informative = any && *hi > *lo;
   horizonPx_ = 0.0;
-  if (informative) refineHorizon();
+  quality_ = Quality{};
+  if (informative) {
+    refineHorizon();
+    measureQuality();
+  }
   return informative;
 }
 
@@ -334,7 +347,8 @@ void HorizonMatcher::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   double blur = 0.0;
   if (informative)
     blur = std::hypot(p_.peak_blur_deg, p_.parallax_blur_deg * std::fabs(std::log2(hyps_[winner_].scale)));
-  likelihoodFromScores(best_, informative, p_.temperature, p_.uniform_floor, out, blur, &blur_);
+  const auto [temperature, floor] = informative ? calibrated() : std::pair{p_.temperature, p_.uniform_floor};
+  likelihoodFromScores(best_, informative, temperature, floor, out, blur, &blur_);
   out.horizon_offset_deg =
       informative ? static_cast<float>(kDegPerRad * std::atan(horizonPx_ / p_.row_focal_px)) : 0.0f;
   if (informative && p_.horizon_track_rate > 0.0 && out.confidence >= p_.horizon_track_confidence)

@@ -182,6 +182,7 @@ void HorizonMatcher::correlateColours(std::size_t k) {
       used = correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
                               p_.min_contrast, mo[c]);
     any |= used != nullptr;
+    terms_ += used != nullptr ? 1 : 0;
     st.mean[c] = 128.0f + m1[sz(c)] / sw;
     // A channel that did not correlate (flat) has no contrast to compare: zeros, no penalty.
     if (used != nullptr && !used->lnInv.empty()) st.lnInv[c] = used->lnInv.data();
@@ -338,9 +339,14 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
   std::fill(lumaSum_.begin(), lumaSum_.end(), 0.0f);
   std::fill(lumaSum2_.begin(), lumaSum2_.end(), 0.0f);
   lumaRows_ = 0;
+  terms_ = 0;
+  usableW_ = fullW_ = 0.0;
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
     cacheIndex_ = (h.index * p_.ring_rows_px.size() + k) * kChannels;
-    if (!sampleLine(scan, h, k)) continue;
+    const bool seen = sampleLine(scan, h, k);
+    fullW_ += geom_[h.index].wfull;  // (sampleLine made the geometry current)
+    if (!seen) continue;
+    usableW_ += wsum_;
     correlateColours(k);              // Y, U and V in one pass
     if (p_.channel_weight[kG] > 0.0)  // a channel switched off costs nothing
       correlatePart(ring_[k * kChannels + kG], line_[kG], a0_, a1_, p_.channel_weight[kG],

@@ -3,6 +3,8 @@
 // horizon from the image").
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 #include "natlm/heading/horizon_matcher.hpp"
 
@@ -23,6 +25,45 @@ void HorizonMatcher::refineHorizon() {
   const double d0 = (c - l) / (x1 - x0), d1 = (r - c) / (x2 - x1), curv = (d1 - d0) / (x2 - x0);
   if (!(curv < 0.0)) return;
   horizonPx_ = std::clamp(0.5 * (x0 + x1) - d0 / (2.0 * curv), x0, x2);
+}
+
+void HorizonMatcher::measureQuality() {
+  // The winner's score per term it correlated, its margin over the best heading more than 15
+  // degrees from its peak, and the share of its view it could use.
+  Quality& q = quality_;
+  q.terms = hypTerms_[winner_];
+  q.usable = hypUsable_[winner_];
+  q.per_term = q.terms > 0.0 ? hypTop_[winner_] / q.terms : 0.0;
+  int peak = 0;
+  for (int c = 1; c < n_; ++c)
+    if (best_[static_cast<std::size_t>(c)] > best_[static_cast<std::size_t>(peak)]) peak = c;
+  const int away = static_cast<int>(std::ceil(15.0 / step_));
+  double other = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < n_; ++c) {
+    const int d = std::abs(c - peak), dist = std::min(d, n_ - d);
+    if (dist > away) other = std::max(other, best_[static_cast<std::size_t>(c)]);
+  }
+  q.margin = std::isfinite(other) ? best_[static_cast<std::size_t>(peak)] - other : 0.0;
+}
+
+std::pair<double, double> HorizonMatcher::calibrated() const {
+  // What the match's quality says of how far to trust it (Params::calibration_*): a poor match gets a
+  // flatter peak, one that stands out little above the rest more uniform mass.
+  const Quality& q = quality_;
+  int colours = 0;
+  for (int c = 0; c < 3; ++c) colours += p_.channel_weight[static_cast<std::size_t>(c)] > 0.0 ? 1 : 0;
+  const double maxTerms =
+      std::max(1.0, static_cast<double>(colours * static_cast<int>(p_.ring_rows_px.size())));
+  double temperature = p_.temperature, floor = p_.uniform_floor;
+  if (const auto& t = p_.calibration_temperature; t.size() == 4)
+    temperature *= std::exp(std::clamp(
+        t[0] + t[1] * (0.75 - q.per_term) + t[2] * (1.0 - q.usable) + t[3] * (1.0 - q.terms / maxTerms), -3.0,
+        3.0));
+  if (const auto& f = p_.calibration_floor; f.size() == 4) {
+    const double z = f[0] + f[1] * q.margin + f[2] * (q.per_term - 0.75) + f[3] * (1.0 - q.usable);
+    floor += (1.0 - floor) / (1.0 + std::exp(-std::clamp(z, -40.0, 40.0)));
+  }
+  return {temperature, floor};
 }
 
 void HorizonMatcher::trackHorizon(double offset_px) {

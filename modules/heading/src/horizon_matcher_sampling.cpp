@@ -221,6 +221,8 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
     g.w[sj] = static_cast<float>(std::exp(-b * b / s2));
     g.vs[sj] = static_cast<float>(vscale(j * step_));
   }
+  g.wfull = 0.0;
+  for (int j = 0; j <= g.jmax - g.jmin; ++j) g.wfull += g.w[sz(j)];
   buildRows(h, g);
 }
 
@@ -238,6 +240,7 @@ void HorizonMatcher::buildGeometryLike(const Geometry& like, const Hypothesis& h
   std::copy_n(like.k1.begin(), len, g.k1.begin());
   std::copy_n(like.w.begin(), len, g.w.begin());
   std::copy_n(like.vs.begin(), len, g.vs.begin());
+  g.wfull = like.wfull;
   buildRows(h, g);
 }
 

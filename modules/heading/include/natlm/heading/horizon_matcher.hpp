@@ -70,6 +70,13 @@ class HorizonMatcher final : public Estimator {
     int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
     bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
     double temperature = 0.8;     ///< score units per e-fold of probability
+    /// The sharpness and the floor calibrated on the match's quality (quality(); docs/heading.md,
+    /// "Honest likelihoods"), fitted on the project's own rendered worlds. The temperature is
+    /// multiplied by exp(t0 + t1 (0.75 - q) + t2 (1 - usable) + t3 (1 - terms / max terms)), q the
+    /// score per term; the uniform share is uniform_floor + (1 - uniform_floor) sigma(f0 + f1 margin
+    /// + f2 (q - 0.75) + f3 (1 - usable)). Empty: the plain temperature and floor.
+    std::vector<double> calibration_temperature{0.106, -0.238, -0.248, -0.468};
+    std::vector<double> calibration_floor{-2.84, -1.60, 8.46, 2.67};
     double uniform_floor = 0.02;  ///< share of a uniform distribution mixed in (the view may mislead)
     /// Headings where the ring has a gap (no calibration frame saw more than half of the
     /// +-gap_reach_deg around them) score at least this quantile of the other headings' scores
@@ -136,6 +143,15 @@ class HorizonMatcher final : public Estimator {
   [[nodiscard]] double horizonOffsetPx() const { return horizonPx_; }
   /// The best score of the last score() (the winning hypothesis at its best heading).
   [[nodiscard]] double topScore() const { return hypTop_.empty() ? 0.0 : hypTop_[winner_]; }
+  /// How good the last score()'s best match was, what the likelihood's sharpness is calibrated on
+  /// (Params::calibration): its score per correlated (template row, colour channel) term (1 at most),
+  /// how far it stands above the best heading farther than 15 degrees from it (score units), how
+  /// many terms correlated, and the share of the view's weighted samples the winner could use (not
+  /// outside the band, not masked).
+  struct Quality {
+    double per_term = 0.0, margin = 0.0, terms = 0.0, usable = 0.0;
+  };
+  [[nodiscard]] const Quality& quality() const { return quality_; }
   /// The adaptive search's centre (Params::horizon_track_rate), row units; 0 after prepare().
   [[nodiscard]] double horizonCentrePx() const { return centrePx_; }
   /// Moves the tracked centre towards `offset_px` by horizon_track_rate (after a confident frame).
@@ -166,6 +182,7 @@ class HorizonMatcher final : public Estimator {
     std::vector<Box> box;         // [k * maxLen + j], as r0 / r1
     std::vector<float> cnt, inv;  // pixels in that box and 1 / pixels
     std::vector<float> w;
+    double wfull = 0.0;     // w summed over the line's samples
     std::vector<float> vs;  // vertical magnification at sample j
   };
   void fillGaps();
@@ -226,9 +243,16 @@ class HorizonMatcher final : public Estimator {
   std::vector<double> hypTop_;      // each hypothesis's best score in the last score() (adaptive offsets)
   std::size_t winner_ = 0;  // the last score()'s best hypothesis (index into hyps_; its top score in hypTop_)
   double horizonPx_ = 0.0, centrePx_ = 0.0;  // horizonOffsetPx(), horizonCentrePx()
-  int tracked_ = 0;                          // confident frames trackHorizon() has seen
-  double spreadPx2_ = 0.0;                   // their mean squared innovation (trackHorizon)
-  std::size_t midOffset_ = 0;                // the adaptive search's middle offset (index)
+  Quality quality_;
+  std::vector<float> hypTerms_, hypUsable_;  // per hypothesis: its terms and usable share (scoreHypothesis)
+  int terms_ = 0;                            // while a hypothesis is scored: terms correlated,
+  double usableW_ = 0.0, fullW_ = 0.0;       // ... usable and whole weight of its rows' samples
+  void measureQuality();
+  /// The temperature and uniform share of the last score()'s likelihood (Params::calibration_*).
+  [[nodiscard]] std::pair<double, double> calibrated() const;
+  int tracked_ = 0;            // confident frames trackHorizon() has seen
+  double spreadPx2_ = 0.0;     // their mean squared innovation (trackHorizon)
+  std::size_t midOffset_ = 0;  // the adaptive search's middle offset (index)
   void refineHorizon();
   std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
