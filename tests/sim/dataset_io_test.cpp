@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/error.hpp"
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/sim/dataset_writer.hpp"
 #include "natlm/sim/ground_truth.hpp"
@@ -109,6 +110,25 @@ TEST(SimDataset, FixedHorizonOffsetMovesOnlyTheKinematicLine) {
     EXPECT_EQ(a.ring_frames[i].horizon.v0, b.ring_frames[i].horizon.v0);
     EXPECT_GT(std::fabs(a.ring_frames[i].horizon.v0 - c.ring_frames[i].horizon.v0), 1.0);
   }
+}
+
+// Bare walls and rows of identical segments (the hall style) come from draws of their own: a world
+// without them is the one it was before they existed.
+TEST(SimDataset, HallWorldsHaveBareWallsAndRowsOfCopies) {
+  RandomWorldParams plain = randomWorldStyle("lab"), with = plain;
+  with.repeat_wall_probability = 1.0;
+  const World a = randomWorld(5, plain), b = randomWorld(5, with);
+  EXPECT_EQ(a.objects.size(), b.objects.size());
+  int copies = 0;
+  for (const auto& s : b.segments) copies += s.name.find("_copy_") != std::string::npos;
+  EXPECT_GE(copies, 8);  // (at least two per wall)
+  with.repeat_wall_probability = 0.0;
+  with.blank_wall_probability = 1.0;
+  EXPECT_TRUE(randomWorld(5, with).segments.empty());
+  EXPECT_EQ(randomWorld(5, plain).segments.size(), a.segments.size());
+  const World hall = randomWorld(52, randomWorldStyle("hall"));
+  EXPECT_FALSE(hall.segments.empty());
+  EXPECT_THROW((void)randomWorldStyle("stadium"), natlm::ConfigError);
 }
 
 TEST(SimDataset, MatchDatasetReadsBack) {

@@ -6,6 +6,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/sim/renderer.hpp"
+#include "natlm/sim/sim_config.hpp"
 #include "sim_fixtures.hpp"
 
 namespace natlm::sim {
@@ -106,11 +107,60 @@ TEST(SimRender, EffectsChangeTheImageAsDescribed) {
   noisy.noise_sigma = 5.0;
   const cv::Mat n = r.render(RobotPose{}, noisy, rng).clone();
   cv::Mat diff;
-  cv::subtract(n.rowRange(10, 60), clean.rowRange(10, 60), diff, cv::noArray(), CV_32F);  // the wall: no clipping
+  cv::subtract(n.rowRange(10, 60), clean.rowRange(10, 60), diff, cv::noArray(),
+               CV_32F);  // the wall: no clipping
   cv::Scalar mean, sd;
   cv::meanStdDev(diff.reshape(1), mean, sd);
   EXPECT_NEAR(sd[0], 5.0, 0.5);
   EXPECT_NEAR(mean[0], 0.0, 0.3);
+}
+
+// The camera effects real frames have: a barrel lens pulls the wall's foot towards the centre at the
+// image's sides (and leaves the centre alone); a soft lens and a walk's bob blur the foot's edge
+// vertically; the lighting since calibration darkens and warms the frames, not the ring frames.
+TEST(SimRender, LensDistortionBlurAndDriftChangeTheImageAsDescribed) {
+  const World w = test::emptyRoom(6.5, 5.0);
+  const CameraModel cam = CameraModel::fromFov(160, 120, 56.3, 0.5);
+  Renderer r(w, cam);
+  Rng rng(1);
+  RobotPose pitched;
+  pitched.pitch_deg = -5.0;  // looking up a little: the wall's foot well below the centre row
+  auto footRow = [](const cv::Mat& img, int u) {  // the row below the red wall's lowest, from the bottom up
+    for (int v = img.rows - 1; v >= 0; --v)
+      if (dominant(img, v, u) == 2) return v + 1;
+    return 0;
+  };
+  const cv::Mat pin = r.render(pitched, Effects{}, rng).clone();
+  r.setDistortion(-0.1);
+  const cv::Mat barrel = r.render(pitched, Effects{}, rng).clone();
+  r.setDistortion(0.0);
+  EXPECT_LT(footRow(barrel, 2), footRow(pin, 2));  // (image corner: pulled towards the centre)
+  EXPECT_NEAR(footRow(barrel, 80), footRow(pin, 80),
+              1);  // (centre column: the foot below the centre moves little)
+  // A vertical blur spreads the foot's edge over rows; a horizontal one does not.
+  Effects bob;
+  bob.blur_v_px = 6;
+  const cv::Mat b = r.render(pitched, bob, rng).clone();
+  const int foot = footRow(pin, 80);
+  EXPECT_NE(b.at<cv::Vec3b>(foot - 2, 80)[2], pin.at<cv::Vec3b>(foot - 2, 80)[2]);
+  EXPECT_EQ(b.at<cv::Vec3b>(10, 80), pin.at<cv::Vec3b>(10, 80));  // (far from the edge: the same)
+  Effects soft;
+  soft.lens_blur_sigma_px = 1.5;
+  const cv::Mat sb = r.render(pitched, soft, rng).clone();
+  EXPECT_NE(sb.at<cv::Vec3b>(foot - 1, 80)[2], pin.at<cv::Vec3b>(foot - 1, 80)[2]);
+  // The drift: frames at the drift's gain and warmer, the ring frames as drawn.
+  EffectsParams ep;
+  ep.gain_min = ep.gain_max = 1.0;
+  ep.white_balance_sigma = 0.0;
+  ep.drift_gain = 0.8;
+  ep.drift_white_balance = 0.05;
+  Rng r1(3), r2(3);
+  const Effects frame = drawEffects(ep, r1), ring = drawEffects(ep, r2, true);
+  EXPECT_DOUBLE_EQ(frame.gain, 0.8);
+  EXPECT_DOUBLE_EQ(frame.wb_r, 1.05);
+  EXPECT_DOUBLE_EQ(frame.wb_b, 0.95);
+  EXPECT_DOUBLE_EQ(ring.gain, 1.0);
+  EXPECT_DOUBLE_EQ(ring.wb_r, 1.0);
 }
 
 }  // namespace

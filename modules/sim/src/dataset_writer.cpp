@@ -74,6 +74,7 @@ void writeRingFrames(const World& world, const SimParams& params, std::uint64_t 
                      const std::string& dir) {
   fs::create_directories(fs::path(dir) / "images");
   Renderer renderer(world, params.camera);
+  renderer.setDistortion(params.effects.distortion_k1);
   std::ofstream csv = openOut((fs::path(dir) / "ring_frames.csv").string());
   const bool boxes = params.detector.enabled;
   csv << "image,u0,v0,u1,v1,x,y,heading_deg" << (boxes ? ",occluders" : "") << "\n";
@@ -133,6 +134,7 @@ void writeFramesDataset(const World& world, const SimParams& params, const Frame
                            world.field.length_m, world.field.width_m);
   writeRingFrames(world, params, opt.seed, dir);
   Renderer renderer(world, params.camera);
+  renderer.setDistortion(params.effects.distortion_k1);
   const StaticWorld truth(world);
   const std::string csv_path = (fs::path(dir) / "frames.csv").string();
   std::ofstream csv = openOut(csv_path);

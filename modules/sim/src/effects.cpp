@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "natlm/sim/renderer.hpp"
 
 namespace natlm::sim {
@@ -17,6 +19,29 @@ void Renderer::applyEffects(int v_min, int v_max, const Effects& fx, Rng& rng) {
   const float gain[3] = {static_cast<float>(fx.gain * fx.wb_b), static_cast<float>(fx.gain * fx.wb_g),
                          static_cast<float>(fx.gain * fx.wb_r)};
   const float vig = static_cast<float>(std::clamp(fx.vignetting, 0.0, 0.99));
+  if (fx.lens_blur_sigma_px > 0.05) {  // the optics first: a soft lens, rows outside the band clamped
+    cv::Mat band = fimg_.rowRange(v_min, v_max + 1);
+    cv::GaussianBlur(band, band, cv::Size(0, 0), fx.lens_blur_sigma_px, fx.lens_blur_sigma_px,
+                     cv::BORDER_REPLICATE);
+  }
+  if (fx.blur_v_px > 1) {
+    // Vertical box blur of blur_v_px rows (a walk's bob during the exposure), rows clamped to the
+    // rendered ones; a running window down each column.
+    const int len = std::min(fx.blur_v_px, v_max - v_min + 1), up = len / 2, down = len - 1 - up;
+    std::vector<float>& col = colTmp_;
+    col.resize(static_cast<std::size_t>(v_max - v_min + 1));
+    for (int u = 0; u < w; ++u)
+      for (int ch = 0; ch < 3; ++ch) {
+        for (int v = v_min; v <= v_max; ++v)
+          col[static_cast<std::size_t>(v - v_min)] = fimg_.ptr<float>(v)[3 * u + ch];
+        for (int v = v_min; v <= v_max; ++v) {
+          const int a = std::max(v_min, v - up), b = std::min(v_max, v + down);
+          float sum = 0.0F;
+          for (int t = a; t <= b; ++t) sum += col[static_cast<std::size_t>(t - v_min)];
+          fimg_.ptr<float>(v)[3 * u + ch] = sum / static_cast<float>(b - a + 1);
+        }
+      }
+  }
   for (int v = v_min; v <= v_max; ++v) {
     float* row = fimg_.ptr<float>(v);
     if (blur > 1) {

@@ -35,9 +35,23 @@ Renderer::Renderer(const World& world, const CameraModel& cam, int max_occluders
   for (int v = 0; v < cam.intr.height; ++v)
     for (int u = 0; u < cam.intr.width; ++u) {
       const double du = u - cam.intr.cx, dv = v - cam.intr.cy;
-      vignette_[static_cast<std::size_t>(v * cam.intr.width + u)] = static_cast<float>((du * du + dv * dv) / rmax2);
+      vignette_[static_cast<std::size_t>(v * cam.intr.width + u)] =
+          static_cast<float>((du * du + dv * dv) / rmax2);
     }
   buildFloorMap();
+}
+
+void Renderer::rayOf(double u, double v, double& a, double& b) const {
+  const CameraIntrinsics& k = cam_.intr;
+  a = (u - k.cx) / k.fx;
+  b = (v - k.cy) / k.fy;
+  if (k1_ == 0.0) return;
+  // x_d = x_u (1 + k1 r_u^2): the undistorted radius by a few fixed-point steps (|k1| r^2 is small).
+  const double rd2 = a * a + b * b;
+  double f = 1.0;
+  for (int i = 0; i < 4; ++i) f = 1.0 / (1.0 + k1_ * rd2 * f * f);
+  a *= f;
+  b *= f;
 }
 
 void Renderer::setOccluders(const std::vector<Occluder>& occluders) {
@@ -58,7 +72,8 @@ void Renderer::castBins(const RobotPose& pose, int v_min, int v_max) {
   // Bearing span of the image: extremes lie on its border (the nadir is never in view).
   double lo = 1e9, hi = -1e9;
   auto consider = [&](double u, double v) {
-    const double a = (u - k.cx) / k.fx, b = (v - k.cy) / k.fy;
+    double a = 0, b = 0;
+    rayOf(u, v, a, b);
     const double dx = ax.fwd[0] + a * ax.right[0] + b * ax.down[0];
     const double dy = ax.fwd[1] + a * ax.right[1] + b * ax.down[1];
     const double rel = wrapPi(std::atan2(dy, dx) - heading);
@@ -112,10 +127,10 @@ void Renderer::shadeRows(const RobotPose& pose, int v_min, int v_max) {
   const Colour ceiling = world_.room.ceiling;
   const double inv_bin = 1.0 / bin_rad_;
   for (int v = v_min; v <= v_max; ++v) {
-    const double b = (v - k.cy) / k.fy;
     auto* row = fimg_.ptr<float>(v);
     for (int u = 0; u < k.width; ++u) {
-      const double a = (u - k.cx) / k.fx;
+      double a = 0, b = 0;
+      rayOf(u, v, a, b);
       const double dx = ax.fwd[0] + a * ax.right[0] + b * ax.down[0];
       const double dy = ax.fwd[1] + a * ax.right[1] + b * ax.down[1];
       const double dz = ax.fwd[2] + a * ax.right[2] + b * ax.down[2];
@@ -128,7 +143,8 @@ void Renderer::shadeRows(const RobotPose& pose, int v_min, int v_max) {
         const double floor_rho = s < 0 ? -H / s : kInfinity;
         const double ceil_rho = s > 0 ? (ceil_h - H) / s : kInfinity;
         const double rel = wrapPi(std::atan2(dy, dx) - heading);
-        const int bi = std::clamp(static_cast<int>(std::lround((rel - rel_min_rad_) * inv_bin)), 0, bins_ - 1);
+        const int bi =
+            std::clamp(static_cast<int>(std::lround((rel - rel_min_rad_) * inv_bin)), 0, bins_ - 1);
         const Hit* slots = &hits_[static_cast<std::size_t>(bi) * kMaxHits];
         const int n = hit_count_[static_cast<std::size_t>(bi)];
         bool done = false;

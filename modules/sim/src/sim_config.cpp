@@ -41,6 +41,13 @@ SimParams loadSimParams(const std::string& path) {
   ef.chroma_422 = e.boolean("chroma_422");
   ef.ring_blur = e.boolean("ring_blur");
   ef.ring_occluders = e.boolean("ring_occluders");
+  // (optional: files written before them keep a pinhole camera, no bob and no drift)
+  ef.distortion_k1 = e.numberOr("distortion_k1", 0.0, -0.5, 0.5);
+  ef.lens_blur_sigma_px = e.numberOr("lens_blur_sigma_px", 0.0, 0.0, 10.0);
+  ef.blur_vertical_probability = e.numberOr("blur_vertical_probability", 0.0, 0.0, 1.0);
+  ef.blur_vertical_max_px = static_cast<int>(e.numberOr("blur_vertical_max_px", 0.0, 0.0, 50.0));
+  ef.drift_gain = e.numberOr("drift_gain", 1.0, 0.2, 3.0);
+  ef.drift_white_balance = e.numberOr("drift_white_balance", 0.0, -0.5, 0.5);
   const Config m = cfg.section("match");
   MatchParams& mp = p.match;
   mp.rate_hz = m.number("rate_hz", 1.0, 120.0);
@@ -95,6 +102,16 @@ Effects drawEffects(const EffectsParams& p, Rng& rng, bool ring) {
   const bool blur = rng.chance(p.blur_probability) && (!ring || p.ring_blur);
   e.blur_px = blur && p.blur_max_px >= 2 ? rng.integer(2, p.blur_max_px) : 0;
   e.chroma_422 = p.chroma_422;
+  e.lens_blur_sigma_px = p.lens_blur_sigma_px;
+  // (drawn only when asked for: files without them give the same frames as before)
+  if (p.blur_vertical_probability > 0.0 && p.blur_vertical_max_px >= 2 && (!ring || p.ring_blur) &&
+      rng.chance(p.blur_vertical_probability))
+    e.blur_v_px = rng.integer(2, p.blur_vertical_max_px);
+  if (!ring) {
+    e.gain *= p.drift_gain;
+    e.wb_r *= 1.0 + p.drift_white_balance;
+    e.wb_b *= 1.0 - p.drift_white_balance;
+  }
   return e;
 }
 

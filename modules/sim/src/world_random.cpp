@@ -19,12 +19,24 @@ Colour saturated(Rng& rng) {
   const double c = v * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = v - c;
   double r = 0, g = 0, b = 0;
   switch (static_cast<int>(h)) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
+    case 0:
+      r = c, g = x;
+      break;
+    case 1:
+      r = x, g = c;
+      break;
+    case 2:
+      g = c, b = x;
+      break;
+    case 3:
+      g = x, b = c;
+      break;
+    case 4:
+      r = x, b = c;
+      break;
+    default:
+      r = c, b = x;
+      break;
   }
   return Colour::rgb(r + m, g + m, b + m);
 }
@@ -32,10 +44,16 @@ Colour saturated(Rng& rng) {
 Colour muted(Rng& rng) {
   // Browns, greys, off-whites: doors, desks, cardboard boxes.
   switch (rng.integer(0, 3)) {
-    case 0: return Colour::rgb(rng.uniform(110, 170), rng.uniform(70, 110), rng.uniform(40, 70));    // wood
-    case 1: { const double g = rng.uniform(60, 200); return Colour::rgb(g, g, g + rng.uniform(-8, 8)); }
-    case 2: return Colour::rgb(rng.uniform(160, 200), rng.uniform(120, 150), rng.uniform(80, 100));  // cardboard
-    default: return Colour::rgb(rng.uniform(215, 245), rng.uniform(215, 245), rng.uniform(205, 240));
+    case 0:
+      return Colour::rgb(rng.uniform(110, 170), rng.uniform(70, 110), rng.uniform(40, 70));  // wood
+    case 1: {
+      const double g = rng.uniform(60, 200);
+      return Colour::rgb(g, g, g + rng.uniform(-8, 8));
+    }
+    case 2:
+      return Colour::rgb(rng.uniform(160, 200), rng.uniform(120, 150), rng.uniform(80, 100));  // cardboard
+    default:
+      return Colour::rgb(rng.uniform(215, 245), rng.uniform(215, 245), rng.uniform(205, 240));
   }
 }
 
@@ -48,7 +66,8 @@ void addSegments(World& w, WallSide side, double lo, double hi, int count, Rng& 
     s.to_m = std::min(hi, s.from_m + len);
     const int kind = rng.integer(0, 9);
     if (kind <= 3) {  // a full-height coloured panel or curtain
-      s.kind = "panel", s.bottom_m = rng.uniform(0.0, 0.35), s.top_m = w.room.height_m - rng.uniform(0.0, 0.4);
+      s.kind = "panel", s.bottom_m = rng.uniform(0.0, 0.35),
+      s.top_m = w.room.height_m - rng.uniform(0.0, 0.4);
       s.colour = saturated(rng);
     } else if (kind <= 5) {
       s.kind = "door", s.bottom_m = 0.0, s.top_m = rng.uniform(2.0, 2.2);
@@ -87,8 +106,31 @@ World randomWorld(std::uint64_t seed, const RandomWorldParams& p) {
   w.room.ceiling = Colour::rgb(rng.uniform(20, 50), rng.uniform(20, 50), rng.uniform(20, 50));
   for (const WallSide side : {WallSide::kNorth, WallSide::kSouth, WallSide::kEast, WallSide::kWest}) {
     const bool along_x = side == WallSide::kNorth || side == WallSide::kSouth;
-    const double lo = along_x ? w.room.x_min_m : w.room.y_min_m, hi = along_x ? w.room.x_max_m : w.room.y_max_m;
+    const double lo = along_x ? w.room.x_min_m : w.room.y_min_m,
+                 hi = along_x ? w.room.x_max_m : w.room.y_max_m;
+    const std::size_t first = w.segments.size();
     addSegments(w, side, lo, hi, rng.integer(p.segments_per_wall_min, p.segments_per_wall_max), rng);
+    if (p.blank_wall_probability > 0.0 || p.repeat_wall_probability > 0.0) {
+      // (a stream of its own per wall: the draws above are those of a world without these)
+      Rng extra(seed * 0x9E3779B97F4A7C15ULL + 77 + static_cast<std::uint64_t>(side));
+      if (extra.chance(p.blank_wall_probability)) {
+        w.segments.resize(first);  // a bare wall
+      } else if (w.segments.size() > first && extra.chance(p.repeat_wall_probability)) {
+        // Copies of the wall's first segment, evenly spaced along it.
+        const WallSegment model = w.segments[first];
+        w.segments.resize(first);
+        const double len = model.to_m - model.from_m, pitch = len + extra.uniform(0.4, 1.5);
+        const int copies = std::max(2, static_cast<int>((hi - lo - 0.2) / pitch));
+        const double start = lo + 0.5 * (hi - lo - (copies * pitch - (pitch - len)));
+        for (int i = 0; i < copies; ++i) {
+          WallSegment c = model;
+          c.from_m = start + i * pitch;
+          c.to_m = c.from_m + len;
+          c.name = model.name + "_copy_" + std::to_string(i);
+          w.segments.push_back(c);
+        }
+      }
+    }
   }
   const int n_obj = rng.integer(p.objects_min, p.objects_max);
   for (int i = 0; i < n_obj; ++i) {
@@ -145,17 +187,26 @@ RandomWorldParams randomWorldStyle(const std::string& style) {
     p.robots_min = 0, p.robots_max = 2, p.people_max = 0;
     return p;
   }
-  throw ConfigError("unknown random-world style '" + style + "' (lab, lab-uncluttered, venue, blank)");
+  if (style == "hall") {  // a sports hall: far walls, bare or with rows of identical windows and panels
+    p.segments_per_wall_min = 1, p.segments_per_wall_max = 4, p.objects_min = 2, p.objects_max = 6;
+    p.robots_min = 2, p.robots_max = 5, p.people_min = 2, p.people_max = 10, p.people_band_m = 2.0;
+    p.wall_distance_min_m = 2.0, p.wall_distance_max_m = 5.0;
+    p.blank_wall_probability = 0.3, p.repeat_wall_probability = 0.6;
+    return p;
+  }
+  throw ConfigError("unknown random-world style '" + style + "' (lab, lab-uncluttered, venue, blank, hall)");
 }
 
-std::vector<Occluder> placeOccluders(const World& world, Rng& rng, double x_m, double y_m, double keep_clear_m) {
+std::vector<Occluder> placeOccluders(const World& world, Rng& rng, double x_m, double y_m,
+                                     double keep_clear_m) {
   std::vector<Occluder> out;
   const DynamicSpec& d = world.dynamic;
   const int robots = rng.integer(d.robots_min, std::max(d.robots_min, d.robots_max));
   const int people = rng.integer(d.people_min, std::max(d.people_min, d.people_max));
   const double hx = world.field.length_m / 2, hy = world.field.width_m / 2;
-  static const Colour kJerseys[] = {Colour::rgb(200, 30, 30), Colour::rgb(30, 60, 200), Colour::rgb(30, 30, 30),
-                                    Colour::rgb(230, 200, 30), Colour::rgb(240, 240, 240)};
+  static const Colour kJerseys[] = {Colour::rgb(200, 30, 30), Colour::rgb(30, 60, 200),
+                                    Colour::rgb(30, 30, 30), Colour::rgb(230, 200, 30),
+                                    Colour::rgb(240, 240, 240)};
   auto clear = [&](double x, double y, double r) {
     if (std::hypot(x - x_m, y - y_m) < keep_clear_m + r) return false;
     return std::all_of(out.begin(), out.end(),

@@ -20,12 +20,14 @@ namespace natlm::sim {
 
 /// Photometric effects of one frame (drawn per frame by drawEffects in sim_config.hpp).
 struct Effects {
-  double gain = 1.0;                        ///< overall exposure multiplier (lighting change)
+  double gain = 1.0;                          ///< overall exposure multiplier (lighting change)
   double wb_b = 1.0, wb_g = 1.0, wb_r = 1.0;  ///< white-balance channel multipliers
-  double vignetting = 0.0;                  ///< relative darkening at the image corners, [0, 1)
-  double noise_sigma = 0.0;                 ///< Gaussian sensor noise per channel, grey levels
-  int blur_px = 0;                          ///< horizontal motion-blur box length, pixels (<= 1: none)
-  bool chroma_422 = false;                  ///< pixel pairs share chroma, as the Nao's YUV422 does
+  double vignetting = 0.0;                    ///< relative darkening at the image corners, [0, 1)
+  double noise_sigma = 0.0;                   ///< Gaussian sensor noise per channel, grey levels
+  int blur_px = 0;                            ///< horizontal motion-blur box length, pixels (<= 1: none)
+  int blur_v_px = 0;                          ///< vertical motion-blur box length (a walk's bob), pixels
+  double lens_blur_sigma_px = 0.0;            ///< the lens's softness: Gaussian blur sd, pixels (0: sharp)
+  bool chroma_422 = false;                    ///< pixel pairs share chroma, as the Nao's YUV422 does
 };
 
 class Renderer {
@@ -42,6 +44,9 @@ class Renderer {
   const cv::Mat& renderRows(const RobotPose& pose, int v_min, int v_max, const Effects& effects, Rng& rng);
 
   [[nodiscard]] const CameraModel& camera() const { return cam_; }
+  /// Radial lens distortion: a ray at undistorted normalised radius r lands at r (1 + k1 r^2)
+  /// (k1 < 0: barrel, as wide lenses are). 0: a pinhole. Applies to every later render.
+  void setDistortion(double k1) { k1_ = k1; }
   [[nodiscard]] const std::vector<Prim>& staticPrims() const { return prims_static_; }
 
  private:
@@ -69,6 +74,10 @@ class Renderer {
   cv::Mat fimg_;  ///< CV_32FC3 linear render
   cv::Mat out_;   ///< CV_8UC3 result
   std::vector<float> vignette_, row_tmp_;
+  double k1_ = 0.0;            ///< setDistortion
+  std::vector<float> colTmp_;  ///< one column while the vertical blur runs (sized at the first)
+  /// The undistorted normalised image coordinates of pixel (u, v) (the ray it sees).
+  void rayOf(double u, double v, double& a, double& b) const;
 };
 
 /// One-shot render (builds a Renderer; for tests and tools, not for loops).

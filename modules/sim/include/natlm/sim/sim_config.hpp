@@ -40,8 +40,15 @@ struct EffectsParams {
   double blur_probability = 0.6;                        ///< share of frames with motion blur
   int blur_max_px = 12;                                 ///< box length drawn uniformly in [2, max]
   bool chroma_422 = true;
-  bool ring_blur = false;       ///< the calibration frames are taken standing still: no blur by default
-  bool ring_occluders = false;  ///< the calibration field is clear of robots and people
+  bool ring_blur = false;           ///< the calibration frames are taken standing still: no blur by default
+  bool ring_occluders = false;      ///< the calibration field is clear of robots and people
+  double distortion_k1 = 0.0;       ///< radial lens distortion (Renderer::setDistortion), every frame
+  double lens_blur_sigma_px = 0.0;  ///< the lens's softness, every frame (Effects::lens_blur_sigma_px)
+  double blur_vertical_probability = 0.0;  ///< share of frames with vertical motion blur (a walk's bob)
+  int blur_vertical_max_px = 0;            ///< its box length, uniform in [2, max]
+  /// The lighting since the calibration: every frame (not the ring frames) at this exposure gain, and
+  /// warmer by this share (red times 1 + d, blue times 1 - d) on top of its own draws.
+  double drift_gain = 1.0, drift_white_balance = 0.0;
 };
 
 struct MatchParams {

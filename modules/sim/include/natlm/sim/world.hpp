@@ -20,19 +20,19 @@ struct Colour {
 
 /// SPL field markings (rule book 2020+ dimensions by default).
 struct FieldSpec {
-  double length_m = 9.0, width_m = 6.0;   ///< between the outer edges of the boundary lines' centres
-  double border_m = 0.7;                  ///< carpet beyond the boundary lines
+  double length_m = 9.0, width_m = 6.0;  ///< between the outer edges of the boundary lines' centres
+  double border_m = 0.7;                 ///< carpet beyond the boundary lines
   double line_width_m = 0.05;
   double centre_circle_diameter_m = 1.5;
   double penalty_area_length_m = 1.65, penalty_area_width_m = 4.0;
   double goal_area_length_m = 0.6, goal_area_width_m = 2.2;
-  double penalty_mark_distance_m = 1.3;   ///< from the goal line: marks at x = +-(length/2 - this)
+  double penalty_mark_distance_m = 1.3;  ///< from the goal line: marks at x = +-(length/2 - this)
   double penalty_mark_size_m = 0.1;
   bool goals = true;
-  double goal_width_m = 1.6;              ///< between post centres: posts at y = +-0.8
+  double goal_width_m = 1.6;  ///< between post centres: posts at y = +-0.8
   double goal_height_m = 0.8;
   double goal_post_diameter_m = 0.1;
-  double goal_depth_m = 0.5;              ///< the net's back frame behind the goal line
+  double goal_depth_m = 0.5;  ///< the net's back frame behind the goal line
   Colour carpet = Colour::rgb(40, 150, 60), line = Colour::rgb(235, 235, 235),
          goal = Colour::rgb(240, 240, 240);
 };
@@ -40,7 +40,7 @@ struct FieldSpec {
 /// The room: four walls parallel to the field axes, floor outside the carpet and a ceiling.
 struct RoomSpec {
   double x_min_m = -6.5, x_max_m = 6.5, y_min_m = -5.0, y_max_m = 5.0;  ///< wall planes
-  double height_m = 3.0;                 ///< wall height = ceiling height
+  double height_m = 3.0;                                                ///< wall height = ceiling height
   double baseboard_height_m = 0.08;
   Colour wall = Colour::rgb(200, 200, 200), floor = Colour::rgb(120, 120, 120),
          ceiling = Colour::rgb(30, 30, 35), baseboard = Colour::rgb(60, 60, 60);
@@ -81,9 +81,9 @@ struct Occluder {
 
 /// How many occluders a frame gets and where they may stand.
 struct DynamicSpec {
-  int robots_min = 0, robots_max = 0;   ///< other robots on the field
-  int people_min = 0, people_max = 0;   ///< people standing outside the carpet
-  double people_band_m = 1.0;           ///< people stand within this distance of the carpet edge
+  int robots_min = 0, robots_max = 0;  ///< other robots on the field
+  int people_min = 0, people_max = 0;  ///< people standing outside the carpet
+  double people_band_m = 1.0;          ///< people stand within this distance of the carpet edge
 };
 
 struct World {
@@ -114,9 +114,14 @@ struct RandomWorldParams {
   int robots_min = 2, robots_max = 5, people_min = 0, people_max = 2;
   double people_band_m = 1.0;
   double wall_distance_min_m = 0.8, wall_distance_max_m = 3.0;  ///< beyond the carpet edge
+  /// What real rooms have and a random collection of segments lacks: a wall left bare, and a wall
+  /// whose segments are copies of one (a row of identical windows, doors or panels, evenly spaced).
+  /// Drawn on a stream of their own, so a world without them is the same as before they existed.
+  double blank_wall_probability = 0.0, repeat_wall_probability = 0.0;
 };
 /// Generator settings of the presets: "lab" (cluttered), "lab-uncluttered", "venue" (far walls,
-/// spectators), "blank" (nearly blank walls). Throws ConfigError for another name.
+/// spectators), "blank" (nearly blank walls), "hall" (far walls, some bare, rows of identical windows
+/// and panels, a few spectators). Throws ConfigError for another name.
 RandomWorldParams randomWorldStyle(const std::string& style);
 /// A random room around the field, deterministic for `seed`.
 World randomWorld(std::uint64_t seed, const RandomWorldParams& params = {});
