@@ -34,12 +34,12 @@ effects:                     # photometric effects, drawn per frame
    chroma_422: 1             # pixel pairs share chroma like the Nao's YUV422 (1/0)
    ring_blur: 0              # blur on calibration frames too (they are taken standing still) (1/0)
    ring_occluders: 0         # robots/people on calibration frames (1/0)
-   distortion_k1: 0.0        # radial lens distortion, every frame: undistorted normalised radius r lands at r (1 + k1 r^2); < 0 barrel, [-0.5, 0.5]
-   lens_blur_sigma_px: 0.0   # the lens's softness: Gaussian blur of every frame, sd in pixels, [0, 10]
-   blur_vertical_probability: 0.0  # share of frames with vertical motion blur (a walk's bob), [0, 1]
-   blur_vertical_max_px: 0   # its box length, pixels, uniform in [2, max]; [0, 50]
-   drift_gain: 1.0           # the lighting since calibration: every frame (not the ring frames) at this exposure gain, [0.2, 3]
-   drift_white_balance: 0.0  # ... and warmer by this share (red x (1 + d), blue x (1 - d)), [-0.5, 0.5]
+   distortion_k1: -0.05        # radial lens distortion, every frame: undistorted normalised radius r lands at r (1 + k1 r^2); < 0 barrel, [-0.5, 0.5]
+   lens_blur_sigma_px: 0.7   # the lens's softness: Gaussian blur of every frame, sd in pixels, [0, 10]
+   blur_vertical_probability: 0.3  # share of frames with vertical motion blur (a walk's bob), [0, 1]
+   blur_vertical_max_px: 4   # its box length, pixels, uniform in [2, max]; [0, 50]
+   drift_gain: 0.9           # the lighting since calibration: every frame (not the ring frames) at this exposure gain, [0.2, 3]
+   drift_white_balance: 0.03  # ... and warmer by this share (red x (1 + d), blue x (1 - d)), [-0.5, 0.5]
 detector:                    # the framework's robot and person detector: boxes in frames.csv's occluders column
    enabled: 1                # write the column (natlm locate then ignores the band inside the boxes) (1/0)
    probability: 0.9          # chance a visible robot or person is reported, [0, 1]
