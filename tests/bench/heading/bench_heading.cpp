@@ -9,7 +9,9 @@
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "natlm/horizon/params.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include "synthetic.hpp"
@@ -79,6 +81,48 @@ void BM_HorizonSamplerYuyv(benchmark::State& state) {
   }
 }
 
+// A world whose colours also change with the height (every segment striped in its own phase), so
+// that a view whose horizon is off fits best at another offset: what the horizon search costs. The
+// view's kinematic horizon lies `error_px` reference pixels above the true one (0, 1, 2, 3 degrees:
+// 0, 5, 10, 16 px).
+natlm::HorizonScan stripedScan(const natlm::test::SegmentWorld& world, double heading, double error_px) {
+  natlm::HorizonScan s = natlm::test::scanOf(world, heading);
+  for (int r = 0; r < s.rows; ++r) {
+    const double t = s.row_offset_px[static_cast<std::size_t>(r)] - error_px;
+    for (int c = 0; c < s.cols; ++c) {
+      const int k = world.at(heading + s.bearing_deg[static_cast<std::size_t>(c)]);
+      const auto g = static_cast<float>(0.6 + 0.4 * std::sin(2.0 * 3.14159265358979 * t / 40.0 + k));
+      const std::size_t i = s.at(r, c);
+      s.y[i] *= g;
+      s.u[i] = 128.0f + (s.u[i] - 128.0f) * g;
+      s.v[i] = 128.0f + (s.v[i] - 128.0f) * (1.6f - g);
+    }
+  }
+  s.finite = true;
+  return s;
+}
+
+void BM_DefaultHorizonOff(benchmark::State& state) {
+  const auto world = natlm::test::SegmentWorld::random(1, 40);
+  std::vector<natlm::HorizonScan> scans;
+  std::vector<natlm::ring::CalibrationView> views;
+  const double half = std::atan2(159.5, 299.0) * 180.0 / 3.14159265358979;
+  for (int i = 0; i < 9; ++i) scans.push_back(stripedScan(world, 40.0 * i - half, 0.0));
+  for (int i = 0; i < 9; ++i) views.push_back({&scans[static_cast<std::size_t>(i)], 40.0 * i - half});
+  const auto ring = natlm::ring::buildRing(views, 0.25);
+  const auto scan = stripedScan(world, 123.0, static_cast<double>(state.range(0)));
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto est = natlm::heading::makeEstimator("default", &cfg);
+  est->prepare(ring);
+  natlm::HeadingLikelihood h;
+  h.p.assign(360, 0.0f);
+  for (auto _ : state) {
+    est->estimate(scan, h);
+    benchmark::DoNotOptimize(h.p.data());
+  }
+  state.counters["horizon_deg"] = h.horizon_offset_deg;
+}
+
 void BM_Binning(benchmark::State& s) { runMethod(s, "binning"); }
 void BM_CrossCorrelation(benchmark::State& s) { runMethod(s, "xcorr"); }
 void BM_Default(benchmark::State& s) { runMethod(s, "default"); }
@@ -130,6 +174,7 @@ BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRigid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultCorrelationOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRingWithDistances)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultHorizonOff)->Arg(0)->Arg(5)->Arg(10)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_DefaultKernel, avx512, "avx512")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_DefaultKernel, avx2, "avx2")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_DefaultKernel, sse2, "sse2")->Unit(benchmark::kMicrosecond);
