@@ -19,6 +19,7 @@ double runArgmaxDeg(heading::Estimator& e, const ring::Ring& ring, const Horizon
   e.prepare(ring);
   HeadingLikelihood h;
   h.p.assign(360, 0.0f);
+  h.horizon_offset_deg = 9.0f;  // (left by another method that used the same likelihood)
   e.estimate(scan, h);
   const double sum = std::accumulate(h.p.begin(), h.p.end(), 0.0);
   EXPECT_NEAR(sum, 1.0, 1e-4);

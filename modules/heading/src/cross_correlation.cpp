@@ -20,6 +20,7 @@ void CrossCorrelation::estimate(const HorizonScan& scan, HeadingLikelihood& out)
   const int n = ring.bins;
   out.p.assign(static_cast<std::size_t>(p_.bins), 0.0f);
   out.stamp_us = scan.stamp_us;
+  out.horizon_offset_deg = 0.0f;  // (the report's method does not look for the horizon)
   // The current horizon line at the ring's resolution (the report compares pixel with ring pixel).
   ResampledLine& line = line_;
   resampleByBearing(scan, scan.rows / 2, ring.resolution_deg, line);

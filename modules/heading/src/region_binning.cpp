@@ -18,6 +18,7 @@ void RegionBinning::estimate(const HorizonScan& scan, HeadingLikelihood& out) {
   const int n = ring.bins, regions = p_.regions;
   out.p.resize(static_cast<std::size_t>(p_.bins));
   out.stamp_us = scan.stamp_us;
+  out.horizon_offset_deg = 0.0f;  // (the report's method does not look for the horizon)
   std::fill(votes_.begin(), votes_.end(), 0.0);
   const int lr = scan.rows / 2, rr = ring.centreRow();
   // for every pixel in current_horizon_line / for every region / for every pixel_region in region:
