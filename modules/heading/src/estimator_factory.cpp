@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -38,10 +39,22 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     p.ring_rows_px = c.numbers("ring_rows_px");
     p.offsets_px = c.numbers("offsets_px");
     p.adaptive_offsets = c.boolean("adaptive_offsets");
+    // (optional: configs written before them track nothing)
+    p.horizon_track_rate = c.numberOr("horizon_track_rate", 0.0, 0.0, 1.0);
+    p.horizon_track_confidence = c.numberOr("horizon_track_confidence", 0.3, 0.0, 1.0);
     p.band_half_px = c.number("band_half_px", 0.0, 100.0);
     p.parts = c.integer("parts", 1, 16);
     p.part_slack_deg = c.number("part_slack_deg", 0.0, 30.0);
     p.temperature = c.number("temperature", 1e-4, 100.0);
+    // (optional: configs written before them have no calibration)
+    p.calibration_temperature =
+        c.has("calibration_temperature") ? c.numbers("calibration_temperature") : std::vector<double>{};
+    p.calibration_floor = c.has("calibration_floor") ? c.numbers("calibration_floor") : std::vector<double>{};
+    for (const auto* v : {&p.calibration_temperature, &p.calibration_floor})
+      if (!v->empty() && v->size() != 4)
+        throw ConfigError(c.origin() +
+                          ": keys 'default.calibration_temperature' and 'default.calibration_floor' need 4 "
+                          "numbers each (or [])");
     p.marginalise = c.boolean("marginalise");
     p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
     p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
@@ -75,6 +88,8 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
   pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
   pm.warped.gap_quantile = 0.0;  // (a warped panorama's holes are filled from their neighbours)
   pm.warped.parts = 1;           // (one rigid template per position: docs/heading.md, "Sliding parts")
+  pm.warped.calibration_temperature.clear();  // (fitted on the plain matcher's scores)
+  pm.warped.calibration_floor.clear();
   pm.warped.scales = {0.85, 1.0, 1.18};
   if (params && params->has("default")) {
     const Config c = params->section("default").section("positions");
@@ -91,6 +106,11 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
     params->rejectUnknownKeys();
   }
   return pm;
+}
+
+void Estimator::setRowFocalPx(double focal_px) {
+  if (!(focal_px > 0.0) || !std::isfinite(focal_px))
+    throw std::invalid_argument("row focal length must be finite and > 0");
 }
 
 std::vector<std::string> methodNames() { return {"binning", "xcorr", "default"}; }

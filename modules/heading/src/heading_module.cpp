@@ -19,6 +19,10 @@ HeadingModule::HeadingModule(const Config& c, const RobotIdentity& robot)
     throw ConfigError(c.path("ring") + ": " + m);
   const Config heading_cfg = Config::load(c.path("heading_config"));
   estimator_ = makeEstimator(c.string("method"), &heading_cfg);
+  // The scan's row offsets are reference pixels (horizon.yml reference_focal_px), or the camera's
+  // own when there is no reference: then set from the first frame's intrinsics.
+  if (sampler_.params().reference_focal_px > 0.0) estimator_->setRowFocalPx(sampler_.params().reference_focal_px);
+  else row_focal_pending_ = true;
   estimator_->prepare(ring_);
   const int bins = heading_cfg.integer("bins", 8, 3600);
   out_.p.resize(static_cast<std::size_t>(bins));
@@ -34,6 +38,10 @@ void HeadingModule::connect(Bus& bus) {
       fresh_ = false;      // (nor for an earlier frame not yet estimated: the scan is this one's now)
       noteBadFrame(why, f.stamp_us);
       return;
+    }
+    if (row_focal_pending_ && f.intrinsics.fx > 0.0) {  // (once: the camera does not change)
+      estimator_->setRowFocalPx(f.intrinsics.fx);
+      row_focal_pending_ = false;
     }
     stamp_us_ = f.stamp_us;
     camera_yaw_deg_ = f.head_yaw_deg;

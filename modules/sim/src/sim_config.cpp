@@ -22,6 +22,11 @@ SimParams loadSimParams(const std::string& path) {
   const Config h = cfg.section("horizon_error");
   p.horizon.pitch_sigma_deg = h.number("pitch_sigma_deg", 0.0, 10.0);
   p.horizon.roll_sigma_deg = h.number("roll_sigma_deg", 0.0, 10.0);
+  // (optional: files without them have no fixed error)
+  p.horizon.pitch_offset_deg = h.numberOr("pitch_offset_deg", 0.0, -10.0, 10.0);
+  p.horizon.roll_offset_deg = h.numberOr("roll_offset_deg", 0.0, -10.0, 10.0);
+  p.horizon.offset_random_sign = h.has("offset_random_sign") && h.boolean("offset_random_sign");
+  p.horizon.on_ring_frames = h.has("on_ring_frames") && h.boolean("on_ring_frames");
   const Config e = cfg.section("effects");
   EffectsParams& ef = p.effects;
   ef.gain_min = e.number("gain_min", 0.1, 3.0);
@@ -36,6 +41,13 @@ SimParams loadSimParams(const std::string& path) {
   ef.chroma_422 = e.boolean("chroma_422");
   ef.ring_blur = e.boolean("ring_blur");
   ef.ring_occluders = e.boolean("ring_occluders");
+  // (optional: files written before them keep a pinhole camera, no bob and no drift)
+  ef.distortion_k1 = e.numberOr("distortion_k1", 0.0, -0.5, 0.5);
+  ef.lens_blur_sigma_px = e.numberOr("lens_blur_sigma_px", 0.0, 0.0, 10.0);
+  ef.blur_vertical_probability = e.numberOr("blur_vertical_probability", 0.0, 0.0, 1.0);
+  ef.blur_vertical_max_px = static_cast<int>(e.numberOr("blur_vertical_max_px", 0.0, 0.0, 50.0));
+  ef.drift_gain = e.numberOr("drift_gain", 1.0, 0.2, 3.0);
+  ef.drift_white_balance = e.numberOr("drift_white_balance", 0.0, -0.5, 0.5);
   const Config m = cfg.section("match");
   MatchParams& mp = p.match;
   mp.rate_hz = m.number("rate_hz", 1.0, 120.0);
@@ -91,18 +103,30 @@ Effects drawEffects(const EffectsParams& p, Rng& rng, bool ring) {
   const bool blur = rng.chance(p.blur_probability) && (!ring || p.ring_blur);
   e.blur_px = blur && p.blur_max_px >= 2 ? rng.integer(2, p.blur_max_px) : 0;
   e.chroma_422 = p.chroma_422;
+  e.lens_blur_sigma_px = p.lens_blur_sigma_px;
+  // (drawn only when asked for: files without them give the same frames as before)
+  if (p.blur_vertical_probability > 0.0 && p.blur_vertical_max_px >= 2 && (!ring || p.ring_blur) &&
+      rng.chance(p.blur_vertical_probability))
+    e.blur_v_px = rng.integer(2, p.blur_vertical_max_px);
+  if (!ring) {
+    e.gain *= p.drift_gain;
+    e.wb_r *= 1.0 + p.drift_white_balance;
+    e.wb_b *= 1.0 - p.drift_white_balance;
+  }
   return e;
 }
 
 RobotPose drawPose(const SimParams& p, const FieldSpec& field, Rng& rng) {
   RobotPose pose;
-  const double hx = field.length_m / 2 + p.pose.field_margin_m, hy = field.width_m / 2 + p.pose.field_margin_m;
+  const double hx = field.length_m / 2 + p.pose.field_margin_m,
+               hy = field.width_m / 2 + p.pose.field_margin_m;
   pose.x_m = rng.uniform(-hx, hx);
   pose.y_m = rng.uniform(-hy, hy);
   pose.heading_deg = rng.uniform(0.0, 360.0);
   pose.pitch_deg = rng.uniform(p.pose.pitch_min_deg, p.pose.pitch_max_deg);
   pose.roll_deg = rng.truncatedNormal(p.pose.roll_sigma_deg, p.pose.roll_max_deg);
-  pose.height_m = p.camera.intr.height_m + rng.truncatedNormal(p.pose.height_sigma_m, 3 * p.pose.height_sigma_m);
+  pose.height_m =
+      p.camera.intr.height_m + rng.truncatedNormal(p.pose.height_sigma_m, 3 * p.pose.height_sigma_m);
   return pose;
 }
 

@@ -22,7 +22,7 @@
 namespace natlm {
 
 /// Changes whenever Module, Bus, Config, PluginEntry or a representation changes layout.
-inline constexpr std::uint32_t kPluginAbiVersion = 3;
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 struct PluginEntry {
   std::uint32_t abi_version;  ///< first member, never moves

@@ -53,6 +53,7 @@ class HeadingModule final : public Module {
   std::int64_t stamp_us_ = 0;
   float camera_yaw_deg_ = 0.0f;
   bool fresh_ = false;
+  bool row_focal_pending_ = false;  // set the estimator's row focal length from the first frame
   std::uint64_t bad_frames_ = 0, reported_ = 0;
   std::int64_t reported_us_ = 0;
 };
