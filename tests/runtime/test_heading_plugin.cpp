@@ -16,6 +16,7 @@
 #include "natlm/ring/ring.hpp"
 #include "natlm/runtime/plugin_library.hpp"
 #include "scratch.hpp"
+#include "synthetic_ring.hpp"
 
 using namespace natlm;
 namespace fs = std::filesystem;
@@ -23,26 +24,12 @@ namespace fs = std::filesystem;
 TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   const natlm::testsupport::ScratchDir scratch;
   const fs::path dir = scratch.path();
-  // A ring with three colour cycles around the field (so the scan is not uniform).
-  ring::Ring r;
-  r.resolution_deg = 0.25;
-  r.bins = 1440;
-  r.rows = 1;
-  r.row_offset_px = {0.0f};
-  for (int k = 0; k < r.bins; ++k) {
-    const double a = k * 0.25 * 3.14159265358979 / 180.0;
-    r.y.push_back(static_cast<float>(128 + 90 * std::sin(3 * a)));
-    r.u.push_back(static_cast<float>(128 + 40 * std::cos(2 * a)));
-    r.v.push_back(static_cast<float>(128 + 30 * std::sin(5 * a)));
-  }
-  r.weight.assign(static_cast<std::size_t>(r.bins), 1.0f);
-  r.stability.assign(static_cast<std::size_t>(r.bins), 1.0f);
-  ring::saveRing(r, (dir / "ring.yml").string());
+  natlm::testsupport::writeSyntheticRing((dir / "ring.yml").string());
   std::ofstream(dir / "heading.yml") << "%YAML:1.0\n---\nmethod: xcorr\nring: ring.yml\n"
                                      << "horizon_config: " << NATLM_SOURCE_DIR << "/config/horizon.yml\n"
                                      << "heading_config: " << NATLM_SOURCE_DIR << "/config/heading.yml\n";
-  auto loaded = runtime::createModule("heading", {NATLM_PLUGIN_DIR}, Config::load((dir / "heading.yml").string()),
-                                     RobotIdentity{0, 2});
+  auto loaded = runtime::createModule("heading", {NATLM_PLUGIN_DIR},
+                                      Config::load((dir / "heading.yml").string()), RobotIdentity{0, 2});
   ASSERT_TRUE(loaded.module);
   EXPECT_EQ(loaded.module->info().name, "heading");
 
@@ -52,7 +39,8 @@ TEST(HeadingPlugin, FrameInVerifiedLikelihoodOut) {
   for (int v = 0; v < kH; ++v)
     for (int u = 0; u < kW; ++u)
       for (int c = 0; c < 3; ++c)
-        img[static_cast<std::size_t>((v * kW + u) * 3 + c)] = static_cast<std::uint8_t>(128 + 100 * std::sin(u * 0.05 + c));
+        img[static_cast<std::size_t>((v * kW + u) * 3 + c)] =
+            static_cast<std::uint8_t>(128 + 100 * std::sin(u * 0.05 + c));
   CameraFrame f;
   f.stamp_us = 777;
   f.player = 2;

@@ -32,6 +32,7 @@
 #include "natlm/sim/world.hpp"
 #include "natlm/team/budget_limiter.hpp"
 #include "natlm/team/team_auth.hpp"
+#include "synthetic_ring.hpp"
 
 using namespace natlm;
 namespace fs = std::filesystem;
@@ -52,22 +53,7 @@ class ShippedConfigs : public ::testing::Test {
 
   // The heading module's config names a ring recorded on a field (data/ring.yml, not shipped): a
   // made-up one stands in.
-  void writeRing() const {
-    ring::Ring r;
-    r.resolution_deg = 0.25;
-    r.bins = 1440;
-    r.rows = 1;
-    r.row_offset_px = {0.0f};
-    for (int k = 0; k < r.bins; ++k) {
-      const double a = k * 0.25 * 3.14159265358979 / 180.0;
-      r.y.push_back(static_cast<float>(128 + 90 * std::sin(3 * a)));
-      r.u.push_back(static_cast<float>(128 + 40 * std::cos(2 * a)));
-      r.v.push_back(static_cast<float>(128 + 30 * std::sin(5 * a)));
-    }
-    r.weight.assign(static_cast<std::size_t>(r.bins), 1.0f);
-    r.stability.assign(static_cast<std::size_t>(r.bins), 1.0f);
-    ring::saveRing(r, (dir_ / "ring.yml").string());
-  }
+  void writeRing() const { natlm::testsupport::writeSyntheticRing((dir_ / "ring.yml").string()); }
 
   // A copy of a module config whose keys are the shipped file's, its values the same but for paths:
   // the files it reads taken beside the original, the ones it writes moved into the scratch folder.
@@ -81,11 +67,16 @@ class ShippedConfigs : public ::testing::Test {
       if (std::regex_match(l, m, line)) {
         const std::string key = m[2], value = m[4];
         std::string v = value;
-        if (key == "ring") v = (dir_ / "ring.yml").string();
-        else if (key == "out") v = (dir_ / "ring_out.yml").string();
-        else if (key == "dir") v = (dir_ / "frames").string();
-        else if (key == "record_dir" && !value.empty()) v = (dir_ / "record").string();
-        else if (key == "world" || (key.size() > 7 && key.substr(key.size() - 7) == "_config")) v = (file.parent_path() / value).lexically_normal().string();
+        if (key == "ring")
+          v = (dir_ / "ring.yml").string();
+        else if (key == "out")
+          v = (dir_ / "ring_out.yml").string();
+        else if (key == "dir")
+          v = (dir_ / "frames").string();
+        else if (key == "record_dir" && !value.empty())
+          v = (dir_ / "record").string();
+        else if (key == "world" || (key.size() > 7 && key.substr(key.size() - 7) == "_config"))
+          v = (file.parent_path() / value).lexically_normal().string();
         l = std::string(m[1]) + key + ":" + std::string(m[3]) + "\"" + v + "\"" + std::string(m[5]);
       }
       out << l << "\n";
@@ -96,8 +87,8 @@ class ShippedConfigs : public ::testing::Test {
   }
 
   // Constructs `plugin` from (a scratch copy of) `file`, then checks its keys and, if given, its remaps.
-  std::size_t checkModule(const std::string& plugin, const fs::path& file, const runtime::ModuleSpec* spec = nullptr,
-                          const std::string& where = "") {
+  std::size_t checkModule(const std::string& plugin, const fs::path& file,
+                          const runtime::ModuleSpec* spec = nullptr, const std::string& where = "") {
     const Config c = Config::load(scratchCopy(file).string());
     auto loaded = runtime::createModule(plugin, {NATLM_PLUGIN_DIR}, c);
     if (spec != nullptr) runtime::checkRemaps(*spec, loaded.module->info(), where);
@@ -209,7 +200,8 @@ TEST_F(ShippedConfigs, AMisspelledKeyInAShippedFileIsRefused) {
     (void)heading::makeEstimator("default", &c);
     FAIL() << "a misspelled section was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'defualt' (nearest known key: 'default')"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("unknown key 'defualt' (nearest known key: 'default')"),
+              std::string::npos)
         << e.what();
   }
   std::ifstream in2(kRoot / "heading.yml");
@@ -240,8 +232,9 @@ TEST_F(ShippedConfigs, ARemapOfATopicTheModuleLacksIsRefused) {
     runtime::checkRemaps(spec, loaded.module->info(), "run.yml: modules[1]");
     FAIL() << "a remap of a topic the module does not have was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("run.yml: modules[1].remap: 'from: inn' is not a topic of module 'echo'"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("run.yml: modules[1].remap: 'from: inn' is not a topic of module 'echo'"),
+        std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("nearest: 'in'"), std::string::npos) << e.what();
   }
@@ -261,7 +254,8 @@ TEST_F(ShippedConfigs, AnUnknownKeyInARuntimeConfigIsRefused) {
     (void)runtime::HostConfig::load(path.string());
     FAIL() << "budget_msec was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'modules[0].budget_msec' (nearest known key: 'modules[0].budget_ms')"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "unknown key 'modules[0].budget_msec' (nearest known key: 'modules[0].budget_ms')"),
               std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find(path.string() + ":"), std::string::npos) << e.what();

@@ -254,37 +254,19 @@ inline VerifyResult verify(const CameraFrame& f, const VerifyContext& c) {
 /// The name of each representation on the bus (a topic carries exactly one of them).
 template <class T>
 struct RepresentationName;
-template <>
-struct RepresentationName<HeadingLikelihood> {
-  static constexpr std::string_view value = "HeadingLikelihood";
-};
-template <>
-struct RepresentationName<PoseHypotheses> {
-  static constexpr std::string_view value = "PoseHypotheses";
-};
-template <>
-struct RepresentationName<TeamSummary> {
-  static constexpr std::string_view value = "TeamSummary";
-};
-template <>
-struct RepresentationName<ColourBands> {
-  static constexpr std::string_view value = "ColourBands";
-};
-template <>
-struct RepresentationName<CameraFrame> {
-  static constexpr std::string_view value = "CameraFrame";
-};
-template <>
-struct RepresentationName<Odometry> {
-  static constexpr std::string_view value = "Odometry";
-};
-template <>
-struct RepresentationName<FieldFeatures> {
-  static constexpr std::string_view value = "FieldFeatures";
-};
-template <>
-struct RepresentationName<GameEvent> {
-  static constexpr std::string_view value = "GameEvent";
-};
+#define NATLM_REPRESENTATION_NAME(T)              \
+  template <>                                     \
+  struct RepresentationName<T> {                  \
+    static constexpr std::string_view value = #T; \
+  }
+NATLM_REPRESENTATION_NAME(HeadingLikelihood);
+NATLM_REPRESENTATION_NAME(PoseHypotheses);
+NATLM_REPRESENTATION_NAME(TeamSummary);
+NATLM_REPRESENTATION_NAME(ColourBands);
+NATLM_REPRESENTATION_NAME(CameraFrame);
+NATLM_REPRESENTATION_NAME(Odometry);
+NATLM_REPRESENTATION_NAME(FieldFeatures);
+NATLM_REPRESENTATION_NAME(GameEvent);
+#undef NATLM_REPRESENTATION_NAME
 
 }  // namespace natlm
