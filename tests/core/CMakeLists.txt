@@ -1,1 +1,2 @@
-natlm_add_test(NAME test_core SOURCES test_atomic_file.cpp test_config.cpp test_scratch.cpp DEPS natlm::core)
+natlm_add_test(NAME test_core SOURCES test_atomic_file.cpp test_config.cpp test_scratch.cpp test_plot.cpp
+               DEPS natlm::core opencv_imgproc)

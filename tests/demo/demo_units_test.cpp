@@ -4,15 +4,20 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
+#include <tuple>
+#include <vector>
 
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/demo/child_process.hpp"
 #include "natlm/demo/demo_params.hpp"
+#include "natlm/demo/demo_plots.hpp"
 #include "natlm/demo/robot_firmware.hpp"
 #include "natlm/demo/robot_process.hpp"
 #include "scratch.hpp"
@@ -168,4 +173,43 @@ TEST(DomainBase, StaysInTheDdsRangeForSevenRobots) {
     EXPECT_LE(b + 7, 232);
   }
   EXPECT_NE(domainBaseFor(100), domainBaseFor(101));
+}
+
+TEST(DemoPlots, TheHeadingHeatMapHasATitleAxisLabelsAndAColourBar) {
+  // Ten seconds of a 36-bin likelihood peaked at the truth, which turns 18 deg a second.
+  const natlm::testsupport::ScratchDir scratch;
+  {
+    std::ofstream out(scratch.file("heading_r1.f32"), std::ios::binary);
+    const std::int32_t bins = 36;
+    out.write(reinterpret_cast<const char*>(&bins), sizeof bins);
+    for (int k = 0; k < 100; ++k) {
+      std::vector<float> rec(bins + 2, 0.001f);
+      rec[0] = 0.1f * static_cast<float>(k);
+      rec[1] = std::fmod(1.8f * static_cast<float>(k), 360.0f);
+      rec[2 + static_cast<std::size_t>(rec[1] / 10.0f)] = 0.9f;
+      out.write(reinterpret_cast<const char*>(rec.data()),
+                static_cast<std::streamsize>(rec.size() * sizeof(float)));
+    }
+  }
+  const cv::Mat img = renderHeadingHeatmap(scratch.file("heading_r1.f32"), 10.0);
+  ASSERT_EQ(img.type(), CV_8UC3);
+  auto inkIn = [&](const cv::Rect& r) {
+    int n = 0;
+    for (int y = r.y; y < r.br().y; ++y)
+      for (int x = r.x; x < r.br().x; ++x) n += img.at<cv::Vec3b>(y, x) != cv::Vec3b(255, 255, 255);
+    return n;
+  };
+  // Heat area 900 x 360 at (64, 52): title above, axis labels left and under, colour bar right.
+  EXPECT_GT(inkIn(cv::Rect(0, 0, 500, 20)), 150) << "title";
+  EXPECT_GT(inkIn(cv::Rect(64, 20, 300, 30)), 100) << "legend of the truth";
+  EXPECT_GT(inkIn(cv::Rect(300, 52 + 360 + 20, 400, 20)), 60) << "x label";
+  EXPECT_GT(inkIn(cv::Rect(0, 100, 36, 260)), 60) << "y label";
+  std::set<std::tuple<int, int, int>> ramp;
+  for (int y = 54; y < 52 + 358; ++y) {
+    const cv::Vec3b p = img.at<cv::Vec3b>(y, 64 + 900 + 14 + 8);
+    ramp.insert({p[0], p[1], p[2]});
+  }
+  EXPECT_GT(ramp.size(), 100u) << "colour bar";
+  EXPECT_GT(inkIn(cv::Rect(64 + 900 + 34, 52, img.cols - 64 - 900 - 34, 360)), 150)
+      << "colour bar values and label";
 }

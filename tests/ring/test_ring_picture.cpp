@@ -54,6 +54,26 @@ TEST(RingPicture, EachBearingShowsItsBinsColourWithBearingsGrowingToTheLeft) {
   EXPECT_EQ(ringPictureColumn(-10.0, style), ringPictureColumn(350.0, style));
 }
 
+TEST(RingPicture, ItHasATitleTheBearingAxisLabelAndALegend) {
+  const RingPictureStyle style{2, 60};
+  const cv::Mat img = renderRingPicture(testRing(), style);
+  auto count = [&](const cv::Rect& r, auto&& pred) {
+    int n = 0;
+    for (int y = r.y; y < r.br().y; ++y)
+      for (int x = r.x; x < r.br().x; ++x) n += pred(img.at<cv::Vec3b>(y, x)) ? 1 : 0;
+    return n;
+  };
+  const cv::Vec3b paper(245, 245, 245), legendPaper(248, 248, 248);
+  EXPECT_GT(count(cv::Rect(0, 0, 300, 18), [&](const cv::Vec3b& p) { return p != paper; }), 150) << "title";
+  // The last 46 rows: the axis label (18), then the legend (28) with the gap's hatch and the
+  // stability colours.
+  const cv::Rect label(0, img.rows - 46, 400, 18), legend(0, img.rows - 28, img.cols, 28);
+  EXPECT_GT(count(label, [&](const cv::Vec3b& p) { return p != paper; }), 150) << "bearing axis label";
+  EXPECT_GT(count(legend, [&](const cv::Vec3b& p) { return p == legendPaper; }), 2000) << "legend box";
+  EXPECT_GT(count(legend, [&](const cv::Vec3b& p) { return near(p, 40, 40, 220); }), 20) << "gap hatch";
+  EXPECT_GT(count(legend, [&](const cv::Vec3b& p) { return p[1] > 180 && p[2] < 60; }), 20) << "stability 1";
+}
+
 TEST(RingPicture, GapsAreHatchedAndDataIsNot) {
   const RingPictureStyle style{2, 60};
   const cv::Mat img = renderRingPicture(testRing(), style);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
 #include <opencv2/imgproc.hpp>
 
 #include "natlm/core/error.hpp"
+#include "natlm/core/plot.hpp"
 
 namespace natlm::demo {
 namespace {
@@ -24,11 +26,12 @@ cv::Mat renderPathsPlot(const dataset::Dataset& ds, const std::vector<eval::Pose
                         const sim::FieldSpec& field, double px_per_m) {
   const double half_x = field.length_m / 2 + field.border_m, half_y = field.width_m / 2 + field.border_m;
   const int w = static_cast<int>(std::lround(2 * half_x * px_per_m)), h = static_cast<int>(std::lround(2 * half_y * px_per_m));
-  cv::Mat img(h + 30, w, CV_8UC3, cv::Scalar(40, 110, 40));
-  auto px = [&](double x, double y) {
-    return cv::Point(static_cast<int>(std::lround((x + half_x) * px_per_m)),
-                     static_cast<int>(std::lround((half_y - y) * px_per_m)));
-  };
+  // Margins: title and legend above, the axes (metres) left and under.
+  constexpr int kLeft = 56, kTop = 52, kRight = 14, kBottom = 48;
+  cv::Mat img(kTop + h + kBottom, kLeft + w + kRight, CV_8UC3, plot::kPaper);
+  const plot::Axes a{cv::Rect(kLeft, kTop, w, h), -half_x, half_x, -half_y, half_y};
+  img(a.area).setTo(cv::Scalar(40, 110, 40));
+  auto px = [&](double x, double y) { return a.at(x, y); };
   const cv::Scalar line(235, 235, 235);
   const double lx = field.length_m / 2, ly = field.width_m / 2;
   cv::rectangle(img, px(-lx, ly), px(lx, -ly), line, 2);
@@ -57,15 +60,18 @@ cv::Mat renderPathsPlot(const dataset::Dataset& ds, const std::vector<eval::Pose
     last[r.robot] = q;
     last_m[r.robot] = {*r.x_m, *r.y_m};
   }
-  int x = 8;
-  for (const auto& [robot, q] : last) {
-    const cv::Scalar c = kRobotColours[static_cast<std::size_t>(std::clamp(robot, 1, 7) - 1)];
-    cv::line(img, {x, h + 15}, {x + 20, h + 15}, c, 3);
-    cv::circle(img, {x + 30, h + 15}, 3, lighter(c), cv::FILLED);
-    cv::putText(img, "robot " + std::to_string(robot) + " truth / estimate", {x + 40, h + 20},
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, {255, 255, 255}, 1, cv::LINE_AA);
-    x += 230;
-  }
+  plot::title(img, "true paths and the filter's estimates on the field");
+  std::vector<plot::LegendEntry> entries;
+  for (const auto& [robot, q] : last)
+    entries.push_back({"robot " + std::to_string(robot),
+                       kRobotColours[static_cast<std::size_t>(std::clamp(robot, 1, 7) - 1)],
+                       plot::Marker::kBar});
+  entries.push_back({"true path (broken at kidnaps)", plot::kInk, plot::Marker::kThickLine});
+  entries.push_back({"estimates (lighter dots)", cv::Scalar(150, 150, 150), plot::Marker::kDot});
+  plot::legend(img, {kLeft, 24}, entries);
+  plot::AxesStyle plain;
+  plain.frame = false;
+  plot::axes(img, a, 1.0, 1.0, "x (m)", "y (m)", plain);
   return img;
 }
 
@@ -80,7 +86,7 @@ cv::Mat renderHeadingHeatmap(const std::string& path, double seconds) {
   while (in.read(reinterpret_cast<char*>(rec.data()), static_cast<std::streamsize>(rec.size() * sizeof(float))))
     rows.push_back(rec);
   if (rows.empty()) throw InputError(path + ": no heading likelihood recorded");
-  const int width = 900, height = 360, left = 40, bottom = 24;
+  const int width = 900, height = 360, left = 40, bottom = 24;  // data area, margins (pixels)
   cv::Mat heat(height, width, CV_8UC1, cv::Scalar(0));
   const double t_max = std::max(seconds, static_cast<double>(rows.back()[0]));
   for (const auto& r : rows) {
@@ -101,17 +107,16 @@ cv::Mat renderHeadingHeatmap(const std::string& path, double seconds) {
     const int y = std::clamp(height - 1 - static_cast<int>(r[1] / 360.0f * static_cast<float>(height)), 0, height - 1);
     colour.at<cv::Vec3b>(y, x) = {255, 255, 0};  // truth in cyan over the heat
   }
-  cv::Mat img(height + bottom + 10, width + left + 10, CV_8UC3, cv::Scalar(255, 255, 255));
-  colour.copyTo(img(cv::Rect(left, 10, width, height)));
-  for (int deg = 0; deg <= 360; deg += 90) {
-    const int y = 10 + height - 1 - deg * (height - 1) / 360;
-    cv::putText(img, std::to_string(deg), {2, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
-  }
-  for (int s = 0; s <= static_cast<int>(t_max); s += 10) {
-    const int x = left + static_cast<int>(s / t_max * (width - 1));
-    cv::putText(img, std::to_string(s) + " s", {x, height + 10 + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1,
-                cv::LINE_AA);
-  }
+  // Margins: the title above, the axes left and under, the colour bar right.
+  constexpr int kTop = 52, kBarGap = 14, kBarW = 16, kRight = 96;
+  cv::Mat img(kTop + height + bottom + 24, left + 24 + width + kRight, CV_8UC3, plot::kPaper);
+  const plot::Axes a{cv::Rect(left + 24, kTop, width, height), 0.0, t_max, 0.0, 360.0};
+  colour.copyTo(img(a.area));
+  plot::title(img, "heading likelihood against time (" + std::filesystem::path(path).stem().string() + ")");
+  plot::legend(img, {a.area.x, 24}, {{"true centre-heading", cv::Scalar(255, 255, 0), plot::Marker::kDot}});
+  plot::axes(img, a, 10.0, 90.0, "time (s)", "centre-heading (deg)");
+  plot::colourBar(img, cv::Rect(a.area.x + width + kBarGap, kTop, kBarW, height), cv::COLORMAP_INFERNO, 0.0, 1.0,
+                  5, "likelihood / peak");
   return img;
 }
 

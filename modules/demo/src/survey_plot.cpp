@@ -9,6 +9,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/core/plot.hpp"
 #include "natlm/demo/demo_plots.hpp"
 
 namespace natlm::demo {
@@ -61,10 +62,12 @@ cv::Mat renderSurveyPlot(const std::string& survey_csv, const std::string& surro
   reach += 0.5;
   const double scale = px_per_m * 0.6;
   const int size = static_cast<int>(std::lround(2 * reach * scale));
-  cv::Mat img(size + 30, size, CV_8UC3, cv::Scalar(30, 30, 30));
-  auto px = [&](double x, double y) {
-    return cv::Point(static_cast<int>(std::lround((x + reach) * scale)), static_cast<int>(std::lround((reach - y) * scale)));
-  };
+  // Margins: title and legend above, the axes (metres from the centre spot) left and under.
+  constexpr int kLeft = 56, kTop = 52, kRight = 14, kBottom = 48;
+  cv::Mat img(kTop + size + kBottom, std::max(kLeft + size + kRight, 700), CV_8UC3, plot::kPaper);
+  const plot::Axes a{cv::Rect(kLeft, kTop, size, size), -reach, reach, -reach, reach};
+  img(a.area).setTo(cv::Scalar(30, 30, 30));
+  auto px = [&](double x, double y) { return a.at(x, y); };
   auto polar = [&](double bearing_deg, double d) { return px(d * std::cos(bearing_deg * kRadPerDeg), d * std::sin(bearing_deg * kRadPerDeg)); };
   const double hx = 0.5 * field.length_m + field.border_m, hy = 0.5 * field.width_m + field.border_m;
   cv::rectangle(img, px(-hx, hy), px(hx, -hy), cv::Scalar(40, 110, 40), cv::FILLED);
@@ -79,8 +82,15 @@ cv::Mat renderSurveyPlot(const std::string& survey_csv, const std::string& surro
                  cv::LINE_AA);
     if (r.kind == "pose") cv::circle(img, px(r.a, r.b), 4, cv::Scalar(255, 255, 0), cv::FILLED);
   }
-  cv::putText(img, "grey: true surroundings   orange: survey map ring distances   white: landmarks   cyan: survey poses",
-              {6, size + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {255, 255, 255}, 1, cv::LINE_AA);
+  plot::title(img, "the team's survey map around the field");
+  plot::legend(img, {kLeft, 24},
+               {{"true surroundings", cv::Scalar(150, 150, 150), plot::Marker::kDot},
+                {"map: ring distances", cv::Scalar(0, 140, 255), plot::Marker::kDot},
+                {"landmarks (white circles; larger: more support)", cv::Scalar(90, 90, 90), plot::Marker::kBox},
+                {"survey poses", cv::Scalar(255, 255, 0), plot::Marker::kDot}});
+  plot::AxesStyle plain;
+  plain.frame = false;
+  plot::axes(img, a, 2.0, 2.0, "x (m)", "y (m)", plain);
   return img;
 }
 

@@ -14,6 +14,7 @@
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/core/plot.hpp"
 #include "natlm/ring/ring_picture.hpp"
 
 namespace natlm::eval {
@@ -21,9 +22,16 @@ namespace {
 
 const cv::Scalar kWhite(255, 255, 255), kBlack(0, 0, 0), kGrey(170, 170, 170), kLight(235, 235, 235);
 const cv::Scalar kRed(0, 0, 220), kGreen(0, 160, 0), kBar(150, 90, 30), kYellow(0, 220, 255);
-const cv::Scalar kPalette[] = {{180, 100, 30}, {30, 140, 230}, {60, 160, 60}, {160, 60, 160}, {40, 40, 200}, {120, 120, 0}};
+const cv::Scalar kPalette[] = {{180, 100, 30}, {30, 140, 230}, {60, 160, 60},
+                               {160, 60, 160}, {40, 40, 200},  {120, 120, 0}};
+// A distribution panel's margins around its data area, pixels (title and legend above, axes left and under).
+// The frame plot's title strip over the image, pixels.
+constexpr int kFrameTitleH = 28;
+constexpr int kPanelLeft = 58, kPanelRight = 10, kPanelTop = 52, kPanelBottom = 38;
 
-cv::Point pt(double x, double y) { return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))}; }
+cv::Point pt(double x, double y) {
+  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))};
+}
 
 void text(cv::Mat& img, const std::string& s, double x, double y, double scale = 0.4,
           const cv::Scalar& c = kBlack, int thick = 1) {
@@ -54,19 +62,17 @@ double secondModeDeg(const std::vector<double>& p, double argmax_deg) {
   return best;
 }
 
-// One method's distribution over 0..360 deg: bars, truth, argmax, ticks every 45 deg, title.
-cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::string& method, const PlotStyle& st) {
+// One method's distribution over 0..360 deg: bars, truth, argmax, axes, legend, title.
+cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::string& method,
+              const PlotStyle& st) {
   cv::Mat img(st.panel_height_px, st.width_px, CV_8UC3, kWhite);
-  const double left = 44, right = st.width_px - 10.0, top = 30, bottom = st.panel_height_px - 20.0;
+  const double left = kPanelLeft, right = st.width_px - kPanelRight, top = kPanelTop,
+               bottom = st.panel_height_px - kPanelBottom;
   const double w = right - left, h = bottom - top;
   auto xOf = [&](double deg) { return left + deg / 360.0 * w; };
   const double pmax = std::max(*std::max_element(p.begin(), p.end()), 1e-300);
   cv::rectangle(img, pt(left, top), pt(right, bottom), kLight, cv::FILLED);
-  for (int d = 0; d <= 360; d += 45) {
-    cv::line(img, pt(xOf(d), top), pt(xOf(d), bottom), kWhite, 1);
-    cv::line(img, pt(xOf(d), bottom), pt(xOf(d), bottom + 4), kBlack, 1);
-    text(img, std::to_string(d), xOf(d) - (d >= 100 ? 10 : d >= 10 ? 7 : 3), bottom + 15, 0.35);
-  }
+  for (int d = 0; d <= 360; d += 45) cv::line(img, pt(xOf(d), top), pt(xOf(d), bottom), kWhite, 1);
   const double binDeg = 360.0 / static_cast<double>(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double c = binCentreDeg(k, p.size());
@@ -82,11 +88,11 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
   const double ax = xOf(f.argmax_deg);
   const std::vector<cv::Point> tri{pt(ax - 5, top - 9), pt(ax + 5, top - 9), pt(ax, top)};
   cv::fillConvexPoly(img, tri, kGreen, cv::LINE_AA);
-  cv::rectangle(img, pt(left, top), pt(right, bottom), kGrey, 1);
-  char ymax[32];
-  std::snprintf(ymax, sizeof ymax, "%.3f", pmax);
-  text(img, ymax, 2, top + 8, 0.33);
-  text(img, "0", 30, bottom, 0.33);
+  // (the data area's width in pixels is right - left + 1: Axes maps 360 deg onto `right` exactly)
+  const plot::Axes axes{cv::Rect(pt(left, top), pt(right + 1, bottom + 1)), 0.0, 360.0, 0.0, pmax};
+  plot::AxesStyle axes_style;
+  axes_style.y_decimals = 3;
+  plot::axes(img, axes, 45.0, pmax / 2, "centre-heading (deg)", "p per bin", axes_style);
   const char* verdict = f.global_hit ? "global HIT" : f.local_hit ? "local hit" : "miss";
   char title[160];
   if (truth)
@@ -96,13 +102,16 @@ cv::Mat panel(const std::vector<double>& p, const FrameScore& f, const std::stri
     std::snprintf(title, sizeof title,
                   "%s: argmax %.0f deg, %.0f%% of the mass within 5 deg (no ground truth)", method.c_str(),
                   f.argmax_deg, 100.0 * f.mass_near_peak);
-  text(img, "deg", right - 22, top + 12, 0.35, kGrey);
   text(img, title, left, 14, 0.45,
        !truth         ? kBlack
        : f.global_hit ? kGreen
        : f.local_hit  ? cv::Scalar(0, 120, 200)
                       : kRed,
        1);
+  std::vector<plot::LegendEntry> legend{{"likelihood", kBar, plot::Marker::kBar}};
+  if (truth) legend.push_back({"truth", kRed, plot::Marker::kThickLine});
+  legend.push_back({"argmax", kGreen, plot::Marker::kTriangle});
+  plot::legend(img, {static_cast<int>(right) - plot::legendSize(legend).width, 16}, legend);
   return img;
 }
 
@@ -174,8 +183,8 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
   const int camW = std::max(ds.camera.width, 1), camH = std::max(ds.camera.height, 1);
   const double scale = static_cast<double>(st.width_px) / camW;
   const int imgH = static_cast<int>(std::lround(camH * scale));
-  cv::Mat top(imgH + 22, st.width_px, CV_8UC3, kWhite);
-  cv::Mat view = top(cv::Rect(0, 22, st.width_px, imgH));
+  cv::Mat top(imgH + kFrameTitleH, st.width_px, CV_8UC3, kWhite);
+  cv::Mat view = top(cv::Rect(0, kFrameTitleH, st.width_px, imgH));
   try {
     const cv::Mat img = dataset::loadImage(ds, frame.image, frame.line, "frames.csv");
     cv::resize(img, view, view.size(), 0, 0, cv::INTER_NEAREST);
@@ -193,11 +202,12 @@ cv::Mat renderFramePlot(const dataset::Dataset& ds, const dataset::FrameRecord& 
   }
   // The detector's occluder boxes (frames.csv occluders column): the band inside them was ignored.
   for (const ImageBox& b : frame.occluders)
-    cv::rectangle(view, pt(b.u0 * scale, b.v0 * scale), pt((b.u1 + 1) * scale - 1, (b.v1 + 1) * scale - 1), kRed, 1);
-  text(top,
-       frame.image + (frame.occluders.empty() ? "  (yellow: kinematic horizon)"
-                                              : "  (yellow: kinematic horizon; red: occluder boxes, ignored)"),
-       6, 16, 0.45);
+    cv::rectangle(view, pt(b.u0 * scale, b.v0 * scale), pt((b.u1 + 1) * scale - 1, (b.v1 + 1) * scale - 1),
+                  kRed, 1);
+  plot::title(top, frame.image, 6, 18);
+  std::vector<plot::LegendEntry> legend{{"kinematic horizon", kYellow, plot::Marker::kThickLine}};
+  if (!frame.occluders.empty()) legend.push_back({"occluder boxes (ignored)", kRed, plot::Marker::kBox});
+  plot::legend(top, {st.width_px - 4 - plot::legendSize(legend).width, 2}, legend);
   std::vector<cv::Mat> parts{top};
   char caption[160];
   bool truthShown = false;
@@ -234,51 +244,61 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
   cv::Mat img(H, 2 * half, CV_8UC3, kWhite);
   // Left: argmax error histogram, 5 deg bins over 0..180, as one line per method (share of frames).
   constexpr int kBins = 36;
-  const double l = 44, r = half - 12.0, t = 30, b = H - 40.0;
+  const double l = 58, r = half - 12.0, t = 30, b = H - 44.0;
   std::vector<std::vector<double>> share(scores.size(), std::vector<double>(kBins, 0.0));
   double smax = 1e-9;
   for (std::size_t m = 0; m < scores.size(); ++m) {
     for (const auto& f : scores[m].frames)
-      share[m][static_cast<std::size_t>(std::clamp(static_cast<int>(f.error_deg / 5.0), 0, kBins - 1))] += 1.0;
+      share[m][static_cast<std::size_t>(std::clamp(static_cast<int>(f.error_deg / 5.0), 0, kBins - 1))] +=
+          1.0;
     for (double& v : share[m]) {
       v /= std::max<double>(1.0, static_cast<double>(scores[m].frames.size()));
       smax = std::max(smax, v);
     }
   }
   cv::rectangle(img, pt(l, t), pt(r, b), kLight, cv::FILLED);
-  for (int d = 0; d <= 180; d += 45) {
-    const double x = l + d / 180.0 * (r - l);
-    cv::line(img, pt(x, b), pt(x, b + 4), kBlack);
-    text(img, std::to_string(d), x - 8, b + 16, 0.35);
-  }
+  std::vector<plot::LegendEntry> lines, dots;
   for (std::size_t m = 0; m < scores.size(); ++m) {
     const cv::Scalar c = kPalette[m % std::size(kPalette)];
     for (int k = 0; k < kBins; ++k) {
       const double x0 = l + k * (r - l) / kBins, x1 = l + (k + 1) * (r - l) / kBins;
       // Square-root scale: the first bins of a good method would flatten everything else.
-      auto yOf = [&](int bin) { return b - std::sqrt(share[m][static_cast<std::size_t>(bin)] / smax) * (b - t); };
+      auto yOf = [&](int bin) {
+        return b - std::sqrt(share[m][static_cast<std::size_t>(bin)] / smax) * (b - t);
+      };
       const double y = yOf(k);
       cv::line(img, pt(x0, y), pt(x1, y), c, 2);
       if (k + 1 < kBins) cv::line(img, pt(x1, y), pt(x1, yOf(k + 1)), c, 1);
     }
-    text(img, scores[m].method, r - 110, t + 16 + 16.0 * static_cast<double>(m), 0.45, c, 1);
+    lines.push_back({scores[m].method, c, plot::Marker::kThickLine});
+    dots.push_back({scores[m].method, c, plot::Marker::kDot});
   }
-  char ymax[32];
-  std::snprintf(ymax, sizeof ymax, "%.2f", smax);
-  text(img, ymax, 4, t + 8, 0.33);
-  text(img, "argmax error histogram (share per 5 deg, sqrt scale)", l, 18, 0.42);
+  // (y ticks on the square-root scale: the share at 1/4 and all of the largest)
+  const plot::Axes hist{cv::Rect(pt(l, t), pt(r + 1, b + 1)), 0.0, 180.0, 0.0, 1.0};
+  plot::AxesStyle hist_style;
+  hist_style.y_tick_label_px = 26;
+  plot::axes(img, hist, 45.0, 0.0, "argmax error (deg)", "share per 5 deg (sqrt)", hist_style);
+  for (const double f : {0.0, 0.25, 1.0}) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%.2f", f * smax);
+    const int y = static_cast<int>(std::lround(hist.yPx(std::sqrt(f))));
+    cv::line(img, pt(l - 4, y), pt(l, y), kBlack);
+    text(img, v, l - 6 - plot::textSize(v, plot::kTickScale).width, y + 4, plot::kTickScale);
+  }
+  plot::title(img, "argmax error histogram", static_cast<int>(l), 20);
+  if (!lines.empty())
+    plot::legend(img,
+                 {static_cast<int>(r) - plot::legendSize(lines, false).width - 4, static_cast<int>(t) + 4},
+                 lines, false);
   // Right: reliability diagram over [0,1] x [0,1] with the diagonal.
-  const double L = half + 44.0, R = 2 * half - 12.0, T = 30, B = H - 40.0;
+  const double L = half + 58.0, R = 2 * half - 12.0, T = 30, B = H - 44.0;
   cv::rectangle(img, pt(L, T), pt(R, B), kLight, cv::FILLED);
   cv::line(img, pt(L, B), pt(R, T), kGrey, 1, cv::LINE_AA);
-  for (int i = 0; i <= 10; i += 2) {
-    const double v = i / 10.0;
-    text(img, std::to_string(i / 10) + "." + std::to_string(i % 10), L + v * (R - L) - 8, B + 16, 0.35);
-    text(img, std::to_string(i / 10) + "." + std::to_string(i % 10), L - 26, B - v * (B - T) + 4, 0.35);
-  }
-  text(img, "predicted", R - 70, B + 30, 0.38);
-  text(img, "observed", L + 4, T + 14, 0.38);
-  text(img, "error deg", r - 70, b + 30, 0.38);
+  const plot::Axes rel{cv::Rect(pt(L, T), pt(R + 1, B + 1)), 0.0, 1.0, 0.0, 1.0};
+  plot::AxesStyle rel_style;
+  rel_style.x_decimals = rel_style.y_decimals = 1;
+  plot::axes(img, rel, 0.2, 0.2, "predicted: mass within 5 deg of the argmax", "observed hit rate",
+             rel_style);
   for (std::size_t m = 0; m < scores.size(); ++m) {
     const cv::Scalar c = kPalette[m % std::size(kPalette)];
     cv::Point prev(-1, -1);
@@ -286,11 +306,14 @@ cv::Mat renderSummaryPlot(const std::vector<HeadingScores>& scores, const PlotSt
       if (!cb.frames) continue;
       const cv::Point q = pt(L + cb.mean_predicted * (R - L), B - cb.hit_rate * (B - T));
       if (prev.x >= 0) cv::line(img, prev, q, c, 1, cv::LINE_AA);
-      cv::circle(img, q, 2 + static_cast<int>(std::min<std::size_t>(cb.frames, 40) / 8), c, cv::FILLED, cv::LINE_AA);
+      cv::circle(img, q, 2 + static_cast<int>(std::min<std::size_t>(cb.frames, 40) / 8), c, cv::FILLED,
+                 cv::LINE_AA);
       prev = q;
     }
   }
-  text(img, "reliability: mass within 5 deg of peak vs hit rate", L - 30, 18, 0.42);
+  plot::title(img, "reliability (dot size: frames per bin)", static_cast<int>(L), 20);
+  dots.push_back({"calibrated (diagonal)", kGrey, plot::Marker::kLine});
+  plot::legend(img, {static_cast<int>(L) + 4, static_cast<int>(T) + 4}, dots, false);
   // Nothing scored (a venue's recording): say so where the curves would be.
   const bool scored =
       std::any_of(scores.begin(), scores.end(), [](const HeadingScores& s) { return !s.frames.empty(); });

@@ -10,12 +10,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/plot.hpp"
 #include "natlm/horizon/yuv.hpp"
 
 namespace natlm::ring {
 namespace {
 
-constexpr int kTitleH = 20, kTickH = 18, kStabilityH = 30, kDistanceH = 40, kGapPx = 6;
+constexpr int kTitleH = 20, kTickH = 18, kStabilityH = 30, kDistanceH = 40, kGapPx = 6, kAxisLabelH = 18,
+              kLegendH = 28;
 const cv::Scalar kText(30, 30, 30);
 const cv::Vec3b kGap(40, 40, 220);
 
@@ -82,7 +84,8 @@ cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
   const bool distances = ring.distance_m.size() == sz(ring.bins);
   const bool stability = ring.stability.size() == sz(ring.bins);
   const int y0 = kTitleH, yTicks = y0 + bandH, yStab = yTicks + kTickH, yDist = yStab + kStabilityH + 4;
-  const int h = yDist + (distances ? kDistanceH + kTickH : 0);
+  const int yAxisLabel = yDist + (distances ? kDistanceH + kTickH : 0), yLegend = yAxisLabel + kAxisLabelH;
+  const int h = yLegend + kLegendH;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(245, 245, 245));
 
   // Bin shown at each column: the bearing at the column's centre.
@@ -95,11 +98,9 @@ cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
   if (stability)
     for (float s : ring.stability) meanStability += static_cast<double>(s) / ring.bins;
   char title[200];
-  std::snprintf(title, sizeof title,
-                "ring: %d bins at %.3f deg, %d rows; gaps %.1f deg (red); mean stability %.2f; bearing "
-                "CCW from +x, 360 at the left",
+  std::snprintf(title, sizeof title, "ring: %d bins of %.3f deg, %d rows; gaps %.1f deg; mean stability %.2f",
                 ring.bins, ring.resolution_deg, ring.rows, gapBins * ring.resolution_deg, meanStability);
-  label(img, title, 4, 14);
+  plot::title(img, title, 4, 15);
 
   // Ticks every 30 degrees, under the panorama and the distance panel.
   auto ticks = [&](int yTop, int yLine) {
@@ -138,6 +139,16 @@ cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style) {
     }
     ticks(yDist + kDistanceH, yDist + kDistanceH + 4);
   }
+  plot::text(img, "bearing from the centre spot (deg, counter-clockwise from +x; 360 at the left)",
+             {4, yAxisLabel + 13});
+  std::vector<plot::LegendEntry> legend{
+      {"gap (no frame: interpolated)", cv::Scalar(kGap[0], kGap[1], kGap[2]), plot::Marker::kHatch}};
+  if (stability) {
+    legend.push_back({"stability 1 (frames agree)", cv::Scalar(40, 220, 20), plot::Marker::kBar});
+    legend.push_back({"stability 0", cv::Scalar(40, 20, 240), plot::Marker::kBar});
+  }
+  if (distances) legend.push_back({"distance (m)", cv::Scalar(160, 60, 20), plot::Marker::kDot});
+  plot::legend(img, {4, yLegend + 2}, legend);
   return img;
 }
 

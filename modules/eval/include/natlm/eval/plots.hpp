@@ -1,7 +1,8 @@
 #pragma once
 // Plots like the source report's Figures 2 and 3 (section 4.3): the frame with its kinematic horizon,
 // under it each method's distribution over 0..360 deg with the truth (red) and the argmax (green);
-// and a summary: the argmax error histogram and the reliability diagram. Drawn with OpenCV.
+// and a summary: the argmax error histogram and the reliability diagram. Every panel has a title, its
+// axes with their units and a legend of its marks (natlm/core/plot.hpp). Drawn with OpenCV.
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ namespace natlm::eval {
 
 struct PlotStyle {
   int width_px = 720;       ///< width of every plot, pixels
-  int panel_height_px = 150;  ///< height of one method's distribution panel, pixels
+  int panel_height_px = 190;  ///< height of one method's distribution panel (title, legend, axes), pixels
 };
 
 /// The image (scaled to the plot width) with the horizon line, then one panel per entry of `scores`

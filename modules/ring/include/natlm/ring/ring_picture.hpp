@@ -19,7 +19,8 @@ struct RingPictureStyle {
 /// The panorama, bearing 360 at the left edge and 0 at the right (as a camera turning from left to
 /// right sees it: bearings grow counter-clockwise), ticks and labels every 30 degrees; gap bins
 /// hatched in red; under it the stability of every bin (0..1, bar height, green to red) and, for a
-/// ring that knows distances, the distance of the surroundings (0 m to the largest). BGR8.
+/// ring that knows distances, the distance of the surroundings (0 m to the largest); a title with the
+/// ring's figures above, the bearing axis's label (degrees) and a legend of the marks under it. BGR8.
 /// Throws std::invalid_argument for an empty ring or a style out of range.
 cv::Mat renderRingPicture(const Ring& ring, const RingPictureStyle& style = {});
 
