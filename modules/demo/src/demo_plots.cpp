@@ -114,9 +114,9 @@ cv::Mat renderHeadingHeatmap(const std::string& path, double seconds) {
   colour.copyTo(img(a.area));
   plot::title(img, "heading likelihood against time (" + std::filesystem::path(path).stem().string() + ")");
   plot::legend(img, {a.area.x, 24}, {{"true centre-heading", cv::Scalar(255, 255, 0), plot::Marker::kDot}});
-  plot::axes(img, a, 10.0, 90.0, "time (s)", "centre-heading (deg)");
+  plot::axes(img, a, t_max > 30.0 ? 10.0 : 2.0, 90.0, "time (s)", "centre-heading (deg)");
   plot::colourBar(img, cv::Rect(a.area.x + width + kBarGap, kTop, kBarW, height), cv::COLORMAP_INFERNO, 0.0, 1.0,
-                  5, "likelihood / peak");
+                  5, "likelihood / peak", 2);
   return img;
 }
 
