@@ -44,7 +44,7 @@ void printSurvey(std::ostream& out, const MatchRun& run);
 
 void printRunTable(std::ostream& out, const RunReport& report);
 void printComparison(std::ostream& out, const RunReport& with, const RunReport& without);
-/// JSON with the keys (correct_half_pct, median_position_error_m, median_heading_error_deg,
+/// JSON with fixed keys (correct_half_pct, median_position_error_m, median_heading_error_deg,
 /// team_messages, max_team_payload_bytes, ...) for `main`, per robot, and `other` under "no_heading".
 void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed,
                       double seconds);

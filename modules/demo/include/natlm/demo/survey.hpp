@@ -1,5 +1,5 @@
 #pragma once
-// The survey before kick-off (docs/demo.md, "The survey"; issue #7, "Over DDS"): a robot standing
+// The survey before kick-off (docs/demo.md, "The survey"): a robot standing
 // at its start (placement) pose, a pose it knows well, turns to `views` headings, each aimed at a
 // point every teammate aims at too, extracts the colour bands of each view and sends them with
 // the pose it believes in survey chunks (<= 128 bytes) on natlm/team/survey. It collects its

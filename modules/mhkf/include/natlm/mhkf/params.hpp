@@ -91,8 +91,8 @@ struct MhkfParams {
 /// Reads every key (a missing or out-of-range one throws ConfigError naming it).
 MhkfParams loadParams(const Config& cfg);
 
-/// The centre-heading model for a filter that runs with a ring (issue #6: "from config or from the
-/// ring's per-bin distances"): when `use_ring_distances` is on and the ring knows distances
+/// The centre-heading model for a filter that runs with a ring (from config or from the
+/// ring's per-bin distances): when `use_ring_distances` is on and the ring knows distances
 /// (ring::Ring::distance_m, empty = unknown), `surround` becomes SurroundDistance::fromRing of them,
 /// the configured model filling the unknown bins. Returns the line to log, naming the model in use.
 std::string applyRingDistances(MhkfParams& p, std::span<const float> ring_distance_m);

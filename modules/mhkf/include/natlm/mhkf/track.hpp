@@ -78,7 +78,7 @@ TrackSummary runTrack(const TrackInput& in, const MhkfParams& params, HeadingSou
 /// {"t_s": .., "robot": .., "x": .., "y": .., "heading_deg": .., "hypotheses": .., "weight": ..}
 void writePoseLine(std::ostream& out, double t_s, int robot, const Mhkf& filter);
 
-/// Correct half (the definition made exact for a point-symmetric field): the estimate's
+/// Correct half (made exact for a point-symmetric field): the estimate's
 /// heading within 90 degrees of the truth, and its position nearer the true (x, y) than the mirrored
 /// twin (-x, -y). Unlike "same sign of x" it does not flip for robots standing on the centre line.
 bool onCorrectHalf(double x_est, double y_est, double heading_est_deg, double x_true, double y_true,
