@@ -87,3 +87,7 @@ if(NATLM_BUILD_TESTS)
 endif()
 
 natlm_install_package()
+
+# The docs' diagrams: docs/figures/*.dot -> .svg (graphviz, scripts/setup.sh --docs). Not part of `all`.
+add_custom_target(docs-figures COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs_figures.sh
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "Rendering docs/figures/*.dot" VERBATIM)

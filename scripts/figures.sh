@@ -1,0 +1,323 @@
+#!/usr/bin/env bash
+# Reruns natlm's headline figures and writes them, with the date, the commit, the machine and the
+# exact command of each, to docs/figures.md (atomically: a temporary file beside it, then a rename).
+#
+#   scripts/figures.sh [--only heading|demo|track|speed|latency] [--quick] [--out FILE] [--build DIR]
+#
+#   --only S   one section (repeatable); default: all of them
+#   --quick    fewer frames, seeds, simulated seconds and repetitions (a test of the script, not figures)
+#   --out F    where to write (default docs/figures.md)
+#   --build D  the build folder with bin/natlm and the benchmarks (default build; scripts/build.sh)
+#
+# Shared data (dev-sim, dev-real-ita, dev-seq) is read from $NATLM_SHARED or ../shared/data when it is
+# there; it is never copied: only its figures are written. Without it those rows say they were skipped.
+# Every command runs under `timeout`; progress goes to stderr.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+sections=()
+quick=0
+out=docs/figures.md
+build=build
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --only) sections+=("${2:?--only needs a section}"); shift 2 ;;
+    --quick) quick=1; shift ;;
+    --out) out=${2:?--out needs a file}; shift 2 ;;
+    --build) build=${2:?--build needs a folder}; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    *) echo "figures.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ ${#sections[@]} -gt 0 ] || sections=(heading demo track speed latency)
+for s in "${sections[@]}"; do
+  case "$s" in heading|demo|track|speed|latency) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, track, speed, latency)" >&2; exit 2 ;; esac
+done
+want() { local s; for s in "${sections[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
+
+natlm=$build/bin/natlm
+for b in "$natlm"; do
+  [ -x "$b" ] || { echo "figures.sh: $b not found: build first (scripts/build.sh)" >&2; exit 2; }
+done
+command -v python3 >/dev/null || { echo "figures.sh: python3 is needed to read the JSON figures" >&2; exit 2; }
+
+shared=${NATLM_SHARED:-}
+if [ -z "$shared" ] && [ -d ../shared/data ]; then shared=$(cd ../shared/data && pwd); fi
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/natlm-figures.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+body=$work/body.md
+: >"$body"
+t_start=$(date +%s)
+load_start=$(cut -d" " -f1-3 /proc/loadavg 2>/dev/null || echo unknown)
+
+say() { echo "figures: $*" >&2; }
+# run SECONDS CMD...: runs a command, bounded, its output in $work/last.log; the command is logged to
+# $work/cmds (paths of the scratch folder shown as $W) for the section's "commands" block.
+run() {
+  local limit=$1; shift
+  { printf '%q ' "$@"; echo; } | sed "s|$work|\$W|g; s|$root/||g; s/ \$//" >>"$work/cmds"
+  say "$*"
+  if ! timeout "$limit" "$@" >"$work/last.log" 2>&1; then
+    say "failed ($?): $*"; tail -5 "$work/last.log" >&2; return 1
+  fi
+}
+commands_block() {  # writes the commands logged since the last call, then forgets them
+  if [ -s "$work/cmds" ]; then
+    { echo; echo 'Commands (`W` is a scratch folder):'; echo; echo '```sh'; cat "$work/cmds"; echo '```'; } >>"$body"
+  fi
+  echo >>"$body"
+  : >"$work/cmds"
+}
+: >"$work/cmds"
+
+# ---------------------------------------------------------------------------------------------------
+# (a) Heading: the report's methods and the default on each dataset.
+heading_dataset() {  # NAME DIR
+  local name=$1 d=$2 r=$work/$1.ring.yml x=$work/$1.results.jsonl j=$work/$1.scores.json
+  if ! run 900 "$natlm" ring build --dataset "$d" --out "$r" ||
+     ! run 1800 "$natlm" locate --dataset "$d" --ring "$r" --method all --out "$x" ||
+     ! run 600 "$natlm" evaluate --dataset "$d" --results "$x" --json "$j"; then
+    echo "| $name | (failed: $(tail -1 "$work/last.log" | tr '|' '/')) | | | | | |" >>"$work/heading_rows"
+    return 0
+  fi
+  python3 - "$name" "$j" >>"$work/heading_rows" <<'PY'
+import json, sys
+name, path = sys.argv[1], sys.argv[2]
+doc = json.load(open(path))
+def f(v, d=1):
+    return "—" if v is None else f"{v:.{d}f}"
+for m in doc["methods"]:
+    a = m["all"]
+    print(f"| {name} | {m['method']} | {a['frames']} | {f(a['global_max_pct'])} | {f(a['within_10deg_pct'])} | "
+          f"{f(a['mean_nll_per_deg'], 2)} | {f(a['correct_half_pct'])} | "
+          f"{a['confident_wrong_half']} of {a['confident_frames']} |")
+PY
+}
+if want heading; then
+  say "section heading"
+  : >"$work/heading_rows"
+  notes=()
+  if [ "$quick" = 1 ]; then
+    frames=20; worlds=("lab:--preset lab --seed 11")
+    notes+=("--quick: one world of 20 frames, no shared data")
+  else
+    frames=150
+    worlds=("lab:--preset lab --seed 11" "rw5:--random-world 5 --seed 12" "rw7:--random-world 7 --seed 14"
+            "venue:--preset venue --seed 13")
+    for ds in dev-sim dev-real-ita; do
+      if [ -n "$shared" ] && [ -f "$shared/$ds/dataset.yml" ]; then
+        heading_dataset "$ds" "$shared/$ds"
+      else
+        notes+=("$ds skipped: not found (set NATLM_SHARED to the folder holding it, or place it at ../shared/data)")
+      fi
+    done
+  fi
+  for w in "${worlds[@]}"; do
+    name=${w%%:*}; read -r -a args <<<"${w#*:}"
+    if run 1800 "$natlm" sim frames "${args[@]}" --frames "$frames" --out "$work/$name"; then
+      heading_dataset "$name" "$work/$name"
+    else
+      echo "| $name | (the simulator failed) | | | | | |" >>"$work/heading_rows"
+    fi
+  done
+  {
+    echo "## Heading"
+    echo
+    echo "Per dataset and method, over every frame with a truth (\`natlm evaluate\`, docs/evaluate.md):"
+    echo "the global maximum within 5 degrees of the truth, within 10 degrees, the negative log density"
+    echo "per degree at the truth (uniform: 5.89), the argmax on the correct half, and the frames whose"
+    echo "argmax is on the wrong half among the most confident half of the frames. dev-sim and"
+    echo "dev-real-ita are shared data outside the repository; lab, rw5, rw7 and venue are rendered here."
+    echo
+    echo "| dataset | method | frames | global max % | within 10° % | NLL/deg | correct half % | wrong half in the most confident half |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+    cat "$work/heading_rows"
+    for n in "${notes[@]}"; do echo; echo "($n.)"; done
+  } >>"$body"
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+# (b) The demo: the simulated match, with and without the pick-up signal.
+if want demo; then
+  say "section demo"
+  if [ "$quick" = 1 ]; then seeds=(1); dargs=(--seconds 10); else seeds=(1 2 3); dargs=(); fi
+  : >"$work/demo_rows"
+  for seed in "${seeds[@]}"; do
+    for variant in pickup no-pickup; do
+      extra=(); [ "$variant" = no-pickup ] && extra=(--no-pickup)
+      j=$work/demo_${seed}_$variant.json
+      if run 900 "$natlm" demo --seed "$seed" "${dargs[@]}" "${extra[@]}" --out "$work/demo_${seed}_$variant" \
+           --summary "$j" --quiet; then
+        python3 - "$seed" "$variant" "$j" >>"$work/demo_rows" <<'PY'
+import json, sys
+seed, variant, path = sys.argv[1:4]
+s = json.load(open(path))
+def f(v, d=1, unit=""):
+    return "—" if v is None else f"{v:.{d}f}{unit}"
+print(f"| {seed} | {'yes' if variant == 'pickup' else 'no (`--no-pickup`)'} | {f(s.get('correct_half_pct'))} | "
+      f"{f(s.get('median_position_error_m'), 3)} | {s.get('recovered')} / {s.get('kidnaps')} | "
+      f"{f(s.get('recover_median_s'), 2)} / {f(s.get('recover_max_s'), 2)} | {s.get('max_team_payload_bytes')} | "
+      f"{f(s.get('wall_s'), 0)} |")
+PY
+      else
+        echo "| $seed | $variant | (failed: $(tail -1 "$work/last.log" | tr '|' '/')) | | | | | |" >>"$work/demo_rows"
+      fi
+    done
+  done
+  {
+    echo "## Demo"
+    echo
+    echo "\`natlm demo\` (docs/demo.md): three robots, one process each, over Fast DDS on loopback, scored"
+    echo "against the simulator's truth. Correct half over the settled rows; kidnaps recovered and the"
+    echo "time to recover (median / max over the recovered ones); the largest team summary payload."
+    [ "$quick" = 1 ] && { echo; echo "(--quick: one seed, 10 simulated seconds.)"; }
+    echo
+    echo "| seed | pick-up signal | correct half % | median position error m | kidnaps recovered | recovery median / max s | max team payload B | wall s |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+    cat "$work/demo_rows"
+  } >>"$body"
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+# (c) dev-seq: the filter with the real heading chain on a foreign simulator's match.
+if want track; then
+  say "section track"
+  {
+    echo "## Tracking (dev-seq)"
+    echo
+    echo "\`natlm track\` (docs/mhkf.md) with the default estimator on dev-seq, a three-robot match from"
+    echo "another simulator (shared data, no pick-up column), scored by \`natlm evaluate --poses\`."
+    echo
+  } >>"$body"
+  d=${shared:+$shared/dev-seq}
+  if [ "$quick" = 1 ] || [ -z "$d" ] || [ ! -f "$d/dataset.yml" ]; then
+    why="dev-seq not found (set NATLM_SHARED or place it at ../shared/data)"
+    [ "$quick" = 1 ] && why="--quick"
+    echo "(Skipped: $why.)" >>"$body"
+  elif run 900 "$natlm" ring build --dataset "$d" --out "$work/seq.ring.yml" &&
+       run 1800 "$natlm" track --dataset "$d" --ring "$work/seq.ring.yml" --out "$work/seq.poses.jsonl" &&
+       run 600 "$natlm" evaluate --dataset "$d" --poses "$work/seq.poses.jsonl" --json "$work/seq.json"; then
+    python3 - "$work/seq.json" >>"$body" <<'PY'
+import json, sys
+o = json.load(open(sys.argv[1]))["overall"]
+def f(v, d=1):
+    return "—" if v is None else f"{v:.{d}f}"
+print("| correct half (all rows) % | settled % | kidnaps recovered | recovery median / max s | position median / p95 m |")
+print("| --- | --- | --- | --- | --- |")
+print(f"| {f(o['correct_half_pct'])} | {f(o['correct_half_settled_pct'])} | {o['recovered']} / {o['kidnaps']} | "
+      f"{f(o['recover_median_s'], 2)} / {f(o['recover_max_s'], 2)} | {f(o['position_median_m'], 3)} / {f(o['position_p95_m'], 2)} |")
+PY
+  else
+    echo "(Failed: $(tail -1 "$work/last.log").)" >>"$body"
+  fi
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+# (d) Speed: Google Benchmark medians, CPU time per iteration.
+bench_rows() {  # JSON LABEL
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+rows = {}
+for b in doc["benchmarks"]:
+    if b.get("run_type") == "aggregate" and b.get("aggregate_name") not in ("median",):
+        continue
+    name = b.get("run_name", b["name"])
+    if b.get("run_type") == "aggregate" or name not in rows:
+        rows[name] = (b["cpu_time"], b["real_time"], b["time_unit"], b.get("repetitions", 1))
+for name, (cpu, real, unit, reps) in rows.items():
+    u = "µs" if unit == "us" else unit
+    print(f"| {sys.argv[2]} | `{name}` | {cpu:.1f} {u} | {real:.1f} {u} | {reps} |")
+PY
+}
+if want speed; then
+  say "section speed"
+  if [ "$quick" = 1 ]; then reps=2; mintime=0.02; else reps=5; mintime=0.5; fi
+  : >"$work/speed_rows"
+  bench_ok=0
+  for spec in "bench_heading:^(BM_Default|BM_CrossCorrelation|BM_Binning)\$" "bench_mhkf:^BM_FilterCycle"; do
+    b=${spec%%:*}; filter=${spec#*:}
+    if [ ! -x "$build/bin/$b" ]; then
+      echo "| $b | (not built: NATLM_BUILD_BENCH=OFF or its module left out) | | | |" >>"$work/speed_rows"
+      continue
+    fi
+    if run 900 "$build/bin/$b" "--benchmark_filter=$filter" "--benchmark_repetitions=$reps" \
+         "--benchmark_min_time=$mintime" --benchmark_report_aggregates_only=true --benchmark_format=json \
+         "--benchmark_out=$work/$b.json" --benchmark_out_format=json; then
+      bench_rows "$work/$b.json" "$b" >>"$work/speed_rows"
+      bench_ok=1
+    else
+      echo "| $b | (failed: $(tail -1 "$work/last.log" | tr '|' '/')) | | | |" >>"$work/speed_rows"
+    fi
+  done
+  {
+    echo "## Speed"
+    echo
+    echo "Google Benchmark (tests/bench), one core, medians over the repetitions. bench_heading: one"
+    echo "frame's estimate from a 320-column band of 45 rows against a 0.25-degree ring with the shipped"
+    echo "config/heading.yml (BM_Default), the report's methods (BM_CrossCorrelation, BM_Binning);"
+    echo "bench_mhkf: one filter cycle (predict, heading update, feature updates). The machine is shared:"
+    echo "the load average when the script started is in the header; figures move by 30% between runs."
+    echo
+    echo "| benchmark | name | CPU time | wall time | repetitions |"
+    echo "| --- | --- | --- | --- | --- |"
+    cat "$work/speed_rows"
+  } >>"$body"
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+# (e) DDS latency: the interop test's natlm writer -> the subscriber fastddsgen generates.
+if want latency; then
+  say "section latency"
+  {
+    echo "## DDS latency"
+    echo
+    echo "natlm's HeadingLikelihood writer to the subscriber \`fastddsgen -example\` generates from the"
+    echo "installed IDL, UDP loopback, 30 Hz, one host's clock (tests/interop)."
+    echo
+  } >>"$body"
+  if [ "$quick" = 1 ]; then
+    echo "(Skipped: --quick.)" >>"$body"
+  elif [ ! -f "$build/CTestTestfile.cmake" ]; then
+    echo "(Skipped: no configured build at $build.)" >>"$body"
+  elif run 300 ctest --test-dir "$build" -R '^interop\.|StockClient' -V; then
+    line=$(grep -o 'natlm writer -> generated subscriber.*' "$work/last.log" | head -1 || true)
+    if [ -n "$line" ]; then echo "$line" | sed 's/^/    /' >>"$body"; else echo "(No latency line: the interop tests did not run; built without them?)" >>"$body"; fi
+  else
+    echo "(Failed: the interop tests did not pass; see \`ctest --test-dir build -R interop -V\`.)" >>"$body"
+  fi
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+elapsed=$(( $(date +%s) - t_start ))
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+if [ -n "$(git status --porcelain 2>/dev/null | grep -v " ${out#./}\$" || true)" ]; then commit="$commit (dirty)"; fi
+cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
+mkdir -p "$(dirname "$out")"
+tmp=$(mktemp "$(dirname "$out")/.figures.md.XXXXXX")
+{
+  echo "# natlm's figures"
+  echo
+  echo "Written by \`scripts/figures.sh$( [ "$quick" = 1 ] && echo ' --quick')$(printf ' --only %s' "${sections[@]}")\`; rerun it after a change"
+  echo "and commit the result with the change. Do not edit by hand."
+  echo
+  echo "| | |"
+  echo "| --- | --- |"
+  echo "| date | $(date -u '+%Y-%m-%d %H:%M UTC') |"
+  echo "| commit | $commit |"
+  echo "| machine | $(nproc) cores, $cpu |"
+  echo "| load average at start | $load_start |"
+  echo "| run time | ${elapsed} s |"
+  echo
+  cat "$body"
+} >"$tmp"
+grep -q '^## ' "$tmp" || { echo "figures.sh: nothing written" >&2; rm -f "$tmp"; exit 1; }
+mv -f "$tmp" "$out"
+say "wrote $out in ${elapsed} s"
