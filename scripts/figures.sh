@@ -30,7 +30,8 @@ while [ $# -gt 0 ]; do
     *) echo "figures.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#sections[@]} -gt 0 ] || sections=(heading demo track speed latency)
+only_flags=""
+if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo track speed latency); fi
 for s in "${sections[@]}"; do
   case "$s" in heading|demo|track|speed|latency) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, track, speed, latency)" >&2; exit 2 ;; esac
 done
@@ -57,7 +58,8 @@ say() { echo "figures: $*" >&2; }
 # $work/cmds (paths of the scratch folder shown as $W) for the section's "commands" block.
 run() {
   local limit=$1; shift
-  { printf '%q ' "$@"; echo; } | sed "s|$work|\$W|g; s|$root/||g; s/ \$//" >>"$work/cmds"
+  { printf '%q ' "$@"; echo; } | sed "s|$work|\$W|g; s|$root/||g; s/ \$//" |
+    { if [ -n "$shared" ]; then sed "s|$shared|\$SHARED|g"; else cat; fi; } >>"$work/cmds"
   say "$*"
   if ! timeout "$limit" "$@" >"$work/last.log" 2>&1; then
     say "failed ($?): $*"; tail -5 "$work/last.log" >&2; return 1
@@ -65,7 +67,7 @@ run() {
 }
 commands_block() {  # writes the commands logged since the last call, then forgets them
   if [ -s "$work/cmds" ]; then
-    { echo; echo 'Commands (`W` is a scratch folder):'; echo; echo '```sh'; cat "$work/cmds"; echo '```'; } >>"$body"
+    { echo; echo 'Commands (`W` is a scratch folder, `SHARED` the shared data):'; echo; echo '```sh'; cat "$work/cmds"; echo '```'; } >>"$body"
   fi
   echo >>"$body"
   : >"$work/cmds"
@@ -305,7 +307,7 @@ tmp=$(mktemp "$(dirname "$out")/.figures.md.XXXXXX")
 {
   echo "# natlm's figures"
   echo
-  echo "Written by \`scripts/figures.sh$( [ "$quick" = 1 ] && echo ' --quick')$(printf ' --only %s' "${sections[@]}")\`; rerun it after a change"
+  echo "Written by \`scripts/figures.sh$( [ "$quick" = 1 ] && echo ' --quick')$only_flags\`; rerun it after a change"
   echo "and commit the result with the change. Do not edit by hand."
   echo
   echo "| | |"
