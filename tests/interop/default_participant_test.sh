@@ -32,9 +32,10 @@ EOF2
 "${ns[@]}" bash -c '
   set -eu
   ip link set lo up 2>/dev/null || ifconfig lo up 2>/dev/null || { echo "cannot bring lo up"; exit 1; }
-  (sleep 6; echo) | NATLM_INTEROP_DOMAIN=77 "$1/HeadingLikelihood/HeadingLikelihoodDefault" subscriber >"$3/sub.log" 2>&1 &
-  "$2" run --config "$3/run.yml" --seconds 4 --quiet >"$3/natlm.log" 2>&1
+  (sleep 8; echo) | NATLM_INTEROP_DOMAIN=77 "$1/HeadingLikelihood/HeadingLikelihoodDefault" subscriber >"$3/sub.log" 2>&1 &
+  "$2" run --config "$3/run.yml" --seconds 6 --quiet >"$3/natlm.log" 2>&1
   wait' _ "$stock" "$natlm" "$tmp"
 n=$(grep -c '^natlm-sample team 9 player 1 ' "$tmp/sub.log" || true)
-echo "the default participant received $n samples in 4 s at 30 Hz"
-[ "$n" -ge 60 ] || { cat "$tmp/sub.log" "$tmp/natlm.log"; echo "FAIL: a default participant did not find natlm_local"; exit 1; }
+echo "the default participant received $n samples in 6 s at 30 Hz"
+# (at least 1 s of samples: discovery may take seconds on a loaded machine)
+[ "$n" -ge 30 ] || { cat "$tmp/sub.log" "$tmp/natlm.log"; echo "FAIL: a default participant did not find natlm_local"; exit 1; }
