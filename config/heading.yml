@@ -14,7 +14,7 @@ default:                  # the project's estimator (docs/heading.md)
   obliques_deg: []        # circle warp (docs/heading.md) when not empty: view obliquities searched, degrees, (-80, 80)
   ring_rows_px: [-15.0, -5.0, 5.0, 15.0]  # template rows, reference pixels (horizon.yml) from the horizon in the ring frames (+ is down)
   offsets_px: [-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0]  # horizon errors searched, reference pixels (5.24 per degree)
-  adaptive_offsets: 1     # 1: the three offsets nearest the search's centre always (0, or the tracked horizon), the outer ones only while the best fit sits at the outermost one tried (docs/heading.md, "The horizon from the image"); 0: all
+  adaptive_offsets: 1     # 1: the three offsets nearest the search's centre always (0, or the tracked horizon), the outer ones only while the best fit sits at the outermost one tried (docs/heading.md, "How it works"); 0: all
   horizon_track_rate: 0.0  # >0: the search's centre follows the horizon found in confident frames (a head calibration that is off), this share of the way per frame (a running mean at first); 0: every frame searched around 0, [0, 1]
   horizon_track_confidence: 0.3  # ... frames at least this confident move it, [0, 1]
   band_half_px: 3.0       # vertical averaging around each template row, reference pixels (ring space), [0, 100]
@@ -23,7 +23,7 @@ default:                  # the project's estimator (docs/heading.md)
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all), [0, 10000]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading
   temperature: 0.8         # correlation-score units per e-fold of probability, [1e-4, 100]
-  calibration_temperature: [0.106, -0.238, -0.248, -0.468]  # the temperature times exp(t0 + t1 (0.75 - q) + t2 (1 - usable) + t3 (1 - terms / max)), from the best match's score per term q, the share of its view usable and the terms that correlated (docs/heading.md, "Honest likelihoods"); []: none
+  calibration_temperature: [0.106, -0.238, -0.248, -0.468]  # the temperature times exp(t0 + t1 (0.75 - q) + t2 (1 - usable) + t3 (1 - terms / max)), from the best match's score per term q, the share of its view usable and the terms that correlated (docs/heading.md, "How it works"); []: none
   calibration_floor: [-2.84, -1.60, 8.46, 2.67]  # ... and a uniform share of uniform_floor + (1 - uniform_floor) sigma(f0 + f1 margin + f2 (q - 0.75) + f3 (1 - usable)), margin the best score over the best 15 degrees away; []: none
   uniform_floor: 0.02     # share of a uniform distribution mixed in, [0, 1]
   gap_quantile: 0.9       # headings the ring has no data for (a gap) score at least this quantile of the others' scores, [0, 1]
@@ -34,7 +34,7 @@ default:                  # the project's estimator (docs/heading.md)
   channel_weight: [1.0, 1.0, 1.0, 0.0]  # Y, U, V, dY/dbearing, [0, 10] each; 0 skips the channel
   fixed_point: 1          # 1: correlate in int16 fixed point (twice as fast; scores within ~1e-4 of float); 0: float
   kernel_isa: "auto"      # vector code: auto (the fastest this CPU runs), avx512, avx2, sse2 (a Nao V6), portable; the same output, only the time differs
-  mean_weight: 0.45       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "Mean colour and contrast"), [0, 100]
+  mean_weight: 0.45       # ZNCC drops each row's mean colour, brightness and contrast: penalties for their disagreement with the ring window's, in a form an exposure change leaves alone; score units at one tolerance; 0: off (docs/heading.md, "How it works"), [0, 100]
   mean_chroma_tol: 20.0   # difference of 128 (U - 128) / Y (and of V) costing mean_weight, 0..255 units at Y 128, [0.1, 255]
   mean_luma_ratio: 1.6    # brightness ratio costing mean_weight where the rows disagree (the vertical profile of brightness), [1.01, 100]
   mean_gain_ratio: 3.0    # a brightness ratio common to all rows (an exposure change) costs mean_weight only at this ratio, [1.01, 1e6]

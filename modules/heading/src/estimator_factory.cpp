@@ -87,7 +87,7 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
   pm.warped.obliques_deg.clear();
   pm.warped.peak_blur_deg = pm.warped.parallax_blur_deg = 0.0;  // (the positions model parallax themselves)
   pm.warped.gap_quantile = 0.0;  // (a warped panorama's holes are filled from their neighbours)
-  pm.warped.parts = 1;           // (one rigid template per position: docs/heading.md, "Sliding parts")
+  pm.warped.parts = 1;           // (one rigid template per position: docs/heading.md, "How it works")
   pm.warped.calibration_temperature.clear();  // (fitted on the plain matcher's scores)
   pm.warped.calibration_floor.clear();
   pm.warped.scales = {0.85, 1.0, 1.18};

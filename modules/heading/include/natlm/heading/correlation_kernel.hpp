@@ -1,6 +1,6 @@
 #pragma once
 // The default estimator's hot loop: acc[c] = sum_j line[j] * ring[c + j] for every shift c, in float,
-// with hand-vectorised versions for AVX-512 and AVX2+FMA chosen at run time (docs/heading.md, "Speed").
+// with hand-vectorised versions for AVX-512 and AVX2+FMA chosen at run time (docs/heading.md, "Cost").
 // kSse2 names what every x86-64 CPU runs (the Nao V6's Atom E3845 has SSE4.2 but no AVX): the
 // fixed-point kernel has its own SSE2 version, the float kernel and the band's row sums run their
 // portable code there (compiled for the x86-64 baseline, SSE2).

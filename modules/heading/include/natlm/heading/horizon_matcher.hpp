@@ -99,7 +99,7 @@ class HorizonMatcher final : public Estimator {
     /// hypothesis, with l_k = ln(Y / Y_ring) of row k and m their mean over the R rows,
     /// mean_weight * min(sum_k (l_k - m)^2 / ln(mean_luma_ratio)^2 + R m^2 / ln(mean_gain_ratio)^2,
     /// R mean_cap): the brightness profile must agree, a gain common to the rows costs little.
-    /// mean_weight 0 switches it off (docs/heading.md, "Mean colour and contrast").
+    /// mean_weight 0 switches it off (docs/heading.md, "How it works").
     double mean_weight = 0.45;      ///< score units per template row at one tolerance
     double mean_chroma_tol = 20.0;  ///< chroma difference (0..255 units at Y 128) that costs mean_weight
     double mean_luma_ratio = 1.6;   ///< brightness ratio (> 1) between rows that costs mean_weight
