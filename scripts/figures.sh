@@ -323,3 +323,49 @@ tmp=$(mktemp "$(dirname "$out")/.figures.md.XXXXXX")
 grep -q '^## ' "$tmp" || { echo "figures.sh: nothing written" >&2; rm -f "$tmp"; exit 1; }
 mv -f "$tmp" "$out"
 say "wrote $out in ${elapsed} s"
+
+# README.md's headline table (between its "figures:begin" and "figures:end" markers) is taken from
+# the same run, on a full run into the default file only: the README never quotes a figure that
+# docs/figures.md does not hold.
+readme=README.md
+if [ "$quick" = 0 ] && [ -z "$only_flags" ] && [ "$out" = docs/figures.md ] && grep -q 'figures:begin' "$readme"; then
+  python3 - "$readme" "$work" "$(date -u '+%Y-%m-%d')" "$commit" <<'PY'
+import os, sys
+readme, work, date, commit = sys.argv[1:5]
+def rows(name):
+    path = os.path.join(work, name)
+    return [l.rstrip("\n") for l in open(path)] if os.path.exists(path) else []
+cells = lambda l: [c.strip() for c in l.strip().strip("|").split("|")]
+out = [f"<!-- figures:begin (scripts/figures.sh, {date}, {commit}) -->", "",
+       "| heading, default method | frames | global max % | within 10° % | NLL/deg | wrong half in the most confident half |",
+       "| --- | --- | --- | --- | --- | --- |"]
+for l in rows("heading_rows"):
+    c = cells(l)
+    if len(c) >= 8 and c[1] == "default":
+        out.append(f"| {c[0]} | {c[2]} | {c[3]} | {c[4]} | {c[5]} | {c[7]} |")
+out += ["", "| demo seed | pick-up signal | correct half % | position median m | kidnaps recovered | recovery median / max s | max team payload B |",
+        "| --- | --- | --- | --- | --- | --- | --- |"]
+for l in rows("demo_rows"):
+    c = cells(l)
+    if len(c) >= 7:
+        out.append("| " + " | ".join(c[:7]) + " |")
+out += ["", "| benchmark | CPU time per call |", "| --- | --- |"]
+for l in rows("speed_rows"):
+    c = cells(l)
+    if len(c) >= 3 and c[1].strip("`") in ("BM_Default", "BM_CrossCorrelation", "BM_FilterCycle12"):
+        out.append(f"| {c[1]} | {c[2]} |")
+out += ["", "<!-- figures:end -->"]
+text = open(readme).read()
+a, b = text.index("<!-- figures:begin"), text.index("<!-- figures:end -->") + len("<!-- figures:end -->")
+tmp = readme + ".tmp"
+with open(tmp, "w") as f:
+    f.write(text[:a] + "\n".join(out) + text[b:])
+os.replace(tmp, readme)
+PY
+  say "updated the headline table in $readme"
+  # The README's picture: seed 1's paths and robot 1's heading likelihood over time.
+  for png in paths heading_r1; do
+    src=$work/demo_1_pickup/heading/$png.png
+    if [ -f "$src" ]; then cp "$src" "docs/figures/.demo_$png.png.tmp" && mv -f "docs/figures/.demo_$png.png.tmp" "docs/figures/demo_$png.png"; fi
+  done
+fi
