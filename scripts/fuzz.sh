@@ -15,7 +15,7 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(team_summary survey_chunk survey_digest verify_sample dataset_csv dataset_yml config ring_file results_line)
+  targets=(team_summary survey_chunk survey_digest verify_sample dataset_csv dataset_yml config ring_file results_line mcap_file)
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -5,17 +5,24 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config ccache
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
       libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev)
+      libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev nodejs)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+# npm: Debian's package, unless the installed nodejs brings its own (a nodejs that conflicts with it)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+if [ ${#missing[@]} -ne 0 ]; then
+  echo "natlm setup: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-echo "natlm setup: installing ${missing[*]}" >&2
-SUDO=""
-if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# The independent MCAP reader the tests run (tools/mcap-check: npm packages pinned by its lock file).
+check="$(cd "$(dirname "$0")/.." && pwd)/tools/mcap-check"
+if [ ! -f "$check/node_modules/.package-lock.json" ] || [ "$check/package-lock.json" -nt "$check/node_modules/.package-lock.json" ]; then
+  echo "natlm setup: npm ci in tools/mcap-check" >&2
+  (cd "$check" && npm ci --no-audit --no-fund --loglevel=error)
+fi

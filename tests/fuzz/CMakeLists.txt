@@ -2,11 +2,11 @@
 # which drives the same entry points with the committed seed corpus (corpus/<target>/), mutations
 # of it and random inputs. With clang and -DNATLM_FUZZ=ON (preset "fuzz", which instruments all of
 # natlm's code): a libFuzzer binary fuzz_<target> per target, and the target fuzz_all.
-if(NOT TARGET natlm_dds OR NOT TARGET natlm_eval)
+if(NOT TARGET natlm_dds OR NOT TARGET natlm_eval OR NOT TARGET natlm_record)
   return()
 endif()
 add_library(natlm_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(natlm_fuzz_targets PUBLIC natlm::dds natlm::dataset natlm::eval natlm::ring natlm::horizon)
+target_link_libraries(natlm_fuzz_targets PUBLIC natlm::dds natlm::dataset natlm::eval natlm::ring natlm::horizon natlm::record)
 natlm_target_settings(natlm_fuzz_targets)
 
 natlm_add_test(NAME test_fuzz_replay SOURCES test_fuzz_replay.cpp DEPS natlm_fuzz_targets LABELS fuzz)
@@ -14,7 +14,7 @@ target_compile_definitions(test_fuzz_replay PRIVATE NATLM_FUZZ_CORPUS="${CMAKE_C
 
 if(NATLM_FUZZ)
   add_custom_target(fuzz_all)
-  foreach(t verifySample teamSummary surveyChunk surveyDigest datasetCsv datasetYml config ringFile resultsLine)
+  foreach(t verifySample teamSummary surveyChunk surveyDigest datasetCsv datasetYml config ringFile resultsLine mcapFile)
     string(REGEX REPLACE "([A-Z])" "_\\1" snake ${t})
     string(TOLOWER ${snake} snake)
     add_executable(fuzz_${snake} libfuzzer_main.cpp)

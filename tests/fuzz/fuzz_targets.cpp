@@ -17,6 +17,7 @@
 #include "natlm/dds/convert.hpp"
 #include "natlm/eval/results_io.hpp"
 #include "natlm/horizon/params.hpp"
+#include "natlm/record/mcap_reader.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/ring/ring_recorder.hpp"
 #include "natlm/team/survey_codec.hpp"
@@ -224,6 +225,19 @@ int resultsLine(const std::uint8_t* data, std::size_t size) {
   } catch (const InputError& e) {
     require(names(e, "fuzz.jsonl"));
   }
+  return 0;
+}
+
+int mcapFile(const std::uint8_t* data, std::size_t size) {
+  const record::McapLog log =
+      record::parseMcap(std::string(reinterpret_cast<const char*>(data), size), "fuzz.mcap");
+  require(log.complete == log.error.empty());
+  if (!log.error.empty()) require(log.error.rfind("fuzz.mcap: offset ", 0) == 0 && log.error_offset <= size);
+  for (const auto& m : log.messages) {
+    require(m.data_offset <= size && m.size <= size - m.data_offset);
+    require(log.channel(m.channel_id) != nullptr);
+  }
+  for (const auto& c : log.channels) require(c.schema_id == 0 || log.schema(c.schema_id) != nullptr);
   return 0;
 }
 

@@ -35,5 +35,9 @@ int ringFile(const std::uint8_t* data, std::size_t size);
 /// natlm locate's and natlm track's JSON Lines (eval::parseResults, eval::parsePoses). Property:
 /// every line is used or named as an error; used likelihoods are finite and non-negative.
 int resultsLine(const std::uint8_t* data, std::size_t size);
+/// An MCAP file's bytes (record::parseMcap, what natlm replay reads). Property: never throws; what
+/// it keeps lies inside the input and names known channels and schemas; an early stop names the
+/// file and an offset inside it.
+int mcapFile(const std::uint8_t* data, std::size_t size);
 
 }  // namespace natlm::fuzz

@@ -19,6 +19,7 @@
 #include "fuzz_targets.hpp"
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/dds/convert.hpp"
+#include "natlm/record/mcap_writer.hpp"
 #include "natlm/ring/ring.hpp"
 #include "natlm/team/survey_codec.hpp"
 #include "natlm/team/team_summary_codec.hpp"
@@ -138,6 +139,8 @@ using Target = int (*)(const std::uint8_t*, std::size_t);
 
 Bytes bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
 
+Bytes readBytes(const std::filesystem::path& p);
+
 std::map<std::string, std::vector<std::pair<std::string, Bytes>>> seeds() {
   std::map<std::string, std::vector<std::pair<std::string, Bytes>>> out;
   const auto samples = corpus();
@@ -229,6 +232,31 @@ std::map<std::string, std::vector<std::pair<std::string, Bytes>>> seeds() {
   out["results_line"].emplace_back("poses.jsonl",
                                    bytesOf("{\"t_s\": 1.23, \"robot\": 2, \"x\": 0.51, \"y\": -1.20, "
                                            "\"heading_deg\": 87.0, \"hypotheses\": 3, \"weight\": 0.91}\n"));
+
+  {  // a natlm record log of two channels, finished (footer and summary) and cut off in a message
+    const std::string path = scratch.file("seed.mcap");
+    record::McapWriter w(path, "natlm-fuzz");
+    const auto s1 = w.addSchema("natlm::idl::TeamSummary", "omgidl",
+                                "module natlm { module idl { struct TeamSummary { @key octet team; @key "
+                                "octet player; octet payload[72]; }; }; };");
+    const auto c1 =
+        w.addChannel(s1, "natlm/team/summary", "cdr", {{"domain", "43"}, {"team", "0"}, {"player", "2"}});
+    const auto c2 =
+        w.addChannel(s1, "natlm/team/summary", "cdr", {{"domain", "43"}, {"team", "0"}, {"player", "3"}});
+    Bytes m(78, 0);
+    m[1] = 1;
+    for (int k = 0; k < 3; ++k) {
+      m[5] = static_cast<std::uint8_t>(2 + k % 2);
+      m[10] = static_cast<std::uint8_t>(k);
+      w.addMessage(k % 2 ? c2 : c1, static_cast<std::uint32_t>(k / 2),
+                   1000000u * static_cast<std::uint64_t>(k + 1), 999000u, m.data(), m.size());
+    }
+    w.finish();
+    const Bytes file = readBytes(path);
+    out["mcap_file"].emplace_back("two_channels.mcap", file);
+    out["mcap_file"].emplace_back("cut.mcap",
+                                  Bytes(file.begin(), file.begin() + static_cast<long>(file.size() / 2)));
+  }
   return out;
 }
 
@@ -243,6 +271,7 @@ const std::map<std::string, Target>& targets() {
       {"config", &fuzz::config},
       {"ring_file", &fuzz::ringFile},
       {"results_line", &fuzz::resultsLine},
+      {"mcap_file", &fuzz::mcapFile},
   };
   return t;
 }

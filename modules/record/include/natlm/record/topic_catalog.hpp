@@ -1,0 +1,27 @@
+#pragma once
+// The topics natlm record knows by name (docs/topics.md), their IDL types, and the IDL text of each
+// type as installed in share/natlm/idl (embedded at build time: the schema of every MCAP channel).
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace natlm::record {
+
+struct TopicType {
+  std::string topic;     ///< e.g. "natlm/heading"
+  std::string idl_type;  ///< e.g. "natlm::idl::HeadingLikelihood"
+};
+
+/// natlm's DDS topics: natlm/heading, natlm/pose, natlm/pose_candidates, natlm/bands,
+/// natlm/team/summary, natlm/team/survey.
+const std::vector<TopicType>& knownTopics();
+
+/// A topic by name ("natlm/pose"), or NAME=TYPE for another topic of a natlm type, where TYPE is
+/// the IDL type's short or full name ("HeadingLikelihood", "natlm::idl::HeadingLikelihood").
+/// Throws std::invalid_argument naming the topic or type it does not know.
+TopicType resolveTopic(const std::string& spec);
+
+/// The IDL text defining `idl_type` (its whole file); throws std::invalid_argument if unknown.
+const std::string& idlText(const std::string& idl_type);
+
+}  // namespace natlm::record

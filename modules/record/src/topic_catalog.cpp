@@ -1,0 +1,48 @@
+// The topics and types natlm record knows (topic_catalog.hpp).
+#include "natlm/record/topic_catalog.hpp"
+
+#include <map>
+#include <stdexcept>
+
+namespace natlm::record {
+namespace detail {
+const std::map<std::string, std::string>& idlTexts();  // idl_texts.cpp (generated)
+}
+
+const std::vector<TopicType>& knownTopics() {
+  static const std::vector<TopicType> topics = {{"natlm/heading", "natlm::idl::HeadingLikelihood"},
+                                                {"natlm/pose", "natlm::idl::PoseHypotheses"},
+                                                {"natlm/pose_candidates", "natlm::idl::PoseHypotheses"},
+                                                {"natlm/bands", "natlm::idl::ColourBands"},
+                                                {"natlm/team/summary", "natlm::idl::TeamSummary"},
+                                                {"natlm/team/survey", "natlm::idl::TeamPayload"}};
+  return topics;
+}
+
+TopicType resolveTopic(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos) {
+    for (const auto& t : knownTopics())
+      if (t.topic == spec) return t;
+    std::string names;
+    for (const auto& t : knownTopics()) names += (names.empty() ? "" : ", ") + t.topic;
+    throw std::invalid_argument("unknown topic '" + spec + "' (known: " + names +
+                                "; another one: NAME=TYPE)");
+  }
+  const std::string topic = spec.substr(0, eq);
+  std::string type = spec.substr(eq + 1);
+  if (type.find("::") == std::string::npos) type = "natlm::idl::" + type;
+  if (topic.empty() || detail::idlTexts().count(type) == 0)
+    throw std::invalid_argument("topic '" + spec +
+                                "': expected NAME=TYPE with a natlm IDL type (HeadingLikelihood, "
+                                "PoseHypotheses, TeamSummary, ColourBands, TeamPayload)");
+  return {topic, type};
+}
+
+const std::string& idlText(const std::string& idl_type) {
+  const auto it = detail::idlTexts().find(idl_type);
+  if (it == detail::idlTexts().end()) throw std::invalid_argument("no IDL for type '" + idl_type + "'");
+  return it->second;
+}
+
+}  // namespace natlm::record
