@@ -1,0 +1,121 @@
+// Recording costs: McapWriter::addMessage and Recorder::push of a heading likelihood's bytes (1524
+// bytes, natlm's largest sample) into a file under the temp dir, and DdsBus::publish of a heading
+// likelihood with no reader and with a RawTap reader feeding a Recorder (what `natlm record`
+// subscribed to a module's topic adds to the module's publish, measured in one process).
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "dds_test_support.hpp"
+#include "natlm/dds/dds_bus.hpp"
+#include "natlm/dds/raw_tap.hpp"
+#include "natlm/record/mcap_writer.hpp"
+#include "natlm/record/recorder.hpp"
+
+using namespace natlm;
+
+namespace {
+
+std::string tempFile(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("natlm-bench-record." + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::vector<std::uint8_t> headingBytes() {
+  std::vector<std::uint8_t> b(1524, 0x5A);
+  b[0] = 0, b[1] = 1, b[4] = 0, b[5] = 1;
+  return b;
+}
+
+void BM_McapWriterAddMessage(benchmark::State& state) {
+  const auto b = headingBytes();
+  record::McapWriter w(tempFile("writer.mcap"));
+  const auto c =
+      w.addChannel(w.addSchema("natlm::idl::HeadingLikelihood", "omgidl", "x"), "natlm/heading", "cdr", {});
+  std::uint32_t seq = 0;
+  for (auto _ : state) {
+    w.addMessage(c, seq, seq, seq, b.data(), b.size());
+    ++seq;
+  }
+  w.finish();
+  state.SetItemsProcessed(state.iterations());
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(b.size()));
+  std::filesystem::remove(w.path());
+}
+BENCHMARK(BM_McapWriterAddMessage);
+
+// push() as a receive thread calls it, into a queue with room for every sample (4000 into 4096
+// slots; the writer thread drains at the same time): the cost on the thread handing samples over.
+void BM_RecorderPush(benchmark::State& state) {
+  const auto b = headingBytes();
+  record::Recorder r(tempFile("recorder.mcap"), 4096);
+  const int t = r.addTopic({"natlm/heading", "natlm::idl::HeadingLikelihood"});
+  for (auto _ : state) benchmark::DoNotOptimize(r.push(t, 42, b.data(), b.size(), 1, 2));
+  r.finish();
+  const auto s = r.stats();
+  state.counters["dropped_share"] =
+      static_cast<double>(s.dropped_queue_full) / static_cast<double>(s.received);
+  state.SetItemsProcessed(state.iterations());
+  std::filesystem::remove(r.path());
+}
+BENCHMARK(BM_RecorderPush)->Iterations(4000)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Sustained: every sample written (push retried while the queue is full): the recorder's throughput.
+void BM_RecorderSustained(benchmark::State& state) {
+  const auto b = headingBytes();
+  record::Recorder r(tempFile("sustained.mcap"), 4096);
+  const int t = r.addTopic({"natlm/heading", "natlm::idl::HeadingLikelihood"});
+  for (auto _ : state)
+    for (int guard = 0; guard < 1000000 && !r.push(t, 42, b.data(), b.size(), 1, 2); ++guard)
+      std::this_thread::yield();
+  r.finish();
+  state.SetItemsProcessed(static_cast<std::int64_t>(r.stats().written));
+  state.SetBytesProcessed(static_cast<std::int64_t>(r.stats().written * b.size()));
+  std::filesystem::remove(r.path());
+}
+BENCHMARK(BM_RecorderSustained)->UseRealTime();
+
+// A module's publish() of a heading likelihood on the sensor QoS, with range(0) RawTap readers
+// (each feeding a Recorder) matched on the topic.
+void BM_PublishWithRecorder(benchmark::State& state) {
+  const int domain = dds::test::domainFor("bench_record" + std::to_string(state.range(0)));
+  dds::DdsBus bus(dds::test::localOptions("natlm_local", domain, false));
+  bus.advertise("natlm/heading", "HeadingLikelihood");
+  std::unique_ptr<dds::RawTap> tap;
+  std::unique_ptr<record::Recorder> rec;
+  if (state.range(0) > 0) {
+    dds::RawTapOptions o;
+    o.profile_files = {std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
+    o.domain_id = domain;
+    tap = std::make_unique<dds::RawTap>(o);
+    rec = std::make_unique<record::Recorder>(tempFile("publish.mcap"), 4096);
+    const int t = rec->addTopic({"natlm/heading", "natlm::idl::HeadingLikelihood"});
+    tap->subscribe("natlm/heading", "natlm::idl::HeadingLikelihood",
+                   [&rec, t, domain](const dds::RawArrival& a) {
+                     rec->push(t, domain, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
+                   });
+    if (!bus.waitForMatch("natlm/heading", 1, std::chrono::seconds(10))) state.SkipWithError("no match");
+  }
+  HeadingLikelihood h = dds::test::makeSample(1);
+  for (auto _ : state) {
+    ++h.stamp_us;
+    bus.publish("natlm/heading", h);
+  }
+  state.SetItemsProcessed(state.iterations());
+  if (rec) {
+    tap.reset();
+    rec->finish();
+    state.counters["recorded_share"] =
+        static_cast<double>(rec->stats().written) / static_cast<double>(state.iterations());
+    std::filesystem::remove(rec->path());
+  }
+}
+BENCHMARK(BM_PublishWithRecorder)->Arg(0)->Arg(1)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
