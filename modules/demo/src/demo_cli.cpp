@@ -2,10 +2,13 @@
 // the child each of those processes runs.
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <atomic>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "natlm/cli/options.hpp"
@@ -110,12 +113,51 @@ void buildRing(const std::string& exe, const std::string& dataset, const std::st
   runStep(exe, args, "natlm ring build", log);
 }
 
+/// `natlm record` over the match's domains (team D, robots D + 1 .. D + robots) while it runs.
+class MatchRecorder {
+ public:
+  MatchRecorder(const std::string& exe, const std::string& file, int domain_base, int robots,
+                const std::string& log)
+      : file_(file) {
+    std::vector<std::string> args{"record", "--out", file, "--quiet"};
+    // The team domain on natlm_local (it finds natlm_team's unicast peers), the robots' own over
+    // shared memory, as config/demo/robot.yml puts them.
+    args.insert(args.end(), {"--domain", std::to_string(domain_base)});
+    for (int r = 1; r <= robots; ++r)
+      args.insert(args.end(), {"--domain", std::to_string(domain_base + r) + ":natlm_local_shm"});
+    child_ = std::make_unique<ChildProcess>(exe, args, log);
+    std::vector<std::string> lines;
+    for (int i = 0; i < 2000 && lines.empty(); ++i) {  // its first line: subscribed (at most 20 s)
+      if (!child_->readLines(lines) || child_->poll())
+        throw InputError("natlm record failed to start, see " + log);
+      ::usleep(10000);
+    }
+  }
+  /// Stops it (SIGTERM: it writes the summary and renames the file) and returns its last line.
+  std::string finish() {
+    ::kill(child_->pid(), SIGTERM);
+    std::vector<std::string> lines;
+    for (int i = 0; i < 3000 && !child_->poll(); ++i) {
+      child_->readLines(lines);
+      ::usleep(10000);
+    }
+    child_->readLines(lines);
+    if (!child_->exited() || child_->exitCode() != 0)
+      throw InputError("natlm record of " + file_ + " failed");
+    return lines.empty() ? "natlm record: " + file_ : lines.back();
+  }
+
+ private:
+  std::string file_;
+  std::unique_ptr<ChildProcess> child_;
+};
+
 int demoMain(const std::vector<std::string>& args) {
   int robots = 3;
   double seconds = 60.0, speed = 0.0;
   std::uint64_t seed = 1;
   std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(),
-                          demo_cfg;
+                          demo_cfg, record;
   int domain_base = -1;
   po::options_description d("natlm demo");
   d.add_options()("robots", po::value(&robots)->default_value(3), "robots, each its own process, 1..7")(
@@ -133,12 +175,16 @@ int demoMain(const std::vector<std::string>& args) {
                                                                    "natlm config folder")(
       "config", po::value(&demo_cfg), "demo config (default <config-dir>/demo/demo.yml)")(
       "domain-base", po::value(&domain_base),
-      "DDS domain of the team topic; robot r uses base + r (default from the pid)")("quiet", "no live lines");
+      "DDS domain of the team topic; robot r uses base + r (default from the pid)")("quiet", "no live lines")(
+      "record", po::value(&record),
+      "record every robot's topics and the team's into this MCAP file (natlm record; with --compare the run "
+      "without heading likelihoods goes to FILE's stem + _no_heading.mcap)");
   po::variables_map vm;
-  if (auto rc = cli::parseOptions(
-          args, d, vm,
-          "natlm demo [--robots 3] [--seconds 60] [--seed N] [--world CFG|--preset lab] "
-          "[--no-heading] [--no-pickup] [--compare] [--out DIR] [--summary FILE] [--speed X]"))
+  if (auto rc =
+          cli::parseOptions(args, d, vm,
+                            "natlm demo [--robots 3] [--seconds 60] [--seed N] [--world CFG|--preset lab] "
+                            "[--no-heading] [--no-pickup] [--compare] [--out DIR] [--summary FILE] [--speed "
+                            "X] [--record FILE.mcap]"))
     return *rc;
   installSignals();
   return guarded([&]() -> int {
@@ -207,7 +253,18 @@ int demoMain(const std::vector<std::string>& args) {
       rep.name = use_heading ? "with heading" : "no heading";
       rep.ring_source = ringSourceName(params.ring_source);
       rep.pickup_signal = ro.pickup_signal;
+      std::unique_ptr<MatchRecorder> recorder;
+      if (!record.empty()) {
+        const fs::path file =
+            use_heading || modes.size() == 1
+                ? fs::path(record)
+                : fs::path(record).parent_path() / (fs::path(record).stem().string() + "_no_heading.mcap");
+        recorder =
+            std::make_unique<MatchRecorder>(exe, file.string(), domain_base, robots,
+                                            (fs::path(ro.run_dir).parent_path() / "record.log").string());
+      }
       rep.run = runMatch(ro, params, g_stop);
+      if (recorder) std::cout << recorder->finish() << "\n";
       const auto poses = readRunPoses(ro.run_dir, robots, rep.warnings);
       rep.scores = eval::scoreSequence(ds, poses);
       if (rep.scores.poses_unmatched > 0)

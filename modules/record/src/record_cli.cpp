@@ -22,7 +22,7 @@ int record(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;
   po::options_description desc("natlm record");
   std::string out, profile_file, participant = "natlm_local", reader_profile = "natlm_sensor_reader";
-  std::vector<int> domains;
+  std::vector<std::string> domain_specs;
   std::vector<std::string> topic_specs;
   double seconds = 0.0;
   std::size_t queue = 4096;
@@ -30,8 +30,10 @@ int record(const std::vector<std::string>& args) {
   bool quiet = false;
   desc.add_options()("out,o", po::value(&out),
                      "the MCAP file to write (written as FILE.part, renamed at the end)")(
-      "domain", po::value(&domains)->composing(),
-      "a DDS domain to record, [0, 232]; repeatable (default 42)")(
+      "domain", po::value(&domain_specs)->composing(),
+      "a DDS domain to record, [0, 232], as N or N:PROFILE (its own participant profile, e.g. "
+      "natlm_local_shm "
+      "for natlm demo's robots); repeatable (default 42)")(
       "topic", po::value(&topic_specs)->composing(),
       "a topic to record (natlm/heading, natlm/pose, natlm/pose_candidates, natlm/bands, natlm/team/summary, "
       "natlm/team/survey) or NAME=TYPE for another of a natlm IDL type; repeatable (default: all six)")(
@@ -51,7 +53,24 @@ int record(const std::vector<std::string>& args) {
     std::cerr << "natlm: the option '--out' is required\nusage: " << usage << "\n(see --help)\n";
     return natlm::cli::kUsageError;
   }
-  if (domains.empty()) domains.push_back(42);
+  if (domain_specs.empty()) domain_specs.push_back("42");
+  std::vector<std::pair<int, std::string>> domains;  // (domain, participant profile)
+  for (const auto& spec : domain_specs) {
+    const auto colon = spec.find(':');
+    int d = -1;
+    std::size_t used = 0;
+    try {
+      d = std::stoi(spec.substr(0, colon), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != spec.substr(0, colon).size() || d < 0 || d > 232 ||
+        (colon != std::string::npos && colon + 1 == spec.size()))
+      return (std::cerr << "natlm: --domain " << spec
+                        << ": expected N or N:PROFILE, N in 0..232\nusage: " << usage << "\n",
+              natlm::cli::kUsageError);
+    domains.emplace_back(d, colon == std::string::npos ? participant : spec.substr(colon + 1));
+  }
   if (profile_file.empty()) profile_file = natlm::cli::defaultConfigDir() + "/dds/local.xml";
   std::vector<natlm::record::TopicType> topics;
   try {
@@ -71,23 +90,23 @@ int record(const std::vector<std::string>& args) {
   std::vector<int> topic_index;
   for (const auto& t : topics) topic_index.push_back(recorder.addTopic(t));
   std::vector<std::unique_ptr<natlm::dds::RawTap>> taps;
-  for (int domain : domains) {
+  for (const auto& [domain, profile] : domains) {
     natlm::dds::RawTapOptions o;
     o.profile_files = {profile_file};
-    o.participant_profile = participant;
+    o.participant_profile = profile;
     o.domain_id = domain;
     o.reader_profile = reader_profile;
     o.reader_depth = depth;
     auto tap = std::make_unique<natlm::dds::RawTap>(o);
     for (std::size_t i = 0; i < topics.size(); ++i)
       tap->subscribe(topics[i].topic, topics[i].idl_type,
-                     [&recorder, idx = topic_index[i], domain](const natlm::dds::RawArrival& a) {
-                       recorder.push(idx, domain, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
+                     [&recorder, idx = topic_index[i], d = domain](const natlm::dds::RawArrival& a) {
+                       recorder.push(idx, d, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
                      });
     taps.push_back(std::move(tap));
   }
   std::cout << "natlm record: recording " << topics.size() << " topic(s) on domain(s)";
-  for (int d : domains) std::cout << " " << d;
+  for (const auto& d : domains) std::cout << " " << d.first;
   std::cout << " into " << out << std::endl;
 
   const auto start = std::chrono::steady_clock::now();
