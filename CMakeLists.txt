@@ -65,7 +65,7 @@ find_package(fastrtps 2.9 QUIET)
 
 add_subdirectory(interfaces)
 # Modules in dependency order; each folder holds one module (a pure core + its firmware module).
-set(natlm_all_modules clicore core team horizon dataset ring heading eval sim landmarks mhkf dds runtime record demo cli)
+set(natlm_all_modules clicore core team horizon dataset ring heading eval sim landmarks mhkf dds runtime record view demo cli)
 set(NATLM_MODULES all CACHE STRING "Modules to build: all, or a list of them (a subset builds a smaller natlm)")
 if(NATLM_MODULES STREQUAL "all")
   set(natlm_modules ${natlm_all_modules})

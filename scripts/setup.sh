@@ -5,7 +5,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config ccache
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
       libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev nodejs)
+      libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev nodejs
+      nlohmann-json3-dev chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -20,9 +21,11 @@ if [ ${#missing[@]} -ne 0 ]; then
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-# The independent MCAP reader the tests run (tools/mcap-check: npm packages pinned by its lock file).
-check="$(cd "$(dirname "$0")/.." && pwd)/tools/mcap-check"
-if [ ! -f "$check/node_modules/.package-lock.json" ] || [ "$check/package-lock.json" -nt "$check/node_modules/.package-lock.json" ]; then
-  echo "natlm setup: npm ci in tools/mcap-check" >&2
-  (cd "$check" && npm ci --no-audit --no-fund --loglevel=error)
-fi
+# The node tools the tests run, npm packages pinned by their lock files: tools/mcap-check (an
+# independent MCAP reader) and tools/view-check (drives Debian's chromium; downloads no browser).
+for check in "$(cd "$(dirname "$0")/.." && pwd)"/tools/{mcap-check,view-check}; do
+  if [ ! -f "$check/node_modules/.package-lock.json" ] || [ "$check/package-lock.json" -nt "$check/node_modules/.package-lock.json" ]; then
+    echo "natlm setup: npm ci in $check" >&2
+    (cd "$check" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+done

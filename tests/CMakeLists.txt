@@ -3,7 +3,7 @@ include(GoogleTest)
 # One folder per module (unit + component tests), plus integration/ and fuzz/.
 # A module's folder only when the module is built (NATLM_MODULES may hold a subset); integration/,
 # integration_bands/ and fuzz/ check what they need themselves.
-foreach(d core team dataset horizon ring heading eval sim landmarks mhkf dds runtime record demo cli integration integration_bands interop fuzz)
+foreach(d core team dataset horizon ring heading eval sim landmarks mhkf dds runtime record view demo cli integration integration_bands interop fuzz)
   if(d MATCHES "^(cli|integration|integration_bands|interop|fuzz)$" OR TARGET natlm_${d})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
       add_subdirectory(${d})

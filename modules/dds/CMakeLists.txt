@@ -40,6 +40,6 @@ install(FILES idl/TeamPayload.idl DESTINATION ${CMAKE_INSTALL_DATADIR}/natlm/idl
 
 natlm_add_module(NAME dds
   SOURCES src/convert.cpp src/dds_channel.cpp src/dds_bus.cpp src/dds_options.cpp src/participant_guard.cpp src/qos_mismatch.cpp
-          src/team_payload_link.cpp src/raw_tap.cpp
+          src/team_payload_link.cpp src/raw_tap.cpp src/raw_decode.cpp
   DEPS natlm::interfaces natlm::core natlm::team natlm_dds_idl
   PRIVATE_DEPS fastrtps)

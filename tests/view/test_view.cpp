@@ -1,0 +1,219 @@
+// natlm view: the server refuses paths outside its files and oversized requests; the page, opened
+// in Debian's chromium (headless) and fed by `natlm view --file` from a recorded log, draws every
+// panel and shows the log's heading at the time it shows.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "dds_test_support.hpp"
+#include "natlm/dds/convert.hpp"
+#include "natlm/dds/idl/HeadingLikelihoodPubSubTypes.h"
+#include "natlm/dds/idl/PoseHypothesesPubSubTypes.h"
+#include "natlm/dds/idl/TeamSummaryPubSubTypes.h"
+#include "natlm/dds/raw_decode.hpp"
+#include "natlm/record/mcap_reader.hpp"
+#include "natlm/record/recorder.hpp"
+#include "natlm/view/view_server.hpp"
+#include "record_test_support.hpp"
+#include "scratch.hpp"
+
+using namespace natlm;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// One HTTP exchange over a plain socket: the status code of the answer (0: none).
+int httpStatus(unsigned short port, const std::string& request) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return 0;
+  }
+  timeval tv{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  std::size_t sent = 0;
+  while (sent < request.size()) {
+    const ssize_t n = ::send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) break;  // the server may answer and close before reading everything
+    sent += static_cast<std::size_t>(n);
+  }
+  char buf[512];
+  const ssize_t n = ::recv(fd, buf, sizeof buf - 1, 0);
+  ::close(fd);
+  if (n < 12) return 0;
+  buf[n] = 0;
+  return std::atoi(buf + 9);  // "HTTP/1.1 200 ..."
+}
+
+std::string get(const std::string& target) {
+  return "GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+}
+
+template <class Type, class Idl>
+std::vector<std::uint8_t> serialize(const Idl& v) {
+  Type type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+  EXPECT_TRUE(type.serialize(const_cast<Idl*>(&v), &payload));
+  return {payload.data, payload.data + payload.length};
+}
+
+}  // namespace
+
+TEST(ViewServer, ResolvesOnlyFilesInsideItsFolder) {
+  natlm::testsupport::ScratchDir dir;
+  const fs::path root = dir.path() / "www";
+  fs::create_directories(root / "sub");
+  dir.write("www/index.html", "<html></html>");
+  dir.write("www/sub/a.js", "x");
+  dir.write("secret.txt", "secret");
+  fs::create_symlink(dir.path() / "secret.txt", root / "link.txt");
+  const fs::path base = fs::canonical(root);
+  EXPECT_EQ(view::resolveTarget(root, "/"), base / "index.html");
+  EXPECT_EQ(view::resolveTarget(root, "/sub/a.js?v=1"), base / "sub" / "a.js");
+  EXPECT_EQ(view::resolveTarget(root, "/sub/./a.js"), base / "sub" / "a.js");
+  for (const char* bad :
+       {"/../secret.txt", "/sub/../../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E%2Fsecret.txt", "/link.txt",
+        "/sub\\..\\..\\secret.txt", "/a%00b", "/%zz", "relative", ""})
+    EXPECT_TRUE(view::resolveTarget(root, bad).empty()) << bad;
+}
+
+TEST(ViewServer, RefusesPathsOutsideItsFilesAndOversizedRequests) {
+  natlm::testsupport::ScratchDir dir;
+  fs::create_directories(dir.path() / "www");
+  dir.write("www/index.html", "<html>natlm</html>");
+  dir.write("secret.txt", "secret");
+  fs::create_symlink(dir.path() / "secret.txt", dir.path() / "www" / "link.txt");
+  view::ServerOptions o;
+  o.root = dir.path() / "www";
+  o.max_request_bytes = 4096;
+  view::ViewServer server(o);
+  const unsigned short port = server.port();
+  EXPECT_EQ(httpStatus(port, get("/")), 200);
+  EXPECT_EQ(httpStatus(port, get("/../secret.txt")), 403);
+  EXPECT_EQ(httpStatus(port, get("/%2e%2e/secret.txt")), 403);
+  EXPECT_EQ(httpStatus(port, get("/link.txt")), 403);
+  EXPECT_EQ(httpStatus(port, get("/missing.js")), 404);
+  EXPECT_EQ(httpStatus(port, "POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\n\r\nab"), 405);
+  EXPECT_EQ(httpStatus(port, "GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(8000, 'a') + "\r\n\r\n"),
+            413);
+  EXPECT_EQ(httpStatus(port, "POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 100000\r\n\r\n" +
+                                 std::string(100000, 'b')),
+            413);
+  EXPECT_EQ(httpStatus(port, get("/ws")), 404);  // (no upgrade: no such file)
+  const auto s = server.stats();
+  EXPECT_EQ(s.refused_path, 3u);
+  EXPECT_EQ(s.refused_size, 2u);
+  EXPECT_THROW(view::ViewServer(view::ServerOptions{"127.0.0.1", 0, dir.path() / "nothing", 4096, 64}),
+               std::runtime_error);
+  EXPECT_THROW(view::ViewServer(view::ServerOptions{"not-an-address", 0, o.root, 4096, 64}),
+               std::runtime_error);
+}
+
+TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
+  natlm::testsupport::ScratchDir dir;
+  dir.keep();  // the screenshot stays: <scratch>/page/view.png
+  // A short match log: two robots on their own domains (heading 30 Hz, pose 30 Hz), their team
+  // summaries on the team domain, 4 s, written by the recorder as natlm record writes it.
+  const std::string log_path = dir.file("match.mcap");
+  {
+    record::Recorder rec(log_path, 8192);
+    const int th = rec.addTopic({"natlm/heading", "natlm::idl::HeadingLikelihood"});
+    const int tp = rec.addTopic({"natlm/pose", "natlm::idl::PoseHypotheses"});
+    const int tt = rec.addTopic({"natlm/team/summary", "natlm::idl::TeamSummary"});
+    const std::int64_t t0 = 1'700'000'000'000'000'000;
+    for (int k = 0; k < 120; ++k) {
+      const std::int64_t t = t0 + static_cast<std::int64_t>(k) * 33'333'333;
+      for (std::uint8_t player : {std::uint8_t{1}, std::uint8_t{2}}) {
+        idl::HeadingLikelihood h;
+        ASSERT_TRUE(dds::toIdl(dds::test::makeSample(k * 10 + player, player), 0, h));
+        const auto hb = serialize<idl::HeadingLikelihoodPubSubType>(h);
+        rec.push(th, 40 + player, hb.data(), hb.size(), t, t + 1000);
+        PoseHypotheses p;
+        p.stamp_us = h.stamp_us();
+        p.player = player;
+        p.n = 2;
+        p.hypotheses[0] = {0.7f, player == 1 ? -2.0f : 2.0f, 0.02f * static_cast<float>(k), 30.0f, {}};
+        p.hypotheses[1] = {0.3f, player == 1 ? 2.0f : -2.0f, -0.02f * static_cast<float>(k), 210.0f, {}};
+        idl::PoseHypotheses pi;
+        ASSERT_TRUE(dds::toIdl(p, pi));
+        const auto pb = serialize<idl::PoseHypothesesPubSubType>(pi);
+        rec.push(tp, 40 + player, pb.data(), pb.size(), t, t + 1000);
+        if (k % 30 == 0) {
+          TeamSummary s;
+          s.stamp_us = h.stamp_us();
+          s.player = player;
+          s.x_m = player == 1 ? -2.0f : 2.0f;
+          s.theta_deg = 30.0f;
+          idl::TeamSummary si;
+          ASSERT_TRUE(dds::toIdl(s, si));
+          const auto sb = serialize<idl::TeamSummaryPubSubType>(si);
+          rec.push(tt, 40, sb.data(), sb.size(), t, t + 1000);
+        }
+      }
+    }
+    rec.finish();
+  }
+  const record::McapLog log = record::loadMcap(log_path);
+  ASSERT_TRUE(log.complete) << log.error;
+
+  record::test::Child viewer(NATLM_EXE, {"view", "--file", log_path, "--port", "0", "--seconds", "60"},
+                             dir.file("view.log"));
+  ASSERT_TRUE(viewer.waitFor("natlm view: http://127.0.0.1:", 20s)) << viewer.output();
+  const std::string out = viewer.output();
+  const auto at = out.find("127.0.0.1:") + 10;
+  const std::string port = out.substr(at, out.find('/', at) - at);
+  const std::string check = std::string(NATLM_SOURCE_DIR) + "/tools/view-check";
+  ASSERT_TRUE(fs::exists(check + "/node_modules/playwright-core"))
+      << check << ": its npm packages are missing (scripts/setup.sh runs npm ci there)";
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
+      << "Debian's chromium is missing (scripts/setup.sh installs it)";
+  std::string report;
+  const int rc =
+      record::test::runCommand(std::string(NATLM_NODE) + " " + check + "/check.mjs http://127.0.0.1:" + port +
+                                   "/ " + dir.file("page") + " 30",
+                               report);
+  std::cout << report;
+  ASSERT_EQ(rc, 0) << report;
+  const auto j = nlohmann::json::parse(report.substr(report.find('{')));
+  ASSERT_EQ(j["robots"].size(), 2u);
+  ASSERT_EQ(j["canvases"].size(), 5u);  // two polar plots, two waterfalls, the field
+  for (const auto& c : j["canvases"]) EXPECT_GT(c["differing_pixels"].get<int>(), 100) << c;
+  EXPECT_EQ(j["field_hypotheses"].get<int>(), 4);
+  EXPECT_EQ(j["field_teammates"].get<int>(), 2);
+  EXPECT_TRUE(j["file_slider"].get<bool>());
+  EXPECT_TRUE(fs::exists(dir.file("page/view.png")));
+  // The heading each panel shows is the log's at the stamp it shows: its most likely bin.
+  for (const auto& r : j["robots"]) {
+    const std::int64_t stamp = r["stamp_us"].get<std::int64_t>();
+    bool found = false;
+    for (const auto& m : log.messages) {
+      if (log.channel(m.channel_id)->topic != "natlm/heading") continue;
+      HeadingLikelihood h;
+      const auto d = log.data(m);
+      ASSERT_EQ(dds::decodeRaw(d.data(), d.size(), h), nullptr);
+      if (h.stamp_us != stamp ||
+          r["key"].get<std::string>() != std::to_string(40 + h.player) + "/" + std::to_string(h.player))
+        continue;
+      const auto best = static_cast<double>(std::max_element(h.p.begin(), h.p.end()) - h.p.begin());
+      EXPECT_DOUBLE_EQ(r["peak_deg"].get<double>(), best) << r;
+      EXPECT_EQ(r["shown"].get<std::string>(), std::to_string(static_cast<int>(best)) + ".0");
+      found = true;
+    }
+    EXPECT_TRUE(found) << "no heading in the log with the stamp shown: " << r;
+  }
+  viewer.signal(SIGINT);
+  EXPECT_EQ(viewer.wait(20s), 0) << viewer.output();
+}
