@@ -113,13 +113,13 @@ void buildRing(const std::string& exe, const std::string& dataset, const std::st
   runStep(exe, args, "natlm ring build", log);
 }
 
-/// `natlm record` over the match's domains (team D, robots D + 1 .. D + robots) while it runs.
-class MatchRecorder {
+/// A companion of the match over its domains (team D, robots D + 1 .. D + robots): `natlm record`
+/// (--record) or `natlm view` (--view), started before the robots and stopped after them.
+class MatchCompanion {
  public:
-  MatchRecorder(const std::string& exe, const std::string& file, int domain_base, int robots,
-                const std::string& log)
-      : file_(file) {
-    std::vector<std::string> args{"record", "--out", file, "--quiet"};
+  MatchCompanion(const std::string& exe, std::vector<std::string> args, int domain_base, int robots,
+                 const std::string& log)
+      : what_("natlm " + args.front()) {
     // The team domain on natlm_local (it finds natlm_team's unicast peers), the robots' own over
     // shared memory, as config/demo/robot.yml puts them.
     args.insert(args.end(), {"--domain", std::to_string(domain_base)});
@@ -129,11 +129,13 @@ class MatchRecorder {
     std::vector<std::string> lines;
     for (int i = 0; i < 2000 && lines.empty(); ++i) {  // its first line: subscribed (at most 20 s)
       if (!child_->readLines(lines) || child_->poll())
-        throw InputError("natlm record failed to start, see " + log);
+        throw InputError(what_ + " failed to start, see " + log);
       ::usleep(10000);
     }
+    first_ = lines.front();
   }
-  /// Stops it (SIGTERM: it writes the summary and renames the file) and returns its last line.
+  [[nodiscard]] const std::string& firstLine() const { return first_; }
+  /// Stops it (SIGTERM: natlm record writes the summary and renames the file) and returns its last line.
   std::string finish() {
     ::kill(child_->pid(), SIGTERM);
     std::vector<std::string> lines;
@@ -142,13 +144,12 @@ class MatchRecorder {
       ::usleep(10000);
     }
     child_->readLines(lines);
-    if (!child_->exited() || child_->exitCode() != 0)
-      throw InputError("natlm record of " + file_ + " failed");
-    return lines.empty() ? "natlm record: " + file_ : lines.back();
+    if (!child_->exited() || child_->exitCode() != 0) throw InputError(what_ + " failed");
+    return lines.empty() ? what_ + ": stopped" : lines.back();
   }
 
  private:
-  std::string file_;
+  std::string what_, first_;
   std::unique_ptr<ChildProcess> child_;
 };
 
@@ -158,7 +159,7 @@ int demoMain(const std::vector<std::string>& args) {
   std::uint64_t seed = 1;
   std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(),
                           demo_cfg, record;
-  int domain_base = -1;
+  int domain_base = -1, view_port = 8765;
   po::options_description d("natlm demo");
   d.add_options()("robots", po::value(&robots)->default_value(3), "robots, each its own process, 1..7")(
       "seconds", po::value(&seconds)->default_value(60.0), "simulated seconds")(
@@ -178,7 +179,11 @@ int demoMain(const std::vector<std::string>& args) {
       "DDS domain of the team topic; robot r uses base + r (default from the pid)")("quiet", "no live lines")(
       "record", po::value(&record),
       "record every robot's topics and the team's into this MCAP file (natlm record; with --compare the run "
-      "without heading likelihoods goes to FILE's stem + _no_heading.mcap)");
+      "without heading likelihoods goes to FILE's stem + _no_heading.mcap)")(
+      "view",
+      "show the match live in natlm view (prints the page's address; with --speed 1 it runs in real time)")(
+      "view-port", po::value(&view_port)->default_value(8765),
+      "natlm view's port with --view (0: a free one)");
   po::variables_map vm;
   if (auto rc =
           cli::parseOptions(args, d, vm,
@@ -253,18 +258,25 @@ int demoMain(const std::vector<std::string>& args) {
       rep.name = use_heading ? "with heading" : "no heading";
       rep.ring_source = ringSourceName(params.ring_source);
       rep.pickup_signal = ro.pickup_signal;
-      std::unique_ptr<MatchRecorder> recorder;
+      std::unique_ptr<MatchCompanion> recorder, viewer;
       if (!record.empty()) {
         const fs::path file =
             use_heading || modes.size() == 1
                 ? fs::path(record)
                 : fs::path(record).parent_path() / (fs::path(record).stem().string() + "_no_heading.mcap");
-        recorder =
-            std::make_unique<MatchRecorder>(exe, file.string(), domain_base, robots,
-                                            (fs::path(ro.run_dir).parent_path() / "record.log").string());
+        recorder = std::make_unique<MatchCompanion>(
+            exe, std::vector<std::string>{"record", "--out", file.string(), "--quiet"}, domain_base, robots,
+            (fs::path(ro.run_dir).parent_path() / "record.log").string());
+      }
+      if (vm.count("view")) {
+        viewer = std::make_unique<MatchCompanion>(
+            exe, std::vector<std::string>{"view", "--port", std::to_string(view_port)}, domain_base, robots,
+            (fs::path(ro.run_dir).parent_path() / "view.log").string());
+        std::cout << viewer->firstLine() << std::endl;
       }
       rep.run = runMatch(ro, params, g_stop);
       if (recorder) std::cout << recorder->finish() << "\n";
+      if (viewer) std::cout << viewer->finish() << "\n";
       const auto poses = readRunPoses(ro.run_dir, robots, rep.warnings);
       rep.scores = eval::scoreSequence(ds, poses);
       if (rep.scores.poses_unmatched > 0)
