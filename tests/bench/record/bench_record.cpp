@@ -1,4 +1,4 @@
-// Recording costs: McapWriter::addMessage and Recorder::push of a heading likelihood's bytes (1524
+// Recording costs: McapWriter::addMessage and Recorder::push of a heading likelihood's bytes (1520
 // bytes, natlm's largest sample) into a file under the temp dir, and DdsBus::publish of a heading
 // likelihood with no reader and with a RawTap reader feeding a Recorder (what `natlm record`
 // subscribed to a module's topic adds to the module's publish, measured in one process).
@@ -26,7 +26,7 @@ std::string tempFile(const std::string& name) {
 }
 
 std::vector<std::uint8_t> headingBytes() {
-  std::vector<std::uint8_t> b(1524, 0x5A);
+  std::vector<std::uint8_t> b(1520, 0x5A);
   b[0] = 0, b[1] = 1, b[4] = 0, b[5] = 1;
   return b;
 }

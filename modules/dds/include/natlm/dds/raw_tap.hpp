@@ -20,7 +20,7 @@
 namespace natlm::dds {
 
 /// The largest serialized sample a RawTap carries (natlm's largest type, HeadingLikelihood, is
-/// 1524 bytes with its encapsulation header); a larger one is dropped and counted.
+/// 1520 bytes with its encapsulation header); a larger one is dropped and counted.
 inline constexpr std::size_t kRawSampleMaxBytes = 2048;
 
 struct RawTapOptions {

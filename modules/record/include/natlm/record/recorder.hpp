@@ -22,7 +22,7 @@
 
 namespace natlm::record {
 
-/// The largest sample a Recorder keeps (natlm's largest, HeadingLikelihood, is 1524 bytes).
+/// The largest sample a Recorder keeps (natlm's largest, HeadingLikelihood, is 1520 bytes).
 inline constexpr std::size_t kRecordSampleMaxBytes = 2048;
 
 struct RecorderStats {
