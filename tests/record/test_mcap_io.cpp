@@ -228,3 +228,19 @@ TEST(McapIo, AFullQueueDropsAndCountsInsteadOfWaiting) {
   EXPECT_GT(s.dropped_queue_full, 0u);  // two slots cannot keep up with a tight loop of 20000
   EXPECT_EQ(loadMcap(dir.file("q.mcap")).messages.size(), s.written);
 }
+
+TEST(TopicCatalog, ResolvesTopicsTypesAndDomains) {
+  EXPECT_EQ(resolveTopic("natlm/pose").idl_type, "natlm::idl::PoseHypotheses");
+  EXPECT_EQ(resolveTopic("natlm/heading_echo=HeadingLikelihood").idl_type, "natlm::idl::HeadingLikelihood");
+  EXPECT_EQ(resolveTopic("x=natlm::idl::TeamPayload").topic, "x");
+  EXPECT_THROW(resolveTopic("natlm/nothing"), std::invalid_argument);
+  EXPECT_THROW(resolveTopic("x=Nothing"), std::invalid_argument);
+  EXPECT_THROW(resolveTopic("=HeadingLikelihood"), std::invalid_argument);
+  EXPECT_NE(idlText("natlm::idl::HeadingLikelihood").find("float p[360];"), std::string::npos);
+  EXPECT_NE(idlText("natlm::idl::TeamPayload").find("octet payload[128];"), std::string::npos);
+  EXPECT_EQ(parseDomainSpec("42", "natlm_local"), std::make_pair(42, std::string("natlm_local")));
+  EXPECT_EQ(parseDomainSpec("43:natlm_local_shm", "natlm_local"),
+            std::make_pair(43, std::string("natlm_local_shm")));
+  for (const char* bad : {"", "x", "233", "-1", "42:", "4 2", "42x"})
+    EXPECT_THROW(parseDomainSpec(bad, "p"), std::invalid_argument) << bad;
+}

@@ -47,7 +47,7 @@ int record(const std::vector<std::string>& args) {
       "queue", po::value(&queue)->default_value(queue), "samples the write queue holds, >= 1")(
       "quiet,q", po::bool_switch(&quiet), "no status lines");
   po::variables_map vm;
-  const char* usage = "natlm record --out FILE.mcap [--domain N]... [--topic SPEC]... [--seconds S]";
+  const char* usage = "natlm record --out FILE.mcap [--domain N[:PROFILE]]... [--topic SPEC]... [--seconds S]";
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
   if (out.empty()) {
     std::cerr << "natlm: the option '--out' is required\nusage: " << usage << "\n(see --help)\n";
@@ -55,21 +55,12 @@ int record(const std::vector<std::string>& args) {
   }
   if (domain_specs.empty()) domain_specs.push_back("42");
   std::vector<std::pair<int, std::string>> domains;  // (domain, participant profile)
-  for (const auto& spec : domain_specs) {
-    const auto colon = spec.find(':');
-    int d = -1;
-    std::size_t used = 0;
-    try {
-      d = std::stoi(spec.substr(0, colon), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != spec.substr(0, colon).size() || d < 0 || d > 232 ||
-        (colon != std::string::npos && colon + 1 == spec.size()))
-      return (std::cerr << "natlm: --domain " << spec
-                        << ": expected N or N:PROFILE, N in 0..232\nusage: " << usage << "\n",
-              natlm::cli::kUsageError);
-    domains.emplace_back(d, colon == std::string::npos ? participant : spec.substr(colon + 1));
+  try {
+    for (const auto& spec : domain_specs)
+      domains.push_back(natlm::record::parseDomainSpec(spec, participant));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "natlm: " << e.what() << "\nusage: " << usage << "\n";
+    return natlm::cli::kUsageError;
   }
   if (profile_file.empty()) profile_file = natlm::cli::defaultConfigDir() + "/dds/local.xml";
   std::vector<natlm::record::TopicType> topics;

@@ -39,6 +39,22 @@ TopicType resolveTopic(const std::string& spec) {
   return {topic, type};
 }
 
+std::pair<int, std::string> parseDomainSpec(const std::string& spec, const std::string& default_profile) {
+  const auto colon = spec.find(':');
+  const std::string number = spec.substr(0, colon);
+  int d = -1;
+  std::size_t used = 0;
+  try {
+    d = std::stoi(number, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != number.size() || d < 0 || d > 232 ||
+      (colon != std::string::npos && colon + 1 == spec.size()))
+    throw std::invalid_argument("--domain " + spec + ": expected N or N:PROFILE, N in 0..232");
+  return {d, colon == std::string::npos ? default_profile : spec.substr(colon + 1)};
+}
+
 const std::string& idlText(const std::string& idl_type) {
   const auto it = detail::idlTexts().find(idl_type);
   if (it == detail::idlTexts().end()) throw std::invalid_argument("no IDL for type '" + idl_type + "'");

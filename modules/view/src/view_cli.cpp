@@ -14,6 +14,7 @@
 #include "natlm/dds/raw_tap.hpp"
 #include "natlm/record/mcap_reader.hpp"
 #include "natlm/record/replay_plan.hpp"
+#include "natlm/record/topic_catalog.hpp"
 #include "natlm/team/team_auth.hpp"
 #include "natlm/view/view_feed.hpp"
 #include "natlm/view/view_server.hpp"
@@ -114,6 +115,15 @@ int view(const std::vector<std::string>& args) {
     return natlm::cli::kUsageError;
   }
   if (profile_file.empty()) profile_file = natlm::cli::defaultConfigDir() + "/dds/local.xml";
+  if (domain_specs.empty()) domain_specs.push_back("42");
+  std::vector<std::pair<int, std::string>> domains;
+  try {
+    for (const auto& spec : domain_specs)
+      domains.push_back(natlm::record::parseDomainSpec(spec, participant));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "natlm: " << e.what() << "\nusage: " << usage << "\n";
+    return natlm::cli::kUsageError;
+  }
   struct sigaction sa {};
   sa.sa_handler = onViewSignal;
   sigemptyset(&sa.sa_mask);
@@ -155,14 +165,12 @@ int view(const std::vector<std::string>& args) {
       rc = natlm::cli::kFailure;
     }
   } else {
-    if (domain_specs.empty()) domain_specs.push_back("42");
     std::vector<std::unique_ptr<natlm::dds::RawTap>> taps;
-    for (const auto& spec : domain_specs) {
-      const auto colon = spec.find(':');
+    for (const auto& [domain_id, profile] : domains) {
       natlm::dds::RawTapOptions o;
       o.profile_files = {profile_file};
-      o.participant_profile = colon == std::string::npos ? participant : spec.substr(colon + 1);
-      o.domain_id = std::stoi(spec.substr(0, colon));
+      o.participant_profile = profile;
+      o.domain_id = domain_id;
       o.reader_depth = 4;
       auto tap = std::make_unique<natlm::dds::RawTap>(o);
       const int domain = o.domain_id;

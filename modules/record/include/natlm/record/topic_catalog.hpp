@@ -3,6 +3,7 @@
 // type as installed in share/natlm/idl (embedded at build time: the schema of every MCAP channel).
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace natlm::record {
@@ -20,6 +21,10 @@ const std::vector<TopicType>& knownTopics();
 /// the IDL type's short or full name ("HeadingLikelihood", "natlm::idl::HeadingLikelihood").
 /// Throws std::invalid_argument naming the topic or type it does not know.
 TopicType resolveTopic(const std::string& spec);
+
+/// A domain to record or show: "N" (participant profile `default_profile`) or "N:PROFILE", N in
+/// 0..232. Throws std::invalid_argument naming the spec.
+std::pair<int, std::string> parseDomainSpec(const std::string& spec, const std::string& default_profile);
 
 /// The IDL text defining `idl_type` (its whole file); throws std::invalid_argument if unknown.
 const std::string& idlText(const std::string& idl_type);
