@@ -10,6 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
+#include <utility>
+// (the standard headers Boost.Asio 1.74 assumes, first)
+#include <boost/asio.hpp>
+#include <boost/beast.hpp>
+#include <boost/beast/websocket.hpp>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
@@ -120,6 +126,37 @@ TEST(ViewServer, RefusesPathsOutsideItsFilesAndOversizedRequests) {
                std::runtime_error);
   EXPECT_THROW(view::ViewServer(view::ServerOptions{"not-an-address", 0, o.root, 4096, 64}),
                std::runtime_error);
+}
+
+TEST(ViewServer, ASlowPageLosesMessagesInsteadOfHoldingTheSources) {
+  natlm::testsupport::ScratchDir dir;
+  fs::create_directories(dir.path() / "www");
+  dir.write("www/index.html", "<html></html>");
+  view::ServerOptions o;
+  o.root = dir.path() / "www";
+  o.max_queued = 8;
+  view::ViewServer server(o);
+  // A client that connects and then reads nothing.
+  namespace net = boost::asio;
+  net::io_context ioc;
+  boost::beast::websocket::stream<net::ip::tcp::socket> ws(ioc);
+  ws.next_layer().connect({net::ip::make_address("127.0.0.1"), server.port()});
+  ws.handshake("127.0.0.1", "/ws");
+  for (int i = 0; i < 200 && server.stats().ws_clients == 0; ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_EQ(server.stats().ws_clients, 1u);
+  const std::string big(256 * 1024, 'x');
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 200; ++i) server.broadcast(big);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (int i = 0; i < 300 && server.stats().ws_sent + server.stats().ws_dropped < 200; ++i) {
+    std::this_thread::sleep_for(10ms);
+    if (server.stats().ws_dropped > 0 && i > 50) break;
+  }
+  const auto s = server.stats();
+  EXPECT_GT(s.ws_dropped, 0u);                // 50 MB for a client that takes none: most dropped
+  EXPECT_LE(s.ws_sent, 200u - s.ws_dropped);  // never more than offered
+  EXPECT_LT(took_s, 5.0)
+      << "broadcast waited for the client";  // (a bound far above its cost, not a speed figure)
 }
 
 TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {

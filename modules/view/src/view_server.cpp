@@ -105,13 +105,15 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
   std::shared_ptr<ViewServer::Impl> server;
   std::deque<std::shared_ptr<const std::string>> queue;
   beast::flat_buffer in;
+  http::request<http::string_body> upgrade;
   bool open = false;
 
   void run(http::request<http::string_body> req) {
+    upgrade = std::move(req);  // (async_accept reads it until it completes)
     beast::get_lowest_layer(ws).expires_never();
     ws.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws.read_message_max(4096);
-    ws.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
+    ws.async_accept(upgrade, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
       self->open = true;
       self->server->clients.push_back(self);
