@@ -2,7 +2,7 @@
 # Reruns natlm's headline figures and writes them, with the date, the commit, the machine and the
 # exact command of each, to docs/figures.md (atomically: a temporary file beside it, then a rename).
 #
-#   scripts/figures.sh [--only heading|demo|track|speed|latency] [--quick] [--out FILE] [--build DIR]
+#   scripts/figures.sh [--only heading|demo|track|speed|latency|viewer] [--quick] [--out FILE] [--build DIR]
 #
 #   --only S   one section (repeatable); default: all of them
 #   --quick    fewer frames, seeds, simulated seconds and repetitions (a test of the script, not figures)
@@ -31,9 +31,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 only_flags=""
-if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo track speed latency); fi
+if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo track speed latency viewer); fi
 for s in "${sections[@]}"; do
-  case "$s" in heading|demo|track|speed|latency) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, track, speed, latency)" >&2; exit 2 ;; esac
+  case "$s" in heading|demo|track|speed|latency|viewer) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, track, speed, latency, viewer)" >&2; exit 2 ;; esac
 done
 want() { local s; for s in "${sections[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
 
@@ -293,6 +293,48 @@ if want latency; then
     if [ -n "$line" ]; then echo "$line" | sed 's/^/    /' >>"$body"; else echo "(No latency line: the interop tests did not run; built without them?)" >>"$body"; fi
   else
     echo "(Failed: the interop tests did not pass; see \`ctest --test-dir build -R interop -V\`.)" >>"$body"
+  fi
+  commands_block
+fi
+
+if want viewer; then
+  # natlm view on a recorded 20 s match, two screenshots in Debian's chromium (tools/view-check):
+  # docs/figures/viewer_1.png and viewer_2.png (a full run only: --quick writes no picture).
+  say "section viewer"
+  {
+    echo "## Viewer"
+    echo
+    echo "\`natlm view\` (docs/viewer.md) on a 20 s match recorded by \`natlm demo --record\`, in headless chromium."
+    echo
+  } >>"$body"
+  if [ "$quick" = 1 ]; then
+    echo "(Skipped: --quick.)" >>"$body"
+  elif ! command -v node >/dev/null || [ ! -d tools/view-check/node_modules ]; then
+    echo "(Skipped: node or tools/view-check/node_modules missing: scripts/setup.sh installs them.)" >>"$body"
+  elif run 600 "$natlm" demo --robots 3 --seconds 20 --seed 1 --record "$work/view.mcap" --out "$work/view_demo" --quiet; then
+    port=$(( 20000 + RANDOM % 20000 ))
+    timeout 120 "$natlm" view --file "$work/view.mcap" --port "$port" >"$work/view.log" 2>&1 &
+    vpid=$!
+    sleep 2
+    shots=0
+    for k in 1 2; do
+      if run 90 node tools/view-check/check.mjs "http://127.0.0.1:$port/" "$work/shot$k" $(( 6 * k )); then
+        mkdir -p docs/figures
+        cp "$work/shot$k/view.png" "docs/figures/.viewer_$k.png.tmp" && mv -f "docs/figures/.viewer_$k.png.tmp" "docs/figures/viewer_$k.png"
+        shots=$((shots + 1))
+        grep '^{' "$work/last.log" | tail -1 >"$work/shot$k.json" || true
+        python3 - "$work/shot$k.json" "$k" >>"$body" <<'PY' || true
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(f"- screenshot {sys.argv[2]}: {len(r['canvases'])} canvases drawn, {r['messages']} messages, "
+      f"{r['rate_hz']:.0f} heading messages/s at the page")
+PY
+      fi
+    done
+    kill "$vpid" 2>/dev/null || true
+    echo "- $shots screenshot(s) written to docs/figures/viewer_1.png, viewer_2.png" >>"$body"
+  else
+    echo "(Failed: the recorded match did not run.)" >>"$body"
   fi
   commands_block
 fi
