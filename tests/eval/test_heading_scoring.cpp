@@ -9,6 +9,7 @@
 #include "fixture.hpp"
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/eval/heading_scoring.hpp"
+#include "natlm/eval/json.hpp"
 
 namespace natlm::eval {
 namespace {
@@ -324,7 +325,10 @@ TEST(ScoreHeading, FramesWithoutTruthAreDescribedNotScored) {
   EXPECT_NE(table.str().find("frames without ground truth"), std::string::npos) << table.str();
   EXPECT_NE(table.str().find("50.0"), std::string::npos) << table.str();
   writeHeadingJson(json, {s}, "x");
-  EXPECT_NE(json.str().find("\"without_truth\": {\"frames\": 2"), std::string::npos) << json.str();
+  const JsonValue doc = parseJson(json.str());  // (the writer's output is JSON natlm's reader takes)
+  const JsonValue* wt = doc.find("methods")->array().at(0).find("without_truth");
+  ASSERT_NE(wt, nullptr) << json.str();
+  EXPECT_EQ(wt->find("frames")->number(), 2.0) << json.str();
   // A dataset with ground truth everywhere prints no such section.
   std::ostringstream scoredOnly;
   HeadingScores t = s;

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
+
 #include "natlm/eval/heading_scoring.hpp"
 #include "report_format.hpp"
 #include "stats.hpp"
@@ -9,9 +11,8 @@
 namespace natlm::eval {
 namespace {
 using detail::fmt;
-using detail::jnum;
-using detail::jstr;
 using detail::pad;
+using Json = nlohmann::ordered_json;  // (members in the order written)
 
 int methodWidth(const std::vector<HeadingScores>& scores) {
   std::size_t w = 6;
@@ -25,22 +26,25 @@ void figuresRow(std::ostream& out, const HeadingFigures& g) {
       << pad(fmt(g.mean_mass_near_truth, 3), 9) << pad(fmt(g.mean_nll, 3), 8) << "\n";
 }
 
-void figuresJson(std::ostream& out, const HeadingFigures& g) {
-  out << "{\"frames\": " << g.frames << ", \"local_max_pct\": " << jnum(g.local_pct)
-      << ", \"global_max_pct\": " << jnum(g.global_pct) << ", \"ratio_pct\": " << jnum(g.ratio_pct)
-      << ", \"median_error_deg\": " << jnum(g.median_error_deg)
-      << ", \"within_10deg_pct\": " << jnum(g.within10_pct)
-      << ", \"mean_mass_within_5deg\": " << jnum(g.mean_mass_near_truth)
-      << ", \"mean_nll_per_deg\": " << jnum(g.mean_nll)
-      << ", \"confident_half_accuracy_pct\": " << jnum(g.confident_half_pct)
-      << ", \"correct_half_pct\": " << jnum(g.correct_half_pct)
-      << ", \"mean_mass_correct_half\": " << jnum(g.mean_mass_correct_half)
-      << ", \"confident_wrong_half\": " << g.confident_wrong_half
-      << ", \"confident_frames\": " << g.confident_frames
-      << ", \"mean_elapsed_us\": " << jnum(g.mean_elapsed_us)
-      << ", \"sd_elapsed_us\": " << jnum(g.sd_elapsed_us)
-      << ", \"p95_elapsed_us\": " << jnum(g.p95_elapsed_us) << ", \"bias_deg\": " << jnum(g.bias_deg)
-      << ", \"bias_frames\": " << g.bias_frames << "}";
+Json figuresJson(const HeadingFigures& g) {
+  return Json{{"frames", g.frames},
+              {"local_max_pct", g.local_pct},
+              {"global_max_pct", g.global_pct},
+              {"ratio_pct", g.ratio_pct},
+              {"median_error_deg", g.median_error_deg},
+              {"within_10deg_pct", g.within10_pct},
+              {"mean_mass_within_5deg", g.mean_mass_near_truth},
+              {"mean_nll_per_deg", g.mean_nll},
+              {"confident_half_accuracy_pct", g.confident_half_pct},
+              {"correct_half_pct", g.correct_half_pct},
+              {"mean_mass_correct_half", g.mean_mass_correct_half},
+              {"confident_wrong_half", g.confident_wrong_half},
+              {"confident_frames", g.confident_frames},
+              {"mean_elapsed_us", g.mean_elapsed_us},
+              {"sd_elapsed_us", g.sd_elapsed_us},
+              {"p95_elapsed_us", g.p95_elapsed_us},
+              {"bias_deg", g.bias_deg},
+              {"bias_frames", g.bias_frames}};
 }
 
 }  // namespace
@@ -121,37 +125,42 @@ void printHeadingTable(std::ostream& out, const std::vector<HeadingScores>& scor
 
 void writeHeadingJson(std::ostream& out, const std::vector<HeadingScores>& scores,
                       const std::string& dataset) {
-  out << "{\"dataset\": " << jstr(dataset) << ", \"hit_tolerance_deg\": " << jnum(kHitToleranceDeg)
-      << ", \"near_far_radius_m\": " << jnum(kNearFarRadiusM) << ", \"methods\": [";
-  for (std::size_t i = 0; i < scores.size(); ++i) {
-    const auto& s = scores[i];
-    out << (i ? ",\n  " : "\n  ") << "{\"method\": " << jstr(s.method) << ", \"bins\": " << s.bins
-        << ", \"frames_with_truth\": " << s.frames_with_truth << ", \"frames_scored\": " << s.frames_scored
-        << ", \"frames_missing\": " << s.frames_missing << ", \"results_unmatched\": " << s.results_unmatched
-        << ", \"results_no_truth\": " << s.results_no_truth << ",\n   \"all\": ";
-    figuresJson(out, s.all);
-    out << ",\n   \"near\": ";
-    figuresJson(out, s.near);
-    out << ",\n   \"far\": ";
-    figuresJson(out, s.far);
+  Json methods = Json::array();
+  for (const auto& s : scores) {
     const UnscoredFigures& u = s.without_truth;
-    out << ",\n   \"without_truth\": {\"frames\": " << u.frames
-        << ", \"median_confidence\": " << jnum(u.median_confidence)
-        << ", \"median_mass_within_5deg_of_peak\": " << jnum(u.median_mass_near_peak)
-        << ", \"clear_peak_pct\": " << jnum(u.clear_peak_pct) << ", \"flat_pct\": " << jnum(u.flat_pct)
-        << ", \"mean_elapsed_us\": " << jnum(u.mean_elapsed_us)
-        << ", \"p95_elapsed_us\": " << jnum(u.p95_elapsed_us) << "}";
-    out << ",\n   \"calibration_error\": " << jnum(s.calibration_error) << ", \"calibration\": [";
-    for (std::size_t b = 0; b < s.calibration.size(); ++b) {
-      const auto& c = s.calibration[b];
-      out << (b ? ", " : "") << "{\"lo\": " << jnum(c.lo) << ", \"hi\": " << jnum(c.hi)
-          << ", \"frames\": " << c.frames
-          << ", \"mean_predicted\": " << jnum(c.frames ? c.mean_predicted : detail::kNaN)
-          << ", \"hit_rate\": " << jnum(c.frames ? c.hit_rate : detail::kNaN) << "}";
-    }
-    out << "]}";
+    Json calibration = Json::array();
+    for (const auto& c : s.calibration)
+      calibration.push_back(Json{{"lo", c.lo},
+                                 {"hi", c.hi},
+                                 {"frames", c.frames},
+                                 {"mean_predicted", c.frames ? c.mean_predicted : detail::kNaN},
+                                 {"hit_rate", c.frames ? c.hit_rate : detail::kNaN}});
+    methods.push_back(
+        Json{{"method", s.method},
+             {"bins", s.bins},
+             {"frames_with_truth", s.frames_with_truth},
+             {"frames_scored", s.frames_scored},
+             {"frames_missing", s.frames_missing},
+             {"results_unmatched", s.results_unmatched},
+             {"results_no_truth", s.results_no_truth},
+             {"all", figuresJson(s.all)},
+             {"near", figuresJson(s.near)},
+             {"far", figuresJson(s.far)},
+             {"without_truth", Json{{"frames", u.frames},
+                                    {"median_confidence", u.median_confidence},
+                                    {"median_mass_within_5deg_of_peak", u.median_mass_near_peak},
+                                    {"clear_peak_pct", u.clear_peak_pct},
+                                    {"flat_pct", u.flat_pct},
+                                    {"mean_elapsed_us", u.mean_elapsed_us},
+                                    {"p95_elapsed_us", u.p95_elapsed_us}}},
+             {"calibration_error", s.calibration_error},
+             {"calibration", std::move(calibration)}});
   }
-  out << "\n]}\n";
+  const Json doc{{"dataset", dataset},
+                 {"hit_tolerance_deg", kHitToleranceDeg},
+                 {"near_far_radius_m", kNearFarRadiusM},
+                 {"methods", std::move(methods)}};
+  out << doc.dump(1) << "\n";  // (NaN and infinity are written as null: an undefined figure)
 }
 
 }  // namespace natlm::eval

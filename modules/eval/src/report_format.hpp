@@ -1,10 +1,9 @@
 #pragma once
-// Formatting helpers shared by the table printers and JSON writers (private header).
+// Formatting helpers shared by the table printers (private header).
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "natlm/dataset/results_writer.hpp"
 
 namespace natlm::eval::detail {
 
@@ -23,14 +22,5 @@ inline std::string pad(const std::string& s, int width) {
   return width < 0 ? s + std::string(w - s.size(), ' ') : std::string(w - s.size(), ' ') + s;
 }
 
-/// A JSON number (round-trip precision), null for NaN/inf.
-inline std::string jnum(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
-
-inline std::string jstr(const std::string& s) { return "\"" + dataset::jsonEscape(s) + "\""; }
 
 }  // namespace natlm::eval::detail
