@@ -23,3 +23,9 @@ if(TARGET natlm AND TARGET natlm_sim)
                    ${CMAKE_BINARY_DIR}/test-tmp/ring-picture)
   set_tests_properties(cli.ring_picture PROPERTIES LABELS "heading;integration" TIMEOUT 120)
 endif()
+# The full search against the likelihoods recorded in data/full_search_golden.txt (bit for bit).
+if(TARGET natlm_sim)
+  natlm_add_test(NAME test_heading_full_search SOURCES test_full_search.cpp
+                 DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset natlm::sim)
+  target_include_directories(test_heading_full_search PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
