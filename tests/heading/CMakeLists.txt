@@ -23,3 +23,15 @@ if(TARGET natlm AND TARGET natlm_sim)
                    ${CMAKE_BINARY_DIR}/test-tmp/ring-picture)
   set_tests_properties(cli.ring_picture PROPERTIES LABELS "heading;integration" TIMEOUT 120)
 endif()
+# The full search against the estimator before the coarse-to-fine search (reference/: that code in its
+# own namespace, compiled as the library compiles it).
+if(TARGET natlm_sim)
+  natlm_add_test(NAME test_heading_full_search
+                 SOURCES test_full_search.cpp reference/horizon_matcher.cpp reference/horizon_matcher_correlate.cpp
+                         reference/horizon_matcher_horizon.cpp reference/horizon_matcher_sampling.cpp
+                 DEPS natlm::heading natlm::horizon natlm::ring natlm::dataset natlm::sim)
+  target_include_directories(test_heading_full_search PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  set_source_files_properties(reference/horizon_matcher.cpp reference/horizon_matcher_correlate.cpp
+                              reference/horizon_matcher_horizon.cpp reference/horizon_matcher_sampling.cpp
+                              PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+endif()

@@ -57,6 +57,14 @@ PositionMatcher::Params loadDefaultParams(const Config* params) {
                           "numbers each (or [])");
     p.marginalise = c.boolean("marginalise");
     p.prescreen_keep = c.integer("prescreen_keep", 0, 10000);
+    // (optional: a config without them searches coarse to fine with these values)
+    p.coarse_peaks = c.integerOr("coarse_peaks", p.coarse_peaks, 0, 8);
+    p.coarse_step_deg = c.numberOr("coarse_step_deg", p.coarse_step_deg, 0.1, 10.0);
+    p.coarse_scales = c.integerOr("coarse_scales", p.coarse_scales, 1, 32);
+    p.coarse_separation_deg = c.numberOr("coarse_separation_deg", p.coarse_separation_deg, 0.0, 180.0);
+    p.fine_reach_bins = c.integerOr("fine_reach_bins", p.fine_reach_bins, 0, 900);
+    if (p.coarse_peaks > 0 && p.prescreen_keep > 0)
+      throw ConfigError(c.origin() + ": key 'default.prescreen_keep' needs 'default.coarse_peaks: 0'");
     p.uniform_floor = c.number("uniform_floor", 0.0, 1.0);
     p.gap_quantile = c.number("gap_quantile", 0.0, 1.0);
     p.gap_reach_deg = c.number("gap_reach_deg", 1.0, 90.0);

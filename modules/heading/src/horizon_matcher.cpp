@@ -73,6 +73,15 @@ HorizonMatcher::HorizonMatcher(const Params& p) : p_(p) {
       !(p_.horizon_track_confidence >= 0.0 && p_.horizon_track_confidence <= 1.0) || !(p_.row_focal_px > 0.0))
     throw std::invalid_argument(
         "horizon_track_rate and horizon_track_confidence must be in [0, 1], row_focal_px > 0");
+  if (p_.coarse_peaks < 0 || p_.coarse_peaks > 8 || p_.coarse_scales < 1 || p_.coarse_scales > 32 ||
+      !(p_.coarse_step_deg >= 360.0 / p_.work_bins && p_.coarse_step_deg <= 10.0) || p_.fine_reach_bins < 0 ||
+      p_.fine_reach_bins > p_.work_bins / 4 ||
+      !(p_.coarse_separation_deg >= 0.0 && p_.coarse_separation_deg <= 180.0))
+    throw std::invalid_argument(
+        "coarse_peaks must be in [0, 8], coarse_scales in [1, 32], coarse_step_deg in [360 / work_bins, 10], "
+        "fine_reach_bins in [0, work_bins / 4], coarse_separation_deg in [0, 180]");
+  if (p_.coarse_peaks > 0 && p_.prescreen_keep > 0)
+    throw std::invalid_argument("prescreen_keep needs coarse_peaks: 0 (the full search)");
   for (const auto* c : {&p_.calibration_temperature, &p_.calibration_floor})
     if (!c->empty() &&
         (c->size() != 4 || !std::all_of(c->begin(), c->end(), [](double x) { return std::isfinite(x); })))
@@ -154,15 +163,6 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     g.cnt.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
     g.inv.assign(maxLen_ * p_.ring_rows_px.size(), 1.0f);
   }
-  invStd_.assign(hyps_.size() * p_.ring_rows_px.size() * kChannels, InvStd{});
-  for (auto& e : invStd_) {
-    e.inv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
-    if (p_.parts > 1) e.mi.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
-    if (p_.contrast_weight > 0.0) e.lnInv.assign(sz(roundUpToShiftBlock(n_)), 0.0f);
-  }
-  // (the contrast term compares against the row's brightness ratio, so it needs the means too)
-  means_.assign(p_.mean_weight > 0.0 || p_.contrast_weight > 0.0 ? hyps_.size() * p_.ring_rows_px.size() : 0,
-                WindowMeans{});
   zeros_.assign(sz(n_), 0.0f);
   lumaSum_.assign(sz(n_), 0.0f);
   lumaSum2_.assign(sz(n_), 0.0f);
@@ -179,8 +179,6 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
     penalty_.contrast_il2 = static_cast<float>(1.0 / (lc * lc));
     penalty_.contrast_cap = static_cast<float>(p_.contrast_cap);
   }
-  for (auto& m : means_)
-    for (auto* v : {&m.lnY, &m.u, &m.v}) v->assign(sz(n_), 0.0f);
   scoreF_.assign(sz(roundUpToShiftBlock(n_)), 0.0f);  // the kernel writes whole blocks
   slackBins_ = std::min(n_ / 4, static_cast<int>(std::lround(p_.part_slack_deg / step_)));
   partPad_ = sz((slackBins_ + 7) / 8 * 8);  // each part's row has room for its circular wrap both sides
@@ -191,6 +189,8 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   for (std::size_t k = 0; k < p_.ring_rows_px.size(); ++k)
     if (std::fabs(p_.ring_rows_px[k]) < std::fabs(p_.ring_rows_px[centreRow_])) centreRow_ = k;
   if (shared_ == nullptr) integral_.reserve(4 * 64 * kMaxCols);
+  prepareTables();
+  prepareWarps();
   boxes_.assign(hyps_.size() / p_.offsets_px.size(), {});
   boxRows_.assign(boxes_.size(), {0, -1});
   for (auto& b : boxes_) b.reserve(4 * maxLen_ * 65);  // a band of up to 64 rows
@@ -235,6 +235,7 @@ void HorizonMatcher::prepare(const ring::Ring& ring) {
   midOffset_ = 0;
   for (std::size_t i = 1; i < p_.offsets_px.size(); ++i)
     if (std::fabs(p_.offsets_px[i]) < std::fabs(p_.offsets_px[midOffset_])) midOffset_ = i;
+  prepareCoarse(ring);
 }
 
 void HorizonMatcher::setRowFocalPx(double focal_px) {
@@ -246,6 +247,8 @@ void HorizonMatcher::useBandOf(const HorizonMatcher* other) { shared_ = other; }
 
 double HorizonMatcher::screen(const HorizonScan& scan) {
   if (scan.cols < 2 || scan.rows < 1) return -1e30;  // (no band: see score())
+  std::fill(groupOn_.begin(), groupOn_.end(), 1);
+  if (coarse_ != nullptr && shared_ == nullptr) integrate(scan);  // (buildColumnBoxes reads it then)
   buildColumnBoxes(scan);  // sums the band's rows too, unless another matcher's band is read
   double best = -1e30;
   for (const auto& h : hyps_) {
@@ -259,6 +262,17 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
   // A band without two columns (the horizon outside the image) has no geometry to build: it says
   // nothing.
   if (scan.cols < 2 || scan.rows < 1) return false;
+  // Coarse to fine: the coarse pass first, on the band's rows summed once for both passes; its peaks
+  // choose the magnifications the full model is evaluated for (groupOn_).
+  if (coarse_ != nullptr) {
+    if (shared_ == nullptr) integrate(scan);
+    if (coarse_->coarsePass(scan, midOffset_))
+      selectFine();
+    else {  // (nothing correlated on the coarse pass: the full search decides)
+      std::fill(groupOn_.begin(), groupOn_.end(), 1);
+      std::fill(inWindow_.begin(), inWindow_.end(), 1);
+    }
+  }
   // The band's rows are summed on the way, or read from the owner of the band, who has
   // integrated this scan.
   buildColumnBoxes(scan);
@@ -309,7 +323,7 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
     const std::size_t mid = midOffset_;  // (the offset nearest 0, or the tracked horizon)
     std::size_t lo = mid > 0 ? mid - 1 : 0, hi = std::min(mid + 1, nOff - 1);
     for (const auto& h : hyps_)
-      if (h.index % nOff >= lo && h.index % nOff <= hi) merge(h);
+      if (h.index % nOff >= lo && h.index % nOff <= hi && groupOn_[h.index / nOff]) merge(h);
     const std::size_t groups = hyps_.size() / nOff;
     for (;;) {
       // (Only when the edge is strictly better than its inner neighbour: a view without vertical
@@ -323,11 +337,13 @@ bool HorizonMatcher::score(const HorizonScan& scan) {
       else
         break;
       for (std::size_t g = wg > 0 ? wg - 1 : 0; g <= std::min(wg + 1, groups - 1); ++g)
-        merge(hyps_[g * nOff + next]);
+        if (groupOn_[g]) merge(hyps_[g * nOff + next]);
     }
   } else {
-    for (const auto& h : chosen) merge(h);
+    for (const auto& h : chosen)
+      if (groupOn_[h.index / nOff]) merge(h);
   }
+  if (coarse_ != nullptr && any) fillFromCoarse();
   const auto [lo, hi] = std::minmax_element(best_.begin(), best_.end());  // once per frame
   const bool informative = any && *hi > *lo;
   horizonPx_ = 0.0;

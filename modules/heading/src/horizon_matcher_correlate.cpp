@@ -19,23 +19,6 @@ constexpr int kY = 0, kU = 1, kV = 2, kG = 3;
 constexpr float kChromaFloorY = 16.0f;  // the brightness below which chroma is not scaled up further
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
-// inv[c] = 1 / sqrt(max(var, min_var)) of the ring window [c, c + span) for c < n, from the prefix
-// sums s1 (of r) and s2 (of r^2), and, when mi is not null, mi[c] = inv[c] * (window mean - zero)
-// (the parts' mean term). Real frames recompute them whenever a hypothesis's visible span changes,
-// so they have an AVX2 clone (four doubles per instruction; the same operations, so the same values).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void windowInverseStds(const double* s1, const double* s2, int span, int n, double min_var, float* inv, float* mi,
-                       double zero) {
-  for (int c = 0; c < n; ++c) {
-    const double m = (s1[c + span] - s1[c]) / span;
-    const double rv = std::max((s2[c + span] - s2[c]) / span - m * m, min_var);
-    inv[c] = static_cast<float>(1.0 / std::sqrt(rv));
-    if (mi != nullptr) mi[c] = inv[c] * static_cast<float>(m - zero);
-  }
-}
-
 // q[0] + ... + q[n - 1], eight at a time with SSE2.
 std::int32_t sumOf(const std::int16_t* q, int n) {
   int i = 0;
@@ -97,45 +80,6 @@ void addBrightnessPenalty(const float* s1, const float* s2, int n, float rows, f
   }
 }
 
-// The means of the ring windows [c, c + span) for c < n from the prefix sums sy, su, sv: ln Y (Y at
-// least 1) and the chroma relative to the brightness, 128 (U - 128) / Y and 128 (V - 128) / Y (Y at
-// least kChromaFloorY), which an exposure change leaves alone. Real frames recompute them whenever a
-// hypothesis's visible span changes.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void windowMeans(const double* sy, const double* su, const double* sv, int span, int n, float* lnY, float* u,
-                 float* v) {
-  const double inv = 1.0 / span;
-  for (int c = 0; c < n; ++c) {
-    const float y = static_cast<float>((sy[c + span] - sy[c]) * inv);
-    const float k = 128.0f / std::max(y, kChromaFloorY);
-    lnY[c] = fastLn(std::max(y, 1.0f));
-    u[c] = (static_cast<float>((su[c + span] - su[c]) * inv) - 128.0f) * k;
-    v[c] = (static_cast<float>((sv[c + span] - sv[c]) * inv) - 128.0f) * k;
-  }
-}
-
-// The cache of one (hypothesis, template row[, channel]) slot of `caches` (perHyp slots per
-// hypothesis) or, when the hypotheses that differ only in their offset see the same ring windows, the
-// first of those siblings that holds them: one copy of the data in memory and one computation. The
-// caller computes into the slot returned when it does not hold them (then it is the slot's own).
-template <class Cache, class Holds>
-Cache& sharedCache(std::vector<Cache>& caches, std::size_t slot, std::size_t perHyp, std::size_t offsets,
-                   Holds holds) {
-  for (std::size_t b = (slot / perHyp) % offsets; b >= 1; --b)
-    if (holds(caches[slot - b * perHyp])) return caches[slot - b * perHyp];
-  return caches[slot];
-}
-
-// out[c] = ln(inv[c]) for c < n.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void lnOf(const float* inv, int n, float* out) {
-  for (int c = 0; c < n; ++c) out[c] = fastLn(inv[c]);
-}
-
 }  // namespace
 
 void HorizonMatcher::correlatePart(const Channel& ring, const std::vector<float>& l, int b0, int b1,
@@ -169,7 +113,6 @@ void HorizonMatcher::correlateColours(std::size_t k) {
   const float sw = lineSw_;
   const auto& m1 = lineM1_;
   const auto& m2 = lineM2_;
-  const std::size_t slot = cacheIndex_ / kChannels;  // (hypothesis, template row)
   // The three channels' statistics first: their chains of divisions and square roots overlap
   // instead of each waiting behind the previous channel's correlation.
   Moments mo[kColours];
@@ -177,15 +120,15 @@ void HorizonMatcher::correlateColours(std::size_t k) {
   RowStats st;
   bool any = false;
   for (int c = 0; c < kColours; ++c) {
-    const InvStd* used = nullptr;
+    WindowStats used;
     if (p_.channel_weight[sz(c)] > 0.0)
       used = correlateMoments(ring_[k * kChannels + sz(c)], line_[sz(c)], a0_, a1_, p_.channel_weight[sz(c)],
                               p_.min_contrast, mo[c]);
-    any |= used != nullptr;
-    terms_ += used != nullptr ? 1 : 0;
+    any |= used.inv != nullptr;
+    terms_ += used.inv != nullptr ? 1 : 0;
     st.mean[c] = 128.0f + m1[sz(c)] / sw;
     // A channel that did not correlate (flat) has no contrast to compare: zeros, no penalty.
-    if (used != nullptr && !used->lnInv.empty()) st.lnInv[c] = used->lnInv.data();
+    if (used.inv != nullptr) st.lnInv[c] = used.lnInv;
   }
   // The four logarithms the row's terms need (each channel's variance, the brightness), side by side
   // so that the compiler takes them in one vector.
@@ -196,21 +139,12 @@ void HorizonMatcher::correlateColours(std::size_t k) {
   for (int c = 0; c < kColours; ++c) st.lnStd[c] = st.lnInv[c] != nullptr ? 0.5f * out[c] : 0.0f;
   st.lnY = out[3];
   // (a line without contrast says nothing, its mean colour neither)
-  if (any && !means_.empty()) rowPenalty(k, slot, st);  // (means_ is sized when either term is on)
+  if (any && (penalty_.mean_w > 0.0f || penalty_.contrast_w > 0.0f)) rowPenalty(k, st);
 }
 
-void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats& st) {
-  // The ring windows' means are the same for every frame while the visible span does not change:
-  // kept per (hypothesis, template row), like the windows' 1 / std; brightness as its logarithm.
-  const int span = a1_ - a0_ + 1, first = pad_ + jmin_ + a0_;
-  auto holds = [&](const WindowMeans& m) { return m.first == first && m.span == span; };
-  WindowMeans& m = sharedCache(means_, slot, p_.ring_rows_px.size(), p_.offsets_px.size(), holds);
-  if (!holds(m)) {
-    windowMeans(ring_[k * kChannels + kY].sum.data() + first, ring_[k * kChannels + kU].sum.data() + first,
-                ring_[k * kChannels + kV].sum.data() + first, span, n_, m.lnY.data(), m.u.data(), m.v.data());
-    m.first = first;
-    m.span = span;
-  }
+void HorizonMatcher::rowPenalty(std::size_t k, const RowStats& st) {
+  // The ring windows' means (brightness as its logarithm), tabulated per span like their 1 / std.
+  const WindowMeans m = windowMeansOf(k, pad_ + jmin_ + a0_, a1_ - a0_ + 1);
   PenaltyTerms t = penalty_;
   const float rel = 128.0f / std::max(st.mean[0], kChromaFloorY);
   t.lnY = st.lnY;
@@ -220,42 +154,26 @@ void HorizonMatcher::rowPenalty(std::size_t k, std::size_t slot, const RowStats&
     t.lnStd[c] = st.lnStd[c];
     t.active[c] = st.lnInv[sz(c)] != nullptr ? 1.0f : 0.0f;  // (an inactive channel reads zeros)
   }
-  addRowPenalty(t, m.lnY.data(), m.u.data(), m.v.data(), st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
+  addRowPenalty(t, m.lnY, m.u, m.v, st.lnInv[0] ? st.lnInv[0] : zeros_.data(),
                 st.lnInv[1] ? st.lnInv[1] : zeros_.data(), st.lnInv[2] ? st.lnInv[2] : zeros_.data(), n_,
                 scoreF_.data(), lumaSum_.data(), lumaSum2_.data());
   ++lumaRows_;
 }
 
-const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ring,
-                                                               const std::vector<float>& l, int b0, int b1,
-                                                               double weight, double minStd,
-                                                               const Moments& mo) {
+HorizonMatcher::WindowStats HorizonMatcher::correlateMoments(const Channel& ring, const std::vector<float>& l,
+                                                             int b0, int b1, double weight, double minStd,
+                                                             const Moments& mo) {
   // Zero-mean normalised correlation of the weighted line part with every ring window:
   // zncc[c] = sum_j a_j (l_j - mean_l) r_{c+j} / (|l - mean_l|_a * sqrt(sum a * var_r(c))).
-  if (!mo.informative) return nullptr;  // (no weight, or a flat channel: it says nothing)
+  if (!mo.informative) return {};  // (no weight, or a flat channel: it says nothing)
   const double var = mo.var, k = mo.k;
   const float muF = static_cast<float>(mo.mu);
   if (!p_.fixed_point)  // (the fixed-point path weights and centres the line as it packs it)
     for (int j = b0; j <= b1; ++j) lz_[sz(j)] = lineW_[sz(j)] * (l[sz(j)] - muF);
   const int span = b1 - b0 + 1;
   const int first = pad_ + jmin_ + b0;  // ring index of line sample b0 at shift 0
-  // 1 / std of every ring window: the same for every frame while the visible span does not change,
-  // so it is cached per (hypothesis, template row, channel) and recomputed only when it does.
-  const std::size_t slot = cacheIndex_++;
-  auto holds = [&](const InvStd& c) { return c.first == first && c.span == span && c.ring == &ring; };
-  // (on real frames, where the samples move with every pitch, sharing is a third of the work; and
-  // the caches read per frame take a third of the memory)
-  InvStd& cache = sharedCache(invStd_, slot, p_.ring_rows_px.size() * kChannels, p_.offsets_px.size(), holds);
-  if (!holds(cache)) {
-    // (mi: the window means in the units of the kernel's ring, r - 128 in fixed point, r in float)
-    windowInverseStds(ring.sum.data() + first, ring.sum2.data() + first, span, n_, minStd * minStd,
-                      cache.inv.data(), cache.mi.empty() ? nullptr : cache.mi.data(),
-                      p_.fixed_point ? 128.0 : 0.0);
-    if (!cache.lnInv.empty()) lnOf(cache.inv.data(), n_, cache.lnInv.data());
-    cache.first = first;
-    cache.span = span;
-    cache.ring = &ring;
-  }
+  // 1 / std of every ring window, tabulated per span (the same for every frame).
+  const WindowStats cache = windowStats(sz(static_cast<int>(&ring - ring_.data())), first, span, minStd);
   const float kw = static_cast<float>(weight * k), fl = static_cast<float>(-weight);  // (zncc >= -1)
   float kq = 0.0f;
   if (p_.fixed_point) {  // the sums come out in units of s * kRingOne
@@ -266,12 +184,12 @@ const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ri
   }
   if (partScore_.empty() || span < 5 * p_.parts) {  // one rigid template
     if (p_.fixed_point)
-      correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_,
-                                  cache.inv.data(), kq, fl, scoreF_.data());
+      correlateFixedAndAccumulate(isa_, lzFixed_.data(), span, ring.pairs.data() + first, n_, cache.inv, kq,
+                                  fl, scoreF_.data());
     else
-      correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv.data(), kw, fl,
+      correlateAndAccumulate(isa_, lz_.data() + b0, span, ring.r.data() + first, n_, cache.inv, kw, fl,
                              scoreF_.data());
-    return &cache;
+    return cache;
   }
   // Parts: part q's share of the correlation, lz over its samples against the ring window centred on
   // the whole window's mean (the whole line's lz sums to 0, so the parts' shares add up to the rigid
@@ -292,16 +210,16 @@ const HorizonMatcher::InvStd* HorizonMatcher::correlateMoments(const Channel& ri
         others += sum;
       }
       correlateFixedAndAccumulateLess(isa_, lzFixed_.data() + o0, o1 - o0, ring.pairs.data() + first + o0, n_,
-                                      cache.inv.data(), kq, cache.mi.data(),
+                                      cache.inv, kq, cache.mi,
                                       kq * static_cast<float>(sum) * static_cast<float>(kRingOne), out);
     } else {
       float sum = 0.0f;
       for (int j = b0 + o0; j < b0 + o1; ++j) sum += lz_[sz(j)];
       correlateAndAccumulateLess(isa_, lz_.data() + b0 + o0, o1 - o0, ring.r.data() + first + o0, n_,
-                                 cache.inv.data(), kw, cache.mi.data(), kw * sum, out);
+                                 cache.inv, kw, cache.mi, kw * sum, out);
     }
   }
-  return &cache;
+  return cache;
 }
 
 void HorizonMatcher::combineParts() {
@@ -342,7 +260,6 @@ void HorizonMatcher::scoreHypothesis(const HorizonScan& scan, const Hypothesis& 
   terms_ = 0;
   usableW_ = fullW_ = 0.0;
   for (std::size_t k = rowBegin; k < rowEnd; ++k) {
-    cacheIndex_ = (h.index * p_.ring_rows_px.size() + k) * kChannels;
     const bool seen = sampleLine(scan, h, k);
     fullW_ += geom_[h.index].wfull;  // (sampleLine made the geometry current)
     if (!seen) continue;

@@ -72,6 +72,10 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
   auto lineOf = [](const Geometry& g) { return 4 * sz(g.jmax - g.jmin + 1); };
   int first = scan.rows, last = -1;
   for (std::size_t gi = 0; gi < groups; ++gi) {
+    if (!groupOn_[gi]) {  // (not evaluated this frame: coarse to fine)
+      boxRows_[gi] = {0, -1};
+      continue;
+    }
     Geometry& g = geom_[gi * offsets];
     if (!geometryCurrent(scan, g)) buildGeometry(scan, hyps_[gi * offsets], g);
     const std::size_t line = lineOf(g);
@@ -84,14 +88,16 @@ void HorizonMatcher::buildColumnBoxes(const HorizonScan& scan) {
     const auto row0 = boxes_[gi].begin() + static_cast<std::ptrdiff_t>(sz(top) * line);
     std::fill(row0, row0 + static_cast<std::ptrdiff_t>(line), 0);
   }
-  if (shared_ == nullptr) {
+  // (the band's owner: another matcher, or this one when its coarse pass read the band too)
+  const HorizonMatcher* owner = shared_ != nullptr ? shared_ : coarse_ != nullptr ? this : nullptr;
+  if (owner == nullptr) {
     rowSums_.resize(4 * sz(scan.cols + 1));
     colSum_.resize(4 * sz(scan.cols + 4));
   }
   for (int r = first; r <= last; ++r) {
     const std::int32_t* pr;
-    if (shared_ != nullptr) {
-      pr = shared_->integral_.data() + 4 * sz(r) * shared_->stride_;
+    if (owner != nullptr) {
+      pr = owner->integral_.data() + 4 * sz(r) * owner->stride_;
     } else {
       sumRow(scan, r, rowSums_.data());
       pr = rowSums_.data();
@@ -174,24 +180,12 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
   // across the view.
   // Each sample covers the columns whose bearing falls in its footprint [beta(d - step/2),
   // beta(d + step/2)] (anti-aliasing).
+  // (beta at the samples' edges, their weights and vscale are tabulated per geometry: prepareWarps)
   const std::vector<float>& bearing = scan.bearing_deg;
   const int cols = static_cast<int>(bearing.size());
-  const bool circle = !p_.obliques_deg.empty();
-  const double L = 1.0 / h.scale, gam = (h.oblique_deg) * kRadPerDeg;
-  const double vx = std::cos(gam), vy = std::sin(gam), px = 1.0 - L * vx, py = -L * vy;
-  auto beta = [&](double d) {
-    if (circle) {
-      const double t = (d)*kRadPerDeg, qx = std::cos(t) - px, qy = std::sin(t) - py;
-      return kDegPerRad * std::atan2(vx * qy - vy * qx, vx * qx + vy * qy);
-    }
-    const double b = h.scale * d;
-    return b * (1.0 + h.skew * std::clamp(b / 30.0, -1.5, 1.5));
-  };
-  auto vscale = [&](double d) {
-    if (!circle) return h.scale;
-    const double t = (d)*kRadPerDeg;
-    return 1.0 / std::hypot(std::cos(t) - px, std::sin(t) - py);
-  };
+  const WarpTable& wt = warps_[h.index / p_.offsets_px.size()];
+  const int reach = geoReach_;
+  auto edge = [&](int m) { return wt.edge[sz(m + reach)]; };  // beta((m - 0.5) step)
   g.front = bearing.front();
   g.back = bearing.back();
   g.cols = cols;
@@ -201,25 +195,22 @@ void HorizonMatcher::buildGeometry(const HorizonScan& scan, const Hypothesis& h,
   const double left = std::min(p_.view_half_deg, static_cast<double>(g.front));
   const double right = std::max(-p_.view_half_deg, static_cast<double>(g.back));
   // Circle warp: beyond +-90 deg of the centre-heading the mapping is no longer needed (or monotonic
-  // for a robot near the circle); the view never spans that much of the ring.
-  const int reach = circle ? std::min(n_ / 4, static_cast<int>(90.0 / step_)) : n_ / 4;
+  // for a robot near the circle); the view never spans that much of the ring (geoReach_).
   g.jmax = 0;
-  while (g.jmax < reach && beta((g.jmax + 1.5) * step_) <= left) ++g.jmax;
+  while (g.jmax < reach && edge(g.jmax + 2) <= left) ++g.jmax;
   g.jmin = 0;
-  while (g.jmin > -reach && beta((g.jmin - 1.5) * step_) >= right) --g.jmin;
-  const double s2 = 2.0 * p_.centre_sigma_deg * p_.centre_sigma_deg;
+  while (g.jmin > -reach && edge(g.jmin - 1) >= right) --g.jmin;
   int col = cols - 1;  // bearings decrease with the column index: walk from the right
   for (int j = g.jmin; j <= g.jmax; ++j) {
     const auto sj = sz(j - g.jmin);
-    const double lo = beta((j - 0.5) * step_), hi = beta((j + 0.5) * step_);
+    const double lo = edge(j), hi = edge(j + 1);
     while (col > 0 && bearing[sz(col)] < lo) --col;
     int k0 = col;
     while (k0 > 0 && bearing[sz(k0 - 1)] <= hi) --k0;
     g.k0[sj] = k0;
     g.k1[sj] = std::max(k0, col);
-    const double b = 0.5 * (lo + hi);
-    g.w[sj] = static_cast<float>(std::exp(-b * b / s2));
-    g.vs[sj] = static_cast<float>(vscale(j * step_));
+    g.w[sj] = wt.w[sz(j + reach)];
+    g.vs[sj] = wt.vs[sz(j + reach)];
   }
   g.wfull = 0.0;
   for (int j = 0; j <= g.jmax - g.jmin; ++j) g.wfull += g.w[sz(j)];

@@ -8,6 +8,7 @@
 // a uniform floor; a view without contrast gives a flat distribution.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,8 +69,22 @@ class HorizonMatcher final : public Estimator {
     int parts = 3;
     double part_slack_deg = 2.0;  ///< ring degrees an outer part may slide (rounded to work bins)
     int prescreen_keep = 0;       ///< hypotheses kept after a horizon-row-only pass (0: evaluate all fully)
-    bool marginalise = false;     ///< sum the hypotheses' likelihoods (true) or take the best one (false)
-    double temperature = 0.8;     ///< score units per e-fold of probability
+    /// Coarse to fine (docs/heading.md, "Coarse to fine"): a coarse pass scores every shift at
+    /// coarse_step_deg with all magnifications at the search's middle offset, one rigid template
+    /// (the template rows, colours, mean colour and contrast terms of the full model); the full model
+    /// (every offset the adaptive search reaches, the sliding parts) then runs for the coarse_scales
+    /// best magnifications of each of the coarse pass's coarse_peaks best peaks (local maxima at
+    /// least coarse_separation_deg apart). Within fine_reach_bins work bins of those peaks a heading
+    /// scores what the full model gives; elsewhere the larger of that and the coarse score fitted to
+    /// the full model's scores of the frame (least squares, a + b coarse). 0: the full model
+    /// everywhere (the full search; prescreen_keep needs it).
+    int coarse_peaks = 2;
+    double coarse_step_deg = 4.0;
+    int coarse_scales = 2;
+    double coarse_separation_deg = 15.0;
+    int fine_reach_bins = 4;
+    bool marginalise = false;  ///< sum the hypotheses' likelihoods (true) or take the best one (false)
+    double temperature = 0.8;  ///< score units per e-fold of probability
     /// The sharpness and the floor calibrated on the match's quality (quality(); docs/heading.md,
     /// "Honest likelihoods"), fitted on the project's own rendered worlds. The temperature is
     /// multiplied by exp(t0 + t1 (0.75 - q) + t2 (1 - usable) + t3 (1 - terms / max terms)), q the
@@ -208,19 +223,21 @@ class HorizonMatcher final : public Estimator {
   };
   static Moments momentsOf(float sw, float m1, float m2, double min_std);
   void correlateColours(std::size_t row);
-  struct InvStd;
-  /// The ring windows' 1 / std it used; null when the line part carries nothing (no weight, or less
-  /// contrast than min_std).
-  const InvStd* correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1,
-                                 double weight, double min_std, const Moments& m);
+  struct WindowStats {
+    const float *inv = nullptr, *mi = nullptr, *lnInv = nullptr;
+  };
+  /// The ring windows' statistics it used; inv null when the line part carries nothing (no weight,
+  /// or less contrast than min_std).
+  WindowStats correlateMoments(const Channel& ring, const std::vector<float>& line, int b0, int b1,
+                               double weight, double min_std, const Moments& m);
   struct RowStats {  // one template row's line: Y, U, V means, ln Y; ln stds of the channels correlated
     std::array<float, 3> mean{0, 0, 0}, lnStd{0, 0, 0};
     float lnY = 0;
     std::array<const float*, 3> lnInv{nullptr, nullptr, nullptr};  // the ring windows' ln (1 / std)
   };
   /// scoreF_ -= the mean colour and contrast penalties (Params::mean_weight, contrast_weight) of
-  /// template row `row` against every ring window; slot = hypothesis * rows + row.
-  void rowPenalty(std::size_t row, std::size_t slot, const RowStats& st);
+  /// template row `row` against every ring window.
+  void rowPenalty(std::size_t row, const RowStats& st);
   /// scoreF_ += the parts' scores, each outer part at its best slide (parts > 1).
   void combineParts();
 
@@ -256,24 +273,60 @@ class HorizonMatcher final : public Estimator {
   void refineHorizon();
   std::vector<float> blur_;  // scratch of the blur: bins plus the kernel's reach on both sides
   std::vector<Hypothesis> hyps_, kept_;
-  struct InvStd {
-    int first = -1, span = -1;
-    const Channel* ring = nullptr;
-    std::vector<float> inv;
-    std::vector<float> mi;     // inv * the window mean (less 128 in fixed point), for the parts (parts > 1)
-    std::vector<float> lnInv;  // ln inv, for the contrast term (contrast_weight > 0)
+  // Coarse to fine (Params::coarse_peaks; horizon_matcher_coarse.cpp)
+  std::unique_ptr<HorizonMatcher> coarse_;   // the coarse pass (its own work bins, one rigid template)
+  std::vector<float> coarseScore_;           // (in the coarse matcher) [group * n_ + shift], coarsePass
+  std::vector<std::uint8_t> groupOn_;        // [group] evaluated this frame (column boxes built)
+  std::vector<std::uint8_t> inWindow_;       // [work bin] within fine_reach_bins of a peak
+  std::vector<float> coarseAll_, coarseOn_;  // [coarse bin] the coarse scores' max over all / chosen groups
+  std::vector<int> peaks_;                   // [peak] coarse bin
+  /// (the coarse matcher) every group's score at offset index `offset`; false when none correlated.
+  bool coarsePass(const HorizonScan& scan, std::size_t offset);
+  void prepareCoarse(const ring::Ring& ring);
+  /// groupOn_ and inWindow_ from the coarse pass's peaks.
+  void selectFine();
+  /// best_ outside the windows: at least the coarse score fitted to the full model's.
+  void fillFromCoarse();
+  // The ring windows' statistics, tabulated per window span for every window start a hypothesis can
+  // use (they depend on the ring and the span only, not on the frame): a few spans at a time, filled
+  // on first use and the least recently used replaced (horizon_matcher_windows.cpp).
+  struct SpanTable {
+    int span = -1;
+    std::uint64_t used = 0;
+    std::vector<float> inv, mi, lnInv;  // [table channel * tableLen_ + start - tableBase_]
+    std::vector<float> lnY, u, v;       // [template row * tableLen_ + ...]: ln Y, chroma means
+    std::vector<std::uint8_t> done;     // [table channel], then [channels + row] for the means
   };
-  std::vector<InvStd> invStd_;
-  struct WindowMeans {  // ln Y, U, V means of the ring windows of one (hypothesis, template row)
-    int first = -1, span = -1;
-    std::vector<float> lnY, u, v;
+  std::vector<SpanTable> tables_;
+  std::vector<int> tableOfSpan_;   // [span] -> index into tables_, or -1
+  std::vector<int> tableChannel_;  // [ring channel] -> table channel, or -1 (channel weight 0)
+  int tableBase_ = 0, tableLen_ = 0, tableChannels_ = 0;
+  std::uint64_t tableClock_ = 0;
+  bool allSpans_ = false;  // tabulate every span even when reading another's band (the coarse pass)
+  void prepareTables();
+  SpanTable& tableFor(int span);
+  /// The windows [first + c, first + c + span) of ring channel `ch`: 1 / std (at least 1 / min_std),
+  /// inv * (mean - zero) (parts > 1), ln inv (contrast_weight > 0), each readable for c <
+  /// roundUpToShiftBlock(n_).
+  WindowStats windowStats(std::size_t ch, int first, int span, double min_std);
+  struct WindowMeans {
+    const float *lnY, *u, *v;
   };
-  std::vector<WindowMeans> means_;         // [hypothesis * rows + row] (mean_weight or contrast_weight > 0)
+  WindowMeans windowMeansOf(std::size_t row, int first, int span);
+  // The warps' bearings and weights, per geometry (scale, skew, oblique) at prepare: edge[m] the
+  // bearing of ring offset (m - 0.5) step, weight and vertical magnification per sample j
+  // (buildGeometry reads them; index + geoReach_ (+ 1 for edges)).
+  struct WarpTable {
+    std::vector<double> edge;
+    std::vector<float> w, vs;
+  };
+  std::vector<WarpTable> warps_;
+  int geoReach_ = 0;
+  void prepareWarps();
   PenaltyTerms penalty_;                   // the terms' constants, set at prepare()
   std::vector<float> lumaSum_, lumaSum2_;  // [work bin] the rows' brightness log-ratios summed, and squared
   int lumaRows_ = 0;                       // rows summed there (the hypothesis being scored)
   std::vector<float> zeros_;  // [work bin] the ring's ln (1 / std) for a channel without contrast
-  std::size_t cacheIndex_ = 0;
   std::vector<float> scoreF_;
   std::vector<float> partScore_;  // [part * partStride_ + work bin] while a hypothesis is scored (parts > 1)
   std::size_t partStride_ = 0, partPad_ = 0;
