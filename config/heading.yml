@@ -21,9 +21,9 @@ default:                  # the project's estimator (docs/heading.md)
   parts: 3                # the view's line cut into this many parts; all but the middle one may slide (parallax), [1, 16]
   part_slack_deg: 2.0     # how far an outer part may slide against the middle one, ring degrees (rounded to work bins), [0, 30]
   prescreen_keep: 0       # hypotheses kept after a pass on the horizon row alone (0: all; needs coarse_peaks: 0), [0, 10000]
-  coarse_peaks: 2         # coarse to fine (docs/heading.md, "Coarse to fine"): the full model only near this many peaks of a coarse pass (every magnification, the middle offset, one rigid template); 0: the full model everywhere (the full search), [0, 8]
+  coarse_peaks: 0         # >0: coarse to fine (docs/heading.md, "Coarse to fine"; measured, not yet faster enough to ship): the full model only for the best magnifications of this many peaks of a coarse pass (every magnification, the middle offset, one rigid template); 0: the full model everywhere (the full search), [0, 8]
   coarse_step_deg: 4.0    # ... the coarse pass's shift step, degrees, [360 / work_bins, 10]
-  coarse_scales: 2        # ... magnifications given the full model per peak (the coarse pass's best there), [1, 32]
+  coarse_scales: 3        # ... magnifications given the full model per peak (the coarse pass's best there), [1, 32]
   coarse_separation_deg: 15.0  # ... peaks at least this far apart, degrees, [0, 180]
   fine_reach_bins: 4      # ... work bins either side of a peak whose score is the full model's alone; elsewhere at least the coarse score fitted to the full model's, [0, work_bins / 4]
   marginalise: 0          # 1: sum the likelihoods of the hypotheses; 0: take the best hypothesis per heading

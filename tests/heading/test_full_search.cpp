@@ -122,8 +122,8 @@ TEST(HeadingFullSearch, SameLikelihoodsBitForBitAsBeforeTheCoarseSearch) {
 TEST(HeadingFullSearch, CoarseToFineFindsTheFullSearchsPeaksAndKeepsItsNll) {
   const Frames& f = frames();
   heading::HorizonMatcher::Params full, coarse;
-  full.coarse_peaks = 0;
-  ASSERT_GT(coarse.coarse_peaks, 0);  // (the shipped default searches coarse to fine)
+  ASSERT_EQ(full.coarse_peaks, 0);  // (the shipped default: the full search)
+  coarse.coarse_peaks = 2;
   heading::HorizonMatcher a(full), b(coarse);
   a.prepare(f.ring);
   b.prepare(f.ring);

@@ -411,8 +411,6 @@ TEST(HorizonMatcher, AGapInTheRingIsNotRuledOut) {
   heading::HorizonMatcher::Params fill, none;
   fill.temperature = none.temperature = 0.85;  // (the share below depends on it; this is the rule's test)
   none.gap_quantile = 0.0;                     // no rule: the gap keeps what the interpolated colours scored
-  // (the full search: coarse to fine leaves the gap 0.111 here, the scores outside its fine windows fitted)
-  fill.coarse_peaks = none.coarse_peaks = 0;
   heading::HorizonMatcher mf(fill), mn(none);
   mf.prepare(ring);
   mn.prepare(ring);

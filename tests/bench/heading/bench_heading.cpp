@@ -136,6 +136,15 @@ void BM_DefaultRigid(benchmark::State& s) {
   runEstimator(s, est, 0.0);
 }
 
+// The shipped default searched coarse to fine (coarse_peaks: 2; the shipped full search has 0).
+void BM_DefaultCoarseToFine(benchmark::State& s) {
+  const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
+  auto params = natlm::heading::loadDefaultParams(&cfg);
+  params.plain.coarse_peaks = params.warped.coarse_peaks = 2;
+  natlm::heading::PositionMatcher est(params);
+  runEstimator(s, est, 0.0);
+}
+
 // The shipped default without the mean colour and contrast terms: what those cost.
 void BM_DefaultCorrelationOnly(benchmark::State& s) {
   const auto cfg = natlm::Config::load(std::string(NATLM_SOURCE_DIR) + "/config/heading.yml");
@@ -171,6 +180,7 @@ BENCHMARK(BM_HorizonSamplerYuyv)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Binning)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossCorrelation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultCoarseToFine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRigid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultCorrelationOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultRingWithDistances)->Unit(benchmark::kMicrosecond);

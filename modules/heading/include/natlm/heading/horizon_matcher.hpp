@@ -77,10 +77,10 @@ class HorizonMatcher final : public Estimator {
     /// least coarse_separation_deg apart). Within fine_reach_bins work bins of those peaks a heading
     /// scores what the full model gives; elsewhere the larger of that and the coarse score fitted to
     /// the full model's scores of the frame (least squares, a + b coarse). 0: the full model
-    /// everywhere (the full search; prescreen_keep needs it).
-    int coarse_peaks = 2;
+    /// everywhere (the full search, shipped; prescreen_keep needs it).
+    int coarse_peaks = 0;
     double coarse_step_deg = 4.0;
-    int coarse_scales = 2;
+    int coarse_scales = 3;
     double coarse_separation_deg = 15.0;
     int fine_reach_bins = 4;
     bool marginalise = false;  ///< sum the hypotheses' likelihoods (true) or take the best one (false)
