@@ -40,6 +40,7 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
   names.emplace_back("circle warp");
   names.emplace_back("ring with distances");
   names.emplace_back("adaptive offsets");
+  names.emplace_back("coarse to fine");
   auto withDistances = ring;
   withDistances.distance_m.assign(static_cast<std::size_t>(ring.bins), 5.0f);
   for (const auto& method : names) {
@@ -49,7 +50,11 @@ TEST(NoAllocation, SamplingAndEveryMethodAfterTheFirstFrame) {
     heading::HorizonMatcher::Params adaptive;
     adaptive.offsets_px = {-10.0, -5.0, 0.0, 5.0, 10.0};
     adaptive.adaptive_offsets = true;
-    if (method == "circle warp")
+    heading::HorizonMatcher::Params coarse;
+    coarse.coarse_peaks = 2;
+    if (method == "coarse to fine")
+      est = std::make_unique<heading::HorizonMatcher>(coarse);
+    else if (method == "circle warp")
       est = std::make_unique<heading::HorizonMatcher>(circle);
     else if (method == "adaptive offsets")
       est = std::make_unique<heading::HorizonMatcher>(adaptive);
