@@ -8,6 +8,8 @@
 // likelihoods is intended; say so in the commit).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "natlm/core/angles.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/dataset/dataset.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
@@ -26,6 +29,7 @@
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
 #include "scratch.hpp"
+#include "synthetic.hpp"
 
 using namespace natlm;
 
@@ -36,6 +40,7 @@ const std::string kGolden = std::string(NATLM_SOURCE_DIR) + "/tests/heading/data
 struct Frames {
   ring::Ring ring;
   std::vector<HorizonScan> scans;
+  std::vector<double> truth_deg;
 };
 
 // A small rendered set (lab preset): its ring and every frame's scan.
@@ -44,8 +49,8 @@ Frames render(const std::filesystem::path& dir, int frames, std::uint64_t seed) 
   sim::FramesOptions opt;
   opt.seed = seed;
   opt.frames = frames;
-  sim::writeFramesDataset(sim::presetWorld("lab", cfgDir), sim::loadSimParams(sim::defaultSimParamsPath(cfgDir)),
-                          opt, dir.string());
+  sim::writeFramesDataset(sim::presetWorld("lab", cfgDir),
+                          sim::loadSimParams(sim::defaultSimParamsPath(cfgDir)), opt, dir.string());
   const auto ds = dataset::loadDataset(dir.string());
   const horizon::HorizonSampler sampler(horizon::loadSamplerParams(Config::load(cfgDir + "/horizon.yml")));
   std::vector<HorizonScan> calib(ds.ring_frames.size());
@@ -62,6 +67,7 @@ Frames render(const std::filesystem::path& dir, int frames, std::uint64_t seed) 
     const cv::Mat img = dataset::loadImage(ds, fr.image, fr.line, "frames.csv");
     f.scans.emplace_back();
     sampler.sample(horizon::frameFromMat(img, fr.horizon, ds.camera), f.scans.back());
+    f.truth_deg.push_back(*fr.centre_heading_deg);
   }
   return f;
 }
@@ -93,11 +99,12 @@ struct Fnv {
   }
 };
 
-// One line per variant and frame: "variant frame hash".
+// One line per variant and frame: "variant frame hash" (the full search: coarse_peaks 0).
 std::vector<std::string> hashes(const Frames& f) {
   std::vector<std::string> lines;
   for (int variant = 0; variant < 3; ++variant) {
     heading::HorizonMatcher::Params p;
+    p.coarse_peaks = 0;
     vary(p, variant);
     heading::HorizonMatcher m(p);
     m.prepare(f.ring);
@@ -120,16 +127,24 @@ std::vector<std::string> hashes(const Frames& f) {
 
 }  // namespace
 
+const Frames& frames() {
+  static const Frames f = [] {
+    const natlm::testsupport::ScratchDir scratch;
+    return render(scratch.path(), 24, 21);
+  }();
+  return f;
+}
+
 TEST(HeadingFullSearch, SameLikelihoodsBitForBitAsTheGoldenFile) {
-  const natlm::testsupport::ScratchDir scratch;
-  const Frames f = render(scratch.path(), 24, 21);
+  const Frames& f = frames();
   ASSERT_EQ(f.scans.size(), 24u);
   const std::vector<std::string> now = hashes(f);
   if (const char* u = std::getenv("NATLM_UPDATE_GOLDEN"); u != nullptr && std::string(u) == "1") {
     const std::string tmp = kGolden + ".tmp";
     {
       std::ofstream out(tmp);
-      out << "# variant frame fnv1a64 (tests/heading/test_full_search.cpp; NATLM_UPDATE_GOLDEN=1 rewrites it)\n";
+      out << "# variant frame fnv1a64 (tests/heading/test_full_search.cpp; NATLM_UPDATE_GOLDEN=1 rewrites "
+             "it)\n";
       for (const auto& l : now) out << l << "\n";
       ASSERT_TRUE(out.good()) << tmp;
     }
@@ -142,4 +157,41 @@ TEST(HeadingFullSearch, SameLikelihoodsBitForBitAsTheGoldenFile) {
     if (!l.empty() && l[0] != '#') golden.push_back(l);
   ASSERT_EQ(golden.size(), now.size()) << kGolden;
   for (std::size_t i = 0; i < now.size(); ++i) EXPECT_EQ(now[i], golden[i]) << "(variant frame hash)";
+}
+
+TEST(HeadingFullSearch, CoarseToFineFindsTheFullSearchsPeaksAndKeepsItsNll) {
+  const Frames& f = frames();
+  heading::HorizonMatcher::Params full, coarse;
+  ASSERT_EQ(full.coarse_peaks, 0);  // (the shipped default: the full search)
+  coarse.coarse_peaks = 2;
+  heading::HorizonMatcher a(full), b(coarse);
+  a.prepare(f.ring);
+  b.prepare(f.ring);
+  HeadingLikelihood ha, hb;
+  int same = 0, differ = 0;
+  double nllFull = 0.0, nllCoarse = 0.0;
+  std::vector<double> change;  // per frame: the NLL at the truth, coarse to fine less full
+  for (std::size_t i = 0; i < f.scans.size(); ++i) {
+    ha.p.assign(360, 0.0f);
+    hb.p.assign(360, 0.0f);
+    a.estimate(f.scans[i], ha);
+    b.estimate(f.scans[i], hb);
+    same += angularDistance(test::argmax(ha.p), test::argmax(hb.p)) <= 2.0;
+    for (std::size_t k = 0; k < 360; ++k) differ += ha.p[k] != hb.p[k];
+    const auto t = static_cast<std::size_t>(std::lround(f.truth_deg[i])) % 360;
+    const double la = -std::log(std::max(1e-12, static_cast<double>(ha.p[t]))),
+                 lb = -std::log(std::max(1e-12, static_cast<double>(hb.p[t])));
+    nllFull += la;
+    nllCoarse += lb;
+    change.push_back(std::fabs(lb - la));
+  }
+  const double n = static_cast<double>(f.scans.size());
+  EXPECT_GE(same, 22) << "the coarse-to-fine peak is the full search's on " << same << " of " << n;
+  // Measured when written: 2.75 -> 3.05 per degree, the mean moved by one frame whose truth lies where
+  // the fine pass did not look (docs/heading.md, "Cost"); most frames change by hundredths.
+  EXPECT_LE(nllCoarse / n, nllFull / n + 0.4) << "full " << nllFull / n;
+  std::nth_element(change.begin(), change.begin() + static_cast<std::ptrdiff_t>(change.size() / 2),
+                   change.end());
+  EXPECT_LE(change[change.size() / 2], 0.15) << "median change of the NLL per frame";  // (0.07 when written)
+  EXPECT_GT(differ, 0);  // (it is another search, not the full one again)
 }
