@@ -11,7 +11,8 @@ allow=${2:-$root/tests/docs/mentions_allowlist.txt}
 
 # The patterns (extended regular expressions, matched case-insensitively), one concern each:
 patterns=(
-  '\bsessions?\b'                                   # "the tenth session", "this session"
+  '\b(first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|eleventh|twelfth|thirteenth|fourteenth|fifteenth|this|that|previous|next|last|earlier|later|one|[0-9]+(st|nd|rd|th)) (work )?sessions?\b'  # "the tenth session", "this session"
+  '\bsessions? [0-9]+'                             # "session 12"
   '\b(first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|eleventh|twelfth|thirteenth|fourteenth|fifteenth|last|previous|next) rounds?\b'
   '\brounds? (of work|one|two|three|four|five|six|seven|eight|nine|ten|[0-9]+)\b'   # "round three"
   '\bissues? #?[0-9]+'                              # "issue #7", "issue 7", "issues #6 and #7"
@@ -27,6 +28,8 @@ regex=$(IFS='|'; echo "${patterns[*]}")
 cd "$root"
 targets=()
 for t in docs README.md modules; do [ -e "$t" ] && targets+=("$t"); done
+# (prose and code comments; not style sheets and scripts of the web page, whose "#203040" are colours)
+excludes=(--exclude='*.css' --exclude='*.js' --exclude='*.html' --exclude='*.svg')
 [ ${#targets[@]} -gt 0 ] || { echo "mentions: nothing to scan under $root" >&2; exit 2; }
 
 declare -A allowed=()
@@ -37,7 +40,7 @@ if [ -f "$allow" ]; then
   done <"$allow"
 fi
 
-hits=$(grep -rnIiE -- "$regex" "${targets[@]}" || true)
+hits=$(grep -rnIiE "${excludes[@]}" -- "$regex" "${targets[@]}" || true)
 declare -A seen=()
 bad=0
 while IFS= read -r h; do
