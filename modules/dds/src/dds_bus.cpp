@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include "dds_channel.hpp"
+#include "natlm/dds/drop_bus.hpp"
 #include "participant_guard.hpp"
 
 namespace natlm::dds {
@@ -25,6 +26,7 @@ struct DdsBus::Impl {
   DataSignal signal;
   QosMismatchLog mismatches;  // (before the channels: their listeners report into it)
   std::map<std::string, std::unique_ptr<Channel>, std::less<>> channels;
+  std::uint64_t drop_threshold_ppm = 0, drop_state = 1;  // simulated loss (options.drop_rate)
 
   ~Impl() {
     // Entities first (they reference the listeners, which live in the channels), then channels.
@@ -44,16 +46,21 @@ struct DdsBus::Impl {
     auto it = channels.find(topic);
     if (it != channels.end()) {
       if (it->second->type != type)
-        throw std::logic_error("DDS topic '" + std::string(topic) + "' carries " + it->second->type + ", not " + std::string(type));
+        throw std::logic_error("DDS topic '" + std::string(topic) + "' carries " + it->second->type +
+                               ", not " + std::string(type));
       return *it->second;
     }
     auto ch = makeChannel(std::string(topic), std::string(type), signal, mismatches);
-    if (!ch) throw std::invalid_argument("DDS topic '" + std::string(topic) + "': type " + std::string(type) + " cannot travel over DDS");
+    if (!ch)
+      throw std::invalid_argument("DDS topic '" + std::string(topic) + "': type " + std::string(type) +
+                                  " cannot travel over DDS");
     fdds::TypeSupport ts = ch->makeTypeSupport();
-    if (participant->find_type(ts.get_type_name()).empty() && ts.register_type(participant) != ReturnCode_t::RETCODE_OK)
+    if (participant->find_type(ts.get_type_name()).empty() &&
+        ts.register_type(participant) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS: registering type " + ts.get_type_name() + " failed");
     ch->topic = participant->create_topic(std::string(topic), ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    if (ch->topic == nullptr) throw std::runtime_error("DDS: creating topic '" + std::string(topic) + "' failed");
+    if (ch->topic == nullptr)
+      throw std::runtime_error("DDS: creating topic '" + std::string(topic) + "' failed");
     it = channels.emplace(std::string(topic), std::move(ch)).first;
     return *it->second;
   }
@@ -92,23 +99,30 @@ DdsBus::DdsBus(const DdsBusOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   if (options.domain_id < 0 || options.domain_id > 232)
     throw std::invalid_argument("DDS: domain id " + std::to_string(options.domain_id) + " outside 0..232");
+  if (!(options.drop_rate >= 0.0 && options.drop_rate <= 1.0))
+    throw std::invalid_argument("DDS: drop_rate " + std::to_string(options.drop_rate) + " outside 0..1");
+  impl_->drop_threshold_ppm = static_cast<std::uint64_t>(options.drop_rate * 1e6);
+  impl_->drop_state = options.drop_seed;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   for (const auto& file : options.profile_files) {
     // A missing file only logs inside Fast DDS and falls back to builtin (multicast) transports.
-    if (!std::filesystem::is_regular_file(file)) throw std::runtime_error("DDS: profile file not found: " + file);
+    if (!std::filesystem::is_regular_file(file))
+      throw std::runtime_error("DDS: profile file not found: " + file);
     if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS: profile file could not be parsed: " + file);
   }
   fdds::DomainParticipantQos probe;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, probe) != ReturnCode_t::RETCODE_OK)
-    throw std::runtime_error("DDS: participant profile '" + options.participant_profile + "' not found in " + impl_->profileList());
+  if (factory->get_participant_qos_from_profile(options.participant_profile, probe) !=
+      ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("DDS: participant profile '" + options.participant_profile + "' not found in " +
+                             impl_->profileList());
   const NetworkAllowance allow{options.allow_builtin_transports, options.allow_network_profile};
   requireLoopbackOnly(probe, options.participant_profile, allow, "participant profile");
-  impl_->participant = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(options.domain_id),
-                                                                options.participant_profile);
+  impl_->participant = factory->create_participant_with_profile(
+      static_cast<fdds::DomainId_t>(options.domain_id), options.participant_profile);
   if (impl_->participant == nullptr)
-    throw std::runtime_error("DDS: creating participant with profile '" + options.participant_profile + "' on domain " +
-                             std::to_string(options.domain_id) + " failed");
+    throw std::runtime_error("DDS: creating participant with profile '" + options.participant_profile +
+                             "' on domain " + std::to_string(options.domain_id) + " failed");
   // The participant's own QoS, as created (what it really uses, whatever the profile said).
   requireLoopbackOnly(impl_->participant->get_qos(), options.participant_profile, allow, "participant");
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
@@ -122,13 +136,18 @@ DdsBus::~DdsBus() = default;
 void DdsBus::publishErased(std::string_view topic, std::string_view type, const void* sample) {
   Channel& ch = impl_->channel(topic, type);
   impl_->ensureWriter(ch);
+  if (impl_->drop_threshold_ppm > 0 && DropBus::nextDrop(impl_->drop_state, impl_->drop_threshold_ppm)) {
+    ++ch.stats.dropped_injected;  // simulated loss (options.drop_rate)
+    return;
+  }
   if (ch.write(sample, impl_->options.team))
     ++ch.stats.published;
   else
     ++ch.stats.dropped_invalid;  // did not fit the bounded type, or the writer refused it
 }
 
-void DdsBus::subscribeErased(std::string_view topic, std::string_view type, ErasedCallback callback, ErasedVerify verify) {
+void DdsBus::subscribeErased(std::string_view topic, std::string_view type, ErasedCallback callback,
+                             ErasedVerify verify) {
   Channel& ch = impl_->channel(topic, type);
   ch.verify = verify;
   ch.callbacks.push_back(std::move(callback));
@@ -168,7 +187,8 @@ bool DdsBus::waitForData(std::chrono::microseconds timeout) {
 
 bool DdsBus::waitForMatch(std::string_view topic, int count, std::chrono::milliseconds timeout) {
   const Channel* ch = impl_->find(topic);
-  if (ch == nullptr) throw std::logic_error("waitForMatch: no topic '" + std::string(topic) + "' on this bus");
+  if (ch == nullptr)
+    throw std::logic_error("waitForMatch: no topic '" + std::string(topic) + "' on this bus");
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     const int matched = ch->writer != nullptr ? ch->writer_matched.load() : ch->reader_matched.load();
@@ -182,12 +202,14 @@ bool DdsBus::waitForAcknowledgments(std::string_view topic, std::chrono::millise
   const Channel* ch = impl_->find(topic);
   if (ch == nullptr || ch->writer == nullptr) return true;
   const auto ms = timeout.count();
-  return ch->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ms / 1000),
-                                                                           static_cast<std::uint32_t>((ms % 1000) * 1000000))) ==
+  return ch->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+             static_cast<std::int32_t>(ms / 1000), static_cast<std::uint32_t>((ms % 1000) * 1000000))) ==
          ReturnCode_t::RETCODE_OK;
 }
 
-void DdsBus::advertise(std::string_view topic, std::string_view type) { impl_->ensureWriter(impl_->channel(topic, type)); }
+void DdsBus::advertise(std::string_view topic, std::string_view type) {
+  impl_->ensureWriter(impl_->channel(topic, type));
+}
 
 void DdsBus::resetLatency() {
   for (auto& [name, ch] : impl_->channels) ch->stats.latency_max_us = 0;
@@ -202,14 +224,24 @@ void publishIdlImpl(DdsBus::Impl& impl, std::string_view topic, const Idl& sampl
 }
 }  // namespace
 
-void DdsBus::publishIdl(std::string_view topic, const idl::HeadingLikelihood& s) { publishIdlImpl<HeadingLikelihood>(*impl_, topic, s); }
-void DdsBus::publishIdl(std::string_view topic, const idl::PoseHypotheses& s) { publishIdlImpl<PoseHypotheses>(*impl_, topic, s); }
-void DdsBus::publishIdl(std::string_view topic, const idl::TeamSummary& s) { publishIdlImpl<TeamSummary>(*impl_, topic, s); }
-void DdsBus::publishIdl(std::string_view topic, const idl::ColourBands& s) { publishIdlImpl<ColourBands>(*impl_, topic, s); }
+void DdsBus::publishIdl(std::string_view topic, const idl::HeadingLikelihood& s) {
+  publishIdlImpl<HeadingLikelihood>(*impl_, topic, s);
+}
+void DdsBus::publishIdl(std::string_view topic, const idl::PoseHypotheses& s) {
+  publishIdlImpl<PoseHypotheses>(*impl_, topic, s);
+}
+void DdsBus::publishIdl(std::string_view topic, const idl::TeamSummary& s) {
+  publishIdlImpl<TeamSummary>(*impl_, topic, s);
+}
+void DdsBus::publishIdl(std::string_view topic, const idl::ColourBands& s) {
+  publishIdlImpl<ColourBands>(*impl_, topic, s);
+}
 
 std::vector<std::string> DdsBus::qosMismatches() const { return impl_->mismatches.messages(); }
 
-bool DdsBus::usesBuiltinTransports() const { return impl_->participant->get_qos().transport().use_builtin_transports; }
+bool DdsBus::usesBuiltinTransports() const {
+  return impl_->participant->get_qos().transport().use_builtin_transports;
+}
 int DdsBus::domainId() const { return impl_->options.domain_id; }
 
 }  // namespace natlm::dds

@@ -10,7 +10,8 @@ DdsBusOptions DdsBusOptions::fromConfig(const Config& c, const std::string& base
   DdsBusOptions o;
   for (const auto& f : c.strings("profile_files")) {
     const std::filesystem::path p(f);
-    o.profile_files.push_back(p.is_absolute() ? p.string() : (std::filesystem::path(base_dir) / p).lexically_normal().string());
+    o.profile_files.push_back(
+        p.is_absolute() ? p.string() : (std::filesystem::path(base_dir) / p).lexically_normal().string());
   }
   o.participant_profile = c.string("participant_profile");
   o.domain_id = c.integer("domain_id", 0, 232);
@@ -27,6 +28,8 @@ DdsBusOptions DdsBusOptions::fromConfig(const Config& c, const std::string& base
   o.check_stamp_age = c.boolean("check_stamp_age");
   o.allow_builtin_transports = c.boolean("allow_builtin_transports");
   o.allow_network_profile = c.stringOr("allow_network_profile", "");
+  o.drop_rate = c.numberOr("drop_rate", 0.0, 0.0, 1.0);
+  o.drop_seed = static_cast<std::uint64_t>(c.integerOr("drop_seed", 1, 0, 1 << 30));
   if (c.has("topics")) {
     // A list of {name, writer_profile, reader_profile, stale_after_ms}: YAML keys here cannot hold '/'.
     for (const Config& t : c.sections("topics"))

@@ -24,6 +24,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "natlm/dds/drop_bus.hpp"
 #include "natlm/dds/idl/TeamPayloadPubSubTypes.h"
 #include "natlm/team/survey_codec.hpp"
 #include "participant_guard.hpp"
@@ -41,7 +42,8 @@ struct TeamPayloadLink::Impl final : public fdds::DataWriterListener, public fdd
   fdds::DataReader* reader = nullptr;
   idl::TeamPayload send_{}, recv_{};
   TeamPayloadStats stats;
-  std::unique_ptr<team::TeamAuthenticator> auth;  // (options.authenticate)
+  std::unique_ptr<team::TeamAuthenticator> auth;         // (options.authenticate)
+  std::uint64_t drop_threshold_ppm = 0, drop_state = 1;  // simulated loss (options.drop_rate)
   std::atomic<int> writer_matched{0};
   std::atomic<int> reader_matched{0};
   std::mutex mutex;
@@ -88,16 +90,22 @@ TeamPayloadLink::TeamPayloadLink(const TeamPayloadLinkOptions& o) : impl_(std::m
   if (o.authenticate) m.auth = std::make_unique<team::TeamAuthenticator>(o.key, o.team);
   if (o.domain_id < 0 || o.domain_id > 232)
     throw std::invalid_argument("DDS: domain id " + std::to_string(o.domain_id) + " outside 0..232");
+  if (!(o.drop_rate >= 0.0 && o.drop_rate <= 1.0))
+    throw std::invalid_argument("DDS: drop_rate " + std::to_string(o.drop_rate) + " outside 0..1");
+  m.drop_threshold_ppm = static_cast<std::uint64_t>(o.drop_rate * 1e6);
+  m.drop_state = o.drop_seed;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   for (const auto& file : o.profile_files) {
     // A missing file only logs inside Fast DDS and falls back to the builtin (multicast) transports.
-    if (!std::filesystem::is_regular_file(file)) throw std::runtime_error("DDS: profile file not found: " + file);
+    if (!std::filesystem::is_regular_file(file))
+      throw std::runtime_error("DDS: profile file not found: " + file);
     if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS: profile file could not be parsed: " + file);
   }
   fdds::DomainParticipantQos probe;
   if (factory->get_participant_qos_from_profile(o.participant_profile, probe) != ReturnCode_t::RETCODE_OK)
-    throw std::runtime_error("DDS: participant profile '" + o.participant_profile + "' not found in " + m.files());
+    throw std::runtime_error("DDS: participant profile '" + o.participant_profile + "' not found in " +
+                             m.files());
   const NetworkAllowance allow{o.allow_builtin_transports, o.allow_network_profile};
   requireLoopbackOnly(probe, o.participant_profile, allow, "participant profile");
   m.participant = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(o.domain_id),
@@ -113,13 +121,16 @@ TeamPayloadLink::TeamPayloadLink(const TeamPayloadLinkOptions& o) : impl_(std::m
   if (m.topic == nullptr) throw std::runtime_error("DDS: creating topic '" + o.topic + "' failed");
   fdds::Publisher* pub = m.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   fdds::Subscriber* sub = m.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (pub == nullptr || sub == nullptr) throw std::runtime_error("DDS: creating publisher / subscriber failed");
+  if (pub == nullptr || sub == nullptr)
+    throw std::runtime_error("DDS: creating publisher / subscriber failed");
   m.writer = pub->create_datawriter_with_profile(m.topic, o.writer_profile, &m);
   if (m.writer == nullptr)
-    throw std::runtime_error("DDS: writer profile '" + o.writer_profile + "' of '" + o.topic + "' missing from " + m.files());
+    throw std::runtime_error("DDS: writer profile '" + o.writer_profile + "' of '" + o.topic +
+                             "' missing from " + m.files());
   m.reader = sub->create_datareader_with_profile(m.topic, o.reader_profile, &m);
   if (m.reader == nullptr)
-    throw std::runtime_error("DDS: reader profile '" + o.reader_profile + "' of '" + o.topic + "' missing from " + m.files());
+    throw std::runtime_error("DDS: reader profile '" + o.reader_profile + "' of '" + o.topic +
+                             "' missing from " + m.files());
 }
 
 TeamPayloadLink::~TeamPayloadLink() = default;
@@ -146,6 +157,11 @@ bool TeamPayloadLink::send(std::uint8_t team, std::uint8_t player, std::span<con
     }
   }
   m.send_.length(static_cast<std::uint8_t>(n));
+  if (m.drop_threshold_ppm > 0 && DropBus::nextDrop(m.drop_state, m.drop_threshold_ppm)) {
+    ++m.stats.dropped_injected;  // lost on the way (simulated)
+    ++m.stats.sent;
+    return true;
+  }
   if (!m.writer->write(&m.send_)) {
     ++m.stats.send_failed;
     return false;
@@ -154,7 +170,8 @@ bool TeamPayloadLink::send(std::uint8_t team, std::uint8_t player, std::span<con
   return true;
 }
 
-int TeamPayloadLink::poll(const std::function<void(std::uint8_t, std::span<const std::uint8_t>)>& on_payload) {
+int TeamPayloadLink::poll(
+    const std::function<void(std::uint8_t, std::span<const std::uint8_t>)>& on_payload) {
   Impl& m = *impl_;
   {
     std::lock_guard<std::mutex> lock(m.mutex);
@@ -164,8 +181,8 @@ int TeamPayloadLink::poll(const std::function<void(std::uint8_t, std::span<const
   int delivered = 0;
   fdds::SampleInfo info;
   // Bounded: the samples already queued plus a few that race in.
-  for (int guard = 0; guard < 100000 && m.reader->take_next_sample(&m.recv_, &info) == ReturnCode_t::RETCODE_OK;
-       ++guard) {
+  for (int guard = 0;
+       guard < 100000 && m.reader->take_next_sample(&m.recv_, &info) == ReturnCode_t::RETCODE_OK; ++guard) {
     if (!info.valid_data || info.sample_identity.writer_guid().guidPrefix == own) continue;
     if (m.recv_.length() > kTeamPayloadMaxBytes) {
       ++m.stats.dropped_length;

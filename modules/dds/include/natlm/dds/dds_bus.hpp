@@ -51,21 +51,25 @@ struct TopicQos {
 struct DdsBusOptions {
   std::vector<std::string> profile_files;  ///< XML profile files, loaded in order
   std::string participant_profile = "natlm_local";
-  int domain_id = 0;                       ///< 0..232
-  std::uint8_t team = 0;                   ///< team key written into samples that lack one
+  int domain_id = 0;      ///< 0..232
+  std::uint8_t team = 0;  ///< team key written into samples that lack one
   TopicQos default_qos{"natlm_sensor_writer", "natlm_sensor_reader", 66.0};  ///< two frames at 30 Hz
-  std::map<std::string, TopicQos, std::less<>> topic_qos;  ///< per-topic overrides
-  VerifyContext verify;                    ///< receivers' checks (known senders, bins, ...)
-  bool check_stamp_age = false;            ///< also reject stale / future stamps (system clock)
-  bool allow_builtin_transports = false;   ///< leave loopback only if a user's config says so
+  std::map<std::string, TopicQos, std::less<>> topic_qos;                    ///< per-topic overrides
+  VerifyContext verify;                   ///< receivers' checks (known senders, bins, ...)
+  bool check_stamp_age = false;           ///< also reject stale / future stamps (system clock)
+  bool allow_builtin_transports = false;  ///< leave loopback only if a user's config says so
   /// The participant profile allowed to leave this host (a real team's robots); empty: none.
   std::string allow_network_profile;
+  /// Simulated loss: the share of published samples this bus drops instead of writing, in a seeded,
+  /// reproducible pattern (DropBus::nextDrop), counted as dropped_injected. 0: none (config drop_rate).
+  double drop_rate = 0.0;
+  std::uint64_t drop_seed = 1;  ///< the pattern's seed (config drop_seed)
 
   /// From a `dds` config section: profile_files (list, relative to `base_dir`), participant_profile,
   /// domain_id, team, writer_profile, reader_profile, optional stale_after_ms (default 0), known_players
   /// (list), check_stamp_age, allow_builtin_transports, optional allow_network_profile, optional
-  /// `topics` list of {name, writer_profile, reader_profile, optional stale_after_ms}. Any other key
-  /// is refused.
+  /// drop_rate (0..1, default 0) and drop_seed, optional `topics` list of {name, writer_profile,
+  /// reader_profile, optional stale_after_ms}. Any other key is refused.
   static DdsBusOptions fromConfig(const Config& section, const std::string& base_dir);
   /// One profile file, a participant profile from it, a domain and the default topic QoS.
   static DdsBusOptions forProfile(const std::string& profile_file, const std::string& participant, int domain,

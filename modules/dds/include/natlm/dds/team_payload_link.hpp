@@ -26,7 +26,7 @@ inline constexpr std::size_t kTeamPayloadMaxBytes = 128;  ///< league limit on o
 struct TeamPayloadLinkOptions {
   std::vector<std::string> profile_files;  ///< XML profile files, loaded in order
   std::string participant_profile = "natlm_team";
-  int domain_id = 0;                       ///< 0..232
+  int domain_id = 0;  ///< 0..232
   std::string topic = "natlm/team/survey";
   std::string writer_profile = "natlm_team_writer", reader_profile = "natlm_team_reader";
   bool allow_builtin_transports = false;
@@ -37,11 +37,16 @@ struct TeamPayloadLinkOptions {
   bool authenticate = false;
   team::TeamKey key = team::demoTeamKey();  ///< config/dds/team_auth.yml (team::loadTeamKey)
   std::uint8_t team = 0;                    ///< this robot's team: the only one accepted
-  std::string allow_network_profile;  ///< the participant profile allowed off loopback; empty: none
+  std::string allow_network_profile;        ///< the participant profile allowed off loopback; empty: none
+  /// Simulated loss: the share of sent payloads dropped instead of written (send() still returns
+  /// true, as on a lossy link), seeded and reproducible (DropBus::nextDrop); counted in dropped_injected.
+  double drop_rate = 0.0;
+  std::uint64_t drop_seed = 1;
 };
 
 struct TeamPayloadStats {
   std::uint64_t sent = 0, send_failed = 0, received = 0, dropped_length = 0;
+  std::uint64_t dropped_injected = 0;  ///< sent payloads dropped by the simulated loss (drop_rate)
   std::uint64_t dropped_foreign_team = 0, dropped_forged = 0, dropped_replayed = 0;  ///< authenticate only
 };
 
