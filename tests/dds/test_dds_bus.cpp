@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dds_test_support.hpp"
+#include "natlm/core/config.hpp"
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/drop_bus.hpp"
 #include "scratch.hpp"
@@ -382,4 +383,35 @@ TEST(InProcessBus, VerifiesBeforeDeliveryAndRefusesATypeClash) {
   EXPECT_EQ(got, 1);
   EXPECT_EQ(bus.stats("h").dropped_invalid, 1u);
   EXPECT_THROW(bus.publish("h", PoseHypotheses{}), std::logic_error);
+}
+
+// Simulated loss as a key of the bus's config: a DdsBus drops the share drop_rate of what it
+// publishes, in DropBus's seeded pattern, and counts it; a rate outside 0..1 is refused naming it.
+TEST(DdsBus, DropRateDropsThePredictedSamplesAndCountsThem) {
+  const int domain = test::domainFor(testName());
+  const std::string topic = "natlm/test/drop/" + std::to_string(domain);
+  auto o = test::localOptions("natlm_local_shm", domain, false);
+  o.drop_rate = 0.3;
+  o.drop_seed = 11;
+  DdsBus tx(o);
+  std::uint64_t state = 11;
+  std::uint64_t expected_drops = 0;
+  for (int i = 0; i < 200; ++i) {
+    tx.publish(topic, test::makeSample(i));
+    expected_drops += DropBus::nextDrop(state, 0.3) ? 1 : 0;
+  }
+  EXPECT_EQ(tx.stats(topic).dropped_injected, expected_drops);
+  EXPECT_EQ(tx.stats(topic).published, 200u - expected_drops);
+  EXPECT_NEAR(static_cast<double>(expected_drops), 60.0, 20.0);
+  const std::string yaml =
+      "profile_files: []\nparticipant_profile: p\ndomain_id: 1\nwriter_profile: w\nreader_profile: r\n"
+      "known_players: []\ncheck_stamp_age: 0\nallow_builtin_transports: 0\n";
+  EXPECT_EQ(DdsBusOptions::fromConfig(Config::fromString(yaml + "drop_rate: 0.25\n"), ".").drop_rate, 0.25);
+  EXPECT_EQ(DdsBusOptions::fromConfig(Config::fromString(yaml), ".").drop_rate, 0.0);
+  try {
+    (void)DdsBusOptions::fromConfig(Config::fromString(yaml + "drop_rate: 1.5\n", "bus.yml"), ".");
+    ADD_FAILURE() << "drop_rate 1.5 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("drop_rate"), std::string::npos) << e.what();
+  }
 }
