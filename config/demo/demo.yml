@@ -30,11 +30,14 @@ survey:
   max_baseline_m: 4.0           # ... and at most this far (wider: different things in a different order), metres, [0.1, 50]
   pose_sigma_m: 0.03            # error of the start (placement) pose a robot believes, metres, 1 sigma, [0, 1]
   pose_sigma_deg: 0.5           # error of its heading, degrees, 1 sigma (docs/demo.md: the map is sensitive to it), [0, 30]
-  timeout_s: 3.0                # wall seconds a robot waits for its teammates' views before it maps what came, [0.1, 60]
-  digest_timeout_s: 1.0         # then wall seconds it waits for their digests (which views each holds complete;
-                                # the team maps from the views every digest lists), [0, 60]
-  max_messages: 40              # survey messages per robot per game (chunks + 1 digest), at most 128 bytes each; the team_summary
-                                # plugin's budget gives up max_messages x its budget.robots of the team's 1200, [1, 240]
+  timeout_s: 5.0                # wall seconds of the whole exchange (views, resends, digests) before a robot maps what
+                                # came (it stops sooner once it and every teammate hold every view), [0.1, 60]
+  resend_interval_s: 0.1        # wall seconds between two rounds of repair: digests (which views each robot holds
+                                # complete) out, the views a teammate's digest lacks resent, [0.01, 10]
+  repair: 1                     # 1 = resend the views a teammate's digest lacks; 0 = every chunk once (digests still
+                                # go out: the team maps from the views all hold), for comparison
+  max_messages: 80              # survey messages per robot per game (chunks, resends, digests), at most 128 bytes each; the
+                                # team_summary plugin's budget gives up max_messages x its budget.robots of the team's 1200, [1, 240]
   landmarks_config: "../landmarks.yml"   # bands, matching, triangulation, fusion, ring distances
   profile_file: "survey_dds.xml"         # QoS profiles of the survey topic natlm/team/survey
   writer_profile: "natlm_survey_writer"

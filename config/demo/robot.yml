@@ -34,6 +34,8 @@ team_dds:                       # the team participant: natlm/team/* (unicast 12
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]
   check_stamp_age: 0
   allow_builtin_transports: 0
+  drop_rate: 0.0                # simulated loss: share of team messages (summaries, survey) a robot drops instead of
+                                # sending, [0, 1] (natlm demo --drop-rate sets it for a run; 0 = none)
 # Ticked in this order every step; sim_source at the match rate (config/sim/sim.yml match.rate_hz).
 modules:
   - { name: sim, plugin: sim_source, config: "../runtime/sim_source.yml", rate_hz: 30.0 }

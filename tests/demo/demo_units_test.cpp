@@ -9,12 +9,16 @@
 #include <fstream>
 #include <thread>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/demo/child_process.hpp"
 #include "natlm/demo/demo_params.hpp"
+#include "natlm/demo/demo_report.hpp"
 #include "natlm/demo/robot_firmware.hpp"
 #include "natlm/demo/robot_process.hpp"
+#include "natlm/demo/survey.hpp"
+#include "natlm/landmarks/landmark_map_io.hpp"
 #include "scratch.hpp"
 
 using namespace natlm;
@@ -168,4 +172,59 @@ TEST(DomainBase, StaysInTheDdsRangeForSevenRobots) {
     EXPECT_LE(b + 7, 232);
   }
   EXPECT_NE(domainBaseFor(100), domainBaseFor(101));
+}
+
+namespace {
+
+/// Runs `write(path)` and expects a WriteError that names `path`.
+template <class Write>
+void expectWriteErrorNaming(const std::string& path, Write write) {
+  try {
+    write(path);
+    ADD_FAILURE() << "writing " << path << " reported success";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+// The demo's files (summary JSON, survey map, landmark map) are written whole or not at all: a write
+// that fails (a full device, a folder that does not exist) is a WriteError naming the file, and an
+// old file of that name stays as it was.
+TEST(DemoWriters, AFailedWriteNamesTheFileAndKeepsTheOldOne) {
+  const natlm::testsupport::ScratchDir scratch;
+  SurveyOutcome so;
+  so.map.push_back(landmarks::Landmark{});
+  so.poses.push_back({1.0, 2.0, 3.0});
+  so.distance_m = {0.0f, 4.5f};
+  RunReport rep;
+  rep.name = "with heading";
+  const auto survey = [&](const std::string& p) { writeSurveyMapCsv(p, so, 0.25); };
+  const auto summary = [&](const std::string& p) { writeSummaryJson(p, rep, nullptr, 1, 8.0); };
+  const auto lmap = [&](const std::string& p) { landmarks::saveLandmarkMap(so.map, p); };
+  const std::string missing = (scratch.path() / "no-such-folder" / "x").string();
+  if (fs::exists("/dev/full")) {
+    expectWriteErrorNaming("/dev/full", survey);
+    expectWriteErrorNaming("/dev/full", summary);
+    expectWriteErrorNaming("/dev/full", lmap);
+  }
+  expectWriteErrorNaming(missing + ".csv", survey);
+  expectWriteErrorNaming(missing + ".json", summary);
+  expectWriteErrorNaming(missing + "_map.csv", lmap);
+  // Written whole; written again over an old file, no temporary left beside it.
+  const fs::path csv = scratch.path() / "survey_map.csv";
+  { std::ofstream(csv) << "old\n"; }
+  writeSurveyMapCsv(csv.string(), so, 0.25);
+  const std::string text = fileText(csv);
+  EXPECT_EQ(text.rfind("kind,a,b,c\n", 0), 0u) << text;
+  EXPECT_NE(text.find("ring,0.25,4.5,0"), std::string::npos) << text;
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(scratch.path())) ++entries;
+  EXPECT_EQ(entries, 1);
 }

@@ -9,12 +9,12 @@
 #include <random>
 #include <vector>
 
-#include "natlm/team/survey_codec.hpp"
-#include "natlm/team/team_summary_codec.hpp"
 #include "natlm/demo/survey_collector.hpp"
 #include "natlm/landmarks/bands.hpp"
 #include "natlm/landmarks/survey_map.hpp"
 #include "natlm/landmarks/synthetic_world.hpp"
+#include "natlm/team/survey_codec.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 using namespace natlm;
 using namespace natlm::demo;
@@ -146,9 +146,10 @@ TEST(SurveyCodec, HostileBytesAreRejectedWithTheirReason) {
   EXPECT_EQ(field(5, 0), "view number");
   EXPECT_EQ(field(6, 2), "chunk number");
   EXPECT_EQ(field(7, 9), "chunk number");
-  EXPECT_EQ(field(15, 0xFF), "heading out of range");  // 0xFFxx hundredths > 360 deg
+  EXPECT_EQ(field(15, 0xFF), "heading out of range");       // 0xFFxx hundredths > 360 deg
   EXPECT_EQ(field(17, 0x7F), "band bearing out of range");  // left of band 0 at +327 deg
-  EXPECT_EQ(field(16 + 8 + 1, 0x0B), "bands out of order");  // band 1 starts at 29.44 deg, left of band 0's end (26.88)
+  EXPECT_EQ(field(16 + 8 + 1, 0x0B),
+            "bands out of order");  // band 1 starts at 29.44 deg, left of band 0's end (26.88)
   EXPECT_EQ(field(16 + 7, 4), "reserved flag bits");
 }
 
@@ -160,10 +161,18 @@ TEST(SurveyCodec, MutationsNeverCrashAndWhatDecodesReencodesIdentically) {
     const int edits = 1 + static_cast<int>(rng() % 4);
     for (int e = 0; e < edits; ++e) {
       switch (rng() % 4) {
-        case 0: b[rng() % b.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
-        case 1: b[rng() % b.size()] = static_cast<std::uint8_t>(rng()); break;
-        case 2: b.resize(rng() % (b.size() + 1)); break;
-        default: b.push_back(static_cast<std::uint8_t>(rng())); break;
+        case 0:
+          b[rng() % b.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+          break;
+        case 1:
+          b[rng() % b.size()] = static_cast<std::uint8_t>(rng());
+          break;
+        case 2:
+          b.resize(rng() % (b.size() + 1));
+          break;
+        default:
+          b.push_back(static_cast<std::uint8_t>(rng()));
+          break;
       }
       if (b.empty()) b.push_back(1);
     }
@@ -191,10 +200,18 @@ TEST(SurveyCodec, DigestRoundTripAndHostileDigests) {
   EXPECT_FALSE(team::isSurveyDigest(encoded(sampleChunk(2))));
   team::SurveyDigest out;
   ASSERT_EQ(team::decodeSurveyDigest(b, out), nullptr);
+  EXPECT_FALSE(out.settled);
   EXPECT_EQ(out.n, 2);
   EXPECT_EQ(out.players[1], 3);
   EXPECT_EQ(out.views[0], 0xFFFFFFull);
   EXPECT_EQ(out.views[1], (1ull << 63) | 5ull);
+  d.settled = true;  // bit 7 of the entries byte
+  ASSERT_EQ(team::encodeSurveyDigest(d, p), n);
+  EXPECT_EQ(p[3], 0x82);
+  ASSERT_EQ(team::decodeSurveyDigest(std::span<const std::uint8_t>(p.data(), n), out), nullptr);
+  EXPECT_TRUE(out.settled);
+  EXPECT_EQ(out.n, 2);
+  d.settled = false;
   team::SurveyDigest bad = d;
   bad.players = {3, 1};  // not increasing
   EXPECT_EQ(team::encodeSurveyDigest(bad, p), 0u);
@@ -239,10 +256,11 @@ TEST(SurveyCollector, TakesTeammatesChunksAndCountsRejections) {
   std::vector<std::uint8_t> junk = {1, 2, 3};
   EXPECT_STREQ(col.accept(2, junk), "payload size");
   EXPECT_EQ(col.taken(), 1u);
-  EXPECT_EQ(col.rejected(), 6u);
-  EXPECT_EQ(col.rejectedByReason().at("duplicate chunk"), 1u);
-  EXPECT_FALSE(col.complete(2));      // 1 of 12 views, and that one lacks chunk 0
-  EXPECT_TRUE(col.views().empty());   // an incomplete view is never used
+  EXPECT_EQ(col.rejected(), 5u);  // a duplicate (a resend) is counted apart, not as a rejection
+  EXPECT_EQ(col.duplicates(), 1u);
+  EXPECT_EQ(col.rejectedByReason().count("duplicate chunk"), 0u);
+  EXPECT_FALSE(col.complete(2));     // 1 of 12 views, and that one lacks chunk 0
+  EXPECT_TRUE(col.views().empty());  // an incomplete view is never used
 }
 
 namespace {
@@ -251,7 +269,8 @@ namespace {
 // y = -2, -1, 0, 1, 2; plus a dark back wall so every ray hits something.
 landmarks::FlatWorld handMadeWall() {
   landmarks::FlatWorld w;
-  const float colours[6][3] = {{200, 90, 90}, {60, 160, 80}, {230, 128, 128}, {40, 100, 190}, {150, 60, 200}, {100, 200, 40}};
+  const float colours[6][3] = {{200, 90, 90},  {60, 160, 80},  {230, 128, 128},
+                               {40, 100, 190}, {150, 60, 200}, {100, 200, 40}};
   for (int i = 0; i < 6; ++i)
     w.segments.push_back({5.0, -3.0 + i, 5.0, -2.0 + i, colours[i][0], colours[i][1], colours[i][2], i});
   return w;
@@ -298,7 +317,8 @@ TEST(SurveyMap, TwoRobotsBandMessagesGiveTheWallsEdgesWithinTenCentimetres) {
   for (const auto& c : t.chunks_b) ASSERT_EQ(col.accept(2, c), nullptr);
   EXPECT_TRUE(col.complete(1));
   EXPECT_TRUE(col.complete(2));
-  const landmarks::SurveyMap map = landmarks::buildSurveyMap(col.views(), mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
+  const landmarks::SurveyMap map =
+      landmarks::buildSurveyMap(col.views(), mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
   EXPECT_EQ(map.pairs, 1);
   // Both robots see the wall from y = -1.9 to 1.9 (a 56-degree camera 5 m away, 1.5 m apart): the
   // edges at y = -1, 0, 1 and the band centres at y = -0.5, 0.5 lie in both views. Depth error
@@ -337,11 +357,66 @@ TEST(SurveyCollector, DigestsLeaveOutAViewATeammateLost) {
   const std::size_t n = team::encodeSurveyDigest(from3, p);
   ASSERT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), nullptr);
   EXPECT_TRUE(col.hasDigest(3));
-  EXPECT_STREQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), "duplicate digest");
+  EXPECT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n)), nullptr);  // again: merged
+  EXPECT_EQ(col.digestMessages(), 2u);
   const auto views = col.views(&own);
   ASSERT_EQ(views.size(), 1u);
   EXPECT_EQ(views[0].player, 1);
   EXPECT_EQ(col.views().size(), 2u);  // without digests: every complete view
+  // A later digest of robot 3 lists robot 2's view (a resend reached it): the view is used again.
+  from3.n = 2;
+  from3.players = {1, 2};
+  from3.views = {1u, 1u};
+  const std::size_t n2 = team::encodeSurveyDigest(from3, p);
+  ASSERT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), n2)), nullptr);
+  EXPECT_EQ(col.views(&own).size(), 2u);
+}
+
+// What the repair asks of the collector: what a teammate's digests lack of a player's views (the
+// views to resend), whether everything is here and listed everywhere, and who said it is settled.
+TEST(SurveyCollector, DigestsTellWhatToResendAndWhenTheTeamIsSettled) {
+  SurveyCollector col(0, 2);
+  team::SurveyChunk a = sampleChunk(1), b = sampleChunk(2);  // view 4 of 12, chunk 1 of 2
+  a.player = 1;
+  for (team::SurveyChunk* c : {&a, &b}) {
+    c->team = 0;
+    c->views = 2;
+    c->view = 1;
+    c->chunks = 1;
+    c->chunk = 0;
+  }
+  EXPECT_EQ(col.acceptOwn(encoded(a)), nullptr);
+  EXPECT_EQ(col.announced(1), 3u);     // views 0 and 1
+  EXPECT_EQ(col.missingAt(2, 1), 3u);  // no digest of robot 2 yet: everything
+  EXPECT_FALSE(col.holdsEverything(2));
+  a.view = 0;
+  b.view = 0;
+  ASSERT_EQ(col.acceptOwn(encoded(a)), nullptr);
+  ASSERT_EQ(col.accept(2, encoded(b)), nullptr);
+  EXPECT_FALSE(col.holdsEverything(2));  // robot 2's view 1 is missing
+  b.view = 1;
+  ASSERT_EQ(col.accept(2, encoded(b)), nullptr);
+  EXPECT_TRUE(col.holdsEverything(2));
+  EXPECT_FALSE(col.digestListsEverything(2, 2));
+  team::SurveyDigest d;
+  d.player = 2;
+  d.n = 2;
+  d.players = {1, 2};
+  d.views = {1u, 3u};  // robot 2 lacks robot 1's view 1
+  team::SurveyPayload p{};
+  ASSERT_EQ(col.accept(2, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(d, p))), nullptr);
+  EXPECT_EQ(col.missingAt(2, 1), 2u);  // resend view 1
+  EXPECT_EQ(col.missingAt(2, 2), 0u);
+  EXPECT_FALSE(col.digestListsEverything(2, 2));
+  EXPECT_FALSE(col.settled(2));
+  d.views = {2u, 3u};  // a later digest: view 1 arrived; with the earlier one, everything
+  d.settled = true;
+  ASSERT_EQ(col.accept(2, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(d, p))), nullptr);
+  EXPECT_EQ(col.missingAt(2, 1), 0u);
+  EXPECT_TRUE(col.digestListsEverything(2, 2));
+  EXPECT_TRUE(col.settled(2));
+  const team::SurveyDigest own = col.digest(1);
+  EXPECT_EQ(col.views(&own).size(), 4u);  // both digests merged list all four views
 }
 
 TEST(SurveyMap, TheSameViewsInAnyOrderGiveTheSameMap) {
@@ -350,9 +425,11 @@ TEST(SurveyMap, TheSameViewsInAnyOrderGiveTheSameMap) {
   for (const auto& c : t.chunks_a) col.acceptOwn(c);
   for (const auto& c : t.chunks_b) col.accept(2, c);
   std::vector<landmarks::SurveyView> views = col.views();
-  const landmarks::SurveyMap m1 = landmarks::buildSurveyMap(views, mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
+  const landmarks::SurveyMap m1 =
+      landmarks::buildSurveyMap(views, mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
   std::reverse(views.begin(), views.end());
-  const landmarks::SurveyMap m2 = landmarks::buildSurveyMap(views, mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
+  const landmarks::SurveyMap m2 =
+      landmarks::buildSurveyMap(views, mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
   EXPECT_EQ(m1.distance_m, m2.distance_m);
   ASSERT_EQ(m1.landmarks.size(), m2.landmarks.size());
   EXPECT_GT(m1.landmarks.size(), 0u);
@@ -368,7 +445,8 @@ TEST(SurveyMap, ATeammateThatVanishesMidViewLeavesNoPairAndNoCrash) {
   EXPECT_TRUE(col.complete(1));
   EXPECT_FALSE(col.complete(2));
   EXPECT_EQ(col.views().size(), 1u);
-  const landmarks::SurveyMap map = landmarks::buildSurveyMap(col.views(), mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
+  const landmarks::SurveyMap map =
+      landmarks::buildSurveyMap(col.views(), mapParams(), landmarks::SurveyPairing{}, 1440, 0.25);
   EXPECT_EQ(map.pairs, 0);
   EXPECT_TRUE(map.landmarks.empty());
   EXPECT_TRUE(std::all_of(map.distance_m.begin(), map.distance_m.end(), [](float d) { return d == 0.0f; }));

@@ -62,6 +62,8 @@ int demoRobot(const std::vector<std::string>& args) {
       "speed", po::value(&o.speed)->default_value(0.0),
       "simulated seconds per wall second (0: as fast as it goes)")(
       "domain-base", po::value(&o.domain_base)->required(), "team DDS domain; own domain = base + robot")(
+      "drop-rate", po::value(&o.drop_rate)->default_value(-1.0),
+      "simulated loss on the team channel (-1: config)")(
       "no-heading", "the filter ignores heading likelihoods")("no-pickup",
                                                               "the referee's pick-up is withheld");
   po::variables_map vm;
@@ -117,6 +119,7 @@ int demoMain(const std::vector<std::string>& args) {
   std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(),
                           demo_cfg;
   int domain_base = -1;
+  double drop_rate = -1.0;
   po::options_description d("natlm demo");
   d.add_options()("robots", po::value(&robots)->default_value(3), "robots, each its own process, 1..7")(
       "seconds", po::value(&seconds)->default_value(60.0), "simulated seconds")(
@@ -133,7 +136,10 @@ int demoMain(const std::vector<std::string>& args) {
                                                                    "natlm config folder")(
       "config", po::value(&demo_cfg), "demo config (default <config-dir>/demo/demo.yml)")(
       "domain-base", po::value(&domain_base),
-      "DDS domain of the team topic; robot r uses base + r (default from the pid)")("quiet", "no live lines");
+      "DDS domain of the team topic; robot r uses base + r (default from the pid)")(
+      "drop-rate", po::value(&drop_rate),
+      "simulated loss on the team channel (summaries and survey), 0..1: every robot drops this share of "
+      "what it sends (default: robot config team_dds.drop_rate)")("quiet", "no live lines");
   po::variables_map vm;
   if (auto rc = cli::parseOptions(
           args, d, vm,
@@ -145,6 +151,8 @@ int demoMain(const std::vector<std::string>& args) {
     if (robots < 1 || robots > 7) throw InputError("--robots must be in 1..7");
     if (!(seconds > 0.0) || seconds > 3600.0) throw InputError("--seconds must be in (0, 3600]");
     if (speed < 0.0) throw InputError("--speed must be >= 0");
+    if (vm.count("drop-rate") && !(drop_rate >= 0.0 && drop_rate <= 1.0))
+      throw InputError("--drop-rate must be in [0, 1]");
     if (domain_base < 0) domain_base = domainBaseFor(static_cast<long>(::getpid()));
     if (domain_base + robots > 232) throw InputError("--domain-base + robots must stay within 0..232");
     if (demo_cfg.empty()) demo_cfg = defaultDemoConfigPath(config_dir);
@@ -199,6 +207,7 @@ int demoMain(const std::vector<std::string>& args) {
       ro.truth = &ds;
       ro.speed = speed;
       ro.domain_base = domain_base;
+      ro.drop_rate = vm.count("drop-rate") ? drop_rate : -1.0;
       ro.live = vm.count("quiet") ? nullptr : &std::cout;
       std::cout << "\n-- run " << (use_heading ? "with heading likelihoods" : "without heading likelihoods")
                 << " (live: per robot position error, heading error, hypotheses, heading confidence, team "
@@ -267,7 +276,8 @@ int demoMain(const std::vector<std::string>& args) {
 }  // namespace
 }  // namespace natlm::demo
 
-NATLM_REGISTER_COMMAND("demo", "Simulated match: one process per robot over Fast DDS on loopback, with figures and plots",
-                       natlm::demo::demoMain);
+NATLM_REGISTER_COMMAND(
+    "demo", "Simulated match: one process per robot over Fast DDS on loopback, with figures and plots",
+    natlm::demo::demoMain);
 NATLM_REGISTER_INTERNAL_COMMAND("demo robot", "One robot of natlm demo (started by natlm demo)",
                                 natlm::demo::demoRobot);

@@ -46,7 +46,8 @@ DemoParams DemoParams::load(const std::string& path) {
   s.pose_sigma_m = survey.number("pose_sigma_m", 0.0, 1.0);
   s.pose_sigma_deg = survey.number("pose_sigma_deg", 0.0, 30.0);
   s.timeout_s = survey.number("timeout_s", 0.1, 60.0);
-  s.digest_timeout_s = survey.number("digest_timeout_s", 0.0, 60.0);
+  s.resend_interval_s = survey.number("resend_interval_s", 0.01, 10.0);
+  s.repair = survey.boolean("repair");
   s.max_messages = survey.integer("max_messages", 1, 240);
   s.landmarks_config = survey.path("landmarks_config");
   s.profile_file = survey.path("profile_file");

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 
 namespace natlm::demo {
@@ -64,7 +64,10 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
   }
   j << indent << "\"survey\": {\"robots\": " << s.robots << ", \"messages\": " << s.messages
     << ", \"bytes\": " << s.bytes << ", \"max_payload_bytes\": " << s.max_payload
-    << ", \"received\": " << s.received << ", \"rejected\": " << s.rejected
+    << ", \"received\": " << s.received << ", \"expected\": " << s.expected
+    << ", \"complete\": " << (s.complete ? "true" : "false") << ", \"own_chunks\": " << s.own_chunks
+    << ", \"resent\": " << s.resent << ", \"digests_sent\": " << s.digests_sent
+    << ", \"duplicates\": " << s.duplicates << ", \"rejected\": " << s.rejected
     << ", \"view_pairs\": " << s.map.pairs << ", \"sightings\": " << s.map.sightings
     << ", \"landmarks\": " << s.map.landmarks
     << ", \"landmark_median_error_m\": " << orNull(s.map.landmark_median_error_m)
@@ -78,6 +81,8 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
     const SurveyReport& q = rr.survey;
     j << (first ? "" : ", ") << "{\"robot\": " << rr.robot << ", \"sent\": " << q.sent
       << ", \"bytes\": " << q.bytes << ", \"received\": " << q.received << ", \"rejected\": " << q.rejected
+      << ", \"own_chunks\": " << q.own_chunks << ", \"resent\": " << q.resent
+      << ", \"digests_sent\": " << q.digests_sent << ", \"rounds\": " << q.rounds
       << ", \"teammates_complete\": " << q.teammates_complete << ", \"digests\": " << q.digests
       << ", \"landmarks\": " << q.landmarks << ", \"map_crc\": " << q.map_crc
       << ", \"wall_s\": " << num(q.wall_s) << "}";
@@ -170,7 +175,15 @@ SurveyTotals surveyTotals(const MatchRun& run) {
     t.max_payload = std::max(t.max_payload, s.max_payload);
     t.received += s.received;
     t.rejected += s.rejected;
+    t.own_chunks += s.own_chunks;
+    t.resent += s.resent;
+    t.digests_sent += s.digests_sent;
+    t.duplicates += s.duplicates;
   }
+  t.expected = t.robots > 0 ? t.own_chunks * static_cast<std::uint64_t>(t.robots - 1) : 0;
+  t.complete = t.robots > 0;
+  for (const RobotRun& r : run.robots)
+    if (r.survey.present) t.complete = t.complete && r.survey.teammates_complete + 1 == t.robots;
   return t;
 }
 
@@ -180,11 +193,14 @@ void printSurvey(std::ostream& out, const MatchRun& run) {
   char buf[512];
   std::snprintf(
       buf, sizeof buf,
-      "survey before kick-off (natlm/team/survey): %llu messages sent (view chunks and digests), %llu B "
-      "(max %llu B), %llu chunks received by teammates, %llu rejected\n",
-      static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.bytes),
-      static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
-      static_cast<unsigned long long>(s.rejected));
+      "survey before kick-off (natlm/team/survey): %llu messages sent (%llu view chunks, %llu resent, %llu "
+      "digests), %llu B (max %llu B), %llu of %llu chunks received by teammates, %llu rejected; every "
+      "teammate's survey complete: %s\n",
+      static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.own_chunks),
+      static_cast<unsigned long long>(s.resent), static_cast<unsigned long long>(s.digests_sent),
+      static_cast<unsigned long long>(s.bytes), static_cast<unsigned long long>(s.max_payload),
+      static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.expected),
+      static_cast<unsigned long long>(s.rejected), s.complete ? "yes" : "NO");
   out << buf;
   const SurveyReport& m = s.map;
   std::snprintf(
@@ -260,8 +276,8 @@ void printComparison(std::ostream& out, const RunReport& a, const RunReport& b) 
 
 void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed,
                       double seconds) {
-  std::ofstream j(path);
-  if (!j) throw InputError(path + ": cannot write the summary");
+  AtomicFile file(path);  // (renamed into place whole; WriteError naming `path` on failure)
+  std::ostream& j = file.stream();
   j << "{\n  \"run\": \"" << main.name << "\",\n  \"seed\": " << seed << ",\n  \"seconds\": " << num(seconds)
     << ",\n";
   runJson(j, main, "  ");
@@ -271,7 +287,7 @@ void writeSummaryJson(const std::string& path, const RunReport& main, const RunR
     j << "\n  }";
   }
   j << "\n}\n";
-  if (!j) throw InputError(path + ": write failed");
+  file.commit();
 }
 
 }  // namespace natlm::demo

@@ -7,13 +7,13 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dds/dds_bus.hpp"
 #include "natlm/demo/child_process.hpp"
@@ -63,10 +63,9 @@ class RobotLog {
   RobotLog(const MatchRunOptions& o, int robot, bool heat, RobotRun* run)
       : robot_(robot), robots_(o.robots), run_(run) {
     const std::filesystem::path dir(o.run_dir);
-    poses_.open(dir / ("poses_r" + std::to_string(robot) + ".jsonl"));
-    if (!poses_)
-      throw InputError((dir / ("poses_r" + std::to_string(robot) + ".jsonl")).string() + ": cannot write");
-    if (heat) heat_.open(dir / ("heading_r" + std::to_string(robot) + ".f32"), std::ios::binary);
+    // A run starts its logs afresh; a write that fails throws WriteError naming the file.
+    poses_.emplace((dir / ("poses_r" + std::to_string(robot) + ".jsonl")).string(), true);
+    if (heat) heat_.emplace((dir / ("heading_r" + std::to_string(robot) + ".f32")).string(), true);
     if (o.truth != nullptr)
       for (const auto& row : o.truth->sequence)
         if (row.robot == robot) truth_[std::llround(row.t_s * 1000.0)] = &row;
@@ -82,7 +81,7 @@ class RobotLog {
                   "\"hypotheses\": %d, \"weight\": %.4f}\n",
                   t_s, robot_, static_cast<double>(b.x_m), static_cast<double>(b.y_m),
                   static_cast<double>(b.theta_deg), p.n, static_cast<double>(b.weight));
-    poses_ << buf;
+    poses_->write(buf);
     const int sec = static_cast<int>(std::floor(t_s + 1e-9));
     const dataset::SequenceRow* row = truthAt(t_s);
     if (sec == last_sec_ || row == nullptr || !row->x_m || !row->y_m || !row->heading_deg) return;
@@ -99,9 +98,12 @@ class RobotLog {
     if (h.player != robot_) return;
     confidence_ = h.confidence;
     if (!heat_) return;
+    auto bytes = [](const void* p, std::size_t n) {
+      return std::string_view(static_cast<const char*>(p), n);
+    };
     if (!heat_header_) {
       const auto bins = static_cast<std::int32_t>(h.p.size());
-      heat_.write(reinterpret_cast<const char*>(&bins), sizeof bins);
+      heat_->write(bytes(&bins, sizeof bins));
       heat_header_ = true;
     }
     const double t_s = static_cast<double>(h.stamp_us - kStampOffsetUs) * 1e-6;
@@ -109,13 +111,15 @@ class RobotLog {
     const float rec[2] = {
         static_cast<float>(t_s),
         static_cast<float>(row != nullptr && row->centre_heading_deg ? *row->centre_heading_deg : -1.0)};
-    heat_.write(reinterpret_cast<const char*>(rec), sizeof rec);
-    heat_.write(reinterpret_cast<const char*>(h.p.data()),
-                static_cast<std::streamsize>(h.p.size() * sizeof(float)));
+    heat_->write(bytes(rec, sizeof rec));
+    heat_->write(bytes(h.p.data(), h.p.size() * sizeof(float)));
   }
+  /// Syncs and closes the logs (WriteError naming a file that could not be synced).
   void close() {
-    poses_.close();
-    if (heat_.is_open()) heat_.close();
+    if (poses_) poses_->sync();
+    if (heat_) heat_->sync();
+    poses_.reset();
+    heat_.reset();
   }
 
  private:
@@ -126,7 +130,7 @@ class RobotLog {
 
   int robot_, robots_;
   RobotRun* run_;
-  std::ofstream poses_, heat_;
+  std::optional<AppendFile> poses_, heat_;
   bool heat_header_ = false;
   std::map<long long, const dataset::SequenceRow*> truth_;  // this robot's rows by milliseconds
   float confidence_ = 0.0f;
@@ -156,7 +160,8 @@ bool parseSurveyFields(std::istream& in, SurveyReport& s) {
   if (!(in >> s.sent >> s.bytes >> s.max_payload >> s.received >> s.rejected >> s.views_sent >>
         s.teammates_complete >> s.views_used >> s.pairs >> s.sightings >> s.landmarks >>
         s.landmark_median_error_m >> s.landmark_errors >> s.ring_coverage >> s.ring_median_error_m >>
-        s.map_crc >> s.digests >> s.wall_s >> s.reject_reasons))
+        s.map_crc >> s.digests >> s.wall_s >> s.own_chunks >> s.resent >> s.digests_sent >> s.duplicates >>
+        s.rounds >> s.reject_reasons))
     return false;
   s.present = true;
   return true;
@@ -217,6 +222,7 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
                                      "--out",         o.run_dir,
                                      "--speed",       std::to_string(o.speed),
                                      "--domain-base", std::to_string(o.domain_base)};
+    if (o.drop_rate >= 0.0) args.insert(args.end(), {"--drop-rate", std::to_string(o.drop_rate)});
     if (!o.use_heading) args.push_back("--no-heading");
     if (!o.pickup_signal) args.push_back("--no-pickup");
     const std::string log =

@@ -25,6 +25,8 @@ runtime::HostConfig robotHostConfig(const DemoParams& p, const RobotRunValues& v
   c.dds->domain_id = v.domain_base + v.robot;
   c.team_dds->domain_id = v.domain_base;
   c.dds->team = c.team_dds->team = c.robot.team;
+  if (v.team_drop_rate >= 0.0) c.team_dds->drop_rate = v.team_drop_rate;
+  c.team_dds->drop_seed = v.seed * 1009ULL + static_cast<std::uint64_t>(v.robot);
   moduleOf(c, "sim_source", p.robot_config).overrides = {
       {"world", quoted(v.world_file)},      {"sim_config", quoted(v.sim_params)},
       {"robots", std::to_string(v.robots)}, {"seconds", std::to_string(v.seconds)},

@@ -47,6 +47,8 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   lo.domain_id = o.domain_base;
   lo.writer_profile = p.survey.writer_profile;
   lo.reader_profile = p.survey.reader_profile;
+  lo.drop_rate = robot_config.team_dds->drop_rate;  // the team network's simulated loss, survey included
+  lo.drop_seed = robot_config.team_dds->drop_seed * 7ULL + 3ULL;
   dds::TeamPayloadLink link(lo);
   const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
   const bool matched = link.waitForMatch(o.robots, wait);  // its own reader and every teammate's
@@ -75,10 +77,12 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   sc.ring_resolution_deg = ring_file.resolution_deg;
   const SurveyOutcome so = runSurvey(sc, link, stop);
   std::cerr << "robot " << o.robot << ": survey " << (matched ? "" : "(discovery INCOMPLETE) ") << so.sent
-            << " chunks sent (" << so.bytes << " B), " << so.received << " received, " << so.rejected
-            << " rejected (" << so.reject_reasons << "), teammates complete " << so.teammates_complete << "/"
-            << o.robots - 1 << ", " << so.landmarks << " landmarks, ring coverage "
-            << 100.0 * so.ring_coverage << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
+            << " messages sent (" << so.own_chunks << " chunks, " << so.resent << " resent, "
+            << so.digests_sent << " digests; " << so.bytes << " B) in " << so.rounds << " rounds, "
+            << so.received << " received (" << so.duplicates << " again), " << so.rejected << " rejected ("
+            << so.reject_reasons << "), teammates complete " << so.teammates_complete << "/" << o.robots - 1
+            << ", " << so.landmarks << " landmarks, ring coverage " << 100.0 * so.ring_coverage
+            << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
   writeSurveyLine(lines, o.robot, so);
   if (o.robot == p.heatmap_robot) {
     std::filesystem::create_directories(o.out_dir);
@@ -126,6 +130,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   v.use_heading = o.use_heading;
   v.pickup_signal = o.pickup_signal;
   v.domain_base = o.domain_base;
+  v.team_drop_rate = o.drop_rate;
   // A ring that knows distances drives the filter's centre-heading model too (docs/mhkf.md); with
   // ring.distances map the distances are the team's survey map, in a copy of the ring.
   v.filter_ring = p.ring_source == RingSource::kNone || p.ring_source == RingSource::kMap ? "" : v.ring;

@@ -5,12 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/core/median.hpp"
-#include "natlm/team/team_summary_codec.hpp"
 #include "natlm/demo/survey_collector.hpp"
 #include "natlm/horizon/frame_from_mat.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
@@ -18,6 +17,7 @@
 #include "natlm/landmarks/survey_map.hpp"
 #include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/renderer.hpp"
+#include "natlm/team/team_summary_codec.hpp"
 
 namespace natlm::demo {
 namespace {
@@ -102,8 +102,8 @@ void score(const SurveyContext& ctx, const landmarks::SurveyMap& map, SurveyOutc
           truth_pose[k].y_m = -0.5 * ctx.world->field.width_m;
       }
     }
-    const double e =
-        std::max(landmarks::radialError(range, truth_pose[0], l), landmarks::radialError(range, truth_pose[1], l));
+    const double e = std::max(landmarks::radialError(range, truth_pose[0], l),
+                              landmarks::radialError(range, truth_pose[1], l));
     if (std::isfinite(e)) err.push_back(e);
   }
   out.landmark_errors = static_cast<int>(err.size());
@@ -116,7 +116,8 @@ void score(const SurveyContext& ctx, const landmarks::SurveyMap& map, SurveyOutc
     const double t = truth.rangeFromCentre(static_cast<double>(k) * ctx.ring_resolution_deg, z);
     if (std::isfinite(t)) ring_err.push_back(std::fabs(map.distance_m[k] - t));
   }
-  out.ring_coverage = map.distance_m.empty() ? 0.0 : static_cast<double>(known) / static_cast<double>(map.distance_m.size());
+  out.ring_coverage =
+      map.distance_m.empty() ? 0.0 : static_cast<double>(known) / static_cast<double>(map.distance_m.size());
   out.ring_median_error_m = median(ring_err);
 }
 
@@ -133,7 +134,9 @@ std::uint16_t mapCrc(const std::vector<float>& d) {
 
 }  // namespace
 
-int surveyBudgetShare(const SurveyParams& p, int budget_robots) { return p.enabled ? p.max_messages * budget_robots : 0; }
+int surveyBudgetShare(const SurveyParams& p, int budget_robots) {
+  return p.enabled ? p.max_messages * budget_robots : 0;
+}
 
 SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, const std::atomic<bool>& stop) {
   const auto start = Clock::now();
@@ -144,7 +147,6 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   SurveyEye eye(ctx, ctx.seed * 1000033ULL + static_cast<std::uint64_t>(ctx.robot));
   landmarks::BandExtractor extractor(ctx.landmarks.bands);
   std::vector<landmarks::ColourBand> bands;
-  std::vector<team::SurveyChunk> chunks;
   SurveyCollector collector(ctx.team, ctx.robots);
   team::SurveyPayload payload{};
   // The poses: where the robot entered the field (an SPL robot walks in from the touch line of its
@@ -159,6 +161,28 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   }
   poses.push_back(ctx.start_camera);
   const int total_views = sp.views * static_cast<int>(poses.size());
+  // Every message counts against survey.max_messages; `send` refuses once it is spent.
+  auto send = [&](std::span<const std::uint8_t> bytes) {
+    if (out.sent >= static_cast<std::uint64_t>(sp.max_messages) || !link.send(ctx.team, player, bytes))
+      return false;
+    ++out.sent;
+    out.bytes += bytes.size();
+    out.max_payload = std::max<std::uint64_t>(out.max_payload, bytes.size());
+    return true;
+  };
+  std::uint16_t sequence = 0;
+  // One view's chunks out (whole or not at all, one message kept for a digest); false: no budget.
+  auto sendView = [&](std::vector<team::SurveyChunk>& view) {
+    if (out.sent + view.size() + 1 > static_cast<std::uint64_t>(sp.max_messages)) return false;
+    for (team::SurveyChunk& c : view) {
+      c.sequence = sequence++;
+      const std::size_t n = team::encodeSurveyChunk(c, payload);
+      const std::span<const std::uint8_t> bytes(payload.data(), n);
+      if (n > 0 && send(bytes)) collector.acceptOwn(bytes);
+    }
+    return true;
+  };
+  std::vector<std::vector<team::SurveyChunk>> own_views;  // by view number, kept for resends
   bool budget_left = true;
   for (std::size_t p = 0; p < poses.size() && budget_left && !stop.load(); ++p) {
     const double bx = poses[p].x_m + belief.normal(0.0, sp.pose_sigma_m);
@@ -167,68 +191,102 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     for (int k = 0; k < sp.views && !stop.load(); ++k) {
       // Every robot aims view k at the same point, so two robots' views k see the same scene.
       const double phi = 360.0 * k / sp.views;
-      const double tx = sp.target_range_m * std::cos(phi * kRadPerDeg), ty = sp.target_range_m * std::sin(phi * kRadPerDeg);
+      const double tx = sp.target_range_m * std::cos(phi * kRadPerDeg),
+                   ty = sp.target_range_m * std::sin(phi * kRadPerDeg);
       sim::RobotPose cam = poses[p];
       cam.heading_deg = wrap360(std::atan2(ty - cam.y_m, tx - cam.x_m) * kDegPerRad);
       extractor.extract(eye.look(cam), bands);
-      chunks.clear();
+      std::vector<team::SurveyChunk>& chunks = own_views.emplace_back();
       const int view = static_cast<int>(p) * sp.views + k;
-      const int sent_bands = chunkView(ctx.team, player, view, total_views, {bx, by, wrap360(cam.heading_deg + bh)}, bands, chunks);
+      const int sent_bands = chunkView(ctx.team, player, view, total_views,
+                                       {bx, by, wrap360(cam.heading_deg + bh)}, bands, chunks);
       out.bands_dropped += static_cast<int>(bands.size()) - sent_bands;
-      // The budget: a view goes out whole or not at all, and one message stays for the digest.
-      if (out.sent + chunks.size() + 1 > static_cast<std::size_t>(sp.max_messages)) {
+      if (!sendView(chunks)) {
         budget_left = false;
         break;
       }
-      for (team::SurveyChunk& c : chunks) {
-        c.sequence = static_cast<std::uint16_t>(out.sent);
-        const std::size_t n = team::encodeSurveyChunk(c, payload);
-        const std::span<const std::uint8_t> bytes(payload.data(), n);
-        if (n == 0 || !link.send(ctx.team, player, bytes)) continue;
-        collector.acceptOwn(bytes);
-        ++out.sent;
-        out.bytes += n;
-        out.max_payload = std::max<std::uint64_t>(out.max_payload, n);
-      }
+      out.own_chunks += chunks.size();
       ++out.views_sent;
     }
   }
-  // Collect until every teammate is complete or the timeout passes.
+  // Repair (docs/demo.md, "Loss"): every survey.resend_interval_s a round - resend the own views
+  // that a teammate's digest, received since the last round, does not list; then send the own
+  // digest while this robot lacks something or a teammate still does (settled once it holds every
+  // view and every teammate's digest lists every view). A robot stops when it and every teammate
+  // are settled, or at survey.timeout_s; the map is built from the views every digest lists, so
+  // robots that stop with the same digests agree.
   const auto end = start + std::chrono::milliseconds(static_cast<long>(sp.timeout_s * 1000.0));
-  auto all = [&] {
+  const auto interval = std::chrono::microseconds(static_cast<long>(sp.resend_interval_s * 1e6));
+  std::vector<int> fresh;  // teammates whose digest arrived since the last round
+  auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
+    if (collector.accept(key, bytes) == nullptr && team::isSurveyDigest(bytes)) fresh.push_back(key);
+  };
+  auto teammates = [&](const auto& pred) {
     for (int r = 1; r <= ctx.robots; ++r)
-      if (r != ctx.robot && !collector.complete(r)) return false;
+      if (r != ctx.robot && !pred(r)) return false;
     return true;
   };
   const std::uint64_t own_taken = collector.taken();
-  while (!all() && Clock::now() < end && !stop.load()) {
-    link.waitForData(std::chrono::milliseconds(20));
-    link.poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); });
-  }
-  auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) { collector.accept(key, bytes); };
+  // Digests that waited while this robot rendered predate its chunks: not a reason to resend.
   link.poll(take);
-  // The digest: which views this robot holds complete. Every robot maps from the views all the
-  // digests it got list, so one lost chunk costs the team that view, not its agreement.
+  fresh.clear();
+  auto next_round = Clock::now() + interval;
+  int settled_digests = 0;  // digests sent since this robot settled
+  std::uint64_t last_taken = ~std::uint64_t{0};
+  int quiet_rounds = 0,
+      rounds_unasked = 0;  // rounds without news; settled rounds without an unsettled digest
+  while (Clock::now() < end && !stop.load()) {
+    const auto now = Clock::now();
+    if (now < next_round) {
+      link.waitForData(std::chrono::duration_cast<std::chrono::milliseconds>(next_round - now) +
+                       std::chrono::milliseconds(1));
+      link.poll(take);
+      continue;
+    }
+    next_round = now + interval;
+    ++out.rounds;
+    std::uint64_t need = 0;
+    bool reply = false;
+    for (const int from : fresh) {
+      need |= collector.missingAt(from, ctx.robot);
+      reply = reply || !collector.settled(from);
+    }
+    fresh.clear();
+    for (int v = 0; v < static_cast<int>(own_views.size()) && v < 64 && sp.repair; ++v)
+      if (((need >> v) & 1u) != 0 && sendView(own_views[static_cast<std::size_t>(v)]))
+        out.resent += own_views[static_cast<std::size_t>(v)].size();
+    const bool settled = collector.holdsEverything(ctx.robots) &&
+                         teammates([&](int r) { return collector.digestListsEverything(r, ctx.robots); });
+    rounds_unasked = settled && !reply ? rounds_unasked + 1 : 0;
+    // Finished: every teammate said it is settled, or none asked for anything for kQuietRounds
+    // rounds (a teammate that settled and left may have had both its settled digests lost; one that
+    // still lacks something asks every second round).
+    constexpr int kQuietRounds = 10;
+    const bool finished =
+        settled && (teammates([&](int r) { return collector.settled(r); }) || rounds_unasked >= kQuietRounds);
+    // Unsettled: a digest when something arrived since the last one, else every second round (a
+    // lost digest must not stall the repair). Settled: two digests, then only in reply to an
+    // unsettled one.
+    const bool changed = collector.taken() != last_taken;
+    quiet_rounds = changed ? 0 : quiet_rounds + 1;
+    const bool due = settled ? settled_digests < 2 || reply : changed || quiet_rounds % 2 == 0 || reply;
+    if (due) {
+      team::SurveyDigest d = collector.digest(player);
+      d.settled = settled;
+      if (const std::size_t n = team::encodeSurveyDigest(d, payload);
+          n > 0 && send(std::span<const std::uint8_t>(payload.data(), n))) {
+        ++out.digests_sent;
+        last_taken = collector.taken();
+        if (settled) ++settled_digests;
+      }
+    }
+    if (finished && settled_digests >= 2) break;
+  }
+  link.poll(take);
   const team::SurveyDigest own = collector.digest(player);
-  if (const std::size_t n = team::encodeSurveyDigest(own, payload);
-      n > 0 && link.send(ctx.team, player, std::span<const std::uint8_t>(payload.data(), n))) {
-    ++out.sent;
-    out.bytes += n;
-    out.max_payload = std::max<std::uint64_t>(out.max_payload, n);
-  }
-  // Digests from every teammate heard from, until survey.digest_timeout_s after the chunks.
-  const auto digest_end = Clock::now() + std::chrono::milliseconds(static_cast<long>(sp.digest_timeout_s * 1000.0));
-  auto digestsIn = [&] {
-    for (int r = 1; r <= ctx.robots; ++r)
-      if (r != ctx.robot && collector.playersHeardFrom(r) && !collector.hasDigest(r)) return false;
-    return true;
-  };
-  while (!digestsIn() && Clock::now() < digest_end && !stop.load()) {
-    link.waitForData(std::chrono::milliseconds(20));
-    link.poll(take);
-  }
   out.digests = static_cast<int>(collector.digestsTaken());
   out.received = collector.taken() - own_taken;
+  out.duplicates = collector.duplicates();
   out.rejected = collector.rejected();
   out.reject_reasons = reasons(collector);
   for (int r = 1; r <= ctx.robots; ++r)
@@ -236,7 +294,10 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   const std::vector<landmarks::SurveyView> views = collector.views(&own);
   out.views_used = static_cast<int>(views.size());
   // The field (its carpet) is the keep-out area: nothing on it is surroundings.
-  const landmarks::SurveyPairing pairing{sp.max_view_offset, sp.views, sp.min_baseline_m, sp.max_baseline_m,
+  const landmarks::SurveyPairing pairing{sp.max_view_offset,
+                                         sp.views,
+                                         sp.min_baseline_m,
+                                         sp.max_baseline_m,
                                          0.5 * ctx.world->field.length_m + ctx.world->field.border_m,
                                          0.5 * ctx.world->field.width_m + ctx.world->field.border_m};
   const landmarks::SurveyMap map =
@@ -254,25 +315,31 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
 }
 
 void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double ring_resolution_deg) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path + ": cannot write the survey map");
+  AtomicFile file(path);  // (renamed into place whole; WriteError naming `path` on failure)
+  std::ostream& f = file.stream();
   f << "kind,a,b,c\n";
-  for (const landmarks::Landmark& l : s.map) f << "landmark," << l.x_m << "," << l.y_m << "," << l.support << "\n";
+  for (const landmarks::Landmark& l : s.map)
+    f << "landmark," << l.x_m << "," << l.y_m << "," << l.support << "\n";
   for (const landmarks::Pose2& p : s.poses) f << "pose," << p.x_m << "," << p.y_m << ",0\n";
   for (std::size_t k = 0; k < s.distance_m.size(); ++k)
-    if (s.distance_m[k] > 0.0f) f << "ring," << static_cast<double>(k) * ring_resolution_deg << "," << s.distance_m[k] << ",0\n";
-  if (!f) throw InputError(path + ": write failed");
+    if (s.distance_m[k] > 0.0f)
+      f << "ring," << static_cast<double>(k) * ring_resolution_deg << "," << s.distance_m[k] << ",0\n";
+  file.commit();
 }
 
 void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "survey %d %llu %llu %llu %llu %llu %d %d %d %d %d %d %.4f %d %.4f %.4f %u %d %.3f %s", robot,
-                static_cast<unsigned long long>(s.sent), static_cast<unsigned long long>(s.bytes),
+                "survey %d %llu %llu %llu %llu %llu %d %d %d %d %d %d %.4f %d %.4f %.4f %u %d %.3f %llu %llu "
+                "%llu %llu %d %s",
+                robot, static_cast<unsigned long long>(s.sent), static_cast<unsigned long long>(s.bytes),
                 static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
-                static_cast<unsigned long long>(s.rejected), s.views_sent, s.teammates_complete, s.views_used, s.pairs,
-                s.sightings, s.landmarks, s.landmark_median_error_m, s.landmark_errors, s.ring_coverage,
-                s.ring_median_error_m, static_cast<unsigned>(s.map_crc), s.digests, s.wall_s, s.reject_reasons.c_str());
+                static_cast<unsigned long long>(s.rejected), s.views_sent, s.teammates_complete, s.views_used,
+                s.pairs, s.sightings, s.landmarks, s.landmark_median_error_m, s.landmark_errors,
+                s.ring_coverage, s.ring_median_error_m, static_cast<unsigned>(s.map_crc), s.digests, s.wall_s,
+                static_cast<unsigned long long>(s.own_chunks), static_cast<unsigned long long>(s.resent),
+                static_cast<unsigned long long>(s.digests_sent),
+                static_cast<unsigned long long>(s.duplicates), s.rounds, s.reject_reasons.c_str());
   out << buf << std::endl;
 }
 

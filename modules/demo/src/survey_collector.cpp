@@ -66,8 +66,12 @@ const char* SurveyCollector::acceptDigest(std::uint8_t key_player, std::span<con
   if (d.team != team_) return reject("other team");
   if (d.player < 1 || d.player > max_player_) return reject("unknown sender");
   if (key_player != 0 && key_player != d.player) return reject("sender differs from key");
-  if (digests_.count(d.player) != 0) return reject("duplicate digest");
-  digests_[d.player] = d;
+  // What a robot holds only grows: a later digest (or one overtaken on the way) adds to the earlier.
+  HeldBy& h = digests_[d.player];
+  for (int i = 0; i < d.n; ++i)
+    h.views[d.players[static_cast<std::size_t>(i)]] |= d.views[static_cast<std::size_t>(i)];
+  h.settled = h.settled || d.settled;
+  ++digest_messages_;
   return nullptr;
 }
 
@@ -111,7 +115,10 @@ const char* SurveyCollector::accept(std::uint8_t key_player, std::span<const std
   if (v.chunks != c.chunks ||
       (first != v.have.end() && !samePose(v.chunk[static_cast<std::size_t>(first - v.have.begin())], c)))
     return reject("chunk disagrees with its view");
-  if (v.have[c.chunk]) return reject("duplicate chunk");
+  if (v.have[c.chunk]) {  // a resend that crossed a digest: expected, not hostile
+    ++duplicates_;
+    return "duplicate chunk";
+  }
   v.have[c.chunk] = true;
   v.chunk[c.chunk] = c;
   ++taken_;
@@ -129,13 +136,49 @@ bool SurveyCollector::complete(int player) const {
 
 int SurveyCollector::playersHeard() const { return static_cast<int>(players_.size()); }
 
+std::uint64_t SurveyCollector::announced(int player) const {
+  const auto it = players_.find(player);
+  if (it == players_.end() || it->second.views == 0) return 0;
+  return it->second.views >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << it->second.views) - 1;
+}
+
+std::uint64_t SurveyCollector::missingAt(int from, int player) const {
+  const auto it = digests_.find(from);
+  if (it == digests_.end()) return announced(player);
+  const auto v = it->second.views.find(player);
+  return announced(player) & ~(v == it->second.views.end() ? 0 : v->second);
+}
+
+bool SurveyCollector::holdsEverything(int robots) const {
+  for (int r = 1; r <= robots; ++r)
+    if (!complete(r)) return false;
+  return true;
+}
+
+bool SurveyCollector::digestListsEverything(int from, int robots) const {
+  if (digests_.count(from) == 0) return false;
+  for (int r = 1; r <= robots; ++r)
+    if (announced(r) == 0 || missingAt(from, r) != 0) return false;
+  return true;
+}
+
+bool SurveyCollector::settled(int from) const {
+  const auto it = digests_.find(from);
+  return it != digests_.end() && it->second.settled;
+}
+
 std::vector<landmarks::SurveyView> SurveyCollector::views(const team::SurveyDigest* own) const {
   // A view every digest lists (the own one included): the same set on every robot that has the
   // same digests.
   auto listed = [](const team::SurveyDigest& d, int player, int view) {
     for (int i = 0; i < d.n; ++i)
-      if (d.players[static_cast<std::size_t>(i)] == player) return ((d.views[static_cast<std::size_t>(i)] >> view) & 1u) != 0;
+      if (d.players[static_cast<std::size_t>(i)] == player)
+        return ((d.views[static_cast<std::size_t>(i)] >> view) & 1u) != 0;
     return false;
+  };
+  auto held = [](const HeldBy& h, int player, int view) {
+    const auto it = h.views.find(player);
+    return it != h.views.end() && ((it->second >> view) & 1u) != 0;
   };
   std::vector<landmarks::SurveyView> out;
   for (const auto& [player, p] : players_) {
@@ -143,7 +186,7 @@ std::vector<landmarks::SurveyView> SurveyCollector::views(const team::SurveyDige
       if (!viewComplete(p, n)) continue;
       bool agreed = own == nullptr || listed(*own, player, n);
       if (own != nullptr)
-        for (const auto& [from, d] : digests_) agreed = agreed && listed(d, player, n);
+        for (const auto& [from, h] : digests_) agreed = agreed && held(h, player, n);
       if (!agreed) continue;
       landmarks::SurveyView& sv = out.emplace_back();
       sv.player = player;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 
 namespace natlm::landmarks {
@@ -29,24 +30,18 @@ const char* kindName(FeatureKind k) {
 }  // namespace
 
 void saveLandmarkMap(const std::vector<Landmark>& map, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << kHeader << "\n";
-    char buf[256];
-    for (const Landmark& l : map) {
-      std::snprintf(buf, sizeof buf, "%.4f,%.4f,%s,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.6g,%.6g,%.6g,%d\n", l.x_m,
-                    l.y_m, kindName(l.kind), static_cast<double>(l.y), static_cast<double>(l.u),
-                    static_cast<double>(l.v), static_cast<double>(l.y2), static_cast<double>(l.u2),
-                    static_cast<double>(l.v2), l.cov[0], l.cov[1], l.cov[2], l.support);
-      out << buf;
-    }
-    out.flush();
-    if (!out) throw InputError(path + ": cannot write the landmark map");
+  AtomicFile file(path);  // (renamed into place whole; WriteError naming `path` on failure)
+  std::ostream& out = file.stream();
+  out << kHeader << "\n";
+  char buf[256];
+  for (const Landmark& l : map) {
+    std::snprintf(buf, sizeof buf, "%.4f,%.4f,%s,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.6g,%.6g,%.6g,%d\n", l.x_m,
+                  l.y_m, kindName(l.kind), static_cast<double>(l.y), static_cast<double>(l.u),
+                  static_cast<double>(l.v), static_cast<double>(l.y2), static_cast<double>(l.u2),
+                  static_cast<double>(l.v2), l.cov[0], l.cov[1], l.cov[2], l.support);
+    out << buf;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot write the landmark map: " + ec.message());
+  file.commit();
 }
 
 std::vector<Landmark> loadLandmarkMap(const std::string& path) {

@@ -32,14 +32,15 @@ std::uint16_t headingCentiDeg(float deg) {
 
 std::int16_t relativeCentiDeg(float deg) {
   const double q = std::isfinite(deg) ? std::round(static_cast<double>(deg) * 100.0) : 0.0;
-  return static_cast<std::int16_t>(std::clamp(q, -static_cast<double>(kMaxRelCentiDeg), static_cast<double>(kMaxRelCentiDeg)));
+  return static_cast<std::int16_t>(
+      std::clamp(q, -static_cast<double>(kMaxRelCentiDeg), static_cast<double>(kMaxRelCentiDeg)));
 }
 
 }  // namespace
 
 std::size_t encodeSurveyChunk(const SurveyChunk& c, std::span<std::uint8_t, kSurveyMaxBytes> out) {
-  if (c.n < 0 || c.n > kSurveyBandsPerChunk || c.views < 1 || c.views > kSurveyMaxViews || c.view >= c.views ||
-      c.chunks < 1 || c.chunks > kSurveyMaxChunks || c.chunk >= c.chunks)
+  if (c.n < 0 || c.n > kSurveyBandsPerChunk || c.views < 1 || c.views > kSurveyMaxViews ||
+      c.view >= c.views || c.chunks < 1 || c.chunks > kSurveyMaxChunks || c.chunk >= c.chunks)
     return 0;
   std::fill(out.begin(), out.end(), std::uint8_t{0});
   std::uint8_t* p = out.data();
@@ -125,18 +126,20 @@ std::size_t encodeSurveyDigest(const SurveyDigest& d, std::span<std::uint8_t, kS
   if (d.n < 0 || d.n > kSurveyMaxPlayers) return 0;
   for (int i = 0; i < d.n; ++i) {
     const int pl = d.players[static_cast<std::size_t>(i)];
-    if (pl < 1 || pl > kSurveyMaxPlayers || (i > 0 && pl <= d.players[static_cast<std::size_t>(i - 1)])) return 0;
+    if (pl < 1 || pl > kSurveyMaxPlayers || (i > 0 && pl <= d.players[static_cast<std::size_t>(i - 1)]))
+      return 0;
   }
   std::fill(out.begin(), out.end(), std::uint8_t{0});
   std::uint8_t* p = out.data();
   p[0] = kSurveyDigestKind;
   p[1] = d.team;
   p[2] = d.player;
-  p[3] = static_cast<std::uint8_t>(d.n);
+  p[3] = static_cast<std::uint8_t>(d.n | (d.settled ? 0x80 : 0));
   for (int i = 0; i < d.n; ++i) {
     std::uint8_t* q = p + 4 + 9 * static_cast<std::size_t>(i);
     q[0] = d.players[static_cast<std::size_t>(i)];
-    for (int b = 0; b < 8; ++b) q[1 + b] = static_cast<std::uint8_t>((d.views[static_cast<std::size_t>(i)] >> (8 * b)) & 0xFFu);
+    for (int b = 0; b < 8; ++b)
+      q[1 + b] = static_cast<std::uint8_t>((d.views[static_cast<std::size_t>(i)] >> (8 * b)) & 0xFFu);
   }
   const std::size_t body = 4 + 9 * static_cast<std::size_t>(d.n);
   put16(p + body, crc16(std::span<const std::uint8_t>(p, body)));
@@ -146,7 +149,7 @@ std::size_t encodeSurveyDigest(const SurveyDigest& d, std::span<std::uint8_t, kS
 const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& out) {
   if (in.size() < 6 || in.size() > kSurveyMaxBytes) return "payload size";
   const std::uint8_t* p = in.data();
-  const int n = p[3];
+  const int n = p[3] & 0x7F;
   if (n > kSurveyMaxPlayers) return "digest entries";
   if (in.size() != 6 + 9 * static_cast<std::size_t>(n)) return "payload size";
   const std::size_t body = in.size() - 2;
@@ -154,6 +157,7 @@ const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& o
   if (p[0] != kSurveyDigestKind) return "version";
   out.team = p[1];
   out.player = p[2];
+  out.settled = (p[3] & 0x80) != 0;
   out.n = n;
   int prev = 0;
   for (int i = 0; i < n; ++i) {

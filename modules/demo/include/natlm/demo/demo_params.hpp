@@ -17,17 +17,18 @@ struct SurveyParams {
   bool enabled = true;
   int views = 12;        ///< views per pose, view k aimed at bearing 360 k / views from the centre
   bool sideline = true;  ///< also survey from the sideline entry point (x as the start, on the touch line)
-  double target_range_m = 6.0;    ///< ... at a point this far from the field centre, metres
-  int max_view_offset = 1;        ///< pair views whose numbers differ by at most this
-  double min_baseline_m = 0.5;    ///< ... of robots at least this far apart, metres
-  double max_baseline_m = 4.0;    ///< ... and at most this far, metres
-  double pose_sigma_m = 0.03;     ///< error of the start pose a robot believes, metres (1 sigma)
-  double pose_sigma_deg = 0.5;    ///< ... and of its heading, degrees (1 sigma)
-  double timeout_s = 3.0;         ///< wall seconds to wait for the teammates' views
-  double digest_timeout_s = 1.0;  ///< ... and then for their digests
-  int max_messages = 40;          ///< survey messages per robot per game (counted against the team budget)
-  std::string landmarks_config;   ///< absolute path (config/landmarks.yml)
-  std::string profile_file;       ///< absolute path (config/demo/survey_dds.xml: the survey topic's QoS)
+  double target_range_m = 6.0;     ///< ... at a point this far from the field centre, metres
+  int max_view_offset = 1;         ///< pair views whose numbers differ by at most this
+  double min_baseline_m = 0.5;     ///< ... of robots at least this far apart, metres
+  double max_baseline_m = 4.0;     ///< ... and at most this far, metres
+  double pose_sigma_m = 0.03;      ///< error of the start pose a robot believes, metres (1 sigma)
+  double pose_sigma_deg = 0.5;     ///< ... and of its heading, degrees (1 sigma)
+  double timeout_s = 5.0;          ///< wall seconds of the whole exchange (views, resends, digests)
+  double resend_interval_s = 0.1;  ///< wall seconds between two rounds of digests and resends
+  bool repair = true;              ///< resend what teammates' digests lack (false: every chunk once)
+  int max_messages = 80;           ///< survey messages per robot per game (counted against the team budget)
+  std::string landmarks_config;    ///< absolute path (config/landmarks.yml)
+  std::string profile_file;        ///< absolute path (config/demo/survey_dds.xml: the survey topic's QoS)
   std::string writer_profile, reader_profile;
 };
 

@@ -36,8 +36,12 @@ TeamTotals teamTotals(const MatchRun& run);
 struct SurveyTotals {
   int robots = 0;  ///< robots that reported a survey
   std::uint64_t messages = 0, bytes = 0, max_payload = 0, received = 0, rejected = 0;
-  SurveyReport map;     ///< the lowest-numbered reporting robot's figures
-  bool agreed = false;  ///< every reporting robot's map CRC is the same
+  std::uint64_t own_chunks = 0, resent = 0, digests_sent = 0, duplicates = 0;
+  std::uint64_t expected =
+      0;  ///< chunks the robots would receive with nothing lost: sum over robots of its teammates' own chunks
+  bool complete = false;  ///< every reporting robot holds every teammate's survey complete
+  SurveyReport map;       ///< the lowest-numbered reporting robot's figures
+  bool agreed = false;    ///< every reporting robot's map CRC is the same
 };
 SurveyTotals surveyTotals(const MatchRun& run);
 void printSurvey(std::ostream& out, const MatchRun& run);
@@ -46,6 +50,7 @@ void printRunTable(std::ostream& out, const RunReport& report);
 void printComparison(std::ostream& out, const RunReport& with, const RunReport& without);
 /// JSON with the keys (correct_half_pct, median_position_error_m, median_heading_error_deg,
 /// team_messages, max_team_payload_bytes, ...) for `main`, per robot, and `other` under "no_heading".
+/// Written whole or not at all (AtomicFile); throws WriteError naming `path`.
 void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed,
                       double seconds);
 

@@ -27,6 +27,7 @@ struct MatchRunOptions {
   bool pickup_signal = true;  ///< false: the referee's pick-up is withheld
   double speed = 0.0;         ///< simulated seconds per wall second; <= 0: as fast as it goes
   int domain_base = 0;
+  double drop_rate = -1.0;  ///< simulated loss on the robots' team channel (-1: as the robot config says)
   std::ostream* live = nullptr;             ///< live lines (none: quiet)
   const dataset::Dataset* truth = nullptr;  ///< the match's sequence with ground truth (live lines, heat map)
 };
@@ -42,6 +43,8 @@ struct SurveyReport {
   unsigned map_crc = 0;
   int digests = 0;
   double wall_s = 0.0;
+  std::uint64_t own_chunks = 0, resent = 0, digests_sent = 0, duplicates = 0;
+  int rounds = 0;
   std::string reject_reasons;
 };
 

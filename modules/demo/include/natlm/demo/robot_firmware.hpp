@@ -3,7 +3,8 @@
 // with this robot's player number, the run's DDS domains, and the run's values set on its modules'
 // configs (runtime::ModuleSpec::overrides): the match for sim_source, the ring for heading and
 // mhkf, the survey's landmark map for landmarks (when the config has that module), the team budget
-// left after the survey for team_summary.
+// left after the survey for team_summary, the simulated loss of the team participant (its seed
+// from the match seed and the player, so every robot drops its own pattern).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -25,6 +26,8 @@ struct RobotRunValues {
   bool pickup_signal = true;        ///< the referee's pick-up reaches the robot
   int domain_base = 0;              ///< team domain; the robot's own is base + robot
   int team_messages_per_game = -1;  ///< the team_summary budget (-1: as configured)
+  double team_drop_rate =
+      -1.0;  ///< simulated loss on the team participant (-1: team_dds.drop_rate as configured)
 };
 
 /// The robot config for one robot of one run. Throws ConfigError naming the file when a module the

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "natlm/demo/demo_params.hpp"
 #include "natlm/dds/team_payload_link.hpp"
+#include "natlm/demo/demo_params.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/landmarks/params.hpp"
 #include "natlm/sim/camera_model.hpp"
@@ -39,7 +39,8 @@ struct SurveyContext {
   double band_half_px = 10.0;         ///< rows either side of the kinematic horizon rendered
   sim::RobotPose start_camera;        ///< the robot's true camera pose at kick-off
   std::vector<sim::Occluder> others;  ///< teammates at their start poses
-  std::vector<std::array<double, 2>> start_xy_m;  ///< every player's true start position (player - 1), for scoring only
+  std::vector<std::array<double, 2>>
+      start_xy_m;  ///< every player's true start position (player - 1), for scoring only
   SurveyParams params;
   landmarks::LandmarksParams landmarks;
   int ring_bins = 1440;
@@ -52,21 +53,26 @@ struct SurveyOutcome {
   std::string reject_reasons;                          ///< "reason=count,..." ("-" when none)
   int views_sent = 0, bands_dropped = 0;               ///< own views sent; bands beyond the chunk limit
   int teammates_complete = 0;                          ///< teammates whose every view arrived
-  int digests = 0;                                     ///< teammates' digests received
+  int digests = 0;                                     ///< teammates whose digest arrived
+  std::uint64_t own_chunks = 0;                        ///< chunks of the own views (each sent once at first)
+  std::uint64_t resent = 0, digests_sent = 0;  ///< chunks resent for teammates, digests sent (in `sent`)
+  std::uint64_t duplicates = 0;                ///< teammates' chunks that arrived again
+  int rounds = 0;                              ///< rounds of repair (survey.resend_interval_s apart)
   int views_used = 0, pairs = 0, sightings = 0, landmarks = 0;
   double landmark_median_error_m = -1.0;  ///< sightings within 6 m of both robots, radial error (-1: none)
   int landmark_errors = 0;
-  double ring_coverage = 0.0;             ///< share of ring bins with a distance, [0, 1]
-  double ring_median_error_m = -1.0;      ///< |map - truth| over the known bins (-1: none)
-  std::uint16_t map_crc = 0;              ///< CRC-16 of the ring distances in mm: equal maps, equal CRCs
+  double ring_coverage = 0.0;         ///< share of ring bins with a distance, [0, 1]
+  double ring_median_error_m = -1.0;  ///< |map - truth| over the known bins (-1: none)
+  std::uint16_t map_crc = 0;          ///< CRC-16 of the ring distances in mm: equal maps, equal CRCs
   double wall_s = 0.0;
-  std::vector<float> distance_m;          ///< the map's ring distances (0 = unknown), ring_bins
-  std::vector<landmarks::Landmark> map;   ///< the fused landmarks the distances come from
-  std::vector<landmarks::Pose2> poses;    ///< the survey poses of every complete view (as believed)
+  std::vector<float> distance_m;         ///< the map's ring distances (0 = unknown), ring_bins
+  std::vector<landmarks::Landmark> map;  ///< the fused landmarks the distances come from
+  std::vector<landmarks::Pose2> poses;   ///< the survey poses of every complete view (as believed)
 };
 
 /// Writes the map for the survey plot: `kind,a,b,c` rows - `landmark,x_m,y_m,support`,
-/// `pose,x_m,y_m,player`, `ring,bearing_deg,distance_m,0` (known bins only). Throws InputError.
+/// `pose,x_m,y_m,player`, `ring,bearing_deg,distance_m,0` (known bins only), whole or not at all
+/// (AtomicFile). Throws WriteError naming `path`.
 void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double ring_resolution_deg);
 
 /// Runs the survey over `link` (created and matched by the caller). Throws on setup errors only;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "natlm/team/survey_codec.hpp"
 #include "natlm/landmarks/survey_map.hpp"
+#include "natlm/team/survey_codec.hpp"
 
 namespace natlm::demo {
 
@@ -27,7 +27,9 @@ class SurveyCollector {
   SurveyCollector(std::uint8_t team, int max_player);
 
   /// Takes one received payload (a chunk or a digest); `key_player` is the sender the transport
-  /// names (DDS key). Returns nullptr when it was taken, else the reason it was rejected (also counted).
+  /// names (DDS key). Returns nullptr when it was taken, else the reason it was rejected (also counted;
+  /// a duplicate chunk, "duplicate chunk", is counted in duplicates() instead). A teammate's digests
+  /// are merged: what it holds only grows.
   const char* accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
   /// Takes a chunk this robot sent (its own views go through the same quantisation).
   const char* acceptOwn(std::span<const std::uint8_t> bytes) { return accept(0, bytes); }
@@ -46,8 +48,23 @@ class SurveyCollector {
   [[nodiscard]] team::SurveyDigest digest(std::uint8_t player) const;
   /// Players whose digest arrived.
   [[nodiscard]] bool hasDigest(int player) const { return digests_.count(player) != 0; }
+  /// Teammates with a digest taken / digest messages taken (a robot sends one per round of repair).
   [[nodiscard]] std::uint64_t digestsTaken() const { return digests_.size(); }
+  [[nodiscard]] std::uint64_t digestMessages() const { return digest_messages_; }
+  /// Bit v: `player` announced view v (its chunks say how many views it surveys); 0: none heard.
+  [[nodiscard]] std::uint64_t announced(int player) const;
+  /// The views of `player` announced here that the digests of `from` do not list (all announced
+  /// ones when no digest of `from` arrived): what `player` resends for `from`.
+  [[nodiscard]] std::uint64_t missingAt(int from, int player) const;
+  /// True when every view of every player 1..robots is complete here.
+  [[nodiscard]] bool holdsEverything(int robots) const;
+  /// True when the digests of `from` list every view of every player 1..robots announced here.
+  [[nodiscard]] bool digestListsEverything(int from, int robots) const;
+  /// True when a digest of `from` said it is settled (holds everything, knows everyone does).
+  [[nodiscard]] bool settled(int from) const;
   [[nodiscard]] std::uint64_t taken() const { return taken_; }
+  /// Chunks that arrived again (resends), neither taken nor rejected.
+  [[nodiscard]] std::uint64_t duplicates() const { return duplicates_; }
   [[nodiscard]] std::uint64_t rejected() const { return rejected_total_; }
   [[nodiscard]] const std::map<std::string, std::uint64_t>& rejectedByReason() const { return rejected_; }
 
@@ -64,7 +81,12 @@ class SurveyCollector {
   const char* reject(const char* reason);
   const char* acceptDigest(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
   [[nodiscard]] bool viewComplete(const PlayerSlot& p, int view) const;
-  std::map<int, team::SurveyDigest> digests_;
+  struct HeldBy {                        // what one teammate's digests list, merged
+    std::map<int, std::uint64_t> views;  // player -> view mask
+    bool settled = false;
+  };
+  std::map<int, HeldBy> digests_;
+  std::uint64_t digest_messages_ = 0, duplicates_ = 0;
   std::uint8_t team_;
   int max_player_;
   std::map<int, PlayerSlot> players_;

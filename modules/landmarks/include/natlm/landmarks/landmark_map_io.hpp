@@ -10,8 +10,8 @@
 
 namespace natlm::landmarks {
 
-/// Writes `map` to `path` (a temporary file renamed over it once complete). Throws InputError
-/// naming the file when it cannot be written.
+/// Writes `map` to `path` (AtomicFile: a temporary file renamed over it once complete and synced).
+/// Throws WriteError naming the file when it cannot be written; an old file stays as it was.
 void saveLandmarkMap(const std::vector<Landmark>& map, const std::string& path);
 
 /// Reads a map written by saveLandmarkMap. Throws InputError naming the file and line of a missing

@@ -16,7 +16,9 @@
 // A chunk of n bands is 18 + 8 n bytes: 122 bytes at most.
 //
 // Survey digest (which views a robot holds complete, so the team can map from the same views):
-//   0 kind (=0x81: digest, version 1)   1 team   2 player   3 entries (0..kSurveyMaxPlayers)
+//   0 kind (=0x81: digest, version 1)   1 team   2 player
+//   3 entries (bits 0-6: 0..kSurveyMaxPlayers), bit 7: settled (the sender holds every view of every
+//     player and has a digest from every teammate that lists every view)
 //   4 + 9i: entry i: player (1..kSurveyMaxPlayers, increasing), complete views bitmask uint64
 //           (bit v = view v, little-endian)
 //   4 + 9n: CRC-16/CCITT-FALSE of every byte before it.  6 + 9 n bytes: 69 at most.
@@ -36,7 +38,8 @@ inline constexpr int kSurveyMaxViews = 64;
 inline constexpr int kSurveyMaxChunks = 8;
 inline constexpr std::size_t kSurveyHeaderBytes = 16;
 inline constexpr std::size_t kSurveyBandBytes = 8;
-inline constexpr std::size_t kSurveyMaxBytes = kSurveyHeaderBytes + kSurveyBandBytes * kSurveyBandsPerChunk + 2;
+inline constexpr std::size_t kSurveyMaxBytes =
+    kSurveyHeaderBytes + kSurveyBandBytes * kSurveyBandsPerChunk + 2;
 using SurveyPayload = std::array<std::uint8_t, kSurveyMaxBytes>;
 inline constexpr std::uint8_t kSurveyDigestKind = 0x81;
 inline constexpr int kSurveyMaxPlayers = 7;
@@ -79,9 +82,10 @@ const char* decodeSurveyChunk(std::span<const std::uint8_t> in, SurveyChunk& out
 /// Which views of which players a robot holds complete.
 struct SurveyDigest {
   std::uint8_t team = 0, player = 0;
-  int n = 0;                                                ///< entries used, 0..kSurveyMaxPlayers
-  std::array<std::uint8_t, kSurveyMaxPlayers> players{};    ///< increasing
-  std::array<std::uint64_t, kSurveyMaxPlayers> views{};     ///< bit v: view v complete
+  bool settled = false;  ///< the sender holds everything and knows every teammate does (it may stop)
+  int n = 0;             ///< entries used, 0..kSurveyMaxPlayers
+  std::array<std::uint8_t, kSurveyMaxPlayers> players{};  ///< increasing
+  std::array<std::uint64_t, kSurveyMaxPlayers> views{};   ///< bit v: view v complete
 };
 
 /// Packs `d` (6 + 9 n bytes); 0 when n or the players are out of range or not increasing.
@@ -89,6 +93,8 @@ std::size_t encodeSurveyDigest(const SurveyDigest& d, std::span<std::uint8_t, kS
 /// nullptr on success, else the reason (size, checksum, kind, entries, player order).
 const char* decodeSurveyDigest(std::span<const std::uint8_t> in, SurveyDigest& out);
 /// True when `in` claims to be a digest (its first byte), so a receiver knows which decoder to ask.
-inline bool isSurveyDigest(std::span<const std::uint8_t> in) { return !in.empty() && in[0] == kSurveyDigestKind; }
+inline bool isSurveyDigest(std::span<const std::uint8_t> in) {
+  return !in.empty() && in[0] == kSurveyDigestKind;
+}
 
 }  // namespace natlm::team
