@@ -30,7 +30,7 @@ survey:
   max_baseline_m: 4.0           # ... and at most this far (wider: different things in a different order), metres, [0.1, 50]
   pose_sigma_m: 0.03            # error of the start (placement) pose a robot believes, metres, 1 sigma, [0, 1]
   pose_sigma_deg: 0.5           # error of its heading, degrees, 1 sigma (docs/demo.md: the map is sensitive to it), [0, 30]
-  timeout_s: 5.0                # wall seconds of the whole exchange (views, resends, digests) before a robot maps what
+  timeout_s: 20.0               # wall seconds of the whole exchange (views, resends, digests) before a robot maps what
                                 # came (it stops sooner once it and every teammate hold every view), [0.1, 60]
   resend_interval_s: 0.1        # wall seconds between two rounds of repair: digests (which views each robot holds
                                 # complete) out, the views a teammate's digest lacks resent, [0.01, 10]
@@ -43,7 +43,7 @@ survey:
   writer_profile: "natlm_survey_writer"
   reader_profile: "natlm_survey_reader"
 dds:
-  discovery_timeout_s: 5.0      # a child waits this long for its readers before it starts, seconds, [0.1, 60]
+  discovery_timeout_s: 20.0     # a child waits this long for its readers before it starts, seconds, [0.1, 60]
   linger_s: 0.6                 # a child keeps receiving team samples this long after its last frame, seconds, [0, 10]
 plots:
   heatmap_robot: 1              # robot whose heading likelihood is drawn against time, [1, 7]

@@ -4,7 +4,7 @@
      is best effort, as every team reader on a real field; the writer offers reliable, so that a
      reliable reader of another program matches too, and no deadline (the survey is one burst
      before kick-off). A robot sends its survey chunks in one burst, so the histories keep the whole
-     burst (a survey is at most 40 chunks per robot) instead of only the last sample per robot. -->
+     burst (a survey is at most 80 messages per robot) instead of only the last sample per robot. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <data_writer profile_name="natlm_survey_writer">

@@ -11,3 +11,13 @@ add_test(NAME demo.loopback_only_netns
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_loopback_netns_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
                  ${CMAKE_BINARY_DIR}/test-tmp/demo-netns)
 set_tests_properties(demo.loopback_only_netns PROPERTIES LABELS "demo;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The survey under 30% loss, without and with the repair: --drop-rate (checked), and an nftables
+# rule in a network namespace (figures printed; skipped where no namespace or nft).
+add_test(NAME demo.survey_loss
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_survey_loss_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
+                 ${CMAKE_BINARY_DIR}/test-tmp/demo-survey-loss)
+set_tests_properties(demo.survey_loss PROPERTIES LABELS "demo;integration" TIMEOUT 300)
+add_test(NAME demo.survey_loss_netns
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_survey_loss_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
+                 ${CMAKE_BINARY_DIR}/test-tmp/demo-survey-loss-netns netns)
+set_tests_properties(demo.survey_loss_netns PROPERTIES LABELS "demo;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)

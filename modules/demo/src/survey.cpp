@@ -246,15 +246,31 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     next_round = now + interval;
     ++out.rounds;
     std::uint64_t need = 0;
-    bool reply = false;
+    bool reply = false, deaf = false;
     for (const int from : fresh) {
-      need |= collector.missingAt(from, ctx.robot);
+      const std::uint64_t missing = collector.missingAt(from, ctx.robot);
+      // A teammate that lists none of the own views may not hear this robot yet (discovery under
+      // loss takes seconds): it gets one view every kProbeRounds rounds until it lists one.
+      if (missing != 0 && missing == collector.announced(ctx.robot))
+        deaf = true;
+      else
+        need |= missing;
       reply = reply || !collector.settled(from);
     }
     fresh.clear();
-    for (int v = 0; v < static_cast<int>(own_views.size()) && v < 64 && sp.repair; ++v)
-      if (((need >> v) & 1u) != 0 && sendView(own_views[static_cast<std::size_t>(v)]))
-        out.resent += own_views[static_cast<std::size_t>(v)].size();
+    constexpr int kProbeRounds = 3, kMaxResendViews = 6, kDigestReserve = 12;
+    if (deaf && need == 0 && out.rounds % kProbeRounds == 0) need = 1;
+    int resent_views = 0;
+    for (int v = 0; v < static_cast<int>(own_views.size()) && v < 64 && sp.repair && resent_views < kMaxResendViews; ++v) {
+      std::vector<team::SurveyChunk>& view = own_views[static_cast<std::size_t>(v)];
+      // Resends leave kDigestReserve messages of the budget for digests.
+      if (((need >> v) & 1u) == 0 || out.sent + view.size() + kDigestReserve > static_cast<std::uint64_t>(sp.max_messages))
+        continue;
+      if (sendView(view)) {
+        out.resent += view.size();
+        ++resent_views;
+      }
+    }
     const bool settled = collector.holdsEverything(ctx.robots) &&
                          teammates([&](int r) { return collector.digestListsEverything(r, ctx.robots); });
     rounds_unasked = settled && !reply ? rounds_unasked + 1 : 0;
@@ -264,12 +280,14 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     constexpr int kQuietRounds = 10;
     const bool finished =
         settled && (teammates([&](int r) { return collector.settled(r); }) || rounds_unasked >= kQuietRounds);
-    // Unsettled: a digest when something arrived since the last one, else every second round (a
-    // lost digest must not stall the repair). Settled: two digests, then only in reply to an
-    // unsettled one.
+    // Unsettled: a digest when something arrived since the last one, else after 2, 4, 8 and 16
+    // quiet rounds and then every 20th (a lost digest must not stall the repair, a teammate that
+    // is slow to discover must not spend the budget). Settled: two digests, then only in reply to
+    // an unsettled one.
     const bool changed = collector.taken() != last_taken;
     quiet_rounds = changed ? 0 : quiet_rounds + 1;
-    const bool due = settled ? settled_digests < 2 || reply : changed || quiet_rounds % 2 == 0 || reply;
+    const bool backoff = quiet_rounds == 2 || quiet_rounds == 4 || quiet_rounds == 8 || quiet_rounds % 20 == 16;
+    const bool due = settled ? settled_digests < 2 || reply : changed || backoff || reply;
     if (due) {
       team::SurveyDigest d = collector.digest(player);
       d.settled = settled;
