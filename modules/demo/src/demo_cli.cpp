@@ -64,6 +64,7 @@ int demoRobot(const std::vector<std::string>& args) {
       "domain-base", po::value(&o.domain_base)->required(), "team DDS domain; own domain = base + robot")(
       "drop-rate", po::value(&o.drop_rate)->default_value(-1.0),
       "simulated loss on the team channel (-1: config)")(
+      "rejoin", "restarted mid-match: take the team's map and match time")(
       "no-heading", "the filter ignores heading likelihoods")("no-pickup",
                                                               "the referee's pick-up is withheld");
   po::variables_map vm;
@@ -71,6 +72,7 @@ int demoRobot(const std::vector<std::string>& args) {
     return *rc;
   o.use_heading = vm.count("no-heading") == 0;
   o.pickup_signal = vm.count("no-pickup") == 0;
+  o.rejoin = vm.count("rejoin") != 0;
   installSignals();
   return guarded([&] { return runRobot(o, g_stop, std::cout); });
 }
@@ -120,6 +122,7 @@ int demoMain(const std::vector<std::string>& args) {
                           demo_cfg;
   int domain_base = -1;
   double drop_rate = -1.0;
+  std::string restart;
   po::options_description d("natlm demo");
   d.add_options()("robots", po::value(&robots)->default_value(3), "robots, each its own process, 1..7")(
       "seconds", po::value(&seconds)->default_value(60.0), "simulated seconds")(
@@ -139,7 +142,10 @@ int demoMain(const std::vector<std::string>& args) {
       "DDS domain of the team topic; robot r uses base + r (default from the pid)")(
       "drop-rate", po::value(&drop_rate),
       "simulated loss on the team channel (summaries and survey), 0..1: every robot drops this share of "
-      "what it sends (default: robot config team_dds.drop_rate)")("quiet", "no live lines");
+      "what it sends (default: robot config team_dds.drop_rate)")(
+      "restart-robot", po::value(&restart),
+      "R@T: kill robot R's process (SIGKILL) once its poses reach match time T s and start it again: it "
+      "takes the team's map and match time and appends to its logs")("quiet", "no live lines");
   po::variables_map vm;
   if (auto rc = cli::parseOptions(
           args, d, vm,
@@ -153,6 +159,23 @@ int demoMain(const std::vector<std::string>& args) {
     if (speed < 0.0) throw InputError("--speed must be >= 0");
     if (vm.count("drop-rate") && !(drop_rate >= 0.0 && drop_rate <= 1.0))
       throw InputError("--drop-rate must be in [0, 1]");
+    int restart_robot = 0;
+    double restart_at_s = 0.0;
+    if (!restart.empty()) {
+      const auto at = restart.find('@');
+      std::size_t used_r = 0, used_t = 0;
+      try {
+        if (at == std::string::npos) throw std::invalid_argument("no @");
+        restart_robot = std::stoi(restart.substr(0, at), &used_r);
+        restart_at_s = std::stod(restart.substr(at + 1), &used_t);
+      } catch (const std::exception&) {
+        used_r = 0;
+      }
+      if (at == std::string::npos || used_r != at || used_t != restart.size() - at - 1 || restart_robot < 1 ||
+          restart_robot > robots || !(restart_at_s > 0.0) || restart_at_s >= seconds)
+        throw InputError("--restart-robot must be R@T with R in 1..robots and T in (0, seconds): '" +
+                         restart + "'");
+    }
     if (domain_base < 0) domain_base = domainBaseFor(static_cast<long>(::getpid()));
     if (domain_base + robots > 232) throw InputError("--domain-base + robots must stay within 0..232");
     if (demo_cfg.empty()) demo_cfg = defaultDemoConfigPath(config_dir);
@@ -208,6 +231,8 @@ int demoMain(const std::vector<std::string>& args) {
       ro.speed = speed;
       ro.domain_base = domain_base;
       ro.drop_rate = vm.count("drop-rate") ? drop_rate : -1.0;
+      ro.restart_robot = restart_robot;
+      ro.restart_at_s = restart_at_s;
       ro.live = vm.count("quiet") ? nullptr : &std::cout;
       std::cout << "\n-- run " << (use_heading ? "with heading likelihoods" : "without heading likelihoods")
                 << " (live: per robot position error, heading error, hypotheses, heading confidence, team "

@@ -94,6 +94,15 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
 void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
   const TeamTotals t = teamTotals(r.run);
   surveyJson(j, r, indent);
+  for (const RobotRun& rr : r.run.robots)
+    if (rr.restarted)
+      j << indent << "\"restart\": {\"robot\": " << rr.robot
+        << ", \"killed_at_s\": " << orNull(rr.killed_at_s)
+        << ", \"resumed_at_s\": " << orNull(rr.resumed_at_s)
+        << ", \"recovered_at_s\": " << orNull(rr.recovered_at_s) << ", \"recovery_s\": "
+        << (rr.recovered_at_s >= 0.0 && rr.resumed_at_s >= 0.0 ? num(rr.recovered_at_s - rr.resumed_at_s)
+                                                               : "null")
+        << ", \"map_crc\": " << rr.survey.map_crc << ", \"exit_code\": " << rr.exit_code << "},\n";
   const auto& o = r.scores.overall;
   j << indent << "\"correct_half_pct\": " << num(o.settled > 0 ? o.correct_half_settled_pct : NAN) << ",\n"
     << indent << "\"correct_half_all_rows_pct\": " << num(o.correct_half_pct) << ",\n"
@@ -218,6 +227,20 @@ void printSurvey(std::ostream& out, const MatchRun& run) {
           << " teammates' surveys arrived complete\n";
 }
 
+void printRestart(std::ostream& out, const MatchRun& run) {
+  for (const RobotRun& r : run.robots)
+    if (r.restarted) {
+      char buf[256];
+      std::snprintf(
+          buf, sizeof buf,
+          "restart: r%d killed at t %.1f s, resumed at t %s s, within 0.5 m and 30 deg at t %s s; its "
+          "map crc %u\n",
+          r.robot, r.killed_at_s, orNull(r.resumed_at_s).c_str(), orNull(r.recovered_at_s).c_str(),
+          static_cast<unsigned>(r.survey.map_crc));
+      out << buf;
+    }
+}
+
 void printRunTable(std::ostream& out, const RunReport& r) {
   out << "\n== " << r.name << " (" << r.run.robots.size() << " robots, " << std::fixed;
   out.precision(1);
@@ -245,6 +268,7 @@ void printRunTable(std::ostream& out, const RunReport& r) {
                           : "withheld (the filters notice kidnaps by themselves)")
       << "\n";
   printSurvey(out, r.run);
+  printRestart(out, r.run);
   for (const auto& w : r.warnings) out << "warning: " << w << "\n";
 }
 

@@ -74,7 +74,16 @@ class RobotLog {
     if (p.player != robot_ || p.n == 0) return;
     ++run_->poses_received;
     const double t_s = static_cast<double>(p.stamp_us - kStampOffsetUs) * 1e-6;
-    const PoseHypothesis& b = p.hypotheses[0];  // the filter's best
+    last_t_s_ = t_s;
+    const PoseHypothesis& b = p.hypotheses[0];            // the filter's best
+    if (run_->restarted && run_->recovered_at_s < 0.0) {  // the restarted process's poses
+      if (run_->resumed_at_s < 0.0) run_->resumed_at_s = t_s;
+      const dataset::SequenceRow* r = truthAt(t_s);
+      if (r != nullptr && r->x_m && r->y_m && r->heading_deg &&
+          std::hypot(b.x_m - *r->x_m, b.y_m - *r->y_m) < 0.5 &&
+          angularDistance(b.theta_deg, *r->heading_deg) < 30.0)
+        run_->recovered_at_s = t_s;
+    }
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "{\"t_s\": %.10g, \"robot\": %d, \"x\": %.4f, \"y\": %.4f, \"heading_deg\": %.3f, "
@@ -114,6 +123,7 @@ class RobotLog {
     heat_->write(bytes(rec, sizeof rec));
     heat_->write(bytes(h.p.data(), h.p.size() * sizeof(float)));
   }
+  [[nodiscard]] double lastPoseS() const { return last_t_s_; }
   /// Syncs and closes the logs (WriteError naming a file that could not be synced).
   void close() {
     if (poses_) poses_->sync();
@@ -135,6 +145,7 @@ class RobotLog {
   std::map<long long, const dataset::SequenceRow*> truth_;  // this robot's rows by milliseconds
   float confidence_ = 0.0f;
   int last_sec_ = -1;
+  double last_t_s_ = -1.0;
 };
 
 void printLive(std::ostream* out, Live& live, bool flush_all) {
@@ -209,6 +220,7 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
 
   const auto start = Clock::now();
   std::vector<std::unique_ptr<ChildProcess>> children;
+  std::vector<std::vector<std::string>> child_args;
   for (int r = 1; r <= o.robots; ++r) {
     std::vector<std::string> args = {"demo",          "robot",
                                      "--robot",       std::to_string(r),
@@ -227,8 +239,15 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
     if (!o.pickup_signal) args.push_back("--no-pickup");
     const std::string log =
         (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(r) + ".log")).string();
+    AppendFile(log, true);  // a run starts its logs afresh; a restarted robot appends to its own
+    child_args.push_back(args);
     children.push_back(std::make_unique<ChildProcess>(o.exe, args, log));
   }
+  bool restart_pending = o.restart_robot >= 1 && o.restart_robot <= o.robots;
+  // The killed robot comes back after the team participants' lease (config/dds/team.xml, 10 s): by
+  // then its old participants are gone from every teammate's discovery (a Nao reboots in longer).
+  constexpr double kRestartDelayS = 11.0;
+  double restart_due_s = -1.0;  // wall seconds since the start when the killed robot comes back
   // Bounded: a generous wall-clock limit for the whole run.
   const double limit_s = o.speed > 0.0 ? o.seconds / o.speed + 120.0 : 120.0 + 5.0 * o.seconds;
   std::vector<std::string> lines;
@@ -249,7 +268,37 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
     for (auto& b : pose_buses) b->poll();
     team.poll();
     printLive(o.live, live, false);
-    if (all_done) break;
+    if (restart_pending &&
+        logs[static_cast<std::size_t>(o.restart_robot - 1)]->lastPoseS() >= o.restart_at_s) {
+      // The robot's process dies (SIGKILL: no goodbye) and is started again with --rejoin.
+      const auto i = static_cast<std::size_t>(o.restart_robot - 1);
+      restart_pending = false;
+      ::kill(children[i]->pid(), SIGKILL);
+      children[i]->stop(2000);
+      lines.clear();
+      children[i]->readLines(lines);
+      for (const auto& l : lines) parseLine(l, run.robots[i]);
+      RobotRun& rr = run.robots[i];
+      rr.restarted = true;
+      rr.killed_at_s = logs[i]->lastPoseS();
+      rr.ended = false;
+      restart_due_s = std::chrono::duration<double>(Clock::now() - start).count() + kRestartDelayS;
+      if (o.live) *o.live << "r" << o.restart_robot << " killed at t " << rr.killed_at_s << " s\n";
+    }
+    if (restart_due_s >= 0.0 &&
+        std::chrono::duration<double>(Clock::now() - start).count() >= restart_due_s) {
+      const auto i = static_cast<std::size_t>(o.restart_robot - 1);
+      restart_due_s = -1.0;
+      std::vector<std::string> again = child_args[i];
+      again.push_back("--rejoin");
+      children[i] = std::make_unique<ChildProcess>(
+          o.exe, again,
+          (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(o.restart_robot) + ".log"))
+              .string());
+      if (o.live) *o.live << "r" << o.restart_robot << " started again\n";
+      continue;
+    }
+    if (all_done && restart_due_s < 0.0) break;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (stop.load() || elapsed > limit_s) {
       run.interrupted = stop.load();

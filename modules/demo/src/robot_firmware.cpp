@@ -28,9 +28,10 @@ runtime::HostConfig robotHostConfig(const DemoParams& p, const RobotRunValues& v
   if (v.team_drop_rate >= 0.0) c.team_dds->drop_rate = v.team_drop_rate;
   c.team_dds->drop_seed = v.seed * 1009ULL + static_cast<std::uint64_t>(v.robot);
   moduleOf(c, "sim_source", p.robot_config).overrides = {
-      {"world", quoted(v.world_file)},      {"sim_config", quoted(v.sim_params)},
-      {"robots", std::to_string(v.robots)}, {"seconds", std::to_string(v.seconds)},
-      {"seed", std::to_string(v.seed)},     {"pickup_signal", v.pickup_signal ? "1" : "0"}};
+      {"world", quoted(v.world_file)},       {"sim_config", quoted(v.sim_params)},
+      {"robots", std::to_string(v.robots)},  {"seconds", std::to_string(v.seconds)},
+      {"seed", std::to_string(v.seed)},      {"pickup_signal", v.pickup_signal ? "1" : "0"},
+      {"start_s", std::to_string(v.start_s)}};
   moduleOf(c, "heading", p.robot_config).overrides = {{"ring", quoted(v.ring)}};
   moduleOf(c, "mhkf", p.robot_config).overrides = {{"ring", quoted(v.filter_ring)},
                                                    {"use_heading", v.use_heading ? "1" : "0"}};

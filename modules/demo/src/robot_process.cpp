@@ -12,6 +12,8 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
+#include "natlm/dds/convert.hpp"
+#include "natlm/dds/dds_bus.hpp"
 #include "natlm/demo/robot_firmware.hpp"
 #include "natlm/demo/survey.hpp"
 #include "natlm/horizon/params.hpp"
@@ -20,6 +22,7 @@
 #include "natlm/ring/ring.hpp"
 #include "natlm/runtime/host.hpp"
 #include "natlm/sim/match.hpp"
+#include "natlm/team/team_auth.hpp"
 #include "natlm/team/team_summary_codec.hpp"
 
 namespace natlm::demo {
@@ -31,7 +34,8 @@ using Clock = std::chrono::steady_clock;
 /// their start poses. Returns its outcome; writes the `survey` protocol line.
 SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostConfig& robot_config,
                      const sim::World& world, const sim::SimParams& sp, const ring::Ring& ring_file,
-                     const std::atomic<bool>& stop, std::ostream& lines) {
+                     const std::atomic<bool>& stop, std::ostream& lines,
+                     std::unique_ptr<SurveyResponder>& responder) {
   // What the robot's camera renders and samples: its heading and sim_source module configs.
   const auto& heading = moduleOf(robot_config, "heading", p.robot_config);
   const auto& source = moduleOf(robot_config, "sim_source", p.robot_config);
@@ -49,7 +53,8 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   lo.reader_profile = p.survey.reader_profile;
   lo.drop_rate = robot_config.team_dds->drop_rate;  // the team network's simulated loss, survey included
   lo.drop_seed = robot_config.team_dds->drop_seed * 7ULL + 3ULL;
-  dds::TeamPayloadLink link(lo);
+  auto link_owner = std::make_unique<dds::TeamPayloadLink>(lo);
+  dds::TeamPayloadLink& link = *link_owner;
   const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
   const bool matched = link.waitForMatch(o.robots, wait);  // its own reader and every teammate's
   SurveyContext sc;
@@ -75,6 +80,7 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   sc.landmarks = landmarks::loadParams(p.survey.landmarks_config);
   sc.ring_bins = ring_file.bins;
   sc.ring_resolution_deg = ring_file.resolution_deg;
+  sc.rejoin = o.rejoin;
   const SurveyOutcome so = runSurvey(sc, link, stop);
   std::cerr << "robot " << o.robot << ": survey " << (matched ? "" : "(discovery INCOMPLETE) ") << so.sent
             << " messages sent (" << so.own_chunks << " chunks, " << so.resent << " resent, "
@@ -89,7 +95,39 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
     writeSurveyMapCsv((std::filesystem::path(o.out_dir) / "survey_map.csv").string(), so,
                       ring_file.resolution_deg);
   }
+  responder =
+      std::make_unique<SurveyResponder>(std::move(link_owner), sc, so);  // for a teammate that rejoins
   return so;
+}
+
+/// The match time a rejoining robot takes from its teammates: the stamp of the first teammate's
+/// team summary, plus the wall time since at `speed`. Returns seconds (0 when none came in `wait`).
+double matchTimeFromTeam(const runtime::HostConfig& config, int robot, double speed,
+                         std::chrono::milliseconds wait) {
+  dds::configureTeamSummaryAuth(config.team_key.empty()
+                                    ? team::demoTeamKey()
+                                    : team::loadTeamKey(Config::load(config.team_key.string())),
+                                config.robot.team);
+  dds::DdsBusOptions options = *config.team_dds;
+  options.drop_rate = 0.0;  // (listening only)
+  dds::DdsBus bus(options);
+  std::int64_t stamp_us = -1;
+  Clock::time_point heard{};
+  bus.subscribe<TeamSummary>("natlm/team/summary", [&](const TeamSummary& s) {
+    if (s.player != robot && stamp_us < 0) {
+      stamp_us = s.stamp_us;
+      heard = Clock::now();
+    }
+  });
+  const auto end = Clock::now() + wait;
+  while (stamp_us < 0 && Clock::now() < end) {
+    bus.waitForData(std::chrono::milliseconds(50));
+    bus.poll();
+  }
+  if (stamp_us < 0) return 0.0;
+  const double since_s = std::chrono::duration<double>(Clock::now() - heard).count();
+  return std::max(
+      0.0, static_cast<double>(stamp_us - kStampOffsetUs) * 1e-6 + (speed > 0.0 ? since_s * speed : 0.0));
 }
 
 /// The team_summary budget left once the survey's share is taken (survey.max_messages for each
@@ -135,8 +173,9 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   // ring.distances map the distances are the team's survey map, in a copy of the ring.
   v.filter_ring = p.ring_source == RingSource::kNone || p.ring_source == RingSource::kMap ? "" : v.ring;
   runtime::HostConfig config = robotHostConfig(p, v);
+  std::unique_ptr<SurveyResponder> responder;
   if (p.survey.enabled) {
-    const SurveyOutcome so = survey(o, p, config, world, sp, ring_file, stop, lines);
+    const SurveyOutcome so = survey(o, p, config, world, sp, ring_file, stop, lines, responder);
     v.team_messages_per_game = summaryBudget(config, p);
     if (!so.map.empty()) {  // the team's landmarks, for relocalisation in the match
       v.landmark_map =
@@ -151,6 +190,16 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
       ring::saveRing(mapped, v.filter_ring);
     }
     config = robotHostConfig(p, v);
+  }
+  const double rate_hz_match = sp.match.rate_hz;
+  std::size_t first_step = 0;
+  if (o.rejoin) {  // restarted mid-match: the match time from the teammates' summaries
+    const auto wait = std::chrono::milliseconds(static_cast<long>((p.discovery_timeout_s + 15.0) * 1000.0));
+    v.start_s = std::min(matchTimeFromTeam(config, o.robot, o.speed, wait), o.seconds);
+    first_step = static_cast<std::size_t>(std::ceil(v.start_s * rate_hz_match - 1e-6));
+    v.start_s = static_cast<double>(first_step) / rate_hz_match;
+    config = robotHostConfig(p, v);
+    std::cerr << "robot " << o.robot << ": rejoins at t = " << v.start_s << " s (the team's match time)\n";
   }
   const double rate_hz = sp.match.rate_hz;
   if (std::fabs(moduleOf(config, "sim_source", p.robot_config).rate_hz - rate_hz) > 1e-9)
@@ -192,12 +241,13 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   const auto start = Clock::now();
   const auto steps = static_cast<std::size_t>(std::llround(o.seconds * rate_hz));
   std::uint64_t frames = 0;
-  for (std::size_t k = 0; k < steps && !stop.load(); ++k) {
+  for (std::size_t k = first_step; k < steps && !stop.load(); ++k) {
     const double t_s = static_cast<double>(k) / rate_hz;
     if (o.speed > 0.0)
-      std::this_thread::sleep_until(
-          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_s / o.speed)));
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>((t_s - v.start_s) / o.speed)));
     host.step(kStampOffsetUs + std::llround(t_s * 1e6));
+    if (responder) responder->serve();  // a teammate that rejoins asks for the survey
     ++frames;
   }
   // Teammates still running: keep receiving their summaries a little.
@@ -205,6 +255,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   while (Clock::now() < linger_end && !stop.load()) {
     team_bus.waitForData(std::chrono::milliseconds(20));
     host.bus().poll();
+    if (responder) responder->serve();
   }
   // The parent has every pose and likelihood before we go.
   own.waitForAcknowledgments("natlm/pose", wait);

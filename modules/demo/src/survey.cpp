@@ -201,7 +201,12 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
       const int sent_bands = chunkView(ctx.team, player, view, total_views,
                                        {bx, by, wrap360(cam.heading_deg + bh)}, bands, chunks);
       out.bands_dropped += static_cast<int>(bands.size()) - sent_bands;
-      if (!sendView(chunks)) {
+      if (ctx.rejoin) {  // the teammates hold these already: only what they lack goes out
+        for (team::SurveyChunk& c : chunks) {
+          const std::size_t n = team::encodeSurveyChunk(c, payload);
+          if (n > 0) collector.acceptOwn(std::span<const std::uint8_t>(payload.data(), n));
+        }
+      } else if (!sendView(chunks)) {
         budget_left = false;
         break;
       }
@@ -261,10 +266,13 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     constexpr int kProbeRounds = 3, kMaxResendViews = 6, kDigestReserve = 12;
     if (deaf && need == 0 && out.rounds % kProbeRounds == 0) need = 1;
     int resent_views = 0;
-    for (int v = 0; v < static_cast<int>(own_views.size()) && v < 64 && sp.repair && resent_views < kMaxResendViews; ++v) {
+    for (int v = 0;
+         v < static_cast<int>(own_views.size()) && v < 64 && sp.repair && resent_views < kMaxResendViews;
+         ++v) {
       std::vector<team::SurveyChunk>& view = own_views[static_cast<std::size_t>(v)];
       // Resends leave kDigestReserve messages of the budget for digests.
-      if (((need >> v) & 1u) == 0 || out.sent + view.size() + kDigestReserve > static_cast<std::uint64_t>(sp.max_messages))
+      if (((need >> v) & 1u) == 0 ||
+          out.sent + view.size() + kDigestReserve > static_cast<std::uint64_t>(sp.max_messages))
         continue;
       if (sendView(view)) {
         out.resent += view.size();
@@ -286,7 +294,8 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     // an unsettled one.
     const bool changed = collector.taken() != last_taken;
     quiet_rounds = changed ? 0 : quiet_rounds + 1;
-    const bool backoff = quiet_rounds == 2 || quiet_rounds == 4 || quiet_rounds == 8 || quiet_rounds % 20 == 16;
+    const bool backoff =
+        quiet_rounds == 2 || quiet_rounds == 4 || quiet_rounds == 8 || quiet_rounds % 20 == 16;
     const bool due = settled ? settled_digests < 2 || reply : changed || backoff || reply;
     if (due) {
       team::SurveyDigest d = collector.digest(player);
@@ -302,6 +311,8 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   }
   link.poll(take);
   const team::SurveyDigest own = collector.digest(player);
+  out.holding = own;
+  out.own_views = own_views;
   out.digests = static_cast<int>(collector.digestsTaken());
   out.received = collector.taken() - own_taken;
   out.duplicates = collector.duplicates();

@@ -72,6 +72,9 @@ SimSourceModule::SimSourceModule(const Config& c, const RobotIdentity& robot)
           others.push_back({Occluder::Kind::kRobot, q.x_m, q.y_m, shell, jersey});
         }
   }
+  // A robot that rejoins mid-match starts at the match's time, not at kick-off.
+  const double start_s = c.numberOr("start_s", 0.0, 0.0, 3600.0);
+  while (next_ < rows_.size() && rows_[next_].t_s < start_s - 1e-6) ++next_;
 }
 
 void SimSourceModule::tick(Bus& bus, std::int64_t now_us) {

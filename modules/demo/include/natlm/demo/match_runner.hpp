@@ -27,7 +27,9 @@ struct MatchRunOptions {
   bool pickup_signal = true;  ///< false: the referee's pick-up is withheld
   double speed = 0.0;         ///< simulated seconds per wall second; <= 0: as fast as it goes
   int domain_base = 0;
-  double drop_rate = -1.0;  ///< simulated loss on the robots' team channel (-1: as the robot config says)
+  int restart_robot = 0;      ///< this robot's process is killed (SIGKILL) and started again (0: none)
+  double restart_at_s = 0.0;  ///< ... once its poses reach this match time, seconds
+  double drop_rate = -1.0;    ///< simulated loss on the robots' team channel (-1: as the robot config says)
   std::ostream* live = nullptr;             ///< live lines (none: quiet)
   const dataset::Dataset* truth = nullptr;  ///< the match's sequence with ground truth (live lines, heat map)
 };
@@ -61,6 +63,10 @@ struct RobotRun {
   std::uint64_t poses_published = 0;
   std::uint64_t poses_received = 0;       ///< natlm/pose samples the parent received over DDS
   std::uint64_t team_seen_by_parent = 0;  ///< this robot's team summaries the parent received over DDS
+  bool restarted = false;                 ///< killed and started again (--restart-robot)
+  double killed_at_s = -1.0;              ///< match time of its last pose before the kill
+  double resumed_at_s = -1.0;             ///< match time of its first pose after the restart
+  double recovered_at_s = -1.0;           ///< first pose after that within 0.5 m and 30 deg of the truth
   SurveyReport survey;
 };
 

@@ -26,8 +26,9 @@ struct RobotRunValues {
   bool pickup_signal = true;        ///< the referee's pick-up reaches the robot
   int domain_base = 0;              ///< team domain; the robot's own is base + robot
   int team_messages_per_game = -1;  ///< the team_summary budget (-1: as configured)
-  double team_drop_rate =
-      -1.0;  ///< simulated loss on the team participant (-1: team_dds.drop_rate as configured)
+  /// Simulated loss on the team participant (-1: team_dds.drop_rate as configured).
+  double team_drop_rate = -1.0;
+  double start_s = 0.0;  ///< the match time the robot starts at (a robot that rejoins)
 };
 
 /// The robot config for one robot of one run. Throws ConfigError naming the file when a module the

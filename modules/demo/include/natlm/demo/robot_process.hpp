@@ -45,8 +45,9 @@ struct RobotOptions {
   bool pickup_signal = true;  ///< false: the referee's pick-up is withheld (the filter must notice)
   double speed = 0.0;         ///< simulated seconds per wall second; <= 0: as fast as it goes
   int domain_base = 0;        ///< team domain; this robot's own domain is base + robot
-  double drop_rate =
-      -1.0;  ///< simulated loss on the team channel, 0..1 (-1: team_dds.drop_rate as configured)
+  /// Simulated loss on the team channel, 0..1 (-1: team_dds.drop_rate as configured).
+  double drop_rate = -1.0;
+  bool rejoin = false;  ///< restarted mid-match: takes the team's map and match time, then plays on
 };
 
 /// Runs the robot until the match ends or `stop` is set; writes the protocol lines to `lines`.

@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@
 #include "natlm/sim/scene.hpp"
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
+#include "natlm/team/survey_codec.hpp"
 
 namespace natlm::demo {
 
@@ -42,6 +44,7 @@ struct SurveyContext {
   std::vector<std::array<double, 2>>
       start_xy_m;  ///< every player's true start position (player - 1), for scoring only
   SurveyParams params;
+  bool rejoin = false;  ///< a restarted robot: its views are made again but not sent (the team has them)
   landmarks::LandmarksParams landmarks;
   int ring_bins = 1440;
   double ring_resolution_deg = 0.25;
@@ -68,6 +71,8 @@ struct SurveyOutcome {
   std::vector<float> distance_m;         ///< the map's ring distances (0 = unknown), ring_bins
   std::vector<landmarks::Landmark> map;  ///< the fused landmarks the distances come from
   std::vector<landmarks::Pose2> poses;   ///< the survey poses of every complete view (as believed)
+  team::SurveyDigest holding;            ///< what this robot held complete at the end
+  std::vector<std::vector<team::SurveyChunk>> own_views;  ///< its views' chunks, for a teammate that rejoins
 };
 
 /// Writes the map for the survey plot: `kind,a,b,c` rows - `landmark,x_m,y_m,support`,
@@ -78,6 +83,34 @@ void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double r
 /// Runs the survey over `link` (created and matched by the caller). Throws on setup errors only;
 /// missing teammates are data (teammates_complete).
 SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, const std::atomic<bool>& stop);
+
+class SurveyCollector;
+
+/// Serves the survey during the match, for a teammate that rejoins (restarted mid-match): every
+/// teammate's digest that is not settled gets the own views it lacks resent (at most 6 views per
+/// call, within what is left of survey.max_messages) and the own digest (settled) in reply, so the
+/// rejoining robot builds the team's map. Never blocks.
+class SurveyResponder {
+ public:
+  SurveyResponder(std::unique_ptr<dds::TeamPayloadLink> link, const SurveyContext& ctx,
+                  const SurveyOutcome& done);
+  ~SurveyResponder();
+  SurveyResponder(const SurveyResponder&) = delete;
+  SurveyResponder& operator=(const SurveyResponder&) = delete;
+  /// Takes what waits on the link and answers it. Returns the messages sent.
+  int serve();
+  [[nodiscard]] std::uint64_t sent() const { return sent_; }
+
+ private:
+  std::unique_ptr<dds::TeamPayloadLink> link_;
+  std::uint8_t team_, player_;
+  int robot_;
+  std::uint64_t budget_, sent_ = 0;
+  std::uint16_t sequence_ = 40000;  // (resends after the survey's own)
+  std::vector<std::vector<team::SurveyChunk>> own_views_;
+  team::SurveyDigest holding_;
+  std::unique_ptr<SurveyCollector> collector_;
+};
 
 /// The protocol line of the outcome (robot_process.hpp): `survey <robot> <fields...>`.
 void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s);
