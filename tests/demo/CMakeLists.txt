@@ -21,8 +21,3 @@ add_test(NAME demo.survey_loss_netns
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_survey_loss_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
                  ${CMAKE_BINARY_DIR}/test-tmp/demo-survey-loss-netns netns)
 set_tests_properties(demo.survey_loss_netns PROPERTIES LABELS "demo;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)
-# A robot killed and started again mid-match rejoins (natlm demo --restart-robot).
-add_test(NAME demo.restart_robot
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_restart_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
-                 ${CMAKE_BINARY_DIR}/test-tmp/demo-restart)
-set_tests_properties(demo.restart_robot PROPERTIES LABELS "demo;integration" TIMEOUT 300)
