@@ -59,9 +59,11 @@ TEST(DemoRun, ThreeRobotProcessesExchangeSamplesAndScore) {
   EXPECT_GE(finiteNumber(s, "median_heading_error_deg"), 0.0);
   EXPECT_GT(finiteNumber(s, "team_messages"), 0.0);
   EXPECT_GT(finiteNumber(s, "team_messages_received"), 0.0);  // teammates heard each other over DDS
-  // The codec's payload: 48 bytes, within the league's 128.
-  EXPECT_EQ(finiteNumber(s, "max_team_payload_bytes"), 48.0);
-  EXPECT_EQ(finiteNumber(s, "team_bytes"), 48.0 * finiteNumber(s, "team_messages"));
+  // On the wire: the codec's 48 bytes sealed with a counter and a tag (team_auth.hpp), 72, within
+  // the league's 128.
+  EXPECT_EQ(finiteNumber(s, "max_team_payload_bytes"), 72.0);
+  EXPECT_LE(finiteNumber(s, "max_team_payload_bytes"), 128.0);
+  EXPECT_EQ(finiteNumber(s, "team_bytes"), 72.0 * finiteNumber(s, "team_messages"));
   ASSERT_NE(s.find("children_ok"), nullptr);
   EXPECT_TRUE(s.find("children_ok")->boolean());
   const auto* robots = s.find("robots");

@@ -216,10 +216,12 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
       ++team_received;  // a teammate's, over DDS
       return;
     }
-    team::encodeTeamSummary(s, payload);  // what goes on the wire: count its bytes
+    // What goes on the wire: the codec's 48 bytes sealed (team_auth.hpp: counter and tag), 72.
+    team::encodeTeamSummary(s, payload);
+    const std::uint64_t wire = payload.size() + team::kTeamAuthBytes;
     ++team_sent;
-    team_bytes += payload.size();
-    team_max_payload = std::max<std::uint64_t>(team_max_payload, payload.size());
+    team_bytes += wire;
+    team_max_payload = std::max<std::uint64_t>(team_max_payload, wire);
   });
   dds::DdsBus& own = *host.ddsBus();
   dds::DdsBus& team_bus = *host.teamBus();
