@@ -5,7 +5,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config ccache
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
       libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev)
+      libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev
+      nftables)  # (nft: the loss rule of tests/demo/demo_survey_loss_test.sh netns)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
