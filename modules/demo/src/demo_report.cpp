@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 
 namespace natlm::demo {
@@ -64,7 +64,10 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
   }
   j << indent << "\"survey\": {\"robots\": " << s.robots << ", \"messages\": " << s.messages
     << ", \"bytes\": " << s.bytes << ", \"max_payload_bytes\": " << s.max_payload
-    << ", \"received\": " << s.received << ", \"rejected\": " << s.rejected
+    << ", \"received\": " << s.received << ", \"expected\": " << s.expected
+    << ", \"complete\": " << (s.complete ? "true" : "false") << ", \"own_chunks\": " << s.own_chunks
+    << ", \"resent\": " << s.resent << ", \"digests_sent\": " << s.digests_sent
+    << ", \"duplicates\": " << s.duplicates << ", \"rejected\": " << s.rejected
     << ", \"view_pairs\": " << s.map.pairs << ", \"sightings\": " << s.map.sightings
     << ", \"landmarks\": " << s.map.landmarks
     << ", \"landmark_median_error_m\": " << orNull(s.map.landmark_median_error_m)
@@ -78,6 +81,8 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
     const SurveyReport& q = rr.survey;
     j << (first ? "" : ", ") << "{\"robot\": " << rr.robot << ", \"sent\": " << q.sent
       << ", \"bytes\": " << q.bytes << ", \"received\": " << q.received << ", \"rejected\": " << q.rejected
+      << ", \"own_chunks\": " << q.own_chunks << ", \"resent\": " << q.resent
+      << ", \"digests_sent\": " << q.digests_sent << ", \"rounds\": " << q.rounds
       << ", \"teammates_complete\": " << q.teammates_complete << ", \"digests\": " << q.digests
       << ", \"landmarks\": " << q.landmarks << ", \"map_crc\": " << q.map_crc
       << ", \"wall_s\": " << num(q.wall_s) << "}";
@@ -89,6 +94,15 @@ void surveyJson(std::ostream& j, const RunReport& r, const std::string& indent) 
 void runJson(std::ostream& j, const RunReport& r, const std::string& indent) {
   const TeamTotals t = teamTotals(r.run);
   surveyJson(j, r, indent);
+  for (const RobotRun& rr : r.run.robots)
+    if (rr.restarted)
+      j << indent << "\"restart\": {\"robot\": " << rr.robot
+        << ", \"killed_at_s\": " << orNull(rr.killed_at_s)
+        << ", \"resumed_at_s\": " << orNull(rr.resumed_at_s)
+        << ", \"recovered_at_s\": " << orNull(rr.recovered_at_s) << ", \"recovery_s\": "
+        << (rr.recovered_at_s >= 0.0 && rr.resumed_at_s >= 0.0 ? num(rr.recovered_at_s - rr.resumed_at_s)
+                                                               : "null")
+        << ", \"map_crc\": " << rr.survey.map_crc << ", \"exit_code\": " << rr.exit_code << "},\n";
   const auto& o = r.scores.overall;
   j << indent << "\"correct_half_pct\": " << num(o.settled > 0 ? o.correct_half_settled_pct : NAN) << ",\n"
     << indent << "\"correct_half_all_rows_pct\": " << num(o.correct_half_pct) << ",\n"
@@ -170,7 +184,15 @@ SurveyTotals surveyTotals(const MatchRun& run) {
     t.max_payload = std::max(t.max_payload, s.max_payload);
     t.received += s.received;
     t.rejected += s.rejected;
+    t.own_chunks += s.own_chunks;
+    t.resent += s.resent;
+    t.digests_sent += s.digests_sent;
+    t.duplicates += s.duplicates;
   }
+  t.expected = t.robots > 0 ? t.own_chunks * static_cast<std::uint64_t>(t.robots - 1) : 0;
+  t.complete = t.robots > 0;
+  for (const RobotRun& r : run.robots)
+    if (r.survey.present) t.complete = t.complete && r.survey.teammates_complete + 1 == t.robots;
   return t;
 }
 
@@ -180,11 +202,14 @@ void printSurvey(std::ostream& out, const MatchRun& run) {
   char buf[512];
   std::snprintf(
       buf, sizeof buf,
-      "survey before kick-off (natlm/team/survey): %llu messages sent (view chunks and digests), %llu B "
-      "(max %llu B), %llu chunks received by teammates, %llu rejected\n",
-      static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.bytes),
-      static_cast<unsigned long long>(s.max_payload), static_cast<unsigned long long>(s.received),
-      static_cast<unsigned long long>(s.rejected));
+      "survey before kick-off (natlm/team/survey): %llu messages sent (%llu view chunks, %llu resent, %llu "
+      "digests), %llu B (max %llu B), %llu of %llu chunks received by teammates, %llu rejected; every "
+      "teammate's survey complete: %s\n",
+      static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.own_chunks),
+      static_cast<unsigned long long>(s.resent), static_cast<unsigned long long>(s.digests_sent),
+      static_cast<unsigned long long>(s.bytes), static_cast<unsigned long long>(s.max_payload),
+      static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.expected),
+      static_cast<unsigned long long>(s.rejected), s.complete ? "yes" : "NO");
   out << buf;
   const SurveyReport& m = s.map;
   std::snprintf(
@@ -200,6 +225,20 @@ void printSurvey(std::ostream& out, const MatchRun& run) {
     if (r.survey.present && r.survey.teammates_complete + 1 < static_cast<int>(run.robots.size()))
       out << "  r" << r.robot << ": only " << r.survey.teammates_complete
           << " teammates' surveys arrived complete\n";
+}
+
+void printRestart(std::ostream& out, const MatchRun& run) {
+  for (const RobotRun& r : run.robots)
+    if (r.restarted) {
+      char buf[256];
+      std::snprintf(
+          buf, sizeof buf,
+          "restart: r%d killed at t %.1f s, resumed at t %s s, within 0.5 m and 30 deg at t %s s; its "
+          "map crc %u\n",
+          r.robot, r.killed_at_s, orNull(r.resumed_at_s).c_str(), orNull(r.recovered_at_s).c_str(),
+          static_cast<unsigned>(r.survey.map_crc));
+      out << buf;
+    }
 }
 
 void printRunTable(std::ostream& out, const RunReport& r) {
@@ -229,6 +268,7 @@ void printRunTable(std::ostream& out, const RunReport& r) {
                           : "withheld (the filters notice kidnaps by themselves)")
       << "\n";
   printSurvey(out, r.run);
+  printRestart(out, r.run);
   for (const auto& w : r.warnings) out << "warning: " << w << "\n";
 }
 
@@ -260,8 +300,8 @@ void printComparison(std::ostream& out, const RunReport& a, const RunReport& b) 
 
 void writeSummaryJson(const std::string& path, const RunReport& main, const RunReport* other, int seed,
                       double seconds) {
-  std::ofstream j(path);
-  if (!j) throw InputError(path + ": cannot write the summary");
+  AtomicFile file(path);  // (renamed into place whole; WriteError naming `path` on failure)
+  std::ostream& j = file.stream();
   j << "{\n  \"run\": \"" << main.name << "\",\n  \"seed\": " << seed << ",\n  \"seconds\": " << num(seconds)
     << ",\n";
   runJson(j, main, "  ");
@@ -271,7 +311,7 @@ void writeSummaryJson(const std::string& path, const RunReport& main, const RunR
     j << "\n  }";
   }
   j << "\n}\n";
-  if (!j) throw InputError(path + ": write failed");
+  file.commit();
 }
 
 }  // namespace natlm::demo

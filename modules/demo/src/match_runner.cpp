@@ -7,13 +7,13 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "natlm/core/angles.hpp"
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dds/dds_bus.hpp"
 #include "natlm/demo/child_process.hpp"
@@ -63,10 +63,9 @@ class RobotLog {
   RobotLog(const MatchRunOptions& o, int robot, bool heat, RobotRun* run)
       : robot_(robot), robots_(o.robots), run_(run) {
     const std::filesystem::path dir(o.run_dir);
-    poses_.open(dir / ("poses_r" + std::to_string(robot) + ".jsonl"));
-    if (!poses_)
-      throw InputError((dir / ("poses_r" + std::to_string(robot) + ".jsonl")).string() + ": cannot write");
-    if (heat) heat_.open(dir / ("heading_r" + std::to_string(robot) + ".f32"), std::ios::binary);
+    // A run starts its logs afresh; a write that fails throws WriteError naming the file.
+    poses_.emplace((dir / ("poses_r" + std::to_string(robot) + ".jsonl")).string(), true);
+    if (heat) heat_.emplace((dir / ("heading_r" + std::to_string(robot) + ".f32")).string(), true);
     if (o.truth != nullptr)
       for (const auto& row : o.truth->sequence)
         if (row.robot == robot) truth_[std::llround(row.t_s * 1000.0)] = &row;
@@ -75,14 +74,23 @@ class RobotLog {
     if (p.player != robot_ || p.n == 0) return;
     ++run_->poses_received;
     const double t_s = static_cast<double>(p.stamp_us - kStampOffsetUs) * 1e-6;
-    const PoseHypothesis& b = p.hypotheses[0];  // the filter's best
+    last_t_s_ = t_s;
+    const PoseHypothesis& b = p.hypotheses[0];            // the filter's best
+    if (run_->restarted && run_->recovered_at_s < 0.0) {  // the restarted process's poses
+      if (run_->resumed_at_s < 0.0) run_->resumed_at_s = t_s;
+      const dataset::SequenceRow* r = truthAt(t_s);
+      if (r != nullptr && r->x_m && r->y_m && r->heading_deg &&
+          std::hypot(b.x_m - *r->x_m, b.y_m - *r->y_m) < 0.5 &&
+          angularDistance(b.theta_deg, *r->heading_deg) < 30.0)
+        run_->recovered_at_s = t_s;
+    }
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "{\"t_s\": %.10g, \"robot\": %d, \"x\": %.4f, \"y\": %.4f, \"heading_deg\": %.3f, "
                   "\"hypotheses\": %d, \"weight\": %.4f}\n",
                   t_s, robot_, static_cast<double>(b.x_m), static_cast<double>(b.y_m),
                   static_cast<double>(b.theta_deg), p.n, static_cast<double>(b.weight));
-    poses_ << buf;
+    poses_->write(buf);
     const int sec = static_cast<int>(std::floor(t_s + 1e-9));
     const dataset::SequenceRow* row = truthAt(t_s);
     if (sec == last_sec_ || row == nullptr || !row->x_m || !row->y_m || !row->heading_deg) return;
@@ -99,9 +107,12 @@ class RobotLog {
     if (h.player != robot_) return;
     confidence_ = h.confidence;
     if (!heat_) return;
+    auto bytes = [](const void* p, std::size_t n) {
+      return std::string_view(static_cast<const char*>(p), n);
+    };
     if (!heat_header_) {
       const auto bins = static_cast<std::int32_t>(h.p.size());
-      heat_.write(reinterpret_cast<const char*>(&bins), sizeof bins);
+      heat_->write(bytes(&bins, sizeof bins));
       heat_header_ = true;
     }
     const double t_s = static_cast<double>(h.stamp_us - kStampOffsetUs) * 1e-6;
@@ -109,13 +120,16 @@ class RobotLog {
     const float rec[2] = {
         static_cast<float>(t_s),
         static_cast<float>(row != nullptr && row->centre_heading_deg ? *row->centre_heading_deg : -1.0)};
-    heat_.write(reinterpret_cast<const char*>(rec), sizeof rec);
-    heat_.write(reinterpret_cast<const char*>(h.p.data()),
-                static_cast<std::streamsize>(h.p.size() * sizeof(float)));
+    heat_->write(bytes(rec, sizeof rec));
+    heat_->write(bytes(h.p.data(), h.p.size() * sizeof(float)));
   }
+  [[nodiscard]] double lastPoseS() const { return last_t_s_; }
+  /// Syncs and closes the logs (WriteError naming a file that could not be synced).
   void close() {
-    poses_.close();
-    if (heat_.is_open()) heat_.close();
+    if (poses_) poses_->sync();
+    if (heat_) heat_->sync();
+    poses_.reset();
+    heat_.reset();
   }
 
  private:
@@ -126,11 +140,12 @@ class RobotLog {
 
   int robot_, robots_;
   RobotRun* run_;
-  std::ofstream poses_, heat_;
+  std::optional<AppendFile> poses_, heat_;
   bool heat_header_ = false;
   std::map<long long, const dataset::SequenceRow*> truth_;  // this robot's rows by milliseconds
   float confidence_ = 0.0f;
   int last_sec_ = -1;
+  double last_t_s_ = -1.0;
 };
 
 void printLive(std::ostream* out, Live& live, bool flush_all) {
@@ -156,7 +171,8 @@ bool parseSurveyFields(std::istream& in, SurveyReport& s) {
   if (!(in >> s.sent >> s.bytes >> s.max_payload >> s.received >> s.rejected >> s.views_sent >>
         s.teammates_complete >> s.views_used >> s.pairs >> s.sightings >> s.landmarks >>
         s.landmark_median_error_m >> s.landmark_errors >> s.ring_coverage >> s.ring_median_error_m >>
-        s.map_crc >> s.digests >> s.wall_s >> s.reject_reasons))
+        s.map_crc >> s.digests >> s.wall_s >> s.own_chunks >> s.resent >> s.digests_sent >> s.duplicates >>
+        s.rounds >> s.reject_reasons))
     return false;
   s.present = true;
   return true;
@@ -204,6 +220,7 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
 
   const auto start = Clock::now();
   std::vector<std::unique_ptr<ChildProcess>> children;
+  std::vector<std::vector<std::string>> child_args;
   for (int r = 1; r <= o.robots; ++r) {
     std::vector<std::string> args = {"demo",          "robot",
                                      "--robot",       std::to_string(r),
@@ -217,12 +234,20 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
                                      "--out",         o.run_dir,
                                      "--speed",       std::to_string(o.speed),
                                      "--domain-base", std::to_string(o.domain_base)};
+    if (o.drop_rate >= 0.0) args.insert(args.end(), {"--drop-rate", std::to_string(o.drop_rate)});
     if (!o.use_heading) args.push_back("--no-heading");
     if (!o.pickup_signal) args.push_back("--no-pickup");
     const std::string log =
         (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(r) + ".log")).string();
+    AppendFile(log, true);  // a run starts its logs afresh; a restarted robot appends to its own
+    child_args.push_back(args);
     children.push_back(std::make_unique<ChildProcess>(o.exe, args, log));
   }
+  bool restart_pending = o.restart_robot >= 1 && o.restart_robot <= o.robots;
+  // The killed robot comes back after the team participants' lease (config/dds/team.xml, 10 s): by
+  // then its old participants are gone from every teammate's discovery (a Nao reboots in longer).
+  constexpr double kRestartDelayS = 11.0;
+  double restart_due_s = -1.0;  // wall seconds since the start when the killed robot comes back
   // Bounded: a generous wall-clock limit for the whole run.
   const double limit_s = o.speed > 0.0 ? o.seconds / o.speed + 120.0 : 120.0 + 5.0 * o.seconds;
   std::vector<std::string> lines;
@@ -243,7 +268,37 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
     for (auto& b : pose_buses) b->poll();
     team.poll();
     printLive(o.live, live, false);
-    if (all_done) break;
+    if (restart_pending &&
+        logs[static_cast<std::size_t>(o.restart_robot - 1)]->lastPoseS() >= o.restart_at_s) {
+      // The robot's process dies (SIGKILL: no goodbye) and is started again with --rejoin.
+      const auto i = static_cast<std::size_t>(o.restart_robot - 1);
+      restart_pending = false;
+      ::kill(children[i]->pid(), SIGKILL);
+      children[i]->stop(2000);
+      lines.clear();
+      children[i]->readLines(lines);
+      for (const auto& l : lines) parseLine(l, run.robots[i]);
+      RobotRun& rr = run.robots[i];
+      rr.restarted = true;
+      rr.killed_at_s = logs[i]->lastPoseS();
+      rr.ended = false;
+      restart_due_s = std::chrono::duration<double>(Clock::now() - start).count() + kRestartDelayS;
+      if (o.live) *o.live << "r" << o.restart_robot << " killed at t " << rr.killed_at_s << " s\n";
+    }
+    if (restart_due_s >= 0.0 &&
+        std::chrono::duration<double>(Clock::now() - start).count() >= restart_due_s) {
+      const auto i = static_cast<std::size_t>(o.restart_robot - 1);
+      restart_due_s = -1.0;
+      std::vector<std::string> again = child_args[i];
+      again.push_back("--rejoin");
+      children[i] = std::make_unique<ChildProcess>(
+          o.exe, again,
+          (std::filesystem::path(o.run_dir) / ("robot_" + std::to_string(o.restart_robot) + ".log"))
+              .string());
+      if (o.live) *o.live << "r" << o.restart_robot << " started again\n";
+      continue;
+    }
+    if (all_done && restart_due_s < 0.0) break;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (stop.load() || elapsed > limit_s) {
       run.interrupted = stop.load();

@@ -14,18 +14,20 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include "natlm/demo/demo_params.hpp"
 #include "natlm/dds/team_payload_link.hpp"
+#include "natlm/demo/demo_params.hpp"
 #include "natlm/horizon/params.hpp"
 #include "natlm/landmarks/params.hpp"
 #include "natlm/sim/camera_model.hpp"
 #include "natlm/sim/scene.hpp"
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
+#include "natlm/team/survey_codec.hpp"
 
 namespace natlm::demo {
 
@@ -39,8 +41,10 @@ struct SurveyContext {
   double band_half_px = 10.0;         ///< rows either side of the kinematic horizon rendered
   sim::RobotPose start_camera;        ///< the robot's true camera pose at kick-off
   std::vector<sim::Occluder> others;  ///< teammates at their start poses
-  std::vector<std::array<double, 2>> start_xy_m;  ///< every player's true start position (player - 1), for scoring only
+  std::vector<std::array<double, 2>>
+      start_xy_m;  ///< every player's true start position (player - 1), for scoring only
   SurveyParams params;
+  bool rejoin = false;  ///< a restarted robot: its views are made again but not sent (the team has them)
   landmarks::LandmarksParams landmarks;
   int ring_bins = 1440;
   double ring_resolution_deg = 0.25;
@@ -52,26 +56,61 @@ struct SurveyOutcome {
   std::string reject_reasons;                          ///< "reason=count,..." ("-" when none)
   int views_sent = 0, bands_dropped = 0;               ///< own views sent; bands beyond the chunk limit
   int teammates_complete = 0;                          ///< teammates whose every view arrived
-  int digests = 0;                                     ///< teammates' digests received
+  int digests = 0;                                     ///< teammates whose digest arrived
+  std::uint64_t own_chunks = 0;                        ///< chunks of the own views (each sent once at first)
+  std::uint64_t resent = 0, digests_sent = 0;  ///< chunks resent for teammates, digests sent (in `sent`)
+  std::uint64_t duplicates = 0;                ///< teammates' chunks that arrived again
+  int rounds = 0;                              ///< rounds of repair (survey.resend_interval_s apart)
   int views_used = 0, pairs = 0, sightings = 0, landmarks = 0;
   double landmark_median_error_m = -1.0;  ///< sightings within 6 m of both robots, radial error (-1: none)
   int landmark_errors = 0;
-  double ring_coverage = 0.0;             ///< share of ring bins with a distance, [0, 1]
-  double ring_median_error_m = -1.0;      ///< |map - truth| over the known bins (-1: none)
-  std::uint16_t map_crc = 0;              ///< CRC-16 of the ring distances in mm: equal maps, equal CRCs
+  double ring_coverage = 0.0;         ///< share of ring bins with a distance, [0, 1]
+  double ring_median_error_m = -1.0;  ///< |map - truth| over the known bins (-1: none)
+  std::uint16_t map_crc = 0;          ///< CRC-16 of the ring distances in mm: equal maps, equal CRCs
   double wall_s = 0.0;
-  std::vector<float> distance_m;          ///< the map's ring distances (0 = unknown), ring_bins
-  std::vector<landmarks::Landmark> map;   ///< the fused landmarks the distances come from
-  std::vector<landmarks::Pose2> poses;    ///< the survey poses of every complete view (as believed)
+  std::vector<float> distance_m;         ///< the map's ring distances (0 = unknown), ring_bins
+  std::vector<landmarks::Landmark> map;  ///< the fused landmarks the distances come from
+  std::vector<landmarks::Pose2> poses;   ///< the survey poses of every complete view (as believed)
+  team::SurveyDigest holding;            ///< what this robot held complete at the end
+  std::vector<std::vector<team::SurveyChunk>> own_views;  ///< its views' chunks, for a teammate that rejoins
 };
 
 /// Writes the map for the survey plot: `kind,a,b,c` rows - `landmark,x_m,y_m,support`,
-/// `pose,x_m,y_m,player`, `ring,bearing_deg,distance_m,0` (known bins only). Throws InputError.
+/// `pose,x_m,y_m,player`, `ring,bearing_deg,distance_m,0` (known bins only), whole or not at all
+/// (AtomicFile). Throws WriteError naming `path`.
 void writeSurveyMapCsv(const std::string& path, const SurveyOutcome& s, double ring_resolution_deg);
 
 /// Runs the survey over `link` (created and matched by the caller). Throws on setup errors only;
 /// missing teammates are data (teammates_complete).
 SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, const std::atomic<bool>& stop);
+
+class SurveyCollector;
+
+/// Serves the survey during the match, for a teammate that rejoins (restarted mid-match): every
+/// teammate's digest that is not settled gets the own views it lacks resent (at most 6 views per
+/// call, within what is left of survey.max_messages) and the own digest (settled) in reply, so the
+/// rejoining robot builds the team's map. Never blocks.
+class SurveyResponder {
+ public:
+  SurveyResponder(std::unique_ptr<dds::TeamPayloadLink> link, const SurveyContext& ctx,
+                  const SurveyOutcome& done);
+  ~SurveyResponder();
+  SurveyResponder(const SurveyResponder&) = delete;
+  SurveyResponder& operator=(const SurveyResponder&) = delete;
+  /// Takes what waits on the link and answers it. Returns the messages sent.
+  int serve();
+  [[nodiscard]] std::uint64_t sent() const { return sent_; }
+
+ private:
+  std::unique_ptr<dds::TeamPayloadLink> link_;
+  std::uint8_t team_, player_;
+  int robot_;
+  std::uint64_t budget_, sent_ = 0;
+  std::uint16_t sequence_ = 40000;  // (resends after the survey's own)
+  std::vector<std::vector<team::SurveyChunk>> own_views_;
+  team::SurveyDigest holding_;
+  std::unique_ptr<SurveyCollector> collector_;
+};
 
 /// The protocol line of the outcome (robot_process.hpp): `survey <robot> <fields...>`.
 void writeSurveyLine(std::ostream& out, int robot, const SurveyOutcome& s);
