@@ -215,14 +215,14 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     }
   }
   // Repair (docs/demo.md, "Loss"): every survey.resend_interval_s a round - resend the own views
-  // that a teammate's digest, received since the last round, does not list; then send the own
+  // that a teammate's digest, received since the last resend round, does not list; then send the own
   // digest while this robot lacks something or a teammate still does (settled once it holds every
   // view and every teammate's digest lists every view). A robot stops when it and every teammate
   // are settled, or at survey.timeout_s; the map is built from the views every digest lists, so
   // robots that stop with the same digests agree.
   const auto end = start + std::chrono::milliseconds(static_cast<long>(sp.timeout_s * 1000.0));
   const auto interval = std::chrono::microseconds(static_cast<long>(sp.resend_interval_s * 1e6));
-  std::vector<int> fresh;  // teammates whose digest arrived since the last round
+  std::vector<int> fresh;  // teammates whose digest arrived since the last resend round
   auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
     if (collector.accept(key, bytes) == nullptr && team::isSurveyDigest(bytes)) fresh.push_back(key);
   };
@@ -284,7 +284,7 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     rounds_unasked = settled && !reply ? rounds_unasked + 1 : 0;
     // Finished: every teammate said it is settled, or none asked for anything for kQuietRounds
     // rounds (a teammate that settled and left may have had both its settled digests lost; one that
-    // still lacks something asks every second round).
+    // still lacks something asks every second resend round).
     constexpr int kQuietRounds = 10;
     const bool finished =
         settled && (teammates([&](int r) { return collector.settled(r); }) || rounds_unasked >= kQuietRounds);
