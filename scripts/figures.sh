@@ -342,7 +342,10 @@ fi
 # ---------------------------------------------------------------------------------------------------
 elapsed=$(( $(date +%s) - t_start ))
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-if [ -n "$(git status --porcelain 2>/dev/null | grep -v " ${out#./}\$" || true)" ]; then commit="$commit (dirty)"; fi
+# (dirty: changes beyond what this script writes itself, the figures file, its pictures and the README's table)
+if [ -n "$(git status --porcelain 2>/dev/null | grep -v -e " ${out#./}\$" -e ' docs/figures/' -e ' README.md$' || true)" ]; then
+  commit="$commit (dirty)"
+fi
 cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
 mkdir -p "$(dirname "$out")"
 tmp=$(mktemp "$(dirname "$out")/.figures.md.XXXXXX")

@@ -16,7 +16,7 @@ pkgs=(build-essential cmake pkg-config ccache
       libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev
       libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev nodejs
       nlohmann-json3-dev chromium
-      nftables)  # (nft: the loss rule of tests/demo/demo_survey_loss_test.sh netns)
+      zlib1g-dev nftables)  # (nft: the loss rule of tests/demo/demo_survey_loss_test.sh netns)
 if [ "$docs" = 1 ]; then pkgs+=(graphviz); fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,5 +1,4 @@
 # Scoring of heading likelihoods and pose sequences, and the `natlm evaluate` subcommand.
-find_package(nlohmann_json 3.10 REQUIRED)
 natlm_add_module(NAME eval
   SOURCES src/json.cpp src/results_io.cpp src/heading_scoring.cpp src/heading_report.cpp
           src/sequence_scoring.cpp src/sequence_report.cpp src/plots.cpp

@@ -1,6 +1,7 @@
 // A ring file whose matrix headers lie is refused before OpenCV allocates what they claim; a ring
 // path that is a FIFO is refused instead of blocking; sizes that do not fit an int are refused.
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "natlm/ring/ring.hpp"
 #include "scratch.hpp"
 #include "synthetic.hpp"
+#include "synthetic_ring.hpp"
 
 using namespace natlm;
 
@@ -86,4 +88,35 @@ TEST(RingFileRefuses, AFifoInsteadOfBlocking) {
     EXPECT_NE(std::string(e.what()).find(fifo + ": ring file is not a regular file"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(RingFileRefuses, AGzipRingIsCheckedAsAPlainOne) {
+  // A ring saved gzip'ed loads back the same; gzip'ed bytes OpenCV's YAML reader must not see (a tab
+  // where YAML allows none, the kind of input it loops on) are refused naming the file; a truncated
+  // archive is refused as corrupt.
+  const natlm::testsupport::ScratchDir dir;
+  const ring::Ring r = natlm::testsupport::syntheticRing();
+  const std::string gz = dir.file("ring.yml.gz");
+  ring::saveRing(r, gz);
+  const ring::Ring back = ring::loadRing(gz);
+  EXPECT_EQ(back.bins, r.bins);
+  EXPECT_EQ(back.y, r.y);
+  const auto writeGz = [&](const std::string& name, const std::string& text) {
+    const std::string p = dir.file(name);
+    gzFile f = gzopen(p.c_str(), "wb");
+    gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
+    gzclose(f);
+    return p;
+  };
+  const std::string bad = writeGz("bad.yml.gz", "%YAML:1.0\n---\nbins:\t[\x01\x02\n");
+  try {
+    (void)ring::loadRing(bad);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yml.gz"), std::string::npos) << e.what();
+  }
+  std::string bytes = slurp(gz);
+  bytes.resize(bytes.size() / 2);
+  const std::string cut = dir.write("cut.yml.gz", bytes);
+  EXPECT_THROW((void)ring::loadRing(cut), InputError);
 }

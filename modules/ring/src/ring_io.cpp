@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <optional>
 
+#include <zlib.h>
+
 #include <opencv2/core.hpp>
 
 #include "natlm/core/atomic_file.hpp"
@@ -117,6 +119,31 @@ void saveRing(const Ring& ring, const std::string& path) {
 
 namespace {
 Ring readRing(const cv::FileNode& root, const std::string& path);
+
+// A gzip'ed file's text, at most `limit` bytes (zlib; OpenCV's own reader would parse it unchecked).
+std::string gunzipFile(const std::string& path, std::size_t limit) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) throw InputError(path, 0, "", "cannot open ring file");
+  std::string text;
+  char buf[1 << 16];
+  for (;;) {  // (bounded: at most limit / sizeof buf + 1 reads)
+    const int n = gzread(f, buf, sizeof buf);
+    if (n < 0) {
+      int code = 0;
+      const std::string why = gzerror(f, &code);
+      gzclose(f);
+      throw InputError(path, 0, "", "corrupt ring file: " + why);
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > limit) {
+      gzclose(f);
+      throw InputError(path, 0, "", "ring file larger than " + std::to_string(limit) + " bytes uncompressed");
+    }
+  }
+  gzclose(f);
+  return text;
+}
 }  // namespace
 
 Ring loadRing(const std::string& path) {
@@ -124,22 +151,7 @@ Ring loadRing(const std::string& path) {
   requireRegularFile(path, "ring file");  // (a FIFO would block the reader)
   const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
   if (!gz) return parseRing(readRegularFile(path, "ring file", std::size_t{1} << 30), path);
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const std::exception& e) {  // cv::Exception, and std::length_error for some malformed keys
-    throw InputError(path, 0, "", std::string("corrupt ring file: ") + e.what());
-  }
-  if (!fs.isOpened()) throw InputError(path, 0, "", "cannot open ring file");
-  if (!fs.root().isMap())
-    throw InputError(path, 0, "", "corrupt ring file: the top level is not a map of keys");
-  try {
-    return readRing(fs.root(), path);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {  // a node of the wrong kind
-    throw InputError(path, 0, "", std::string("corrupt ring file: ") + e.what());
-  }
+  return parseRing(gunzipFile(path, std::size_t{1} << 30), path);  // (the same checks as a plain file)
 }
 
 Ring parseRing(const std::string& text, const std::string& origin) {
