@@ -122,7 +122,8 @@ bool toIdl(const TeamSummary& in, idl::TeamSummary& out) {
   out.team(in.team);
   out.player(in.player);
   auto& p = out.payload();
-  team::encodeTeamSummary(in, std::span<std::uint8_t, team::kTeamSummaryBytes>(p.data(), team::kTeamSummaryBytes));
+  team::encodeTeamSummary(
+      in, std::span<std::uint8_t, team::kTeamSummaryBytes>(p.data(), team::kTeamSummaryBytes));
   return currentSummaryAuth()->seal(team::TeamMessageKind::kSummary, std::span<std::uint8_t>(p),
                                     team::kTeamSummaryBytes) == p.size();
 }

@@ -104,18 +104,8 @@ DdsBus::DdsBus(const DdsBusOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->drop_threshold_ppm = static_cast<std::uint64_t>(options.drop_rate * 1e6);
   impl_->drop_state = options.drop_seed;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  for (const auto& file : options.profile_files) {
-    // A missing file only logs inside Fast DDS and falls back to builtin (multicast) transports.
-    if (!std::filesystem::is_regular_file(file))
-      throw std::runtime_error("DDS: profile file not found: " + file);
-    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
-      throw std::runtime_error("DDS: profile file could not be parsed: " + file);
-  }
-  fdds::DomainParticipantQos probe;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, probe) !=
-      ReturnCode_t::RETCODE_OK)
-    throw std::runtime_error("DDS: participant profile '" + options.participant_profile + "' not found in " +
-                             impl_->profileList());
+  const fdds::DomainParticipantQos probe =
+      participantQosFromProfiles(options.profile_files, options.participant_profile, impl_->profileList());
   const NetworkAllowance allow{options.allow_builtin_transports, options.allow_network_profile};
   requireLoopbackOnly(probe, options.participant_profile, allow, "participant profile");
   impl_->participant = factory->create_participant_with_profile(

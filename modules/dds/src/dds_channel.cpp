@@ -18,13 +18,19 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 
 std::int64_t systemNowUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
 // Only HeadingLikelihood lacks a team field in C++: the bus's team goes into its key.
-bool toIdlWithTeam(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out) { return toIdl(in, team, out); }
+bool toIdlWithTeam(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out) {
+  return toIdl(in, team, out);
+}
 template <class Cpp, class Idl>
-bool toIdlWithTeam(const Cpp& in, std::uint8_t, Idl& out) { return toIdl(in, out); }
+bool toIdlWithTeam(const Cpp& in, std::uint8_t, Idl& out) {
+  return toIdl(in, out);
+}
 
 template <class Cpp, class Idl, class PubSub>
 class TypedChannel final : public Channel {
@@ -38,11 +44,13 @@ class TypedChannel final : public Channel {
   }
   bool writeIdl(const void* idl) override { return writer->write(const_cast<void*>(idl)); }
 
-  int drain(const eprosima::fastrtps::rtps::GuidPrefix_t& own, const VerifyContext& ctx, bool check_age) override {
+  int drain(const eprosima::fastrtps::rtps::GuidPrefix_t& own, const VerifyContext& ctx,
+            bool check_age) override {
     int delivered = 0;
     fdds::SampleInfo info;
     // Bounded: at most the samples already queued plus a few that race in.
-    for (int guard = 0; guard < 100000 && reader->take_next_sample(&recv_, &info) == ReturnCode_t::RETCODE_OK; ++guard) {
+    for (int guard = 0; guard < 100000 && reader->take_next_sample(&recv_, &info) == ReturnCode_t::RETCODE_OK;
+         ++guard) {
       if (!info.valid_data) continue;  // instance state changes (writer gone) carry no data
       if (info.sample_identity.writer_guid().guidPrefix == own) continue;
       VerifyContext c = ctx;
@@ -93,8 +101,10 @@ std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string
 }
 
 std::vector<std::string> ddsTypeNames() {
-  return {std::string(RepresentationName<HeadingLikelihood>::value), std::string(RepresentationName<PoseHypotheses>::value),
-          std::string(RepresentationName<TeamSummary>::value), std::string(RepresentationName<ColourBands>::value)};
+  return {std::string(RepresentationName<HeadingLikelihood>::value),
+          std::string(RepresentationName<PoseHypotheses>::value),
+          std::string(RepresentationName<TeamSummary>::value),
+          std::string(RepresentationName<ColourBands>::value)};
 }
 
 bool ddsSupports(std::string_view type) {

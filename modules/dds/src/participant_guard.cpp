@@ -1,7 +1,10 @@
 // requireLoopbackOnly (participant_guard.hpp).
 #include "participant_guard.hpp"
 
+#include <filesystem>
 #include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
 #include <fastdds/rtps/transport/SocketTransportDescriptor.h>
@@ -63,6 +66,25 @@ void requireLoopbackOnly(const eprosima::fastdds::dds::DomainParticipantQos& qos
           ": traffic could leave this host. Give it <interfaceWhiteList> 127.0.0.1 (or use "
           "shared memory), or name the profile in allow_network_profile to let it out");
   }
+}
+
+eprosima::fastdds::dds::DomainParticipantQos participantQosFromProfiles(const std::vector<std::string>& files,
+                                                                        const std::string& profile,
+                                                                        const std::string& known) {
+  namespace fdds = eprosima::fastdds::dds;
+  using eprosima::fastrtps::types::ReturnCode_t;
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  for (const auto& file : files) {
+    if (!std::filesystem::is_regular_file(file))
+      throw std::runtime_error("DDS: profile file not found: " + file);
+    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("DDS: profile file could not be parsed: " + file);
+  }
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("DDS: participant profile '" + profile + "' not found" +
+                             (known.empty() ? std::string() : " in " + known));
+  return qos;
 }
 
 }  // namespace natlm::dds

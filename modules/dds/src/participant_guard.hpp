@@ -2,6 +2,7 @@
 // The network rule every natlm participant obeys (docs/topics.md, "Participants"): nothing leaves
 // this host unless a config names the participant profile that may. Private to modules/dds.
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -20,5 +21,13 @@ struct NetworkAllowance {
 /// QoS was inspected ("profile" before creation, "participant" after).
 void requireLoopbackOnly(const eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& profile,
                          const NetworkAllowance& allow, const char* stage);
+
+/// Loads each XML profile file into Fast DDS's factory and returns the QoS of `profile`. A file
+/// that is missing or does not parse, and a profile none of them defines, throw std::runtime_error
+/// naming it (`known`, if given, says where the profile was looked for). (A missing file would only
+/// be logged by Fast DDS, which then falls back to its builtin, multicast, transports.)
+eprosima::fastdds::dds::DomainParticipantQos participantQosFromProfiles(const std::vector<std::string>& files,
+                                                                        const std::string& profile,
+                                                                        const std::string& known = "");
 
 }  // namespace natlm::dds

@@ -32,9 +32,17 @@ const char* decode(const std::uint8_t* data, std::size_t size, Cpp& out) {
 
 }  // namespace
 
-const char* decodeRaw(const std::uint8_t* d, std::size_t n, HeadingLikelihood& o) { return decode<idl::HeadingLikelihood>(d, n, o); }
-const char* decodeRaw(const std::uint8_t* d, std::size_t n, PoseHypotheses& o) { return decode<idl::PoseHypotheses>(d, n, o); }
-const char* decodeRaw(const std::uint8_t* d, std::size_t n, TeamSummary& o) { return decode<idl::TeamSummary>(d, n, o); }
-const char* decodeRaw(const std::uint8_t* d, std::size_t n, ColourBands& o) { return decode<idl::ColourBands>(d, n, o); }
+const char* decodeRaw(const std::uint8_t* d, std::size_t n, HeadingLikelihood& o) {
+  return decode<idl::HeadingLikelihood>(d, n, o);
+}
+const char* decodeRaw(const std::uint8_t* d, std::size_t n, PoseHypotheses& o) {
+  return decode<idl::PoseHypotheses>(d, n, o);
+}
+const char* decodeRaw(const std::uint8_t* d, std::size_t n, TeamSummary& o) {
+  return decode<idl::TeamSummary>(d, n, o);
+}
+const char* decodeRaw(const std::uint8_t* d, std::size_t n, ColourBands& o) {
+  return decode<idl::ColourBands>(d, n, o);
+}
 
 }  // namespace natlm::dds

@@ -226,16 +226,8 @@ RawTap::RawTap(const RawTapOptions& options) : impl_(std::make_unique<Impl>()) {
     throw std::invalid_argument("DDS: reader depth " + std::to_string(options.reader_depth) +
                                 " outside 1..4096");
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  for (const auto& file : options.profile_files) {
-    if (!std::filesystem::is_regular_file(file))
-      throw std::runtime_error("DDS: profile file not found: " + file);
-    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
-      throw std::runtime_error("DDS: profile file could not be parsed: " + file);
-  }
-  fdds::DomainParticipantQos probe;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, probe) !=
-      ReturnCode_t::RETCODE_OK)
-    throw std::runtime_error("DDS: participant profile '" + options.participant_profile + "' not found");
+  const fdds::DomainParticipantQos probe =
+      participantQosFromProfiles(options.profile_files, options.participant_profile);
   const NetworkAllowance allow{options.allow_builtin_transports, options.allow_network_profile};
   requireLoopbackOnly(probe, options.participant_profile, allow, "participant profile");
   impl_->participant = factory->create_participant_with_profile(

@@ -95,17 +95,8 @@ TeamPayloadLink::TeamPayloadLink(const TeamPayloadLinkOptions& o) : impl_(std::m
   m.drop_threshold_ppm = static_cast<std::uint64_t>(o.drop_rate * 1e6);
   m.drop_state = o.drop_seed;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  for (const auto& file : o.profile_files) {
-    // A missing file only logs inside Fast DDS and falls back to the builtin (multicast) transports.
-    if (!std::filesystem::is_regular_file(file))
-      throw std::runtime_error("DDS: profile file not found: " + file);
-    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
-      throw std::runtime_error("DDS: profile file could not be parsed: " + file);
-  }
-  fdds::DomainParticipantQos probe;
-  if (factory->get_participant_qos_from_profile(o.participant_profile, probe) != ReturnCode_t::RETCODE_OK)
-    throw std::runtime_error("DDS: participant profile '" + o.participant_profile + "' not found in " +
-                             m.files());
+  const fdds::DomainParticipantQos probe =
+      participantQosFromProfiles(o.profile_files, o.participant_profile, m.files());
   const NetworkAllowance allow{o.allow_builtin_transports, o.allow_network_profile};
   requireLoopbackOnly(probe, o.participant_profile, allow, "participant profile");
   m.participant = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(o.domain_id),

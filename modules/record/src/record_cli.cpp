@@ -10,6 +10,7 @@
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/cli/stop_signals.hpp"
 #include "natlm/dds/raw_tap.hpp"
 #include "natlm/record/recorder.hpp"
 
@@ -47,7 +48,8 @@ int record(const std::vector<std::string>& args) {
       "queue", po::value(&queue)->default_value(queue), "samples the write queue holds, >= 1")(
       "quiet,q", po::bool_switch(&quiet), "no status lines");
   po::variables_map vm;
-  const char* usage = "natlm record --out FILE.mcap [--domain N[:PROFILE]]... [--topic SPEC]... [--seconds S]";
+  const char* usage =
+      "natlm record --out FILE.mcap [--domain N[:PROFILE]]... [--topic SPEC]... [--seconds S]";
   if (auto rc = natlm::cli::parseOptions(args, desc, vm, usage)) return *rc;
   if (out.empty()) {
     std::cerr << "natlm: the option '--out' is required\nusage: " << usage << "\n(see --help)\n";
@@ -71,11 +73,7 @@ int record(const std::vector<std::string>& args) {
     std::cerr << "natlm: --topic: " << e.what() << "\nusage: " << usage << "\n";
     return natlm::cli::kUsageError;
   }
-  struct sigaction sa {};
-  sa.sa_handler = onRecordSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  natlm::cli::onStopSignals(onRecordSignal);
 
   natlm::record::Recorder recorder(out, queue);
   std::vector<int> topic_index;

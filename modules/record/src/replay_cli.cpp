@@ -10,6 +10,7 @@
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/cli/stop_signals.hpp"
 #include "natlm/dds/raw_tap.hpp"
 #include "natlm/record/mcap_reader.hpp"
 #include "natlm/record/replay_plan.hpp"
@@ -87,11 +88,7 @@ int replay(const std::vector<std::string>& args) {
     std::cerr << "natlm replay: " << e.what() << "\n";
     return natlm::cli::kFailure;
   }
-  struct sigaction sa {};
-  sa.sa_handler = onReplaySignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  natlm::cli::onStopSignals(onReplaySignal);
 
   std::map<int, std::unique_ptr<natlm::dds::RawTap>> taps;
   std::map<std::pair<int, std::string>, bool> advertised;

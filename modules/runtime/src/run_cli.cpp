@@ -9,6 +9,7 @@
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/cli/stop_signals.hpp"
 #include "natlm/runtime/host.hpp"
 
 namespace {
@@ -95,11 +96,7 @@ int run(const std::vector<std::string>& args) {
     std::cerr << "natlm: the option '--config' is required\nusage: " << usage << "\n(see --help)\n";
     return 2;
   }
-  struct sigaction sa {};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  natlm::cli::onStopSignals(onSignal);
   natlm::runtime::HostConfig host_config = natlm::runtime::HostConfig::load(config);
   if (vm.count("domain")) {
     if (domain < 0 || domain > 231 || !host_config.dds) {

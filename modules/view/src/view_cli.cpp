@@ -10,6 +10,7 @@
 
 #include "natlm/cli/options.hpp"
 #include "natlm/cli/registry.hpp"
+#include "natlm/cli/stop_signals.hpp"
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/raw_tap.hpp"
 #include "natlm/record/mcap_reader.hpp"
@@ -124,11 +125,7 @@ int view(const std::vector<std::string>& args) {
     std::cerr << "natlm: " << e.what() << "\nusage: " << usage << "\n";
     return natlm::cli::kUsageError;
   }
-  struct sigaction sa {};
-  sa.sa_handler = onViewSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  natlm::cli::onStopSignals(onViewSignal);
 
   std::atomic<double> seek_s{-1.0};
   natlm::view::ServerOptions so;
