@@ -313,7 +313,7 @@ if want viewer; then
     echo "(Skipped: node or tools/view-check/node_modules missing: scripts/setup.sh installs them.)" >>"$body"
   elif run 600 "$natlm" demo --robots 3 --seconds 20 --seed 1 --record "$work/view.mcap" --out "$work/view_demo" --quiet; then
     port=$(( 20000 + RANDOM % 20000 ))
-    timeout 120 "$natlm" view --file "$work/view.mcap" --port "$port" >"$work/view.log" 2>&1 &
+    timeout 120 "$natlm" view --file "$work/view.mcap" --ring "$work/view_demo/ring.yml" --port "$port" >"$work/view.log" 2>&1 &
     vpid=$!
     sleep 2
     shots=0

@@ -3,9 +3,11 @@
 // panel and shows the log's heading at the time it shows.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -27,9 +29,11 @@
 #include "natlm/dds/raw_decode.hpp"
 #include "natlm/record/mcap_reader.hpp"
 #include "natlm/record/recorder.hpp"
+#include "natlm/view/ring_panorama.hpp"
 #include "natlm/view/view_server.hpp"
 #include "record_test_support.hpp"
 #include "scratch.hpp"
+#include "synthetic_ring.hpp"
 
 using namespace natlm;
 using namespace std::chrono_literals;
@@ -122,9 +126,9 @@ TEST(ViewServer, RefusesPathsOutsideItsFilesAndOversizedRequests) {
   const auto s = server.stats();
   EXPECT_EQ(s.refused_path, 3u);
   EXPECT_EQ(s.refused_size, 2u);
-  EXPECT_THROW(view::ViewServer(view::ServerOptions{"127.0.0.1", 0, dir.path() / "nothing", 4096, 64}),
+  EXPECT_THROW(view::ViewServer(view::ServerOptions{"127.0.0.1", 0, dir.path() / "nothing", 4096, 64, {}}),
                std::runtime_error);
-  EXPECT_THROW(view::ViewServer(view::ServerOptions{"not-an-address", 0, o.root, 4096, 64}),
+  EXPECT_THROW(view::ViewServer(view::ServerOptions{"not-an-address", 0, o.root, 4096, 64, {}}),
                std::runtime_error);
 }
 
@@ -206,8 +210,11 @@ TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
   const record::McapLog log = record::loadMcap(log_path);
   ASSERT_TRUE(log.complete) << log.error;
 
-  record::test::Child viewer(NATLM_EXE, {"view", "--file", log_path, "--port", "0", "--seconds", "60"},
-                             dir.file("view.log"));
+  const std::string ring_path = dir.file("ring.yml");  // (the ring panel: its panorama and the peaks)
+  natlm::testsupport::writeSyntheticRing(ring_path);
+  record::test::Child viewer(
+      NATLM_EXE, {"view", "--file", log_path, "--ring", ring_path, "--port", "0", "--seconds", "60"},
+      dir.file("view.log"));
   ASSERT_TRUE(viewer.waitFor("natlm view: http://127.0.0.1:", 20s)) << viewer.output();
   const std::string out = viewer.output();
   const auto at = out.find("127.0.0.1:") + 10;
@@ -226,7 +233,7 @@ TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
   ASSERT_EQ(rc, 0) << report;
   const auto j = nlohmann::json::parse(report.substr(report.find('{')));
   ASSERT_EQ(j["robots"].size(), 2u);
-  ASSERT_EQ(j["canvases"].size(), 5u);  // two polar plots, two waterfalls, the field
+  ASSERT_EQ(j["canvases"].size(), 6u);  // two polar plots, two waterfalls, the field, the ring
   for (const auto& c : j["canvases"]) EXPECT_GT(c["differing_pixels"].get<int>(), 100) << c;
   EXPECT_EQ(j["field_hypotheses"].get<int>(), 4);
   EXPECT_EQ(j["field_teammates"].get<int>(), 2);
@@ -253,4 +260,33 @@ TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
   }
   viewer.signal(SIGINT);
   EXPECT_EQ(viewer.wait(20s), 0) << viewer.output();
+}
+
+TEST(ViewServer, ServesTheRingsPanoramaItMadeBeforeItsFolder) {
+  // natlm view --ring: the ring's panorama as a PNG at /ring.png, bearing 0 at the left; bins no
+  // frame saw are grey.
+  ring::Ring r = natlm::testsupport::syntheticRing();
+  r.weight[720] = 0.0f;  // (bearing 180: unseen)
+  const std::string png = view::ringPanoramaPng(r, 4);
+  const cv::Mat img = cv::imdecode(std::vector<unsigned char>(png.begin(), png.end()), cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, r.bins);
+  EXPECT_EQ(img.rows, 4);
+  EXPECT_EQ(img.at<cv::Vec3b>(2, 720), cv::Vec3b(128, 128, 128));
+  // Bright where the ring's Y is high (sin 3a peaks at 30 deg: bin 120), dark where low (90 deg).
+  const auto luma = [&](int k) {
+    return img.at<cv::Vec3b>(1, k)[0] + img.at<cv::Vec3b>(1, k)[1] + img.at<cv::Vec3b>(1, k)[2];
+  };
+  EXPECT_GT(luma(120), luma(360) + 200);
+
+  natlm::testsupport::ScratchDir dir;
+  fs::create_directories(dir.path() / "www");
+  dir.write("www/index.html", "<html>natlm</html>");
+  view::ServerOptions o;
+  o.root = dir.path() / "www";
+  o.generated["/ring.png"] = {png, "image/png"};
+  view::ViewServer server(o);
+  EXPECT_EQ(httpStatus(server.port(), get("/ring.png")), 200);
+  EXPECT_EQ(httpStatus(server.port(), get("/other.png")), 404);
+  EXPECT_THROW((void)view::ringPanoramaPng(ring::Ring{}), std::invalid_argument);
 }

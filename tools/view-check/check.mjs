@@ -1,7 +1,7 @@
 // node check.mjs URL OUT_DIR [SECONDS]: opens natlm view's page in Debian's chromium (headless, a
 // fresh profile under OUT_DIR, no background networking), waits until the page has drawn and has a
 // heading from every robot it shows (at most SECONDS, default 20), then checks every panel and
-// saves OUT_DIR/view.png. Prints a JSON report; exit 0 if every canvas drew something, at least one
+// saves OUT_DIR/view.png. Prints a JSON report; exit 0 if every shown canvas drew something, at least one
 // robot panel shows a heading and the stats table has a row.
 import { chromium } from "playwright-core";
 import { mkdirSync, rmSync } from "node:fs";
@@ -43,7 +43,7 @@ try {
     };
     // Freeze what is shown: the robots' headings read together with the canvases.
     return {
-      canvases: [...document.querySelectorAll("canvas")].map((c) => ({ id: c.id || c.className, differing_pixels: drawn(c) })),
+      canvases: [...document.querySelectorAll("canvas")].filter((c) => c.offsetParent !== null).map((c) => ({ id: c.id || c.className, differing_pixels: drawn(c) })),
       robots: [...document.querySelectorAll(".robot")].map((r) => ({ key: r.dataset.key, stamp_us: Number(r.dataset.stamp), peak_deg: Number(r.dataset.peak), shown: r.querySelector(".peak").textContent })),
       stats_rows: document.querySelectorAll("#stats tbody tr").length,
       frames: Number(document.body.dataset.frames),

@@ -16,7 +16,9 @@
 #include "natlm/record/mcap_reader.hpp"
 #include "natlm/record/replay_plan.hpp"
 #include "natlm/record/topic_catalog.hpp"
+#include "natlm/ring/ring.hpp"
 #include "natlm/team/team_auth.hpp"
+#include "natlm/view/ring_panorama.hpp"
 #include "natlm/view/view_feed.hpp"
 #include "natlm/view/view_server.hpp"
 
@@ -92,7 +94,7 @@ void playFile(const natlm::record::McapLog& log, natlm::view::ViewFeed& feed, na
 int view(const std::vector<std::string>& args) {
   namespace po = natlm::cli::po;
   po::options_description desc("natlm view");
-  std::string bind = "127.0.0.1", file, www, profile_file, participant = "natlm_local";
+  std::string bind = "127.0.0.1", file, www, profile_file, participant = "natlm_local", ring_file;
   int port = 8765;
   std::vector<std::string> domain_specs;
   double seconds = 0.0, speed = 1.0;
@@ -106,6 +108,8 @@ int view(const std::vector<std::string>& args) {
       "seconds,s", po::value(&seconds)->default_value(0.0),
       "stop after this many seconds (0: until SIGINT/SIGTERM)")(
       "www", po::value(&www), "the page's folder (default: the installed one)")(
+      "ring", po::value(&ring_file),
+      "a ring file (natlm ring build): its panorama with each robot's peak on the page")(
       "profile-file", po::value(&profile_file), "Fast DDS XML profiles (default: <config>/dds/local.xml)")(
       "participant-profile", po::value(&participant)->default_value(participant), "participant profile");
   po::variables_map vm;
@@ -132,6 +136,8 @@ int view(const std::vector<std::string>& args) {
   so.bind = bind;
   so.port = static_cast<unsigned short>(port);
   so.root = pageFolder(www);
+  if (!ring_file.empty())  // (a bad ring fails here, naming the file: natlm's errors name it)
+    so.generated["/ring.png"] = {natlm::view::ringPanoramaPng(natlm::ring::loadRing(ring_file)), "image/png"};
   natlm::view::ViewServer server(so, [&seek_s](const std::string& text) {
     const auto j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_object() && j.contains("seek_s") && j["seek_s"].is_number() && j["seek_s"].get<double>() >= 0.0)

@@ -211,6 +211,10 @@ struct HttpSession : std::enable_shared_from_this<HttpSession> {
     }
     if (req.method() != http::verb::get && req.method() != http::verb::head)
       return respond(http::status::method_not_allowed, "GET or HEAD only\n", "text/plain", false);
+    if (const auto g = server->options.generated.find(std::string(req.target()));
+        g != server->options.generated.end())
+      return respond(http::status::ok, g->second.first, g->second.second, req.keep_alive(),
+                     req.method() == http::verb::head);
     const fs::path file = resolveTarget(server->options.root, std::string(req.target()));
     if (file.empty()) {
       ++server->refused_path;

@@ -160,10 +160,41 @@ function onFile(m) {
   document.getElementById("position").textContent = `${m.position_s.toFixed(1)} / ${m.duration_s.toFixed(1)} s`;
 }
 
+// The ring's panorama (natlm view --ring: /ring.png), each robot's peak and its view's width on it.
+const ringImage = new Image();
+let ringReady = false;
+fetch("ring.png", { method: "HEAD" }).then((res) => {
+  if (!res.ok) return;
+  ringImage.onload = () => { ringReady = true; document.getElementById("ringpanel").hidden = false; schedule(); };
+  ringImage.src = "ring.png";
+}).catch(() => {});
+
+function drawRing() {
+  if (!ringReady) return;
+  const cv = document.getElementById("ring"), c = cv.getContext("2d");
+  const w = cv.width, h = cv.height - 16;
+  c.clearRect(0, 0, cv.width, cv.height);
+  c.drawImage(ringImage, 0, 0, w, h);
+  const x = (deg) => (((deg % 360) + 360) % 360) / 360 * w;
+  for (const r of robots.values()) {
+    if (!r.last) continue;
+    const col = colourOf(r.last.player);
+    c.fillStyle = col + "33";
+    const a = x(r.last.peak_deg - 28), b = x(r.last.peak_deg + 28);
+    if (a <= b) c.fillRect(a, 0, b - a, h); else { c.fillRect(a, 0, w - a, h); c.fillRect(0, 0, b, h); }
+    c.strokeStyle = col; c.lineWidth = 2;
+    c.beginPath(); c.moveTo(x(r.last.peak_deg), 0); c.lineTo(x(r.last.peak_deg), h); c.stroke();
+  }
+  c.fillStyle = "#222"; c.font = "11px sans-serif";
+  for (const d of [0, 90, 180, 270]) c.fillText(`${d}°`, x(d) + 2, cv.height - 3);
+  document.body.dataset.ring = "drawn";
+}
+
 function draw() {
   dirty = false;
   for (const r of robots.values()) { drawPolar(r); drawWaterfall(r); }
   drawField();
+  drawRing();
   document.body.dataset.frames = String(Number(document.body.dataset.frames) + 1);
 }
 
@@ -176,8 +207,10 @@ function onMessage(ev) {
   else if (m.t === "team") team.set(m.player, m);
   else if (m.t === "stats") onStats(m);
   else if (m.t === "file") onFile(m);
-  if (!dirty) { dirty = true; requestAnimationFrame(draw); }
+  schedule();
 }
+
+function schedule() { if (!dirty) { dirty = true; requestAnimationFrame(draw); } }
 
 function connect() {
   socket = new WebSocket(`ws://${location.host}/ws`);

@@ -11,8 +11,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace natlm::view {
 
@@ -22,6 +24,9 @@ struct ServerOptions {
   std::filesystem::path root;            ///< the static files
   std::size_t max_request_bytes = 8192;  ///< header (and body) limit of one request
   std::size_t max_queued = 64;           ///< messages waiting per WebSocket client before drops
+  /// Files the command made (request target -> body, content type), served before the folder's:
+  /// natlm view --ring puts the ring's panorama at /ring.png.
+  std::map<std::string, std::pair<std::string, std::string>> generated;
 };
 
 struct ServerStats {
