@@ -172,16 +172,19 @@ fetch("ring.png", { method: "HEAD" }).then((res) => {
 function drawRing() {
   if (!ringReady) return;
   const cv = document.getElementById("ring"), c = cv.getContext("2d");
-  const w = cv.width, h = cv.height - 16;
+  const w = cv.width, h = cv.height - 20;
   c.clearRect(0, 0, cv.width, cv.height);
   c.drawImage(ringImage, 0, 0, w, h);
   const x = (deg) => (((deg % 360) + 360) % 360) / 360 * w;
   for (const r of robots.values()) {
     if (!r.last) continue;
     const col = colourOf(r.last.player);
-    c.fillStyle = col + "33";
     const a = x(r.last.peak_deg - 28), b = x(r.last.peak_deg + 28);
-    if (a <= b) c.fillRect(a, 0, b - a, h); else { c.fillRect(a, 0, w - a, h); c.fillRect(0, 0, b, h); }
+    const band = (y, hh) => { if (a <= b) c.fillRect(a, y, b - a, hh); else { c.fillRect(a, y, w - a, hh); c.fillRect(0, y, b, hh); } };
+    c.fillStyle = col + "55";  // the view, over the panorama
+    band(0, h);
+    c.fillStyle = col;  // and a bar under it
+    band(h, 4);
     c.strokeStyle = col; c.lineWidth = 2;
     c.beginPath(); c.moveTo(x(r.last.peak_deg), 0); c.lineTo(x(r.last.peak_deg), h); c.stroke();
   }
