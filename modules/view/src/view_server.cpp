@@ -1,4 +1,4 @@
-// ViewServer (view_server.hpp): Boost.Beast HTTP and WebSocket sessions on one io_context thread.
+// ViewServer (view_server.hpp): Boost.Beast HTTP and WebSocket connections on one io_context thread.
 #include "natlm/view/view_server.hpp"
 
 #include <algorithm>
@@ -83,7 +83,7 @@ fs::path resolveTarget(const fs::path& root, const std::string& target) {
   return real;
 }
 
-struct WsSession;
+struct WsConnection;
 
 struct ViewServer::Impl : std::enable_shared_from_this<ViewServer::Impl> {
   ServerOptions options;
@@ -91,15 +91,15 @@ struct ViewServer::Impl : std::enable_shared_from_this<ViewServer::Impl> {
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   std::thread thread;
-  std::vector<std::weak_ptr<WsSession>> clients;  // I/O thread only
+  std::vector<std::weak_ptr<WsConnection>> clients;  // I/O thread only
   std::atomic<std::uint64_t> http_requests{0}, refused_path{0}, refused_size{0}, ws_clients{0}, ws_sent{0},
       ws_dropped{0};
 
   void accept();
 };
 
-struct WsSession : std::enable_shared_from_this<WsSession> {
-  WsSession(tcp::socket s, std::shared_ptr<ViewServer::Impl> owner)
+struct WsConnection : std::enable_shared_from_this<WsConnection> {
+  WsConnection(tcp::socket s, std::shared_ptr<ViewServer::Impl> owner)
       : ws(std::move(s)), server(std::move(owner)) {}
   websocket::stream<beast::tcp_stream> ws;
   std::shared_ptr<ViewServer::Impl> server;
@@ -156,8 +156,8 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
   }
 };
 
-struct HttpSession : std::enable_shared_from_this<HttpSession> {
-  HttpSession(tcp::socket s, std::shared_ptr<ViewServer::Impl> owner)
+struct HttpConnection : std::enable_shared_from_this<HttpConnection> {
+  HttpConnection(tcp::socket s, std::shared_ptr<ViewServer::Impl> owner)
       : stream(std::move(s)), server(std::move(owner)), buffer(server->options.max_request_bytes) {}
   beast::tcp_stream stream;
   std::shared_ptr<ViewServer::Impl> server;
@@ -206,7 +206,7 @@ struct HttpSession : std::enable_shared_from_this<HttpSession> {
     if (websocket::is_upgrade(req)) {
       if (req.target() != "/ws")
         return respond(http::status::not_found, "no WebSocket here\n", "text/plain", false);
-      std::make_shared<WsSession>(stream.release_socket(), server)->run(std::move(req));
+      std::make_shared<WsConnection>(stream.release_socket(), server)->run(std::move(req));
       return;
     }
     if (req.method() != http::verb::get && req.method() != http::verb::head)
@@ -234,7 +234,7 @@ struct HttpSession : std::enable_shared_from_this<HttpSession> {
 void ViewServer::Impl::accept() {
   acceptor.async_accept([self = shared_from_this()](beast::error_code ec, tcp::socket s) {
     if (!self->acceptor.is_open()) return;
-    if (!ec) std::make_shared<HttpSession>(std::move(s), self)->run();
+    if (!ec) std::make_shared<HttpConnection>(std::move(s), self)->run();
     self->accept();
   });
 }
