@@ -70,7 +70,7 @@ void checkStructure(const YNode& n, const std::string& origin, const std::string
       const int line = it->first.Mark().line + 1;
       if (!it->first.IsScalar())
         throw ConfigError(origin + ":" + std::to_string(line) + ": a key in '" + prefix + "' is not a name");
-      const std::string& k = it->first.Scalar();
+      const std::string k = it->first.Scalar();  // (a copy: the iterator's pair is a temporary)
       if (const auto [pos, fresh] = seen.emplace(k, line); !fresh)
         throw ConfigError(origin + ":" + std::to_string(line) + ": key '" + prefix + k +
                           "' appears twice in its map (first at line " + std::to_string(pos->second) + ")");
@@ -281,10 +281,13 @@ void collectUnknown(const Config::Document& doc, const YNode& map, const std::st
   const std::set<std::string>& asked = asked_it == doc.asked.end() ? none : asked_it->second;
   for (auto it = map.begin(); it != map.end(); ++it) {
     ++count;
-    const std::string& k = it->first.Scalar();
+    // (copies: yaml-cpp's iterator hands out a temporary pair, whose members die with the statement)
+    const YNode key = it->first;
+    const YNode v = it->second;
+    const std::string k = key.Scalar();
     if (asked.count(k) == 0) {
       std::string e =
-          doc.origin + ":" + std::to_string(it->first.Mark().line + 1) + ": unknown key '" + prefix + k + "'";
+          doc.origin + ":" + std::to_string(key.Mark().line + 1) + ": unknown key '" + prefix + k + "'";
       if (asked.empty()) {
         e += prefix.empty() ? " (no key of this file is read)"
                             : " (nothing in '" + prefix.substr(0, prefix.size() - 1) + "' is read)";
@@ -295,7 +298,6 @@ void collectUnknown(const Config::Document& doc, const YNode& map, const std::st
       errors.push_back(std::move(e));
       continue;
     }
-    const YNode& v = it->second;
     if (v.IsMap()) {
       collectUnknown(doc, v, prefix + k + ".", errors, count);
     } else if (v.IsSequence()) {
