@@ -136,6 +136,11 @@ const Frames& frames() {
 }
 
 TEST(HeadingFullSearch, SameLikelihoodsBitForBitAsTheGoldenFile) {
+#ifndef __OPTIMIZE__
+  // (the hashes are of an optimised build; an unoptimised one, the asan preset's Debug, differs in
+  // the last bits of some likelihoods)
+  GTEST_SKIP() << "the golden hashes are of an optimised build";
+#endif
   const Frames& f = frames();
   ASSERT_EQ(f.scans.size(), 24u);
   const std::vector<std::string> now = hashes(f);

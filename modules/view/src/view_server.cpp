@@ -265,9 +265,15 @@ ViewServer::~ViewServer() {
   net::post(impl_->ioc, [impl = impl_] {
     beast::error_code ec;
     impl->acceptor.close(ec);
+    for (auto& w : impl->clients)  // (their pending reads end, and with them their hold on the server)
+      if (auto c = w.lock()) beast::get_lowest_layer(c->ws).socket().close(ec);
     impl->ioc.stop();
   });
   if (impl_->thread.joinable()) impl_->thread.join();
+  // The aborted operations' handlers hold the server's state (shared_from_this): run them once so
+  // they let go, else the state, its io_context and those handlers keep each other alive.
+  impl_->ioc.restart();
+  impl_->ioc.poll();
 }
 
 unsigned short ViewServer::port() const { return impl_->acceptor.local_endpoint().port(); }
