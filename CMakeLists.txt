@@ -60,6 +60,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)  # the team channel's MAC
 find_package(yaml-cpp 0.7 REQUIRED)  # natlm::Config
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET GLOBAL yaml-0.1)  # ring files, dataset.yml (core/yaml_tree.hpp)
 find_package(ZLIB REQUIRED)  # gzip'ed ring files (modules/ring)
 find_package(nlohmann_json 3.10 REQUIRED)  # JSON (modules/eval, modules/view)
 find_package(fastcdr QUIET)

@@ -13,7 +13,7 @@ case "${1:-}" in
 esac
 pkgs=(build-essential cmake pkg-config ccache
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-      libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev
+      libopencv-dev libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev libyaml-cpp-dev libyaml-dev
       libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev nodejs
       nlohmann-json3-dev chromium
       zlib1g-dev nftables)  # (nft: the loss rule of tests/demo/demo_survey_loss_test.sh netns)

@@ -169,20 +169,25 @@ TEST(ParsersRefuse, AnImageWhoseHeaderClaimsAnotherSizeIsRefusedBeforeDecoding) 
   EXPECT_FALSE(dataset::imageSizeFromHeader("BM not a known header").has_value());
 }
 
-TEST(ParsersRefuse, YamlTextThatHangsOpenCvIsRefusedBeforeItIsParsed) {
-  // The fuzz target dataset_yml found a 225-byte dataset.yml on which OpenCV 4.6's YAML reader loops
-  // forever: a sequence line "-" followed by non-ASCII bytes. Such bytes are refused outside quotes
-  // and comments; inside them they are fine.
+TEST(ParsersRefuse, MalformedYamlEndsWithTheFileAndLine) {
+  // Inputs on which OpenCV 4.6's YAML reader loops forever (found by fuzzing): libyaml ends on each
+  // with the file and the line. Non-ASCII text in quotes and comments is fine.
   const auto d = test::tempDir("hang");
-  std::ofstream(d / "dataset.yml") << "%YAML:1.0\n---\nna\n-" << std::string(85, '\xff')
-                                   << "--\nname: \"x\"\n";
-  try {
-    (void)dataset::loadDataset(d.string());
-    FAIL() << "loaded";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("dataset.yml:4: a non-ASCII byte outside a quoted string"),
-              std::string::npos)
-        << e.what();
+  const std::pair<std::string, std::string> cases[] = {
+      {"%YAML:1.0\n---\nna\n-" + std::string(85, '\xff') + "--\nname: \"x\"\n", "dataset.yml:4:"},
+      {"%YAML:1.0\n c:-%[AM[-Y-[[[[L:1\nn-.-ame[[[:n\n0\nth:\n", "dataset.yml:"},
+      {"name: a\n---\nname: b\n", "more than one YAML document"},
+      {"camera: &c {width: 2}\nfield: *c\n", "anchor"},
+      {std::string(40, '[') + std::string(40, ']') + "\n", "nested deeper than"},
+  };
+  for (const auto& [text, expect] : cases) {
+    std::ofstream(d / "dataset.yml") << text;
+    try {
+      (void)dataset::loadDataset(d.string());
+      ADD_FAILURE() << "loaded " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
   }
   std::ofstream(d / "dataset.yml") << kYml << "# Zürich, 2° C\n";
   std::ofstream(d / "ring_frames.csv") << "image,u0,v0,u1,v1,x,y,heading_deg\n";

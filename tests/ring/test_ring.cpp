@@ -125,7 +125,9 @@ TEST(RingFile, AFileWithANegativeWeightNamesTheFileAndTheField) {
   ASSERT_NE(at, std::string::npos);
   const auto data = text.find("data: [", at);
   ASSERT_NE(data, std::string::npos);
-  text.insert(data + 7, "-");  // the first weight made negative
+  const auto first = text.find_first_of("0123456789.", data + 7);
+  ASSERT_NE(first, std::string::npos);
+  text.insert(first, "-");  // the first weight made negative
   std::ofstream(path) << text;
   try {
     ring::loadRing(path);

@@ -1,5 +1,5 @@
-// A ring file whose matrix headers lie is refused before OpenCV allocates what they claim; a ring
-// path that is a FIFO is refused instead of blocking; sizes that do not fit an int are refused.
+// A ring file whose matrix headers lie is refused before any value is read; a ring path that is a
+// FIFO is refused instead of blocking; sizes that do not fit an int are refused.
 #include <sys/stat.h>
 #include <zlib.h>
 
@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
 #include "scratch.hpp"
@@ -91,9 +92,8 @@ TEST(RingFileRefuses, AFifoInsteadOfBlocking) {
 }
 
 TEST(RingFileRefuses, AGzipRingIsCheckedAsAPlainOne) {
-  // A ring saved gzip'ed loads back the same; gzip'ed bytes OpenCV's YAML reader must not see (a tab
-  // where YAML allows none, the kind of input it loops on) are refused naming the file; a truncated
-  // archive is refused as corrupt.
+  // A ring saved gzip'ed loads back the same; gzip'ed malformed YAML (a tab where YAML allows none,
+  // control characters) is refused naming the file; a truncated archive is refused as corrupt.
   const natlm::testsupport::ScratchDir dir;
   const ring::Ring r = natlm::testsupport::syntheticRing();
   const std::string gz = dir.file("ring.yml.gz");
@@ -119,4 +119,32 @@ TEST(RingFileRefuses, AGzipRingIsCheckedAsAPlainOne) {
   bytes.resize(bytes.size() / 2);
   const std::string cut = dir.write("cut.yml.gz", bytes);
   EXPECT_THROW((void)ring::loadRing(cut), InputError);
+}
+
+TEST(RingFileRefuses, MalformedYamlEndsWithTheFileAndLine) {
+  // A ring text on which OpenCV 4.6's YAML reader looped forever (found by fuzzing): refused at once,
+  // naming the file and the line.
+  const natlm::testsupport::ScratchDir dir;
+  const std::string msg = loadMessage(
+      dir, "hang.yml",
+      "%YAML:1.0\n---dt: "
+      "%YAML:1.0\n--#-\nnatlm\nnatlm_ring_versiggggggggggggggggggggggggggggggggggggggggggggggggggg-matrix\n  "
+      " rows: 1\n   cols: 2\n \" dt: %YAML:1.0\n--#-\nnatlm_ringols: 2\n   dt: f\n   datacv-matrif\n  ls: "
+      "8\n   dt: f\n   data:10., [ ");
+  EXPECT_NE(msg.find("hang.yml:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
+}
+
+TEST(RingFileRefuses, XmlButReadsJson) {
+  // A ring saved as JSON loads back the same; XML is neither written nor read.
+  const natlm::testsupport::ScratchDir dir;
+  const ring::Ring r = natlm::testsupport::syntheticRing();
+  const std::string json = dir.file("ring.json");
+  ring::saveRing(r, json);
+  const ring::Ring back = ring::loadRing(json);
+  EXPECT_EQ(back.y, r.y);
+  EXPECT_EQ(back.weight, r.weight);
+  EXPECT_THROW(ring::saveRing(r, dir.file("ring.xml")), WriteError);
+  const std::string msg = loadMessage(dir, "ring.yml", "<?xml version=\"1.0\"?>\n<opencv_storage>\n");
+  EXPECT_NE(msg.find("XML ring file is not read"), std::string::npos) << msg;
 }

@@ -39,26 +39,4 @@ std::string readRegularFile(const std::string& path, const std::string& what, st
   return text;
 }
 
-void requireSafeYamlText(const std::string& text, const std::string& origin) {
-  long line = 1;
-  bool quoted = false, comment = false;
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '\n') {
-      ++line;
-      quoted = comment = false;
-      continue;
-    }
-    if (c < 0x20 && c != '\t' && c != '\r')
-      throw InputError(origin, line, "", "a control character (" + std::to_string(c) + ") in YAML text");
-    if (comment) continue;
-    if (c == '"') quoted = !quoted;
-    if (c == '#' && !quoted) comment = true;
-    if (c >= 0x80 && !quoted && !comment)
-      throw InputError(origin, line, "",
-                       "a non-ASCII byte outside a quoted string or comment (quote the value: OpenCV's YAML "
-                       "reader can hang on it)");
-  }
-}
-
 }  // namespace natlm

@@ -12,6 +12,7 @@
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/core/input_file.hpp"
+#include "natlm/core/yaml_tree.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/occluder_boxes.hpp"
 #include "natlm/interfaces/camera.hpp"
@@ -63,31 +64,39 @@ std::vector<std::string> inputFiles(const Dataset& ds) {
 
 namespace {
 
-double requireReal(const cv::FileNode& parent, const char* key, const std::string& file,
-                   const std::string& ctx) {
-  cv::FileNode n = parent[key];
-  if (n.empty() || (!n.isReal() && !n.isInt()))
-    throw InputError(file, 0, ctx + key, "missing or not a number");
-  return n.real();
+double requireReal(const YamlNode& parent, const char* key, const std::string& file, const std::string& ctx) {
+  const YamlNode* n = parent.find(key);
+  const auto v = n != nullptr ? n->number() : std::nullopt;
+  if (!v) throw InputError(file, n != nullptr ? n->line : parent.line, ctx + key, "missing or not a number");
+  return *v;
 }
 
 /// A number of `key` in [lo, hi]; InputError naming the key otherwise (NaN included).
-double realIn(const cv::FileNode& parent, const char* key, const std::string& file, const std::string& ctx,
+double realIn(const YamlNode& parent, const char* key, const std::string& file, const std::string& ctx,
               double lo, double hi, const std::string& why) {
   const double v = requireReal(parent, key, file, ctx);
   if (!(v >= lo && v <= hi))
-    throw InputError(file, 0, ctx + key, std::to_string(v) + " is implausible: " + why);
+    throw InputError(file, parent.find(key)->line, ctx + key, std::to_string(v) + " is implausible: " + why);
   return v;
 }
 
 /// A whole number of `key` in [lo, hi], checked before any conversion to int.
-int intIn(const cv::FileNode& parent, const char* key, const std::string& file, const std::string& ctx,
-          int lo, int hi) {
+int intIn(const YamlNode& parent, const char* key, const std::string& file, const std::string& ctx, int lo,
+          int hi) {
   const double v =
       realIn(parent, key, file, ctx, lo, hi,
              "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  if (v != std::floor(v)) throw InputError(file, 0, ctx + key, std::to_string(v) + " is not a whole number");
+  if (v != std::floor(v))
+    throw InputError(file, parent.find(key)->line, ctx + key, std::to_string(v) + " is not a whole number");
   return static_cast<int>(v);
+}
+
+/// A section of dataset.yml that must be a map when present; nullptr when absent.
+const YamlNode* sectionOf(const YamlNode& root, const char* key, const std::string& file) {
+  const YamlNode* n = root.find(key);
+  if (n == nullptr || n->kind == YamlNode::Kind::Null) return nullptr;
+  if (!n->isMap()) throw InputError(file, n->line, key, "must be a section (a map of keys)");
+  return n;
 }
 
 /// A robot number of a CSV row: a whole number in [0, 255], checked before the conversion to int.
@@ -216,7 +225,7 @@ void readObservations(Dataset& ds, const std::string& path) {
 }  // namespace
 
 namespace {
-void readHeader(const cv::FileStorage& f, const std::string& yml, const std::string& dir, Dataset& ds);
+void readHeader(const YamlNode& f, const std::string& yml, const std::string& dir, Dataset& ds);
 }  // namespace
 
 Dataset loadDataset(const std::string& dir) {
@@ -231,30 +240,20 @@ Dataset parseDataset(const std::string& text, const std::string& dir) {
   Dataset ds;
   ds.root = dir;
   const std::string yml = (fs::path(dir) / "dataset.yml").string();
-  requireSafeYamlText(text, yml);
-  cv::FileStorage f;
-  try {
-    f.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-  } catch (const std::exception& e) {  // cv::Exception, and std::length_error for some malformed keys
-    throw InputError(yml, 0, "", std::string("malformed YAML: ") + e.what());
-  }
-  if (!f.isOpened()) throw InputError(yml, 0, "", "cannot open");
-  if (!f.root().isMap()) throw InputError(yml, 0, "", "malformed YAML: the top level must be a map of keys");
-  try {
-    readHeader(f, yml, dir, ds);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {  // a node of the wrong kind deep in the file
-    throw InputError(yml, 0, "", std::string("malformed YAML: ") + e.what());
-  }
+  const YamlNode root = parseYamlTree(text, yml);
+  if (!root.isMap()) throw InputError(yml, 0, "", "malformed YAML: the top level must be a map of keys");
+  readHeader(root, yml, dir, ds);
   return ds;
 }
 
 namespace {
-void readHeader(const cv::FileStorage& f, const std::string& yml, const std::string& dir, Dataset& ds) {
-  ds.name = f["name"].empty() ? fs::path(dir).filename().string() : static_cast<std::string>(f["name"]);
-  cv::FileNode cam = f["camera"];
-  if (cam.empty() || !cam.isMap()) throw InputError(yml, 0, "camera", "missing camera section");
+void readHeader(const YamlNode& f, const std::string& yml, const std::string& dir, Dataset& ds) {
+  const YamlNode* name = f.find("name");
+  if (name != nullptr && !name->isScalar()) throw InputError(yml, name->line, "name", "must be a text");
+  ds.name = name == nullptr ? fs::path(dir).filename().string() : name->scalar;
+  const YamlNode* cam_node = sectionOf(f, "camera", yml);
+  if (cam_node == nullptr) throw InputError(yml, 0, "camera", "missing camera section");
+  const YamlNode& cam = *cam_node;
   // Plausible ranges, each failure naming its key: a focal length of 1e-300 or a width of 1e20 is a
   // corrupt file, not a camera (and never reaches a conversion to int).
   CameraIntrinsics& c = ds.camera;
@@ -266,23 +265,23 @@ void readHeader(const cv::FileStorage& f, const std::string& yml, const std::str
   c.fx = realIn(cam, "fx", yml, "camera.", fx_lo, fx_hi,
                 "a horizontal field of view of 5..170 degrees needs fx in [" + std::to_string(fx_lo) + ", " +
                     std::to_string(fx_hi) + "] pixels for a width of " + std::to_string(c.width));
-  c.fy = cam["fy"].empty()
+  c.fy = cam.find("fy") == nullptr
              ? c.fx
              : realIn(cam, "fy", yml, "camera.", 0.5 * c.fx, 2.0 * c.fx, "must be within a factor 2 of fx");
   c.cx = realIn(cam, "cx", yml, "camera.", 0.0, c.width, "the principal point must lie in the image");
   c.cy = realIn(cam, "cy", yml, "camera.", 0.0, c.height, "the principal point must lie in the image");
-  c.height_m =
-      cam["height_m"].empty() ? 0.5 : realIn(cam, "height_m", yml, "camera.", 1e-3, 10.0, "metres, (0, 10]");
-  cv::FileNode field = f["field"];
-  if (!field.empty()) {
-    ds.field_length_m = realIn(field, "length_m", yml, "field.", 0.5, 100.0, "metres, [0.5, 100]");
-    ds.field_width_m = realIn(field, "width_m", yml, "field.", 0.5, 100.0, "metres, [0.5, 100]");
+  c.height_m = cam.find("height_m") == nullptr
+                   ? 0.5
+                   : realIn(cam, "height_m", yml, "camera.", 1e-3, 10.0, "metres, (0, 10]");
+  if (const YamlNode* field = sectionOf(f, "field", yml)) {
+    ds.field_length_m = realIn(*field, "length_m", yml, "field.", 0.5, 100.0, "metres, [0.5, 100]");
+    ds.field_width_m = realIn(*field, "width_m", yml, "field.", 0.5, 100.0, "metres, [0.5, 100]");
   }
   auto table = [&](const char* key) -> std::string {
-    cv::FileNode n = f[key];
-    if (n.empty()) return {};
-    if (!n.isString()) throw InputError(yml, 0, key, "must be a file name");
-    return (fs::path(dir) / static_cast<std::string>(n)).string();
+    const YamlNode* n = f.find(key);
+    if (n == nullptr || n->kind == YamlNode::Kind::Null) return {};
+    if (!n->isScalar() || n->scalar.empty()) throw InputError(yml, n->line, key, "must be a file name");
+    return (fs::path(dir) / n->scalar).string();
   };
   ds.files.push_back(yml);
   for (const char* key : {"ring_frames", "frames", "sequence", "observations"})

@@ -1,7 +1,9 @@
-// Ring files: OpenCV FileStorage (YAML, or JSON / gzip by extension), versioned and validated on load.
+// Ring files: written by OpenCV's FileStorage (YAML, or JSON / gzip by extension), read by libyaml
+// (core/yaml_tree.hpp), versioned and validated on load.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include <zlib.h>
@@ -11,6 +13,7 @@
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/core/input_file.hpp"
+#include "natlm/core/yaml_tree.hpp"
 #include "natlm/ring/ring.hpp"
 
 namespace natlm::ring {
@@ -23,52 +26,57 @@ cv::Mat asMat(const std::vector<float>& v, int rows, int cols) {
 }
 
 /// A whole number of the node in [lo, hi], checked before any conversion to int; nullopt otherwise.
-std::optional<int> intIn(const cv::FileNode& n, int lo, int hi) {
-  if (n.empty() || (!n.isInt() && !n.isReal())) return std::nullopt;
-  const double v = n.real();
-  if (!(v >= lo && v <= hi) || v != std::floor(v)) return std::nullopt;
-  return static_cast<int>(v);
+std::optional<int> intIn(const YamlNode* n, int lo, int hi) {
+  const auto v = n != nullptr ? n->number() : std::nullopt;
+  if (!v || !(*v >= lo && *v <= hi) || *v != std::floor(*v)) return std::nullopt;
+  return static_cast<int>(*v);
 }
 
-/// A node's number as written ("?" for anything else), for messages.
-std::string numberText(const cv::FileNode& n) {
-  if (n.empty() || (!n.isInt() && !n.isReal())) return "?";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.15g", n.real());
-  return buf;
+/// A node's text as written ("?" for anything but a scalar), for messages.
+std::string numberText(const YamlNode* n) {
+  if (n == nullptr || !n->isScalar()) return "?";
+  return n->scalar.size() <= 24 ? n->scalar : n->scalar.substr(0, 24) + "...";
 }
 
-std::vector<float> readMat(const cv::FileNode& n, const std::string& path, const char* key, int rows,
+std::vector<float> readMat(const YamlNode& root, const std::string& path, const char* key, int rows,
                            int cols) {
   // The matrix header (rows, cols, dt) and the data's length are checked against the ring's size
-  // before OpenCV reads the matrix: a corrupt header would have it allocate what the header claims.
-  const cv::FileNode node = n[key];
-  if (node.empty()) throw InputError(path, 0, key, "missing");
-  if (!node.isMap()) throw InputError(path, 0, key, "not a matrix (rows, cols, dt, data)");
-  const auto r = intIn(node["rows"], 0, 1 << 20), c = intIn(node["cols"], 0, 1 << 20);
-  const cv::FileNode dt = node["dt"], data = node["data"];
+  // before any value is converted.
+  const YamlNode* node = root.find(key);
+  if (node == nullptr || node->kind == YamlNode::Kind::Null) throw InputError(path, 0, key, "missing");
+  if (!node->isMap()) throw InputError(path, node->line, key, "not a matrix (rows, cols, dt, data)");
+  const auto r = intIn(node->find("rows"), 0, 1 << 20), c = intIn(node->find("cols"), 0, 1 << 20);
+  const YamlNode *dt = node->find("dt"), *data = node->find("data");
   if (!r || !c || *r != rows || *c != cols)
-    throw InputError(path, 0, key,
-                     "matrix header says " + numberText(node["rows"]) + "x" + numberText(node["cols"]) +
-                         ", expected " + std::to_string(rows) + "x" + std::to_string(cols));
-  if (!dt.isString() || static_cast<std::string>(dt) != "f")
-    throw InputError(path, 0, key, "matrix element type must be \"f\" (32-bit float)");
-  if (!data.isSeq() || data.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols))
-    throw InputError(path, 0, key,
-                     "matrix data holds " + std::to_string(data.isSeq() ? data.size() : 0) +
-                         " values, expected " + std::to_string(static_cast<long long>(rows) * cols));
-  cv::Mat m;
-  try {
-    node >> m;
-  } catch (const cv::Exception& e) {
-    throw InputError(path, 0, key, std::string("unreadable matrix: ") + e.what());
+    throw InputError(path, node->line, key,
+                     "matrix header says " + numberText(node->find("rows")) + "x" +
+                         numberText(node->find("cols")) + ", expected " + std::to_string(rows) + "x" +
+                         std::to_string(cols));
+  if (dt == nullptr || !dt->isScalar() || dt->scalar != "f")
+    throw InputError(path, node->line, key, "matrix element type must be \"f\" (32-bit float)");
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  if (data == nullptr || !data->isSequence() || data->items.size() != n)
+    throw InputError(path, node->line, key,
+                     "matrix data holds " +
+                         std::to_string(data != nullptr && data->isSequence() ? data->items.size() : 0) +
+                         " values, expected " + std::to_string(n));
+  std::vector<float> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = data->items[i].number();
+    if (!v)
+      throw InputError(path, data->items[i].line, key,
+                       "matrix value " + std::to_string(i) + " is not a number");
+    // (a finite double beyond float's range becomes inf, which findRingProblem refuses by name)
+    out[i] = std::fabs(*v) <= std::numeric_limits<float>::max() || !std::isfinite(*v)
+                 ? static_cast<float>(*v)
+                 : std::numeric_limits<float>::infinity();
   }
-  if (m.empty()) throw InputError(path, 0, key, "missing");
-  if (m.rows != rows || m.cols != cols || m.type() != CV_32F)
-    throw InputError(path, 0, key,
-                     "has size " + std::to_string(m.rows) + "x" + std::to_string(m.cols) + ", expected " +
-                         std::to_string(rows) + "x" + std::to_string(cols) + " floats");
-  return {m.begin<float>(), m.end<float>()};  // (values: findRingProblem, once the ring is read)
+  return out;  // (values: findRingProblem, once the ring is read)
+}
+
+bool endsWith(const std::string& s, const char* tail) {
+  const std::size_t n = std::char_traits<char>::length(tail);
+  return s.size() >= n && s.compare(s.size() - n, n, tail) == 0;
 }
 
 }  // namespace
@@ -83,7 +91,9 @@ void saveRing(const Ring& ring, const std::string& path) {
   const std::vector<float>& stability = ring.stability.empty() ? stable : ring.stability;
   // The file is made whole in memory (or, gzip'ed, in the temporary, then read back), then renamed
   // over `path` (core/atomic_file.hpp): a full disk or a failed write leaves an old ring as it was.
-  const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  if (endsWith(path, ".xml") || endsWith(path, ".xml.gz"))
+    throw WriteError(path, "rings are saved as YAML (.yml, .yml.gz) or JSON (.json), not XML");
+  const bool gz = endsWith(path, ".gz");
   std::optional<AtomicFile> file;
   if (gz) {
     file.emplace(path);
@@ -118,7 +128,7 @@ void saveRing(const Ring& ring, const std::string& path) {
 }
 
 namespace {
-Ring readRing(const cv::FileNode& root, const std::string& path);
+Ring readRing(const YamlNode& root, const std::string& path);
 
 // A gzip'ed file's text, at most `limit` bytes (zlib; OpenCV's own reader would parse it unchecked).
 std::string gunzipFile(const std::string& path, std::size_t limit) {
@@ -149,47 +159,40 @@ std::string gunzipFile(const std::string& path, std::size_t limit) {
 Ring loadRing(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "ring file not found");
   requireRegularFile(path, "ring file");  // (a FIFO would block the reader)
-  const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  const bool gz = endsWith(path, ".gz");
   if (!gz) return parseRing(readRegularFile(path, "ring file", std::size_t{1} << 30), path);
   return parseRing(gunzipFile(path, std::size_t{1} << 30), path);  // (the same checks as a plain file)
 }
 
 Ring parseRing(const std::string& text, const std::string& origin) {
-  requireSafeYamlText(text, origin);  // (JSON and XML too: a ring file is ASCII)
-  cv::FileStorage fs;
-  try {
-    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-  } catch (const std::exception& e) {
-    throw InputError(origin, 0, "", std::string("corrupt ring file: ") + e.what());
-  }
-  if (!fs.isOpened()) throw InputError(origin, 0, "", "cannot read ring file");
-  if (!fs.root().isMap())
-    throw InputError(origin, 0, "", "corrupt ring file: the top level is not a map of keys");
-  try {
-    return readRing(fs.root(), origin);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(origin, 0, "", std::string("corrupt ring file: ") + e.what());
-  }
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '<')
+    throw InputError(origin, 0, "",
+                     "an XML ring file is not read: rings are YAML (.yml, .yml.gz) or JSON (.json)");
+  const YamlNode root = parseYamlTree(text, origin);  // (JSON too: YAML's flow style)
+  if (!root.isMap()) throw InputError(origin, 0, "", "corrupt ring file: the top level is not a map of keys");
+  return readRing(root, origin);
 }
 
 namespace {
-Ring readRing(const cv::FileNode& root, const std::string& path) {
-  if (root["natlm_ring_version"].empty())
+Ring readRing(const YamlNode& root, const std::string& path) {
+  const YamlNode* version_node = root.find("natlm_ring_version");
+  if (version_node == nullptr)
     throw InputError(path, 0, "natlm_ring_version", "missing: not a natlm ring file");
-  const auto version = intIn(root["natlm_ring_version"], 0, 1 << 20);
+  const auto version = intIn(version_node, 0, 1 << 20);
   if (version != kFormatVersion)
-    throw InputError(path, 0, "natlm_ring_version",
+    throw InputError(path, version_node->line, "natlm_ring_version",
                      (version ? "version " + std::to_string(*version) : std::string("this version")) +
                          " is not supported (expected " + std::to_string(kFormatVersion) + ")");
   Ring ring;
-  if (root["resolution_deg"].empty() || root["bins"].empty() || root["rows"].empty())
+  const YamlNode* resolution = root.find("resolution_deg");
+  if (resolution == nullptr || root.find("bins") == nullptr || root.find("rows") == nullptr)
     throw InputError(path, 0, "resolution_deg/bins/rows", "missing");
-  ring.resolution_deg = root["resolution_deg"].real();
-  const auto bins = intIn(root["bins"], 8, 36000), rows = intIn(root["rows"], 1, 63);
-  if (!bins || !rows || !std::isfinite(ring.resolution_deg))
+  const auto res = resolution->number();
+  const auto bins = intIn(root.find("bins"), 8, 36000), rows = intIn(root.find("rows"), 1, 63);
+  if (!bins || !rows || !res || !std::isfinite(*res))
     throw InputError(path, 0, "bins", "bins must be a whole number in [8, 36000] and rows in [1, 63]");
+  ring.resolution_deg = *res;
   ring.bins = *bins;
   ring.rows = *rows;
   if (std::fabs(ring.bins * ring.resolution_deg - 360.0) > 1e-6)
@@ -200,7 +203,8 @@ Ring readRing(const cv::FileNode& root, const std::string& path) {
   ring.v = readMat(root, path, "v", ring.rows, ring.bins);
   ring.weight = readMat(root, path, "weight", 1, ring.bins);
   ring.stability = readMat(root, path, "stability", 1, ring.bins);
-  if (!root["distance_m"].empty()) ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
+  if (const YamlNode* d = root.find("distance_m"); d != nullptr && d->kind != YamlNode::Kind::Null)
+    ring.distance_m = readMat(root, path, "distance_m", 1, ring.bins);
   // Non-finite values, negative weights or distances (0 means unknown): the checks every user of a
   // ring makes, so a loaded ring always passes them.
   if (const auto problem = findRingProblem(ring)) throw InputError(path, 0, problem->field, problem->message);

@@ -14,10 +14,4 @@ void requireRegularFile(const std::string& path, const std::string& what);
 /// otherwise (requireRegularFile, a larger file, a read error).
 std::string readRegularFile(const std::string& path, const std::string& what, std::size_t max_bytes);
 
-/// Throws InputError naming `origin` and the line when YAML text holds a control character (other
-/// than tab, CR, LF) anywhere, or a byte of 0x80 or above outside a double-quoted string or a
-/// comment: OpenCV 4.6's YAML reader loops forever on some such files (found by fuzzing, e.g. a
-/// line "-" followed by non-ASCII bytes), so they are refused before it sees them.
-void requireSafeYamlText(const std::string& text, const std::string& origin);
-
 }  // namespace natlm

@@ -67,15 +67,15 @@ std::optional<RingProblem> findRingProblem(const Ring& ring);
 /// Throws std::invalid_argument "<who>: the ring's <field> <problem>" when findRingProblem finds one.
 void requireUsableRing(const Ring& ring, std::string_view who);
 
-/// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension). Throws InputError naming the
-/// array whose size does not match `bins` and `rows` (nothing is written then); an empty `stability`
-/// is saved as 1 (stable) in every bin.
+/// Saves as OpenCV FileStorage YAML (or .yml.gz / .json by extension; .xml is refused). Throws
+/// InputError naming the array whose size does not match `bins` and `rows` (nothing is written
+/// then); an empty `stability` is saved as 1 (stable) in every bin.
 void saveRing(const Ring& ring, const std::string& path);
 /// Loads a ring; throws InputError naming the file and the field for a corrupt, truncated or
 /// inconsistent file (sizes that do not match `bins`, non-finite values, unknown version).
 Ring loadRing(const std::string& path);
-/// loadRing from a ring file's text (YAML, JSON or XML, told apart by its first line; not gzip);
-/// `origin` names it in errors.
+/// loadRing from a ring file's text (YAML or JSON, read by libyaml; XML is refused; not gzip);
+/// `origin` names it in errors, with the line where it can.
 Ring parseRing(const std::string& text, const std::string& origin);
 
 }  // namespace natlm::ring
