@@ -21,6 +21,12 @@ add_test(NAME demo.survey_loss_netns
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_survey_loss_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
                  ${CMAKE_BINARY_DIR}/test-tmp/demo-survey-loss-netns netns)
 set_tests_properties(demo.survey_loss_netns PROPERTIES LABELS "demo;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# A robot process killed mid-match (SIGKILL) and started again rejoins: the team's map, the match
+# time, its logs appended (40 s at real time).
+add_test(NAME demo.restart_robot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_restart_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config
+                 ${CMAKE_BINARY_DIR}/test-tmp/demo-restart)
+set_tests_properties(demo.restart_robot PROPERTIES LABELS "demo;integration" TIMEOUT 300)
 # A failed write of the demo (a pose log, the summary) is an error naming the file.
 add_test(NAME demo.write_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_write_error_test.sh $<TARGET_FILE:natlm> ${PROJECT_SOURCE_DIR}/config

@@ -1,5 +1,4 @@
 #!/bin/sh
-# Not in ctest yet: the rejoining process does not always find its teammates (docs/demo.md, limits).
 # A restarted robot rejoins: natlm demo --restart-robot 2@5 kills robot 2's process (SIGKILL) once
 # its poses reach t = 5 s and starts it again. The new process appends to robot_2.log (both
 # processes' survey lines are in it), takes the team's map (its map CRC is the team's) and the

@@ -417,6 +417,14 @@ TEST(SurveyCollector, DigestsTellWhatToResendAndWhenTheTeamIsSettled) {
   EXPECT_TRUE(col.settled(2));
   const team::SurveyDigest own = col.digest(1);
   EXPECT_EQ(col.views(&own).size(), 4u);  // both digests merged list all four views
+  // Robot 2's process restarted: what its old digests said is forgotten, its new one counts alone.
+  col.forgetDigests(2);
+  EXPECT_FALSE(col.settled(2));
+  EXPECT_EQ(col.missingAt(2, 1), 3u);
+  d.views = {0u, 3u};
+  d.settled = false;
+  ASSERT_EQ(col.accept(2, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(d, p))), nullptr);
+  EXPECT_EQ(col.missingAt(2, 1), 3u);  // both of robot 1's views to send again
 }
 
 TEST(SurveyMap, TheSameViewsInAnyOrderGiveTheSameMap) {

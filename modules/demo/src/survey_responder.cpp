@@ -3,6 +3,7 @@
 
 #include "natlm/demo/survey.hpp"
 #include "natlm/demo/survey_collector.hpp"
+#include "natlm/team/survey_codec.hpp"
 
 namespace natlm::demo {
 
@@ -32,8 +33,16 @@ SurveyResponder::~SurveyResponder() = default;
 int SurveyResponder::serve() {
   std::vector<int> asking;
   link_->poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
-    if (team::isSurveyDigest(bytes) && collector_->accept(key, bytes) == nullptr && !collector_->settled(key))
+    if (!team::isSurveyDigest(bytes)) return;
+    // During the match a teammate's survey is over: a digest that is not settled comes from a
+    // process that restarted, and says what it holds now (its earlier, settled digests, some of
+    // which may have reached this link only after this robot's own survey ended, do not count).
+    team::SurveyDigest d;
+    if (team::decodeSurveyDigest(bytes, d) == nullptr && !d.settled) collector_->forgetDigests(d.player);
+    if (collector_->accept(key, bytes) == nullptr && !collector_->settled(key)) {
+      ++digests_heard_;
       asking.push_back(key);
+    }
   });
   if (asking.empty()) return 0;
   std::uint64_t need = 0;

@@ -100,12 +100,15 @@ class SurveyResponder {
   /// Takes what waits on the link and answers it. Returns the messages sent.
   int serve();
   [[nodiscard]] std::uint64_t sent() const { return sent_; }
+  /// Digests of a teammate that lacked something (a restarted one), answered or not.
+  [[nodiscard]] std::uint64_t digestsHeard() const { return digests_heard_; }
+  [[nodiscard]] std::uint64_t budget() const { return budget_; }
 
  private:
   std::unique_ptr<dds::TeamPayloadLink> link_;
   std::uint8_t team_, player_;
   int robot_;
-  std::uint64_t budget_, sent_ = 0;
+  std::uint64_t budget_, sent_ = 0, digests_heard_ = 0;
   std::uint16_t sequence_ = 40000;  // (resends after the survey's own)
   std::vector<std::vector<team::SurveyChunk>> own_views_;
   team::SurveyDigest holding_;

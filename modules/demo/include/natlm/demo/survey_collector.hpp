@@ -62,6 +62,9 @@ class SurveyCollector {
   [[nodiscard]] bool digestListsEverything(int from, int robots) const;
   /// True when a digest of `from` said it is settled (holds everything, knows everyone does).
   [[nodiscard]] bool settled(int from) const;
+  /// Forgets what the digests of `from` said (a robot whose process restarted holds nothing of its
+  /// earlier survey: its new digests start from scratch).
+  void forgetDigests(int from) { digests_.erase(from); }
   [[nodiscard]] std::uint64_t taken() const { return taken_; }
   /// Chunks that arrived again (resends), neither taken nor rejected.
   [[nodiscard]] std::uint64_t duplicates() const { return duplicates_; }
