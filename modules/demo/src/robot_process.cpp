@@ -262,10 +262,10 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   // The parent has every pose and likelihood before we go.
   own.waitForAcknowledgments("natlm/pose", wait);
   own.waitForAcknowledgments("natlm/heading", wait);
-  if (responder && responder->digestsHeard() > 0)
-    std::cerr << "robot " << o.robot << ": answered a rejoining teammate's " << responder->digestsHeard()
-              << " digests with " << responder->sent() << " survey messages (budget " << responder->budget()
-              << ")\n";
+  if (responder && responder->digestsHeard() > 0)  // (a restarted teammate, or one still short of views)
+    std::cerr << "robot " << o.robot << ": answered " << responder->digestsHeard()
+              << " digests of teammates lacking views with " << responder->sent()
+              << " survey messages (budget " << responder->budget() << ")\n";
   for (const char* topic : {"natlm/heading", "natlm/pose", "natlm/bands", "natlm/pose_candidates"})
     std::cerr << "robot " << o.robot << ": " << topic << " " << host.bus().stats(topic).published
               << " published\n";

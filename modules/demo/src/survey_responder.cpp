@@ -34,9 +34,9 @@ int SurveyResponder::serve() {
   std::vector<int> asking;
   link_->poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
     if (!team::isSurveyDigest(bytes)) return;
-    // During the match a teammate's survey is over: a digest that is not settled comes from a
-    // process that restarted, and says what it holds now (its earlier, settled digests, some of
-    // which may have reached this link only after this robot's own survey ended, do not count).
+    // A digest that is not settled says what its sender holds now: a process that restarted holds
+    // nothing of its earlier survey, whose settled digests (some read only after this robot's own
+    // survey ended) no longer count; one still surveying lists all it has in every digest.
     team::SurveyDigest d;
     if (team::decodeSurveyDigest(bytes, d) == nullptr && !d.settled) collector_->forgetDigests(d.player);
     if (collector_->accept(key, bytes) == nullptr && !collector_->settled(key)) {

@@ -100,7 +100,8 @@ class SurveyResponder {
   /// Takes what waits on the link and answers it. Returns the messages sent.
   int serve();
   [[nodiscard]] std::uint64_t sent() const { return sent_; }
-  /// Digests of a teammate that lacked something (a restarted one), answered or not.
+  /// Digests of teammates that lacked something (a restarted one, or one whose survey is still
+  /// short of views), answered or not.
   [[nodiscard]] std::uint64_t digestsHeard() const { return digests_heard_; }
   [[nodiscard]] std::uint64_t budget() const { return budget_; }
 
