@@ -56,7 +56,9 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   auto link_owner = std::make_unique<dds::TeamPayloadLink>(lo);
   dds::TeamPayloadLink& link = *link_owner;
   const auto wait = std::chrono::milliseconds(static_cast<long>(p.discovery_timeout_s * 1000.0));
+  const auto discovery_start = Clock::now();
   const bool matched = link.waitForMatch(o.robots, wait);  // its own reader and every teammate's
+  const double discovery_s = std::chrono::duration<double>(Clock::now() - discovery_start).count();
   SurveyContext sc;
   sc.robot = o.robot;
   sc.robots = o.robots;
@@ -82,7 +84,8 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   sc.ring_resolution_deg = ring_file.resolution_deg;
   sc.rejoin = o.rejoin;
   const SurveyOutcome so = runSurvey(sc, link, stop);
-  std::cerr << "robot " << o.robot << ": survey " << (matched ? "" : "(discovery INCOMPLETE) ") << so.sent
+  std::cerr << "robot " << o.robot << ": survey after " << discovery_s << " s of discovery "
+            << (matched ? "" : "(INCOMPLETE) ") << so.sent
             << " messages sent (" << so.own_chunks << " chunks, " << so.resent << " resent, "
             << so.digests_sent << " digests; " << so.bytes << " B) in " << so.rounds << " rounds, "
             << so.received << " received (" << so.duplicates << " again), " << so.rejected << " rejected ("

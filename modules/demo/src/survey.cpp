@@ -236,6 +236,9 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   link.poll(take);
   fresh.clear();
   auto next_round = Clock::now() + interval;
+  constexpr int kResendCooldownRounds = 3;
+  int last_digest_round = -1000;
+  std::vector<int> last_resent(own_views.size(), -kResendCooldownRounds);  // round of each view's last resend
   int settled_digests = 0;  // digests sent since this robot settled
   std::uint64_t last_taken = ~std::uint64_t{0};
   int quiet_rounds = 0,
@@ -264,19 +267,27 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     }
     fresh.clear();
     constexpr int kProbeRounds = 3, kMaxResendViews = 6, kDigestReserve = 12;
-    if (deaf && need == 0 && out.rounds % kProbeRounds == 0) need = 1;
+    // (the probe's view turns, so that the probes a deaf teammate does hear are views it lacks)
+    if (deaf && need == 0 && out.rounds % kProbeRounds == 0 && !own_views.empty())
+      need = std::uint64_t{1} << ((out.rounds / kProbeRounds) %
+                                  std::min<int>(64, static_cast<int>(own_views.size())));
     int resent_views = 0;
     for (int v = 0;
          v < static_cast<int>(own_views.size()) && v < 64 && sp.repair && resent_views < kMaxResendViews;
          ++v) {
       std::vector<team::SurveyChunk>& view = own_views[static_cast<std::size_t>(v)];
-      // Resends leave kDigestReserve messages of the budget for digests.
+      // Resends leave kDigestReserve messages of the budget for digests. A view resent less than
+      // kResendCooldownRounds rounds ago waits: a digest that lacks it may have crossed the resend
+      // (a teammate digests every round something arrives), and under loss such crossings spent
+      // the budget on copies.
       if (((need >> v) & 1u) == 0 ||
+          out.rounds - last_resent[static_cast<std::size_t>(v)] < kResendCooldownRounds ||
           out.sent + view.size() + kDigestReserve > static_cast<std::uint64_t>(sp.max_messages))
         continue;
       if (sendView(view)) {
         out.resent += view.size();
         ++resent_views;
+        last_resent[static_cast<std::size_t>(v)] = out.rounds;
       }
     }
     const bool settled = collector.holdsEverything(ctx.robots) &&
@@ -296,7 +307,12 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     quiet_rounds = changed ? 0 : quiet_rounds + 1;
     const bool backoff =
         quiet_rounds == 2 || quiet_rounds == 4 || quiet_rounds == 8 || quiet_rounds % 20 == 16;
-    const bool due = settled ? settled_digests < 2 || reply : changed || backoff || reply;
+    // A reply to a teammate's digest waits kReplyGapRounds rounds after the own last digest: two
+    // unsettled robots would otherwise answer each other every round, spending the budget on
+    // digests that say nothing new.
+    constexpr int kReplyGapRounds = 2;
+    const bool reply_due = reply && out.rounds - last_digest_round >= kReplyGapRounds;
+    const bool due = settled ? settled_digests < 2 || reply_due : changed || backoff || reply_due;
     if (due) {
       team::SurveyDigest d = collector.digest(player);
       d.settled = settled;
@@ -304,6 +320,7 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
           n > 0 && send(std::span<const std::uint8_t>(payload.data(), n))) {
         ++out.digests_sent;
         last_taken = collector.taken();
+        last_digest_round = out.rounds;
         if (settled) ++settled_digests;
       }
     }
