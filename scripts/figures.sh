@@ -2,7 +2,7 @@
 # Reruns natlm's headline figures and writes them, with the date, the commit, the machine and the
 # exact command of each, to docs/figures.md (atomically: a temporary file beside it, then a rename).
 #
-#   scripts/figures.sh [--only heading|demo|track|speed|latency|viewer] [--quick] [--out FILE] [--build DIR]
+#   scripts/figures.sh [--only heading|demo|faults|track|speed|latency|viewer] [--quick] [--out FILE] [--build DIR]
 #
 #   --only S   one section (repeatable); default: all of them
 #   --quick    fewer frames, seeds, simulated seconds and repetitions (a test of the script, not figures)
@@ -31,9 +31,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 only_flags=""
-if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo track speed latency viewer); fi
+if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo faults track speed latency viewer); fi
 for s in "${sections[@]}"; do
-  case "$s" in heading|demo|track|speed|latency|viewer) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, track, speed, latency, viewer)" >&2; exit 2 ;; esac
+  case "$s" in heading|demo|faults|track|speed|latency|viewer) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, faults, track, speed, latency, viewer)" >&2; exit 2 ;; esac
 done
 want() { local s; for s in "${sections[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
 
@@ -180,6 +180,56 @@ PY
     echo "| seed | pick-up signal | correct half % | median position error m | kidnaps recovered | recovery median / max s | max team payload B | wall s |"
     echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
     cat "$work/demo_rows"
+  } >>"$body"
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+# (b2) Faults: the demo with 30% of the team messages dropped, and with a robot process killed and
+# started again mid-match.
+if want faults; then
+  say "section faults"
+  if [ "$quick" = 1 ]; then fsec=(--seconds 8); else fsec=(--seconds 40); fi
+  : >"$work/fault_rows"
+  for variant in none drop restart; do
+    extra=()
+    case $variant in
+      drop) extra=(--drop-rate 0.3) ;;
+      restart) extra=(--speed 1 --restart-robot 2@5) ;;
+    esac
+    j=$work/fault_$variant.json
+    if run 900 "$natlm" demo --seed 2 "${fsec[@]}" "${extra[@]}" --out "$work/fault_$variant" --summary "$j" --quiet; then
+      python3 - "$variant" "$j" >>"$work/fault_rows" <<'PY'
+import json, sys
+variant, path = sys.argv[1:3]
+s = json.load(open(path))
+sv = s.get("survey") or {}
+r = s.get("restart")
+def f(v, d=1):
+    return "—" if v is None else f"{v:.{d}f}"
+name = {"none": "no fault", "drop": "`--drop-rate 0.3`", "restart": "`--restart-robot 2@5` (`--speed 1`)"}[variant]
+rs = "—" if not r else (f"killed {f(r.get('killed_at_s'))} s, resumed {f(r.get('resumed_at_s'))} s, "
+                        f"within 0.5 m / 30 deg at {f(r.get('recovered_at_s'))} s, exit {r.get('exit_code')}")
+print(f"| {name} | {f(s.get('correct_half_pct'))} | {f(s.get('median_position_error_m'), 3)} | "
+      f"{sv.get('received')} / {sv.get('expected')} | {'yes' if sv.get('complete') else 'no'} | "
+      f"{'yes' if sv.get('map_agreed') else 'no'} | {sv.get('messages')} | {rs} |")
+PY
+    else
+      echo "| $variant | (failed: $(tail -1 "$work/last.log" | tr '|' '/')) | | | | | | |" >>"$work/fault_rows"
+    fi
+  done
+  {
+    echo "## Faults"
+    echo
+    echo "\`natlm demo\` (seed 2, three robots, ${fsec[1]} s) without a fault, with every robot dropping 30% of"
+    echo "the team messages it sends (survey chunks and digests, team summaries), and with robot 2's"
+    echo "process killed (SIGKILL) at t = 5 s and started again 11 s later (docs/demo.md). Survey: chunks"
+    echo "received by teammates of those sent, every teammate's survey complete, every robot's map the"
+    echo "same (crc), messages spent (the budget allows 240)."
+    echo
+    echo "| run | correct half % | median position error m | survey chunks | every survey complete | maps agree | survey messages | restart |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+    cat "$work/fault_rows"
   } >>"$body"
   commands_block
 fi
@@ -394,6 +444,12 @@ for l in rows("demo_rows"):
     c = cells(l)
     if len(c) >= 7:
         out.append("| " + " | ".join(c[:7]) + " |")
+out += ["", "| demo fault (seed 2) | correct half % | position median m | survey chunks | every survey complete | maps agree | restart |",
+        "| --- | --- | --- | --- | --- | --- | --- |"]
+for l in rows("fault_rows"):
+    c = cells(l)
+    if len(c) >= 8:
+        out.append("| " + " | ".join(c[:6] + c[7:8]) + " |")
 out += ["", "| benchmark | CPU time per call |", "| --- | --- |"]
 for l in rows("speed_rows"):
     c = cells(l)
