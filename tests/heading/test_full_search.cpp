@@ -138,9 +138,9 @@ const Frames& frames() {
 TEST(HeadingFullSearch, SameLikelihoodsBitForBitAsTheGoldenFile) {
 #ifndef __OPTIMIZE__
   // (the hashes are of an optimised build; an unoptimised one, the asan preset's Debug, differs in
-  // the last bits of some likelihoods: floating-point contraction into fused multiply-adds differs
-  // with optimisation. So does a run under valgrind, where OpenCV's rendering takes AVX2 paths
-  // instead of AVX-512; valgrind's memcheck finds no uninitialised read on this test.)
+  // the last bits of some likelihoods, and not from memory left uninitialised: valgrind's memcheck
+  // finds no such read on this test. Under valgrind the hashes differ too, as OpenCV's rendering
+  // takes its AVX2 paths there instead of AVX-512.)
   GTEST_SKIP() << "the golden hashes are of an optimised build";
 #endif
   const Frames& f = frames();
