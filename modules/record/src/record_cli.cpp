@@ -55,11 +55,9 @@ int record(const std::vector<std::string>& args) {
     std::cerr << "natlm: the option '--out' is required\nusage: " << usage << "\n(see --help)\n";
     return natlm::cli::kUsageError;
   }
-  if (domain_specs.empty()) domain_specs.push_back("42");
   std::vector<std::pair<int, std::string>> domains;  // (domain, participant profile)
   try {
-    for (const auto& spec : domain_specs)
-      domains.push_back(natlm::record::parseDomainSpec(spec, participant));
+    domains = natlm::record::parseDomainSpecs(domain_specs, participant);
   } catch (const std::invalid_argument& e) {
     std::cerr << "natlm: " << e.what() << "\nusage: " << usage << "\n";
     return natlm::cli::kUsageError;

@@ -39,6 +39,14 @@ TopicType resolveTopic(const std::string& spec) {
   return {topic, type};
 }
 
+std::vector<std::pair<int, std::string>> parseDomainSpecs(const std::vector<std::string>& specs,
+                                                          const std::string& default_profile) {
+  std::vector<std::pair<int, std::string>> out;
+  for (const auto& spec : specs) out.push_back(parseDomainSpec(spec, default_profile));
+  if (out.empty()) out.push_back(parseDomainSpec("42", default_profile));
+  return out;
+}
+
 std::pair<int, std::string> parseDomainSpec(const std::string& spec, const std::string& default_profile) {
   const auto colon = spec.find(':');
   const std::string number = spec.substr(0, colon);

@@ -25,6 +25,9 @@ TopicType resolveTopic(const std::string& spec);
 /// A domain to record or show: "N" (participant profile `default_profile`) or "N:PROFILE", N in
 /// 0..232. Throws std::invalid_argument naming the spec.
 std::pair<int, std::string> parseDomainSpec(const std::string& spec, const std::string& default_profile);
+/// parseDomainSpec of each spec; no spec at all is domain 42 (config/runtime's default).
+std::vector<std::pair<int, std::string>> parseDomainSpecs(const std::vector<std::string>& specs,
+                                                          const std::string& default_profile);
 
 /// The IDL text defining `idl_type` (its whole file); throws std::invalid_argument if unknown.
 const std::string& idlText(const std::string& idl_type);
