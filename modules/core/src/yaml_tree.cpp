@@ -65,9 +65,14 @@ struct Frame {
 YamlNode parseYamlTree(const std::string& text, const std::string& origin, int max_depth,
                        std::size_t max_nodes) {
   // OpenCV writes "%YAML:1.0", which YAML's grammar does not know (it is "%YAML 1.0"): that first
-  // line is read as a comment.
-  std::string input = text;
-  if (input.compare(0, 6, "%YAML:") == 0) input[0] = '#';
+  // line is skipped, and the lines counted from the second.
+  std::string_view input = text;
+  long first_line = 1;
+  if (input.substr(0, 6) == "%YAML:") {
+    const std::size_t eol = input.find('\n');
+    input.remove_prefix(eol == std::string_view::npos ? input.size() : eol + 1);
+    first_line = 2;
+  }
   Parser parser;
   yaml_parser_set_input_string(&parser.p, reinterpret_cast<const unsigned char*>(input.data()), input.size());
   auto fail = [&](long line, const std::string& why) -> InputError {
@@ -99,17 +104,18 @@ YamlNode parseYamlTree(const std::string& text, const std::string& origin, int m
     if (!yaml_parser_parse(&parser.p, &ev.e)) {
       // (a reader error, such as bytes that are not UTF-8, has a byte offset rather than a mark)
       const std::size_t offset = std::min(parser.p.problem_offset, input.size());
-      const long line = parser.p.error == YAML_READER_ERROR
-                            ? 1 + static_cast<long>(std::count(
-                                      input.begin(), input.begin() + static_cast<long>(offset), '\n'))
-                            : static_cast<long>(parser.p.problem_mark.line) + 1;
+      const long line =
+          parser.p.error == YAML_READER_ERROR
+              ? first_line + static_cast<long>(
+                                 std::count(input.begin(), input.begin() + static_cast<long>(offset), '\n'))
+              : static_cast<long>(parser.p.problem_mark.line) + first_line;
       std::string why = "malformed YAML: ";
       why += parser.p.problem != nullptr ? parser.p.problem : "unreadable";
       if (parser.p.context != nullptr) why += std::string(" (") + parser.p.context + ")";
       throw fail(line, why);
     }
     ev.set = true;
-    const long line = static_cast<long>(ev.e.start_mark.line) + 1;
+    const long line = static_cast<long>(ev.e.start_mark.line) + first_line;
     switch (ev.e.type) {
       case YAML_STREAM_END_EVENT:
         if (!documents) throw fail(line, "empty YAML document");
