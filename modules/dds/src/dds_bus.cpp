@@ -97,8 +97,7 @@ struct DdsBus::Impl {
 
 DdsBus::DdsBus(const DdsBusOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
-  if (options.domain_id < 0 || options.domain_id > 232)
-    throw std::invalid_argument("DDS: domain id " + std::to_string(options.domain_id) + " outside 0..232");
+  requireDomainId(options.domain_id);
   if (!(options.drop_rate >= 0.0 && options.drop_rate <= 1.0))
     throw std::invalid_argument("DDS: drop_rate " + std::to_string(options.drop_rate) + " outside 0..1");
   impl_->drop_threshold_ppm = static_cast<std::uint64_t>(options.drop_rate * 1e6);

@@ -87,4 +87,9 @@ eprosima::fastdds::dds::DomainParticipantQos participantQosFromProfiles(const st
   return qos;
 }
 
+void requireDomainId(int domain_id) {
+  if (domain_id < 0 || domain_id > 232)
+    throw std::invalid_argument("DDS: domain id " + std::to_string(domain_id) + " outside 0..232");
+}
+
 }  // namespace natlm::dds

@@ -22,6 +22,10 @@ struct NetworkAllowance {
 void requireLoopbackOnly(const eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& profile,
                          const NetworkAllowance& allow, const char* stage);
 
+/// Throws std::invalid_argument when `domain_id` is outside DDS's 0..232 (the ports Fast DDS
+/// computes from it must fit).
+void requireDomainId(int domain_id);
+
 /// Loads each XML profile file into Fast DDS's factory and returns the QoS of `profile`. A file
 /// that is missing or does not parse, and a profile none of them defines, throw std::runtime_error
 /// naming it (`known`, if given, says where the profile was looked for). (A missing file would only

@@ -220,8 +220,7 @@ struct RawTap::Impl {
 
 RawTap::RawTap(const RawTapOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
-  if (options.domain_id < 0 || options.domain_id > 232)
-    throw std::invalid_argument("DDS: domain id " + std::to_string(options.domain_id) + " outside 0..232");
+  requireDomainId(options.domain_id);
   if (options.reader_depth < 1 || options.reader_depth > 4096)
     throw std::invalid_argument("DDS: reader depth " + std::to_string(options.reader_depth) +
                                 " outside 1..4096");

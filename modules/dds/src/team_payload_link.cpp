@@ -88,8 +88,7 @@ TeamPayloadLink::TeamPayloadLink(const TeamPayloadLinkOptions& o) : impl_(std::m
   Impl& m = *impl_;
   m.options = o;
   if (o.authenticate) m.auth = std::make_unique<team::TeamAuthenticator>(o.key, o.team);
-  if (o.domain_id < 0 || o.domain_id > 232)
-    throw std::invalid_argument("DDS: domain id " + std::to_string(o.domain_id) + " outside 0..232");
+  requireDomainId(o.domain_id);
   if (!(o.drop_rate >= 0.0 && o.drop_rate <= 1.0))
     throw std::invalid_argument("DDS: drop_rate " + std::to_string(o.drop_rate) + " outside 0..1");
   m.drop_threshold_ppm = static_cast<std::uint64_t>(o.drop_rate * 1e6);
