@@ -417,14 +417,32 @@ TEST(SurveyCollector, DigestsTellWhatToResendAndWhenTheTeamIsSettled) {
   EXPECT_TRUE(col.settled(2));
   const team::SurveyDigest own = col.digest(1);
   EXPECT_EQ(col.views(&own).size(), 4u);  // both digests merged list all four views
-  // Robot 2's process restarted: what its old digests said is forgotten, its new one counts alone.
-  col.forgetDigests(2);
-  EXPECT_FALSE(col.settled(2));
-  EXPECT_EQ(col.missingAt(2, 1), 3u);
+  // A responder's collector (after the own survey): robot 2's process restarted, and its first
+  // unsettled digest replaces what its old, settled one said.
+  SurveyCollector after(0, 2, SurveyCollector::Digests::kReplaceOnUnsettled);
+  ASSERT_EQ(after.acceptOwn(encoded(a)), nullptr);
+  a.view = 1;
+  ASSERT_EQ(after.acceptOwn(encoded(a)), nullptr);
+  const auto digestOf = [&](std::uint64_t views_of_1, bool settled_) {
+    team::SurveyDigest e = d;
+    e.views = {views_of_1, 3u};
+    e.settled = settled_;
+    return std::vector<std::uint8_t>(p.data(), p.data() + team::encodeSurveyDigest(e, p));
+  };
+  ASSERT_EQ(after.accept(2, digestOf(1u, false)), nullptr);  // the old process's two digests
+  ASSERT_EQ(after.accept(2, digestOf(2u, true)), nullptr);
+  EXPECT_TRUE(after.settled(2));
+  EXPECT_EQ(after.missingAt(2, 1), 0u);
   d.views = {0u, 3u};
   d.settled = false;
+  ASSERT_EQ(after.accept(2, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(d, p))),
+            nullptr);
+  EXPECT_FALSE(after.settled(2));
+  EXPECT_EQ(after.missingAt(2, 1), 3u);  // both of robot 1's views to send again
+  // Merged (during the survey), the same unsettled digest would have changed nothing.
   ASSERT_EQ(col.accept(2, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(d, p))), nullptr);
-  EXPECT_EQ(col.missingAt(2, 1), 3u);  // both of robot 1's views to send again
+  EXPECT_TRUE(col.settled(2));
+  EXPECT_EQ(col.missingAt(2, 1), 0u);
 }
 
 TEST(SurveyMap, TheSameViewsInAnyOrderGiveTheSameMap) {

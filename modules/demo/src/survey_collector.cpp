@@ -52,7 +52,8 @@ int chunkView(std::uint8_t team, std::uint8_t player, int view, int views, const
   return n;
 }
 
-SurveyCollector::SurveyCollector(std::uint8_t team, int max_player) : team_(team), max_player_(max_player) {}
+SurveyCollector::SurveyCollector(std::uint8_t team, int max_player, Digests digests)
+    : team_(team), max_player_(max_player), digest_mode_(digests) {}
 
 const char* SurveyCollector::reject(const char* reason) {
   ++rejected_total_;
@@ -66,7 +67,9 @@ const char* SurveyCollector::acceptDigest(std::uint8_t key_player, std::span<con
   if (d.team != team_) return reject("other team");
   if (d.player < 1 || d.player > max_player_) return reject("unknown sender");
   if (key_player != 0 && key_player != d.player) return reject("sender differs from key");
-  // What a robot holds only grows: a later digest (or one overtaken on the way) adds to the earlier.
+  // Merged, what a robot holds only grows: a later digest (or one overtaken on the way) adds to the
+  // earlier.
+  if (digest_mode_ == Digests::kReplaceOnUnsettled && !d.settled) digests_.erase(d.player);
   HeldBy& h = digests_[d.player];
   for (int i = 0; i < d.n; ++i)
     h.views[d.players[static_cast<std::size_t>(i)]] |= d.views[static_cast<std::size_t>(i)];

@@ -3,7 +3,6 @@
 
 #include "natlm/demo/survey.hpp"
 #include "natlm/demo/survey_collector.hpp"
-#include "natlm/team/survey_codec.hpp"
 
 namespace natlm::demo {
 
@@ -18,7 +17,8 @@ SurveyResponder::SurveyResponder(std::unique_ptr<dds::TeamPayloadLink> link, con
                   : 0),
       own_views_(done.own_views),
       holding_(done.holding),
-      collector_(std::make_unique<SurveyCollector>(ctx.team, ctx.robots)) {
+      collector_(std::make_unique<SurveyCollector>(ctx.team, ctx.robots,
+                                                   SurveyCollector::Digests::kReplaceOnUnsettled)) {
   // (the link's own samples are skipped by the link)
   team::SurveyPayload payload{};
   for (const auto& view : own_views_)
@@ -34,11 +34,6 @@ int SurveyResponder::serve() {
   std::vector<int> asking;
   link_->poll([&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
     if (!team::isSurveyDigest(bytes)) return;
-    // A digest that is not settled says what its sender holds now: a process that restarted holds
-    // nothing of its earlier survey, whose settled digests (some read only after this robot's own
-    // survey ended) no longer count; one still surveying lists all it has in every digest.
-    team::SurveyDigest d;
-    if (team::decodeSurveyDigest(bytes, d) == nullptr && !d.settled) collector_->forgetDigests(d.player);
     if (collector_->accept(key, bytes) == nullptr && !collector_->settled(key)) {
       ++digests_heard_;
       asking.push_back(key);

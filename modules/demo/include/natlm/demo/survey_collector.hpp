@@ -23,13 +23,18 @@ int chunkView(std::uint8_t team, std::uint8_t player, int view, int views, const
 
 class SurveyCollector {
  public:
+  /// How a teammate's digests add up: merged (during the survey: what it holds only grows), or
+  /// the last unsettled one replacing the earlier (after the own survey, in the responder: an
+  /// unsettled digest then comes from a process that restarted, which holds nothing of its earlier
+  /// survey, or from one still surveying, whose every digest lists all it holds).
+  enum class Digests { kMerge, kReplaceOnUnsettled };
   /// `team`: only this team's chunks count; players 1..max_player may send.
-  SurveyCollector(std::uint8_t team, int max_player);
+  SurveyCollector(std::uint8_t team, int max_player, Digests digests = Digests::kMerge);
 
   /// Takes one received payload (a chunk or a digest); `key_player` is the sender the transport
   /// names (DDS key). Returns nullptr when it was taken, else the reason it was rejected (also counted;
   /// a duplicate chunk, "duplicate chunk", is counted in duplicates() instead). A teammate's digests
-  /// are merged: what it holds only grows.
+  /// add up as the constructor's `digests` says.
   const char* accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
   /// Takes a chunk this robot sent (its own views go through the same quantisation).
   const char* acceptOwn(std::span<const std::uint8_t> bytes) { return accept(0, bytes); }
@@ -62,9 +67,6 @@ class SurveyCollector {
   [[nodiscard]] bool digestListsEverything(int from, int robots) const;
   /// True when a digest of `from` said it is settled (holds everything, knows everyone does).
   [[nodiscard]] bool settled(int from) const;
-  /// Forgets what the digests of `from` said (a robot whose process restarted holds nothing of its
-  /// earlier survey: its new digests start from scratch).
-  void forgetDigests(int from) { digests_.erase(from); }
   [[nodiscard]] std::uint64_t taken() const { return taken_; }
   /// Chunks that arrived again (resends), neither taken nor rejected.
   [[nodiscard]] std::uint64_t duplicates() const { return duplicates_; }
@@ -92,6 +94,7 @@ class SurveyCollector {
   std::uint64_t digest_messages_ = 0, duplicates_ = 0;
   std::uint8_t team_;
   int max_player_;
+  Digests digest_mode_;
   std::map<int, PlayerSlot> players_;
   std::uint64_t taken_ = 0, rejected_total_ = 0;
   std::map<std::string, std::uint64_t> rejected_;
