@@ -12,7 +12,9 @@
        natlm_sensor_writer / _reader          natlm/heading: writer reliable, keep last 1, deadline
                                               66 ms (two frames at 30 Hz); reader best effort
        natlm_state_writer / _reader           natlm/pose: the same, deadline 200 ms
-       natlm_reliable_writer / _reader        logging and tests: reliable, keep last 1000 -->
+       natlm_reliable_writer / _reader        logging and tests: reliable, keep last 1000
+       natlm_frame_writer / _reader           natlm/camera (frames up to 2.4 MB): keep last 1, memory
+                                              allocated as frames arrive and reused -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -132,6 +134,26 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
       </qos>
+    </data_reader>
+
+    <!-- Camera frames: large, so no preallocated pool of the type's bound (2.4 MB) per sample;
+         buffers are allocated for the first frames and reused after. A reader that falls behind
+         sees the newest frame. -->
+    <data_writer profile_name="natlm_frame_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="natlm_frame_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <data_writer profile_name="natlm_reliable_writer">

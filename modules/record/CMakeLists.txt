@@ -9,6 +9,7 @@ endif()
 set(NATLM_IDL_ENTRIES "")
 foreach(idl ${PROJECT_SOURCE_DIR}/interfaces/idl/HeadingLikelihood.idl ${PROJECT_SOURCE_DIR}/interfaces/idl/PoseHypotheses.idl
             ${PROJECT_SOURCE_DIR}/interfaces/idl/TeamSummary.idl ${PROJECT_SOURCE_DIR}/interfaces/idl/ColourBands.idl
+            ${PROJECT_SOURCE_DIR}/interfaces/idl/CameraFrame.idl
             ${PROJECT_SOURCE_DIR}/modules/dds/idl/TeamPayload.idl)
   get_filename_component(n ${idl} NAME_WE)
   file(READ ${idl} text)

@@ -2,6 +2,7 @@
 #include "natlm/dds/convert.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -172,6 +173,81 @@ const char* fromIdl(const idl::ColourBands& in, ColourBands& out) {
   for (std::size_t i = 0; i < out.bands.size(); ++i) {
     const auto& b = in.bands()[i];
     out.bands[i] = ColourBand{b.bearing_start_deg(), b.bearing_end_deg(), b.y(), b.u(), b.v()};
+  }
+  return nullptr;
+}
+
+namespace {
+int bytesPerPixel(PixelFormat f) { return f == PixelFormat::kYuyv ? 2 : 3; }
+}  // namespace
+
+bool toIdl(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) {
+  const ImageView& im = in.image;
+  if (im.data == nullptr || im.width <= 0 || im.height <= 0 || im.width > kIdlFrameMaxWidth ||
+      im.height > kIdlFrameMaxHeight || (im.format == PixelFormat::kYuyv && im.width % 2 != 0))
+    return false;
+  const std::size_t row = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(bytesPerPixel(im.format));
+  const std::size_t bytes = row * static_cast<std::size_t>(im.height);
+  if (bytes > kIdlFrameMaxPixelBytes || im.stride < row) return false;
+  const CameraIntrinsics& k = in.intrinsics;
+  if (k.width < 0 || k.width > 65535 || k.height < 0 || k.height > 65535) return false;
+  if (in.n_occluders < 0 || in.n_occluders > CameraFrame::kMaxOccluders) return false;
+  out.team(team);
+  out.player(in.player);
+  out.stamp_us(in.stamp_us);
+  out.format(im.format == PixelFormat::kYuyv ? 1 : 0);
+  out.width(static_cast<std::uint16_t>(im.width));
+  out.height(static_cast<std::uint16_t>(im.height));
+  auto& ko = out.intrinsics();
+  ko.width(static_cast<std::uint16_t>(k.width));
+  ko.height(static_cast<std::uint16_t>(k.height));
+  ko.fx(k.fx);
+  ko.fy(k.fy);
+  ko.cx(k.cx);
+  ko.cy(k.cy);
+  ko.height_m(k.height_m);
+  out.horizon().u0(in.horizon.u0);
+  out.horizon().v0(in.horizon.v0);
+  out.horizon().u1(in.horizon.u1);
+  out.horizon().v1(in.horizon.v1);
+  out.head_yaw_deg(in.head_yaw_deg);
+  out.n_occluders(static_cast<std::uint8_t>(in.n_occluders));
+  for (std::size_t i = 0; i < out.occluders().size(); ++i) {
+    const ImageBox& b = in.occluders[i];
+    auto& o = out.occluders()[i];
+    o.u0(b.u0);
+    o.v0(b.v0);
+    o.u1(b.u1);
+    o.v1(b.v1);
+  }
+  auto& px = out.pixels();
+  px.resize(bytes);  // (no allocation once the first frame of this size was sent)
+  for (int v = 0; v < im.height; ++v)
+    std::memcpy(px.data() + static_cast<std::size_t>(v) * row, im.data + static_cast<std::size_t>(v) * im.stride,
+                row);
+  return true;
+}
+
+const char* fromIdl(const idl::CameraFrame& in, CameraFrame& out) {
+  if (in.format() > 1) return "unknown pixel format";
+  const PixelFormat format = in.format() == 1 ? PixelFormat::kYuyv : PixelFormat::kBgr8;
+  if (in.width() == 0 || in.height() == 0 || in.width() > kIdlFrameMaxWidth || in.height() > kIdlFrameMaxHeight)
+    return "image size out of range";
+  if (format == PixelFormat::kYuyv && in.width() % 2 != 0) return "YUYV image of odd width";
+  const std::size_t row = static_cast<std::size_t>(in.width()) * static_cast<std::size_t>(bytesPerPixel(format));
+  if (in.pixels().size() != row * in.height()) return "pixel bytes do not match the image size";
+  if (in.n_occluders() > CameraFrame::kMaxOccluders) return "occluder count out of range";
+  out.stamp_us = in.stamp_us();
+  out.player = in.player();
+  out.image = ImageView{in.pixels().data(), in.width(), in.height(), row, format};
+  const auto& k = in.intrinsics();
+  out.intrinsics = CameraIntrinsics{k.width(), k.height(), k.fx(), k.fy(), k.cx(), k.cy(), k.height_m()};
+  out.horizon = HorizonLine{in.horizon().u0(), in.horizon().v0(), in.horizon().u1(), in.horizon().v1()};
+  out.head_yaw_deg = in.head_yaw_deg();
+  out.n_occluders = in.n_occluders();
+  for (std::size_t i = 0; i < out.occluders.size(); ++i) {
+    const auto& b = in.occluders()[i];
+    out.occluders[i] = ImageBox{b.u0(), b.v0(), b.u1(), b.v1()};
   }
   return nullptr;
 }

@@ -228,6 +228,12 @@ void DdsBus::publishIdl(std::string_view topic, const idl::ColourBands& s) {
 
 std::vector<std::string> DdsBus::qosMismatches() const { return impl_->mismatches.messages(); }
 
+bool DdsBus::lists(std::string_view topic) const { return impl_->options.topic_qos.count(topic) != 0; }
+
+bool DdsBus::carries(std::string_view topic, std::string_view type) const {
+  return ddsSupports(type) && (!ddsOnListedTopicsOnly(type) || lists(topic));
+}
+
 bool DdsBus::usesBuiltinTransports() const {
   return impl_->participant->get_qos().transport().use_builtin_transports;
 }

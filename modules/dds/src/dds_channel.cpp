@@ -7,6 +7,7 @@
 
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/dds_bus.hpp"
+#include "natlm/dds/idl/CameraFramePubSubTypes.h"
 #include "natlm/dds/idl/ColourBandsPubSubTypes.h"
 #include "natlm/dds/idl/HeadingLikelihoodPubSubTypes.h"
 #include "natlm/dds/idl/PoseHypothesesPubSubTypes.h"
@@ -23,10 +24,11 @@ std::int64_t systemNowUs() {
       .count();
 }
 
-// Only HeadingLikelihood lacks a team field in C++: the bus's team goes into its key.
+// HeadingLikelihood and CameraFrame lack a team field in C++: the bus's team goes into their key.
 bool toIdlWithTeam(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out) {
   return toIdl(in, team, out);
 }
+bool toIdlWithTeam(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) { return toIdl(in, team, out); }
 template <class Cpp, class Idl>
 bool toIdlWithTeam(const Cpp& in, std::uint8_t, Idl& out) {
   return toIdl(in, out);
@@ -97,6 +99,9 @@ std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string
   if (type == RepresentationName<ColourBands>::value)
     return std::make_unique<TypedChannel<ColourBands, idl::ColourBands, idl::ColourBandsPubSubType>>(
         topic, type, signal, mismatches);
+  if (type == RepresentationName<CameraFrame>::value)
+    return std::make_unique<TypedChannel<CameraFrame, idl::CameraFrame, idl::CameraFramePubSubType>>(
+        topic, type, signal, mismatches);
   return nullptr;
 }
 
@@ -104,8 +109,11 @@ std::vector<std::string> ddsTypeNames() {
   return {std::string(RepresentationName<HeadingLikelihood>::value),
           std::string(RepresentationName<PoseHypotheses>::value),
           std::string(RepresentationName<TeamSummary>::value),
-          std::string(RepresentationName<ColourBands>::value)};
+          std::string(RepresentationName<ColourBands>::value),
+          std::string(RepresentationName<CameraFrame>::value)};
 }
+
+bool ddsOnListedTopicsOnly(std::string_view type) { return type == RepresentationName<CameraFrame>::value; }
 
 bool ddsSupports(std::string_view type) {
   for (const auto& n : ddsTypeNames())

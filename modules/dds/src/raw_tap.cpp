@@ -25,6 +25,7 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "natlm/dds/idl/CameraFramePubSubTypes.h"
 #include "natlm/dds/idl/ColourBandsPubSubTypes.h"
 #include "natlm/dds/idl/HeadingLikelihoodPubSubTypes.h"
 #include "natlm/dds/idl/PoseHypothesesPubSubTypes.h"
@@ -49,22 +50,23 @@ std::unique_ptr<fdds::TopicDataType> makeIdlType(const std::string& name) {
   std::unique_ptr<fdds::TopicDataType> types[] = {
       std::make_unique<idl::HeadingLikelihoodPubSubType>(), std::make_unique<idl::PoseHypothesesPubSubType>(),
       std::make_unique<idl::TeamSummaryPubSubType>(), std::make_unique<idl::ColourBandsPubSubType>(),
-      std::make_unique<idl::TeamPayloadPubSubType>()};
+      std::make_unique<idl::TeamPayloadPubSubType>(), std::make_unique<idl::CameraFramePubSubType>()};
   for (auto& t : types)
     if (t->getName() == name) return std::move(t);
   return nullptr;
 }
 
 struct RawBuffer {
+  explicit RawBuffer(std::size_t capacity = 0) : bytes(capacity) {}
   std::uint32_t size = 0;
-  std::array<std::uint8_t, kRawSampleMaxBytes> bytes{};
+  std::vector<std::uint8_t> bytes;  // capacity: the type's bound
 };
 
 /// Bytes under an IDL type's name: serialize / deserialize copy, the key comes from the IDL type.
 class RawType final : public fdds::TopicDataType {
  public:
   explicit RawType(std::unique_ptr<fdds::TopicDataType> idl)
-      : idl_(std::move(idl)), idl_sample_(idl_->createData()), scratch_(kRawSampleMaxBytes) {
+      : idl_(std::move(idl)), idl_sample_(idl_->createData()), scratch_(idl_->m_typeSize) {
     setName(idl_->getName());
     m_typeSize = idl_->m_typeSize;  // (the encapsulation header included)
     m_isGetKeyDefined = idl_->m_isGetKeyDefined;
@@ -100,7 +102,7 @@ class RawType final : public fdds::TopicDataType {
     std::lock_guard<std::mutex> lock(mutex_);
     return decodeLocked(*static_cast<const RawBuffer*>(data)) && idl_->getKey(idl_sample_, handle, force_md5);
   }
-  void* createData() override { return new RawBuffer(); }
+  void* createData() override { return new RawBuffer(m_typeSize); }
   void deleteData(void* data) override { delete static_cast<RawBuffer*>(data); }
 
   /// Whether `b` decodes as the IDL type.
@@ -109,6 +111,8 @@ class RawType final : public fdds::TopicDataType {
     return decodeLocked(b);
   }
   std::uint64_t rejected() const { return rejected_.load(); }
+  std::size_t maxBytes() const { return m_typeSize; }
+  bool large() const { return m_typeSize > kRawLargeBytes; }
 
  private:
   bool decodeLocked(const RawBuffer& b) {
@@ -207,6 +211,8 @@ struct RawTap::Impl {
       for (RawType* t : types)
         if (t->getName() == idl_type) ch->type = t;
     }
+    ch->received.bytes.resize(ch->type->maxBytes());
+    ch->to_send.bytes.resize(ch->type->maxBytes());
     ch->topic = participant->create_topic(topic, idl_type, fdds::TOPIC_QOS_DEFAULT);
     if (ch->topic == nullptr) throw std::runtime_error("DDS: creating topic '" + topic + "' failed");
     return *channels.emplace(topic, std::move(ch)).first->second;
@@ -224,6 +230,9 @@ RawTap::RawTap(const RawTapOptions& options) : impl_(std::make_unique<Impl>()) {
   if (options.reader_depth < 1 || options.reader_depth > 4096)
     throw std::invalid_argument("DDS: reader depth " + std::to_string(options.reader_depth) +
                                 " outside 1..4096");
+  if (options.large_reader_depth < 1 || options.large_reader_depth > 64)
+    throw std::invalid_argument("DDS: large-sample reader depth " + std::to_string(options.large_reader_depth) +
+                                " outside 1..64");
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const fdds::DomainParticipantQos probe =
       participantQosFromProfiles(options.profile_files, options.participant_profile);
@@ -253,6 +262,10 @@ void RawTap::subscribe(const std::string& topic, const std::string& idl_type, Ca
     throw std::runtime_error("DDS: reader profile '" + profile + "' not found");
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = impl_->options.reader_depth;
+  if (ch.type->large()) {
+    qos.history().depth = impl_->options.large_reader_depth;
+    qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  }
   ch.reader = impl_->subscriber->create_datareader(ch.topic, qos, &ch);
   if (ch.reader == nullptr) throw std::runtime_error("DDS: creating the reader of '" + topic + "' failed");
 }
@@ -261,7 +274,11 @@ void RawTap::advertise(const std::string& topic, const std::string& idl_type) {
   RawChannel& ch = impl_->channel(topic, idl_type);
   if (ch.writer != nullptr) return;
   const auto& profile = impl_->options.writer_profile;
-  ch.writer = impl_->publisher->create_datawriter_with_profile(ch.topic, profile, &ch);
+  fdds::DataWriterQos qos;
+  if (impl_->publisher->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("DDS: writer profile '" + profile + "' not found");
+  if (ch.type->large()) qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  ch.writer = impl_->publisher->create_datawriter(ch.topic, qos, &ch);
   if (ch.writer == nullptr)
     throw std::runtime_error("DDS: creating the writer of '" + topic + "' with profile '" + profile +
                              "' failed");
@@ -304,7 +321,12 @@ int RawTap::domainId() const { return impl_->options.domain_id; }
 
 std::vector<std::string> rawIdlTypeNames() {
   return {"natlm::idl::HeadingLikelihood", "natlm::idl::PoseHypotheses", "natlm::idl::TeamSummary",
-          "natlm::idl::ColourBands", "natlm::idl::TeamPayload"};
+          "natlm::idl::ColourBands",       "natlm::idl::TeamPayload",    "natlm::idl::CameraFrame"};
+}
+
+std::size_t rawMaxBytes(const std::string& idl_type) {
+  const auto t = makeIdlType(idl_type);
+  return t ? t->m_typeSize : 0;
 }
 
 }  // namespace natlm::dds

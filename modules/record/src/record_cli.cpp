@@ -1,5 +1,6 @@
 // natlm record --out FILE.mcap [--domain N]... [--topic SPEC]... [--seconds S]: natlm's DDS topics
 // on the given domains into an MCAP file (recorder.hpp), until SIGINT / SIGTERM or S seconds.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -26,8 +27,8 @@ int record(const std::vector<std::string>& args) {
   std::vector<std::string> domain_specs;
   std::vector<std::string> topic_specs;
   double seconds = 0.0;
-  std::size_t queue = 4096;
-  int depth = 64;
+  std::size_t queue = 4096, frame_queue = 16;
+  int depth = 64, frame_every = 1;
   bool quiet = false;
   desc.add_options()("out,o", po::value(&out),
                      "the MCAP file to write (written as FILE.part, renamed at the end)")(
@@ -37,7 +38,8 @@ int record(const std::vector<std::string>& args) {
       "for natlm demo's robots); repeatable (default 42)")(
       "topic", po::value(&topic_specs)->composing(),
       "a topic to record (natlm/heading, natlm/pose, natlm/pose_candidates, natlm/bands, natlm/team/summary, "
-      "natlm/team/survey) or NAME=TYPE for another of a natlm IDL type; repeatable (default: all six)")(
+      "natlm/team/survey; natlm/camera, camera frames, only when named) or NAME=TYPE for another of a natlm "
+      "IDL type; repeatable (default: the first six)")(
       "seconds,s", po::value(&seconds)->default_value(0.0),
       "stop after this many seconds (0: until SIGINT/SIGTERM)")(
       "profile-file", po::value(&profile_file), "Fast DDS XML profiles (default: <config>/dds/local.xml)")(
@@ -46,6 +48,10 @@ int record(const std::vector<std::string>& args) {
       "data reader profile (its history depth is replaced by --depth)")(
       "depth", po::value(&depth)->default_value(depth), "samples kept per sender until taken, [1, 4096]")(
       "queue", po::value(&queue)->default_value(queue), "samples the write queue holds, >= 1")(
+      "frame-every", po::value(&frame_every)->default_value(frame_every),
+      "camera frames: keep every N-th of each sender, [1, 3600]")(
+      "frame-queue", po::value(&frame_queue)->default_value(frame_queue),
+      "camera frames the write queue holds (2.4 MB each), [1, 256]")(
       "quiet,q", po::bool_switch(&quiet), "no status lines");
   po::variables_map vm;
   const char* usage =
@@ -62,6 +68,11 @@ int record(const std::vector<std::string>& args) {
     std::cerr << "natlm: " << e.what() << "\nusage: " << usage << "\n";
     return natlm::cli::kUsageError;
   }
+  if (frame_every < 1 || frame_every > 3600 || frame_queue < 1 || frame_queue > 256) {
+    std::cerr << "natlm: --frame-every outside [1, 3600] or --frame-queue outside [1, 256]\nusage: " << usage
+              << "\n";
+    return natlm::cli::kUsageError;
+  }
   if (profile_file.empty()) profile_file = natlm::cli::defaultConfigDir() + "/dds/local.xml";
   std::vector<natlm::record::TopicType> topics;
   try {
@@ -73,9 +84,13 @@ int record(const std::vector<std::string>& args) {
   }
   natlm::cli::onStopSignals(onRecordSignal);
 
-  natlm::record::Recorder recorder(out, queue);
+  bool frames = false;
+  for (const auto& t : topics) frames = frames || natlm::record::isFrameType(t.idl_type);
+  natlm::record::Recorder recorder(out, queue, frames ? frame_queue : 0);
   std::vector<int> topic_index;
   for (const auto& t : topics) topic_index.push_back(recorder.addTopic(t));
+  // Camera frames seen per (domain, topic) and sender (player key), for --frame-every.
+  std::vector<std::unique_ptr<std::array<std::atomic<std::uint32_t>, 256>>> seen;
   std::vector<std::unique_ptr<natlm::dds::RawTap>> taps;
   for (const auto& [domain, profile] : domains) {
     natlm::dds::RawTapOptions o;
@@ -85,11 +100,16 @@ int record(const std::vector<std::string>& args) {
     o.reader_profile = reader_profile;
     o.reader_depth = depth;
     auto tap = std::make_unique<natlm::dds::RawTap>(o);
-    for (std::size_t i = 0; i < topics.size(); ++i)
+    for (std::size_t i = 0; i < topics.size(); ++i) {
+      const bool frame = natlm::record::isFrameType(topics[i].idl_type);
+      auto* counts = seen.emplace_back(std::make_unique<std::array<std::atomic<std::uint32_t>, 256>>()).get();
+      const std::uint32_t every = frame ? static_cast<std::uint32_t>(frame_every) : 1;
       tap->subscribe(topics[i].topic, topics[i].idl_type,
-                     [&recorder, idx = topic_index[i], d = domain](const natlm::dds::RawArrival& a) {
+                     [&recorder, idx = topic_index[i], d = domain, counts, every](const natlm::dds::RawArrival& a) {
+                       if (every > 1 && a.size > 5 && (*counts)[a.data[5]].fetch_add(1) % every != 0) return;
                        recorder.push(idx, d, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
                      });
+    }
     taps.push_back(std::move(tap));
   }
   std::cout << "natlm record: recording " << topics.size() << " topic(s) on domain(s)";

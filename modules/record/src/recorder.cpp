@@ -1,15 +1,25 @@
 // Recorder (recorder.hpp): the bounded queue and its writer thread.
 #include "natlm/record/recorder.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
 
 namespace natlm::record {
 
-Recorder::Recorder(const std::string& path, std::size_t queue_capacity)
-    : writer_(path), slots_(queue_capacity) {
+Recorder::Queue::Queue(std::size_t n, std::size_t bytes) : slots(n) {
+  for (Slot& s : slots) s.bytes.resize(bytes);
+}
+
+Recorder::Recorder(const std::string& path, std::size_t queue_capacity, std::size_t large_capacity)
+    : writer_(path),
+      small_(queue_capacity, kRecordSampleMaxBytes),
+      large_(std::min<std::size_t>(large_capacity, 256), kRecordLargeMaxBytes) {
   if (queue_capacity == 0) throw std::invalid_argument("natlm record: queue capacity must be at least 1");
+  if (large_capacity > 256)
+    throw std::invalid_argument("natlm record: camera frame queue capacity " + std::to_string(large_capacity) +
+                                " above 256");
   bytes_.store(writer_.bytesWritten());
   thread_ = std::thread([this] { run(); });
 }
@@ -33,25 +43,26 @@ int Recorder::addTopic(const TopicType& topic) {
 bool Recorder::push(int topic, int domain, const std::uint8_t* data, std::size_t size,
                     std::int64_t publish_time_ns, std::int64_t receive_time_ns) {
   received_.fetch_add(1, std::memory_order_relaxed);
-  if (size > kRecordSampleMaxBytes || size < 6) {
+  if (size > kRecordLargeMaxBytes || size < 6) {
     dropped_malformed_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
+  Queue& q = size > kRecordSampleMaxBytes ? large_ : small_;
   std::unique_lock<std::mutex> lock(mutex_);
-  if (count_ == slots_.size() || stop_) {
+  if (q.count == q.slots.size() || stop_) {
     lock.unlock();
     dropped_full_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
-  Slot& s = slots_[(head_ + count_) % slots_.size()];
+  Slot& s = q.slots[(q.head + q.count) % q.slots.size()];
   s.topic = topic;
   s.domain = domain;
   s.size = static_cast<std::uint32_t>(size);
   s.publish_ns = publish_time_ns;
   s.receive_ns = receive_time_ns;
   std::memcpy(s.bytes.data(), data, size);
-  const bool was_empty = count_ == 0;
-  ++count_;
+  const bool was_empty = small_.count + large_.count == 0;
+  ++q.count;
   lock.unlock();
   if (was_empty) cv_.notify_one();
   return true;
@@ -79,17 +90,24 @@ void Recorder::writeSlot(const Slot& s) {
   written_.fetch_add(1, std::memory_order_relaxed);
 }
 
+void Recorder::writeTaken(Queue& q) {
+  for (std::size_t i = 0; i < q.taken; ++i) writeSlot(q.slots[(q.head + i) % q.slots.size()]);
+}
+
 void Recorder::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    cv_.wait_for(lock, std::chrono::milliseconds(100), [this] { return count_ > 0 || stop_; });
-    const std::size_t n = count_, head = head_;
-    if (n == 0 && stop_) return;
+    cv_.wait_for(lock, std::chrono::milliseconds(100),
+                 [this] { return small_.count + large_.count > 0 || stop_; });
+    small_.taken = small_.count;
+    large_.taken = large_.count;
+    if (small_.taken + large_.taken == 0 && stop_) return;
     lock.unlock();
-    // Slots [head, head + n) are the writer's until it gives them back: push() fills only free ones.
+    // The taken slots are the writer's until it gives them back: push() fills only free ones.
     try {
-      for (std::size_t i = 0; i < n; ++i) writeSlot(slots_[(head + i) % slots_.size()]);
-      if (n > 0) writer_.flush();
+      writeTaken(small_);
+      writeTaken(large_);
+      if (small_.taken + large_.taken > 0) writer_.flush();
     } catch (const std::exception& e) {
       lock.lock();
       error_ = e.what();
@@ -98,8 +116,12 @@ void Recorder::run() {
     }
     bytes_.store(writer_.bytesWritten());
     lock.lock();
-    head_ = (head_ + n) % slots_.size();
-    count_ -= n;
+    for (Queue* q : {&small_, &large_}) {
+      if (q->slots.empty()) continue;
+      q->head = (q->head + q->taken) % q->slots.size();
+      q->count -= q->taken;
+      q->taken = 0;
+    }
   }
 }
 

@@ -19,13 +19,22 @@ const std::vector<TopicType>& knownTopics() {
   return topics;
 }
 
+const std::vector<TopicType>& optionalTopics() {
+  static const std::vector<TopicType> topics = {{"natlm/camera", "natlm::idl::CameraFrame"}};
+  return topics;
+}
+
+bool isFrameType(const std::string& idl_type) { return idl_type == "natlm::idl::CameraFrame"; }
+
 TopicType resolveTopic(const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos) {
-    for (const auto& t : knownTopics())
-      if (t.topic == spec) return t;
+    for (const auto* list : {&knownTopics(), &optionalTopics()})
+      for (const auto& t : *list)
+        if (t.topic == spec) return t;
     std::string names;
-    for (const auto& t : knownTopics()) names += (names.empty() ? "" : ", ") + t.topic;
+    for (const auto* list : {&knownTopics(), &optionalTopics()})
+      for (const auto& t : *list) names += (names.empty() ? "" : ", ") + t.topic;
     throw std::invalid_argument("unknown topic '" + spec + "' (known: " + names +
                                 "; another one: NAME=TYPE)");
   }
@@ -35,7 +44,7 @@ TopicType resolveTopic(const std::string& spec) {
   if (topic.empty() || detail::idlTexts().count(type) == 0)
     throw std::invalid_argument("topic '" + spec +
                                 "': expected NAME=TYPE with a natlm IDL type (HeadingLikelihood, "
-                                "PoseHypotheses, TeamSummary, ColourBands, TeamPayload)");
+                                "PoseHypotheses, TeamSummary, ColourBands, TeamPayload, CameraFrame)");
   return {topic, type};
 }
 

@@ -76,7 +76,8 @@ Host::Host(const HostConfig& config) : config_(config) {
         for (const PortInfo& out : other->loaded.module->info().outputs)
           fed = fed || (other != inst && resolved(other->spec, out.topic) == topic);
       if (fed) continue;
-      const bool remote = remote_ != nullptr && dds::ddsSupports(in.type);
+      const dds::DdsBus* over = static_cast<const HybridBus&>(*bus_).route(topic);
+      const bool remote = over != nullptr && over->carries(topic, in.type);
       wiring_notes_.push_back("module '" + inst->spec.name + "': input " + std::string(topic) + " (" +
                               std::string(in.type) + ") is published by no module of this host" +
                               (remote ? ": it must come over DDS or from the firmware"

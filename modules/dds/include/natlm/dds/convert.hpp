@@ -6,6 +6,7 @@
 // Neither allocates once `out` is sized (a HeadingLikelihood's p is resized to 360 once).
 #include <cstdint>
 
+#include "natlm/dds/idl/CameraFrame.h"
 #include "natlm/dds/idl/ColourBands.h"
 #include "natlm/dds/idl/HeadingLikelihood.h"
 #include "natlm/dds/idl/PoseHypotheses.h"
@@ -39,5 +40,14 @@ team::TeamAuthStats teamSummaryAuthStats();
 
 bool toIdl(const ColourBands& in, idl::ColourBands& out);
 const char* fromIdl(const idl::ColourBands& in, ColourBands& out);
+
+/// The largest image a CameraFrame sample carries: 1280 x 960 pixels (a Nao V6 camera's full
+/// resolution) in YUYV, 640 x 480 in BGR; toIdl refuses larger ones.
+inline constexpr int kIdlFrameMaxWidth = 1280, kIdlFrameMaxHeight = 960;
+inline constexpr std::size_t kIdlFrameMaxPixelBytes = 2457600;
+/// The image's rows are copied into out.pixels (packed: the stride dropped); `team` is the key.
+bool toIdl(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out);
+/// out.image points into in.pixels(): valid while `in` is unchanged.
+const char* fromIdl(const idl::CameraFrame& in, CameraFrame& out);
 
 }  // namespace natlm::dds

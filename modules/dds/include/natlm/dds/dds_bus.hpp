@@ -115,6 +115,12 @@ class DdsBus final : public Bus {
   void publishIdl(std::string_view topic, const idl::TeamSummary& sample);
   void publishIdl(std::string_view topic, const idl::ColourBands& sample);
 
+  /// Whether the options name `topic` in their per-topic list (DdsBusOptions::topic_qos).
+  [[nodiscard]] bool lists(std::string_view topic) const;
+  /// Whether a host sends and receives `topic` of `type` over this bus: every type DDS carries,
+  /// those of ddsOnListedTopicsOnly only where lists(topic).
+  [[nodiscard]] bool carries(std::string_view topic, std::string_view type) const;
+
   [[nodiscard]] bool usesBuiltinTransports() const;
   [[nodiscard]] int domainId() const;
   /// Incompatible QoS reported by Fast DDS so far (a remote endpoint on one of this bus's topics that
@@ -130,5 +136,8 @@ class DdsBus final : public Bus {
 /// The C++ representation names DdsBus can carry ("HeadingLikelihood", ...).
 std::vector<std::string> ddsTypeNames();
 bool ddsSupports(std::string_view type);
+/// Types a host sends and receives over DDS only on the topics its `dds.topics` config lists
+/// (DdsBus::lists): camera frames, too large to copy onto the bus unasked.
+bool ddsOnListedTopicsOnly(std::string_view type);
 
 }  // namespace natlm::dds

@@ -8,6 +8,12 @@
 // The participant obeys the network rule of DdsBus (dds_bus.hpp): loopback only unless the options
 // name the profile that may leave the host. Readers take the topic's reader profile with a deeper
 // history (`reader_depth`), so that a burst is not collapsed to its newest sample before it is taken.
+//
+// Sizes: a sample may be as large as its IDL type's bound (rawMaxBytes: 1520 bytes for a heading
+// likelihood, 2.4 MB for a camera frame); larger ones are dropped and counted. Topics of a type
+// whose bound exceeds kRawLargeBytes (camera frames) keep their history in memory allocated as
+// samples arrive and reused (Fast DDS's DYNAMIC_REUSABLE), at most `large_reader_depth` samples
+// per sender, instead of the profile's preallocated pool.
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -19,9 +25,8 @@
 
 namespace natlm::dds {
 
-/// The largest serialized sample a RawTap carries (natlm's largest type, HeadingLikelihood, is
-/// 1520 bytes with its encapsulation header); a larger one is dropped and counted.
-inline constexpr std::size_t kRawSampleMaxBytes = 2048;
+/// Types whose serialized bound exceeds this many bytes are "large" (see above).
+inline constexpr std::size_t kRawLargeBytes = 65536;
 
 struct RawTapOptions {
   std::vector<std::string> profile_files;  ///< XML profile files, loaded in order
@@ -30,6 +35,7 @@ struct RawTapOptions {
   std::string reader_profile = "natlm_sensor_reader";
   std::string writer_profile = "natlm_sensor_writer";
   int reader_depth = 64;  ///< history kept per instance (team, player) until taken, 1..4096
+  int large_reader_depth = 4;  ///< the same for topics of a large type (camera frames), 1..64
   bool allow_builtin_transports = false;
   std::string allow_network_profile;
 };
@@ -64,7 +70,7 @@ class RawTap {
   /// Remote endpoints matched by `topic`'s writer (or, without one, its reader).
   [[nodiscard]] int matched(std::string_view topic) const;
   bool waitForMatch(std::string_view topic, int count, std::chrono::milliseconds timeout) const;
-  /// Samples too large for kRawSampleMaxBytes or not decodable as their type, over all topics.
+  /// Samples larger than their type's bound or not decodable as their type, over all topics.
   [[nodiscard]] std::uint64_t rejected() const;
   [[nodiscard]] int domainId() const;
 
@@ -76,5 +82,7 @@ class RawTap {
 
 /// The IDL type names a RawTap carries ("natlm::idl::HeadingLikelihood", ...).
 std::vector<std::string> rawIdlTypeNames();
+/// The largest serialized sample of an IDL type, its encapsulation header included (0: unknown type).
+std::size_t rawMaxBytes(const std::string& idl_type);
 
 }  // namespace natlm::dds

@@ -13,9 +13,13 @@ struct TopicType {
   std::string idl_type;  ///< e.g. "natlm::idl::HeadingLikelihood"
 };
 
-/// natlm's DDS topics: natlm/heading, natlm/pose, natlm/pose_candidates, natlm/bands,
-/// natlm/team/summary, natlm/team/survey.
+/// natlm's DDS topics recorded by default: natlm/heading, natlm/pose, natlm/pose_candidates,
+/// natlm/bands, natlm/team/summary, natlm/team/survey.
 const std::vector<TopicType>& knownTopics();
+/// Topics known by name but recorded only when named: natlm/camera (camera frames, large).
+const std::vector<TopicType>& optionalTopics();
+/// Whether samples of `idl_type` are camera frames (large: their own queue and decimation).
+bool isFrameType(const std::string& idl_type);
 
 /// A topic by name ("natlm/pose"), or NAME=TYPE for another topic of a natlm type, where TYPE is
 /// the IDL type's short or full name ("HeadingLikelihood", "natlm::idl::HeadingLikelihood").

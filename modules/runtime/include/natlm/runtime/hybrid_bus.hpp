@@ -1,7 +1,8 @@
 #pragma once
 // HybridBus: what a host's modules see. Every sample is delivered in-process, synchronously (no
-// copy, no serialisation); samples of types DDS can carry also go out on the DDS bus, and remote
-// DDS samples come in through poll(). DdsBus skips its own participant's samples, so a local
+// copy, no serialisation); samples of types DDS can carry (DdsBus::carries: camera frames only on
+// the topics the DDS config lists) also go out on the DDS bus, and remote DDS samples come in
+// through poll(). DdsBus skips its own participant's samples, so a local
 // subscriber never sees a sample twice. Topics under "natlm/team/" go to the team participant
 // (unicast to teammates, config/dds/team.xml) when there is one, the rest to the local one.
 #include <algorithm>
@@ -23,11 +24,11 @@ class HybridBus final : public Bus {
 
   void publishErased(std::string_view topic, std::string_view type, const void* sample) override {
     local_.publishErased(topic, type, sample);
-    if (auto* r = route(topic); r != nullptr && dds::ddsSupports(type)) r->publishErased(topic, type, sample);
+    if (auto* r = route(topic); r != nullptr && r->carries(topic, type)) r->publishErased(topic, type, sample);
   }
   void subscribeErased(std::string_view topic, std::string_view type, ErasedCallback callback,
                        ErasedVerify verify) override {
-    if (auto* r = route(topic); r != nullptr && dds::ddsSupports(type)) r->subscribeErased(topic, type, callback, verify);
+    if (auto* r = route(topic); r != nullptr && r->carries(topic, type)) r->subscribeErased(topic, type, callback, verify);
     local_.subscribeErased(topic, type, std::move(callback), verify);
   }
   int poll() override { return (remote_ != nullptr ? remote_->poll() : 0) + (team_ != nullptr ? team_->poll() : 0); }

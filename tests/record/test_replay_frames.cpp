@@ -1,0 +1,139 @@
+// Heading rerun from recorded camera frames: `natlm run` with the simulator's source and the heading
+// module, its natlm/camera listed for DDS, recorded with natlm/heading; the frames replayed into a
+// host that runs heading alone give, frame by frame, the recorded likelihoods byte for byte.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <map>
+
+#include "dds_test_support.hpp"
+#include "natlm/record/mcap_reader.hpp"
+#include "record_test_support.hpp"
+#include "scratch.hpp"
+#include "synthetic_ring.hpp"
+
+using namespace natlm;
+using namespace std::chrono_literals;
+using natlm::dds::test::domainFor;
+using record::test::Child;
+
+namespace {
+
+const std::string kSrc = NATLM_SOURCE_DIR;
+
+/// A sample's stamp from its CDR bytes (HeadingLikelihood and CameraFrame alike: header 4, team
+/// and player, aligned to 8).
+std::int64_t stampOf(std::span<const std::uint8_t> b) {
+  std::int64_t v = 0;
+  if (b.size() >= 20) std::memcpy(&v, b.data() + 12, 8);
+  return v;
+}
+
+std::map<std::int64_t, std::string> byStamp(const record::McapLog& log, const std::string& topic) {
+  std::map<std::int64_t, std::string> out;
+  for (const auto& m : log.messages)
+    if (log.channel(m.channel_id)->topic == topic) {
+      const auto d = log.data(m);
+      out[stampOf(d)] = std::string(reinterpret_cast<const char*>(d.data()), d.size());
+    }
+  return out;
+}
+
+/// A runtime config on `domain` whose natlm/camera travels over DDS, with the given modules.
+std::string hostConfig(const std::string& modules) {
+  return "%YAML:1.0\n---\nrobot:\n  team: 0\n  player: 1\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: \"dds\"\n"
+         "dds:\n  profile_files: [ \"" +
+         kSrc +
+         "/config/dds/local.xml\" ]\n  participant_profile: \"natlm_local\"\n  domain_id: 42\n"
+         "  writer_profile: \"natlm_sensor_writer\"\n  reader_profile: \"natlm_sensor_reader\"\n"
+         "  known_players: [ 1, 2, 3, 4, 5, 6, 7 ]\n  check_stamp_age: 0\n  allow_builtin_transports: 0\n"
+         "  topics:\n    - { name: natlm/camera, writer_profile: natlm_frame_writer, reader_profile: "
+         "natlm_frame_reader }\nmodules:\n" +
+         modules;
+}
+
+std::vector<std::string> recordArgs(const std::string& out, int domain, std::vector<std::string> topics) {
+  std::vector<std::string> a = {"record", "--out", out, "--domain", std::to_string(domain), "--profile-file",
+                                kSrc + "/config/dds/local.xml", "--quiet"};
+  for (auto& t : topics) a.insert(a.end(), {"--topic", t});
+  return a;
+}
+
+}  // namespace
+
+TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
+  natlm::testsupport::ScratchDir dir;
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const int da = domainFor(name + "-a");
+  int db = domainFor(name + "-b");
+  if (db == da) db = (da + 1) % 232;
+  natlm::testsupport::writeSyntheticRing(dir.file("ring.yml"));
+  const std::string heading_yml =
+      dir.write("heading.yml", "%YAML:1.0\n---\nmethod: \"default\"\nring: \"" + dir.file("ring.yml") +
+                                   "\"\nhorizon_config: \"" + kSrc + "/config/horizon.yml\"\nheading_config: \"" +
+                                   kSrc + "/config/heading.yml\"\n");
+  const std::string heading_module =
+      "  - { name: heading, plugin: heading, config: \"" + heading_yml + "\", rate_hz: 30.0 }\n";
+  const std::string with_source = dir.write(
+      "source_heading.yml", hostConfig("  - { name: source, plugin: sim_source, config: \"" + kSrc +
+                                       "/config/runtime/sim_source.yml\", rate_hz: 30.0 }\n" + heading_module));
+  const std::string heading_only = dir.write("heading_only.yml", hostConfig(heading_module));
+
+  // The recorded run: frames and likelihoods of the simulated robot.
+  {
+    Child rec(NATLM_EXE, recordArgs(dir.file("a.mcap"), da, {"natlm/camera", "natlm/heading"}),
+              dir.file("rec_a.log"));
+    ASSERT_TRUE(rec.waitFor("natlm record: recording", 20s)) << rec.output();
+    Child run(NATLM_EXE,
+              {"run", "--config", with_source, "--domain", std::to_string(da), "--seconds", "3", "--quiet"},
+              dir.file("run_a.log"));
+    ASSERT_EQ(run.wait(60s), 0) << run.output();
+    rec.signal(SIGINT);
+    ASSERT_EQ(rec.wait(30s), 0) << rec.output();
+  }
+  const record::McapLog a = record::loadMcap(dir.file("a.mcap"));
+  ASSERT_TRUE(a.complete) << a.error;
+  const auto a_frames = byStamp(a, "natlm/camera"), a_heading = byStamp(a, "natlm/heading");
+  ASSERT_GT(a_frames.size(), 30u);  // 3 s at 30 Hz, less what went before discovery
+  ASSERT_GT(a_heading.size(), 30u);
+  EXPECT_EQ(a_frames.begin()->second.size(), 376u + 320u * 240u * 3u);  // fields, then a 320 x 240 BGR image
+
+  // The rerun: heading alone, fed the recorded frames on another domain.
+  {
+    Child rec(NATLM_EXE, recordArgs(dir.file("b.mcap"), db, {"natlm/heading"}), dir.file("rec_b.log"));
+    ASSERT_TRUE(rec.waitFor("natlm record: recording", 20s)) << rec.output();
+    Child run(NATLM_EXE, {"run", "--config", heading_only, "--domain", std::to_string(db), "--quiet"},
+              dir.file("run_b.log"));
+    ASSERT_TRUE(run.waitFor("natlm run: 1 module(s)", 30s)) << run.output();
+    Child replay(NATLM_EXE,
+                 {"replay", dir.file("a.mcap"), "--domain", std::to_string(db), "--topic", "natlm/camera",
+                  "--profile-file", kSrc + "/config/dds/local.xml", "--writer-profile", "natlm_frame_writer"},
+                 dir.file("replay.log"));
+    ASSERT_EQ(replay.wait(60s), 0) << replay.output();
+    EXPECT_NE(replay.output().find("published " + std::to_string(a_frames.size()) + ", refused 0"),
+              std::string::npos)
+        << replay.output();
+    std::this_thread::sleep_for(300ms);  // the last heading tick
+    run.signal(SIGINT);
+    EXPECT_EQ(run.wait(30s), 0) << run.output();
+    rec.signal(SIGINT);
+    ASSERT_EQ(rec.wait(30s), 0) << rec.output();
+  }
+  const record::McapLog b = record::loadMcap(dir.file("b.mcap"));
+  ASSERT_TRUE(b.complete) << b.error;
+  const auto b_heading = byStamp(b, "natlm/heading");
+  int matched = 0;
+  for (const auto& [stamp, bytes] : b_heading) {
+    ASSERT_TRUE(a_frames.count(stamp)) << "a likelihood of a frame that was not replayed: " << stamp;
+    if (const auto it = a_heading.find(stamp); it != a_heading.end()) {
+      EXPECT_EQ(bytes, it->second) << "stamp " << stamp;
+      ++matched;
+    }
+  }
+  // Heading estimates the newest frame per tick: two frames arriving within one tick give one
+  // likelihood, so the rerun may give fewer than the recorded run did, never other ones.
+  std::cout << "recorded: " << a_frames.size() << " frames, " << a_heading.size()
+            << " likelihoods; rerun: " << b_heading.size() << " likelihoods, " << matched
+            << " equal to a recorded one\n";
+  EXPECT_GE(static_cast<double>(matched), 0.6 * static_cast<double>(a_heading.size()));
+}
