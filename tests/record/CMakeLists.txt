@@ -21,6 +21,6 @@ if(TARGET natlm_runtime AND TARGET natlm_plugin_heading AND TARGET natlm_plugin_
   natlm_add_test(NAME test_replay_frames SOURCES test_replay_frames.cpp DEPS natlm::record natlm::dds natlm::ring
                  LABELS record dds)
   target_include_directories(test_replay_frames PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
-  target_compile_definitions(test_replay_frames PRIVATE NATLM_EXE="$<TARGET_FILE:natlm>")
+  target_compile_definitions(test_replay_frames PRIVATE NATLM_EXE="$<TARGET_FILE:natlm>" NATLM_NODE="${NATLM_NODE}")
   add_dependencies(test_replay_frames natlm natlm_plugin_heading natlm_plugin_sim_source)
 endif()

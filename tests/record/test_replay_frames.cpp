@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "dds_test_support.hpp"
 #include "natlm/record/mcap_reader.hpp"
@@ -97,6 +99,31 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
   ASSERT_GT(a_frames.size(), 30u);  // 3 s at 30 Hz, less what went before discovery
   ASSERT_GT(a_heading.size(), 30u);
   EXPECT_EQ(a_frames.begin()->second.size(), 376u + 320u * 240u * 3u);  // fields, then a 320 x 240 BGR image
+
+  // An independent reader (tools/mcap-check: @mcap/core, @foxglove/omgidl-serialization) decodes
+  // every frame with the recorded schema; the first one's image and fields as natlm recorded them.
+  {
+    const std::string& first = a_frames.begin()->second;
+    float yaw = 0.0f;
+    std::memcpy(&yaw, first.data() + 4 + 104, 4);
+    std::ostringstream expected;
+    expected << "{\"counts\":{\"natlm/camera 1\":" << a_frames.size() << ",\"natlm/heading 1\":" << a_heading.size()
+             << "},\"messages\":[{\"topic\":\"natlm/camera\",\"player\":1,\"index\":0,\"fields\":{\"stamp_us\":"
+             << a_frames.begin()->first << ",\"width\":320,\"height\":240,\"head_yaw_deg\":" << yaw
+             << ",\"pixels\":[";
+    for (std::size_t i = 376; i < first.size(); ++i)
+      expected << (i > 376 ? "," : "") << static_cast<int>(static_cast<std::uint8_t>(first[i]));
+    expected << "]}}]}";
+    const std::string check = kSrc + "/tools/mcap-check";
+    ASSERT_TRUE(std::filesystem::exists(check + "/node_modules/@mcap/core"))
+        << check << ": its npm packages are missing (scripts/setup.sh runs npm ci there)";
+    std::string output;
+    const int rc = record::test::runCommand(std::string(NATLM_NODE) + " " + check + "/check.mjs " +
+                                                dir.file("a.mcap") + " " + dir.write("expected.json", expected.str()),
+                                            output);
+    EXPECT_EQ(rc, 0) << output.substr(0, 3000);
+    EXPECT_NE(output.find("\"fields_compared\":5"), std::string::npos) << output.substr(0, 3000);
+  }
 
   // The rerun: heading alone, fed the recorded frames on another domain.
   {
