@@ -68,6 +68,7 @@ int demoRobot(const std::vector<std::string>& args) {
       "drop-rate", po::value(&o.drop_rate)->default_value(-1.0),
       "simulated loss on the team channel (-1: config)")(
       "rejoin", "restarted mid-match: take the team's map and match time")(
+      "camera-on-dds", "publish natlm/camera on the robot's own domain too")(
       "no-heading", "the filter ignores heading likelihoods")("no-pickup",
                                                               "the referee's pick-up is withheld");
   po::variables_map vm;
@@ -76,6 +77,7 @@ int demoRobot(const std::vector<std::string>& args) {
   o.use_heading = vm.count("no-heading") == 0;
   o.pickup_signal = vm.count("no-pickup") == 0;
   o.rejoin = vm.count("rejoin") != 0;
+  o.camera_on_dds = vm.count("camera-on-dds") != 0;
   installSignals();
   return guarded([&] { return runRobot(o, g_stop, std::cout); });
 }
@@ -163,7 +165,7 @@ int demoMain(const std::vector<std::string>& args) {
   std::uint64_t seed = 1;
   std::string world_file, preset = "lab", out = "natlm-demo", summary, config_dir = cli::defaultConfigDir(),
                           demo_cfg, record;
-  int domain_base = -1, view_port = 8765;
+  int domain_base = -1, view_port = 8765, record_frames = 0;
   double drop_rate = -1.0;
   std::string restart;
   po::options_description d("natlm demo");
@@ -192,6 +194,8 @@ int demoMain(const std::vector<std::string>& args) {
       "record", po::value(&record),
       "record every robot's topics and the team's into this MCAP file (natlm record; with --compare the run "
       "without heading likelihoods goes to FILE's stem + _no_heading.mcap)")(
+      "record-frames", po::value(&record_frames)->default_value(0),
+      "with --record: also every robot's camera frames, every N-th of each robot (1: all; 0: none), [0, 3600]")(
       "view",
       "show the match live in natlm view (prints the page's address; with --speed 1 it runs in real time)")(
       "view-port", po::value(&view_port)->default_value(8765),
@@ -208,6 +212,8 @@ int demoMain(const std::vector<std::string>& args) {
     if (robots < 1 || robots > 7) throw InputError("--robots must be in 1..7");
     if (!(seconds > 0.0) || seconds > 3600.0) throw InputError("--seconds must be in (0, 3600]");
     if (speed < 0.0) throw InputError("--speed must be >= 0");
+    if (record_frames < 0 || record_frames > 3600) throw InputError("--record-frames must be in [0, 3600]");
+    if (record_frames > 0 && record.empty()) throw InputError("--record-frames needs --record FILE.mcap");
     if (vm.count("drop-rate") && !(drop_rate >= 0.0 && drop_rate <= 1.0))
       throw InputError("--drop-rate must be in [0, 1]");
     int restart_robot = 0;
@@ -282,6 +288,7 @@ int demoMain(const std::vector<std::string>& args) {
       ro.speed = speed;
       ro.domain_base = domain_base;
       ro.drop_rate = vm.count("drop-rate") ? drop_rate : -1.0;
+      ro.camera_on_dds = record_frames > 0;
       ro.restart_robot = restart_robot;
       ro.restart_at_s = restart_at_s;
       ro.live = vm.count("quiet") ? nullptr : &std::cout;
@@ -298,9 +305,11 @@ int demoMain(const std::vector<std::string>& args) {
             use_heading || modes.size() == 1
                 ? fs::path(record)
                 : fs::path(record).parent_path() / (fs::path(record).stem().string() + "_no_heading.mcap");
-        recorder = std::make_unique<MatchCompanion>(
-            exe, std::vector<std::string>{"record", "--out", file.string(), "--quiet"}, domain_base, robots,
-            (fs::path(ro.run_dir).parent_path() / "record.log").string());
+        std::vector<std::string> rec_args = {"record", "--out", file.string(), "--quiet"};
+        if (record_frames > 0)
+          rec_args.insert(rec_args.end(), {"--camera", "--frame-every", std::to_string(record_frames)});
+        recorder = std::make_unique<MatchCompanion>(exe, rec_args, domain_base, robots,
+                                                    (fs::path(ro.run_dir).parent_path() / "record.log").string());
       }
       if (vm.count("view")) {
         viewer = std::make_unique<MatchCompanion>(

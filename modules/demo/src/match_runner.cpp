@@ -235,6 +235,7 @@ MatchRun runMatch(const MatchRunOptions& o, const DemoParams& p, const std::atom
                                      "--speed",       std::to_string(o.speed),
                                      "--domain-base", std::to_string(o.domain_base)};
     if (o.drop_rate >= 0.0) args.insert(args.end(), {"--drop-rate", std::to_string(o.drop_rate)});
+    if (o.camera_on_dds) args.push_back("--camera-on-dds");
     if (!o.use_heading) args.push_back("--no-heading");
     if (!o.pickup_signal) args.push_back("--no-pickup");
     const std::string log =

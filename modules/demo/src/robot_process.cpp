@@ -172,6 +172,7 @@ int runRobot(const RobotOptions& o, const std::atomic<bool>& stop, std::ostream&
   v.pickup_signal = o.pickup_signal;
   v.domain_base = o.domain_base;
   v.team_drop_rate = o.drop_rate;
+  v.camera_on_dds = o.camera_on_dds;
   // A ring that knows distances drives the filter's centre-heading model too (docs/mhkf.md); with
   // ring.distances map the distances are the team's survey map, in a copy of the ring.
   v.filter_ring = p.ring_source == RingSource::kNone || p.ring_source == RingSource::kMap ? "" : v.ring;

@@ -1,4 +1,4 @@
-// natlm record --out FILE.mcap [--domain N]... [--topic SPEC]... [--seconds S]: natlm's DDS topics
+// natlm record --out FILE.mcap [--domain N]... [--topic SPEC]... [--camera] [--seconds S]: natlm's DDS topics
 // on the given domains into an MCAP file (recorder.hpp), until SIGINT / SIGTERM or S seconds.
 #include <array>
 #include <atomic>
@@ -29,7 +29,7 @@ int record(const std::vector<std::string>& args) {
   double seconds = 0.0;
   std::size_t queue = 4096, frame_queue = 16;
   int depth = 64, frame_every = 1;
-  bool quiet = false;
+  bool quiet = false, camera = false;
   desc.add_options()("out,o", po::value(&out),
                      "the MCAP file to write (written as FILE.part, renamed at the end)")(
       "domain", po::value(&domain_specs)->composing(),
@@ -48,6 +48,7 @@ int record(const std::vector<std::string>& args) {
       "data reader profile (its history depth is replaced by --depth)")(
       "depth", po::value(&depth)->default_value(depth), "samples kept per sender until taken, [1, 4096]")(
       "queue", po::value(&queue)->default_value(queue), "samples the write queue holds, >= 1")(
+      "camera", po::bool_switch(&camera), "also record natlm/camera (camera frames; the other topics as without it)")(
       "frame-every", po::value(&frame_every)->default_value(frame_every),
       "camera frames: keep every N-th of each sender, [1, 3600]")(
       "frame-queue", po::value(&frame_queue)->default_value(frame_queue),
@@ -78,6 +79,7 @@ int record(const std::vector<std::string>& args) {
   try {
     if (topic_specs.empty()) topics = natlm::record::knownTopics();
     for (const auto& s : topic_specs) topics.push_back(natlm::record::resolveTopic(s));
+    if (camera) topics.push_back(natlm::record::resolveTopic("natlm/camera"));
   } catch (const std::invalid_argument& e) {
     std::cerr << "natlm: --topic: " << e.what() << "\nusage: " << usage << "\n";
     return natlm::cli::kUsageError;

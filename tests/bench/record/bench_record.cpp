@@ -1,7 +1,8 @@
 // Recording costs: McapWriter::addMessage and Recorder::push of a heading likelihood's bytes (1520
 // bytes, natlm's largest sample) into a file under the temp dir, and DdsBus::publish of a heading
 // likelihood with no reader and with a RawTap reader feeding a Recorder (what `natlm record`
-// subscribed to a module's topic adds to the module's publish, measured in one process).
+// subscribed to a module's topic adds to the module's publish, measured in one process); the same
+// for a 320 x 240 BGR camera frame (the simulator's, 230 kB) on the frame profiles.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -115,6 +116,53 @@ void BM_PublishWithRecorder(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PublishWithRecorder)->Arg(0)->Arg(1)->UseRealTime();
+
+// A source's publish() of a 320 x 240 BGR camera frame on natlm/camera (natlm_frame_writer), with
+// range(0) RawTap readers feeding a Recorder with 16 frame slots.
+void BM_PublishFrameWithRecorder(benchmark::State& state) {
+  const int domain = dds::test::domainFor("bench_record_frame" + std::to_string(state.range(0)));
+  // (shared memory only: Google Benchmark runs this function several times, and participants on
+  // natlm_local find each other by a range of unicast ports that a process's later ones leave)
+  auto options = dds::test::localOptions("natlm_local_shm", domain, false);
+  options.topic_qos["natlm/camera"] = dds::TopicQos{"natlm_frame_writer", "natlm_frame_reader", 0.0};
+  dds::DdsBus bus(options);
+  bus.advertise("natlm/camera", "CameraFrame");
+  std::unique_ptr<dds::RawTap> tap;
+  std::unique_ptr<record::Recorder> rec;
+  if (state.range(0) > 0) {
+    dds::RawTapOptions o;
+    o.profile_files = {std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
+    o.participant_profile = "natlm_local_shm";
+    o.domain_id = domain;
+    tap = std::make_unique<dds::RawTap>(o);
+    rec = std::make_unique<record::Recorder>(tempFile("frames.mcap"), 64, 16);
+    const int t = rec->addTopic({"natlm/camera", "natlm::idl::CameraFrame"});
+    tap->subscribe("natlm/camera", "natlm::idl::CameraFrame", [&rec, t, domain](const dds::RawArrival& a) {
+      rec->push(t, domain, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
+    });
+    if (!bus.waitForMatch("natlm/camera", 1, std::chrono::seconds(10))) state.SkipWithError("no match");
+  }
+  std::vector<std::uint8_t> pixels(320 * 240 * 3, 0x77);
+  CameraFrame f;
+  f.stamp_us = 1;
+  f.player = 1;
+  f.image = ImageView{pixels.data(), 320, 240, 320 * 3, PixelFormat::kBgr8};
+  f.intrinsics = CameraIntrinsics{320, 240, 300.0, 300.0, 159.5, 119.5, 0.5};
+  for (auto _ : state) {
+    ++f.stamp_us;
+    bus.publish("natlm/camera", f);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(pixels.size()));
+  if (rec) {
+    tap.reset();
+    rec->finish();
+    state.counters["recorded_share"] =
+        static_cast<double>(rec->stats().written) / static_cast<double>(state.iterations());
+    std::filesystem::remove(rec->path());
+  }
+}
+BENCHMARK(BM_PublishFrameWithRecorder)->Arg(0)->Arg(1)->UseRealTime();
 
 }  // namespace
 

@@ -30,6 +30,7 @@ struct MatchRunOptions {
   int restart_robot = 0;      ///< this robot's process is killed (SIGKILL) and started again (0: none)
   double restart_at_s = 0.0;  ///< ... once its poses reach this match time, seconds
   double drop_rate = -1.0;    ///< simulated loss on the robots' team channel (-1: as the robot config says)
+  bool camera_on_dds = false; ///< the robots also publish natlm/camera on their own domains (for recording)
   std::ostream* live = nullptr;             ///< live lines (none: quiet)
   const dataset::Dataset* truth = nullptr;  ///< the match's sequence with ground truth (live lines, heat map)
 };

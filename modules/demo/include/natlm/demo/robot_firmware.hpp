@@ -29,6 +29,8 @@ struct RobotRunValues {
   /// Simulated loss on the team participant (-1: team_dds.drop_rate as configured).
   double team_drop_rate = -1.0;
   double start_s = 0.0;  ///< the match time the robot starts at (a robot that rejoins)
+  /// natlm/camera also on the robot's own DDS domain (profiles natlm_frame_writer / _reader).
+  bool camera_on_dds = false;
 };
 
 /// The robot config for one robot of one run. Throws ConfigError naming the file when a module the

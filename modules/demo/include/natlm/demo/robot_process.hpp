@@ -48,6 +48,7 @@ struct RobotOptions {
   /// Simulated loss on the team channel, 0..1 (-1: team_dds.drop_rate as configured).
   double drop_rate = -1.0;
   bool rejoin = false;  ///< restarted mid-match: takes the team's map and match time, then plays on
+  bool camera_on_dds = false;  ///< natlm/camera also goes out on the robot's own domain
 };
 
 /// Runs the robot until the match ends or `stop` is set; writes the protocol lines to `lines`.
