@@ -86,11 +86,24 @@ void checkSummary(const std::uint8_t* data, std::size_t size) {
   require(s.n_modes >= 0 && s.n_modes <= TeamSummary::kMaxModes);
 }
 
+void checkFrame(const std::uint8_t* data, std::size_t size) {
+  static idl::CameraFrame in;  // (reused like a receiver's buffer: the image points into it)
+  if (!deserialise(data, size, in)) return;
+  CameraFrame f;
+  if (dds::fromIdl(in, f) != nullptr || verify(f, VerifyContext{}) != nullptr) return;
+  const std::size_t bpp = f.image.format == PixelFormat::kYuyv ? 2 : 3;
+  require(f.image.width > 0 && f.image.height > 0 && f.image.stride == bpp * static_cast<std::size_t>(f.image.width));
+  require(in.pixels().size() == f.image.stride * static_cast<std::size_t>(f.image.height));
+  std::uint32_t sum = 0;  // every pixel byte is readable
+  for (std::size_t i = 0; i < in.pixels().size(); ++i) sum += f.image.data[i];
+  require(sum <= 255u * in.pixels().size());
+}
+
 }  // namespace
 
 int verifySample(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  switch (data[0] % 4) {
+  switch (data[0] % 5) {
     case 0:
       checkHeading(data + 1, size - 1);
       break;
@@ -100,8 +113,11 @@ int verifySample(const std::uint8_t* data, std::size_t size) {
     case 2:
       checkBands(data + 1, size - 1);
       break;
-    default:
+    case 3:
       checkSummary(data + 1, size - 1);
+      break;
+    default:
+      checkFrame(data + 1, size - 1);
       break;
   }
   return 0;

@@ -68,7 +68,19 @@ std::vector<std::vector<std::uint8_t>> corpus() {
   s.modes[0] = VonMisesMode{90.0f, 10.0f, 0.5f};
   idl::TeamSummary is;
   dds::toIdl(s, is);
-  return {encode(0, ih), encode(1, ip), encode(2, ib), encode(3, is)};
+  std::vector<std::uint8_t> pixels(8 * 4 * 3);
+  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<std::uint8_t>(i * 37);
+  CameraFrame f;
+  f.stamp_us = 10;
+  f.player = 1;
+  f.image = ImageView{pixels.data(), 8, 4, 24, PixelFormat::kBgr8};
+  f.intrinsics = CameraIntrinsics{8, 4, 7.0, 7.0, 3.5, 1.5, 0.5};
+  f.horizon = HorizonLine{0.0, 2.0, 7.0, 2.0};
+  f.n_occluders = 1;
+  f.occluders[0] = ImageBox{1.0f, 1.0f, 3.0f, 2.0f};
+  idl::CameraFrame iframe;
+  dds::toIdl(f, 0, iframe);
+  return {encode(0, ih), encode(1, ip), encode(2, ib), encode(3, is), encode(4, iframe)};
 }
 
 void mutateAndRun(const std::vector<std::uint8_t>& seed, int (*target)(const std::uint8_t*, std::size_t),
@@ -144,7 +156,7 @@ Bytes readBytes(const std::filesystem::path& p);
 std::map<std::string, std::vector<std::pair<std::string, Bytes>>> seeds() {
   std::map<std::string, std::vector<std::pair<std::string, Bytes>>> out;
   const auto samples = corpus();
-  const char* kinds[] = {"heading", "pose", "bands", "summary"};
+  const char* kinds[] = {"heading", "pose", "bands", "summary", "frame"};
   for (std::size_t i = 0; i < samples.size(); ++i) out["verify_sample"].emplace_back(kinds[i], samples[i]);
 
   TeamSummary s;
