@@ -28,6 +28,8 @@ dds:                            # the robot's own participant: natlm/heading, na
   known_players: [ 1, 2, 3, 4, 5, 6, 7 ]    # players whose samples are accepted, each [0, 31]
   check_stamp_age: 0                        # 1 = reject stale / future stamps (same-host clocks only)
   allow_builtin_transports: 0               # 1 would let Fast DDS multicast on every interface
+  # Camera frames stay in-process unless listed (docs/topics.md, "Camera frames"); to record or replay them:
+  # topics: [ { name: natlm/camera, writer_profile: natlm_frame_writer, reader_profile: natlm_frame_reader } ]
 team_dds:                       # the team participant: natlm/team/* (unicast; a team sets its robots' addresses in team.xml)
   profile_files: [ "../dds/team.xml" ]
   participant_profile: "natlm_team"

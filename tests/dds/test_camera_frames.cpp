@@ -147,6 +147,10 @@ TEST(CameraFrameDds, CrossesOnAListedTopicOnly) {
   }
   ASSERT_GT(got, 0);
   EXPECT_EQ(rx.stats(topic).dropped_invalid, 0u);
+  const auto published = tx.stats(topic).published;
+  tx.publish(topic, CameraFrame{});  // no image: does not fit the type, counted, never sent
+  EXPECT_EQ(tx.stats(topic).dropped_invalid, 1u);
+  EXPECT_EQ(tx.stats(topic).published, published);
   seen.image = img.frame.image;  // (compared above)
   expectSameFrame(img.frame, seen);
 }

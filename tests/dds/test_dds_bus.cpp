@@ -15,8 +15,8 @@
 #include "natlm/core/config.hpp"
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/drop_bus.hpp"
-#include "scratch.hpp"
 #include "natlm/dds/team_payload_link.hpp"
+#include "scratch.hpp"
 
 using namespace natlm;
 using namespace natlm::dds;
@@ -271,7 +271,7 @@ TEST(DdsBus, MissingWriterProfileFailsNamingTopicAndProfile) {
     EXPECT_NE(std::string(e.what()).find("natlm_no_writer"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("t/x"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(bus.publish("t/cam", CameraFrame{}), std::invalid_argument);  // not a DDS type
+  EXPECT_THROW(bus.publish("t/odo", Odometry{}), std::invalid_argument);  // not a DDS type
 }
 
 TEST(DdsBus, HostileSamplesAreDroppedAndCountedGoodOnesArrive) {
@@ -295,9 +295,9 @@ TEST(DdsBus, HostileSamplesAreDroppedAndCountedGoodOnesArrive) {
   };
   send([](idl::HeadingLikelihood& s) { s.p()[0] = std::nanf(""); });
   send([](idl::HeadingLikelihood& s) { s.p()[1] = -1e-3f; });
-  send([](idl::HeadingLikelihood& s) { s.p().fill(0.0f); });     // sums to 0
-  send([](idl::HeadingLikelihood& s) { s.player(0); });          // unknown sender
-  send([](idl::HeadingLikelihood& s) { s.n_modes(5); });         // more modes than the type holds
+  send([](idl::HeadingLikelihood& s) { s.p().fill(0.0f); });  // sums to 0
+  send([](idl::HeadingLikelihood& s) { s.player(0); });       // unknown sender
+  send([](idl::HeadingLikelihood& s) { s.n_modes(5); });      // more modes than the type holds
   send([](idl::HeadingLikelihood& s) { s.stamp_us(0); });
   send([](idl::HeadingLikelihood& s) { s.camera_yaw_deg(std::numeric_limits<float>::infinity()); });
   tx.publish(topic, test::makeSample(42, 2));
@@ -345,7 +345,9 @@ TEST(DdsBus, EveryTypeCrossesAndKeepsItsValues) {
     ++bands_n;
   });
   for (const char* t : {"pose", "summary", "bands"}) {
-    const std::string type = t == std::string("pose") ? "PoseHypotheses" : t == std::string("summary") ? "TeamSummary" : "ColourBands";
+    const std::string type = t == std::string("pose")      ? "PoseHypotheses"
+                             : t == std::string("summary") ? "TeamSummary"
+                                                           : "ColourBands";
     tx.advertise(base + t, type);
     ASSERT_TRUE(tx.waitForMatch(base + t, 1, 5000ms)) << t;
   }

@@ -92,7 +92,8 @@ void checkFrame(const std::uint8_t* data, std::size_t size) {
   CameraFrame f;
   if (dds::fromIdl(in, f) != nullptr || verify(f, VerifyContext{}) != nullptr) return;
   const std::size_t bpp = f.image.format == PixelFormat::kYuyv ? 2 : 3;
-  require(f.image.width > 0 && f.image.height > 0 && f.image.stride == bpp * static_cast<std::size_t>(f.image.width));
+  require(f.image.width > 0 && f.image.height > 0 &&
+          f.image.stride == bpp * static_cast<std::size_t>(f.image.width));
   require(in.pixels().size() == f.image.stride * static_cast<std::size_t>(f.image.height));
   std::uint32_t sum = 0;  // every pixel byte is readable
   for (std::size_t i = 0; i < in.pixels().size(); ++i) sum += f.image.data[i];

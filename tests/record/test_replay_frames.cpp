@@ -43,7 +43,8 @@ std::map<std::int64_t, std::string> byStamp(const record::McapLog& log, const st
 
 /// A runtime config on `domain` whose natlm/camera travels over DDS, with the given modules.
 std::string hostConfig(const std::string& modules) {
-  return "%YAML:1.0\n---\nrobot:\n  team: 0\n  player: 1\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: \"dds\"\n"
+  return "%YAML:1.0\n---\nrobot:\n  team: 0\n  player: 1\nstatus_period_s: 1.0\nplugin_dirs: []\nbus: "
+         "\"dds\"\n"
          "dds:\n  profile_files: [ \"" +
          kSrc +
          "/config/dds/local.xml\" ]\n  participant_profile: \"natlm_local\"\n  domain_id: 42\n"
@@ -55,8 +56,14 @@ std::string hostConfig(const std::string& modules) {
 }
 
 std::vector<std::string> recordArgs(const std::string& out, int domain, std::vector<std::string> topics) {
-  std::vector<std::string> a = {"record", "--out", out, "--domain", std::to_string(domain), "--profile-file",
-                                kSrc + "/config/dds/local.xml", "--quiet"};
+  std::vector<std::string> a = {"record",
+                                "--out",
+                                out,
+                                "--domain",
+                                std::to_string(domain),
+                                "--profile-file",
+                                kSrc + "/config/dds/local.xml",
+                                "--quiet"};
   for (auto& t : topics) a.insert(a.end(), {"--topic", t});
   return a;
 }
@@ -70,15 +77,16 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
   int db = domainFor(name + "-b");
   if (db == da) db = (da + 1) % 232;
   natlm::testsupport::writeSyntheticRing(dir.file("ring.yml"));
-  const std::string heading_yml =
-      dir.write("heading.yml", "%YAML:1.0\n---\nmethod: \"default\"\nring: \"" + dir.file("ring.yml") +
-                                   "\"\nhorizon_config: \"" + kSrc + "/config/horizon.yml\"\nheading_config: \"" +
-                                   kSrc + "/config/heading.yml\"\n");
+  const std::string heading_yml = dir.write(
+      "heading.yml", "%YAML:1.0\n---\nmethod: \"default\"\nring: \"" + dir.file("ring.yml") +
+                         "\"\nhorizon_config: \"" + kSrc + "/config/horizon.yml\"\nheading_config: \"" +
+                         kSrc + "/config/heading.yml\"\n");
   const std::string heading_module =
       "  - { name: heading, plugin: heading, config: \"" + heading_yml + "\", rate_hz: 30.0 }\n";
-  const std::string with_source = dir.write(
-      "source_heading.yml", hostConfig("  - { name: source, plugin: sim_source, config: \"" + kSrc +
-                                       "/config/runtime/sim_source.yml\", rate_hz: 30.0 }\n" + heading_module));
+  const std::string with_source =
+      dir.write("source_heading.yml",
+                hostConfig("  - { name: source, plugin: sim_source, config: \"" + kSrc +
+                           "/config/runtime/sim_source.yml\", rate_hz: 30.0 }\n" + heading_module));
   const std::string heading_only = dir.write("heading_only.yml", hostConfig(heading_module));
 
   // The recorded run: frames and likelihoods of the simulated robot.
@@ -107,10 +115,12 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
     float yaw = 0.0f;
     std::memcpy(&yaw, first.data() + 4 + 104, 4);
     std::ostringstream expected;
-    expected << "{\"counts\":{\"natlm/camera 1\":" << a_frames.size() << ",\"natlm/heading 1\":" << a_heading.size()
-             << "},\"messages\":[{\"topic\":\"natlm/camera\",\"player\":1,\"index\":0,\"fields\":{\"stamp_us\":"
-             << a_frames.begin()->first << ",\"width\":320,\"height\":240,\"head_yaw_deg\":" << yaw
-             << ",\"pixels\":[";
+    expected
+        << "{\"counts\":{\"natlm/camera 1\":" << a_frames.size()
+        << ",\"natlm/heading 1\":" << a_heading.size()
+        << "},\"messages\":[{\"topic\":\"natlm/camera\",\"player\":1,\"index\":0,\"fields\":{\"stamp_us\":"
+        << a_frames.begin()->first << ",\"width\":320,\"height\":240,\"head_yaw_deg\":" << yaw
+        << ",\"pixels\":[";
     for (std::size_t i = 376; i < first.size(); ++i)
       expected << (i > 376 ? "," : "") << static_cast<int>(static_cast<std::uint8_t>(first[i]));
     expected << "]}}]}";
@@ -118,9 +128,10 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
     ASSERT_TRUE(std::filesystem::exists(check + "/node_modules/@mcap/core"))
         << check << ": its npm packages are missing (scripts/setup.sh runs npm ci there)";
     std::string output;
-    const int rc = record::test::runCommand(std::string(NATLM_NODE) + " " + check + "/check.mjs " +
-                                                dir.file("a.mcap") + " " + dir.write("expected.json", expected.str()),
-                                            output);
+    const int rc =
+        record::test::runCommand(std::string(NATLM_NODE) + " " + check + "/check.mjs " + dir.file("a.mcap") +
+                                     " " + dir.write("expected.json", expected.str()),
+                                 output);
     EXPECT_EQ(rc, 0) << output.substr(0, 3000);
     EXPECT_NE(output.find("\"fields_compared\":5"), std::string::npos) << output.substr(0, 3000);
   }

@@ -186,7 +186,8 @@ bool toIdl(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) {
   if (im.data == nullptr || im.width <= 0 || im.height <= 0 || im.width > kIdlFrameMaxWidth ||
       im.height > kIdlFrameMaxHeight || (im.format == PixelFormat::kYuyv && im.width % 2 != 0))
     return false;
-  const std::size_t row = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(bytesPerPixel(im.format));
+  const std::size_t row =
+      static_cast<std::size_t>(im.width) * static_cast<std::size_t>(bytesPerPixel(im.format));
   const std::size_t bytes = row * static_cast<std::size_t>(im.height);
   if (bytes > kIdlFrameMaxPixelBytes || im.stride < row) return false;
   const CameraIntrinsics& k = in.intrinsics;
@@ -223,18 +224,20 @@ bool toIdl(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) {
   auto& px = out.pixels();
   px.resize(bytes);  // (no allocation once the first frame of this size was sent)
   for (int v = 0; v < im.height; ++v)
-    std::memcpy(px.data() + static_cast<std::size_t>(v) * row, im.data + static_cast<std::size_t>(v) * im.stride,
-                row);
+    std::memcpy(px.data() + static_cast<std::size_t>(v) * row,
+                im.data + static_cast<std::size_t>(v) * im.stride, row);
   return true;
 }
 
 const char* fromIdl(const idl::CameraFrame& in, CameraFrame& out) {
   if (in.format() > 1) return "unknown pixel format";
   const PixelFormat format = in.format() == 1 ? PixelFormat::kYuyv : PixelFormat::kBgr8;
-  if (in.width() == 0 || in.height() == 0 || in.width() > kIdlFrameMaxWidth || in.height() > kIdlFrameMaxHeight)
+  if (in.width() == 0 || in.height() == 0 || in.width() > kIdlFrameMaxWidth ||
+      in.height() > kIdlFrameMaxHeight)
     return "image size out of range";
   if (format == PixelFormat::kYuyv && in.width() % 2 != 0) return "YUYV image of odd width";
-  const std::size_t row = static_cast<std::size_t>(in.width()) * static_cast<std::size_t>(bytesPerPixel(format));
+  const std::size_t row =
+      static_cast<std::size_t>(in.width()) * static_cast<std::size_t>(bytesPerPixel(format));
   if (in.pixels().size() != row * in.height()) return "pixel bytes do not match the image size";
   if (in.n_occluders() > CameraFrame::kMaxOccluders) return "occluder count out of range";
   out.stamp_us = in.stamp_us();

@@ -28,7 +28,9 @@ std::int64_t systemNowUs() {
 bool toIdlWithTeam(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out) {
   return toIdl(in, team, out);
 }
-bool toIdlWithTeam(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) { return toIdl(in, team, out); }
+bool toIdlWithTeam(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) {
+  return toIdl(in, team, out);
+}
 template <class Cpp, class Idl>
 bool toIdlWithTeam(const Cpp& in, std::uint8_t, Idl& out) {
   return toIdl(in, out);

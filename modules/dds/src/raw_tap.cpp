@@ -49,8 +49,8 @@ std::int64_t systemNowNs() {
 std::unique_ptr<fdds::TopicDataType> makeIdlType(const std::string& name) {
   std::unique_ptr<fdds::TopicDataType> types[] = {
       std::make_unique<idl::HeadingLikelihoodPubSubType>(), std::make_unique<idl::PoseHypothesesPubSubType>(),
-      std::make_unique<idl::TeamSummaryPubSubType>(), std::make_unique<idl::ColourBandsPubSubType>(),
-      std::make_unique<idl::TeamPayloadPubSubType>(), std::make_unique<idl::CameraFramePubSubType>()};
+      std::make_unique<idl::TeamSummaryPubSubType>(),       std::make_unique<idl::ColourBandsPubSubType>(),
+      std::make_unique<idl::TeamPayloadPubSubType>(),       std::make_unique<idl::CameraFramePubSubType>()};
   for (auto& t : types)
     if (t->getName() == name) return std::move(t);
   return nullptr;
@@ -231,8 +231,8 @@ RawTap::RawTap(const RawTapOptions& options) : impl_(std::make_unique<Impl>()) {
     throw std::invalid_argument("DDS: reader depth " + std::to_string(options.reader_depth) +
                                 " outside 1..4096");
   if (options.large_reader_depth < 1 || options.large_reader_depth > 64)
-    throw std::invalid_argument("DDS: large-sample reader depth " + std::to_string(options.large_reader_depth) +
-                                " outside 1..64");
+    throw std::invalid_argument("DDS: large-sample reader depth " +
+                                std::to_string(options.large_reader_depth) + " outside 1..64");
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const fdds::DomainParticipantQos probe =
       participantQosFromProfiles(options.profile_files, options.participant_profile);
@@ -277,7 +277,8 @@ void RawTap::advertise(const std::string& topic, const std::string& idl_type) {
   fdds::DataWriterQos qos;
   if (impl_->publisher->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("DDS: writer profile '" + profile + "' not found");
-  if (ch.type->large()) qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  if (ch.type->large())
+    qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   ch.writer = impl_->publisher->create_datawriter(ch.topic, qos, &ch);
   if (ch.writer == nullptr)
     throw std::runtime_error("DDS: creating the writer of '" + topic + "' with profile '" + profile +

@@ -195,7 +195,8 @@ int demoMain(const std::vector<std::string>& args) {
       "record every robot's topics and the team's into this MCAP file (natlm record; with --compare the run "
       "without heading likelihoods goes to FILE's stem + _no_heading.mcap)")(
       "record-frames", po::value(&record_frames)->default_value(0),
-      "with --record: also every robot's camera frames, every N-th of each robot (1: all; 0: none), [0, 3600]")(
+      "with --record: also every robot's camera frames, every N-th of each robot (1: all; 0: none), [0, "
+      "3600]")(
       "view",
       "show the match live in natlm view (prints the page's address; with --speed 1 it runs in real time)")(
       "view-port", po::value(&view_port)->default_value(8765),
@@ -308,8 +309,8 @@ int demoMain(const std::vector<std::string>& args) {
         std::vector<std::string> rec_args = {"record", "--out", file.string(), "--quiet"};
         if (record_frames > 0)
           rec_args.insert(rec_args.end(), {"--camera", "--frame-every", std::to_string(record_frames)});
-        recorder = std::make_unique<MatchCompanion>(exe, rec_args, domain_base, robots,
-                                                    (fs::path(ro.run_dir).parent_path() / "record.log").string());
+        recorder = std::make_unique<MatchCompanion>(
+            exe, rec_args, domain_base, robots, (fs::path(ro.run_dir).parent_path() / "record.log").string());
       }
       if (vm.count("view")) {
         viewer = std::make_unique<MatchCompanion>(

@@ -26,7 +26,8 @@ runtime::HostConfig robotHostConfig(const DemoParams& p, const RobotRunValues& v
   c.team_dds->domain_id = v.domain_base;
   c.dds->team = c.team_dds->team = c.robot.team;
   if (v.team_drop_rate >= 0.0) c.team_dds->drop_rate = v.team_drop_rate;
-  if (v.camera_on_dds) c.dds->topic_qos["natlm/camera"] = dds::TopicQos{"natlm_frame_writer", "natlm_frame_reader", 0.0};
+  if (v.camera_on_dds)
+    c.dds->topic_qos["natlm/camera"] = dds::TopicQos{"natlm_frame_writer", "natlm_frame_reader", 0.0};
   c.team_dds->drop_seed = v.seed * 1009ULL + static_cast<std::uint64_t>(v.robot);
   moduleOf(c, "sim_source", p.robot_config).overrides = {
       {"world", quoted(v.world_file)},       {"sim_config", quoted(v.sim_params)},

@@ -48,12 +48,13 @@ int record(const std::vector<std::string>& args) {
       "data reader profile (its history depth is replaced by --depth)")(
       "depth", po::value(&depth)->default_value(depth), "samples kept per sender until taken, [1, 4096]")(
       "queue", po::value(&queue)->default_value(queue), "samples the write queue holds, >= 1")(
-      "camera", po::bool_switch(&camera), "also record natlm/camera (camera frames; the other topics as without it)")(
+      "camera", po::bool_switch(&camera),
+      "also record natlm/camera (camera frames; the other topics as without it)")(
       "frame-every", po::value(&frame_every)->default_value(frame_every),
       "camera frames: keep every N-th of each sender, [1, 3600]")(
       "frame-queue", po::value(&frame_queue)->default_value(frame_queue),
-      "camera frames the write queue holds (2.4 MB each), [1, 256]")(
-      "quiet,q", po::bool_switch(&quiet), "no status lines");
+      "camera frames the write queue holds (2.4 MB each), [1, 256]")("quiet,q", po::bool_switch(&quiet),
+                                                                     "no status lines");
   po::variables_map vm;
   const char* usage =
       "natlm record --out FILE.mcap [--domain N[:PROFILE]]... [--topic SPEC]... [--seconds S]";
@@ -106,11 +107,12 @@ int record(const std::vector<std::string>& args) {
       const bool frame = natlm::record::isFrameType(topics[i].idl_type);
       auto* counts = seen.emplace_back(std::make_unique<std::array<std::atomic<std::uint32_t>, 256>>()).get();
       const std::uint32_t every = frame ? static_cast<std::uint32_t>(frame_every) : 1;
-      tap->subscribe(topics[i].topic, topics[i].idl_type,
-                     [&recorder, idx = topic_index[i], d = domain, counts, every](const natlm::dds::RawArrival& a) {
-                       if (every > 1 && a.size > 5 && (*counts)[a.data[5]].fetch_add(1) % every != 0) return;
-                       recorder.push(idx, d, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
-                     });
+      tap->subscribe(
+          topics[i].topic, topics[i].idl_type,
+          [&recorder, idx = topic_index[i], d = domain, counts, every](const natlm::dds::RawArrival& a) {
+            if (every > 1 && a.size > 5 && (*counts)[a.data[5]].fetch_add(1) % every != 0) return;
+            recorder.push(idx, d, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
+          });
     }
     taps.push_back(std::move(tap));
   }

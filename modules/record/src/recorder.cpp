@@ -18,8 +18,8 @@ Recorder::Recorder(const std::string& path, std::size_t queue_capacity, std::siz
       large_(std::min<std::size_t>(large_capacity, 256), kRecordLargeMaxBytes) {
   if (queue_capacity == 0) throw std::invalid_argument("natlm record: queue capacity must be at least 1");
   if (large_capacity > 256)
-    throw std::invalid_argument("natlm record: camera frame queue capacity " + std::to_string(large_capacity) +
-                                " above 256");
+    throw std::invalid_argument("natlm record: camera frame queue capacity " +
+                                std::to_string(large_capacity) + " above 256");
   bytes_.store(writer_.bytesWritten());
   thread_ = std::thread([this] { run(); });
 }

@@ -9,9 +9,9 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/dds/convert.hpp"
-#include "natlm/team/team_auth.hpp"
 #include "natlm/runtime/hybrid_bus.hpp"
 #include "natlm/runtime/remap_check.hpp"
+#include "natlm/team/team_auth.hpp"
 
 namespace natlm::runtime {
 
@@ -41,9 +41,10 @@ Host::Host(const HostConfig& config) : config_(config) {
   local_ = std::make_unique<InProcessBus>(config.verify);
   if (config.dds) {
     // The team channel's authenticator is the process's: this robot's team under its team's key.
-    dds::configureTeamSummaryAuth(
-        config.team_key.empty() ? team::demoTeamKey() : team::loadTeamKey(Config::load(config.team_key.string())),
-        config.robot.team);
+    dds::configureTeamSummaryAuth(config.team_key.empty()
+                                      ? team::demoTeamKey()
+                                      : team::loadTeamKey(Config::load(config.team_key.string())),
+                                  config.robot.team);
     remote_ = std::make_unique<dds::DdsBus>(*config.dds);
   }
   if (config.dds && config.team_dds) team_ = std::make_unique<dds::DdsBus>(*config.team_dds);

@@ -34,7 +34,7 @@ struct RawTapOptions {
   int domain_id = 0;  ///< 0..232
   std::string reader_profile = "natlm_sensor_reader";
   std::string writer_profile = "natlm_sensor_writer";
-  int reader_depth = 64;  ///< history kept per instance (team, player) until taken, 1..4096
+  int reader_depth = 64;       ///< history kept per instance (team, player) until taken, 1..4096
   int large_reader_depth = 4;  ///< the same for topics of a large type (camera frames), 1..64
   bool allow_builtin_transports = false;
   std::string allow_network_profile;

@@ -27,10 +27,10 @@ struct MatchRunOptions {
   bool pickup_signal = true;  ///< false: the referee's pick-up is withheld
   double speed = 0.0;         ///< simulated seconds per wall second; <= 0: as fast as it goes
   int domain_base = 0;
-  int restart_robot = 0;      ///< this robot's process is killed (SIGKILL) and started again (0: none)
-  double restart_at_s = 0.0;  ///< ... once its poses reach this match time, seconds
-  double drop_rate = -1.0;    ///< simulated loss on the robots' team channel (-1: as the robot config says)
-  bool camera_on_dds = false; ///< the robots also publish natlm/camera on their own domains (for recording)
+  int restart_robot = 0;       ///< this robot's process is killed (SIGKILL) and started again (0: none)
+  double restart_at_s = 0.0;   ///< ... once its poses reach this match time, seconds
+  double drop_rate = -1.0;     ///< simulated loss on the robots' team channel (-1: as the robot config says)
+  bool camera_on_dds = false;  ///< the robots also publish natlm/camera on their own domains (for recording)
   std::ostream* live = nullptr;             ///< live lines (none: quiet)
   const dataset::Dataset* truth = nullptr;  ///< the match's sequence with ground truth (live lines, heat map)
 };

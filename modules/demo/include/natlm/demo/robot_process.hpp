@@ -47,7 +47,7 @@ struct RobotOptions {
   int domain_base = 0;        ///< team domain; this robot's own domain is base + robot
   /// Simulated loss on the team channel, 0..1 (-1: team_dds.drop_rate as configured).
   double drop_rate = -1.0;
-  bool rejoin = false;  ///< restarted mid-match: takes the team's map and match time, then plays on
+  bool rejoin = false;         ///< restarted mid-match: takes the team's map and match time, then plays on
   bool camera_on_dds = false;  ///< natlm/camera also goes out on the robot's own domain
 };
 

@@ -24,14 +24,18 @@ class HybridBus final : public Bus {
 
   void publishErased(std::string_view topic, std::string_view type, const void* sample) override {
     local_.publishErased(topic, type, sample);
-    if (auto* r = route(topic); r != nullptr && r->carries(topic, type)) r->publishErased(topic, type, sample);
+    if (auto* r = route(topic); r != nullptr && r->carries(topic, type))
+      r->publishErased(topic, type, sample);
   }
   void subscribeErased(std::string_view topic, std::string_view type, ErasedCallback callback,
                        ErasedVerify verify) override {
-    if (auto* r = route(topic); r != nullptr && r->carries(topic, type)) r->subscribeErased(topic, type, callback, verify);
+    if (auto* r = route(topic); r != nullptr && r->carries(topic, type))
+      r->subscribeErased(topic, type, callback, verify);
     local_.subscribeErased(topic, type, std::move(callback), verify);
   }
-  int poll() override { return (remote_ != nullptr ? remote_->poll() : 0) + (team_ != nullptr ? team_->poll() : 0); }
+  int poll() override {
+    return (remote_ != nullptr ? remote_->poll() : 0) + (team_ != nullptr ? team_->poll() : 0);
+  }
   [[nodiscard]] TopicStats stats(std::string_view topic) const override {
     TopicStats s = local_.stats(topic);
     const dds::DdsBus* bus = route(topic);
