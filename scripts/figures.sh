@@ -2,7 +2,7 @@
 # Reruns natlm's headline figures and writes them, with the date, the commit, the machine and the
 # exact command of each, to docs/figures.md (atomically: a temporary file beside it, then a rename).
 #
-#   scripts/figures.sh [--only heading|demo|faults|track|speed|latency|viewer] [--quick] [--out FILE] [--build DIR]
+#   scripts/figures.sh [--only heading|demo|faults|refusals|track|speed|latency|viewer] [--quick] [--out FILE] [--build DIR]
 #
 #   --only S   one section (repeatable); default: all of them
 #   --quick    fewer frames, seeds, simulated seconds and repetitions (a test of the script, not figures)
@@ -31,9 +31,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 only_flags=""
-if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo faults track speed latency viewer); fi
+if [ ${#sections[@]} -gt 0 ]; then only_flags=$(printf ' --only %s' "${sections[@]}"); else sections=(heading demo faults refusals track speed latency viewer); fi
 for s in "${sections[@]}"; do
-  case "$s" in heading|demo|faults|track|speed|latency|viewer) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, faults, track, speed, latency, viewer)" >&2; exit 2 ;; esac
+  case "$s" in heading|demo|faults|refusals|track|speed|latency|viewer) ;; *) echo "figures.sh: unknown section '$s' (heading, demo, faults, refusals, track, speed, latency, viewer)" >&2; exit 2 ;; esac
 done
 want() { local s; for s in "${sections[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
 
@@ -230,6 +230,47 @@ PY
     echo "| run | correct half % | median position error m | survey chunks | every survey complete | maps agree | survey messages | restart |"
     echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
     cat "$work/fault_rows"
+  } >>"$body"
+  commands_block
+fi
+
+# ---------------------------------------------------------------------------------------------------
+# (b3) Bad inputs: every refusal the suite's tests check, with natlm's message for it
+# (tests/support/refusals.hpp: each test that catches an error notes it; the CLI test its refusals).
+if want refusals; then
+  say "section refusals"
+  rf=$work/refusals.txt
+  : >"$rf"
+  if run 1800 env NATLM_REFUSALS="$rf" ctest --test-dir "$build" -j2 -LE docs; then
+    ok=passed
+  else
+    ok="failed: $(grep -c 'Failed' "$work/last.log") test(s)"
+  fi
+  {
+    echo "## Bad inputs"
+    echo
+    echo "The suite's tests (all but the docs label; $ok) feed natlm bad input and check its"
+    echo "error: every such refusal is noted with the message (tests/support/refusals.hpp, NATLM_REFUSALS)."
+    echo "Per test suite: refusals noted, distinct messages, and one of them."
+    echo
+    python3 - "$rf" <<'PY'
+import collections, sys
+notes = [l.rstrip("\n").split("\t", 1) for l in open(sys.argv[1]) if "\t" in l]
+by = collections.defaultdict(list)
+for test, msg in notes:
+    by[test.split(".")[0]].append(msg)
+tests = {t for t, _ in notes}
+print(f"{len(notes)} refusals noted by {len(tests)} tests in {len(by)} suites, "
+      f"{len({m for _, m in notes})} distinct messages.")
+print()
+print("| suite | refusals | distinct messages | e.g. |")
+print("| --- | --- | --- | --- |")
+for suite in sorted(by, key=lambda s: -len(by[s])):
+    msgs = by[suite]
+    eg = min(set(msgs), key=len).replace("|", "/")
+    eg = eg if len(eg) <= 110 else eg[:107] + "..."
+    print(f"| {suite} | {len(msgs)} | {len(set(msgs))} | {eg} |")
+PY
   } >>"$body"
   commands_block
 fi

@@ -18,6 +18,10 @@ expect() {
   if [ -n "$not" ] && grep -qF -- "$not" "$tmp/out"; then
     echo "FAIL: natlm $*: '$not' should not be in:"; cat "$tmp/out"; fails=$((fails + 1)); return; fi
   echo "ok: natlm $* -> $rc"
+  # a refusal, noted with its message for the suite's tally (tests/support/refusals.hpp)
+  if [ "$rc" != 0 ] && [ -n "${NATLM_REFUSALS:-}" ]; then
+    printf 'CliConventions.%s\t%s\n' "${1:-none}" "$(grep -m1 -F -- "$want" "$tmp/out")" >>"$NATLM_REFUSALS"
+  fi
 }
 expect 0 "natlm $version" "" -- --version
 expect 2 "unexpected argument" "" -- --version extra

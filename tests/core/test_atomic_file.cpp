@@ -17,6 +17,7 @@
 
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 namespace fs = std::filesystem;
@@ -103,6 +104,7 @@ TEST(AtomicFile, AMissingFolderOrAFolderAsTargetIsNamed) {
       natlm::writeFileAtomic(bad, std::string("x"));
       ADD_FAILURE() << "wrote " << bad;
     } catch (const WriteError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       EXPECT_EQ(e.path(), bad);
       EXPECT_EQ(std::string(e.what()).rfind(bad + ": ", 0), 0u) << e.what();
     }
@@ -115,6 +117,7 @@ TEST(AtomicFile, DevFullFailsNamingItAndDevNullWorks) {
     natlm::writeFileAtomic("/dev/full", std::string(100, 'x'));
     ADD_FAILURE() << "a write to /dev/full passed";
   } catch (const WriteError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("No space left"), std::string::npos) << e.what();
   }
@@ -155,6 +158,7 @@ TEST(AtomicFile, AnOutputThatIsAnInputIsRefused) {
       natlm::refuseOutputOverInput(out, {"other.yml", in}, "--out");
       ADD_FAILURE() << out << " was not refused";
     } catch (const natlm::InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(out), std::string::npos) << e.what();
     }
@@ -208,6 +212,7 @@ int fillAndWrite(const fs::path& dir) {
     natlm::writeFileAtomic(target.string(), std::string(64 * 1024, 'n'));
     return 10;  // a write larger than the space left passed
   } catch (const WriteError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     if (std::string(e.what()).find(target.string()) == std::string::npos) return 11;
   }
   if (readAll(target) != "old ring\n") return 12;

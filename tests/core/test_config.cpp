@@ -13,6 +13,7 @@
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/core/nearest.hpp"
+#include "refusals.hpp"
 
 using natlm::Config;
 using natlm::ConfigError;
@@ -28,12 +29,14 @@ TEST(Config, MissingAndOutOfRangeKeysAreNamed) {
     (void)c.number("missing", 0.0, 1.0);
     FAIL();
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("test.yml: key 'missing'"), std::string::npos) << e.what();
   }
   try {
     (void)c.section("sec").number("x", 0.0, 0.1);
     FAIL();
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("test.yml:6: key 'sec.x' = 0.5 is outside"), std::string::npos)
         << e.what();
   }
@@ -47,6 +50,7 @@ std::string errorOf(const std::function<void()>& f) {
   try {
     f();
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     return e.what();
   }
   return "<no error>";
@@ -175,6 +179,7 @@ TEST(Config, MutatedShippedConfigsLoadOrNameTheirOrigin) {
         const Config c = Config::fromString(s, "mutated.yml");
         (void)c.has("bins");
       } catch (const ConfigError& e) {
+        natlm::testsupport::noteRefusal(e.what());
         ASSERT_NE(std::string(e.what()).find("mutated.yml"), std::string::npos) << e.what();
       }
     }

@@ -6,6 +6,7 @@
 
 #include "natlm/core/error.hpp"
 #include "natlm/core/yaml_tree.hpp"
+#include "refusals.hpp"
 
 using natlm::InputError;
 using natlm::parseYamlTree;
@@ -16,6 +17,7 @@ std::string failure(const std::string& text) {
   try {
     (void)parseYamlTree(text, "f.yml");
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     return e.what();
   }
   return "parsed";

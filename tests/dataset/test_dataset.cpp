@@ -5,6 +5,7 @@
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/dataset.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 
@@ -15,6 +16,7 @@ TEST(Csv, NamesFileLineAndColumnOfABadValue) {
     (void)t.number(1, "b");
     FAIL();
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_EQ(std::string(e.what()), "t.csv:3: field 'b': 'nan' is not a finite number");
   }
   EXPECT_THROW((void)t.number(2, "b"), InputError);
@@ -66,6 +68,7 @@ TEST(Dataset, ImageErrorsNameTheImage) {
     try {
       (void)dataset::loadImage(ds, img, 7, "frames.csv");
     } catch (const InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       return std::string(e.what());
     }
     return std::string("no error");
@@ -90,6 +93,7 @@ TEST(Dataset, WritePngWritesWhatReadsBackAndNamesAPathItCannotWrite) {
     dataset::writePng(bad, img);
     ADD_FAILURE() << "wrote into a folder that does not exist";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
   }
 }

@@ -12,6 +12,7 @@
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/csv.hpp"
 #include "natlm/dataset/dataset.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 
@@ -41,10 +42,12 @@ TEST(DatasetFuzz, MutatedCsvTextParsesOrNamesItsOrigin) {
         try {
           (void)t.optionalNumber(r, "x");  // a number, empty, or InputError: never garbage
         } catch (const InputError& e) {
+          natlm::testsupport::noteRefusal(e.what());
           ASSERT_NE(std::string(e.what()).find("fuzz.csv"), std::string::npos) << e.what();
         }
       }
     } catch (const InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       ++rejected;
       ASSERT_NE(std::string(e.what()).find("fuzz.csv"), std::string::npos) << e.what();
     }
@@ -75,9 +78,11 @@ TEST(DatasetFuzz, MutatedDatasetFolderLoadsOrNamesTheFile) {
       const auto ds = dataset::loadDataset(d.string());
       for (const auto& f : ds.frames) ASSERT_FALSE(f.image.empty());
     } catch (const InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       const std::string what = e.what();
       ASSERT_NE(what.find(d.string()), std::string::npos) << what;  // names a file of the dataset
     } catch (const std::exception& e) {
+      natlm::testsupport::noteRefusal(e.what());
       std::ifstream in(d / (which == 0 ? "dataset.yml" : which == 1 ? "frames.csv" : "ring_frames.csv"));
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       FAIL() << "iteration " << i << ": " << e.what() << " for:\n" << text;

@@ -13,6 +13,7 @@
 #include "fixture.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/dataset/dataset.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 namespace fs = std::filesystem;
@@ -34,6 +35,7 @@ std::string ymlMessage(const fs::path& d, const std::string& from, const std::st
   try {
     (void)dataset::loadDataset(d.string());
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     return e.what();
   }
   return "loaded";
@@ -109,6 +111,7 @@ TEST(ParsersRefuse, AFifoWhereAFileBelongsIsRefusedNotWaitedFor) {
     (void)dataset::loadDataset(d.string());
     FAIL() << "a FIFO as frames.csv loaded";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("frames.csv: CSV file is not a regular file"), std::string::npos)
         << e.what();
   }
@@ -120,6 +123,7 @@ TEST(ParsersRefuse, AFifoWhereAFileBelongsIsRefusedNotWaitedFor) {
     (void)dataset::loadImage(ds, "images/pipe.png", 2, "frames.csv");
     FAIL() << "a FIFO as an image loaded";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("frames.csv:2"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("image is not a regular file"), std::string::npos) << e.what();
   }
@@ -152,6 +156,7 @@ TEST(ParsersRefuse, AnImageWhoseHeaderClaimsAnotherSizeIsRefusedBeforeDecoding) 
     (void)dataset::loadImage(ds, "images/big.png", 3, "frames.csv");
     FAIL() << "a 60000x60000 header was decoded";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("frames.csv:3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("is 60000x60000, camera is 320x240 (from the file's header"),
               std::string::npos)
@@ -186,6 +191,7 @@ TEST(ParsersRefuse, MalformedYamlEndsWithTheFileAndLine) {
       (void)dataset::loadDataset(d.string());
       ADD_FAILURE() << "loaded " << text;
     } catch (const InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
     }
   }

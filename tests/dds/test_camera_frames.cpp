@@ -9,6 +9,7 @@
 
 #include "dds_test_support.hpp"
 #include "natlm/dds/convert.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 using namespace natlm::dds;
@@ -73,6 +74,13 @@ void expectSameFrame(const CameraFrame& a, const CameraFrame& b) {
   }
 }
 
+/// fromIdl's reason, noted as a refusal (refusals.hpp).
+const char* refusal(const idl::CameraFrame& in, CameraFrame& out) {
+  const char* why = fromIdl(in, out);
+  if (why != nullptr) natlm::testsupport::noteRefusal(why);
+  return why;
+}
+
 }  // namespace
 
 TEST(CameraFrameIdl, RoundTripKeepsEveryValueAndPixelWithoutTheStride) {
@@ -109,16 +117,16 @@ TEST(CameraFrameIdl, RefusesWhatDoesNotFitAndSaysWhatIsMalformed) {
   CameraFrame out;
   idl::CameraFrame bad = wire;
   bad.pixels().pop_back();
-  EXPECT_STREQ(fromIdl(bad, out), "pixel bytes do not match the image size");
+  EXPECT_STREQ(refusal(bad, out), "pixel bytes do not match the image size");
   bad = wire;
   bad.format(2);
-  EXPECT_STREQ(fromIdl(bad, out), "unknown pixel format");
+  EXPECT_STREQ(refusal(bad, out), "unknown pixel format");
   bad = wire;
   bad.width(0);
-  EXPECT_STREQ(fromIdl(bad, out), "image size out of range");
+  EXPECT_STREQ(refusal(bad, out), "image size out of range");
   bad = wire;
   bad.n_occluders(17);
-  EXPECT_STREQ(fromIdl(bad, out), "occluder count out of range");
+  EXPECT_STREQ(refusal(bad, out), "occluder count out of range");
 }
 
 TEST(CameraFrameDds, CrossesOnAListedTopicOnly) {

@@ -16,6 +16,7 @@
 #include "natlm/dds/convert.hpp"
 #include "natlm/dds/drop_bus.hpp"
 #include "natlm/dds/team_payload_link.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 using namespace natlm;
@@ -46,6 +47,7 @@ TEST(DdsBus, MissingProfileFileFailsNamingIt) {
     DdsBus bus(o);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("/nonexistent/natlm_profiles.xml"), std::string::npos) << e.what();
   }
 }
@@ -56,6 +58,7 @@ TEST(DdsBus, UnknownParticipantProfileFailsNamingIt) {
     DdsBus bus(o);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("natlm_no_such_profile"), std::string::npos) << e.what();
   }
 }
@@ -75,6 +78,7 @@ TEST(DdsBus, RefusesAProfileThatUsesTheBuiltinTransports) {
     DdsBus bus(o);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("builtin transports"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
@@ -102,6 +106,7 @@ std::string errorOf(const DdsBusOptions& o) {
   try {
     DdsBus bus(o);
   } catch (const std::runtime_error& e) {
+    natlm::testsupport::noteRefusal(e.what());
     return e.what();
   }
   return "<no error>";
@@ -268,6 +273,7 @@ TEST(DdsBus, MissingWriterProfileFailsNamingTopicAndProfile) {
     bus.publish("t/x", test::makeSample(0));
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("natlm_no_writer"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("t/x"), std::string::npos) << e.what();
   }
@@ -414,6 +420,7 @@ TEST(DdsBus, DropRateDropsThePredictedSamplesAndCountsThem) {
     (void)DdsBusOptions::fromConfig(Config::fromString(yaml + "drop_rate: 1.5\n", "bus.yml"), ".");
     ADD_FAILURE() << "drop_rate 1.5 accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("drop_rate"), std::string::npos) << e.what();
   }
 }

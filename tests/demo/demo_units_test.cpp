@@ -24,6 +24,7 @@
 #include "natlm/demo/robot_process.hpp"
 #include "natlm/demo/survey.hpp"
 #include "natlm/landmarks/landmark_map_io.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 using namespace natlm;
@@ -84,6 +85,7 @@ TEST(DemoParams, MissingKeyIsNamed) {
     DemoParams::load((dir / "demo.yml").string());
     ADD_FAILURE() << "no error for a missing key";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("linger_s"), std::string::npos) << e.what();
   }
   const DemoParams p = DemoParams::load(src.string());  // the shipped file is complete
@@ -119,12 +121,14 @@ TEST(DemoParams, RingDistancesSwitchIsReadAndRequired) {
     DemoParams::load(variant("\"survey\""));
     ADD_FAILURE() << "no error for an unknown ring.distances";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("none, truth, map or floor"), std::string::npos) << e.what();
   }
   try {
     DemoParams::load(variant(""));
     ADD_FAILURE() << "no error for a missing ring.distances";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("distances"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
@@ -166,6 +170,7 @@ TEST(RobotFirmware, TheRobotConfigGetsTheRunsValues) {
     (void)runtime::applyOverrides("a: 1\nb:\n  c: 2\n", {{"b.d", "3"}}, "x.yml");
     ADD_FAILURE() << "an override of a key that is not written was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("'b.d'"), std::string::npos) << e.what();
   }
 }
@@ -227,6 +232,7 @@ void expectWriteErrorNaming(const std::string& path, Write write) {
     write(path);
     ADD_FAILURE() << "writing " << path << " reported success";
   } catch (const WriteError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
 }

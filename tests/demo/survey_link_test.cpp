@@ -10,6 +10,7 @@
 
 #include "natlm/dds/team_payload_link.hpp"
 #include "natlm/demo/robot_process.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 
@@ -70,6 +71,7 @@ TEST(TeamPayloadLink, AMissingProfileFileFailsAtConstruction) {
     dds::TeamPayloadLink link(o);
     ADD_FAILURE() << "no error for a missing profile file";
   } catch (const std::runtime_error& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("/nonexistent/survey.xml"), std::string::npos) << e.what();
   }
 }

@@ -14,6 +14,7 @@
 #include "natlm/core/error.hpp"
 #include "natlm/eval/json.hpp"
 #include "natlm/ring/ring.hpp"
+#include "refusals.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -156,6 +157,7 @@ TEST(EvaluateCli, PlotMissesWithTheRing) {
                  f.d.file("none.yml")});
     ADD_FAILURE() << "accepted a missing ring";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("none.yml"), std::string::npos) << e.what();
   }
 }

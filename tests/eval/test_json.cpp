@@ -4,12 +4,14 @@
 #include <string>
 
 #include "natlm/eval/json.hpp"
+#include "refusals.hpp"
 
 namespace natlm::eval {
 namespace {
 
 TEST(Json, ParsesScalarsArraysObjects) {
-  const JsonValue v = parseJson(R"( {"a": [1, -2.5e2, 0.125, true, false, null], "b": {"c": "x"}, "d": []} )");
+  const JsonValue v =
+      parseJson(R"( {"a": [1, -2.5e2, 0.125, true, false, null], "b": {"c": "x"}, "d": []} )");
   ASSERT_TRUE(v.isObject());
   ASSERT_EQ(v.keys().size(), 3u);
   const auto& a = v.find("a")->array();
@@ -34,22 +36,22 @@ TEST(Json, DecodesEscapesAndUtf8) {
 TEST(Json, RejectsBadEscapesAndStrings) {
   EXPECT_THROW(parseJson(R"("\x")"), JsonError);
   EXPECT_THROW(parseJson(R"("\u12")"), JsonError);
-  EXPECT_THROW(parseJson(R"("\ud83d")"), JsonError);        // lone high surrogate
-  EXPECT_THROW(parseJson(R"("\ude00")"), JsonError);        // lone low surrogate
-  EXPECT_THROW(parseJson("\"tab\there\""), JsonError);      // raw control character
-  EXPECT_THROW(parseJson("\"\xC0\xAF\""), JsonError);       // overlong UTF-8
-  EXPECT_THROW(parseJson("\"\xED\xA0\x80\""), JsonError);   // UTF-8 surrogate
-  EXPECT_THROW(parseJson("\"\xFF\xFE\""), JsonError);       // garbage bytes
-  EXPECT_THROW(parseJson("\"abc"), JsonError);              // unterminated
+  EXPECT_THROW(parseJson(R"("\ud83d")"), JsonError);       // lone high surrogate
+  EXPECT_THROW(parseJson(R"("\ude00")"), JsonError);       // lone low surrogate
+  EXPECT_THROW(parseJson("\"tab\there\""), JsonError);     // raw control character
+  EXPECT_THROW(parseJson("\"\xC0\xAF\""), JsonError);      // overlong UTF-8
+  EXPECT_THROW(parseJson("\"\xED\xA0\x80\""), JsonError);  // UTF-8 surrogate
+  EXPECT_THROW(parseJson("\"\xFF\xFE\""), JsonError);      // garbage bytes
+  EXPECT_THROW(parseJson("\"abc"), JsonError);             // unterminated
 }
 
 TEST(Json, RejectsNonJsonNumbers) {
-  for (const char* bad : {"NaN", "nan", "Infinity", "-Infinity", "+1", "01", "1.", ".5", "1e", "1e+", "-", "0x10",
-                          "1.5.2", "--1"})
+  for (const char* bad : {"NaN", "nan", "Infinity", "-Infinity", "+1", "01", "1.", ".5", "1e", "1e+", "-",
+                          "0x10", "1.5.2", "--1"})
     EXPECT_THROW(parseJson(bad), JsonError) << bad;
-  EXPECT_THROW(parseJson("1e400"), JsonError);    // overflows a double
+  EXPECT_THROW(parseJson("1e400"), JsonError);  // overflows a double
   EXPECT_THROW(parseJson("-1e309"), JsonError);
-  EXPECT_EQ(parseJson("1e-400").number(), 0.0);   // underflow is just 0
+  EXPECT_EQ(parseJson("1e-400").number(), 0.0);  // underflow is just 0
   EXPECT_EQ(parseJson("-0").number(), 0.0);
   EXPECT_EQ(parseJson("123e-400").number(), 0.0);
   EXPECT_EQ(parseJson("0." + std::string(400, '0') + "1").number(), 0.0);
@@ -93,6 +95,7 @@ TEST(Json, DepthLimitStopsDeepNesting) {
     parseJson(deep);
     FAIL() << "deep nesting accepted";
   } catch (const JsonError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_EQ(e.offset(), 64u);  // the 65th '[' is the first one too deep
   }
 }
@@ -112,6 +115,7 @@ TEST(Json, ErrorNamesTheOffset) {
     parseJson("[1, 2, x]");
     FAIL();
   } catch (const JsonError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_EQ(e.offset(), 7u);
     EXPECT_NE(std::string(e.what()).find("byte 7"), std::string::npos);
   }

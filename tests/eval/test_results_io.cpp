@@ -8,6 +8,7 @@
 #include "fixture.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/eval/results_io.hpp"
+#include "refusals.hpp"
 
 namespace natlm::eval {
 namespace {
@@ -57,25 +58,25 @@ TEST(ResultsIo, RenormalisesWithAWarning) {
 
 TEST(ResultsIo, BadLinesAreReportedAndSkipped) {
   std::string text;
-  text += line("ok1", "m", "[0.25, 0.25, 0.25, 0.25]");           // 1
-  text += "{\"image\": \"x\", \"method\": \"m\"\n";                 // 2 truncated
-  text += line("neg", "m", "[0.5, 0.5, -0.25, 0.25]");            // 3 negative
-  text += line("empty", "m", "[]");                               // 4 empty
-  text += line("zero", "m", "[0, 0, 0, 0]");                      // 5 sums to 0
-  text += line("nbins", "m", "[0.2, 0.2, 0.2, 0.2, 0.2]");        // 6 other N in the same method
-  text += line("ok1", "m", "[0.25, 0.25, 0.25, 0.25]");           // 7 duplicate
+  text += line("ok1", "m", "[0.25, 0.25, 0.25, 0.25]");     // 1
+  text += "{\"image\": \"x\", \"method\": \"m\"\n";         // 2 truncated
+  text += line("neg", "m", "[0.5, 0.5, -0.25, 0.25]");      // 3 negative
+  text += line("empty", "m", "[]");                         // 4 empty
+  text += line("zero", "m", "[0, 0, 0, 0]");                // 5 sums to 0
+  text += line("nbins", "m", "[0.2, 0.2, 0.2, 0.2, 0.2]");  // 6 other N in the same method
+  text += line("ok1", "m", "[0.25, 0.25, 0.25, 0.25]");     // 7 duplicate
   text += "{\"method\": \"m\", \"likelihood\": [1,0,0,0], \"elapsed_us\": 1}\n";  // 8 no image
-  text += line("str", "m", "[0.25, \"0.25\", 0.25, 0.25]");       // 9 string in array
-  text += line("nan", "m", "[NaN, 0.25, 0.25, 0.25]");            // 10 NaN literal
-  text += "\x01\xff garbage\n";                                   // 11
-  text += line("ok2", "other", "[0.2, 0.2, 0.2, 0.2, 0.2]");      // 12 another method may use another N
+  text += line("str", "m", "[0.25, \"0.25\", 0.25, 0.25]");                       // 9 string in array
+  text += line("nan", "m", "[NaN, 0.25, 0.25, 0.25]");                            // 10 NaN literal
+  text += "\x01\xff garbage\n";                                                   // 11
+  text += line("ok2", "other", "[0.2, 0.2, 0.2, 0.2, 0.2]");  // 12 another method may use another N
   const ResultsFile f = parseResults(text, "r.jsonl");
   ASSERT_EQ(f.records.size(), 2u);
   EXPECT_EQ(f.records[0].image, "ok1");
   EXPECT_EQ(f.records[1].image, "ok2");
   ASSERT_EQ(f.errors.size(), 10u);
-  const char* expected[] = {"r.jsonl:2",  "r.jsonl:3",  "r.jsonl:4", "r.jsonl:5", "r.jsonl:6",
-                            "r.jsonl:7",  "r.jsonl:8",  "r.jsonl:9", "r.jsonl:10", "r.jsonl:11"};
+  const char* expected[] = {"r.jsonl:2", "r.jsonl:3", "r.jsonl:4", "r.jsonl:5",  "r.jsonl:6",
+                            "r.jsonl:7", "r.jsonl:8", "r.jsonl:9", "r.jsonl:10", "r.jsonl:11"};
   for (std::size_t i = 0; i < f.errors.size(); ++i)
     EXPECT_NE(f.errors[i].find(expected[i]), std::string::npos) << f.errors[i];
   EXPECT_NE(f.errors[1].find("likelihood[2]"), std::string::npos) << f.errors[1];
@@ -87,14 +88,15 @@ TEST(ResultsIo, MissingFileThrowsNamingIt) {
     readResults("/nonexistent/r.jsonl");
     FAIL();
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("/nonexistent/r.jsonl"), std::string::npos);
   }
 }
 
 TEST(ResultsIo, ReadsFromDiskWithCrLf) {
   test::TempDir d;
-  d.write("r.jsonl", "{\"image\": \"a\", \"method\": \"m\", \"likelihood\": " + likelihoodJson(360, 1.0 / 360) +
-                         ", \"elapsed_us\": 3}\r\n");
+  d.write("r.jsonl", "{\"image\": \"a\", \"method\": \"m\", \"likelihood\": " +
+                         likelihoodJson(360, 1.0 / 360) + ", \"elapsed_us\": 3}\r\n");
   const ResultsFile f = readResults(d.file("r.jsonl"));
   ASSERT_EQ(f.records.size(), 1u);
   EXPECT_EQ(f.records[0].likelihood.size(), 360u);
@@ -132,9 +134,14 @@ TEST(ResultsIo, FuzzEntryPointSurvivesRandomBytesAndMutations) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = rng() % (s.size() + 1);
       switch (rng() % 3) {
-        case 0: s.insert(s.begin() + static_cast<long>(at), static_cast<char>(rng() & 0xFF)); break;
-        case 1: if (at < s.size()) s.erase(at, 1); break;
-        default: if (at < s.size()) s[at] = static_cast<char>(rng() & 0xFF);
+        case 0:
+          s.insert(s.begin() + static_cast<long>(at), static_cast<char>(rng() & 0xFF));
+          break;
+        case 1:
+          if (at < s.size()) s.erase(at, 1);
+          break;
+        default:
+          if (at < s.size()) s[at] = static_cast<char>(rng() & 0xFF);
       }
     }
     EXPECT_EQ(natlmFuzzResultsLine(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()), 0);

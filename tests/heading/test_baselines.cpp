@@ -9,6 +9,7 @@
 
 #include "natlm/heading/baselines.hpp"
 #include "natlm/heading/estimator.hpp"
+#include "refusals.hpp"
 #include "synthetic.hpp"
 
 using namespace natlm;
@@ -111,6 +112,7 @@ TEST(EveryMethod, RefusesAnUnusableRingAndNamesTheField) {
         est->prepare(bad);
         ADD_FAILURE() << name << " accepted a bad " << c.field;
       } catch (const std::invalid_argument& e) {
+        natlm::testsupport::noteRefusal(e.what());
         const std::string what = e.what();
         EXPECT_NE(what.find(std::string("the ring's ") + c.field), std::string::npos) << what;
         EXPECT_NE(what.find(name), std::string::npos) << what;
@@ -154,6 +156,7 @@ TEST(EveryMethod, AScanWithoutSamplesIsFlatAndAMalformedOneIsRefused) {
         est->estimate(bad, h);
         ADD_FAILURE() << name << " estimated from a scan with a bad " << f;
       } catch (const std::invalid_argument& e) {
+        natlm::testsupport::noteRefusal(e.what());
         EXPECT_NE(std::string(e.what()).find(std::string("the scan's ") + f), std::string::npos) << e.what();
       }
     }

@@ -18,6 +18,7 @@
 #include "natlm/heading/correlation_kernel.hpp"
 #include "natlm/heading/fast_math.hpp"
 #include "natlm/heading/horizon_matcher.hpp"
+#include "refusals.hpp"
 #include "synthetic.hpp"
 
 using namespace natlm;
@@ -351,6 +352,7 @@ TEST(CorrelationKernel, EveryKernelChoiceGivesTheSameDistribution) {
     (void)heading::makeEstimator("default", &edited);
     ADD_FAILURE() << "an unknown kernel_isa was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("default.kernel_isa"), std::string::npos) << e.what();
   }
 }

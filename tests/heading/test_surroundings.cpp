@@ -8,6 +8,7 @@
 
 #include "mutate.hpp"
 #include "natlm/core/error.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 #include "surroundings.hpp"
 
@@ -37,6 +38,7 @@ TEST(Surroundings, BadRowsNameFileAndLine) {
     natlm::heading::cli::loadSurroundings(neg, 360, 1.0);
     FAIL() << "a negative distance was accepted";
   } catch (const natlm::InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find(":3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("distance_m"), std::string::npos) << e.what();
   }
@@ -65,6 +67,7 @@ TEST(Surroundings, MutatedFilesLoadOrNameTheFile) {
       ASSERT_EQ(d.size(), 1440u);
       for (float x : d) ASSERT_TRUE(std::isfinite(x) && x >= 0.0f) << s;
     } catch (const natlm::InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       ASSERT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
   }

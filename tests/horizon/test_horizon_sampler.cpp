@@ -12,6 +12,7 @@
 #include "natlm/horizon/frame_from_mat.hpp"
 #include "natlm/horizon/horizon_sampler.hpp"
 #include "natlm/horizon/yuv.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 
@@ -143,6 +144,7 @@ TEST(HorizonSampler, TrySampleNamesTheProblemWithoutThrowing) {
     s.sample(boxed, scan);
     ADD_FAILURE() << "no exception for a bad box";
   } catch (const std::invalid_argument& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("occluder box 0"), std::string::npos) << e.what();
   }
 }
@@ -295,6 +297,7 @@ TEST(HorizonSampler, OccluderBoxesRemoveTheSamplesInsideThemOnly) {
     s.sample(f, boxed);
     ADD_FAILURE() << "a box with u1 < u0 was accepted";
   } catch (const std::invalid_argument& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("occluder box 1"), std::string::npos) << e.what();
   }
   f.occluders[1] = {NAN, 0.0f, 5.0f, 10.0f};

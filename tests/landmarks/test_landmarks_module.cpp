@@ -13,6 +13,7 @@
 #include "natlm/core/error.hpp"
 #include "natlm/landmarks/landmark_map_io.hpp"
 #include "natlm/runtime/plugin_library.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 namespace natlm {
@@ -121,6 +122,7 @@ TEST(LandmarksModule, AMapRoundTripsAndABadOneIsNamedWithItsLine) {
     (void)landmarks::loadLandmarkMap((d / "bad.csv").string());
     FAIL() << "an unknown kind was accepted";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_EQ(e.line(), 3);
     EXPECT_NE(std::string(e.what()).find("blob"), std::string::npos) << e.what();
   }

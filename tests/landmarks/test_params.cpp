@@ -7,6 +7,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/landmarks/params.hpp"
+#include "refusals.hpp"
 
 namespace natlm::landmarks {
 namespace {
@@ -34,6 +35,7 @@ TEST(Params, MissingKeyNamesIt) {
     (void)loadParams(Config::fromString(y, "landmarks.yml"));
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("edges.min_band_px"), std::string::npos) << e.what();
   }
 }
@@ -47,6 +49,7 @@ TEST(Params, OutOfRangeNamesTheKey) {
     (void)loadParams(Config::fromString(y, "landmarks.yml"));
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("relocalisation.cluster_radius_m"), std::string::npos) << e.what();
   }
 }

@@ -11,6 +11,7 @@
 #include "natlm/dataset/csv.hpp"
 #include "natlm/landmarks/ring_distance.hpp"
 #include "natlm/landmarks/ring_distance_io.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 namespace natlm::landmarks {
@@ -65,6 +66,7 @@ TEST(RingDistanceIo, UnwritablePathNamesTheFile) {
     writeRingDistances("/nonexistent-dir/x.csv", {1.0f}, 1.0);
     FAIL() << "no error";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.csv"), std::string::npos);
   }
 }

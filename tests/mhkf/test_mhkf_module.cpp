@@ -8,6 +8,7 @@
 #include "natlm/core/config.hpp"
 #include "natlm/mhkf/mhkf.hpp"
 #include "natlm/runtime/plugin_library.hpp"
+#include "refusals.hpp"
 
 namespace natlm {
 namespace {
@@ -140,6 +141,7 @@ TEST(MhkfModule, AMissingConfigKeyIsNamed) {
                                 Config::fromString("%YAML:1.0\n---\nring: \"\"\n", "mhkf_bad.yml"), {0, 3});
     FAIL() << "a config without filter_config was accepted";
   } catch (const std::exception& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("filter_config"), std::string::npos) << e.what();
   }
 }

@@ -8,6 +8,7 @@
 #include "natlm/core/config.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/mhkf/params.hpp"
+#include "refusals.hpp"
 
 namespace natlm::mhkf {
 namespace {
@@ -44,6 +45,7 @@ TEST(Config, AMissingKeyFailsNamingIt) {
     (void)loadParams(Config::fromString(text, "mhkf.yml"));
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("gate_chi2"), std::string::npos) << e.what();
   }
 }
@@ -58,6 +60,7 @@ TEST(Config, AnUnknownKeyFailsNamingIt) {
     (void)loadParams(Config::fromString(text, "mhkf.yml"));
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("reseed.max_gap_s"), std::string::npos) << e.what();
   }
 }

@@ -10,6 +10,7 @@
 #include "natlm/record/mcap_reader.hpp"
 #include "natlm/record/replay_plan.hpp"
 #include "record_test_support.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 using namespace natlm;
@@ -188,6 +189,7 @@ TEST(ReplayPlan, RoutesChannelsByTheirDomainInLogTimeOrder) {
     record::planReplay(log, o);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("channel 3 ('natlm/other'): no 'domain'"), std::string::npos)
         << e.what();
   }

@@ -9,6 +9,7 @@
 #include "mutate.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 #include "synthetic.hpp"
 
@@ -70,6 +71,7 @@ TEST(RingFile, RoundTripsAndRejectsCorruptFiles) {
     ring::loadRing(cut);
     FAIL() << "a truncated ring loaded";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("cut.yml"), std::string::npos) << e.what();
   }
   const std::string other = (dir / "other.yml").string();
@@ -104,6 +106,7 @@ TEST(RingFile, SavingAnInconsistentRingNamesTheArrayAndWritesNothing) {
       ring::saveRing(bad, path);
       ADD_FAILURE() << "saved a ring with a bad " << f;
     } catch (const InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       EXPECT_EQ(e.field(), f) << e.what();
     }
     EXPECT_FALSE(std::filesystem::exists(path)) << f;
@@ -133,6 +136,7 @@ TEST(RingFile, AFileWithANegativeWeightNamesTheFileAndTheField) {
     ring::loadRing(path);
     ADD_FAILURE() << "loaded a negative weight";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("neg.yml"), std::string::npos) << e.what();
     EXPECT_EQ(e.field(), "weight") << e.what();
   }
@@ -160,6 +164,7 @@ TEST(RingFile, MutatedFilesLoadOrNameTheFile) {
       ASSERT_EQ(r.weight.size(), static_cast<std::size_t>(r.bins));
       ASSERT_TRUE(r.distance_m.empty() || r.distance_m.size() == static_cast<std::size_t>(r.bins));
     } catch (const InputError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       ASSERT_NE(std::string(e.what()).find("bad.yml"), std::string::npos) << e.what();
     }
   }

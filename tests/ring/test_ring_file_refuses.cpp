@@ -12,6 +12,7 @@
 #include "natlm/core/atomic_file.hpp"
 #include "natlm/core/error.hpp"
 #include "natlm/ring/ring.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 #include "synthetic.hpp"
 #include "synthetic_ring.hpp"
@@ -32,6 +33,7 @@ std::string loadMessage(const natlm::testsupport::ScratchDir& dir, const std::st
   try {
     (void)ring::loadRing(p);
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     return e.what();
   }
   return "loaded";
@@ -86,6 +88,7 @@ TEST(RingFileRefuses, AFifoInsteadOfBlocking) {
     (void)ring::loadRing(fifo);
     FAIL() << "a FIFO loaded";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find(fifo + ": ring file is not a regular file"), std::string::npos)
         << e.what();
   }
@@ -113,6 +116,7 @@ TEST(RingFileRefuses, AGzipRingIsCheckedAsAPlainOne) {
     (void)ring::loadRing(bad);
     FAIL() << "accepted";
   } catch (const InputError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("bad.yml.gz"), std::string::npos) << e.what();
   }
   std::string bytes = slurp(gz);

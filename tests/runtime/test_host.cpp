@@ -20,6 +20,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/runtime/host.hpp"
+#include "refusals.hpp"
 #include "scratch.hpp"
 
 extern char** environ;
@@ -97,6 +98,7 @@ TEST_F(HostFixture, BadConfigFailsNamingTheKey) {
     (void)HostConfig::load(path);
     FAIL();
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("'bus'"), std::string::npos) << e.what();
   }
 }
@@ -113,6 +115,7 @@ TEST_F(HostFixture, RobotIdentityIsRequiredOnce) {
     (void)HostConfig::load(path);
     FAIL() << "a host config without robot: was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("'robot'"), std::string::npos) << e.what();
   }
 }
@@ -124,6 +127,7 @@ TEST_F(HostFixture, ARemapOfATopicTheModuleDoesNotDeclareIsRefused) {
     Host host(c);
     FAIL() << "a remap of an undeclared topic was accepted";
   } catch (const std::exception& e) {
+    natlm::testsupport::noteRefusal(e.what());
     const std::string what = e.what();
     EXPECT_NE(what.find("'from: inn'"), std::string::npos) << what;
     EXPECT_NE(what.find("nearest: 'in', all: in, out"), std::string::npos) << what;
@@ -201,6 +205,7 @@ TEST_F(HostFixture, BadBudgetIsNamed) {
     (void)HostConfig::load(path);
     FAIL() << "a negative budget was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("modules[0].budget_ms"), std::string::npos) << e.what();
   }
 }

@@ -5,6 +5,7 @@
 
 #include "natlm/core/config.hpp"
 #include "natlm/runtime/plugin_library.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 using namespace natlm::runtime;
@@ -15,6 +16,7 @@ std::string errorOf(const std::function<void()>& f) {
   try {
     f();
   } catch (const std::exception& e) {
+    natlm::testsupport::noteRefusal(e.what());
     return e.what();
   }
   return "";

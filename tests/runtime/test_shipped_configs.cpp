@@ -32,6 +32,7 @@
 #include "natlm/sim/world.hpp"
 #include "natlm/team/budget_limiter.hpp"
 #include "natlm/team/team_auth.hpp"
+#include "refusals.hpp"
 #include "synthetic_ring.hpp"
 
 using namespace natlm;
@@ -95,6 +96,7 @@ class ShippedConfigs : public ::testing::Test {
     try {
       return c.rejectUnknownKeys();
     } catch (const ConfigError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       throw ConfigError(file.string() + " (module " + plugin + "): " + e.what());
     }
   }
@@ -200,6 +202,7 @@ TEST_F(ShippedConfigs, AMisspelledKeyInAShippedFileIsRefused) {
     (void)heading::makeEstimator("default", &c);
     FAIL() << "a misspelled section was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("unknown key 'defualt' (nearest known key: 'default')"),
               std::string::npos)
         << e.what();
@@ -214,6 +217,7 @@ TEST_F(ShippedConfigs, AMisspelledKeyInAShippedFileIsRefused) {
     (void)heading::makeEstimator("binning", &c2);  // any method checks the whole file
     FAIL() << "a misspelled key was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("'default.kernel_iso' (nearest known key: 'default.kernel_isa')"),
               std::string::npos)
         << e.what();
@@ -232,6 +236,7 @@ TEST_F(ShippedConfigs, ARemapOfATopicTheModuleLacksIsRefused) {
     runtime::checkRemaps(spec, loaded.module->info(), "run.yml: modules[1]");
     FAIL() << "a remap of a topic the module does not have was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(
         std::string(e.what()).find("run.yml: modules[1].remap: 'from: inn' is not a topic of module 'echo'"),
         std::string::npos)
@@ -254,6 +259,7 @@ TEST_F(ShippedConfigs, AnUnknownKeyInARuntimeConfigIsRefused) {
     (void)runtime::HostConfig::load(path.string());
     FAIL() << "budget_msec was accepted";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find(
                   "unknown key 'modules[0].budget_msec' (nearest known key: 'modules[0].budget_ms')"),
               std::string::npos)

@@ -10,6 +10,7 @@
 #include "natlm/sim/dataset_writer.hpp"
 #include "natlm/sim/renderer.hpp"
 #include "natlm/sim/scene.hpp"
+#include "refusals.hpp"
 #include "sim_fixtures.hpp"
 
 namespace natlm::sim {
@@ -91,6 +92,7 @@ TEST(SimDeterminism, WorldFileErrorsNameTheKey) {
     (void)loadWorld(dir + "/bad.yml");
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("bad.yml"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("room.height_m"), std::string::npos) << e.what();
   }

@@ -9,6 +9,7 @@
 #include "natlm/sim/match.hpp"
 #include "natlm/sim/sim_config.hpp"
 #include "natlm/sim/world.hpp"
+#include "refusals.hpp"
 
 namespace natlm {
 namespace {
@@ -82,6 +83,7 @@ TEST(SimSource, APlayerOutsideTheMatchIsRefused) {
     (void)runtime::createModule("sim_source", {NATLM_PLUGIN_DIR}, sourceConfig(true, 4.0), {0, 5});
     FAIL() << "player 5 of a 3-robot match was accepted";
   } catch (const std::exception& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("player 5"), std::string::npos) << e.what();
   }
 }

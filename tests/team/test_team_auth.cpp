@@ -11,6 +11,7 @@
 #include "natlm/team/survey_codec.hpp"
 #include "natlm/team/team_auth.hpp"
 #include "natlm/team/team_summary_codec.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 using team::TeamAuthenticator;
@@ -131,6 +132,7 @@ TEST(TeamAuth, TheKeyComesFromConfigAndABadOneIsNamed) {
       (void)team::loadTeamKey(Config::fromString("%YAML:1.0\n---\nkey: \"" + bad + "\"\n", "team_auth.yml"));
       ADD_FAILURE() << bad << " was taken as a key";
     } catch (const ConfigError& e) {
+      natlm::testsupport::noteRefusal(e.what());
       EXPECT_NE(std::string(e.what()).find("team_auth.yml: key"), std::string::npos) << e.what();
     }
   }

@@ -9,6 +9,7 @@
 #include "natlm/team/budget_limiter.hpp"
 #include "natlm/team/team_summary_codec.hpp"
 #include "natlm/team/von_mises.hpp"
+#include "refusals.hpp"
 
 using namespace natlm;
 using namespace natlm::team;
@@ -53,7 +54,7 @@ TEST(TeamSummaryCodec, FitsTheLeagueLimitAndRoundTripsWithinQuantisation) {
   EXPECT_NEAR(d.x_m, -3.22f, 1e-4f);  // centimetres
   EXPECT_NEAR(d.y_m, 2.00f, 1e-4f);
   EXPECT_NEAR(d.theta_deg, 0.0f, 1e-4f);
-  EXPECT_NEAR(d.std_x_m, 0.123f, 1e-4f);  // millimetres
+  EXPECT_NEAR(d.std_x_m, 0.123f, 1e-4f);           // millimetres
   EXPECT_NEAR(d.corr_xy, -64.0f / 127.0f, 1e-5f);  // round(-63.5) = -64
   EXPECT_NEAR(d.std_theta_deg, 12.34f, 1e-3f);
   EXPECT_NEAR(d.heading_confidence, 153.0f / 255.0f, 1e-6f);
@@ -67,9 +68,9 @@ TEST(TeamSummaryCodec, FitsTheLeagueLimitAndRoundTripsWithinQuantisation) {
 
 TEST(TeamSummaryCodec, ClampsOutOfRangeValuesInsteadOfWrapping) {
   TeamSummary s = sampleSummary();
-  s.x_m = 1000.0f;           // beyond int16 centimetres
-  s.std_x_m = -1.0f;         // negative: clamps to 0
-  s.modes[0].kappa = 1e9f;   // beyond 6553.5
+  s.x_m = 1000.0f;            // beyond int16 centimetres
+  s.std_x_m = -1.0f;          // negative: clamps to 0
+  s.modes[0].kappa = 1e9f;    // beyond 6553.5
   s.camera_yaw_deg = 250.0f;  // beyond the head's reach: clamps to 180
   TeamSummary d;
   ASSERT_EQ(decodeTeamSummary(encodeTeamSummary(s), d), nullptr);
@@ -164,13 +165,15 @@ TEST(BudgetLimiter, MissingOrTooSmallLimitsFailNamingTheKey) {
     (void)BudgetParams::fromConfig(Config::fromString("%YAML:1.0\nteam_messages_per_game: 1200\n", "t.yaml"));
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
+    natlm::testsupport::noteRefusal(e.what());
     EXPECT_NE(std::string(e.what()).find("robots"), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)BudgetParams::fromConfig(Config::fromString(
-                   "%YAML:1.0\nteam_messages_per_game: 1200\nrobots: 5\ngame_s: 1200.0\nreserve_fraction: 0.1\n"
-                   "reserve_open_s: 60.0\nburst: 3\nmin_interval_s: 1.0\nheartbeat_s: 10.0\npose_change_m: 0.5\n"
-                   "theta_change_deg: 20.0\nmode_change_deg: 20.0\nconfidence_change: 0.25\nmax_payload_bytes: 40\n")),
-               ConfigError);
+  EXPECT_THROW(
+      (void)BudgetParams::fromConfig(Config::fromString(
+          "%YAML:1.0\nteam_messages_per_game: 1200\nrobots: 5\ngame_s: 1200.0\nreserve_fraction: 0.1\n"
+          "reserve_open_s: 60.0\nburst: 3\nmin_interval_s: 1.0\nheartbeat_s: 10.0\npose_change_m: 0.5\n"
+          "theta_change_deg: 20.0\nmode_change_deg: 20.0\nconfidence_change: 0.25\nmax_payload_bytes: 40\n")),
+      ConfigError);
 }
 
 TEST(BudgetLimiter, SimulatedGameOfAFastMovingTeamStaysUnderTheLeagueLimit) {
@@ -197,7 +200,7 @@ TEST(BudgetLimiter, SimulatedGameOfAFastMovingTeamStaysUnderTheLeagueLimit) {
       }
     }
     EXPECT_LE(lim.sent(), lim.budget());
-    EXPECT_GE(lim.sent(), lim.budget() - 2);                       // the budget gets used
+    EXPECT_GE(lim.sent(), lim.budget() - 2);                         // the budget gets used
     EXPECT_LE(before_reserve_window, lim.budget() - lim.reserve());  // the reserve was kept
     team_sent += lim.sent();
   }
@@ -211,7 +214,7 @@ TEST(BudgetLimiter, StandingStillSendsHeartbeatsOnlyAndUrgentNewsGoesOut) {
   s.stamp_us = 1;
   int sent = 0;
   for (int f = 0; f < 300 * 30; ++f) sent += lim.offer(s, f / 30.0) ? 1 : 0;  // 5 minutes, no change
-  EXPECT_EQ(sent, 30);  // t = 0, 10, ..., 290
+  EXPECT_EQ(sent, 30);                                                        // t = 0, 10, ..., 290
   // Falling is news: it goes out at the next allowed instant (min interval after the last send).
   s.flags = TeamSummary::kFallen;
   EXPECT_TRUE(lim.offer(s, 291.0));
