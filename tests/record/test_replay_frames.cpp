@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -119,7 +120,8 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
         << "{\"counts\":{\"natlm/camera 1\":" << a_frames.size()
         << ",\"natlm/heading 1\":" << a_heading.size()
         << "},\"messages\":[{\"topic\":\"natlm/camera\",\"player\":1,\"index\":0,\"fields\":{\"stamp_us\":"
-        << a_frames.begin()->first << ",\"width\":320,\"height\":240,\"head_yaw_deg\":" << yaw
+        << a_frames.begin()->first
+        << ",\"width\":320,\"height\":240,\"head_yaw_deg\":" << std::setprecision(9) << yaw
         << ",\"pixels\":[";
     for (std::size_t i = 376; i < first.size(); ++i)
       expected << (i > 376 ? "," : "") << static_cast<int>(static_cast<std::uint8_t>(first[i]));
