@@ -255,7 +255,7 @@ if want refusals; then
     echo
     python3 - "$rf" <<'PY'
 import collections, sys
-notes = [l.rstrip("\n").split("\t", 1) for l in open(sys.argv[1]) if "\t" in l]
+notes = [l.rstrip("\n").split("\t", 1) for l in open(sys.argv[1], errors="replace") if "\t" in l]
 by = collections.defaultdict(list)
 for test, msg in notes:
     by[test.split(".")[0]].append(msg)
