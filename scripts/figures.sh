@@ -253,8 +253,8 @@ if want refusals; then
     echo "error: every such refusal is noted with the message (tests/support/refusals.hpp, NATLM_REFUSALS)."
     echo "Per test suite: refusals noted, distinct messages, and one of them."
     echo
-    python3 - "$rf" <<'PY'
-import collections, sys
+    python3 - "$rf" "$root" <<'PY'
+import collections, re, sys
 notes = [l.rstrip("\n").split("\t", 1) for l in open(sys.argv[1], errors="replace") if "\t" in l]
 by = collections.defaultdict(list)
 for test, msg in notes:
@@ -267,7 +267,7 @@ print("| suite | refusals | distinct messages | e.g. |")
 print("| --- | --- | --- | --- |")
 for suite in sorted(by, key=lambda s: -len(by[s])):
     msgs = by[suite]
-    eg = min(set(msgs), key=len).replace("|", "/")
+    eg = re.sub(r"/tmp/natlm-test/[^/ ]+/", "", min(set(msgs), key=len)).replace(sys.argv[2] + "/", "").replace("|", "/")
     eg = eg if len(eg) <= 110 else eg[:107] + "..."
     print(f"| {suite} | {len(msgs)} | {len(set(msgs))} | {eg} |")
 PY

@@ -15,7 +15,8 @@ set(gen_srcs)
 set(gen_hdrs)
 # The representations' IDL (interfaces/idl) and this module's own byte carrier (idl/TeamPayload.idl).
 foreach(idl ${idl_dir}/HeadingLikelihood.idl ${idl_dir}/PoseHypotheses.idl ${idl_dir}/TeamSummary.idl
-            ${idl_dir}/ColourBands.idl ${idl_dir}/CameraFrame.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/TeamPayload.idl)
+            ${idl_dir}/ColourBands.idl ${idl_dir}/CameraFrame.idl ${idl_dir}/Odometry.idl
+            ${idl_dir}/FieldFeatures.idl ${idl_dir}/GameEvent.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/TeamPayload.idl)
   get_filename_component(n ${idl} NAME_WE)
   set(outs ${gen_dir}/${n}.cxx ${gen_dir}/${n}.h ${gen_dir}/${n}PubSubTypes.cxx ${gen_dir}/${n}PubSubTypes.h)
   add_custom_command(OUTPUT ${outs}

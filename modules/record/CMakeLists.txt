@@ -9,7 +9,8 @@ endif()
 set(NATLM_IDL_ENTRIES "")
 foreach(idl ${PROJECT_SOURCE_DIR}/interfaces/idl/HeadingLikelihood.idl ${PROJECT_SOURCE_DIR}/interfaces/idl/PoseHypotheses.idl
             ${PROJECT_SOURCE_DIR}/interfaces/idl/TeamSummary.idl ${PROJECT_SOURCE_DIR}/interfaces/idl/ColourBands.idl
-            ${PROJECT_SOURCE_DIR}/interfaces/idl/CameraFrame.idl
+            ${PROJECT_SOURCE_DIR}/interfaces/idl/CameraFrame.idl ${PROJECT_SOURCE_DIR}/interfaces/idl/Odometry.idl
+            ${PROJECT_SOURCE_DIR}/interfaces/idl/FieldFeatures.idl ${PROJECT_SOURCE_DIR}/interfaces/idl/GameEvent.idl
             ${PROJECT_SOURCE_DIR}/modules/dds/idl/TeamPayload.idl)
   get_filename_component(n ${idl} NAME_WE)
   file(READ ${idl} text)

@@ -5,7 +5,7 @@ if(TARGET natlm_dds)
   target_compile_definitions(natlm_dds_peer PRIVATE NATLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   natlm_target_settings(natlm_dds_peer)
 
-  natlm_add_test(NAME test_dds_bus SOURCES test_dds_bus.cpp test_team_channel_auth.cpp test_camera_frames.cpp DEPS natlm::dds LABELS dds)
+  natlm_add_test(NAME test_dds_bus SOURCES test_dds_bus.cpp test_team_channel_auth.cpp test_camera_frames.cpp test_firmware_inputs.cpp DEPS natlm::dds LABELS dds)
   natlm_add_test(NAME test_dds_processes SOURCES test_dds_processes.cpp DEPS natlm::dds LABELS dds)
   target_compile_definitions(test_dds_processes PRIVATE NATLM_DDS_PEER="$<TARGET_FILE:natlm_dds_peer>")
   add_dependencies(test_dds_processes natlm_dds_peer)

@@ -277,7 +277,8 @@ TEST(DdsBus, MissingWriterProfileFailsNamingTopicAndProfile) {
     EXPECT_NE(std::string(e.what()).find("natlm_no_writer"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("t/x"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(bus.publish("t/odo", Odometry{}), std::invalid_argument);  // not a DDS type
+  const int x = 0;
+  EXPECT_THROW(bus.publishErased("t/x2", "NoSuchType", &x), std::invalid_argument);  // not a DDS type
 }
 
 TEST(DdsBus, HostileSamplesAreDroppedAndCountedGoodOnesArrive) {

@@ -100,11 +100,39 @@ void checkFrame(const std::uint8_t* data, std::size_t size) {
   require(sum <= 255u * in.pixels().size());
 }
 
+/// The firmware's inputs: a sample that converts and verifies holds finite, in-range values.
+void checkInputs(std::uint8_t kind, const std::uint8_t* data, std::size_t size) {
+  if (kind == 0) {
+    idl::Odometry in;
+    Odometry o;
+    if (!deserialise(data, size, in) || dds::fromIdl(in, o) != nullptr ||
+        verify(o, VerifyContext{}) != nullptr)
+      return;
+    require(std::isfinite(o.dx_m) && std::isfinite(o.dtheta_deg));
+  } else if (kind == 1) {
+    static idl::FieldFeatures in;
+    static FieldFeatures f;
+    if (!deserialise(data, size, in) || dds::fromIdl(in, f) != nullptr ||
+        verify(f, VerifyContext{}) != nullptr)
+      return;
+    require(f.n >= 0 && f.n <= FieldFeatures::kMax);
+    for (int i = 0; i < f.n; ++i)
+      require(static_cast<int>(f.features[static_cast<std::size_t>(i)].kind) < kFieldFeatureKinds);
+  } else {
+    idl::GameEvent in;
+    GameEvent e;
+    if (!deserialise(data, size, in) || dds::fromIdl(in, e) != nullptr ||
+        verify(e, VerifyContext{}) != nullptr)
+      return;
+    require(e.kind == GameEvent::kPickedUp);
+  }
+}
+
 }  // namespace
 
 int verifySample(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  switch (data[0] % 5) {
+  switch (data[0] % 8) {
     case 0:
       checkHeading(data + 1, size - 1);
       break;
@@ -117,8 +145,11 @@ int verifySample(const std::uint8_t* data, std::size_t size) {
     case 3:
       checkSummary(data + 1, size - 1);
       break;
-    default:
+    case 4:
       checkFrame(data + 1, size - 1);
+      break;
+    default:
+      checkInputs(static_cast<std::uint8_t>(data[0] % 8 - 5), data + 1, size - 1);
       break;
   }
   return 0;

@@ -7,9 +7,9 @@
 
 namespace natlm::fuzz {
 
-/// data[0] picks the type (HeadingLikelihood, PoseHypotheses, ColourBands, TeamSummary, CameraFrame); the
-/// rest is taken as its CDR encoding. Property: deserialisation never crashes; a sample that passes verify()
-/// has only finite, in-range values.
+/// data[0] picks the type (HeadingLikelihood, PoseHypotheses, ColourBands, TeamSummary, CameraFrame,
+/// Odometry, FieldFeatures, GameEvent); the rest is taken as its CDR encoding. Property: deserialisation
+/// never crashes; a sample that passes verify() has only finite, in-range values.
 int verifySample(const std::uint8_t* data, std::size_t size);
 
 /// Property: decoding never crashes; a decoded summary re-encodes to the same bytes.

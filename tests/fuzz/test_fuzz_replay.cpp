@@ -80,7 +80,21 @@ std::vector<std::vector<std::uint8_t>> corpus() {
   f.occluders[0] = ImageBox{1.0f, 1.0f, 3.0f, 2.0f};
   idl::CameraFrame iframe;
   dds::toIdl(f, 0, iframe);
-  return {encode(0, ih), encode(1, ip), encode(2, ib), encode(3, is), encode(4, iframe)};
+  Odometry o{0.01, -0.002, 1.5, 10, 1};
+  idl::Odometry io;
+  dds::toIdl(o, 0, io);
+  FieldFeatures ff;
+  ff.stamp_us = 10;
+  ff.player = 1;
+  ff.n = 2;
+  ff.features[0] = FieldFeature{FieldFeatureKind::kCorner, 2.0, 30.0, 0.1, 2.0};
+  ff.features[1] = FieldFeature{FieldFeatureKind::kGoalpost, 4.5, -12.0, 0.2, 3.0};
+  idl::FieldFeatures iff;
+  dds::toIdl(ff, 0, iff);
+  idl::GameEvent ie;
+  dds::toIdl(GameEvent{10, 1, GameEvent::kPickedUp}, 0, ie);
+  return {encode(0, ih),     encode(1, ip), encode(2, ib),  encode(3, is),
+          encode(4, iframe), encode(5, io), encode(6, iff), encode(7, ie)};
 }
 
 void mutateAndRun(const std::vector<std::uint8_t>& seed, int (*target)(const std::uint8_t*, std::size_t),
@@ -156,7 +170,8 @@ Bytes readBytes(const std::filesystem::path& p);
 std::map<std::string, std::vector<std::pair<std::string, Bytes>>> seeds() {
   std::map<std::string, std::vector<std::pair<std::string, Bytes>>> out;
   const auto samples = corpus();
-  const char* kinds[] = {"heading", "pose", "bands", "summary", "frame"};
+  const char* kinds[] = {"heading", "pose",     "bands",    "summary",
+                         "frame",   "odometry", "features", "game_event"};
   for (std::size_t i = 0; i < samples.size(); ++i) out["verify_sample"].emplace_back(kinds[i], samples[i]);
 
   TeamSummary s;

@@ -1,6 +1,7 @@
 // Heading rerun from recorded camera frames: `natlm run` with the simulator's source and the heading
-// module, its natlm/camera listed for DDS, recorded with natlm/heading; the frames replayed into a
-// host that runs heading alone give, frame by frame, the recorded likelihoods byte for byte.
+// module, its natlm/camera and natlm/odometry listed for DDS, recorded with natlm/heading; the
+// frames replayed into a host that runs heading alone give, frame by frame, the recorded likelihoods
+// byte for byte.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -52,7 +53,8 @@ std::string hostConfig(const std::string& modules) {
          "  writer_profile: \"natlm_sensor_writer\"\n  reader_profile: \"natlm_sensor_reader\"\n"
          "  known_players: [ 1, 2, 3, 4, 5, 6, 7 ]\n  check_stamp_age: 0\n  allow_builtin_transports: 0\n"
          "  topics:\n    - { name: natlm/camera, writer_profile: natlm_frame_writer, reader_profile: "
-         "natlm_frame_reader }\nmodules:\n" +
+         "natlm_frame_reader }\n    - { name: natlm/odometry, writer_profile: natlm_sensor_writer, "
+         "reader_profile: natlm_sensor_reader }\nmodules:\n" +
          modules;
 }
 
@@ -92,7 +94,8 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
 
   // The recorded run: frames and likelihoods of the simulated robot.
   {
-    Child rec(NATLM_EXE, recordArgs(dir.file("a.mcap"), da, {"natlm/camera", "natlm/heading"}),
+    Child rec(NATLM_EXE,
+              recordArgs(dir.file("a.mcap"), da, {"natlm/camera", "natlm/heading", "natlm/odometry"}),
               dir.file("rec_a.log"));
     ASSERT_TRUE(rec.waitFor("natlm record: recording", 20s)) << rec.output();
     Child run(NATLM_EXE,
@@ -108,6 +111,10 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
   ASSERT_GT(a_frames.size(), 30u);  // 3 s at 30 Hz, less what went before discovery
   ASSERT_GT(a_heading.size(), 30u);
   EXPECT_EQ(a_frames.begin()->second.size(), 376u + 320u * 240u * 3u);  // fields, then a 320 x 240 BGR image
+  // What the robot's motion said alongside (listed for DDS too): odometry, 44 bytes a sample.
+  const auto a_odometry = byStamp(a, "natlm/odometry");
+  ASSERT_GT(a_odometry.size(), 30u);
+  EXPECT_EQ(a_odometry.begin()->second.size(), 4u + 40u);
 
   // An independent reader (tools/mcap-check: @mcap/core, @foxglove/omgidl-serialization) decodes
   // every frame with the recorded schema; the first one's image and fields as natlm recorded them.
@@ -118,7 +125,7 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
     std::ostringstream expected;
     expected
         << "{\"counts\":{\"natlm/camera 1\":" << a_frames.size()
-        << ",\"natlm/heading 1\":" << a_heading.size()
+        << ",\"natlm/heading 1\":" << a_heading.size() << ",\"natlm/odometry 1\":" << a_odometry.size()
         << "},\"messages\":[{\"topic\":\"natlm/camera\",\"player\":1,\"index\":0,\"fields\":{\"stamp_us\":"
         << a_frames.begin()->first
         << ",\"width\":320,\"height\":240,\"head_yaw_deg\":" << std::setprecision(9) << yaw

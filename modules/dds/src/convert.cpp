@@ -255,4 +255,68 @@ const char* fromIdl(const idl::CameraFrame& in, CameraFrame& out) {
   return nullptr;
 }
 
+bool toIdl(const Odometry& in, std::uint8_t team, idl::Odometry& out) {
+  out.team(team);
+  out.player(in.player);
+  out.stamp_us(in.stamp_us);
+  out.dx_m(in.dx_m);
+  out.dy_m(in.dy_m);
+  out.dtheta_deg(in.dtheta_deg);
+  return true;
+}
+
+const char* fromIdl(const idl::Odometry& in, Odometry& out) {
+  out = Odometry{in.dx_m(), in.dy_m(), in.dtheta_deg(), in.stamp_us(), in.player()};
+  return nullptr;
+}
+
+bool toIdl(const FieldFeatures& in, std::uint8_t team, idl::FieldFeatures& out) {
+  if (in.n < 0 || in.n > FieldFeatures::kMax) return false;
+  out.team(team);
+  out.player(in.player);
+  out.stamp_us(in.stamp_us);
+  out.n_features(static_cast<std::uint8_t>(in.n));
+  for (std::size_t i = 0; i < out.features().size(); ++i) {
+    const FieldFeature& f = in.features[i];
+    auto& o = out.features()[i];
+    o.kind(static_cast<std::uint8_t>(f.kind));
+    o.range_m(f.range_m);
+    o.bearing_deg(f.bearing_deg);
+    o.range_sigma_m(f.range_sigma_m);
+    o.bearing_sigma_deg(f.bearing_sigma_deg);
+  }
+  return true;
+}
+
+const char* fromIdl(const idl::FieldFeatures& in, FieldFeatures& out) {
+  if (in.n_features() > FieldFeatures::kMax) return "feature count";
+  out.stamp_us = in.stamp_us();
+  out.player = in.player();
+  out.n = in.n_features();
+  for (std::size_t i = 0; i < out.features.size(); ++i) {
+    const auto& f = in.features()[i];
+    if (i < static_cast<std::size_t>(out.n) && f.kind() >= kFieldFeatureKinds) return "feature kind";
+    out.features[i] =
+        FieldFeature{static_cast<FieldFeatureKind>(f.kind() < kFieldFeatureKinds ? f.kind() : 0), f.range_m(),
+                     f.bearing_deg(), f.range_sigma_m(), f.bearing_sigma_deg()};
+  }
+  return nullptr;
+}
+
+bool toIdl(const GameEvent& in, std::uint8_t team, idl::GameEvent& out) {
+  out.team(team);
+  out.player(in.player);
+  out.stamp_us(in.stamp_us);
+  out.kind(static_cast<std::uint8_t>(in.kind));
+  return true;
+}
+
+const char* fromIdl(const idl::GameEvent& in, GameEvent& out) {
+  if (in.kind() != GameEvent::kPickedUp) return "unknown game event";
+  out.stamp_us = in.stamp_us();
+  out.player = in.player();
+  out.kind = GameEvent::kPickedUp;
+  return nullptr;
+}
+
 }  // namespace natlm::dds

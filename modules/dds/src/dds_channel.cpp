@@ -9,7 +9,10 @@
 #include "natlm/dds/dds_bus.hpp"
 #include "natlm/dds/idl/CameraFramePubSubTypes.h"
 #include "natlm/dds/idl/ColourBandsPubSubTypes.h"
+#include "natlm/dds/idl/FieldFeaturesPubSubTypes.h"
+#include "natlm/dds/idl/GameEventPubSubTypes.h"
 #include "natlm/dds/idl/HeadingLikelihoodPubSubTypes.h"
+#include "natlm/dds/idl/OdometryPubSubTypes.h"
 #include "natlm/dds/idl/PoseHypothesesPubSubTypes.h"
 #include "natlm/dds/idl/TeamSummaryPubSubTypes.h"
 
@@ -24,11 +27,19 @@ std::int64_t systemNowUs() {
       .count();
 }
 
-// HeadingLikelihood and CameraFrame lack a team field in C++: the bus's team goes into their key.
+// HeadingLikelihood, CameraFrame and the firmware's inputs lack a team field in C++: the bus's team
+// goes into their key.
 bool toIdlWithTeam(const HeadingLikelihood& in, std::uint8_t team, idl::HeadingLikelihood& out) {
   return toIdl(in, team, out);
 }
 bool toIdlWithTeam(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out) {
+  return toIdl(in, team, out);
+}
+bool toIdlWithTeam(const Odometry& in, std::uint8_t team, idl::Odometry& out) { return toIdl(in, team, out); }
+bool toIdlWithTeam(const FieldFeatures& in, std::uint8_t team, idl::FieldFeatures& out) {
+  return toIdl(in, team, out);
+}
+bool toIdlWithTeam(const GameEvent& in, std::uint8_t team, idl::GameEvent& out) {
   return toIdl(in, team, out);
 }
 template <class Cpp, class Idl>
@@ -104,6 +115,15 @@ std::unique_ptr<Channel> makeChannel(const std::string& topic, const std::string
   if (type == RepresentationName<CameraFrame>::value)
     return std::make_unique<TypedChannel<CameraFrame, idl::CameraFrame, idl::CameraFramePubSubType>>(
         topic, type, signal, mismatches);
+  if (type == RepresentationName<Odometry>::value)
+    return std::make_unique<TypedChannel<Odometry, idl::Odometry, idl::OdometryPubSubType>>(
+        topic, type, signal, mismatches);
+  if (type == RepresentationName<FieldFeatures>::value)
+    return std::make_unique<TypedChannel<FieldFeatures, idl::FieldFeatures, idl::FieldFeaturesPubSubType>>(
+        topic, type, signal, mismatches);
+  if (type == RepresentationName<GameEvent>::value)
+    return std::make_unique<TypedChannel<GameEvent, idl::GameEvent, idl::GameEventPubSubType>>(
+        topic, type, signal, mismatches);
   return nullptr;
 }
 
@@ -112,10 +132,16 @@ std::vector<std::string> ddsTypeNames() {
           std::string(RepresentationName<PoseHypotheses>::value),
           std::string(RepresentationName<TeamSummary>::value),
           std::string(RepresentationName<ColourBands>::value),
-          std::string(RepresentationName<CameraFrame>::value)};
+          std::string(RepresentationName<CameraFrame>::value),
+          std::string(RepresentationName<Odometry>::value),
+          std::string(RepresentationName<FieldFeatures>::value),
+          std::string(RepresentationName<GameEvent>::value)};
 }
 
-bool ddsOnListedTopicsOnly(std::string_view type) { return type == RepresentationName<CameraFrame>::value; }
+bool ddsOnListedTopicsOnly(std::string_view type) {
+  return type == RepresentationName<CameraFrame>::value || type == RepresentationName<Odometry>::value ||
+         type == RepresentationName<FieldFeatures>::value || type == RepresentationName<GameEvent>::value;
+}
 
 bool ddsSupports(std::string_view type) {
   for (const auto& n : ddsTypeNames())

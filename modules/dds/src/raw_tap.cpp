@@ -27,7 +27,10 @@
 
 #include "natlm/dds/idl/CameraFramePubSubTypes.h"
 #include "natlm/dds/idl/ColourBandsPubSubTypes.h"
+#include "natlm/dds/idl/FieldFeaturesPubSubTypes.h"
+#include "natlm/dds/idl/GameEventPubSubTypes.h"
 #include "natlm/dds/idl/HeadingLikelihoodPubSubTypes.h"
+#include "natlm/dds/idl/OdometryPubSubTypes.h"
 #include "natlm/dds/idl/PoseHypothesesPubSubTypes.h"
 #include "natlm/dds/idl/TeamPayloadPubSubTypes.h"
 #include "natlm/dds/idl/TeamSummaryPubSubTypes.h"
@@ -50,7 +53,9 @@ std::unique_ptr<fdds::TopicDataType> makeIdlType(const std::string& name) {
   std::unique_ptr<fdds::TopicDataType> types[] = {
       std::make_unique<idl::HeadingLikelihoodPubSubType>(), std::make_unique<idl::PoseHypothesesPubSubType>(),
       std::make_unique<idl::TeamSummaryPubSubType>(),       std::make_unique<idl::ColourBandsPubSubType>(),
-      std::make_unique<idl::TeamPayloadPubSubType>(),       std::make_unique<idl::CameraFramePubSubType>()};
+      std::make_unique<idl::TeamPayloadPubSubType>(),       std::make_unique<idl::CameraFramePubSubType>(),
+      std::make_unique<idl::OdometryPubSubType>(),          std::make_unique<idl::FieldFeaturesPubSubType>(),
+      std::make_unique<idl::GameEventPubSubType>()};
   for (auto& t : types)
     if (t->getName() == name) return std::move(t);
   return nullptr;
@@ -322,7 +327,8 @@ int RawTap::domainId() const { return impl_->options.domain_id; }
 
 std::vector<std::string> rawIdlTypeNames() {
   return {"natlm::idl::HeadingLikelihood", "natlm::idl::PoseHypotheses", "natlm::idl::TeamSummary",
-          "natlm::idl::ColourBands",       "natlm::idl::TeamPayload",    "natlm::idl::CameraFrame"};
+          "natlm::idl::ColourBands",       "natlm::idl::TeamPayload",    "natlm::idl::CameraFrame",
+          "natlm::idl::Odometry",          "natlm::idl::FieldFeatures",  "natlm::idl::GameEvent"};
 }
 
 std::size_t rawMaxBytes(const std::string& idl_type) {

@@ -306,7 +306,7 @@ int demoMain(const std::vector<std::string>& args) {
             use_heading || modes.size() == 1
                 ? fs::path(record)
                 : fs::path(record).parent_path() / (fs::path(record).stem().string() + "_no_heading.mcap");
-        std::vector<std::string> rec_args = {"record", "--out", file.string(), "--quiet"};
+        std::vector<std::string> rec_args = {"record", "--out", file.string(), "--inputs", "--quiet"};
         if (record_frames > 0)
           rec_args.insert(rec_args.end(), {"--camera", "--frame-every", std::to_string(record_frames)});
         recorder = std::make_unique<MatchCompanion>(

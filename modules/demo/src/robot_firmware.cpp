@@ -28,6 +28,9 @@ runtime::HostConfig robotHostConfig(const DemoParams& p, const RobotRunValues& v
   if (v.team_drop_rate >= 0.0) c.team_dds->drop_rate = v.team_drop_rate;
   if (v.camera_on_dds)
     c.dds->topic_qos["natlm/camera"] = dds::TopicQos{"natlm_frame_writer", "natlm_frame_reader", 0.0};
+  // The firmware's other inputs on the robot's own domain (small: a recorder keeps what the robot saw).
+  for (const char* t : {"natlm/odometry", "natlm/features", "natlm/game_event"})
+    c.dds->topic_qos[t] = c.dds->default_qos;
   c.team_dds->drop_seed = v.seed * 1009ULL + static_cast<std::uint64_t>(v.robot);
   moduleOf(c, "sim_source", p.robot_config).overrides = {
       {"world", quoted(v.world_file)},       {"sim_config", quoted(v.sim_params)},

@@ -1,5 +1,5 @@
-// natlm record --out FILE.mcap [--domain N]... [--topic SPEC]... [--camera] [--seconds S]: natlm's DDS topics
-// on the given domains into an MCAP file (recorder.hpp), until SIGINT / SIGTERM or S seconds.
+// natlm record --out FILE.mcap [--domain N]... [--topic SPEC]... [--camera] [--inputs] [--seconds S]: natlm's
+// DDS topics on the given domains into an MCAP file (recorder.hpp), until SIGINT / SIGTERM or S seconds.
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -29,7 +29,7 @@ int record(const std::vector<std::string>& args) {
   double seconds = 0.0;
   std::size_t queue = 4096, frame_queue = 16;
   int depth = 64, frame_every = 1;
-  bool quiet = false, camera = false;
+  bool quiet = false, camera = false, inputs = false;
   desc.add_options()("out,o", po::value(&out),
                      "the MCAP file to write (written as FILE.part, renamed at the end)")(
       "domain", po::value(&domain_specs)->composing(),
@@ -50,6 +50,8 @@ int record(const std::vector<std::string>& args) {
       "queue", po::value(&queue)->default_value(queue), "samples the write queue holds, >= 1")(
       "camera", po::bool_switch(&camera),
       "also record natlm/camera (camera frames; the other topics as without it)")(
+      "inputs", po::bool_switch(&inputs),
+      "also record the firmware's other inputs: natlm/odometry, natlm/features, natlm/game_event")(
       "frame-every", po::value(&frame_every)->default_value(frame_every),
       "camera frames: keep every N-th of each sender, [1, 3600]")(
       "frame-queue", po::value(&frame_queue)->default_value(frame_queue),
@@ -81,6 +83,9 @@ int record(const std::vector<std::string>& args) {
     if (topic_specs.empty()) topics = natlm::record::knownTopics();
     for (const auto& s : topic_specs) topics.push_back(natlm::record::resolveTopic(s));
     if (camera) topics.push_back(natlm::record::resolveTopic("natlm/camera"));
+    if (inputs)
+      for (const char* t : {"natlm/odometry", "natlm/features", "natlm/game_event"})
+        topics.push_back(natlm::record::resolveTopic(t));
   } catch (const std::invalid_argument& e) {
     std::cerr << "natlm: --topic: " << e.what() << "\nusage: " << usage << "\n";
     return natlm::cli::kUsageError;

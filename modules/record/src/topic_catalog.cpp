@@ -20,7 +20,10 @@ const std::vector<TopicType>& knownTopics() {
 }
 
 const std::vector<TopicType>& optionalTopics() {
-  static const std::vector<TopicType> topics = {{"natlm/camera", "natlm::idl::CameraFrame"}};
+  static const std::vector<TopicType> topics = {{"natlm/camera", "natlm::idl::CameraFrame"},
+                                                {"natlm/odometry", "natlm::idl::Odometry"},
+                                                {"natlm/features", "natlm::idl::FieldFeatures"},
+                                                {"natlm/game_event", "natlm::idl::GameEvent"}};
   return topics;
 }
 
@@ -42,9 +45,11 @@ TopicType resolveTopic(const std::string& spec) {
   std::string type = spec.substr(eq + 1);
   if (type.find("::") == std::string::npos) type = "natlm::idl::" + type;
   if (topic.empty() || detail::idlTexts().count(type) == 0)
-    throw std::invalid_argument("topic '" + spec +
-                                "': expected NAME=TYPE with a natlm IDL type (HeadingLikelihood, "
-                                "PoseHypotheses, TeamSummary, ColourBands, TeamPayload, CameraFrame)");
+    throw std::invalid_argument(
+        "topic '" + spec +
+        "': expected NAME=TYPE with a natlm IDL type (HeadingLikelihood, "
+        "PoseHypotheses, TeamSummary, ColourBands, TeamPayload, CameraFrame, Odometry, "
+        "FieldFeatures, GameEvent)");
   return {topic, type};
 }
 

@@ -8,9 +8,13 @@
 
 #include "natlm/dds/idl/CameraFrame.h"
 #include "natlm/dds/idl/ColourBands.h"
+#include "natlm/dds/idl/FieldFeatures.h"
+#include "natlm/dds/idl/GameEvent.h"
 #include "natlm/dds/idl/HeadingLikelihood.h"
+#include "natlm/dds/idl/Odometry.h"
 #include "natlm/dds/idl/PoseHypotheses.h"
 #include "natlm/dds/idl/TeamSummary.h"
+#include "natlm/interfaces/motion_and_features.hpp"
 #include "natlm/interfaces/representations.hpp"
 #include "natlm/team/team_auth.hpp"
 
@@ -49,5 +53,14 @@ inline constexpr std::size_t kIdlFrameMaxPixelBytes = 2457600;
 bool toIdl(const CameraFrame& in, std::uint8_t team, idl::CameraFrame& out);
 /// out.image points into in.pixels(): valid while `in` is unchanged.
 const char* fromIdl(const idl::CameraFrame& in, CameraFrame& out);
+
+/// The firmware's inputs (odometry, field features, game events): `team` is the key. toIdl refuses
+/// a feature count outside 0..32; fromIdl a count or feature kind out of range, an unknown event.
+bool toIdl(const Odometry& in, std::uint8_t team, idl::Odometry& out);
+const char* fromIdl(const idl::Odometry& in, Odometry& out);
+bool toIdl(const FieldFeatures& in, std::uint8_t team, idl::FieldFeatures& out);
+const char* fromIdl(const idl::FieldFeatures& in, FieldFeatures& out);
+bool toIdl(const GameEvent& in, std::uint8_t team, idl::GameEvent& out);
+const char* fromIdl(const idl::GameEvent& in, GameEvent& out);
 
 }  // namespace natlm::dds

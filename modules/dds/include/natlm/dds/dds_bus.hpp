@@ -137,7 +137,8 @@ class DdsBus final : public Bus {
 std::vector<std::string> ddsTypeNames();
 bool ddsSupports(std::string_view type);
 /// Types a host sends and receives over DDS only on the topics its `dds.topics` config lists
-/// (DdsBus::lists): camera frames, too large to copy onto the bus unasked.
+/// (DdsBus::lists): camera frames, too large to copy onto the bus unasked, and the firmware's other
+/// inputs (odometry, field features, game events), which a robot's own modules take in-process.
 bool ddsOnListedTopicsOnly(std::string_view type);
 
 }  // namespace natlm::dds

@@ -16,7 +16,8 @@ struct TopicType {
 /// natlm's DDS topics recorded by default: natlm/heading, natlm/pose, natlm/pose_candidates,
 /// natlm/bands, natlm/team/summary, natlm/team/survey.
 const std::vector<TopicType>& knownTopics();
-/// Topics known by name but recorded only when named: natlm/camera (camera frames, large).
+/// Topics known by name but recorded only when named: natlm/camera (camera frames, large), and the
+/// firmware's other inputs natlm/odometry, natlm/features, natlm/game_event.
 const std::vector<TopicType>& optionalTopics();
 /// Whether samples of `idl_type` are camera frames (large: their own queue and decimation).
 bool isFrameType(const std::string& idl_type);
