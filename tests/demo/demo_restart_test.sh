@@ -8,7 +8,7 @@
 set -eu
 natlm=$1; config=$2
 . "$(dirname "$0")/../support/scratch.sh"; scratch_dir "$3"; dir="$scratch"
-"$natlm" demo --robots 3 --seconds 40 --speed 1 --seed 2 --quiet --restart-robot 2@5 --config-dir "$config" \
+"$natlm" demo --robots 3 --seconds 40 --speed 1 --seed 2 --quiet --domain-base 192 --restart-robot 2@5 --config-dir "$config" \
   --out "$dir/run" --summary "$dir/summary.json" > "$dir/out.txt" 2>&1 || { cat "$dir/out.txt"; exit 1; }
 fail() { echo "$1"; cat "$dir/out.txt"; exit 1; }
 restart=$(grep -o '"restart": {[^}]*}' "$dir/summary.json") || fail "no restart in the summary"

@@ -3,7 +3,6 @@
 // received, every robot's poses reached the parent), the summary JSON carries finite figures, and the
 // filters use the centre-heading model the shipped ring.distances asks for.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -42,8 +41,9 @@ double finiteNumber(const natlm::eval::JsonValue& obj, const char* key) {
 TEST(DemoRun, ThreeRobotProcessesExchangeSamplesAndScore) {
   const natlm::testsupport::ScratchDir scratch;
   const fs::path dir = scratch.path() / "demo";
-  // Domains of this test's own: offset from natlm demo's default so a demo run by hand does not meet it.
-  const int base = (natlm::demo::domainBaseFor(::getpid()) + 4) % 216 + 8;
+  // Domains of this test's own (208 .. 211), apart from the other demo tests' (tests/demo/*.sh: 168 ..
+  // 203), so that the suite's demos running at once never meet.
+  const int base = 208;
   const std::string cmd = std::string(NATLM_BINARY_DIR) + "/bin/natlm demo --robots 3 --seconds 8 --seed 2 --quiet" +
                           " --config-dir " + NATLM_SOURCE_DIR + "/config --out " + dir.string() + " --summary " +
                           (dir / "summary.json").string() + " --domain-base " + std::to_string(base) + " > " +

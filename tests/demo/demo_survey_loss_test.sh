@@ -17,11 +17,13 @@ fi
 cp -r "$config" "$dir/norepair"  # the config with survey.repair 0, beside the shipped one
 sed -i 's/^  repair: 1 /  repair: 0 /' "$dir/norepair/demo/demo.yml"
 grep -q '^  repair: 0 ' "$dir/norepair/demo/demo.yml" || { echo "demo.yml has no 'repair: 1' line"; exit 1; }
+# DDS domains of this test's own (the demo's default comes from its process id): base .. base + 3.
+base=176; [ "$mode" = netns ] && base=184
 field() {  # the survey's total of a key (its first occurrence in the summary)
   grep -o "\"$1\": [a-z0-9.]*" "$2" | head -1 | sed 's/.*: //'
 }
 run() {  # NAME CONFIG_DIR
-  demo="'$natlm' demo --robots 3 --seconds 4 --seed 2 --quiet --config-dir '$2' --out '$dir/$1' --summary '$dir/$1.json'"
+  demo="'$natlm' demo --robots 3 --seconds 4 --seed 2 --quiet --domain-base $base --config-dir '$2' --out '$dir/$1' --summary '$dir/$1.json'"
   if [ "$mode" = netns ]; then
     unshare --net sh -c "ip link set lo up && ip -brief link | grep -v '^lo ' | grep . && exit 3;
       nft add table inet loss && nft add chain inet loss out '{ type filter hook output priority 0; }' &&

@@ -6,7 +6,7 @@ set -eu
 natlm=$1; config=$2
 . "$(dirname "$0")/../support/scratch.sh"; scratch_dir "$3"; dir="$scratch"
 [ -c /dev/full ] || { echo "no /dev/full"; exit 77; }
-demo() { "$natlm" demo --robots 1 --seconds 2 --seed 2 --quiet --config-dir "$config" "$@"; }
+demo() { "$natlm" demo --robots 1 --seconds 2 --seed 2 --quiet --domain-base 200 --config-dir "$config" "$@"; }
 mkdir -p "$dir/a/heading"
 ln -s /dev/full "$dir/a/heading/poses_r1.jsonl"
 if demo --out "$dir/a" > "$dir/a.txt" 2>&1; then echo "a pose log on /dev/full passed"; cat "$dir/a.txt"; exit 1; fi
