@@ -8,7 +8,7 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 
 natlm_add_module(NAME view
-  SOURCES src/view_server.cpp src/view_feed.cpp src/ring_panorama.cpp
+  SOURCES src/view_server.cpp src/view_feed.cpp src/ring_panorama.cpp src/camera_jpeg.cpp
   DEPS natlm::dds natlm::ring Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
 natlm_add_cli(NAME view SOURCES src/view_cli.cpp DEPS natlm::view natlm::record nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,7 @@
 
 #include "dds_test_support.hpp"
 #include "natlm/dds/convert.hpp"
+#include "natlm/dds/idl/CameraFramePubSubTypes.h"
 #include "natlm/dds/idl/HeadingLikelihoodPubSubTypes.h"
 #include "natlm/dds/idl/PoseHypothesesPubSubTypes.h"
 #include "natlm/dds/idl/TeamSummaryPubSubTypes.h"
@@ -169,11 +171,17 @@ TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
   // A short match log: two robots on their own domains (heading 30 Hz, pose 30 Hz), their team
   // summaries on the team domain, 4 s, written by the recorder as natlm record writes it.
   const std::string log_path = dir.file("match.mcap");
+  std::vector<std::int64_t> camera_stamps;
   {
-    record::Recorder rec(log_path, 8192);
+    record::Recorder rec(log_path, 8192, 8);
     const int th = rec.addTopic({"natlm/heading", "natlm::idl::HeadingLikelihood"});
     const int tp = rec.addTopic({"natlm/pose", "natlm::idl::PoseHypotheses"});
     const int tt = rec.addTopic({"natlm/team/summary", "natlm::idl::TeamSummary"});
+    const int tc = rec.addTopic({"natlm/camera", "natlm::idl::CameraFrame"});
+    // Robot 1's camera, once a second: a 320 x 240 gradient with the horizon across row 100.
+    std::vector<std::uint8_t> pixels(320 * 240 * 3);
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      pixels[i] = static_cast<std::uint8_t>((i / 3) % 320 * 255 / 320);
     const std::int64_t t0 = 1'700'000'000'000'000'000;
     for (int k = 0; k < 120; ++k) {
       const std::int64_t t = t0 + static_cast<std::int64_t>(k) * 33'333'333;
@@ -192,6 +200,19 @@ TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
         ASSERT_TRUE(dds::toIdl(p, pi));
         const auto pb = serialize<idl::PoseHypothesesPubSubType>(pi);
         rec.push(tp, 40 + player, pb.data(), pb.size(), t, t + 1000);
+        if (k % 30 == 0 && player == 1) {
+          CameraFrame f;
+          f.stamp_us = h.stamp_us();
+          f.player = player;
+          f.image = ImageView{pixels.data(), 320, 240, 320 * 3, PixelFormat::kBgr8};
+          f.horizon = HorizonLine{0.0, 100.0, 319.0, 100.0};
+          f.intrinsics = CameraIntrinsics{320, 240, 300.0, 300.0, 159.5, 119.5, 0.5};
+          static idl::CameraFrame fi;  // (2.4 MB bound: not on the stack)
+          ASSERT_TRUE(dds::toIdl(f, 0, fi));
+          const auto fb = serialize<idl::CameraFramePubSubType>(fi);
+          ASSERT_TRUE(rec.push(tc, 40 + player, fb.data(), fb.size(), t, t + 1000));
+          camera_stamps.push_back(f.stamp_us);
+        }
         if (k % 30 == 0) {
           TeamSummary s;
           s.stamp_us = h.stamp_us();
@@ -238,6 +259,15 @@ TEST(ViewPage, EveryPanelDrawsInChromiumAndShowsTheLogsHeading) {
   EXPECT_EQ(j["field_hypotheses"].get<int>(), 4);
   EXPECT_EQ(j["field_teammates"].get<int>(), 2);
   EXPECT_TRUE(j["file_slider"].get<bool>());
+  // Robot 1's camera frame (the log has 4), shown as the JPEG the server made of one of them.
+  ASSERT_EQ(j["cameras"].size(), 1u) << j["cameras"];
+  EXPECT_EQ(j["cameras"][0]["key"], "41/1");
+  EXPECT_EQ(j["cameras"][0]["width"], 320);
+  EXPECT_EQ(j["cameras"][0]["height"], 240);
+  EXPECT_NE(
+      std::find(camera_stamps.begin(), camera_stamps.end(), j["cameras"][0]["stamp_us"].get<std::int64_t>()),
+      camera_stamps.end())
+      << j["cameras"][0];
   EXPECT_TRUE(fs::exists(dir.file("page/view.png")));
   // The heading each panel shows is the log's at the stamp it shows: its most likely bin.
   for (const auto& r : j["robots"]) {

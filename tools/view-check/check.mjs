@@ -1,6 +1,7 @@
 // node check.mjs URL OUT_DIR [SECONDS]: opens natlm view's page in Debian's chromium (headless, a
 // fresh profile under OUT_DIR, no background networking), waits until the page has drawn and has a
-// heading from every robot it shows (at most SECONDS, default 20), then checks every panel and
+// heading from every robot it shows and every camera frame it shows has loaded (at most SECONDS,
+// default 20), then checks every panel and
 // saves OUT_DIR/view.png. Prints a JSON report; exit 0 if every shown canvas drew something, at least one
 // robot panel shows a heading and the stats table has a row.
 import { chromium } from "playwright-core";
@@ -29,7 +30,8 @@ try {
   await page.waitForFunction(
     () => Number(document.body.dataset.frames) >= 10 && document.querySelectorAll(".robot").length > 0 &&
       [...document.querySelectorAll(".robot")].every((r) => r.dataset.peak !== undefined) &&
-      document.querySelectorAll("#stats tbody tr").length > 0 && document.body.dataset.rateHz !== undefined,
+      document.querySelectorAll("#stats tbody tr").length > 0 && document.body.dataset.rateHz !== undefined &&
+      [...document.querySelectorAll(".robot .camera")].every((i) => i.hidden || (i.complete && i.naturalWidth > 0)),
     null, { timeout: Number(seconds) * 1000 });
   await page.waitForTimeout(1500); // a second stats period: a rate over more than one message
   report = await page.evaluate(() => {
@@ -45,6 +47,7 @@ try {
     return {
       canvases: [...document.querySelectorAll("canvas")].filter((c) => c.offsetParent !== null).map((c) => ({ id: c.id || c.className, differing_pixels: drawn(c) })),
       robots: [...document.querySelectorAll(".robot")].map((r) => ({ key: r.dataset.key, stamp_us: Number(r.dataset.stamp), peak_deg: Number(r.dataset.peak), shown: r.querySelector(".peak").textContent })),
+      cameras: [...document.querySelectorAll(".robot .camera")].filter((i) => !i.hidden && i.complete && i.naturalWidth > 0).map((i) => ({ key: i.closest(".robot").dataset.key, width: i.naturalWidth, height: i.naturalHeight, stamp_us: Number(i.closest(".robot").dataset.cameraStamp) })),
       stats_rows: document.querySelectorAll("#stats tbody tr").length,
       frames: Number(document.body.dataset.frames),
       messages: Number(document.body.dataset.messages),

@@ -6,6 +6,7 @@
 #include <fastcdr/exceptions/Exception.h>
 
 #include "natlm/dds/convert.hpp"
+#include "natlm/dds/idl/CameraFrame.h"
 #include "natlm/dds/idl/ColourBands.h"
 #include "natlm/dds/idl/HeadingLikelihood.h"
 #include "natlm/dds/idl/PoseHypotheses.h"
@@ -14,10 +15,9 @@
 namespace natlm::dds {
 namespace {
 
-template <class Idl, class Cpp>
-const char* decode(const std::uint8_t* data, std::size_t size, Cpp& out) {
+template <class Idl>
+const char* deserialize(const std::uint8_t* data, std::size_t size, Idl& v) {
   if (size < 4) return "shorter than the encapsulation header";
-  Idl v;
   // FastBuffer takes a non-const pointer; the deserializer only reads.
   eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(const_cast<std::uint8_t*>(data)), size);
   eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
@@ -27,6 +27,13 @@ const char* decode(const std::uint8_t* data, std::size_t size, Cpp& out) {
   } catch (const eprosima::fastcdr::exception::Exception&) {
     return "truncated or malformed CDR";
   }
+  return nullptr;
+}
+
+template <class Idl, class Cpp>
+const char* decode(const std::uint8_t* data, std::size_t size, Cpp& out) {
+  Idl v;
+  if (const char* why = deserialize(data, size, v)) return why;
   return fromIdl(v, out);
 }
 
@@ -43,6 +50,16 @@ const char* decodeRaw(const std::uint8_t* d, std::size_t n, TeamSummary& o) {
 }
 const char* decodeRaw(const std::uint8_t* d, std::size_t n, ColourBands& o) {
   return decode<idl::ColourBands>(d, n, o);
+}
+
+const char* decodeRaw(const std::uint8_t* d, std::size_t n, std::vector<std::uint8_t>& pixels,
+                      CameraFrame& o) {
+  idl::CameraFrame v;
+  if (const char* why = deserialize(d, n, v)) return why;
+  if (const char* why = fromIdl(v, o)) return why;
+  pixels.assign(v.pixels().begin(), v.pixels().end());
+  o.image.data = pixels.data();
+  return nullptr;
 }
 
 }  // namespace natlm::dds

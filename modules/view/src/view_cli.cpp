@@ -50,7 +50,8 @@ void playFile(const natlm::record::McapLog& log, natlm::view::ViewFeed& feed, na
   ro.domain_override = -1;
   std::vector<natlm::record::ReplayItem> plan;
   for (const auto& c : log.channels)
-    if (c.topic == "natlm/heading" || c.topic == "natlm/pose" || c.topic == "natlm/team/summary")
+    if (c.topic == "natlm/heading" || c.topic == "natlm/pose" || c.topic == "natlm/team/summary" ||
+        c.topic == "natlm/camera")
       ro.topics.push_back(c.topic);
   plan = natlm::record::planReplay(log, ro);
   const double duration = plan.empty() ? 0.0 : static_cast<double>(plan.back().offset_ns) / 1e9;
@@ -141,7 +142,10 @@ int view(const std::vector<std::string>& args) {
     if (j.is_object() && j.contains("seek_s") && j["seek_s"].is_number() && j["seek_s"].get<double>() >= 0.0)
       seek_s.store(j["seek_s"].get<double>());
   });
-  natlm::view::ViewFeed feed([&server](std::string m) { server.broadcast(std::move(m)); }, file.empty());
+  natlm::view::ViewFeed feed([&server](std::string m) { server.broadcast(std::move(m)); }, file.empty(),
+                             [&server](const std::string& target, std::string body, std::string type) {
+                               server.publishFile(target, std::move(body), std::move(type));
+                             });
   std::cout << "natlm view: http://" << (bind == "0.0.0.0" ? "127.0.0.1" : bind) << ":" << server.port()
             << "/ (" << (file.empty() ? "live" : file) << ")" << std::endl;
 
@@ -178,7 +182,8 @@ int view(const std::vector<std::string>& args) {
       for (const auto& [topic, type] :
            {std::pair<std::string, std::string>{"natlm/heading", "natlm::idl::HeadingLikelihood"},
             {"natlm/pose", "natlm::idl::PoseHypotheses"},
-            {"natlm/team/summary", "natlm::idl::TeamSummary"}})
+            {"natlm/team/summary", "natlm::idl::TeamSummary"},
+            {"natlm/camera", "natlm::idl::CameraFrame"}})
         tap->subscribe(topic, type, [&feed, domain](const natlm::dds::RawArrival& a) {
           feed.onSample(domain, a.topic, a.data, a.size, a.publish_time_ns);
         });

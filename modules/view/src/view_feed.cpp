@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "natlm/dds/raw_decode.hpp"
+#include "natlm/view/camera_jpeg.hpp"
 
 namespace natlm::view {
 namespace {
@@ -61,11 +63,33 @@ json teamJson(const TeamSummary& s) {
 
 }  // namespace
 
+bool ViewFeed::cameraDue(const std::string& key) {
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = camera_shown_.find(key);
+  if (it != camera_shown_.end() && now - it->second < std::chrono::duration<double>(1.0 / kCameraHz))
+    return false;
+  camera_shown_[key] = now;
+  return true;
+}
+
 void ViewFeed::onSample(int domain, std::string_view topic, const std::uint8_t* data, std::size_t size,
                         std::int64_t publish_time_ns) {
   json j;
   const char* bad = nullptr;
-  if (topic == "natlm/heading") {
+  if (topic == "natlm/camera") {
+    if (!files_ || size < 6) return;
+    const std::string key = std::to_string(domain) + "_" + std::to_string(data[5]);  // (the player key)
+    if (!cameraDue(key)) return;
+    thread_local std::vector<std::uint8_t> pixels;  // (a receive thread's own: no allocation per frame)
+    CameraFrame f;
+    if ((bad = dds::decodeRaw(data, size, pixels, f)) == nullptr) {
+      const std::string url = "/camera/" + key + ".jpg";
+      files_(url, cameraJpeg(f), "image/jpeg");
+      j = {{"t", "camera"},      {"player", f.player},  {"stamp_us", f.stamp_us},
+           {"w", f.image.width}, {"h", f.image.height}, {"url", url + "?s=" + std::to_string(f.stamp_us)}};
+    }
+  } else if (topic == "natlm/heading") {
     HeadingLikelihood h;
     if ((bad = dds::decodeRaw(data, size, h)) == nullptr) j = headingJson(h);
   } else if (topic == "natlm/pose") {

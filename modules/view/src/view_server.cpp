@@ -11,8 +11,10 @@
 #include <boost/beast/websocket.hpp>
 #include <deque>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -94,6 +96,16 @@ struct ViewServer::Impl : std::enable_shared_from_this<ViewServer::Impl> {
   std::vector<std::weak_ptr<WsConnection>> clients;  // I/O thread only
   std::atomic<std::uint64_t> http_requests{0}, refused_path{0}, refused_size{0}, ws_clients{0}, ws_sent{0},
       ws_dropped{0};
+  std::mutex published_mutex;  // publishFile() from any thread, read on the I/O thread
+  std::map<std::string, std::shared_ptr<const std::pair<std::string, std::string>>, std::less<>> published;
+
+  /// The body and content type publishFile() put at `target` (without its query), or nullptr.
+  std::shared_ptr<const std::pair<std::string, std::string>> publishedAt(std::string_view target) {
+    target = target.substr(0, target.find('?'));
+    std::lock_guard<std::mutex> lock(published_mutex);
+    const auto it = published.find(target);
+    return it == published.end() ? nullptr : it->second;
+  }
 
   void accept();
 };
@@ -215,6 +227,9 @@ struct HttpConnection : std::enable_shared_from_this<HttpConnection> {
         g != server->options.generated.end())
       return respond(http::status::ok, g->second.first, g->second.second, req.keep_alive(),
                      req.method() == http::verb::head);
+    if (const auto p = server->publishedAt(std::string_view(req.target().data(), req.target().size())))
+      return respond(http::status::ok, p->first, p->second, req.keep_alive(),
+                     req.method() == http::verb::head);
     const fs::path file = resolveTarget(server->options.root, std::string(req.target()));
     if (file.empty()) {
       ++server->refused_path;
@@ -277,6 +292,13 @@ ViewServer::~ViewServer() {
 }
 
 unsigned short ViewServer::port() const { return impl_->acceptor.local_endpoint().port(); }
+
+void ViewServer::publishFile(const std::string& target, std::string body, std::string content_type) {
+  auto file =
+      std::make_shared<const std::pair<std::string, std::string>>(std::move(body), std::move(content_type));
+  std::lock_guard<std::mutex> lock(impl_->published_mutex);
+  impl_->published[target] = std::move(file);
+}
 
 void ViewServer::broadcast(std::string text) {
   auto m = std::make_shared<const std::string>(std::move(text));

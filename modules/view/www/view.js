@@ -1,5 +1,6 @@
 // natlm view's page: draws what the server sends over /ws (see natlm/view/view_feed.hpp): per robot
-// the heading likelihood as a polar plot and a waterfall over time, the field with every robot's
+// the heading likelihood as a polar plot and a waterfall over time (and, where the log or the robot
+// has them, its latest camera frame with the kinematic horizon), the field with every robot's
 // hypotheses and the team summaries, and the rates, drops and delays. Plain canvas drawing.
 "use strict";
 const COLOURS = ["#1565c0", "#c62828", "#2e7d32", "#ef6c00", "#6a1b9a", "#00838f", "#5d4037"];
@@ -25,9 +26,11 @@ function robotPanel(m) {
   div.style.setProperty("--c", colourOf(m.player));
   div.innerHTML = `<div><span class="label">robot ${m.player} (domain ${m.domain})</span>
     peak <span class="peak">-</span>&deg;, confidence <span class="conf">-</span>, stamp <span class="stamp">-</span></div>
-    <canvas class="polar" width="220" height="220"></canvas><canvas class="waterfall" width="360" height="220"></canvas>`;
+    <canvas class="polar" width="220" height="220"></canvas><canvas class="waterfall" width="360" height="220"></canvas>
+    <img class="camera" alt="camera frame" hidden>`;
   document.getElementById("robots").appendChild(div);
-  r = { key, div, polar: div.querySelector(".polar"), waterfall: div.querySelector(".waterfall"), last: null, rows: [] };
+  r = { key, div, polar: div.querySelector(".polar"), waterfall: div.querySelector(".waterfall"),
+        camera: div.querySelector(".camera"), last: null, rows: [] };
   robots.set(key, r);
   return r;
 }
@@ -47,6 +50,15 @@ function onHeading(m) {
   if (delays.length > 200) delays.shift();
   arrivals.push(now);
   while (arrivals.length && arrivals[0] < now - 2000) arrivals.shift();
+}
+
+// A camera frame: the server serves its JPEG (horizon green, occluder boxes red) at m.url.
+function onCamera(m) {
+  const r = robotPanel(m);
+  r.camera.hidden = false;
+  r.camera.height = 220;
+  r.camera.onload = () => { r.div.dataset.cameraStamp = String(m.stamp_us); };
+  r.camera.src = m.url;
 }
 
 function drawPolar(r) {
@@ -210,6 +222,7 @@ function onMessage(ev) {
   else if (m.t === "team") team.set(m.player, m);
   else if (m.t === "stats") onStats(m);
   else if (m.t === "file") onFile(m);
+  else if (m.t === "camera") onCamera(m);
   schedule();
 }
 

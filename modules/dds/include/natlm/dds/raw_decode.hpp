@@ -5,6 +5,7 @@
 // not a valid sample of the type.
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "natlm/interfaces/heading_likelihood.hpp"
 #include "natlm/interfaces/representations.hpp"
@@ -15,5 +16,8 @@ const char* decodeRaw(const std::uint8_t* data, std::size_t size, HeadingLikelih
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, PoseHypotheses& out);
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, TeamSummary& out);
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, ColourBands& out);
+/// A camera frame: its pixels are copied into `pixels` (resized to fit), where out.image points.
+const char* decodeRaw(const std::uint8_t* data, std::size_t size, std::vector<std::uint8_t>& pixels,
+                      CameraFrame& out);
 
 }  // namespace natlm::dds

@@ -51,6 +51,9 @@ class ViewServer {
   [[nodiscard]] unsigned short port() const;
   /// From any thread: `text` to every connected WebSocket client.
   void broadcast(std::string text);
+  /// From any thread: serves `body` at `target` (e.g. "/camera/41_1.jpg"; a query string in a request
+  /// is ignored) from now on, before the folder's files, replacing what was there.
+  void publishFile(const std::string& target, std::string body, std::string content_type);
   [[nodiscard]] ServerStats stats() const;
 
   struct Impl;
