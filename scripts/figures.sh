@@ -395,14 +395,14 @@ if want viewer; then
   {
     echo "## Viewer"
     echo
-    echo "\`natlm view\` (docs/viewer.md) on a 20 s match recorded by \`natlm demo --record\`, in headless chromium."
+    echo "\`natlm view\` (docs/viewer.md) on a 20 s match recorded by \`natlm demo --record --record-frames 6\`, in headless chromium."
     echo
   } >>"$body"
   if [ "$quick" = 1 ]; then
     echo "(Skipped: --quick.)" >>"$body"
   elif ! command -v node >/dev/null || [ ! -d tools/view-check/node_modules ]; then
     echo "(Skipped: node or tools/view-check/node_modules missing: scripts/setup.sh installs them.)" >>"$body"
-  elif run 600 "$natlm" demo --robots 3 --seconds 20 --seed 1 --record "$work/view.mcap" --out "$work/view_demo" --quiet; then
+  elif run 600 "$natlm" demo --robots 3 --seconds 20 --seed 1 --record "$work/view.mcap" --record-frames 6 --out "$work/view_demo" --quiet; then
     port=$(( 20000 + RANDOM % 20000 ))
     timeout 120 "$natlm" view --file "$work/view.mcap" --ring "$work/view_demo/ring.yml" --port "$port" >"$work/view.log" 2>&1 &
     vpid=$!
@@ -417,8 +417,8 @@ if want viewer; then
         python3 - "$work/shot$k.json" "$k" >>"$body" <<'PY' || true
 import json, sys
 r = json.load(open(sys.argv[1]))
-print(f"- screenshot {sys.argv[2]}: {len(r['canvases'])} canvases drawn, {r['messages']} messages, "
-      f"{r['rate_hz']:.0f} heading messages/s at the page")
+print(f"- screenshot {sys.argv[2]}: {len(r['canvases'])} canvases drawn, {len(r.get('cameras', []))} camera frames "
+      f"shown, {r['messages']} messages, {r['rate_hz']:.0f} heading messages/s at the page")
 PY
       fi
     done
