@@ -52,13 +52,20 @@ function onHeading(m) {
   while (arrivals.length && arrivals[0] < now - 2000) arrivals.shift();
 }
 
-// A camera frame: the server serves its JPEG (horizon green, occluder boxes red) at m.url.
+// A camera frame: the server serves its JPEG (horizon green, occluder boxes red) at m.url. It is
+// loaded aside and takes the shown one's place once loaded, so the panel never shows a half image.
 function onCamera(m) {
   const r = robotPanel(m);
-  r.camera.hidden = false;
-  r.camera.height = 220;
-  r.camera.onload = () => { r.div.dataset.cameraStamp = String(m.stamp_us); };
-  r.camera.src = m.url;
+  const next = new Image();
+  next.className = "camera";
+  next.alt = "camera frame";
+  next.height = 220;
+  next.onload = () => {
+    r.camera.replaceWith(next);
+    r.camera = next;
+    r.div.dataset.cameraStamp = String(m.stamp_us);
+  };
+  next.src = m.url;
 }
 
 function drawPolar(r) {
