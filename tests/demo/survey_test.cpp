@@ -445,6 +445,48 @@ TEST(SurveyCollector, DigestsTellWhatToResendAndWhenTheTeamIsSettled) {
   EXPECT_EQ(col.missingAt(2, 1), 0u);
 }
 
+// What the wait before the first chunk asks of the collector: a digest names every player its
+// sender heard from (a teammate heard only by its digest with no views), and who names whom.
+TEST(SurveyCollector, DigestsNameEveryPlayerHeardFrom) {
+  SurveyCollector col(0, 3);
+  EXPECT_EQ(col.digest(1).n, 0);  // the hello of a robot that heard no one
+  team::SurveyDigest hello;
+  hello.player = 3;  // robot 3's hello: it heard no one either
+  team::SurveyPayload p{};
+  ASSERT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(hello, p))),
+            nullptr);
+  EXPECT_TRUE(col.heardFrom(3));
+  EXPECT_FALSE(col.heardFrom(2));
+  EXPECT_FALSE(col.names(3, 1));
+  team::SurveyDigest own = col.digest(1);
+  ASSERT_EQ(own.n, 1);  // robot 3, none of its views
+  EXPECT_EQ(own.players[0], 3);
+  EXPECT_EQ(own.views[0], 0u);
+  // Robot 3's next digest names robot 1 (it heard robot 1's): no view of robot 1 listed yet.
+  hello.n = 1;
+  hello.players = {1};
+  hello.views = {0u};
+  ASSERT_EQ(col.accept(3, std::span<const std::uint8_t>(p.data(), team::encodeSurveyDigest(hello, p))),
+            nullptr);
+  EXPECT_TRUE(col.names(3, 1));
+  EXPECT_FALSE(col.names(3, 2));
+  team::SurveyChunk a = sampleChunk(1);
+  a.player = 1;
+  a.team = 0;
+  a.views = 1;
+  a.view = 0;
+  a.chunks = 1;
+  a.chunk = 0;
+  ASSERT_EQ(col.acceptOwn(encoded(a)), nullptr);
+  EXPECT_EQ(col.missingAt(3, 1), 1u);  // named, yet lacking the view: a resend's
+  own = col.digest(1);
+  ASSERT_EQ(own.n, 2);
+  EXPECT_EQ(own.players[0], 1);
+  EXPECT_EQ(own.views[0], 1u);
+  EXPECT_EQ(own.views[1], 0u);
+  EXPECT_TRUE(col.views(&own).empty());  // robot 3's digest lists no view of robot 1
+}
+
 TEST(SurveyMap, TheSameViewsInAnyOrderGiveTheSameMap) {
   const TwoRobots t = surveyTheWall();
   SurveyCollector col(0, 2);

@@ -86,20 +86,38 @@ bool SurveyCollector::viewComplete(const PlayerSlot& p, int view) const {
   return true;
 }
 
+std::uint64_t SurveyCollector::completeViews(int player) const {
+  const auto it = players_.find(player);
+  if (it == players_.end()) return 0;
+  std::uint64_t mask = 0;
+  for (const auto& [n, v] : it->second.view)
+    if (viewComplete(it->second, n)) mask |= std::uint64_t{1} << n;
+  return mask;
+}
+
 team::SurveyDigest SurveyCollector::digest(std::uint8_t player) const {
   team::SurveyDigest d;
   d.team = team_;
   d.player = player;
-  for (const auto& [pl, p] : players_) {
-    std::uint64_t mask = 0;
-    for (const auto& [n, v] : p.view)
-      if (viewComplete(p, n)) mask |= std::uint64_t{1} << n;
-    if (mask == 0 || d.n >= team::kSurveyMaxPlayers) continue;
+  // Every player heard from (a chunk or a digest taken), in increasing order; a teammate heard
+  // only by its digests is named with no views.
+  for (int pl = 1; pl <= max_player_ && d.n < team::kSurveyMaxPlayers; ++pl) {
+    const std::uint64_t mask = completeViews(pl);
+    if (mask == 0 && !heardFrom(pl)) continue;
     d.players[static_cast<std::size_t>(d.n)] = static_cast<std::uint8_t>(pl);
     d.views[static_cast<std::size_t>(d.n)] = mask;
     ++d.n;
   }
   return d;
+}
+
+bool SurveyCollector::heardFrom(int player) const {
+  return digests_.count(player) != 0 || players_.count(player) != 0;
+}
+
+bool SurveyCollector::names(int from, int player) const {
+  const auto it = digests_.find(from);
+  return it != digests_.end() && it->second.views.count(player) != 0;
 }
 
 const char* SurveyCollector::accept(std::uint8_t key_player, std::span<const std::uint8_t> bytes) {

@@ -49,8 +49,14 @@ class SurveyCollector {
   /// received so far (and this robot's own, `own`) lists as complete: teammates that exchanged
   /// digests then map from the same views even when one of them lost a chunk.
   [[nodiscard]] std::vector<landmarks::SurveyView> views(const team::SurveyDigest* own = nullptr) const;
-  /// What this robot holds complete, as the digest it sends.
+  /// What this robot holds complete, as the digest it sends: an entry for every player heard from
+  /// (no views when none of its views is complete yet), so a digest naming a player says its
+  /// sender hears that player.
   [[nodiscard]] team::SurveyDigest digest(std::uint8_t player) const;
+  /// True when a chunk or a digest of `player` was taken (the own chunks included).
+  [[nodiscard]] bool heardFrom(int player) const;
+  /// True when a digest of `from` named `player` (`from` hears `player`).
+  [[nodiscard]] bool names(int from, int player) const;
   /// Players whose digest arrived.
   [[nodiscard]] bool hasDigest(int player) const { return digests_.count(player) != 0; }
   /// Teammates with a digest taken / digest messages taken (a robot sends one per round of repair).
@@ -86,6 +92,7 @@ class SurveyCollector {
   const char* reject(const char* reason);
   const char* acceptDigest(std::uint8_t key_player, std::span<const std::uint8_t> bytes);
   [[nodiscard]] bool viewComplete(const PlayerSlot& p, int view) const;
+  [[nodiscard]] std::uint64_t completeViews(int player) const;
   struct HeldBy {                        // what one teammate's digests list, merged
     std::map<int, std::uint64_t> views;  // player -> view mask
     bool settled = false;
