@@ -87,11 +87,12 @@ SurveyOutcome survey(const RobotOptions& o, const DemoParams& p, runtime::HostCo
   std::cerr << "robot " << o.robot << ": survey after " << discovery_s << " s of discovery "
             << (matched ? "" : "(INCOMPLETE) ") << so.sent << " messages sent (" << so.own_chunks
             << " chunks, " << so.resent << " resent, " << so.digests_sent << " digests; " << so.bytes
-            << " B) in " << so.rounds << " rounds, " << so.received << " received (" << so.duplicates
-            << " again), " << so.rejected << " rejected (" << so.reject_reasons << "), teammates complete "
-            << so.teammates_complete << "/" << o.robots - 1 << ", " << so.landmarks
-            << " landmarks, ring coverage " << 100.0 * so.ring_coverage << " %, map crc " << so.map_crc
-            << ", " << so.wall_s << " s\n";
+            << " B) after waiting " << so.wait_s << " s (" << so.wait_digests
+            << " digests) for every teammate to hear it, in " << so.rounds << " rounds, " << so.received
+            << " received (" << so.duplicates << " again), " << so.rejected << " rejected ("
+            << so.reject_reasons << "), teammates complete " << so.teammates_complete << "/" << o.robots - 1
+            << ", " << so.landmarks << " landmarks, ring coverage " << 100.0 * so.ring_coverage
+            << " %, map crc " << so.map_crc << ", " << so.wall_s << " s\n";
   writeSurveyLine(lines, o.robot, so);
   if (o.robot == p.heatmap_robot) {
     std::filesystem::create_directories(o.out_dir);

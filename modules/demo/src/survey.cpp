@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/atomic_file.hpp"
@@ -132,6 +133,62 @@ std::uint16_t mapCrc(const std::vector<float>& d) {
   return team::crc16(bytes);
 }
 
+/// Sends the own digest (unsettled); false when the budget is spent.
+using DigestFn = std::function<bool()>;
+
+/// Before its first chunk a robot waits until every teammate hears it (docs/demo.md, "Loss"): a
+/// teammate's digest names it, or a teammate's chunk arrived (a teammate sends its chunks once
+/// every teammate's digest named it, so it took one of this robot's). Meanwhile it sends its digest,
+/// which names every teammate it hears: when it hears a teammate for the first time, in reply to a
+/// teammate's digest that does not name it (kReplyGapRounds after its last), and after 2, 4, 8, 16,
+/// ... rounds without one, the gap doubling (for a digest lost or sent before the teammate's reader
+/// matched its writer; a teammate late to discover sends its hello once it has, and this robot
+/// answers that); at most kMaxWaitDigests in all, the hello before
+/// rendering included. Returns the rounds waited; at `until` it gives up (a teammate still deaf to
+/// it gets the views anyway).
+int awaitHearing(const SurveyContext& ctx, dds::TeamPayloadLink& link, SurveyCollector& collector,
+                 const DigestFn& send_digest, Clock::time_point until, const std::atomic<bool>& stop) {
+  constexpr int kReplyGapRounds = 2, kMaxWaitDigests = 10;
+  const auto interval = std::chrono::microseconds(static_cast<long>(ctx.params.resend_interval_s * 1e6));
+  bool unnamed = false;  // a teammate's digest that does not name this robot arrived
+  auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
+    if (collector.accept(key, bytes) == nullptr && team::isSurveyDigest(bytes) &&
+        !collector.names(key, ctx.robot))
+      unnamed = true;
+  };
+  auto teammates = [&](const auto& pred) {
+    int n = 0;
+    for (int r = 1; r <= ctx.robots; ++r) n += r != ctx.robot && pred(r) ? 1 : 0;
+    return n;
+  };
+  auto hearsMe = [&](int r) { return collector.names(r, ctx.robot) || collector.playersHeardFrom(r); };
+  auto heard = [&](int r) { return collector.heardFrom(r); };
+  int round = 0, last_digest = 0, gap = 2, digests = 1, heard_before = 0;
+  auto next_round = Clock::now();
+  while (teammates(hearsMe) < ctx.robots - 1 && Clock::now() < until && !stop.load()) {
+    const auto now = Clock::now();
+    if (now < next_round) {
+      link.waitForData(std::chrono::duration_cast<std::chrono::milliseconds>(next_round - now) +
+                       std::chrono::milliseconds(1));
+      link.poll(take);
+      continue;
+    }
+    next_round = now + interval;
+    ++round;
+    link.poll(take);
+    const int heard_now = teammates(heard);
+    const bool news = heard_now > heard_before, backoff = round - last_digest >= gap;
+    const bool reply = unnamed && round - last_digest >= kReplyGapRounds;
+    heard_before = heard_now;
+    if (!(news || reply || backoff) || digests >= kMaxWaitDigests || !send_digest()) continue;
+    if (backoff && !news && !reply) gap *= 2;
+    unnamed = false;
+    last_digest = round;
+    ++digests;
+  }
+  return round;
+}
+
 }  // namespace
 
 int surveyBudgetShare(const SurveyParams& p, int budget_robots) {
@@ -171,6 +228,7 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
     return true;
   };
   std::uint16_t sequence = 0;
+  std::uint64_t own_taken = 0;  // the own chunks in the collector
   // One view's chunks out (whole or not at all, one message kept for a digest); false: no budget.
   auto sendView = [&](std::vector<team::SurveyChunk>& view) {
     if (out.sent + view.size() + 1 > static_cast<std::uint64_t>(sp.max_messages)) return false;
@@ -178,13 +236,24 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
       c.sequence = sequence++;
       const std::size_t n = team::encodeSurveyChunk(c, payload);
       const std::span<const std::uint8_t> bytes(payload.data(), n);
-      if (n > 0 && send(bytes)) collector.acceptOwn(bytes);
+      if (n > 0 && send(bytes) && collector.acceptOwn(bytes) == nullptr) ++own_taken;
     }
     return true;
   };
+  auto sendDigest = [&]() {
+    const team::SurveyDigest d = collector.digest(player);
+    const std::size_t n = team::encodeSurveyDigest(d, payload);
+    if (n == 0 || !send(std::span<const std::uint8_t>(payload.data(), n))) return false;
+    ++out.digests_sent;
+    return true;
+  };
+  auto takeWhileRendering = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
+    collector.accept(key, bytes);
+  };
+  // The hello: the own digest before rendering, so the teammates hear it while it renders.
+  if (!ctx.rejoin) sendDigest();
   std::vector<std::vector<team::SurveyChunk>> own_views;  // by view number, kept for resends
-  bool budget_left = true;
-  for (std::size_t p = 0; p < poses.size() && budget_left && !stop.load(); ++p) {
+  for (std::size_t p = 0; p < poses.size() && !stop.load(); ++p) {
     const double bx = poses[p].x_m + belief.normal(0.0, sp.pose_sigma_m);
     const double by = poses[p].y_m + belief.normal(0.0, sp.pose_sigma_m);
     const double bh = belief.normal(0.0, sp.pose_sigma_deg);
@@ -201,18 +270,29 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
       const int sent_bands = chunkView(ctx.team, player, view, total_views,
                                        {bx, by, wrap360(cam.heading_deg + bh)}, bands, chunks);
       out.bands_dropped += static_cast<int>(bands.size()) - sent_bands;
-      if (ctx.rejoin) {  // the teammates hold these already: only what they lack goes out
-        for (team::SurveyChunk& c : chunks) {
-          const std::size_t n = team::encodeSurveyChunk(c, payload);
-          if (n > 0) collector.acceptOwn(std::span<const std::uint8_t>(payload.data(), n));
-        }
-      } else if (!sendView(chunks)) {
-        budget_left = false;
-        break;
-      }
-      out.own_chunks += chunks.size();
-      ++out.views_sent;
+      link.poll(takeWhileRendering);
     }
+  }
+  const auto end = start + std::chrono::milliseconds(static_cast<long>(sp.timeout_s * 1000.0));
+  if (!ctx.rejoin) {
+    const auto wait_start = Clock::now();
+    const std::uint64_t digests_before = out.digests_sent;
+    out.wait_rounds = awaitHearing(ctx, link, collector, sendDigest, start + (end - start) * 3 / 4, stop);
+    out.wait_s = std::chrono::duration<double>(Clock::now() - wait_start).count();
+    out.wait_digests = out.digests_sent - digests_before;
+  }
+  for (std::vector<team::SurveyChunk>& chunks : own_views) {
+    if (ctx.rejoin) {  // the teammates hold these already: only what they lack goes out
+      for (team::SurveyChunk& c : chunks) {
+        const std::size_t n = team::encodeSurveyChunk(c, payload);
+        if (n > 0 && collector.acceptOwn(std::span<const std::uint8_t>(payload.data(), n)) == nullptr)
+          ++own_taken;
+      }
+    } else if (stop.load() || !sendView(chunks)) {
+      break;
+    }
+    out.own_chunks += chunks.size();
+    ++out.views_sent;
   }
   // Repair (docs/demo.md, "Loss"): every survey.resend_interval_s a round - resend the own views
   // that a teammate's digest, received since the last resend round, does not list; then send the own
@@ -220,7 +300,6 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   // view and every teammate's digest lists every view). A robot stops when it and every teammate
   // are settled, or at survey.timeout_s; the map is built from the views every digest lists, so
   // robots that stop with the same digests agree.
-  const auto end = start + std::chrono::milliseconds(static_cast<long>(sp.timeout_s * 1000.0));
   const auto interval = std::chrono::microseconds(static_cast<long>(sp.resend_interval_s * 1e6));
   std::vector<int> fresh;  // teammates whose digest arrived since the last resend round
   auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
@@ -231,8 +310,7 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
       if (r != ctx.robot && !pred(r)) return false;
     return true;
   };
-  const std::uint64_t own_taken = collector.taken();
-  // Digests that waited while this robot rendered predate its chunks: not a reason to resend.
+  // Digests that waited while this robot sent its chunks predate them: not a reason to resend.
   link.poll(take);
   fresh.clear();
   auto next_round = Clock::now() + interval;

@@ -1,8 +1,9 @@
 #pragma once
 // The survey before kick-off (docs/demo.md, "The survey"): a robot standing
 // at its start (placement) pose, a pose it knows well, turns to `views` headings, each aimed at a
-// point every teammate aims at too, extracts the colour bands of each view and sends them with
-// the pose it believes in survey chunks (<= 128 bytes) on natlm/team/survey. It collects its
+// point every teammate aims at too, extracts the colour bands of each view and, once every
+// teammate hears it (a teammate's digest names it; bounded wait), sends them with the pose it
+// believes in survey chunks (<= 128 bytes) on natlm/team/survey. It collects its
 // teammates' chunks until every teammate's views are complete or the timeout passes (a teammate
 // that vanished leaves what it sent), sends a digest of the views it holds complete, collects the
 // teammates' digests, then builds the landmark map from the views every digest lists, its own
@@ -61,6 +62,9 @@ struct SurveyOutcome {
   std::uint64_t resent = 0, digests_sent = 0;  ///< chunks resent for teammates, digests sent (in `sent`)
   std::uint64_t duplicates = 0;                ///< teammates' chunks that arrived again
   int rounds = 0;                              ///< rounds of repair (survey.resend_interval_s apart)
+  int wait_rounds = 0;             ///< rounds before the first chunk, until every teammate heard this robot
+  double wait_s = 0.0;             ///< their wall time
+  std::uint64_t wait_digests = 0;  ///< digests sent in them (the hello before rendering excluded)
   int views_used = 0, pairs = 0, sightings = 0, landmarks = 0;
   double landmark_median_error_m = -1.0;  ///< sightings within 6 m of both robots, radial error (-1: none)
   int landmark_errors = 0;
