@@ -31,7 +31,8 @@ survey:
   pose_sigma_m: 0.03            # error of the start (placement) pose a robot believes, metres, 1 sigma, [0, 1]
   pose_sigma_deg: 0.5           # error of its heading, degrees, 1 sigma (docs/demo.md: the map is sensitive to it), [0, 30]
   timeout_s: 20.0               # wall seconds of the whole exchange (views, resends, digests) before a robot maps what
-                                # came (it stops sooner once it and every teammate hold every view), [0.1, 60]
+                                # came (it stops sooner once it and every teammate hold every view; it waits at most
+                                # 3/4 of it for every teammate to hear it before its views), [0.1, 60]
   resend_interval_s: 0.1        # wall seconds between two rounds of repair: digests (which views each robot holds
                                 # complete) out, the views a teammate's digest lacks resent, [0.01, 10]
   repair: 1                     # 1 = resend the views a teammate's digest lacks; 0 = every chunk once (digests still
