@@ -136,14 +136,14 @@ std::uint16_t mapCrc(const std::vector<float>& d) {
 /// Sends the own digest (unsettled); false when the budget is spent.
 using DigestFn = std::function<bool()>;
 
-/// Before its first chunk a robot waits until every teammate hears it (docs/demo.md, "Loss"): a
-/// teammate's digest names it, or a teammate's chunk arrived (a teammate sends its chunks once
-/// every teammate's digest named it, so it took one of this robot's). Meanwhile it sends its digest,
-/// which names every teammate it hears: when it hears a teammate for the first time, in reply to a
-/// teammate's digest that does not name it (kReplyGapRounds after its last), and after 2, 4, 8, 16,
-/// ... rounds without one, the gap doubling (for a digest lost or sent before the teammate's reader
-/// matched its writer; a teammate late to discover sends its hello once it has, and this robot
-/// answers that); at most kMaxWaitDigests in all, the hello before
+/// Before its first chunk a robot waits until every teammate hears it (docs/demo.md, "Repair and
+/// one map for the team"): a teammate's digest names it, or a teammate's chunk arrived (a teammate
+/// sends its chunks once every teammate's digest named it, so it took one of this robot's).
+/// Meanwhile it sends its digest, which names every teammate it hears: when it hears a teammate for
+/// the first time, in reply to a teammate's digest that does not name it (kReplyGapRounds after its
+/// last), and after 2, 4, 8, 16, ... rounds without one, the gap doubling (for a digest lost or sent
+/// before the teammate's reader matched its writer; a teammate late to discover sends its hello
+/// once it has, and this robot answers that); at most kMaxWaitDigests in all, the hello before
 /// rendering included. Returns the rounds waited; at `until` it gives up (a teammate still deaf to
 /// it gets the views anyway).
 int awaitHearing(const SurveyContext& ctx, dds::TeamPayloadLink& link, SurveyCollector& collector,
