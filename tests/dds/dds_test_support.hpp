@@ -6,18 +6,15 @@
 #include <cstring>
 #include <functional>
 #include <string>
-#include <unistd.h>
 
 #include "natlm/dds/dds_bus.hpp"
 #include "natlm/interfaces/representations.hpp"
+#include "test_domains.hpp"
 
 namespace natlm::dds::test {
 
-/// 0..232, from a salt (the test's name) and the pid, so concurrent ctest processes differ.
-inline int domainFor(const std::string& salt) {
-  const auto h = std::hash<std::string>{}(salt) ^ (static_cast<std::size_t>(::getpid()) * 2654435761u);
-  return static_cast<int>(h % 233);
-}
+/// A domain of this test process's own (test_domains.hpp).
+using natlm::testsupport::domainFor;
 
 /// Sample k of a stream: distinct, valid, reproducible bins (an LCG seeded by k), stamp 1e6 + k.
 inline HeadingLikelihood makeSample(int k, std::uint8_t player = 1) {

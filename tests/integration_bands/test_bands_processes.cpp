@@ -24,7 +24,7 @@
 #include "bands_scene.hpp"
 #include "natlm/dds/dds_bus.hpp"
 #include "peer_process.hpp"
-
+#include "test_domains.hpp"
 
 namespace natlm::landmarks {
 namespace {
@@ -37,10 +37,7 @@ class Peer : public natlm::testsupport::PeerProcess {
   explicit Peer(std::vector<std::string> args) : PeerProcess(NATLM_BANDS_PEER, std::move(args)) {}
 };
 
-int domainFor(const std::string& salt) {
-  const auto h = std::hash<std::string>{}(salt) ^ (static_cast<std::size_t>(::getpid()) * 2654435761u);
-  return static_cast<int>(h % 233);
-}
+using natlm::testsupport::domainFor;  // (test_domains.hpp)
 
 struct Point {
   int kind;

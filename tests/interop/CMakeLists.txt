@@ -20,6 +20,7 @@ add_executable(test_stock_interop test_stock_interop.cpp)
 target_link_libraries(test_stock_interop PRIVATE natlm::dds GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_stock_interop PRIVATE NATLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            NATLM_EXE="$<TARGET_FILE:natlm>" NATLM_STOCK_BIN="${_work}/build")
+target_include_directories(test_stock_interop PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 natlm_target_settings(test_stock_interop)
 add_dependencies(test_stock_interop natlm natlm_plugin_synthetic_heading natlm_plugin_team_summary)
 gtest_discover_tests(test_stock_interop DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST

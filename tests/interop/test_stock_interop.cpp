@@ -27,9 +27,10 @@
 #include <vector>
 
 #include "natlm/dds/convert.hpp"
-#include "natlm/team/team_auth.hpp"
 #include "natlm/dds/dds_bus.hpp"
 #include "natlm/dds/idl/TeamSummary.h"
+#include "natlm/team/team_auth.hpp"
+#include "test_domains.hpp"
 
 extern char** environ;
 
@@ -44,10 +45,7 @@ constexpr int kTeam = 9;                        // the team key of this test's s
 
 std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
-int domainFor(const std::string& salt) {
-  const auto h = std::hash<std::string>{}(salt) ^ (static_cast<std::size_t>(::getpid()) * 2654435761u);
-  return static_cast<int>(h % 233);
-}
+using natlm::testsupport::domainFor;  // (test_domains.hpp)
 
 /// A child process with its stdin on a pipe and stdout + stderr in a file; killed when destroyed.
 class Child {
@@ -150,9 +148,11 @@ TEST_F(StockClient, ReceivesNatlmsHeadingLikelihoodsAndTeamSummaries) {
   const int team = (local + 1) % 233;
   const std::string cfg = std::string(NATLM_SOURCE_DIR) + "/config";
   // natlm's team_summary module as shipped, on a robot of team 9 (this test's key).
-  std::ofstream(dir_ / "run.yml") << "status_period_s: 1.0\nplugin_dirs: []\nbus: dds\n"
+  std::ofstream(dir_ / "run.yml")
+      << "status_period_s: 1.0\nplugin_dirs: []\nbus: dds\n"
       << "robot: { team: " << kTeam << ", player: 1 }\n"
-      << "dds:\n  profile_files: [ \"" << cfg << "/dds/local.xml\" ]\n  participant_profile: natlm_local_udp\n"
+      << "dds:\n  profile_files: [ \"" << cfg
+      << "/dds/local.xml\" ]\n  participant_profile: natlm_local_udp\n"
       << "  domain_id: " << local << "\n  writer_profile: natlm_sensor_writer\n"
       << "  reader_profile: natlm_sensor_reader\n  known_players: [ 1 ]\n  check_stamp_age: false\n"
       << "  allow_builtin_transports: false\n"
@@ -165,13 +165,14 @@ TEST_F(StockClient, ReceivesNatlmsHeadingLikelihoodsAndTeamSummaries) {
       << "  - { name: team, plugin: team_summary, config: \"" << cfg
       << "/runtime/team_summary.yml\", rate_hz: 10.0 }\n";
 
-  Child heading_sub(kStockBin + "/HeadingLikelihood/HeadingLikelihood", {"subscriber"}, dir_ / "heading_sub.log",
-                    {"NATLM_INTEROP_DOMAIN=" + std::to_string(local)});
+  Child heading_sub(kStockBin + "/HeadingLikelihood/HeadingLikelihood", {"subscriber"},
+                    dir_ / "heading_sub.log", {"NATLM_INTEROP_DOMAIN=" + std::to_string(local)});
   Child team_sub(kStockBin + "/TeamSummary/TeamSummary", {"subscriber"}, dir_ / "team_sub.log",
                  {"NATLM_INTEROP_DOMAIN=" + std::to_string(team)});
   ASSERT_TRUE(heading_sub.started() && team_sub.started());
   constexpr double kSeconds = 8.0;
-  Child natlm(NATLM_EXE, {"run", "--config", (dir_ / "run.yml").string(), "--seconds", std::to_string(kSeconds)},
+  Child natlm(NATLM_EXE,
+              {"run", "--config", (dir_ / "run.yml").string(), "--seconds", std::to_string(kSeconds)},
               dir_ / "natlm.log");
   ASSERT_TRUE(natlm.started());
   ASSERT_EQ(natlm.wait(30s), 0) << slurp(dir_ / "natlm.log");
@@ -187,13 +188,17 @@ TEST_F(StockClient, ReceivesNatlmsHeadingLikelihoodsAndTeamSummaries) {
     EXPECT_EQ(field(l, "player"), "1") << l;
     latency_us.push_back((std::stod(field(l, "received_ns")) - std::stod(field(l, "source_ns"))) / 1000.0);
   }
-  EXPECT_GE(latency_us.size(), static_cast<std::size_t>(kSeconds * 30 * 0.5)) << slurp(dir_ / "heading_sub.log");
+  EXPECT_GE(latency_us.size(), static_cast<std::size_t>(kSeconds * 30 * 0.5))
+      << slurp(dir_ / "heading_sub.log");
   ASSERT_FALSE(latency_us.empty());
   std::sort(latency_us.begin(), latency_us.end());
-  const auto at = [&](double q) { return latency_us[static_cast<std::size_t>(q * static_cast<double>(latency_us.size() - 1))]; };
-  std::printf("natlm writer -> generated subscriber, UDP loopback, 30 Hz HeadingLikelihood: %zu samples, "
-              "p50 %.0f us, p99 %.0f us, max %.0f us\n",
-              latency_us.size(), at(0.5), at(0.99), latency_us.back());
+  const auto at = [&](double q) {
+    return latency_us[static_cast<std::size_t>(q * static_cast<double>(latency_us.size() - 1))];
+  };
+  std::printf(
+      "natlm writer -> generated subscriber, UDP loopback, 30 Hz HeadingLikelihood: %zu samples, "
+      "p50 %.0f us, p99 %.0f us, max %.0f us\n",
+      latency_us.size(), at(0.5), at(0.99), latency_us.back());
   RecordProperty("latency_p50_us", static_cast<int>(at(0.5)));
   RecordProperty("latency_p99_us", static_cast<int>(at(0.99)));
   EXPECT_GT(at(0.5), 0.0);  // (one clock on one host: a negative latency would be a wrong stamp)

@@ -100,11 +100,15 @@ TEST(RawTap, ReadsTheBytesNatlmWroteAndWritesWhatNatlmVerifies) {
     }
     std::this_thread::sleep_for(10ms);
   }
-  std::lock_guard<std::mutex> lock(m);
-  ASSERT_EQ(got.size(), static_cast<std::size_t>(kN));
-  for (int k = 0; k < kN; ++k) {
-    EXPECT_EQ(got[static_cast<std::size_t>(k)], wireBytes(makeSample(k))) << k;
-    EXPECT_GT(publish_ns[static_cast<std::size_t>(k)], 0);
+  std::vector<std::vector<std::uint8_t>> recorded;
+  {
+    std::lock_guard<std::mutex> lock(m);  // (not held below: a write may deliver into this process)
+    recorded = got;
+    ASSERT_EQ(got.size(), static_cast<std::size_t>(kN));
+    for (int k = 0; k < kN; ++k) {
+      EXPECT_EQ(got[static_cast<std::size_t>(k)], wireBytes(makeSample(k))) << k;
+      EXPECT_GT(publish_ns[static_cast<std::size_t>(k)], 0);
+    }
   }
 
   // The other way: the recorded bytes published again reach a DdsBus reader, verified, bit for bit.
@@ -118,7 +122,7 @@ TEST(RawTap, ReadsTheBytesNatlmWroteAndWritesWhatNatlmVerifies) {
   ASSERT_TRUE(writer.waitForMatch("natlm/heading", 1, 10s));
   const std::uint8_t garbage[8] = {0, 1, 0, 0, 1, 2, 3, 4};  // a header and 4 bytes: no heading likelihood
   EXPECT_FALSE(writer.write("natlm/heading", garbage, sizeof garbage));
-  for (const auto& b : got) ASSERT_TRUE(writer.write("natlm/heading", b.data(), b.size()));
+  for (const auto& b : recorded) ASSERT_TRUE(writer.write("natlm/heading", b.data(), b.size()));
   for (int i = 0; i < 500 && back.size() < kN; ++i) {
     reader.waitForData(20ms);
     reader.poll();

@@ -11,48 +11,20 @@
 #include "natlm/record/replay_plan.hpp"
 #include "record_test_support.hpp"
 #include "refusals.hpp"
+#include "replay_test_support.hpp"
 #include "scratch.hpp"
 
 using namespace natlm;
 using namespace std::chrono_literals;
 using natlm::dds::test::domainFor;
+using record::test::byStamp;
 using record::test::Child;
+using record::test::recordArgs;
 
 namespace {
 
 std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 const std::string kSrc = NATLM_SOURCE_DIR;
-
-/// A HeadingLikelihood's stamp from its CDR bytes: header 4, team and player, aligned to 8.
-std::int64_t stampOf(std::span<const std::uint8_t> b) {
-  std::int64_t v = 0;
-  if (b.size() >= 20) std::memcpy(&v, b.data() + 12, 8);
-  return v;
-}
-
-/// stamp -> bytes of every message on `topic`.
-std::map<std::int64_t, std::string> byStamp(const record::McapLog& log, const std::string& topic) {
-  std::map<std::int64_t, std::string> out;
-  for (const auto& m : log.messages)
-    if (log.channel(m.channel_id)->topic == topic) {
-      const auto d = log.data(m);
-      out[stampOf(d)] = std::string(reinterpret_cast<const char*>(d.data()), d.size());
-    }
-  return out;
-}
-
-std::vector<std::string> recordArgs(const std::string& out, int domain, std::vector<std::string> topics) {
-  std::vector<std::string> a = {"record",
-                                "--out",
-                                out,
-                                "--domain",
-                                std::to_string(domain),
-                                "--profile-file",
-                                kSrc + "/config/dds/local.xml",
-                                "--quiet"};
-  for (auto& t : topics) a.insert(a.end(), {"--topic", t});
-  return a;
-}
 
 }  // namespace
 

@@ -80,25 +80,43 @@ void BM_RecorderSustained(benchmark::State& state) {
 }
 BENCHMARK(BM_RecorderSustained)->UseRealTime();
 
+/// A RawTap reading `topic` on `domain` into a Recorder, in this process: what `natlm record` does.
+struct TapIntoRecorder {
+  TapIntoRecorder(int domain, const std::string& profile, const record::TopicType& topic,
+                  const std::string& file, std::size_t frame_slots) {
+    dds::RawTapOptions o;
+    o.profile_files = {std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
+    o.participant_profile = profile;
+    o.domain_id = domain;
+    tap = std::make_unique<dds::RawTap>(o);
+    rec = std::make_unique<record::Recorder>(tempFile(file), 4096, frame_slots);
+    const int t = rec->addTopic(topic);
+    tap->subscribe(topic.topic, topic.idl_type, [this, t, domain](const dds::RawArrival& a) {
+      rec->push(t, domain, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
+    });
+  }
+  /// Stops the tap and finishes the file (then removed): the share of `published` samples written.
+  double finish(std::int64_t published) {
+    tap.reset();
+    rec->finish();
+    std::filesystem::remove(rec->path());
+    return static_cast<double>(rec->stats().written) / static_cast<double>(published);
+  }
+  std::unique_ptr<dds::RawTap> tap;
+  std::unique_ptr<record::Recorder> rec;
+};
+
 // A module's publish() of a heading likelihood on the sensor QoS, with range(0) RawTap readers
 // (each feeding a Recorder) matched on the topic.
 void BM_PublishWithRecorder(benchmark::State& state) {
   const int domain = dds::test::domainFor("bench_record" + std::to_string(state.range(0)));
   dds::DdsBus bus(dds::test::localOptions("natlm_local", domain, false));
   bus.advertise("natlm/heading", "HeadingLikelihood");
-  std::unique_ptr<dds::RawTap> tap;
-  std::unique_ptr<record::Recorder> rec;
+  std::unique_ptr<TapIntoRecorder> recorder;
   if (state.range(0) > 0) {
-    dds::RawTapOptions o;
-    o.profile_files = {std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
-    o.domain_id = domain;
-    tap = std::make_unique<dds::RawTap>(o);
-    rec = std::make_unique<record::Recorder>(tempFile("publish.mcap"), 4096);
-    const int t = rec->addTopic({"natlm/heading", "natlm::idl::HeadingLikelihood"});
-    tap->subscribe("natlm/heading", "natlm::idl::HeadingLikelihood",
-                   [&rec, t, domain](const dds::RawArrival& a) {
-                     rec->push(t, domain, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
-                   });
+    recorder = std::make_unique<TapIntoRecorder>(
+        domain, "natlm_local", record::TopicType{"natlm/heading", "natlm::idl::HeadingLikelihood"},
+        "publish.mcap", 0);
     if (!bus.waitForMatch("natlm/heading", 1, std::chrono::seconds(10))) state.SkipWithError("no match");
   }
   HeadingLikelihood h = dds::test::makeSample(1);
@@ -107,13 +125,7 @@ void BM_PublishWithRecorder(benchmark::State& state) {
     bus.publish("natlm/heading", h);
   }
   state.SetItemsProcessed(state.iterations());
-  if (rec) {
-    tap.reset();
-    rec->finish();
-    state.counters["recorded_share"] =
-        static_cast<double>(rec->stats().written) / static_cast<double>(state.iterations());
-    std::filesystem::remove(rec->path());
-  }
+  if (recorder) state.counters["recorded_share"] = recorder->finish(state.iterations());
 }
 BENCHMARK(BM_PublishWithRecorder)->Arg(0)->Arg(1)->UseRealTime();
 
@@ -127,19 +139,11 @@ void BM_PublishFrameWithRecorder(benchmark::State& state) {
   options.topic_qos["natlm/camera"] = dds::TopicQos{"natlm_frame_writer", "natlm_frame_reader", 0.0};
   dds::DdsBus bus(options);
   bus.advertise("natlm/camera", "CameraFrame");
-  std::unique_ptr<dds::RawTap> tap;
-  std::unique_ptr<record::Recorder> rec;
+  std::unique_ptr<TapIntoRecorder> recorder;
   if (state.range(0) > 0) {
-    dds::RawTapOptions o;
-    o.profile_files = {std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
-    o.participant_profile = "natlm_local_shm";
-    o.domain_id = domain;
-    tap = std::make_unique<dds::RawTap>(o);
-    rec = std::make_unique<record::Recorder>(tempFile("frames.mcap"), 64, 16);
-    const int t = rec->addTopic({"natlm/camera", "natlm::idl::CameraFrame"});
-    tap->subscribe("natlm/camera", "natlm::idl::CameraFrame", [&rec, t, domain](const dds::RawArrival& a) {
-      rec->push(t, domain, a.data, a.size, a.publish_time_ns, a.receive_time_ns);
-    });
+    recorder = std::make_unique<TapIntoRecorder>(domain, "natlm_local_shm",
+                                                 record::TopicType{"natlm/camera", "natlm::idl::CameraFrame"},
+                                                 "frames.mcap", 16);
     if (!bus.waitForMatch("natlm/camera", 1, std::chrono::seconds(10))) state.SkipWithError("no match");
   }
   std::vector<std::uint8_t> pixels(320 * 240 * 3, 0x77);
@@ -154,13 +158,7 @@ void BM_PublishFrameWithRecorder(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(pixels.size()));
-  if (rec) {
-    tap.reset();
-    rec->finish();
-    state.counters["recorded_share"] =
-        static_cast<double>(rec->stats().written) / static_cast<double>(state.iterations());
-    std::filesystem::remove(rec->path());
-  }
+  if (recorder) state.counters["recorded_share"] = recorder->finish(state.iterations());
 }
 BENCHMARK(BM_PublishFrameWithRecorder)->Arg(0)->Arg(1)->UseRealTime();
 
