@@ -9,7 +9,7 @@ endif()
 natlm_add_module(NAME demo
   SOURCES src/demo_params.cpp src/robot_firmware.cpp src/robot_process.cpp
           src/child_process.cpp src/match_runner.cpp src/demo_report.cpp src/demo_plots.cpp
-          src/survey_collector.cpp src/survey.cpp src/survey_plot.cpp src/survey_responder.cpp
+          src/survey_collector.cpp src/survey.cpp src/survey_hearing.cpp src/survey_plot.cpp src/survey_responder.cpp
   DEPS natlm::core natlm::interfaces natlm::sim natlm::mhkf natlm::eval natlm::runtime natlm::dds
        natlm::team natlm::dataset natlm::horizon natlm::ring natlm::landmarks opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)

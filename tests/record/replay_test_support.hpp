@@ -8,7 +8,13 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
 #include "natlm/record/mcap_reader.hpp"
+#include "record_test_support.hpp"
 
 namespace natlm::record::test {
 
@@ -44,6 +50,34 @@ inline std::vector<std::string> recordArgs(const std::string& out, int domain,
                                 "--quiet"};
   for (const auto& t : topics) a.insert(a.end(), {"--topic", t});
   return a;
+}
+
+/// A rerun: `natlm record` of `recorded` on `domain` into `out` (logs beside it), a host `natlm run
+/// run_args... --domain D --quiet` on that domain, `natlm replay` of `log` into it (`replay_args`:
+/// the topic and its profile), checked to publish `expected` messages and refuse none; then the
+/// host and the recorder stopped. Fatal failures end it early (check HasFatalFailure()).
+inline void rerun(const std::string& log, const std::vector<std::string>& replay_args, std::size_t expected,
+                  std::vector<std::string> run_args, int domain, const std::vector<std::string>& recorded,
+                  const std::string& out) {
+  using namespace std::chrono_literals;
+  Child rec(NATLM_EXE, recordArgs(out, domain, recorded), out + ".record.log");
+  ASSERT_TRUE(rec.waitFor("natlm record: recording", 20s)) << rec.output();
+  run_args.insert(run_args.end(), {"--domain", std::to_string(domain), "--quiet"});
+  Child run(NATLM_EXE, run_args, out + ".run.log");
+  ASSERT_TRUE(run.waitFor("natlm run: 1 module(s)", 30s)) << run.output();
+  std::vector<std::string> r = {"replay",         log,
+                                "--domain",       std::to_string(domain),
+                                "--profile-file", std::string(NATLM_SOURCE_DIR) + "/config/dds/local.xml"};
+  r.insert(r.end(), replay_args.begin(), replay_args.end());
+  Child replay(NATLM_EXE, r, out + ".replay.log");
+  ASSERT_EQ(replay.wait(60s), 0) << replay.output();
+  EXPECT_NE(replay.output().find("published " + std::to_string(expected) + ", refused 0"), std::string::npos)
+      << replay.output();
+  std::this_thread::sleep_for(300ms);  // the host's last tick
+  run.signal(SIGINT);
+  EXPECT_EQ(run.wait(30s), 0) << run.output();
+  rec.signal(SIGINT);
+  ASSERT_EQ(rec.wait(30s), 0) << rec.output();
 }
 
 }  // namespace natlm::record::test

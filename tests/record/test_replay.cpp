@@ -70,29 +70,10 @@ TEST(ReplayCommand, EchoRerunOnReplayedHeadingsGivesTheRecordedOutputs) {
           kSrc +
           "/config/runtime/echo.yml\", rate_hz: 30.0,\n"
           "      remap: [ { from: in, to: natlm/heading }, { from: out, to: natlm/heading_echo } ] }\n");
-  {
-    Child rec(NATLM_EXE, recordArgs(dir.file("b.mcap"), db, {echo + "=HeadingLikelihood"}),
-              dir.file("rec_b.log"));
-    ASSERT_TRUE(rec.waitFor("natlm record: recording", 20s)) << rec.output();
-    Child run(
-        NATLM_EXE,
-        {"run", "--config", config, "--domain", std::to_string(db), "--quiet", "--set", "echo.max_age_ms=0"},
-        dir.file("run_b.log"));
-    ASSERT_TRUE(run.waitFor("natlm run: 1 module(s)", 30s)) << run.output();
-    Child replay(NATLM_EXE,
-                 {"replay", dir.file("a.mcap"), "--domain", std::to_string(db), "--topic", heading,
-                  "--profile-file", kSrc + "/config/dds/local.xml"},
-                 dir.file("replay.log"));
-    ASSERT_EQ(replay.wait(60s), 0) << replay.output();
-    EXPECT_NE(replay.output().find("published " + std::to_string(a_heading.size()) + ", refused 0"),
-              std::string::npos)
-        << replay.output();
-    std::this_thread::sleep_for(300ms);  // the last echo tick
-    run.signal(SIGINT);
-    EXPECT_EQ(run.wait(30s), 0) << run.output();
-    rec.signal(SIGINT);
-    ASSERT_EQ(rec.wait(30s), 0) << rec.output();
-  }
+  record::test::rerun(dir.file("a.mcap"), {"--topic", heading}, a_heading.size(),
+                      {"run", "--config", config, "--set", "echo.max_age_ms=0"}, db,
+                      {echo + "=HeadingLikelihood"}, dir.file("b.mcap"));
+  if (HasFatalFailure()) return;
   const record::McapLog b = record::loadMcap(dir.file("b.mcap"));
   ASSERT_TRUE(b.complete) << b.error;
   const auto b_echo = byStamp(b, echo);

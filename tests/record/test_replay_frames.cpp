@@ -118,26 +118,10 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
   }
 
   // The rerun: heading alone, fed the recorded frames on another domain.
-  {
-    Child rec(NATLM_EXE, recordArgs(dir.file("b.mcap"), db, {"natlm/heading"}), dir.file("rec_b.log"));
-    ASSERT_TRUE(rec.waitFor("natlm record: recording", 20s)) << rec.output();
-    Child run(NATLM_EXE, {"run", "--config", heading_only, "--domain", std::to_string(db), "--quiet"},
-              dir.file("run_b.log"));
-    ASSERT_TRUE(run.waitFor("natlm run: 1 module(s)", 30s)) << run.output();
-    Child replay(NATLM_EXE,
-                 {"replay", dir.file("a.mcap"), "--domain", std::to_string(db), "--topic", "natlm/camera",
-                  "--profile-file", kSrc + "/config/dds/local.xml", "--writer-profile", "natlm_frame_writer"},
-                 dir.file("replay.log"));
-    ASSERT_EQ(replay.wait(60s), 0) << replay.output();
-    EXPECT_NE(replay.output().find("published " + std::to_string(a_frames.size()) + ", refused 0"),
-              std::string::npos)
-        << replay.output();
-    std::this_thread::sleep_for(300ms);  // the last heading tick
-    run.signal(SIGINT);
-    EXPECT_EQ(run.wait(30s), 0) << run.output();
-    rec.signal(SIGINT);
-    ASSERT_EQ(rec.wait(30s), 0) << rec.output();
-  }
+  record::test::rerun(dir.file("a.mcap"),
+                      {"--topic", "natlm/camera", "--writer-profile", "natlm_frame_writer"}, a_frames.size(),
+                      {"run", "--config", heading_only}, db, {"natlm/heading"}, dir.file("b.mcap"));
+  if (HasFatalFailure()) return;
   const record::McapLog b = record::loadMcap(dir.file("b.mcap"));
   ASSERT_TRUE(b.complete) << b.error;
   const auto b_heading = byStamp(b, "natlm/heading");

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 
 #include "natlm/core/angles.hpp"
 #include "natlm/core/atomic_file.hpp"
@@ -19,6 +18,7 @@
 #include "natlm/sim/ground_truth.hpp"
 #include "natlm/sim/renderer.hpp"
 #include "natlm/team/team_summary_codec.hpp"
+#include "survey_rounds.hpp"
 
 namespace natlm::demo {
 namespace {
@@ -131,62 +131,6 @@ std::uint16_t mapCrc(const std::vector<float>& d) {
     bytes.push_back(static_cast<std::uint8_t>(mm >> 8));
   }
   return team::crc16(bytes);
-}
-
-/// Sends the own digest (unsettled); false when the budget is spent.
-using DigestFn = std::function<bool()>;
-
-/// Before its first chunk a robot waits until every teammate hears it (docs/demo.md, "Repair and
-/// one map for the team"): a teammate's digest names it, or a teammate's chunk arrived (a teammate
-/// sends its chunks once every teammate's digest named it, so it took one of this robot's).
-/// Meanwhile it sends its digest, which names every teammate it hears: when it hears a teammate for
-/// the first time, in reply to a teammate's digest that does not name it (kReplyGapRounds after its
-/// last), and after 2, 4, 8, 16, ... rounds without one, the gap doubling (for a digest lost or sent
-/// before the teammate's reader matched its writer; a teammate late to discover sends its hello
-/// once it has, and this robot answers that); at most kMaxWaitDigests in all, the hello before
-/// rendering included. Returns the rounds waited; at `until` it gives up (a teammate still deaf to
-/// it gets the views anyway).
-int awaitHearing(const SurveyContext& ctx, dds::TeamPayloadLink& link, SurveyCollector& collector,
-                 const DigestFn& send_digest, Clock::time_point until, const std::atomic<bool>& stop) {
-  constexpr int kReplyGapRounds = 2, kMaxWaitDigests = 10;
-  const auto interval = std::chrono::microseconds(static_cast<long>(ctx.params.resend_interval_s * 1e6));
-  bool unnamed = false;  // a teammate's digest that does not name this robot arrived
-  auto take = [&](std::uint8_t key, std::span<const std::uint8_t> bytes) {
-    if (collector.accept(key, bytes) == nullptr && team::isSurveyDigest(bytes) &&
-        !collector.names(key, ctx.robot))
-      unnamed = true;
-  };
-  auto teammates = [&](const auto& pred) {
-    int n = 0;
-    for (int r = 1; r <= ctx.robots; ++r) n += r != ctx.robot && pred(r) ? 1 : 0;
-    return n;
-  };
-  auto hearsMe = [&](int r) { return collector.names(r, ctx.robot) || collector.playersHeardFrom(r); };
-  auto heard = [&](int r) { return collector.heardFrom(r); };
-  int round = 0, last_digest = 0, gap = 2, digests = 1, heard_before = 0;
-  auto next_round = Clock::now();
-  while (teammates(hearsMe) < ctx.robots - 1 && Clock::now() < until && !stop.load()) {
-    const auto now = Clock::now();
-    if (now < next_round) {
-      link.waitForData(std::chrono::duration_cast<std::chrono::milliseconds>(next_round - now) +
-                       std::chrono::milliseconds(1));
-      link.poll(take);
-      continue;
-    }
-    next_round = now + interval;
-    ++round;
-    link.poll(take);
-    const int heard_now = teammates(heard);
-    const bool news = heard_now > heard_before, backoff = round - last_digest >= gap;
-    const bool reply = unnamed && round - last_digest >= kReplyGapRounds;
-    heard_before = heard_now;
-    if (!(news || reply || backoff) || digests >= kMaxWaitDigests || !send_digest()) continue;
-    if (backoff && !news && !reply) gap *= 2;
-    unnamed = false;
-    last_digest = round;
-    ++digests;
-  }
-  return round;
 }
 
 }  // namespace
@@ -322,14 +266,7 @@ SurveyOutcome runSurvey(const SurveyContext& ctx, dds::TeamPayloadLink& link, co
   int quiet_rounds = 0,
       rounds_unasked = 0;  // rounds without news; settled rounds without an unsettled digest
   while (Clock::now() < end && !stop.load()) {
-    const auto now = Clock::now();
-    if (now < next_round) {
-      link.waitForData(std::chrono::duration_cast<std::chrono::milliseconds>(next_round - now) +
-                       std::chrono::milliseconds(1));
-      link.poll(take);
-      continue;
-    }
-    next_round = now + interval;
+    if (!roundDue(link, next_round, interval, take)) continue;
     ++out.rounds;
     std::uint64_t need = 0;
     bool reply = false, deaf = false;
