@@ -1,6 +1,6 @@
 #pragma once
 // The survey's rounds (survey.cpp, survey_hearing.cpp; docs/demo.md, "The survey"): waiting for
-// the next round while taking what arrives, and the wait before a robot's first chunk until every
+// the coming round while taking what arrives, and the wait before a robot's first chunk until every
 // teammate hears it. Private to modules/demo.
 #include <atomic>
 #include <chrono>
