@@ -52,6 +52,22 @@ inline std::vector<std::string> recordArgs(const std::string& out, int domain,
   return a;
 }
 
+/// How many of a rerun's outputs (stamp -> bytes) equal the recorded output of the same stamp; a
+/// rerun output whose stamp no replayed input had, or that differs from the recorded one, fails.
+inline int matchedOutputs(const std::map<std::int64_t, std::string>& replayed_inputs,
+                          const std::map<std::int64_t, std::string>& recorded_outputs,
+                          const std::map<std::int64_t, std::string>& rerun_outputs) {
+  int matched = 0;
+  for (const auto& [stamp, bytes] : rerun_outputs) {
+    EXPECT_TRUE(replayed_inputs.count(stamp)) << "an output of an input that was not replayed: " << stamp;
+    if (const auto it = recorded_outputs.find(stamp); it != recorded_outputs.end()) {
+      EXPECT_EQ(bytes, it->second) << "stamp " << stamp;
+      ++matched;
+    }
+  }
+  return matched;
+}
+
 /// A rerun: `natlm record` of `recorded` on `domain` into `out` (logs beside it), a host `natlm run
 /// run_args... --domain D --quiet` on that domain, `natlm replay` of `log` into it (`replay_args`:
 /// the topic and its profile), checked to publish `expected` messages and refuse none; then the

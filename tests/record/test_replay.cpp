@@ -77,14 +77,7 @@ TEST(ReplayCommand, EchoRerunOnReplayedHeadingsGivesTheRecordedOutputs) {
   const record::McapLog b = record::loadMcap(dir.file("b.mcap"));
   ASSERT_TRUE(b.complete) << b.error;
   const auto b_echo = byStamp(b, echo);
-  int matched = 0;
-  for (const auto& [stamp, bytes] : b_echo) {
-    ASSERT_TRUE(a_heading.count(stamp)) << "echo of a heading that was not replayed: " << stamp;
-    if (const auto it = a_echo.find(stamp); it != a_echo.end()) {
-      EXPECT_EQ(bytes, it->second) << "stamp " << stamp;
-      ++matched;
-    }
-  }
+  const int matched = record::test::matchedOutputs(a_heading, a_echo, b_echo);
   // Echo keeps the latest input per tick: a replayed sample arriving in the same tick period as the
   // next one is not echoed, so the rerun may echo fewer than the recorded run did, never others.
   std::cout << "recorded: " << a_heading.size() << " headings, " << a_echo.size()

@@ -125,14 +125,7 @@ TEST(ReplayFrames, HeadingRerunOnReplayedFramesGivesTheRecordedLikelihoods) {
   const record::McapLog b = record::loadMcap(dir.file("b.mcap"));
   ASSERT_TRUE(b.complete) << b.error;
   const auto b_heading = byStamp(b, "natlm/heading");
-  int matched = 0;
-  for (const auto& [stamp, bytes] : b_heading) {
-    ASSERT_TRUE(a_frames.count(stamp)) << "a likelihood of a frame that was not replayed: " << stamp;
-    if (const auto it = a_heading.find(stamp); it != a_heading.end()) {
-      EXPECT_EQ(bytes, it->second) << "stamp " << stamp;
-      ++matched;
-    }
-  }
+  const int matched = record::test::matchedOutputs(a_frames, a_heading, b_heading);
   // Heading estimates the newest frame per tick: two frames arriving within one tick give one
   // likelihood, so the rerun may give fewer than the recorded run did, never other ones.
   std::cout << "recorded: " << a_frames.size() << " frames, " << a_heading.size()

@@ -1,6 +1,8 @@
 // decodeRaw (raw_decode.hpp).
 #include "natlm/dds/raw_decode.hpp"
 
+#include <utility>
+
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastcdr/exceptions/Exception.h>
@@ -57,7 +59,7 @@ const char* decodeRaw(const std::uint8_t* d, std::size_t n, std::vector<std::uin
   idl::CameraFrame v;
   if (const char* why = deserialize(d, n, v)) return why;
   if (const char* why = fromIdl(v, o)) return why;
-  pixels.assign(v.pixels().begin(), v.pixels().end());
+  pixels = std::move(v.pixels());  // (no copy: the decoded buffer becomes the caller's)
   o.image.data = pixels.data();
   return nullptr;
 }

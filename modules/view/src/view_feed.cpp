@@ -81,7 +81,7 @@ void ViewFeed::onSample(int domain, std::string_view topic, const std::uint8_t* 
     if (!files_ || size < 6) return;
     const std::string key = std::to_string(domain) + "_" + std::to_string(data[5]);  // (the player key)
     if (!cameraDue(key)) return;
-    thread_local std::vector<std::uint8_t> pixels;  // (a receive thread's own: no allocation per frame)
+    std::vector<std::uint8_t> pixels;  // (the decoded image: at most kCameraHz frames a second get here)
     CameraFrame f;
     if ((bad = dds::decodeRaw(data, size, pixels, f)) == nullptr) {
       const std::string url = "/camera/" + key + ".jpg";

@@ -16,7 +16,7 @@ const char* decodeRaw(const std::uint8_t* data, std::size_t size, HeadingLikelih
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, PoseHypotheses& out);
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, TeamSummary& out);
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, ColourBands& out);
-/// A camera frame: its pixels are copied into `pixels` (resized to fit), where out.image points.
+/// A camera frame: `pixels` takes the decoded image (its old contents replaced), where out.image points.
 const char* decodeRaw(const std::uint8_t* data, std::size_t size, std::vector<std::uint8_t>& pixels,
                       CameraFrame& out);
 
